@@ -1,0 +1,1 @@
+"""Experiment harness: scenarios, gusts, the closed loop on JSBSim, outputs."""
