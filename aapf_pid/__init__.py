@@ -1,0 +1,46 @@
+"""The AAPF nonlinear PID of Kownacki & Ambroziak (Sensors 2022, 22(15), 5474) as a pure library.
+
+No simulator, no configuration files, no plotting, no I/O: the control law of the paper's
+Sections 2-5 as read in ``/work/shared/docs/equations.md`` (see ``docs/controller.md``).
+
+- :class:`Gains`, :data:`X_FORMS` (:mod:`aapf_pid.gains`);
+- :class:`NonlinearPID`, :class:`ControllerOutput`, :data:`TERM_NAMES` and the pure pieces of
+  one update (:mod:`aapf_pid.controller`);
+- the potential, its gradient and the velocity field on grids (:mod:`aapf_pid.field`).
+"""
+
+from .controller import (
+    TERM_NAMES,
+    ControllerOutput,
+    NonlinearPID,
+    f_pid_x,
+    gate_integral,
+    heading_setpoint_rad,
+    rotate_by_turn,
+    setpoints,
+    wrap_angle_rad,
+    wrap_heading_rad,
+)
+from .field import equilibrium_error_x_m, potential, potential_gradient, velocity_field, x_numerator_mps
+from .gains import X_FORMS, Gains, check_x_form
+
+__all__ = [
+    "X_FORMS",
+    "TERM_NAMES",
+    "Gains",
+    "check_x_form",
+    "NonlinearPID",
+    "ControllerOutput",
+    "f_pid_x",
+    "gate_integral",
+    "rotate_by_turn",
+    "setpoints",
+    "heading_setpoint_rad",
+    "wrap_angle_rad",
+    "wrap_heading_rad",
+    "potential",
+    "potential_gradient",
+    "velocity_field",
+    "equilibrium_error_x_m",
+    "x_numerator_mps",
+]
