@@ -1,0 +1,116 @@
+"""MIL-F-8785C discrete gusts of 1-cosine shape, with reversal (paper, Section 5).
+
+The standard shapes the gust by the distance ``d`` flown into it,
+``v(d) = Vm/2 * (1 - cos(pi d / dm))`` for ``0 <= d <= dm`` and ``Vm`` beyond. A reversal
+"by about 180 deg" is a 1-cosine change from ``+Vm`` to ``-Vm`` over the same length,
+``v = Vm * cos(pi d' / dm)``. The distance is the air distance the aircraft has flown since
+the gust (or the reversal) began, so the ramp time follows from the airspeed.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Sequence
+
+
+def one_minus_cosine(distance_m: float, amplitude_mps: float, length_m: float) -> float:
+    """MIL-F-8785C 1-cosine discrete gust velocity (m/s) at ``distance_m`` into it."""
+    if distance_m <= 0.0:
+        return 0.0
+    if distance_m >= length_m:
+        return amplitude_mps
+    return 0.5 * amplitude_mps * (1.0 - math.cos(math.pi * distance_m / length_m))
+
+
+def reversal(distance_m: float, amplitude_mps: float, length_m: float) -> float:
+    """1-cosine transition from ``+Vm`` to ``-Vm`` at ``distance_m`` into the reversal."""
+    if distance_m <= 0.0:
+        return amplitude_mps
+    if distance_m >= length_m:
+        return -amplitude_mps
+    return amplitude_mps * math.cos(math.pi * distance_m / length_m)
+
+
+def gust_unit_vector_ned(
+    direction: str | None, direction_ned: Sequence[float] | None, course_rad: float
+) -> tuple[float, float, float]:
+    """Unit vector of the air-mass motion in NED for a gust named relative to a course.
+
+    ``lateral_from_left`` blows from the left of the path towards its right; ``tailwind``
+    blows along the course; ``updraft`` moves the air up (negative down component).
+    """
+    if direction_ned is not None:
+        n, e, d = direction_ned
+        norm = math.sqrt(n * n + e * e + d * d)
+        return (n / norm, e / norm, d / norm)
+    c, s = math.cos(course_rad), math.sin(course_rad)
+    right = (-s, c, 0.0)
+    along = (c, s, 0.0)
+    table = {
+        "lateral_from_left": right,
+        "lateral_from_right": (-right[0], -right[1], 0.0),
+        "tailwind": along,
+        "headwind": (-along[0], -along[1], 0.0),
+        "updraft": (0.0, 0.0, -1.0),
+        "downdraft": (0.0, 0.0, 1.0),
+    }
+    try:
+        return table[direction]  # type: ignore[index]
+    except KeyError:
+        raise ValueError(f"unknown gust direction {direction!r}") from None
+
+
+@dataclass(slots=True)
+class _GustState:
+    unit_ned: tuple[float, float, float] | None  # frozen when the gust starts
+    amplitude_mps: float
+    length_m: float
+    start_s: float
+    reverse_s: float | None
+    direction: str | None
+    direction_ned: tuple[float, float, float] | None
+    distance_m: float = 0.0  # air distance flown since the current phase began
+    phase: int = 0  # 0 before, 1 rising, 2 reversing
+
+
+class GustField:
+    """The sum of several discrete gusts, advanced with the aircraft's airspeed.
+
+    Call :meth:`advance` once per simulation step with the time at the start of the step,
+    the step and the current airspeed; it returns the gust velocity NED (m/s) to apply
+    during that step. Deterministic: it depends only on its inputs.
+    """
+
+    def __init__(self, gusts: Sequence, course_at_s) -> None:
+        self._gusts = [
+            _GustState(None, g.amplitude_mps, g.length_m, g.start_s, g.reverse_s, g.direction,
+                       None if g.direction_ned is None else tuple(g.direction_ned))
+            for g in gusts
+        ]
+        self._course_at_s = course_at_s
+        self.active = bool(self._gusts)
+
+    def advance(self, time_s: float, dt_s: float, airspeed_mps: float) -> tuple[float, float, float]:
+        n = e = d = 0.0
+        step_m = max(airspeed_mps, 0.0) * dt_s
+        for g in self._gusts:
+            if time_s + 1e-12 < g.start_s:
+                continue
+            if g.phase == 0:
+                g.phase = 1
+                g.distance_m = 0.0
+                g.unit_ned = gust_unit_vector_ned(g.direction, g.direction_ned, self._course_at_s(g.start_s))
+            elif g.phase == 1 and g.reverse_s is not None and time_s + 1e-12 >= g.reverse_s:
+                g.phase = 2
+                g.distance_m = 0.0
+            if g.phase == 1:
+                v = one_minus_cosine(g.distance_m, g.amplitude_mps, g.length_m)
+            else:
+                v = reversal(g.distance_m, g.amplitude_mps, g.length_m)
+            g.distance_m += step_m
+            u = g.unit_ned
+            n += v * u[0]
+            e += v * u[1]
+            d += v * u[2]
+        return n, e, d
