@@ -1,0 +1,51 @@
+"""The Python API beside the CLI, for notebooks and scripts.
+
+    >>> from harness import api
+    >>> result = api.run("scenarios/lateral.yaml", overrides={"controller.gamma": 10})
+    >>> result.timeseries.head(); result.summary["rms_error_y_m"]
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Callable, Mapping, Sequence
+
+from harness.backend import Backend
+from harness.scenario import Scenario, load_scenario, scenario_from_dict
+from harness.simulation import RunResult, run_scenario
+
+__all__ = ["Scenario", "RunResult", "load", "run", "load_scenario", "scenario_from_dict", "write"]
+
+
+def load(path: str | Path, overrides: Mapping[str, Any] | Sequence[tuple[str, Any]] = ()) -> Scenario:
+    """Read and validate a scenario file, with dotted-path overrides."""
+    return load_scenario(path, overrides)
+
+
+def run(
+    scenario: Scenario | str | Path,
+    overrides: Mapping[str, Any] | Sequence[tuple[str, Any]] = (),
+    backend: Backend | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> RunResult:
+    """Fly a scenario (object or path) and return its result (time series + summary)."""
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario, overrides)
+    elif overrides:
+        from harness.scenario import apply_overrides
+
+        scenario = scenario_from_dict(apply_overrides(scenario.canonical_dict(), overrides))
+    return run_scenario(scenario, backend=backend, progress=progress)
+
+
+def write(result: RunResult, out_dir: str | Path, plots: bool = True) -> dict[str, Path]:
+    """Write ``timeseries.csv``, ``summary.json`` and (optionally) the PNGs into ``out_dir``."""
+    from harness.output import write_run
+
+    out = Path(out_dir)
+    paths = write_run(result, out)
+    if plots:
+        from harness.plots import write_plots
+
+        paths.update(write_plots(result, out))
+    return paths

@@ -1,0 +1,479 @@
+"""Scenario files: YAML parsed once into frozen, validated objects.
+
+Every key carries its unit (``duration_s``, ``amplitude_mps``, ``course_deg``); degrees
+appear only here, at the edge, and are converted by the consumers. Unknown keys, wrong
+types and impossible values raise :class:`ScenarioError` with a one-line message naming
+the field (by its dotted path) and the offending value.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import math
+from pathlib import Path
+from typing import Annotated, Any, Literal, Mapping, Sequence, Union
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from aapf_pid import X_FORMS
+
+
+class ScenarioError(ValueError):
+    """Bad scenario input; ``str()`` is one line naming the field and the value."""
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
+
+
+PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+
+
+# --- leader (the tracked point) -------------------------------------------------------
+
+
+class SpeedProfile(_Model):
+    """The point's speed: a linear ramp from ``initial_mps`` to ``final_mps`` in ``ramp_s``."""
+
+    initial_mps: NonNegFloat = 15.0
+    final_mps: NonNegFloat = 15.0
+    ramp_s: NonNegFloat = 0.0
+
+
+class StraightSegment(_Model):
+    type: Literal["straight"]
+    duration_s: PositiveFloat
+
+
+class TurnSegment(_Model):
+    """Constant course rate; positive turns right (heading increasing)."""
+
+    type: Literal["turn"]
+    duration_s: PositiveFloat
+    course_rate_deg_s: FiniteFloat
+
+    @field_validator("course_rate_deg_s")
+    @classmethod
+    def _nonzero(cls, v: float) -> float:
+        if v == 0.0:
+            raise ValueError("a turn needs a non-zero course rate")
+        if abs(v) > 30.0:
+            raise ValueError("must be within +-30 deg/s")
+        return v
+
+
+class ClimbSegment(_Model):
+    """Constant vertical speed (positive up), straight course."""
+
+    type: Literal["climb"]
+    duration_s: PositiveFloat
+    vertical_speed_mps: FiniteFloat
+
+    @field_validator("vertical_speed_mps")
+    @classmethod
+    def _bounded(cls, v: float) -> float:
+        if abs(v) > 10.0:
+            raise ValueError("must be within +-10 m/s")
+        return v
+
+
+Segment = Annotated[Union[StraightSegment, TurnSegment, ClimbSegment], Field(discriminator="type")]
+
+
+class Leader(_Model):
+    north_m: FiniteFloat = 0.0
+    east_m: FiniteFloat = 0.0
+    alt_m: Annotated[float, Field(gt=0, le=10000)] = 150.0
+    course_deg: FiniteFloat = 0.0
+    speed: SpeedProfile = SpeedProfile()
+    segments: tuple[Segment, ...] = ()  # after the last segment the point flies straight
+
+
+# --- the follower ---------------------------------------------------------------------
+
+
+class Uav(_Model):
+    """Initial state of the UAV: its position relative to the point, in the point's axes."""
+
+    along_track_m: FiniteFloat = 0.0  # positive: ahead of the point
+    cross_track_m: FiniteFloat = 0.0  # positive: right of the point
+    vertical_m: FiniteFloat = 0.0  # positive: above the point
+    heading_offset_deg: FiniteFloat = 0.0  # from the point's course
+    airspeed_mps: PositiveFloat = 15.0
+
+
+# --- controllers ----------------------------------------------------------------------
+
+
+class AapfPidConfig(_Model):
+    """The paper's controller; field names are those of :class:`aapf_pid.Gains`."""
+
+    type: Literal["aapf_pid"] = "aapf_pid"
+    x_form: str = "printed"
+    alpha: NonNegFloat = 10.0
+    beta: NonNegFloat = 10.0
+    gamma: NonNegFloat = 1.0
+    epsilon: NonNegFloat = 0.3
+    delta_ix1: NonNegFloat = 0.0
+    delta_ix2: NonNegFloat = 0.0
+    delta_iy: NonNegFloat = 0.0
+    delta_iz: NonNegFloat = 0.0
+    delta_dx1: NonNegFloat = 0.0
+    delta_dx2: NonNegFloat = 0.0
+    delta_dy: NonNegFloat = 0.0
+    delta_dz: NonNegFloat = 0.0
+    error_rate: Literal["velocity", "difference"] = "velocity"
+
+    @field_validator("x_form")
+    @classmethod
+    def _x_form(cls, v: str) -> str:
+        if v not in X_FORMS:
+            raise ValueError(f"must be one of {', '.join(X_FORMS)}")
+        return v
+
+    def gains_dict(self) -> dict[str, float]:
+        return self.model_dump(exclude={"type", "x_form", "error_rate"})
+
+
+ControllerConfig = AapfPidConfig  # baselines join this union (harness.controllers)
+
+
+# --- environment ----------------------------------------------------------------------
+
+GUST_DIRECTIONS = (
+    "lateral_from_left",
+    "lateral_from_right",
+    "tailwind",
+    "headwind",
+    "updraft",
+    "downdraft",
+)
+
+
+class Gust(_Model):
+    """A MIL-F-8785C discrete gust, 1-cosine shape, over ``length_m`` flown into it.
+
+    ``direction`` is relative to the point's course at the gust's start (frozen, as a gust
+    is fixed in the air mass), or ``direction_ned`` gives the direction the air moves,
+    normalised, in north-east-down.
+    """
+
+    direction: Literal[GUST_DIRECTIONS] | None = None  # type: ignore[valid-type]
+    direction_ned: tuple[FiniteFloat, FiniteFloat, FiniteFloat] | None = None
+    amplitude_mps: NonNegFloat
+    length_m: PositiveFloat = 30.0
+    start_s: NonNegFloat
+    reverse_s: NonNegFloat | None = None
+
+    @model_validator(mode="after")
+    def _check(self) -> "Gust":
+        if (self.direction is None) == (self.direction_ned is None):
+            raise ValueError("give exactly one of direction, direction_ned")
+        if self.direction_ned is not None and math.hypot(*self.direction_ned) == 0.0:
+            raise ValueError(f"direction_ned must not be zero, got {list(self.direction_ned)}")
+        if self.reverse_s is not None and self.reverse_s <= self.start_s:
+            raise ValueError(f"reverse_s must come after start_s, got {self.reverse_s}")
+        return self
+
+
+class Turbulence(_Model):
+    kind: Literal["none", "milspec", "tustin"] = "none"
+    windspeed_20ft_mps: NonNegFloat = 0.0
+    severity: Annotated[int, Field(ge=0, le=7)] = 0
+
+
+class Limits(_Model):
+    roll_deg: Annotated[float, Field(gt=0, le=80)] = 30.0
+    pitch_deg: Annotated[float, Field(gt=0, le=45)] = 15.0
+    airspeed_min_mps: PositiveFloat = 10.0
+    airspeed_max_mps: PositiveFloat = 20.0
+
+    @model_validator(mode="after")
+    def _order(self) -> "Limits":
+        if self.airspeed_min_mps >= self.airspeed_max_mps:
+            raise ValueError(
+                f"airspeed_min_mps must be below airspeed_max_mps, got {self.airspeed_min_mps}"
+            )
+        return self
+
+
+class Metrics(_Model):
+    """Window and bands for the figures of merit (docs/metrics.md)."""
+
+    window_start_s: NonNegFloat = 40.0
+    window_end_s: PositiveFloat | None = None  # None: to the end
+    settling_band_m: PositiveFloat = 0.5
+    steady_window_s: PositiveFloat = 5.0
+
+
+class Divergence(_Model):
+    """What counts as a lost run; any of these stops it."""
+
+    max_error_m: PositiveFloat = 1000.0
+    min_alt_agl_m: NonNegFloat = 5.0
+    stall_airspeed_mps: NonNegFloat = 7.0
+    stall_time_s: PositiveFloat = 2.0
+
+
+class Bound(_Model):
+    min: FiniteFloat | None = None
+    max: FiniteFloat | None = None
+
+
+class Origin(_Model):
+    lat_deg: Annotated[float, Field(ge=-89, le=89)] = 52.0
+    lon_deg: Annotated[float, Field(ge=-180, le=180)] = 21.0
+
+
+class Scenario(_Model):
+    name: str = "scenario"
+    description: str = ""
+    aircraft: str = "zagi"
+    duration_s: PositiveFloat = 100.0
+    sim_rate_hz: PositiveFloat = 120.0
+    controller_rate_hz: PositiveFloat = 40.0
+    seed: Annotated[int, Field(ge=0)] = 0
+    origin: Origin = Origin()
+    leader: Leader = Leader()
+    uav: Uav = Uav()
+    controller: ControllerConfig = AapfPidConfig()
+    limits: Limits = Limits()
+    gusts: tuple[Gust, ...] = ()
+    turbulence: Turbulence = Turbulence()
+    metrics: Metrics = Metrics()
+    divergence: Divergence = Divergence()
+    expect: dict[str, Bound] = {}
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "Scenario":
+        ratio = self.sim_rate_hz / self.controller_rate_hz
+        if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+            raise _FieldError(
+                "controller_rate_hz",
+                self.controller_rate_hz,
+                f"must divide sim_rate_hz ({self.sim_rate_hz:g})",
+            )
+        if self.duration_s * self.controller_rate_hz < 2:
+            raise _FieldError("duration_s", self.duration_s, "too short for one controller update")
+        lim = self.limits
+        if not lim.airspeed_min_mps <= self.uav.airspeed_mps <= lim.airspeed_max_mps:
+            raise _FieldError(
+                "uav.airspeed_mps", self.uav.airspeed_mps,
+                f"outside the airspeed range {lim.airspeed_min_mps:g}-{lim.airspeed_max_mps:g} m/s",
+            )
+        for i, gust in enumerate(self.gusts):
+            for t_name in ("start_s", "reverse_s"):
+                t = getattr(gust, t_name)
+                if t is not None and t >= self.duration_s:
+                    raise _FieldError(f"gusts.{i}.{t_name}", t, f"beyond duration_s ({self.duration_s:g})")
+        _check_gusts_flyable(self)
+        from harness.metrics import summary_keys
+
+        known = summary_keys(len(self.gust_event_times_s()))
+        for key in self.expect:
+            if key not in known:
+                raise _FieldError(f"expect.{key}", key, "not a summary figure (see docs/metrics.md)")
+        return self
+
+    # -- derived ----------------------------------------------------------------------
+    @property
+    def steps_per_update(self) -> int:
+        return int(round(self.sim_rate_hz / self.controller_rate_hz))
+
+    @property
+    def n_updates(self) -> int:
+        return int(math.floor(self.duration_s * self.controller_rate_hz + 1e-9)) + 1
+
+    def canonical_dict(self) -> dict[str, Any]:
+        return self.model_dump(mode="json")
+
+    def hash(self) -> str:
+        """sha256 of the canonical JSON of the validated scenario (defaults filled in)."""
+        text = json.dumps(self.canonical_dict(), sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode()).hexdigest()
+
+    def gust_event_times_s(self) -> list[float]:
+        """Times at which the wind starts to change: gust starts and reversals, sorted."""
+        times = set()
+        for g in self.gusts:
+            times.add(g.start_s)
+            if g.reverse_s is not None:
+                times.add(g.reverse_s)
+        return sorted(times)
+
+
+class _FieldError(ValueError):
+    def __init__(self, field: str, value: Any, reason: str):
+        super().__init__(f"{field}: {reason}, got {value!r}")
+        self.field, self.value, self.reason = field, value, reason
+
+
+def _check_gusts_flyable(s: Scenario) -> None:
+    """Refuse gusts that the airspeed range cannot fly against.
+
+    With every gust at +-Vm at once (the worst case), the airspeed needed to hold the
+    point's final ground velocity, |v_L - w|, must stay inside the airspeed limits.
+    """
+    if not s.gusts:
+        return
+    import itertools
+
+    from harness.gusts import gust_unit_vector_ned
+
+    course = math.radians(s.leader.course_deg)
+    v_l = (s.leader.speed.final_mps * math.cos(course), s.leader.speed.final_mps * math.sin(course), 0.0)
+    vectors = [
+        tuple(g.amplitude_mps * c for c in gust_unit_vector_ned(g.direction, g.direction_ned, course))
+        for g in s.gusts
+    ]
+    signs_options = [(1.0, -1.0) if g.reverse_s is not None else (1.0,) for g in s.gusts]
+    for signs in itertools.product(*signs_options):
+        # Each gust may also not have started yet (0) at the moment of interest.
+        for active in itertools.product((0, 1), repeat=len(s.gusts)):
+            w = [sum(a * sg * v[k] for a, sg, v in zip(active, signs, vectors)) for k in range(3)]
+            need = math.sqrt(sum((v_l[k] - w[k]) ** 2 for k in range(3)))
+            if need > s.limits.airspeed_max_mps or (need < s.limits.airspeed_min_mps and s.leader.speed.final_mps > 0):
+                idx = max(range(len(s.gusts)), key=lambda i: s.gusts[i].amplitude_mps * active[i])
+                raise _FieldError(
+                    f"gusts.{idx}.amplitude_mps",
+                    s.gusts[idx].amplitude_mps,
+                    f"needs an airspeed of {need:.1f} m/s to hold the point's "
+                    f"{s.leader.speed.final_mps:g} m/s, outside "
+                    f"{s.limits.airspeed_min_mps:g}-{s.limits.airspeed_max_mps:g} m/s",
+                )
+
+
+# --- loading ---------------------------------------------------------------------------
+
+
+def _format_validation_error(err: ValidationError) -> str:
+    first = err.errors()[0]
+    loc = ".".join(str(p) for p in first["loc"] if not (isinstance(p, str) and p in _UNION_TAGS))
+    msg = first["msg"]
+    if first["type"] == "extra_forbidden":
+        return f"{loc}: unknown key"
+    value = first.get("input")
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, "):]
+    inner = first.get("ctx", {}).get("error")
+    if isinstance(inner, _FieldError):
+        return str(inner)
+    shown = _short(value)
+    return f"{loc or '(top level)'}: {msg}, got {shown}"
+
+
+_UNION_TAGS = {"straight", "turn", "climb", "aapf_pid", "linear_pid", "symmetric_apf", "pursuit"}
+
+
+def _short(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def parse_override(text: str) -> tuple[str, Any]:
+    """``controller.gamma=10`` -> (``controller.gamma``, 10.0); the value is read as YAML."""
+    if "=" not in text:
+        raise ScenarioError(f"--set: expected KEY=VALUE, got {text!r}")
+    key, _, raw = text.partition("=")
+    key = key.strip()
+    if not key or any(not part for part in key.split(".")):
+        raise ScenarioError(f"--set: bad key in {text!r}")
+    try:
+        value = yaml.safe_load(raw) if raw.strip() else ""
+    except yaml.YAMLError:
+        value = raw
+    return key, value
+
+
+def apply_overrides(raw: Mapping[str, Any], overrides: Mapping[str, Any] | Sequence[tuple[str, Any]]) -> dict:
+    """Return a deep copy of ``raw`` with dotted-path overrides applied.
+
+    List elements are addressed by index (``gusts.0.amplitude_mps``). A path into a key
+    that does not exist is kept, so validation reports it as an unknown key.
+    """
+    data = copy.deepcopy(dict(raw))
+    items = overrides.items() if isinstance(overrides, Mapping) else overrides
+    for key, value in items:
+        parts = key.split(".")
+        node: Any = data
+        for i, part in enumerate(parts[:-1]):
+            where = ".".join(parts[: i + 1])
+            if isinstance(node, list):
+                node = node[_index(part, where, len(node))]
+            elif isinstance(node, dict):
+                if node.get(part) is None:
+                    node[part] = {}
+                node = node[part]
+            else:
+                raise ScenarioError(f"{where}: is not a mapping, cannot set {key}")
+        last = parts[-1]
+        if isinstance(node, list):
+            node[_index(last, key, len(node))] = value
+        elif isinstance(node, dict):
+            node[last] = value
+        else:
+            raise ScenarioError(f"{'.'.join(parts[:-1])}: is not a mapping, cannot set {key}")
+    return data
+
+
+def _index(part: str, where: str, n: int) -> int:
+    try:
+        i = int(part)
+    except ValueError:
+        raise ScenarioError(f"{where}: a list needs an index, got {part!r}") from None
+    if not -n <= i < n:
+        raise ScenarioError(f"{where}: index out of range (list has {n} items), got {i}")
+    return i
+
+
+def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
+    if not isinstance(data, Mapping):
+        raise ScenarioError(f"(top level): a scenario must be a mapping, got {_short(data)}")
+    try:
+        scenario = Scenario.model_validate(dict(data))
+    except ValidationError as err:
+        raise ScenarioError(_format_validation_error(err)) from None
+    except _FieldError as err:  # raised inside a model validator not wrapped by pydantic
+        raise ScenarioError(str(err)) from None
+    from harness.aircraft import aircraft_exists
+
+    if not aircraft_exists(scenario.aircraft):
+        raise ScenarioError(f"aircraft: no such aircraft in aircraft/, got {scenario.aircraft!r}")
+    return scenario
+
+
+def read_yaml(path: str | Path) -> dict[str, Any]:
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except FileNotFoundError:
+        raise ScenarioError(f"{path}: no such file") from None
+    except OSError as err:
+        raise ScenarioError(f"{path}: cannot read ({err.strerror})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as err:
+        mark = getattr(err, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(err, "problem", None) or "malformed YAML"
+        raise ScenarioError(f"{path}: malformed YAML{where}: {problem}") from None
+    if data is None:
+        data = {}
+    if not isinstance(data, dict):
+        raise ScenarioError(f"{path}: a scenario must be a mapping, got {_short(data)}")
+    return data
+
+
+def load_scenario(
+    path: str | Path,
+    overrides: Mapping[str, Any] | Sequence[tuple[str, Any]] = (),
+) -> Scenario:
+    """Read a YAML scenario, apply dotted-path overrides, validate."""
+    raw = read_yaml(path)
+    raw.setdefault("name", Path(path).stem)
+    return scenario_from_dict(apply_overrides(raw, overrides))

@@ -1,0 +1,40 @@
+# Paper, Section 5.1 and Figure 9: a lateral 1-cosine gust from the left of the path,
+# 5 m/s, from 50 s, reversing by 180 deg at 70 s; the point flies north at 15 m/s.
+# Gains: Table 2 row PID 3c (alpha = beta = 10, gamma = 1, delta_I = 1, delta_D = 10).
+name: lateral
+description: Lateral gust from the left at 50 s, reversal at 70 s (paper Figure 9, PID 3c)
+aircraft: zagi
+duration_s: 100
+sim_rate_hz: 120
+controller_rate_hz: 40
+seed: 0
+leader:
+  alt_m: 150
+  course_deg: 0
+  speed: {initial_mps: 10, final_mps: 15, ramp_s: 2}
+uav:
+  along_track_m: -20
+  cross_track_m: -10
+  airspeed_mps: 15
+controller:
+  type: aapf_pid
+  x_form: printed
+  alpha: 10
+  beta: 10
+  gamma: 1
+  epsilon: 0.3
+  delta_iy: 1
+  delta_iz: 1
+  delta_dy: 10
+  delta_dz: 10
+limits: {roll_deg: 30, pitch_deg: 15, airspeed_min_mps: 10, airspeed_max_mps: 20}
+gusts:
+  - direction: lateral_from_left
+    amplitude_mps: 5
+    length_m: 30
+    start_s: 50
+    reverse_s: 70
+metrics:
+  window_start_s: 40
+  settling_band_m: 0.5
+  steady_window_s: 5
