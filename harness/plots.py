@@ -53,7 +53,7 @@ def track_figure(result: RunResult, path: Path) -> Path:
     ax.plot(df["uav_east_m"], df["uav_north_m"], lw=1.2, label="UAV")
     step = max(1, len(df) // 25)
     sub = df.iloc[::step]
-    wind = np.hypot(sub["wind_north_mps"], sub["wind_east_mps"])
+    wind = np.hypot(sub["wind_north_mps"].to_numpy(), sub["wind_east_mps"].to_numpy())
     if float(np.max(wind, initial=0.0)) > 1e-6:
         ax.quiver(sub["uav_east_m"], sub["uav_north_m"], sub["wind_east_mps"], sub["wind_north_mps"],
                   color="tab:red", width=0.004, alpha=0.7, label="wind")
@@ -85,16 +85,20 @@ def field_figure(controller_config, leader_speed_mps: float, path: Path, extent_
                                x_form=controller_config.x_form)
     speed = np.hypot(vx, vy)
     fig, ax = plt.subplots(figsize=(6, 5.5), constrained_layout=True)
+    from matplotlib.colors import LogNorm
+
+    # Log colours: the acceleration branch grows with r^2 and would wash out the rest.
     q = ax.quiver(py, px, vy / np.maximum(speed, 1e-9), vx / np.maximum(speed, 1e-9), speed,
-                  cmap="viridis", pivot="mid")
+                  cmap="viridis", pivot="mid", norm=LogNorm(vmin=max(float(speed.min()), 1e-3),
+                                                              vmax=max(float(speed.max()), 1e-2)))
     fig.colorbar(q, ax=ax, label="field speed [m/s]")
     ax.plot([0], [0], "r*", ms=12, label="tracked point")
     ax.set_xlabel("cross-track position of the UAV, y [m] (right +)")
     ax.set_ylabel("along-track position of the UAV, x [m] (ahead +)")
     ax.set_aspect("equal")
     ax.legend(loc="upper right")
-    ax.set_title(title or f"AAPF velocity field, V_L = {leader_speed_mps:g} m/s, "
-                          f"alpha={gains.alpha:g} beta={gains.beta:g} gamma={gains.gamma:g}")
+    ax.set_title(title or f"AAPF velocity field ({controller_config.x_form}), V_L = {leader_speed_mps:g} m/s\n"
+                          f"alpha={gains.alpha:g}  beta={gains.beta:g}  gamma={gains.gamma:g}")
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
