@@ -1,0 +1,48 @@
+# Paper, Figure 12: every gain above 10,000, combined gusts. The paper reports that the
+# loop stays stable, with damped high-frequency oscillation limited by the actuators.
+name: high_gain
+description: Every gain above 10,000 under the combined gusts (paper Figure 12)
+aircraft: zagi
+duration_s: 100
+sim_rate_hz: 120
+controller_rate_hz: 40
+seed: 0
+leader:
+  alt_m: 150
+  course_deg: 0
+  speed: {initial_mps: 10, final_mps: 15, ramp_s: 2}
+uav:
+  along_track_m: -20
+  cross_track_m: -10
+  airspeed_mps: 15
+controller:
+  type: aapf_pid
+  x_form: printed
+  alpha: 20000
+  beta: 20000
+  gamma: 20000
+  epsilon: 0.3
+  delta_ix1: 20000
+  delta_ix2: 20000
+  delta_iy: 20000
+  delta_iz: 20000
+  delta_dx1: 20000
+  delta_dx2: 20000
+  delta_dy: 20000
+  delta_dz: 20000
+limits: {roll_deg: 30, pitch_deg: 15, airspeed_min_mps: 10, airspeed_max_mps: 20}
+gusts:
+  - direction: lateral_from_left
+    amplitude_mps: 5
+    length_m: 30
+    start_s: 50
+    reverse_s: 70
+  - direction: tailwind
+    amplitude_mps: 3
+    length_m: 30
+    start_s: 50
+    reverse_s: 70
+metrics:
+  window_start_s: 40
+  settling_band_m: 0.5
+  steady_window_s: 5

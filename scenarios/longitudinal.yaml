@@ -1,0 +1,45 @@
+# Paper, Section 5.2 and Figure 10: a tailwind 1-cosine gust of 3 m/s from 50 s, turning
+# into a headwind at 70 s; the point flies north at 15 m/s.
+# Gains: Table 3 row PID 3c (alpha = beta = 1, delta_Ix = 1, delta_Dx = 10) with the
+# lateral settings of Table 3 (gamma = 10; lateral I and D as in Figure 9(3c)).
+name: longitudinal
+description: Tailwind gust at 50 s turning into a headwind at 70 s (paper Figure 10, PID 3c)
+aircraft: zagi
+duration_s: 100
+sim_rate_hz: 120
+controller_rate_hz: 40
+seed: 0
+leader:
+  alt_m: 150
+  course_deg: 0
+  speed: {initial_mps: 10, final_mps: 15, ramp_s: 2}
+uav:
+  along_track_m: -20
+  cross_track_m: -10
+  airspeed_mps: 15
+controller:
+  type: aapf_pid
+  x_form: printed
+  alpha: 1
+  beta: 1
+  gamma: 10
+  epsilon: 0.3
+  delta_ix1: 1
+  delta_ix2: 1
+  delta_iy: 1
+  delta_iz: 1
+  delta_dx1: 10
+  delta_dx2: 10
+  delta_dy: 10
+  delta_dz: 10
+limits: {roll_deg: 30, pitch_deg: 15, airspeed_min_mps: 10, airspeed_max_mps: 20}
+gusts:
+  - direction: tailwind
+    amplitude_mps: 3
+    length_m: 30
+    start_s: 50
+    reverse_s: 70
+metrics:
+  window_start_s: 40
+  settling_band_m: 0.5
+  steady_window_s: 5

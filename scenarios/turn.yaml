@@ -1,0 +1,47 @@
+# Beyond the paper: the point flies straight, then a full right turn at 6 deg/s
+# (radius 143 m at 15 m/s), then straight again, in a steady 4 m/s wind from the west
+# that builds up as a 1-cosine gust at 5 s. Exercises epsilon (the turn feed-forward) and
+# the error rate of the turning axes.
+name: turn
+description: Steady 360 deg turn of the point in a 4 m/s crosswind
+aircraft: zagi
+duration_s: 120
+sim_rate_hz: 120
+controller_rate_hz: 40
+seed: 0
+leader:
+  alt_m: 150
+  course_deg: 0
+  speed: {initial_mps: 10, final_mps: 15, ramp_s: 2}
+  segments:
+    - {type: straight, duration_s: 30}
+    - {type: turn, duration_s: 60, course_rate_deg_s: 6}
+uav:
+  along_track_m: -20
+  cross_track_m: -10
+  airspeed_mps: 15
+controller:
+  type: aapf_pid
+  x_form: printed
+  alpha: 10
+  beta: 10
+  gamma: 10
+  epsilon: 0.3
+  delta_ix1: 1
+  delta_ix2: 1
+  delta_iy: 1
+  delta_iz: 1
+  delta_dx1: 10
+  delta_dx2: 10
+  delta_dy: 10
+  delta_dz: 10
+limits: {roll_deg: 30, pitch_deg: 15, airspeed_min_mps: 10, airspeed_max_mps: 20}
+gusts:
+  - direction_ned: [0, 1, 0]
+    amplitude_mps: 4
+    length_m: 30
+    start_s: 5
+metrics:
+  window_start_s: 40
+  settling_band_m: 0.5
+  steady_window_s: 5
