@@ -1,0 +1,107 @@
+"""`aapf-run` end to end: outputs and every exit code."""
+
+import json
+import subprocess
+import sys
+import textwrap
+
+import pandas as pd
+import pytest
+
+from harness.cli import main
+
+SHORT = textwrap.dedent("""
+    name: short
+    duration_s: 20
+    leader: {alt_m: 150, speed: {initial_mps: 15, final_mps: 15}}
+    uav: {along_track_m: -10, cross_track_m: -5, airspeed_mps: 15}
+    controller: {alpha: 10, beta: 10, gamma: 1, delta_iy: 1, delta_iz: 1, delta_dy: 10, delta_dz: 10}
+    gusts:
+      - {direction: lateral_from_left, amplitude_mps: 3, length_m: 30, start_s: 10}
+    metrics: {window_start_s: 5}
+""")
+
+
+@pytest.fixture
+def short_yaml(tmp_path):
+    p = tmp_path / "short.yaml"
+    p.write_text(SHORT)
+    return p
+
+
+def _run_cli(args):
+    return subprocess.run([sys.executable, "-m", "harness.cli", *map(str, args)], capture_output=True, text=True)
+
+
+@pytest.mark.parametrize(
+    "args,needle",
+    [
+        (["--set", "duration_s=-1"], "duration_s"),
+        (["--set", "controller.gama=1"], "controller.gama: unknown key"),
+        (["--set", "controller_rate_hz=50"], "controller_rate_hz"),
+        (["--set", "aircraft=nothing"], "aircraft"),
+        (["--set", "nonsense"], "KEY=VALUE"),
+        (["--bogus-flag"], "unrecognized arguments"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line(short_yaml, args, needle):
+    proc = _run_cli([short_yaml, *args, "--quiet"])
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0], proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+def test_missing_and_malformed_files_exit_2(tmp_path):
+    proc = _run_cli([tmp_path / "nope.yaml", "--quiet"])
+    assert proc.returncode == 2 and "no such file" in proc.stderr
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("a: [1,\n")
+    proc = _run_cli([bad, "--quiet"])
+    assert proc.returncode == 2 and "malformed YAML" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_ok_run_writes_every_output(short_yaml, tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main([str(short_yaml), "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    assert "rms_error_y_m" in printed
+    for name in ("timeseries.csv", "summary.json", "errors.png", "track.png", "field.png"):
+        assert (out / name).stat().st_size > 0, name
+    df = pd.read_csv(out / "timeseries.csv")
+    for col in ("time_s", "error_x_m", "error_y_m", "error_z_m", "leader_north_m", "uav_north_m", "uav_alt_m",
+                "airspeed_mps", "groundspeed_mps", "roll_deg", "pitch_deg", "heading_deg", "heading_setpoint_deg",
+                "pitch_setpoint_deg", "airspeed_setpoint_mps", "wind_north_mps", "wind_east_mps", "wind_down_mps",
+                "throttle", "aileron_deg", "elevator_deg", "term_p_y"):
+        assert col in df.columns, col
+    assert len(df) == 20 * 40 + 1
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["status"] == "ok" and summary["versions"]["jsbsim"]
+    assert len(summary["scenario_hash"]) == 64
+    # The 3 m/s gust from the left (blowing east) shows in the applied wind.
+    assert df.wind_east_mps.iloc[-1] == pytest.approx(3.0, abs=0.05)
+
+
+def test_expect_failure_exits_1(short_yaml, tmp_path, capsys):
+    code = main([str(short_yaml), "--out", str(tmp_path / "o"), "--no-plots", "--quiet",
+                 "--set", "expect.rms_error_y_m.max=0.000001"])
+    assert code == 1
+    err = capsys.readouterr().err
+    assert "expect failed: rms_error_y_m" in err
+    assert not (tmp_path / "o" / "errors.png").exists()
+
+
+def test_divergence_exits_1_and_still_writes(short_yaml, tmp_path, capsys):
+    code = main([str(short_yaml), "--out", str(tmp_path / "d"), "--no-plots", "--quiet",
+                 "--set", "divergence.max_error_m=2"])
+    assert code == 1
+    assert "diverged at 0.00 s: tracking error" in capsys.readouterr().err
+    summary = json.loads((tmp_path / "d" / "summary.json").read_text())
+    assert summary["status"] == "diverged" and "tracking error" in summary["cause"]
+    assert (tmp_path / "d" / "timeseries.csv").exists()
+
+
+def test_same_scenario_gives_byte_identical_csv(short_yaml, tmp_path):
+    for d in ("a", "b"):
+        assert main([str(short_yaml), "--out", str(tmp_path / d), "--no-plots", "--quiet"]) == 0
+    assert (tmp_path / "a" / "timeseries.csv").read_bytes() == (tmp_path / "b" / "timeseries.csv").read_bytes()
