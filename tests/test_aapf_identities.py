@@ -368,3 +368,23 @@ def test_non_finite_inputs_are_refused_before_state_changes():
     with pytest.raises(ValueError, match="leader_course_rate_radps"):
         step(ctrl, (1.0, 1.0, 1.0), course_rate=math.nan)
     assert ctrl.accumulators_ms == before
+
+
+def test_each_zone_uses_its_own_x_gains():
+    # delta_Ix1 / delta_Dx1 act only in the deceleration zone, delta_Ix2 / delta_Dx2 only in the
+    # acceleration zone (equations.md: the paper's delta_Ix2 in eq. 12's first branch means delta_Ix1)
+    g = Gains(alpha=10.0, beta=10.0, delta_ix1=1.0, delta_ix2=100.0, delta_dx1=2.0, delta_dx2=200.0)
+    ahead = step(NonlinearPID(g), (-1.0, 0.0, 0.0), (-1.0, 0.0, 0.0), dt=1.0)
+    # r = 1: A_x = 1, k_I = 1 ; dr/dt = +1, k_D = 1 ; slope = 10 + 1*1 + 2*1 = 13
+    assert (ahead.i_contrib_x, ahead.d_contrib_x, ahead.slope_x_raw) == (1.0, 2.0, 13.0)
+    behind = step(NonlinearPID(g), (1.0, 0.0, 0.0), (1.0, 0.0, 0.0), dt=1.0)
+    # r = -1: A_x = -1, k_I = 1 ; de_x/dt = +1, k_D = 1 ; slope = 10 + 100 + 200 = 310
+    assert (behind.i_contrib_x, behind.d_contrib_x, behind.slope_x_raw) == (100.0, 200.0, 310.0)
+
+
+def test_zero_error_counts_as_positive_in_the_loop():
+    ctrl = NonlinearPID(Gains(delta_iy=1.0, delta_iz=1.0))
+    step(ctrl, (0.0, 1.0, -1.0), dt=1.0)  # A_y = 1, A_z = -1
+    out = step(ctrl, (0.0, 0.0, 0.0), dt=1.0)  # zero error: A_y >= 0 agrees, A_z < 0 does not
+    assert (out.i_y, out.i_z) == (1.0, 0.0)
+    assert (out.pid_y, out.pid_z) == (1.0, 0.0)
