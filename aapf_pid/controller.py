@@ -341,7 +341,7 @@ class NonlinearPID:
             vy = pid_x * s + pid_y * c
         # equations.md: eq. 16-18 take the rotated V (the paper prints PID(x), PID(y))
         heading = _atan2(vy, vx)
-        if heading == -_PI:
+        if heading == -_PI:  # defensive: only atan2(-0.0, negative); keep (-pi, pi]
             heading = _PI
         pitch = _atan2(pid_z, _hypot(vx, vy))
         airspeed = _hypot(vx, vy, pid_z)
