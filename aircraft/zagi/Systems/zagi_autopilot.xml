@@ -1,0 +1,332 @@
+<?xml version="1.0"?>
+<!--
+  Zagi autopilot: the inner loops of Figure 5 of Kownacki & Ambroziak (Sensors 2022).
+  The outer (AAPF) loop writes only the three setpoints:
+    ap/heading-setpoint-deg   true heading, deg, any value (wrapped below)
+    ap/pitch-setpoint-deg     pitch attitude, deg
+    ap/airspeed-setpoint-mps  true airspeed, m/s
+  Limits (paper, Section 5), overridable at run time:
+    ap/roll-limit-deg 30, ap/pitch-limit-deg 15, ap/airspeed-min-mps 10, ap/airspeed-max-mps 20
+  ap/engage: 0 = outputs zero and integrators reset (used while trimming), 1 = engaged.
+
+  Structure (successive loop closure, Beard & McLain ch. 6):
+    heading error (wrapped) -> roll command, clipped to the roll limit
+      -> roll hold (PID on roll, rate damping on p) -> aileron (elevon differential)
+    pitch setpoint clipped -> pitch hold (PID, rate damping on q minus the turn rate,
+      turn-compensation feed-forward) -> elevator (elevon collective)
+    airspeed setpoint clipped -> airspeed hold (PI) -> throttle
+  Autopilot outputs are increments on the trimmed pilot commands (fcs/pitch-trim-cmd-norm,
+  fcs/throttle-cmd-norm, fcs/aileron-cmd-norm), so engagement at trim is bumpless.
+  Integrators: JSBSim pid components (kp = kd = 0) whose trigger freezes them while
+  the surface/throttle they drive is saturated in the direction the error pushes
+  (conditional-integration anti-windup) and resets them while ap/engage = 0.
+
+  Gains: see the comment at each gain; the plant numbers are Beard's transfer-function
+  coefficients (eqs. 5.25-5.29) evaluated with Table E.1 at Va = 15 m/s, sea level:
+    roll:  phi'' = -a_phi1 phi' + a_phi2 da,   a_phi1 = 6.7 1/s, a_phi2 = 74 1/s^2
+    pitch: theta'' = -a_th1 theta' - a_th2 theta + a_th3 de,
+           a_th1 = 3.2 1/s, a_th2 = 116 1/s^2, a_th3 = -67 1/s^2
+  Roll and pitch gains are scheduled with 1/qbar (ap/qbar-ratio, 1 at 15 m/s) because
+  a_phi2 and a_th3 scale with qbar; the heading gain is scheduled with airspeed.
+-->
+<system name="zagi_autopilot">
+
+  <!-- setpoints, limits, engage -->
+  <property value="0.0"> ap/engage </property>
+  <property value="0.0"> ap/heading-setpoint-deg </property>
+  <property value="0.0"> ap/pitch-setpoint-deg </property>
+  <property value="15.0"> ap/airspeed-setpoint-mps </property>
+  <property value="30.0"> ap/roll-limit-deg </property>
+  <property value="15.0"> ap/pitch-limit-deg </property>
+  <property value="10.0"> ap/airspeed-min-mps </property>
+  <property value="20.0"> ap/airspeed-max-mps </property>
+
+  <!-- Heading: coordinated-turn kinematics psi' = (g/Va) tan(phi) ~ (g/Va) phi; with
+       phi_c = K_psi e_psi the closed loop is first order with time constant
+       tau = Va/(g K_psi), so K_psi = Va/(g tau) (scheduled on Va). tau = 1.2 s keeps
+       the heading loop a factor of about 8 slower than the roll loop (omega_phi about
+       8.6 rad/s vs 1/tau = 0.83 rad/s), Beard's bandwidth separation of 5-10. -->
+  <property value="1.2"> ap/heading-tau-s </property>
+  <!-- Roll: kp = da_max/e_phi_max = 0.52 rad / 0.52 rad (30 deg error gives full
+       aileron) -> omega_n = sqrt(kp a_phi2) = 8.6 rad/s; kd from zeta = 0.9:
+       kd = (2 zeta omega_n - a_phi1)/a_phi2 = 0.12 s. ki small (omega_n/30) only to
+       trim out the propeller torque and asymmetries. -->
+  <property value="1.0"> ap/roll-kp </property>
+  <property value="0.12"> ap/roll-kd-s </property>
+  <property value="0.3"> ap/roll-ki </property>
+  <!-- Pitch: kp = 1.5 -> omega_n = sqrt(a_th2 + kp |a_th3|) = 14.7 rad/s;
+       kd from zeta = 0.7: (2 zeta omega_n - a_th1)/|a_th3| = 0.26 s.
+       The DC gain of the PD loop, kp|a_th3|/(a_th2 + kp|a_th3|) = 0.46, is lifted to 1 by
+       the integrator ki (corner ki/kp = 0.7 rad/s, well below omega_n). -->
+  <property value="1.5"> ap/pitch-kp </property>
+  <property value="0.26"> ap/pitch-kd-s </property>
+  <property value="1.0"> ap/pitch-ki </property>
+  <!-- Airspeed: Va' = b dT - a Va with b = dVa'/dthrottle = 4.5 m/s^2 (about 7 N per unit
+       throttle at 15 m/s over 1.56 kg) and a = 0.25 1/s. PI with omega_n = 1.0 rad/s,
+       zeta = 1: kp = (2 zeta omega_n - a)/b = 0.39, ki = omega_n^2/b = 0.22. -->
+  <property value="0.39"> ap/airspeed-kp </property>
+  <property value="0.22"> ap/airspeed-ki </property>
+
+  <channel name="common">
+    <fcs_function name="ap/vt-mps">
+      <function> <product> <property> velocities/vt-fps </property> <value> 0.3048 </value> </product> </function>
+    </fcs_function>
+    <!-- qbar at 15 m/s, sea level: 0.5 * 1.225 * 15^2 = 137.8 Pa = 2.878 psf -->
+    <fcs_function name="ap/qbar-ratio">
+      <function>
+        <min> <value> 4.0 </value>
+          <max> <value> 0.25 </value>
+            <quotient> <value> 2.878 </value>
+              <max> <value> 0.1 </value> <property> aero/qbar-psf </property> </max>
+            </quotient>
+          </max>
+        </min>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/reset-trigger">
+      <!-- -1 resets the integrators while disengaged -->
+      <function> <ifthen> <lt> <property> ap/engage </property> <value> 0.5 </value> </lt>
+        <value> -1.0 </value> <value> 0.0 </value> </ifthen> </function>
+    </fcs_function>
+  </channel>
+
+  <channel name="heading hold">
+    <fcs_function name="ap/heading-error-rad">
+      <!-- wrapped error in (-pi, pi]: atan2(sin(e), cos(e)) for any setpoint value -->
+      <function>
+        <atan2>
+          <sin> <difference>
+            <product> <property> ap/heading-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
+            <property> attitude/psi-rad </property>
+          </difference> </sin>
+          <cos> <difference>
+            <product> <property> ap/heading-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
+            <property> attitude/psi-rad </property>
+          </difference> </cos>
+        </atan2>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/roll-limit-rad">
+      <function> <product> <abs> <property> ap/roll-limit-deg </property> </abs> <value> 0.017453292519943295 </value> </product> </function>
+    </fcs_function>
+    <fcs_function name="ap/roll-cmd-rad">
+      <function>
+        <min> <property> ap/roll-limit-rad </property>
+          <max> <product> <value> -1.0 </value> <property> ap/roll-limit-rad </property> </product>
+            <product>
+              <quotient>
+                <max> <value> 5.0 </value> <property> ap/vt-mps </property> </max>
+                <product> <value> 9.80665 </value> <property> ap/heading-tau-s </property> </product>
+              </quotient>
+              <property> ap/heading-error-rad </property>
+            </product>
+          </max>
+        </min>
+      </function>
+    </fcs_function>
+  </channel>
+
+  <channel name="roll hold">
+    <fcs_function name="ap/roll-error-rad">
+      <function> <difference> <property> ap/roll-cmd-rad </property> <property> attitude/phi-rad </property> </difference> </function>
+    </fcs_function>
+    <fcs_function name="ap/roll-int-trigger">
+      <function>
+        <ifthen> <lt> <property> ap/engage </property> <value> 0.5 </value> </lt>
+          <value> -1.0 </value>
+          <ifthen>
+            <or>
+              <and> <ge> <property> fcs/aileron-total-norm </property> <value> 0.999 </value> </ge>
+                    <gt> <property> ap/roll-error-rad </property> <value> 0.0 </value> </gt> </and>
+              <and> <le> <property> fcs/aileron-total-norm </property> <value> -0.999 </value> </le>
+                    <lt> <property> ap/roll-error-rad </property> <value> 0.0 </value> </lt> </and>
+            </or>
+            <value> 1.0 </value> <value> 0.0 </value>
+          </ifthen>
+        </ifthen>
+      </function>
+    </fcs_function>
+    <pid name="ap/roll-int-rad">
+      <input> ap/roll-error-rad </input>
+      <kp> 0.0 </kp>
+      <ki> ap/roll-ki </ki>
+      <kd> 0.0 </kd>
+      <trigger> ap/roll-int-trigger </trigger>
+    </pid>
+    <fcs_function name="ap/aileron-cmd-rad">
+      <function>
+        <sum>
+          <product> <property> ap/qbar-ratio </property>
+            <difference>
+              <product> <property> ap/roll-kp </property> <property> ap/roll-error-rad </property> </product>
+              <product> <property> ap/roll-kd-s </property> <property> velocities/p-rad_sec </property> </product>
+            </difference>
+          </product>
+          <property> ap/roll-int-rad </property>
+        </sum>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/aileron-cmd-norm">
+      <!-- 0.5236 rad = full aileron (zagi.xml) -->
+      <function> <product> <property> ap/engage </property>
+        <quotient> <property> ap/aileron-cmd-rad </property> <value> 0.5236 </value> </quotient>
+      </product> </function>
+    </fcs_function>
+  </channel>
+
+  <channel name="pitch hold">
+    <fcs_function name="ap/pitch-limit-rad">
+      <function> <product> <abs> <property> ap/pitch-limit-deg </property> </abs> <value> 0.017453292519943295 </value> </product> </function>
+    </fcs_function>
+    <fcs_function name="ap/pitch-cmd-rad">
+      <function>
+        <min> <property> ap/pitch-limit-rad </property>
+          <max> <product> <value> -1.0 </value> <property> ap/pitch-limit-rad </property> </product>
+            <product> <property> ap/pitch-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
+          </max>
+        </min>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/pitch-error-rad">
+      <function> <difference> <property> ap/pitch-cmd-rad </property> <property> attitude/theta-rad </property> </difference> </function>
+    </fcs_function>
+    <!-- Turn compensation. In a level coordinated turn at bank phi:
+         body pitch rate q_turn = (g/Va) tan(phi) sin(phi) cos(theta), and the lift
+         coefficient rises by dCL = CL_level (1/cos(phi) - 1), CL_level = W/(qbar S).
+         Solving Beard's Cm = 0 and CL balance for the elevator increment:
+           Cma da + Cmde dde = -Cmq c/(2Va) q_turn
+           CLa da + CLde dde = dCL - CLq c/(2Va) q_turn
+         det = Cma CLde - Cmde CLa = 0.98483 gives
+           dde = -0.57624 dCL - 3.30701 c/(2Va) q_turn   (rad, negative = nose up).
+         The pitch-rate damping acts on q - q_turn so it does not fight the turn.
+         Bank used here is clipped to +-1.2 rad to keep 1/cos finite. -->
+    <fcs_function name="ap/phi-comp-rad">
+      <function> <min> <value> 1.2 </value> <max> <value> -1.2 </value> <property> attitude/phi-rad </property> </max> </min> </function>
+    </fcs_function>
+    <fcs_function name="ap/q-turn-rad_sec">
+      <function>
+        <product>
+          <quotient> <value> 32.174 </value> <max> <value> 16.4 </value> <property> velocities/vt-fps </property> </max> </quotient>
+          <tan> <property> ap/phi-comp-rad </property> </tan>
+          <sin> <property> ap/phi-comp-rad </property> </sin>
+          <cos> <property> attitude/theta-rad </property> </cos>
+        </product>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/turn-dcl">
+      <function>
+        <product>
+          <quotient> <property> inertia/weight-lbs </property>
+            <product> <max> <value> 0.1 </value> <property> aero/qbar-psf </property> </max> <property> metrics/Sw-sqft </property> </product>
+          </quotient>
+          <difference>
+            <quotient> <value> 1.0 </value> <cos> <property> ap/phi-comp-rad </property> </cos> </quotient>
+            <value> 1.0 </value>
+          </difference>
+        </product>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/elevator-ff-rad">
+      <function>
+        <sum>
+          <product> <value> -0.57624 </value> <property> ap/turn-dcl </property> </product>
+          <product> <value> -3.30701 </value> <property> aero/ci2vel </property> <property> ap/q-turn-rad_sec </property> </product>
+        </sum>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/pitch-int-trigger">
+      <!-- elevator total -1 is full nose-up: freeze when it is there and more nose-up is asked -->
+      <function>
+        <ifthen> <lt> <property> ap/engage </property> <value> 0.5 </value> </lt>
+          <value> -1.0 </value>
+          <ifthen>
+            <or>
+              <and> <le> <property> fcs/elevator-total-norm </property> <value> -0.999 </value> </le>
+                    <gt> <property> ap/pitch-error-rad </property> <value> 0.0 </value> </gt> </and>
+              <and> <ge> <property> fcs/elevator-total-norm </property> <value> 0.999 </value> </ge>
+                    <lt> <property> ap/pitch-error-rad </property> <value> 0.0 </value> </lt> </and>
+            </or>
+            <value> 1.0 </value> <value> 0.0 </value>
+          </ifthen>
+        </ifthen>
+      </function>
+    </fcs_function>
+    <pid name="ap/pitch-int-rad">
+      <input> ap/pitch-error-rad </input>
+      <kp> 0.0 </kp>
+      <ki> ap/pitch-ki </ki>
+      <kd> 0.0 </kd>
+      <trigger> ap/pitch-int-trigger </trigger>
+    </pid>
+    <fcs_function name="ap/elevator-cmd-rad">
+      <!-- positive elevator is nose down, so the error terms enter with a minus sign -->
+      <function>
+        <sum>
+          <product> <property> ap/qbar-ratio </property>
+            <difference>
+              <product> <property> ap/pitch-kd-s </property>
+                <difference> <property> velocities/q-rad_sec </property> <property> ap/q-turn-rad_sec </property> </difference>
+              </product>
+              <product> <property> ap/pitch-kp </property> <property> ap/pitch-error-rad </property> </product>
+            </difference>
+          </product>
+          <product> <value> -1.0 </value> <property> ap/pitch-int-rad </property> </product>
+          <property> ap/elevator-ff-rad </property>
+        </sum>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/elevator-cmd-norm">
+      <!-- 0.7854 rad = full elevator (zagi.xml) -->
+      <function> <product> <property> ap/engage </property>
+        <quotient> <property> ap/elevator-cmd-rad </property> <value> 0.7854 </value> </quotient>
+      </product> </function>
+    </fcs_function>
+  </channel>
+
+  <channel name="airspeed hold">
+    <fcs_function name="ap/airspeed-cmd-mps">
+      <function>
+        <min> <property> ap/airspeed-max-mps </property>
+          <max> <property> ap/airspeed-min-mps </property> <property> ap/airspeed-setpoint-mps </property> </max>
+        </min>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/airspeed-error-mps">
+      <function> <difference> <property> ap/airspeed-cmd-mps </property> <property> ap/vt-mps </property> </difference> </function>
+    </fcs_function>
+    <fcs_function name="ap/airspeed-int-trigger">
+      <function>
+        <ifthen> <lt> <property> ap/engage </property> <value> 0.5 </value> </lt>
+          <value> -1.0 </value>
+          <ifthen>
+            <or>
+              <and> <ge> <property> fcs/throttle-pos-norm </property> <value> 0.999 </value> </ge>
+                    <gt> <property> ap/airspeed-error-mps </property> <value> 0.0 </value> </gt> </and>
+              <and> <le> <property> fcs/throttle-pos-norm </property> <value> 0.001 </value> </le>
+                    <lt> <property> ap/airspeed-error-mps </property> <value> 0.0 </value> </lt> </and>
+            </or>
+            <value> 1.0 </value> <value> 0.0 </value>
+          </ifthen>
+        </ifthen>
+      </function>
+    </fcs_function>
+    <pid name="ap/airspeed-int-norm">
+      <input> ap/airspeed-error-mps </input>
+      <kp> 0.0 </kp>
+      <ki> ap/airspeed-ki </ki>
+      <kd> 0.0 </kd>
+      <trigger> ap/airspeed-int-trigger </trigger>
+    </pid>
+    <fcs_function name="ap/throttle-cmd-norm">
+      <function>
+        <product> <property> ap/engage </property>
+          <sum>
+            <product> <property> ap/airspeed-kp </property> <property> ap/airspeed-error-mps </property> </product>
+            <property> ap/airspeed-int-norm </property>
+          </sum>
+        </product>
+      </function>
+    </fcs_function>
+  </channel>
+
+</system>

@@ -1,0 +1,350 @@
+"""JSBSim implementation of :class:`harness.backend.Backend`.
+
+This is the only module in the project that imports :mod:`jsbsim`. Everything it
+hands out is plain SI data (:mod:`harness.backend`); property names come from the
+catalog :mod:`harness.properties`. Values written or read every step go through
+property nodes cached once per model load (``get_node`` then
+``set_double_value``/``get_double_value``), and SI <-> JSBSim units are converted
+here only.
+
+Initialisation sequence (:meth:`JSBSimBackend.initialize`): load a fresh model (so
+no filter or integrator state survives from a previous run), spin the propeller up
+with the airframe frozen (JSBSim's propeller cannot start from 0 RPM under power
+without a one-step torque spike, and its trim marches the RPM with a 0.5 s step),
+run the initial conditions, trim (longitudinal: the Zagi has no rudder, so JSBSim's
+full trim cannot zero the yaw axis), cancel the propeller torque with the aileron
+trim, then set the autopilot setpoints to the trimmed state and engage it.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import jsbsim
+
+from harness import properties as jp
+from harness.backend import AircraftState, InitialConditions, Limits, TrimReport
+
+# WGS84
+_WGS84_A_M = 6378137.0
+_WGS84_E2 = 6.69437999014e-3
+
+# Trim residual tolerances (JSBSim's own: 1e-3 ft/s^2 translational, 1e-4 rad/s^2 rotational,
+# relaxed tenfold because we re-read them after the trim has restored the state).
+_TRIM_TOL_TRANS_FPS2 = 1e-2
+_TRIM_TOL_ROT_RADPS2 = 1e-3
+
+_TRIM_MODE_LONGITUDINAL = 0
+_SPINUP_STEPS = 360  # 3 s at 120 Hz with the airframe frozen
+_SPINUP_THROTTLE = 0.5
+
+
+def _radii_m(lat_deg: float) -> tuple[float, float]:
+    """WGS84 meridian and normal (prime vertical) radii of curvature at ``lat_deg``."""
+    s = math.sin(math.radians(lat_deg))
+    w = 1.0 - _WGS84_E2 * s * s
+    normal = _WGS84_A_M / math.sqrt(w)
+    meridian = _WGS84_A_M * (1.0 - _WGS84_E2) / (w * math.sqrt(w))
+    return meridian, normal
+
+
+class JSBSimBackend:
+    """A JSBSim aircraft flown through its own FCS autopilot channels.
+
+    ``aircraft`` names a folder ``<root_dir>/aircraft/<aircraft>/`` holding
+    ``<aircraft>.xml``; ``root_dir`` defaults to the project root (the parent of the
+    ``harness`` package).
+    """
+
+    jsbsim_version: str = str(jsbsim.__version__)
+
+    def __init__(self, *, aircraft: str = "zagi", sim_rate_hz: float = 120.0, root_dir: Path | None = None) -> None:
+        if not (isinstance(sim_rate_hz, (int, float)) and math.isfinite(sim_rate_hz) and sim_rate_hz > 0):
+            raise ValueError(f"sim_rate_hz must be a positive finite number, got {sim_rate_hz!r}")
+        root = Path(root_dir) if root_dir is not None else Path(__file__).resolve().parent.parent
+        xml = root / "aircraft" / aircraft / f"{aircraft}.xml"
+        if not xml.is_file():
+            raise FileNotFoundError(f"aircraft {aircraft!r} not found: no file {xml}")
+        self.aircraft = aircraft
+        self.root_dir = root
+        self.sim_rate_hz = float(sim_rate_hz)
+        self.dt_s = 1.0 / self.sim_rate_hz
+        self._turbulence: tuple[str, float, int, int] = ("none", 0.0, 0, 0)
+        self._lat0_deg = 0.0
+        self._lon0_deg = 0.0
+        self._m_per_deg_lat = 1.0
+        self._m_per_deg_lon = 1.0
+        self._load()
+
+    # ------------------------------------------------------------------ loading
+    def _load(self) -> None:
+        fdm = jsbsim.FGFDMExec(str(self.root_dir), None)
+        fdm.set_debug_level(0)
+        if not fdm.load_model(self.aircraft):
+            raise ValueError(f"JSBSim failed to load aircraft {self.aircraft!r} from {self.root_dir}")
+        fdm.set_dt(self.dt_s)
+        self._fdm = fdm
+        pm = fdm.get_property_manager()
+
+        def node(prop: jp.Prop):
+            n = pm.get_node(prop.name, False)
+            if n is None:
+                raise ValueError(f"aircraft {self.aircraft!r} has no property {prop.name!r}")
+            return n
+
+        self._node = node
+        # written every outer-loop tick
+        self._n_heading_sp = node(jp.AP_HEADING_SETPOINT)
+        self._n_pitch_sp = node(jp.AP_PITCH_SETPOINT)
+        self._n_airspeed_sp = node(jp.AP_AIRSPEED_SETPOINT)
+        self._n_gust = (node(jp.GUST_NORTH), node(jp.GUST_EAST), node(jp.GUST_DOWN))
+        # read by state()
+        self._n_time = node(jp.SIM_TIME)
+        self._n_lat = node(jp.LAT_GEOD)
+        self._n_lon = node(jp.LON)
+        self._n_alt = node(jp.ALT_SL)
+        self._n_agl = node(jp.ALT_AGL)
+        self._n_vn = node(jp.V_NORTH)
+        self._n_ve = node(jp.V_EAST)
+        self._n_vd = node(jp.V_DOWN)
+        self._n_vt = node(jp.VT)
+        self._n_vg = node(jp.VG)
+        self._n_phi = node(jp.PHI)
+        self._n_theta = node(jp.THETA)
+        self._n_psi = node(jp.PSI)
+        self._n_alpha = node(jp.ALPHA)
+        self._n_beta = node(jp.BETA)
+        self._n_p = node(jp.P)
+        self._n_q = node(jp.Q)
+        self._n_r = node(jp.R)
+        self._n_throttle = node(jp.THROTTLE_POS)
+        self._n_aileron = node(jp.AILERON_POS)
+        self._n_elevator = node(jp.ELEVATOR_POS)
+        self._n_wind = (node(jp.TOTAL_WIND_NORTH), node(jp.TOTAL_WIND_EAST), node(jp.TOTAL_WIND_DOWN))
+        self._stepped = False
+        self._spin_up_propeller()
+
+    def _set(self, prop: jp.Prop, value: float) -> None:
+        self._node(prop).set_double_value(float(value))
+
+    def _get(self, prop: jp.Prop) -> float:
+        return self._node(prop).get_double_value()
+
+    def _spin_up_propeller(self) -> None:
+        """Bring the propeller to a running RPM with the airframe frozen.
+
+        JSBSim's propeller starts at 0 RPM; powering it from rest gives a one-step
+        torque spike, and the trim's steady-state search needs a running propeller.
+        With the four Propagate integrators set to 0 (none) the airframe state does
+        not move while the engine and propeller models run.
+        """
+        fdm = self._fdm
+        self._set(jp.IC_ALT_SL, 1000.0)
+        self._set(jp.IC_VT, 15.0 * jp.FT_PER_M)
+        fdm.run_ic()
+        saved = [self._get(p) for p in jp.INTEGRATORS]
+        for p in jp.INTEGRATORS:
+            self._set(p, 0.0)
+        self._set(jp.THROTTLE_CMD, _SPINUP_THROTTLE)
+        for _ in range(_SPINUP_STEPS):
+            fdm.run()
+        for p, v in zip(jp.INTEGRATORS, saved):
+            self._set(p, v)
+        rpm = self._get(jp.PROPELLER_RPM)
+        if not (math.isfinite(rpm) and rpm > 1000.0):
+            raise RuntimeError(f"propeller spin-up failed: {rpm} rpm")
+
+    # ------------------------------------------------------------------ Backend API
+    def initialize(self, ic: InitialConditions, limits: Limits) -> TrimReport:
+        """Reset to ``ic``, apply ``limits``, trim; setpoints start at the trimmed state."""
+        _validate_limits(limits)
+        if self._stepped:
+            self._load()
+        fdm = self._fdm
+        self._set(jp.AP_ENGAGE, 0.0)
+        self.set_limits(limits)
+        self.set_gust_ned_mps(0.0, 0.0, 0.0)
+        self._apply_turbulence()
+
+        self._lat0_deg = float(ic.lat_deg)
+        self._lon0_deg = float(ic.lon_deg)
+        meridian, normal = _radii_m(self._lat0_deg)
+        self._m_per_deg_lat = math.radians(1.0) * meridian
+        self._m_per_deg_lon = math.radians(1.0) * normal * math.cos(math.radians(self._lat0_deg))
+        lat = self._lat0_deg + ic.north_m / self._m_per_deg_lat
+        lon = self._lon0_deg + ic.east_m / self._m_per_deg_lon
+
+        self._set(jp.IC_TERRAIN_ELEVATION, 0.0)
+        self._set(jp.IC_LAT_GEOD, lat)
+        self._set(jp.IC_LON, lon)
+        self._set(jp.IC_ALT_SL, ic.alt_m * jp.FT_PER_M)
+        self._set(jp.IC_PSI_TRUE, math.degrees(ic.heading_rad))
+        for p in (jp.IC_GAMMA, jp.IC_PHI, jp.IC_BETA, jp.IC_P, jp.IC_Q, jp.IC_R):
+            self._set(p, 0.0)
+        self._set(jp.IC_VT, ic.airspeed_mps * jp.FT_PER_M)
+        for p in (jp.AILERON_CMD, jp.ELEVATOR_CMD, jp.RUDDER_CMD, jp.PITCH_TRIM_CMD):
+            self._set(p, 0.0)
+        self._set(jp.THROTTLE_CMD, _SPINUP_THROTTLE)
+        fdm.run_ic()
+
+        ok, message = True, ""
+        try:
+            fdm.do_trim(_TRIM_MODE_LONGITUDINAL)
+        except jsbsim.TrimFailureError as exc:
+            ok, message = False, f"JSBSim trim failed: {exc}".strip()
+        except RuntimeError as exc:  # older bindings raise a plain RuntimeError
+            ok, message = False, f"JSBSim trim failed: {exc}".strip()
+
+        residuals = {
+            "udot_fps2": self._get(jp.UDOT),
+            "wdot_fps2": self._get(jp.WDOT),
+            "qdot_radps2": self._get(jp.QDOT),
+        }
+        if ok:
+            bad = [
+                f"{k}={v:.3g}"
+                for k, v in residuals.items()
+                if not math.isfinite(v) or abs(v) > (_TRIM_TOL_ROT_RADPS2 if k.startswith("q") else _TRIM_TOL_TRANS_FPS2)
+            ]
+            if bad:
+                ok, message = False, "trim residuals out of tolerance: " + ", ".join(bad)
+        if ok:
+            self._trim_aileron()
+            message = (
+                "longitudinal trim ok (udot {udot_fps2:.1e} ft/s^2, wdot {wdot_fps2:.1e} ft/s^2, "
+                "qdot {qdot_radps2:.1e} rad/s^2); aileron trim {ail:.4f} rad cancels the propeller torque"
+            ).format(ail=self._get(jp.AILERON_CMD) * jp.AILERON_FULL_RAD, **residuals)
+
+        theta = self._get(jp.THETA)
+        vt_mps = self._get(jp.VT) * jp.M_PER_FT
+        self._n_heading_sp.set_double_value(math.degrees(self._get(jp.PSI)))
+        self._n_pitch_sp.set_double_value(math.degrees(theta))
+        self._n_airspeed_sp.set_double_value(vt_mps)
+        self._set(jp.AP_ENGAGE, 1.0)
+        self._stepped = False
+        return TrimReport(
+            ok=ok,
+            airspeed_mps=vt_mps,
+            alpha_rad=self._get(jp.ALPHA),
+            pitch_rad=theta,
+            throttle=self._get(jp.THROTTLE_CMD),
+            elevator_norm=self._get(jp.PITCH_TRIM_CMD),
+            message=message,
+        )
+
+    def _trim_aileron(self) -> None:
+        """Aileron that cancels the propeller's roll moment: da = -L_prop / (Clda qbar S b)."""
+        qsb = self._get(jp.QBAR) * self._get(jp.WING_AREA) * self._get(jp.WING_SPAN)
+        if qsb <= 0.0:
+            return
+        da_rad = -self._get(jp.ROLL_MOMENT_PROP) / (jp.CL_DA * qsb)
+        self._set(jp.AILERON_CMD, max(-1.0, min(1.0, da_rad / jp.AILERON_FULL_RAD)))
+
+    def set_limits(self, limits: Limits) -> None:
+        """Write the inner-loop saturations to the autopilot (may be called at any time)."""
+        _validate_limits(limits)
+        self._set(jp.AP_ROLL_LIMIT, math.degrees(limits.roll_limit_rad))
+        self._set(jp.AP_PITCH_LIMIT, math.degrees(limits.pitch_limit_rad))
+        self._set(jp.AP_AIRSPEED_MIN, limits.airspeed_min_mps)
+        self._set(jp.AP_AIRSPEED_MAX, limits.airspeed_max_mps)
+
+    def set_setpoints(self, *, heading_rad: float, pitch_rad: float, airspeed_mps: float) -> None:
+        """Command the autopilot channels (heading any value: wrap handled inside)."""
+        self._n_heading_sp.set_double_value(heading_rad * _DEG_PER_RAD)
+        self._n_pitch_sp.set_double_value(pitch_rad * _DEG_PER_RAD)
+        self._n_airspeed_sp.set_double_value(airspeed_mps)
+
+    def set_gust_ned_mps(self, north_mps: float, east_mps: float, down_mps: float) -> None:
+        """Set the user gust (added to steady wind and turbulence), air-mass velocity NED."""
+        n, e, d = self._n_gust
+        n.set_double_value(north_mps * jp.FT_PER_M)
+        e.set_double_value(east_mps * jp.FT_PER_M)
+        d.set_double_value(down_mps * jp.FT_PER_M)
+
+    def set_turbulence(self, *, kind: str, windspeed_20ft_mps: float, severity: int, seed: int) -> None:
+        """Configure JSBSim turbulence: kind in {"none", "milspec", "tustin"}."""
+        if kind not in jp.TURB_TYPE_CODES:
+            raise ValueError(f"turbulence kind must be one of {sorted(jp.TURB_TYPE_CODES)}, got {kind!r}")
+        if not (0 <= int(severity) <= 7):
+            raise ValueError(f"turbulence severity must be in 0..7, got {severity!r}")
+        if not (math.isfinite(windspeed_20ft_mps) and windspeed_20ft_mps >= 0):
+            raise ValueError(f"windspeed_20ft_mps must be >= 0, got {windspeed_20ft_mps!r}")
+        self._turbulence = (kind, float(windspeed_20ft_mps), int(severity), int(seed))
+        self._apply_turbulence()
+
+    def _apply_turbulence(self) -> None:
+        kind, wind_mps, severity, seed = self._turbulence
+        self._set(jp.SIM_RANDOM_SEED, seed)
+        self._set(jp.ATMOSPHERE_RANDOM_SEED, seed)
+        self._set(jp.TURB_TYPE, jp.TURB_TYPE_CODES[kind])
+        self._set(jp.TURB_WINDSPEED_20FT, wind_mps * jp.FT_PER_M)
+        self._set(jp.TURB_SEVERITY, severity)
+
+    def step(self) -> None:
+        """Advance the model by ``dt_s``."""
+        self._fdm.run()
+        self._stepped = True
+
+    def step_many(self, n: int) -> None:
+        """Advance the model by ``n * dt_s``."""
+        run = self._fdm.run
+        for _ in range(int(n)):
+            run()
+        self._stepped = True
+
+    def state(self) -> AircraftState:
+        """The current state in SI units, positions in the local north/east frame."""
+        ft = jp.M_PER_FT
+        wn, we, wd = self._n_wind
+        return AircraftState(
+            time_s=self._n_time.get_double_value(),
+            north_m=(self._n_lat.get_double_value() - self._lat0_deg) * self._m_per_deg_lat,
+            east_m=(self._n_lon.get_double_value() - self._lon0_deg) * self._m_per_deg_lon,
+            alt_m=self._n_alt.get_double_value() * ft,
+            alt_agl_m=self._n_agl.get_double_value() * ft,
+            vel_north_mps=self._n_vn.get_double_value() * ft,
+            vel_east_mps=self._n_ve.get_double_value() * ft,
+            vel_down_mps=self._n_vd.get_double_value() * ft,
+            airspeed_mps=self._n_vt.get_double_value() * ft,
+            groundspeed_mps=self._n_vg.get_double_value() * ft,
+            roll_rad=self._n_phi.get_double_value(),
+            pitch_rad=self._n_theta.get_double_value(),
+            heading_rad=self._n_psi.get_double_value(),
+            alpha_rad=self._n_alpha.get_double_value(),
+            beta_rad=self._n_beta.get_double_value(),
+            p_radps=self._n_p.get_double_value(),
+            q_radps=self._n_q.get_double_value(),
+            r_radps=self._n_r.get_double_value(),
+            throttle=self._n_throttle.get_double_value(),
+            aileron_rad=self._n_aileron.get_double_value(),
+            elevator_rad=self._n_elevator.get_double_value(),
+            rudder_rad=0.0,  # the Zagi has no rudder
+            wind_north_mps=wn.get_double_value() * ft,
+            wind_east_mps=we.get_double_value() * ft,
+            wind_down_mps=wd.get_double_value() * ft,
+        )
+
+    # ------------------------------------------------------------------ extras
+    def get_property(self, prop: jp.Prop) -> float:
+        """Read any catalogued property (tests and diagnostics; not for the hot loop)."""
+        return self._get(prop)
+
+    def set_property(self, prop: jp.Prop, value: float) -> None:
+        """Write any catalogued property, e.g. an autopilot gain (tests and tuning)."""
+        self._set(prop, value)
+
+
+_DEG_PER_RAD = 180.0 / math.pi
+
+
+def _validate_limits(limits: Limits) -> None:
+    checks = (
+        ("roll_limit_rad", limits.roll_limit_rad, 0.0 < limits.roll_limit_rad < math.pi / 2),
+        ("pitch_limit_rad", limits.pitch_limit_rad, 0.0 < limits.pitch_limit_rad < math.pi / 2),
+        ("airspeed_min_mps", limits.airspeed_min_mps, limits.airspeed_min_mps > 0.0),
+        ("airspeed_max_mps", limits.airspeed_max_mps, limits.airspeed_max_mps >= limits.airspeed_min_mps),
+    )
+    for name, value, ok in checks:
+        if not (math.isfinite(value) and ok):
+            raise ValueError(f"Limits.{name} out of range: {value!r}")
