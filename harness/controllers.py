@@ -2,7 +2,18 @@
 
 The loop hands each controller a :class:`TrackingInput` and gets a :class:`Command`
 (heading offset from the point's course, pitch, airspeed) plus the terms it wants logged.
-The AAPF-PID of :mod:`aapf_pid` is the default; baselines plug in beside it.
+The AAPF-PID of :mod:`aapf_pid` is the default; the baselines of :mod:`baselines` plug in
+beside it by ``controller.type`` (docs/baselines.md):
+
+- ``aapf_pid``: :class:`AapfPidLoop`, the paper's nonlinear PID (eq. 1-18), unclamped;
+- ``linear_pid``: :class:`LinearPidLoop`, a linear PID per axis;
+- ``symmetric_apf``: :class:`SymmetricApfLoop`, the quadratic potential with feed-forward;
+- ``pursuit``: :class:`PursuitLoop`, L1 guidance + speed PI + pitch PI.
+
+``build_controller(config, limits)`` takes the scenario's saturations (a
+:class:`harness.backend.Limits`) so that a baseline clamps its outputs, and stops
+integrating, where the aircraft's autopilot will saturate anyway; without them it uses the
+paper's (airspeed 10-20 m/s, pitch +-15 deg, roll +-30 deg).
 """
 
 from __future__ import annotations
@@ -11,6 +22,15 @@ from dataclasses import dataclass
 from typing import Callable, Protocol
 
 from aapf_pid import TERM_NAMES, Gains, NonlinearPID
+from baselines import (
+    LINEAR_PID_TERM_NAMES,
+    PURSUIT_TERM_NAMES,
+    SYMMETRIC_APF_TERM_NAMES,
+    LinearPID,
+    OutputLimits,
+    PursuitL1,
+    SymmetricAPF,
+)
 
 
 @dataclass(frozen=True, slots=True)
@@ -42,10 +62,22 @@ class OuterLoop(Protocol):
     def update(self, inp: TrackingInput) -> Command: ...
 
 
-class AapfPidLoop:
-    """The paper's nonlinear PID (eq. 1-18) as an outer loop."""
+def output_limits(limits=None) -> OutputLimits:
+    """:class:`baselines.OutputLimits` from a :class:`harness.backend.Limits` (None: the paper's)."""
+    if limits is None:
+        return OutputLimits()
+    return OutputLimits(airspeed_min_mps=limits.airspeed_min_mps, airspeed_max_mps=limits.airspeed_max_mps,
+                        pitch_max_rad=limits.pitch_limit_rad, roll_max_rad=limits.roll_limit_rad)
 
-    def __init__(self, config) -> None:
+
+class AapfPidLoop:
+    """The paper's nonlinear PID (eq. 1-18) as an outer loop.
+
+    The limits are not used: the paper feeds eq. 16-18 to the inner loops unclamped, and the
+    AAPF's integrals are gated, not clamped (equations.md).
+    """
+
+    def __init__(self, config, limits=None) -> None:
         self._pid = NonlinearPID(Gains(**config.gains_dict()), x_form=config.x_form)
         self._use_rate = config.error_rate == "velocity"
         self.term_names = TERM_NAMES
@@ -64,8 +96,63 @@ class AapfPidLoop:
         return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, tuple(out.terms().values()))
 
 
-_FACTORIES: dict[str, Callable[[object], OuterLoop]] = {"aapf_pid": AapfPidLoop}
+class LinearPidLoop:
+    """``controller.type: linear_pid`` (:class:`baselines.LinearPID`)."""
+
+    def __init__(self, config, limits=None) -> None:
+        self._law = LinearPID(config.gains(), output_limits(limits))
+        self._use_rate = config.error_rate == "velocity"
+        self.term_names = LINEAR_PID_TERM_NAMES
+
+    def reset(self) -> None:
+        self._law.reset()
+
+    def update(self, inp: TrackingInput) -> Command:
+        out = self._law.update(inp.error_m, inp.error_rate_mps if self._use_rate else None,
+                               leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s)
+        return Command(out[0], out[1], out[2], tuple(float(v) for v in out[3:]))
 
 
-def build_controller(config) -> OuterLoop:
-    return _FACTORIES[config.type](config)
+class SymmetricApfLoop:
+    """``controller.type: symmetric_apf`` (:class:`baselines.SymmetricAPF`)."""
+
+    def __init__(self, config, limits=None) -> None:
+        self._law = SymmetricAPF(config.gains(), output_limits(limits))
+        self.term_names = SYMMETRIC_APF_TERM_NAMES
+
+    def reset(self) -> None:
+        self._law.reset()
+
+    def update(self, inp: TrackingInput) -> Command:
+        out = self._law.update(inp.error_m, leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s)
+        return Command(out[0], out[1], out[2], tuple(float(v) for v in out[3:]))
+
+
+class PursuitLoop:
+    """``controller.type: pursuit`` (:class:`baselines.PursuitL1`)."""
+
+    def __init__(self, config, limits=None) -> None:
+        self._law = PursuitL1(config.gains(), output_limits(limits))
+        self.term_names = PURSUIT_TERM_NAMES
+
+    def reset(self) -> None:
+        self._law.reset()
+
+    def update(self, inp: TrackingInput) -> Command:
+        out = self._law.update(inp.error_m, inp.uav_velocity_mps, leader_speed_mps=inp.leader_speed_mps,
+                               leader_course_rate_radps=inp.leader_course_rate_radps, dt_s=inp.dt_s)
+        return Command(out[0], out[1], out[2], tuple(float(v) for v in out[3:]))
+
+
+_FACTORIES: dict[str, Callable[..., OuterLoop]] = {
+    "aapf_pid": AapfPidLoop,
+    "linear_pid": LinearPidLoop,
+    "symmetric_apf": SymmetricApfLoop,
+    "pursuit": PursuitLoop,
+}
+
+
+def build_controller(config, limits=None) -> OuterLoop:
+    """The outer loop for a ``controller`` config; ``limits``: a :class:`harness.backend.Limits`
+    (the scenario's saturations) or None for the paper's."""
+    return _FACTORIES[config.type](config, limits)
