@@ -788,6 +788,7 @@ def run_sweep(
     progress: bool = False,
     runs: Sequence[RunSpec] | None = None,
     on_row: Callable[[RunSpec, Mapping[str, Any]], None] | None = None,
+    on_start: Callable[[int, int], None] | None = None,
 ) -> SweepResult:
     """Run the sweep's runs that ``out`` does not hold yet and append one row per finished run.
 
@@ -796,6 +797,7 @@ def run_sweep(
     or ``"jsbsim"`` for JSBSim, ``"fake"``, ``"module:callable"`` or a picklable callable
     ``scenario -> Backend``, built in the worker for each run. Raises :class:`SweepError` for
     bad input (before anything runs); a run's failure is a row, never an exception.
+    ``on_start(to_run, resumed)`` is called once the CSV is open, ``on_row(spec, row)`` per row.
     """
     t0 = time.perf_counter()
     sw = _as_sweep(sweep)
@@ -834,6 +836,8 @@ def run_sweep(
             writer.write_header()
             _fsync_dir(out.parent)
 
+        if on_start is not None:
+            on_start(len(todo), resumed)
         bar = None
         if progress:
             from tqdm import tqdm
