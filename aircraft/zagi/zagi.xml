@@ -14,15 +14,35 @@
       CLde 0.2724, CDde 0.3045, Cmde -0.3254, e 0.9, M 50, alpha0 0.4712, CDp 0.0254
       CYb -0.07359, Clb -0.02854, Cnb 0.00040, Clp -0.3209, Cnp -0.01297,
       Clr 0.03066, Cnr -0.00434, Clda 0.1682, Cnda -0.00328
+    (Cnb and Cnr are modified, with derivations, in note 1 below.)
     Coefficients Table E.1 lists as zero (CY0, Cl0, Cn0, CYp, CYr, CYda, CDq) are omitted.
     The linear-model CD0 0.01631 and CDa 0.2108 are not used: the nonlinear drag polar
     CD(alpha) = CDp + (CL0 + CLa alpha)^2 / (pi e AR) replaces them (Beard eq. 4.11).
 
   CHOICES AND DERIVATIONS (nothing below is invented without one):
-  1. Cn_beta = +0.00040. The sign of this entry differs between transcriptions of
-     Table E.1. A weathercock-stable airframe needs Cn_beta > 0 (nose yaws into the
-     relative wind); the Zagi's winglets give it a small positive value, so we take the
-     magnitude from the table and the stable sign.
+  1. Cn_beta = +0.040, NOT the table's 0.00040. The sign of that entry differs between
+     transcriptions; a weathercock-stable airframe needs Cn_beta > 0. Its magnitude is
+     the real problem: with +0.00040 this model is directionally divergent. In our JSBSim
+     runs (autopilot engaged, 90 deg heading step at 15 m/s, 30 deg bank) the sideslip
+     passes 80 deg within 10 s and the aircraft departs, because the table's adverse yaw
+     terms (Cnp = -0.01297, Cnda = -0.00328) are 30 and 8 times larger than it. A real
+     Zagi turns cleanly thanks to its winglets, so we replace the magnitude with the
+     standard fin estimate (DATCOM / Nelson, "Flight Stability and Automatic Control",
+     sec. 2.6) for the two winglets:
+       Cn_beta_v = a_v S_v l_v / (S b)
+       S_v = 2 x 0.012 m^2 (two winglets about 0.15 m tall x 0.08 m mean chord; an
+             assumed typical Zagi winglet size, not a measured one)
+       l_v = 0.30 m (winglets at the tips, 0.71 m semispan at about 23 deg quarter-chord
+             sweep, sit about 0.30 m behind the CG)
+       a_v = 2.1 /rad (Helmbold lift slope 2 pi A / (2 + sqrt(A^2 + 4)) at an effective
+             aspect ratio A = 1.5)
+       Cn_beta_v = 2.1 * 0.024 * 0.30 / (0.2589 * 1.4224) = 0.041 -> +0.040.
+     The same winglets damp yaw: Cnr_v = -2 a_v S_v l_v^2 / (S b^2)
+       = -2 * 2.1 * 0.024 * 0.30^2 / (0.2589 * 1.4224^2) = -0.0173,
+     which we ADD to the table's Cnr (-0.00434 + -0.0173 = -0.0216); without it the
+     dutch roll (omega about 3.4 rad/s with Cn_beta = 0.040) has zeta about 0.03.
+     Every other lateral coefficient keeps its Table E.1 value (CYb, Clb, Clr unchanged:
+     conservative, the winglets' side force and roll terms are not added).
   2. Elevator drag. Beard's drag term CDde * de is odd in de. The Zagi trims with large
      trailing-edge-up elevons (de = -0.28 rad at 15 m/s), where CDde * de = -0.085 would
      be a thrust larger than the whole drag polar. A deflected surface adds drag in
@@ -216,10 +236,14 @@
     </channel>
 
     <channel name="throttle">
-      <summer name="fcs/throttle-pos-norm">
+      <!-- Own property for the total, because JSBSim resets fcs/throttle-pos-norm to
+           fcs/throttle-cmd-norm at the start of every FCS pass (the autopilot's
+           anti-windup logic must see the previous frame's total). -->
+      <summer name="fcs/throttle-total-norm">
         <input> fcs/throttle-cmd-norm </input>
         <input> ap/throttle-cmd-norm </input>
         <clipto> <min> 0.0 </min> <max> 1.0 </max> </clipto>
+        <output> fcs/throttle-pos-norm </output>
       </summer>
     </channel>
   </flight_control>
@@ -426,11 +450,11 @@
 
     <axis name="YAW">
       <function name="aero/moment/yaw-beta">
-        <description> Cnb beta (sign: header note 1) </description>
+        <description> Cnb beta (value and sign: header note 1, replaces Table E.1 0.00040) </description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property>
-          <value> 0.00040 </value> <property> aero/beta-rad </property>
+          <value> 0.040 </value> <property> aero/beta-rad </property>
         </product>
       </function>
       <function name="aero/moment/yaw-p">
@@ -443,11 +467,11 @@
         </product>
       </function>
       <function name="aero/moment/yaw-r">
-        <description> Cnr b/(2Va) r </description>
+        <description> Cnr b/(2Va) r: Table E.1 -0.00434 plus winglets -0.0173 (header note 1) </description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property>
-          <value> -0.00434 </value> <property> aero/bi2vel </property>
+          <value> -0.0216 </value> <property> aero/bi2vel </property>
           <property> velocities/r-aero-rad_sec </property>
         </product>
       </function>

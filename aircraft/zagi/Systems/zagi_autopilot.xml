@@ -51,6 +51,7 @@
        aileron) -> omega_n = sqrt(kp a_phi2) = 8.6 rad/s; kd from zeta = 0.9:
        kd = (2 zeta omega_n - a_phi1)/a_phi2 = 0.12 s. ki small (omega_n/30) only to
        trim out the propeller torque and asymmetries. -->
+  <property value="0.8"> ap/roll-cmd-rate-limit-radps </property>
   <property value="1.0"> ap/roll-kp </property>
   <property value="0.12"> ap/roll-kd-s </property>
   <property value="0.3"> ap/roll-ki </property>
@@ -91,17 +92,29 @@
   </channel>
 
   <channel name="heading hold">
+    <!-- Azimuth of the air-relative velocity (ground velocity minus total wind), the
+         "air-path heading". In steady unsideslipped flight it equals the true heading;
+         in the Zagi's lightly damped dutch roll the nose swings while this azimuth
+         barely moves, so the heading loop closes on it and does not excite the dutch roll. -->
+    <fcs_function name="ap/air-course-rad">
+      <function>
+        <atan2>
+          <difference> <property> velocities/v-east-fps </property> <property> atmosphere/total-wind-east-fps </property> </difference>
+          <difference> <property> velocities/v-north-fps </property> <property> atmosphere/total-wind-north-fps </property> </difference>
+        </atan2>
+      </function>
+    </fcs_function>
     <fcs_function name="ap/heading-error-rad">
       <!-- wrapped error in (-pi, pi]: atan2(sin(e), cos(e)) for any setpoint value -->
       <function>
         <atan2>
           <sin> <difference>
             <product> <property> ap/heading-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
-            <property> attitude/psi-rad </property>
+            <property> ap/air-course-rad </property>
           </difference> </sin>
           <cos> <difference>
             <product> <property> ap/heading-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
-            <property> attitude/psi-rad </property>
+            <property> ap/air-course-rad </property>
           </difference> </cos>
         </atan2>
       </function>
@@ -109,8 +122,9 @@
     <fcs_function name="ap/roll-limit-rad">
       <function> <product> <abs> <property> ap/roll-limit-deg </property> </abs> <value> 0.017453292519943295 </value> </product> </function>
     </fcs_function>
-    <fcs_function name="ap/roll-cmd-rad">
+    <fcs_function name="ap/roll-cmd-raw-rad">
       <function>
+        <product> <property> ap/engage </property>
         <min> <property> ap/roll-limit-rad </property>
           <max> <product> <value> -1.0 </value> <property> ap/roll-limit-rad </property> </product>
             <product>
@@ -122,8 +136,16 @@
             </product>
           </max>
         </min>
+        </product>
       </function>
     </fcs_function>
+    <!-- Roll-command rate limit, 0.8 rad/s (46 deg/s: 30 deg of bank in 0.65 s). A step
+         in roll command would otherwise overshoot the roll limit and, through the
+         adverse yaw (Cnda, Cnp), kick the lightly damped dutch roll. -->
+    <actuator name="ap/roll-cmd-rad">
+      <input> ap/roll-cmd-raw-rad </input>
+      <rate_limit> ap/roll-cmd-rate-limit-radps </rate_limit>
+    </actuator>
   </channel>
 
   <channel name="roll hold">
@@ -136,6 +158,9 @@
           <value> -1.0 </value>
           <ifthen>
             <or>
+              <!-- large-signal transients (|error| > 5 deg) are left to the PD terms: the
+                   integrator only trims out small steady errors (propeller torque) -->
+              <gt> <abs> <property> ap/roll-error-rad </property> </abs> <value> 0.0873 </value> </gt>
               <and> <ge> <property> fcs/aileron-total-norm </property> <value> 0.999 </value> </ge>
                     <gt> <property> ap/roll-error-rad </property> <value> 0.0 </value> </gt> </and>
               <and> <le> <property> fcs/aileron-total-norm </property> <value> -0.999 </value> </le>
@@ -153,9 +178,24 @@
       <kd> 0.0 </kd>
       <trigger> ap/roll-int-trigger </trigger>
     </pid>
+    <!-- Sideslip/yaw-rate feed-forward: the aileron that cancels the rolling moments
+         Clb beta + Clr b/(2Va) r (Table E.1: Clb = -0.02854, Clr = 0.03066, Clda = 0.1682):
+           da_ff = -(Clb beta + Clr bi2vel r) / Clda = 0.16968 beta - 0.18228 bi2vel r.
+         On turn entry the lightly damped dutch roll swings beta by about 6 deg (the nose
+         lags the turning velocity vector), whose Clb roll would push the bank past the
+         command (and the roll limit) by 1-2 deg without this term. -->
+    <fcs_function name="ap/aileron-ff-rad">
+      <function>
+        <sum>
+          <product> <value> 0.16968 </value> <property> aero/beta-rad </property> </product>
+          <product> <value> -0.18228 </value> <property> aero/bi2vel </property> <property> velocities/r-aero-rad_sec </property> </product>
+        </sum>
+      </function>
+    </fcs_function>
     <fcs_function name="ap/aileron-cmd-rad">
       <function>
         <sum>
+          <property> ap/aileron-ff-rad </property>
           <product> <property> ap/qbar-ratio </property>
             <difference>
               <product> <property> ap/roll-kp </property> <property> ap/roll-error-rad </property> </product>
@@ -300,9 +340,9 @@
           <value> -1.0 </value>
           <ifthen>
             <or>
-              <and> <ge> <property> fcs/throttle-pos-norm </property> <value> 0.999 </value> </ge>
+              <and> <ge> <property> fcs/throttle-total-norm </property> <value> 0.999 </value> </ge>
                     <gt> <property> ap/airspeed-error-mps </property> <value> 0.0 </value> </gt> </and>
-              <and> <le> <property> fcs/throttle-pos-norm </property> <value> 0.001 </value> </le>
+              <and> <le> <property> fcs/throttle-total-norm </property> <value> 0.001 </value> </le>
                     <lt> <property> ap/airspeed-error-mps </property> <value> 0.0 </value> </lt> </and>
             </or>
             <value> 1.0 </value> <value> 0.0 </value>
