@@ -53,6 +53,7 @@ HEADLINE = (
     "max_settling_time_x_s", "max_settling_time_y_s", "max_settling_time_z_s",
 )
 RUN_ID_CHARS = 16  # hex digits kept of the sha256 (64 bits)
+SCHEDULER_TIMEOUT_S = 10.0  # to connect to a Dask scheduler
 
 
 class SweepError(ValueError):
@@ -743,7 +744,7 @@ def _dask(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, address: st
         raise SweepError("--scheduler: dask.distributed is not installed (pip install 'aapf-pid-harness[cluster]')") \
             from None
     try:
-        client = Client(address, timeout="10s", set_as_default=False)
+        client = Client(address, timeout=f"{SCHEDULER_TIMEOUT_S}s", set_as_default=False)
     except Exception as err:  # noqa: BLE001  an unreachable address is bad input
         raise SweepError(f"--scheduler: cannot connect to {address!r} ({_one_line(str(err), 200)})") from None
     clean = False
@@ -752,7 +753,9 @@ def _dask(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, address: st
         futures = [client.submit(run_one, spec.scenario, backend, keep, key=f"aapf-run-{spec.run_id}-{os.getpid()}",
                                  pure=False) for spec in todo]
         by_key = {f.key: spec for f, spec in zip(futures, todo)}
-        for fut in as_completed(futures):
+        with client.as_current():  # as_completed needs a current client; do not change the default
+            completed = as_completed(futures)
+        for fut in completed:
             spec = by_key[fut.key]
             try:
                 outcome = fut.result()
