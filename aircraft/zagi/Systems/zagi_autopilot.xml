@@ -52,6 +52,7 @@
        kd = (2 zeta omega_n - a_phi1)/a_phi2 = 0.12 s. ki small (omega_n/30) only to
        trim out the propeller torque and asymmetries. -->
   <property value="0.8"> ap/roll-cmd-rate-limit-radps </property>
+  <property value="6.0"> ap/roll-guard-gain </property>
   <property value="1.0"> ap/roll-kp </property>
   <property value="0.12"> ap/roll-kd-s </property>
   <property value="0.3"> ap/roll-ki </property>
@@ -192,14 +193,36 @@
         </sum>
       </function>
     </fcs_function>
+    <!-- Roll-limit guard (envelope protection): beyond 1 deg inside the roll limit,
+         an extra aileron of ap/roll-guard-gain rad per rad of excess opposes further bank.
+         Inactive in normal tracking (the command is clipped 1 deg outside its band). -->
+    <fcs_function name="ap/roll-guard-rad">
+      <function>
+        <product> <value> -1.0 </value> <property> ap/roll-guard-gain </property>
+          <sum>
+            <max> <value> 0.0 </value>
+              <difference> <property> attitude/phi-rad </property>
+                <difference> <property> ap/roll-limit-rad </property> <value> 0.01745 </value> </difference>
+              </difference>
+            </max>
+            <min> <value> 0.0 </value>
+              <sum> <property> attitude/phi-rad </property>
+                <difference> <property> ap/roll-limit-rad </property> <value> 0.01745 </value> </difference>
+              </sum>
+            </min>
+          </sum>
+        </product>
+      </function>
+    </fcs_function>
     <fcs_function name="ap/aileron-cmd-rad">
       <function>
         <sum>
+          <property> ap/roll-guard-rad </property>
           <property> ap/aileron-ff-rad </property>
           <product> <property> ap/qbar-ratio </property>
             <difference>
               <product> <property> ap/roll-kp </property> <property> ap/roll-error-rad </property> </product>
-              <product> <property> ap/roll-kd-s </property> <property> velocities/p-rad_sec </property> </product>
+              <product> <property> ap/roll-kd-s </property> <property> velocities/phidot-rad_sec </property> </product>
             </difference>
           </product>
           <property> ap/roll-int-rad </property>
@@ -304,9 +327,7 @@
         <sum>
           <product> <property> ap/qbar-ratio </property>
             <difference>
-              <product> <property> ap/pitch-kd-s </property>
-                <difference> <property> velocities/q-rad_sec </property> <property> ap/q-turn-rad_sec </property> </difference>
-              </product>
+              <product> <property> ap/pitch-kd-s </property> <property> velocities/thetadot-rad_sec </property> </product>
               <product> <property> ap/pitch-kp </property> <property> ap/pitch-error-rad </property> </product>
             </difference>
           </product>
