@@ -46,23 +46,26 @@ class LinearPidGains:
     per metre-per-second); ``i_max_*`` [m/s]; ``heading_offset_max_rad`` [rad].
 
     Tuning (docs/baselines.md): each axis closes ``de/dt ~ -(kp e + ki A + kd de/dt)``, i.e.
-    ``(1 + kd) e'' + kp e' + ki e = 0``; with ``kp = 1, ki = 0.2, kd = 2`` that is
-    ``omega_n = sqrt(ki / (1 + kd)) = 0.26 rad/s`` and ``zeta = kp / (2 sqrt(ki (1 + kd))) = 0.65``.
-    Chosen from a 3x3x3 grid (kp 0.4/1/2, ki 0.04/0.2/0.5, kd 1/3/6) on the lateral and
-    longitudinal gust scenarios on the point mass, one step back from the best corner
-    (kp 2, ki 0.5) to keep a margin for the slower inner loops of the JSBSim Zagi. The
-    integral bound of 8 m/s covers the crab of the paper's 5 m/s crosswind at 15 m/s (5.3 m/s).
+    ``(1 + kd) e'' + kp e' + ki e = 0``, so ``omega_n = sqrt(ki / (1 + kd))`` and
+    ``zeta = kp / (2 sqrt(ki (1 + kd)))``. Grids over kp 0.5/1/2, ki 0.1/0.2/0.5, kd 1/2/4 on
+    the JSBSim Zagi (lateral, longitudinal, combined, turn scenarios; sum of 3-D RMS errors
+    from 40 s), confirmed on the point mass:
+    y and z: ``kp = 2, ki = 0.5, kd = 1`` (``omega_n = 0.5 rad/s``, ``zeta = 1.0``; kd = 2
+    already shows a lateral oscillation in calm air on JSBSim); x: ``kp = 2, ki = 0.5,
+    kd = 4`` (``omega_n = 0.32 rad/s``, ``zeta = 0.63``; the slow airspeed hold wants the
+    larger damping). The integral bound of 8 m/s covers the crab of the paper's 5 m/s
+    crosswind at 15 m/s (5.3 m/s) and a 3 m/s head/tailwind.
     """
 
-    kp_x: float = 1.0
-    ki_x: float = 0.2
-    kd_x: float = 2.0
-    kp_y: float = 1.0
-    ki_y: float = 0.2
-    kd_y: float = 2.0
-    kp_z: float = 1.0
-    ki_z: float = 0.2
-    kd_z: float = 2.0
+    kp_x: float = 2.0
+    ki_x: float = 0.5
+    kd_x: float = 4.0
+    kp_y: float = 2.0
+    ki_y: float = 0.5
+    kd_y: float = 1.0
+    kp_z: float = 2.0
+    ki_z: float = 0.5
+    kd_z: float = 1.0
     i_max_x_mps: float = 8.0
     i_max_y_mps: float = 8.0
     i_max_z_mps: float = 8.0

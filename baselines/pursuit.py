@@ -63,11 +63,15 @@ class PursuitGains:
       ``turn_lead_s * omega``, so a first-order heading hold of that time constant turns at
       ``omega`` at once instead of lagging (the L1 law assumes it gets its acceleration
       now). 1 s is the point mass's heading hold (``V / (g k_psi) + tau_roll = 0.76 + 0.3 s``);
-      it halves the lateral-gust error there (1.1 m RMS against 2.3 m without).
+      it halves the lateral-gust error there (1.1 m RMS against 2.3 m without), and on
+      the JSBSim Zagi period 6 s with lead 1 s was again among the best of a 5 x 4 grid.
     - ``kp_x`` [1/s], ``ki_x`` [1/s^2], ``i_max_x_mps`` [m/s]: the speed loop on ``e_x``
-      (``kp_x = 1, ki_x = 0.1``: a grid over 0.5/1/2 and 0.05-0.5 on the longitudinal gust).
+      (``kp_x = 0.5, ki_x = 0.1``: grids over 0.2-2 and 0.01-0.5 on the lateral and
+      longitudinal gusts on JSBSim; ``kp_x = 1`` starts a 20 s speed oscillation of +-20 m on
+      the Zagi, whose airspeed hold is slow).
     - ``kp_z`` [rad/m], ``ki_z`` [rad/(m s)], ``i_max_z_rad``: the pitch PI on ``e_z``
-      (``kp_z = 0.03``: at 15 m/s a climb-rate time constant ``1 / (V kp_z) = 2.2 s``).
+      (``kp_z = 0.06, ki_z = 0.01``: at 15 m/s a climb-rate time constant ``1 / (V kp_z) = 1.1 s``;
+      a grid over 0.03-0.1 and 0.003-0.02 with a 2 m/s climb of the point on JSBSim).
     - ``heading_lead_max_rad``: anti-windup bound of the heading setpoint about the course.
     - ``turn_feed_forward``: add the point's centripetal acceleration.
     """
@@ -75,11 +79,11 @@ class PursuitGains:
     l1_period_s: float = 6.0
     l1_damping: float = 0.75
     l1_min_m: float = 5.0
-    kp_x: float = 1.0
+    kp_x: float = 0.5
     ki_x: float = 0.1
     i_max_x_mps: float = 8.0
-    kp_z: float = 0.03
-    ki_z: float = 0.003
+    kp_z: float = 0.06
+    ki_z: float = 0.01
     i_max_z_rad: float = math.radians(10.0)
     heading_lead_max_rad: float = math.radians(45.0)
     turn_lead_s: float = 1.0

@@ -36,12 +36,15 @@ __all__ = ["SymmetricApfGains", "SymmetricAPF", "SymmetricApfOutput", "SYMMETRIC
 class SymmetricApfGains:
     """``k`` [1/s]: the stiffness of the bowl, the speed per metre of error, > 0.
 
-    Tuning (docs/baselines.md): ``k = 0.5`` pulls a 10 m lateral error with 5 m/s (heading
-    offset 18 deg at 15 m/s), a time constant of 2 s, slow enough for the heading hold of the
-    Zagi and the point mass; it puts the reversal ``V_L / k`` at 30 m ahead of a 15 m/s point.
+    Tuning (docs/baselines.md): ``k`` swept over 0.25-3 on the JSBSim Zagi and the point mass.
+    The error falls as ``1/k`` (no integral: a steady wind or the trim pitch leaves an offset
+    ``~ needed speed / k``) until the reversal distance ``V_L / k`` comes within the overshoot:
+    at ``k = 2`` (7.5 m) the Zagi loses the point in the turn scenario, at ``k = 3`` in every
+    scenario. ``k = 1`` (reversal 15 m ahead of a 15 m/s point) is the largest value with a
+    factor of two to the first loss.
     """
 
-    k: float = 0.5
+    k: float = 1.0
 
     def __post_init__(self) -> None:
         validate_fields(self, positive=("k",))
