@@ -19,6 +19,7 @@ trim, then set the autopilot setpoints to the trimmed state and engage it.
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 
 import jsbsim
@@ -79,6 +80,8 @@ class JSBSimBackend:
 
     # ------------------------------------------------------------------ loading
     def _load(self) -> None:
+        # JSBSim prints a banner to stdout from its constructor unless JSBSIM_DEBUG is 0.
+        os.environ.setdefault("JSBSIM_DEBUG", "0")
         fdm = jsbsim.FGFDMExec(str(self.root_dir), None)
         fdm.set_debug_level(0)
         if not fdm.load_model(self.aircraft):
@@ -123,6 +126,7 @@ class JSBSimBackend:
         self._n_elevator = node(jp.ELEVATOR_POS)
         self._n_wind = (node(jp.TOTAL_WIND_NORTH), node(jp.TOTAL_WIND_EAST), node(jp.TOTAL_WIND_DOWN))
         self._stepped = False
+        self._t0_s = 0.0
         self._spin_up_propeller()
 
     def _set(self, prop: jp.Prop, value: float) -> None:
@@ -223,6 +227,7 @@ class JSBSimBackend:
         self._n_airspeed_sp.set_double_value(vt_mps)
         self._set(jp.AP_ENGAGE, 1.0)
         self._stepped = False
+        self._t0_s = self._n_time.get_double_value()  # run_ic does not reset sim time
         return TrimReport(
             ok=ok,
             airspeed_mps=vt_mps,
@@ -298,7 +303,7 @@ class JSBSimBackend:
         ft = jp.M_PER_FT
         wn, we, wd = self._n_wind
         return AircraftState(
-            time_s=self._n_time.get_double_value(),
+            time_s=self._n_time.get_double_value() - self._t0_s,
             north_m=(self._n_lat.get_double_value() - self._lat0_deg) * self._m_per_deg_lat,
             east_m=(self._n_lon.get_double_value() - self._lon0_deg) * self._m_per_deg_lon,
             alt_m=self._n_alt.get_double_value() * ft,

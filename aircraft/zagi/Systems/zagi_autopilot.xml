@@ -52,7 +52,7 @@
        kd = (2 zeta omega_n - a_phi1)/a_phi2 = 0.12 s. ki small (omega_n/30) only to
        trim out the propeller torque and asymmetries. -->
   <property value="0.8"> ap/roll-cmd-rate-limit-radps </property>
-  <property value="6.0"> ap/roll-guard-gain </property>
+  <property value="3.0"> ap/roll-guard-gain </property>
   <property value="1.0"> ap/roll-kp </property>
   <property value="0.12"> ap/roll-kd-s </property>
   <property value="0.3"> ap/roll-ki </property>
