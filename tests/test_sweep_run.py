@@ -296,3 +296,26 @@ def test_tiny_sweep_on_jsbsim(tmp_path):
     ok = [r for r in rows if r["status"] == "ok"]
     assert ok and all(math.isfinite(float(r["rms_error_y_m"])) for r in ok)
     assert all(r["trim_ok"] in ("true", "false") for r in rows)
+
+
+def test_ctrl_c_stops_at_once_keeps_the_rows_and_exits_130(tmp_path):
+    base = dict(BASE, duration_s=60)
+    p = _write_sweep(tmp_path, {"grid": {"seed": list(range(40))}}, base=base)
+    out = tmp_path / "r.csv"
+    cmd = [sys.executable, "-m", "harness.sweep_cli", str(p), "--out", str(out), "--backend", "fake",
+           "--workers", "2", "--quiet"]
+    # SIGINT back to its default in the child (a background shell may have set it to ignored).
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
+    deadline = time.monotonic() + 90
+    while not (out.exists() and out.read_bytes().count(b"\n") >= 3) and time.monotonic() < deadline:
+        assert proc.poll() is None, proc.stderr.read()
+        time.sleep(0.02)
+    proc.send_signal(signal.SIGINT)
+    err = proc.communicate(timeout=30)[1]
+    assert proc.returncode == 130, err
+    assert "interrupted" in err and "--resume" in err and len(err.strip().splitlines()) == 1
+    n = len(_rows(out))
+    assert 2 <= n < 40 and out.read_text().endswith("\n")
+    assert sweep_main([str(p), "--out", str(out), "--backend", "fake", "--workers", "0", "--resume", "--quiet"]) == 0
+    assert sorted(r["run_id"] for r in _rows(out)) == sorted(r.run_id for r in expand(p))
