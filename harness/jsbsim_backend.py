@@ -125,6 +125,17 @@ class JSBSimBackend:
         self._n_aileron = node(jp.AILERON_POS)
         self._n_elevator = node(jp.ELEVATOR_POS)
         self._n_wind = (node(jp.TOTAL_WIND_NORTH), node(jp.TOTAL_WIND_EAST), node(jp.TOTAL_WIND_DOWN))
+        # bound getters in the order state() unpacks them (positional AircraftState fields)
+        self._state_getters = tuple(
+            n.get_double_value
+            for n in (
+                self._n_time, self._n_lat, self._n_lon, self._n_alt, self._n_agl,
+                self._n_vn, self._n_ve, self._n_vd, self._n_vt, self._n_vg,
+                self._n_phi, self._n_theta, self._n_psi, self._n_alpha, self._n_beta,
+                self._n_p, self._n_q, self._n_r,
+                self._n_throttle, self._n_aileron, self._n_elevator, *self._n_wind,
+            )
+        )
         self._stepped = False
         self._t0_s = 0.0
         self._spin_up_propeller()
@@ -300,34 +311,18 @@ class JSBSimBackend:
 
     def state(self) -> AircraftState:
         """The current state in SI units, positions in the local north/east frame."""
-        ft = jp.M_PER_FT
-        wn, we, wd = self._n_wind
+        (t, lat, lon, alt, agl, vn, ve, vd, vt, vg, phi, theta, psi, alpha, beta, p, q, r,
+         thr, ail, elev, wn, we, wd) = [get() for get in self._state_getters]
+        ft = 0.3048
         return AircraftState(
-            time_s=self._n_time.get_double_value() - self._t0_s,
-            north_m=(self._n_lat.get_double_value() - self._lat0_deg) * self._m_per_deg_lat,
-            east_m=(self._n_lon.get_double_value() - self._lon0_deg) * self._m_per_deg_lon,
-            alt_m=self._n_alt.get_double_value() * ft,
-            alt_agl_m=self._n_agl.get_double_value() * ft,
-            vel_north_mps=self._n_vn.get_double_value() * ft,
-            vel_east_mps=self._n_ve.get_double_value() * ft,
-            vel_down_mps=self._n_vd.get_double_value() * ft,
-            airspeed_mps=self._n_vt.get_double_value() * ft,
-            groundspeed_mps=self._n_vg.get_double_value() * ft,
-            roll_rad=self._n_phi.get_double_value(),
-            pitch_rad=self._n_theta.get_double_value(),
-            heading_rad=self._n_psi.get_double_value(),
-            alpha_rad=self._n_alpha.get_double_value(),
-            beta_rad=self._n_beta.get_double_value(),
-            p_radps=self._n_p.get_double_value(),
-            q_radps=self._n_q.get_double_value(),
-            r_radps=self._n_r.get_double_value(),
-            throttle=self._n_throttle.get_double_value(),
-            aileron_rad=self._n_aileron.get_double_value(),
-            elevator_rad=self._n_elevator.get_double_value(),
-            rudder_rad=0.0,  # the Zagi has no rudder
-            wind_north_mps=wn.get_double_value() * ft,
-            wind_east_mps=we.get_double_value() * ft,
-            wind_down_mps=wd.get_double_value() * ft,
+            t - self._t0_s,
+            (lat - self._lat0_deg) * self._m_per_deg_lat,
+            (lon - self._lon0_deg) * self._m_per_deg_lon,
+            alt * ft, agl * ft, vn * ft, ve * ft, vd * ft, vt * ft, vg * ft,
+            phi, theta, psi, alpha, beta, p, q, r,
+            thr, ail, elev,
+            0.0,  # rudder: the Zagi has none
+            wn * ft, we * ft, wd * ft,
         )
 
     # ------------------------------------------------------------------ extras
