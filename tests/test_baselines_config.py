@@ -1,0 +1,111 @@
+"""controller.type in scenarios: the union, its default, its errors, and the adapters."""
+
+import math
+
+import pytest
+
+from baselines import LinearPidGains, PursuitGains, SymmetricApfGains
+from harness.backend import Limits
+from harness.controller_config import (
+    CONTROLLER_TYPES,
+    AapfPidConfig,
+    LinearPidConfig,
+    PursuitConfig,
+    SymmetricApfConfig,
+)
+from harness.controllers import TrackingInput, build_controller
+from harness.scenario import ScenarioError, apply_overrides, scenario_from_dict
+
+
+def _s(controller):
+    return scenario_from_dict({"controller": controller})
+
+
+def test_types_are_the_union_tags_the_scenario_formatter_strips():
+    from harness.scenario import _UNION_TAGS
+
+    assert set(CONTROLLER_TYPES) <= _UNION_TAGS
+
+
+def test_no_type_means_aapf_pid_and_old_mappings_keep_working():
+    s = _s({"alpha": 1, "gamma": 2, "x_form": "normalized"})
+    assert isinstance(s.controller, AapfPidConfig) and s.controller.type == "aapf_pid"
+    assert (s.controller.alpha, s.controller.gamma, s.controller.x_form) == (1.0, 2.0, "normalized")
+    assert isinstance(scenario_from_dict({}).controller, AapfPidConfig)
+    assert _s({}).controller == AapfPidConfig()
+
+
+@pytest.mark.parametrize("ctype, cls, gains", [
+    ("linear_pid", LinearPidConfig, LinearPidGains()),
+    ("symmetric_apf", SymmetricApfConfig, SymmetricApfGains()),
+    ("pursuit", PursuitConfig, PursuitGains()),
+])
+def test_each_type_parses_with_the_defaults_of_its_gains_dataclass(ctype, cls, gains):
+    cfg = _s({"type": ctype}).controller
+    assert isinstance(cfg, cls)
+    assert cfg.gains() == gains
+
+
+def test_degrees_in_config_radians_in_the_law():
+    cfg = _s({"type": "linear_pid", "heading_offset_max_deg": 45}).controller
+    assert cfg.gains().heading_offset_max_rad == pytest.approx(math.pi / 4)
+    cfg = _s({"type": "pursuit", "heading_lead_max_deg": 30, "i_max_z_deg": 5, "l1_period_s": 10}).controller
+    g = cfg.gains()
+    assert (g.heading_lead_max_rad, g.i_max_z_rad, g.l1_period_s) == pytest.approx((math.pi / 6, math.radians(5), 10))
+
+
+@pytest.mark.parametrize("controller, message", [
+    ({"type": "pid"}, "controller.type: must be one of aapf_pid, linear_pid, symmetric_apf, pursuit, got 'pid'"),
+    ({"type": None}, "controller.type: must be one of aapf_pid, linear_pid, symmetric_apf, pursuit, got None"),
+    ({"type": "linear_pid", "alpha": 1}, "controller.alpha: unknown key"),
+    ({"type": "pursuit", "kp_x": -1}, "controller.kp_x: Input should be greater than or equal to 0, got -1"),
+    ({"type": "symmetric_apf", "k": 0}, "controller.k: Input should be greater than 0, got 0"),
+    ({"type": "linear_pid", "heading_offset_max_deg": 120},
+     "controller.heading_offset_max_deg: Input should be less than or equal to 90, got 120"),
+    ({"type": "pursuit", "turn_feed_forward": "maybe"}, "controller.turn_feed_forward:"),
+    ({"gama": 1}, "controller.gama: unknown key"),
+])
+def test_errors_are_one_line_naming_the_field_and_value(controller, message):
+    with pytest.raises(ScenarioError) as info:
+        _s(controller)
+    text = str(info.value)
+    assert text.startswith(message) and "\n" not in text
+
+
+def test_override_switches_the_controller_and_round_trips():
+    base = {"controller": {"alpha": 10, "gamma": 1}}
+    for ctype in CONTROLLER_TYPES:
+        s = scenario_from_dict(apply_overrides(base, {"controller": {"type": ctype}}))
+        assert s.controller.type == ctype
+        again = scenario_from_dict(s.canonical_dict())
+        assert again == s and again.hash() == s.hash()
+    s = scenario_from_dict(apply_overrides({"controller": {"type": "pursuit"}}, {"controller.l1_period_s": 9}))
+    assert s.controller.l1_period_s == 9.0
+
+
+def test_aapf_pid_canonical_form_unchanged():
+    """Scenario hashes (and sweep run ids) of existing AAPF-PID scenarios do not move."""
+    d = _s({"alpha": 10}).canonical_dict()["controller"]
+    assert d["type"] == "aapf_pid" and set(d) == set(AapfPidConfig.model_fields)
+
+
+@pytest.mark.parametrize("ctype", CONTROLLER_TYPES)
+def test_built_controller_logs_the_terms_it_names(ctype):
+    loop = build_controller(_s({"type": ctype}).controller)
+    loop.reset()
+    cmd = loop.update(TrackingInput((5.0, 2.0, -1.0), (0.5, -0.2, 0.0), 15.0, 0.0, (14.0, 1.0, 0.0), 15.0, 0.025))
+    assert len(cmd.terms) == len(loop.term_names) and all(isinstance(v, float) for v in cmd.terms)
+    assert all(n.startswith("term_") for n in loop.term_names)
+    assert cmd.heading_offset_rad > 0 and cmd.pitch_rad < 0 and cmd.airspeed_mps > 15.0
+
+
+@pytest.mark.parametrize("ctype", ["linear_pid", "symmetric_apf", "pursuit"])
+def test_baselines_clamp_to_the_limits_they_are_given(ctype):
+    lim = Limits(roll_limit_rad=math.radians(20), pitch_limit_rad=math.radians(8), airspeed_min_mps=12.0,
+                 airspeed_max_mps=17.0)
+    loop = build_controller(_s({"type": ctype}).controller, lim)
+    up = loop.update(TrackingInput((60.0, 0.0, 60.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025))
+    slow = loop.update(TrackingInput((-8.0, 0.0, 0.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025))
+    down = loop.update(TrackingInput((0.0, 0.0, -60.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025))
+    assert up.airspeed_mps == 17.0 and up.pitch_rad == pytest.approx(math.radians(8))
+    assert slow.airspeed_mps == 12.0 and down.pitch_rad == pytest.approx(-math.radians(8))
