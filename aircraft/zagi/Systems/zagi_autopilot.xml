@@ -52,6 +52,12 @@
        kd = (2 zeta omega_n - a_phi1)/a_phi2 = 0.12 s. ki small (omega_n/30) only to
        trim out the propeller torque and asymmetries. -->
   <property value="0.8"> ap/roll-cmd-rate-limit-radps </property>
+  <!-- Sideslip-to-bank damping: phi_c -= k_beta beta. Banking turns the velocity vector
+       (chi' = (g/Va) phi), so beta' = (g/Va) phi - r + ... gains a damping term
+       (g/Va) k_beta = 0.65 1/s at 15 m/s with k_beta = 1: the dutch roll left by a 90 deg
+       turn (about 4 deg of sideslip 6-8 s after the step with k_beta = 0) is down to
+       0.7 deg. Cost: a steady heading offset beta_ss/K_psi below 0.4 deg. -->
+  <property value="1.0"> ap/sideslip-to-roll-gain </property>
   <property value="3.0"> ap/roll-guard-gain </property>
   <property value="1.0"> ap/roll-kp </property>
   <property value="0.12"> ap/roll-kd-s </property>
@@ -128,6 +134,7 @@
         <product> <property> ap/engage </property>
         <min> <property> ap/roll-limit-rad </property>
           <max> <product> <value> -1.0 </value> <property> ap/roll-limit-rad </property> </product>
+            <sum>
             <product>
               <quotient>
                 <max> <value> 5.0 </value> <property> ap/vt-mps </property> </max>
@@ -135,6 +142,8 @@
               </quotient>
               <property> ap/heading-error-rad </property>
             </product>
+            <product> <value> -1.0 </value> <property> ap/sideslip-to-roll-gain </property> <property> aero/beta-rad </property> </product>
+            </sum>
           </max>
         </min>
         </product>
