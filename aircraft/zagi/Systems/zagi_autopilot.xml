@@ -10,11 +10,22 @@
   ap/engage: 0 = outputs zero and integrators reset (used while trimming), 1 = engaged.
 
   Structure (successive loop closure, Beard & McLain ch. 6):
-    heading error (wrapped) -> roll command, clipped to the roll limit
-      -> roll hold (PID on roll, rate damping on p) -> aileron (elevon differential)
-    pitch setpoint clipped -> pitch hold (PID, rate damping on q minus the turn rate,
+    heading error (wrapped, on the azimuth of the air-relative velocity) - k_beta beta
+      -> roll command, clipped to the roll limit, rate limited
+      -> roll hold (PID on roll, damping on the Euler roll rate, sideslip feed-forward,
+         roll-limit guard) -> aileron (elevon differential)
+    pitch setpoint clipped -> pitch hold (PID, damping on the Euler pitch rate,
       turn-compensation feed-forward) -> elevator (elevon collective)
     airspeed setpoint clipped -> airspeed hold (PI) -> throttle
+  Why each extra: the Zagi's dutch roll is lightly damped (no fin, no rudder; Table E.1's
+  yaw damping is small), so (1) the heading loop closes on the air-path azimuth, which
+  barely moves in the dutch roll while the nose swings; (2) the bank command takes
+  -k_beta beta to damp the sideslip through the turning of the velocity vector;
+  (3) the roll command is rate limited and (4) the rolling moment of the sideslip swing
+  is fed forward, so that the bank does not overshoot the command (and the roll limit)
+  on turn entry; (5) damping acts on the Euler rates phidot and thetadot, which are
+  zero in a steady pitched turn (body p and q are not: p = -psidot sin(theta),
+  q = psidot sin(phi) cos(theta)), so the damping terms do not bias a steady turn.
   Autopilot outputs are increments on the trimmed pilot commands (fcs/pitch-trim-cmd-norm,
   fcs/throttle-cmd-norm, fcs/aileron-cmd-norm), so engagement at trim is bumpless.
   Integrators: JSBSim pid components (kp = kd = 0) whose trigger freezes them while
@@ -50,7 +61,11 @@
   <!-- Roll: kp = da_max/e_phi_max = 0.52 rad / 0.52 rad (30 deg error gives full
        aileron) -> omega_n = sqrt(kp a_phi2) = 8.6 rad/s; kd from zeta = 0.9:
        kd = (2 zeta omega_n - a_phi1)/a_phi2 = 0.12 s. ki small (omega_n/30) only to
-       trim out the propeller torque and asymmetries. -->
+       trim out the propeller torque and asymmetries; it is frozen for |error| > 5 deg.
+       Roll-command rate limit 0.8 rad/s (46 deg/s: 30 deg in 0.65 s, fast against the
+       1.2 s heading time constant). Roll-limit guard: 3 rad of aileron per rad of bank
+       beyond (limit - 1 deg). Stiffer roll gains (kp 2-3) were tried: they do not reduce
+       the bank overshoot, which comes from the sideslip swing, not from the roll loop. -->
   <property value="0.8"> ap/roll-cmd-rate-limit-radps </property>
   <!-- Sideslip-to-bank damping: phi_c -= k_beta beta. Banking turns the velocity vector
        (chi' = (g/Va) phi), so beta' = (g/Va) phi - r + ... gains a damping term
@@ -204,7 +219,8 @@
     </fcs_function>
     <!-- Roll-limit guard (envelope protection): beyond 1 deg inside the roll limit,
          an extra aileron of ap/roll-guard-gain rad per rad of excess opposes further bank.
-         Inactive in normal tracking (the command is clipped 1 deg outside its band). -->
+         Inactive below (limit - 1 deg); with the command at the limit the bank settles
+         about 0.25 deg inside it (kp and the guard share the last degree). -->
     <fcs_function name="ap/roll-guard-rad">
       <function>
         <product> <value> -1.0 </value> <property> ap/roll-guard-gain </property>
