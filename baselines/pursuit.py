@@ -56,15 +56,18 @@ class PursuitGains:
       ArduPlane's defaults are 17 s and 0.75, for aircraft at 20-30 m/s; 17 s gives
       ``L1 = 61 m`` at 15 m/s, far too lazy to hold a point within metres (lateral-gust RMS
       cross-track error 4.6 m on the point mass). Tuned as ArduPlane's guide says (lower the
-      period until the aircraft weaves, then back off): it weaves at 5 s, so 6 s,
-      ``L1 = 21.5 m`` at 15 m/s; the damping is ArduPlane's 0.75 (``K_L1 = 2.25``).
+      period until the aircraft weaves, then back off by 1-2 s): on the Zagi's autopilot
+      (with its sideslip-to-bank dutch-roll damping) it weaves at 6 s (+-6 m in calm air), so
+      8 s, ``L1 = 28.6 m`` at 15 m/s; on the point mass it weaves at 5 s. The damping is
+      ArduPlane's 0.75 (``K_L1 = 2.25``).
     - ``l1_min_m`` [m]: floor of L1 at low ground speed.
     - ``turn_lead_s`` [s]: the heading setpoint leads the integrated heading by
       ``turn_lead_s * omega``, so a first-order heading hold of that time constant turns at
       ``omega`` at once instead of lagging (the L1 law assumes it gets its acceleration
       now). 1 s is the point mass's heading hold (``V / (g k_psi) + tau_roll = 0.76 + 0.3 s``);
-      it halves the lateral-gust error there (1.1 m RMS against 2.3 m without), and on
-      the JSBSim Zagi period 6 s with lead 1 s was again among the best of a 5 x 4 grid.
+      it halves the lateral-gust error there (1.1 m RMS against 2.3 m without). On the
+      Zagi, without it the L1 loop weaves at 6 and 8 s; with 0.5-1.5 s it does not, and
+      the gust errors are flat over that range (a 3 x 3 x 3 grid of period, lead, kp_x).
     - ``kp_x`` [1/s], ``ki_x`` [1/s^2], ``i_max_x_mps`` [m/s]: the speed loop on ``e_x``
       (``kp_x = 0.5, ki_x = 0.1``: grids over 0.2-2 and 0.01-0.5 on the lateral and
       longitudinal gusts on JSBSim; ``kp_x = 1`` starts a 20 s speed oscillation of +-20 m on
@@ -76,7 +79,7 @@ class PursuitGains:
     - ``turn_feed_forward``: add the point's centripetal acceleration.
     """
 
-    l1_period_s: float = 6.0
+    l1_period_s: float = 8.0
     l1_damping: float = 0.75
     l1_min_m: float = 5.0
     kp_x: float = 0.5

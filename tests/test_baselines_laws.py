@@ -323,10 +323,11 @@ def test_pursuit_signs(error, check):
 
 
 def test_pursuit_heading_setpoint_golden_first_step():
-    # e_y = 4 m, aligned at V_g = 15: L1 = 0.75 * 6 * 15 / pi = 21.486 m; eta = asin(4 / 21.486);
+    # Period 6 s, damping 0.75, turn lead 1 s. e_y = 4 m, aligned at V_g = 15:
+    # L1 = 0.75 * 6 * 15 / pi = 21.486 m; eta = asin(4 / 21.486);
     # a = 2.25 * 225 / 21.486 * sin(eta) = 2.25 * 225 * 4 / 21.486^2 = 4.3865 m/s^2 (below g tan 30 = 5.662);
     # omega = a / 15; heading = 0 + omega dt + turn_lead * omega.
-    out = PursuitL1().update((0.0, 4.0, 0.0), (V_L, 0.0, 0.0), leader_speed_mps=V_L, dt_s=DT)
+    out = PursuitL1(PursuitGains(l1_period_s=6.0, l1_damping=0.75, turn_lead_s=1.0)).update((0.0, 4.0, 0.0), (V_L, 0.0, 0.0), leader_speed_mps=V_L, dt_s=DT)
     l1 = 0.75 * 6.0 * 15.0 / math.pi
     a = 2.25 * 225.0 * 4.0 / l1 ** 2
     assert out.l1_m == pytest.approx(l1)

@@ -103,9 +103,9 @@ def _jsb(base, controller):
 
 @needs_jsbsim
 @pytest.mark.parametrize("ctype, bound_xy_m, bound_z_m", [
-    ("linear_pid", 0.25, 0.25),  # measured 0.013 / 0.001 / 0.002 m
-    ("pursuit", 0.25, 0.25),  # measured 0.020 / 0.003 / 0.014 m
-    ("symmetric_apf", 0.5, 2.5),  # measured 0.15 / 0.03 / 1.77 m (z: see the next test)
+    ("linear_pid", 0.25, 0.25),  # measured 0.016 / 0.001 / 0.001 m
+    ("pursuit", 0.25, 0.25),  # measured 0.007 / 0.003 / 0.006 m
+    ("symmetric_apf", 0.5, 2.5),  # measured 0.17 / 0.08 / 1.79 m (z: see the next test)
 ])
 def test_each_baseline_tracks_a_calm_straight_point_on_jsbsim(ctype, bound_xy_m, bound_z_m):
     res = _jsb(CALM, {"type": ctype})
