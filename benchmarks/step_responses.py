@@ -141,11 +141,19 @@ def main() -> None:
     args = ap.parse_args()
     b = JSBSimBackend()
     print(f"JSBSim {b.jsbsim_version}, aircraft {b.aircraft}, {b.sim_rate_hz:g} Hz")
+    print("trim (level, 300 m):  V m/s  alpha deg  throttle  elevator norm  elevator deg  prop rpm  thrust N")
+    for v in (10.0, 15.0, 20.0):
+        rep = b.initialize(InitialConditions(52.0, 21.0, 300.0, 0.0, v), LIMITS)
+        de = b.get_property(jp.ELEVATOR_POS)
+        print(
+            f"  {'ok ' if rep.ok else 'FAIL'}              {v:5.1f}  {math.degrees(rep.alpha_rad):9.3f}  {rep.throttle:8.4f}"
+            f"  {rep.elevator_norm:13.4f}  {math.degrees(de):12.2f}  {b.get_property(jp.PROPELLER_RPM):8.0f}"
+            f"  {b.get_property(jp.THRUST) * 4.4482216:8.3f}"
+        )
     print(f"{'case':42s} {'settle_s':>8s} {'oversh':>7s} {'final':>7s} {'max|roll|':>9s} {'|dalt|m':>8s} {'tail_pp':>7s}")
     for ch, v0, tgt, rl in CASES:
         r, _ = run_step(ch, v0, tgt, roll_limit_deg=rl, duration_s=args.duration, backend=b)
         print(f"{r.case:42s} {r.settle_s:8.2f} {r.overshoot:7.2f} {r.final_error:7.2f} {r.max_roll_deg:9.2f} {r.alt_change_m:8.2f} {r.tail_pp:7.3f}")
-    _ = jp  # catalog import keeps property names out of this script
 
 
 if __name__ == "__main__":
