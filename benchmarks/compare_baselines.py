@@ -1,0 +1,142 @@
+"""The comparison table of docs/baselines.md: RMS tracking error per controller per scenario.
+
+    .venv/bin/python benchmarks/compare_baselines.py                    # fly sweeps/baselines.yaml on JSBSim
+    .venv/bin/python benchmarks/compare_baselines.py runs/baselines.csv # table of an aapf-sweep CSV
+    .venv/bin/python benchmarks/compare_baselines.py --backend fake     # on the point mass
+    .venv/bin/python benchmarks/compare_baselines.py --short 20         # every run squeezed into 20 s
+    .venv/bin/python benchmarks/compare_baselines.py --figure max_error_3d_m
+
+Flying uses :func:`harness.sweep.run_sweep` on the sweep file (the same runs, seeds and figures
+of merit as ``aapf-sweep sweeps/baselines.yaml``), writes the CSV (``--out``, default
+``runs/baselines.csv``, overwritten) and prints a Markdown table: one row per controller, one
+column per scenario; each cell is the figure for the whole 3-D error with its x / y / z parts
+(``rms_error_3d_m (rms_error_x_m / rms_error_y_m / rms_error_z_m)``; the window is the
+scenario's ``metrics.window_start_s``, 40 s), or the run's status when it did not finish.
+
+``--short D`` compresses every run's time line into ``D`` seconds (durations, gust times, the
+point's segments and the metrics window scaled by ``D / duration``): the CI size of the sweep.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import math
+import sys
+from pathlib import Path
+from typing import Any, Mapping
+
+ROOT = Path(__file__).resolve().parent.parent
+SWEEP = ROOT / "sweeps" / "baselines.yaml"
+CONTROLLERS = ("aapf_pid", "linear_pid", "symmetric_apf", "pursuit")
+SCENARIOS = ("lateral", "longitudinal", "combined", "turn")
+DEFAULT_WINDOW_S = 40.0
+
+
+def _scaled_gust(g: Mapping[str, Any], f: float) -> dict:
+    out = dict(g)
+    for key in ("start_s", "reverse_s"):
+        if out.get(key) is not None:
+            out[key] = out[key] * f
+    return out
+
+
+def short_sweep(data: Mapping[str, Any], duration_s: float) -> dict:
+    """A copy of the sweep mapping with each case's time line compressed into ``duration_s``.
+
+    Builds new objects throughout (the file's YAML aliases share lists between cases).
+    """
+    cases = []
+    for case in data["cases"]:
+        s = dict(case["set"])
+        f = duration_s / float(s["duration_s"])
+        s["duration_s"] = duration_s
+        s["gusts"] = [_scaled_gust(g, f) for g in s.get("gusts", [])]
+        s["leader.segments"] = [dict(seg, duration_s=seg["duration_s"] * f) for seg in s.get("leader.segments", [])]
+        s["metrics.window_start_s"] = DEFAULT_WINDOW_S * f
+        cases.append({"label": case["label"], "set": s})
+    return {**{k: v for k, v in data.items() if k != "cases"}, "name": f"{data.get('name', 'baselines')}_short",
+            "cases": cases}
+
+
+def fly(sweep_path: Path, out: Path, backend: str, workers: int, short_s: float | None) -> Path:
+    from harness import sweep as sw
+    from harness.scenario import read_yaml
+
+    data = read_yaml(sweep_path)
+    if short_s is not None:
+        data = short_sweep(data, short_s)
+    spec = sw.sweep_from_dict(data, root=sweep_path.parent, name=sweep_path.stem)
+    result = sw.run_sweep(spec, out=out, force=True, workers=workers, backend=backend)
+    if not result.complete:
+        print(f"warning: {result.failed} run(s) did not finish", file=sys.stderr)
+    return out
+
+
+def _float(text: str) -> float:
+    try:
+        return float(text)
+    except (TypeError, ValueError):
+        return math.nan
+
+
+def read_rows(path: Path) -> dict[tuple[str, str], dict[str, str]]:
+    """``{(scenario, controller): row}`` from a CSV whose labels read ``scenario / controller``."""
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    table = {}
+    for row in rows:
+        scenario, sep, controller = row["label"].partition(" / ")
+        if sep:
+            table[(scenario.strip(), controller.strip())] = row
+    return table
+
+
+def cell(row: Mapping[str, str] | None, figure: str) -> str:
+    if row is None:
+        return "-"
+    if row.get("status") != "ok":
+        at = _float(row.get("diverged_at_s", ""))
+        return f"{row.get('status')}" + (f" at {at:.0f} s" if math.isfinite(at) else "")
+    stem = figure[: -len("_3d_m")] if figure.endswith("_3d_m") else None
+    total = _float(row.get(figure, ""))
+    if stem is None:
+        return f"{total:.2f}"
+    parts = [_float(row.get(f"{stem.replace('error', 'abs_error') if stem.startswith('max') else stem}_{a}_m", ""))
+             for a in "xyz"]
+    return f"{total:.2f} ({' / '.join(f'{p:.2f}' for p in parts)})"
+
+
+def markdown(table: Mapping[tuple[str, str], Mapping[str, str]], figure: str) -> str:
+    scenarios = [s for s in SCENARIOS if any(k[0] == s for k in table)] + sorted(
+        {k[0] for k in table} - set(SCENARIOS))
+    controllers = [c for c in CONTROLLERS if any(k[1] == c for k in table)] + sorted(
+        {k[1] for k in table} - set(CONTROLLERS))
+    what = f"`{figure}`" + (" (x / y / z)" if figure.endswith("_3d_m") else "") + ", m"
+    lines = [f"| controller | {' | '.join(scenarios)} |", "|---|" + "---|" * len(scenarios)]
+    for c in controllers:
+        lines.append(f"| {c} | " + " | ".join(cell(table.get((s, c)), figure) for s in scenarios) + " |")
+    return f"{what}\n\n" + "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("csv", nargs="?", type=Path, help="an aapf-sweep CSV of sweeps/baselines.yaml (else: fly it)")
+    p.add_argument("--sweep", type=Path, default=SWEEP, help="sweep file to fly (default sweeps/baselines.yaml)")
+    p.add_argument("--out", type=Path, default=ROOT / "runs" / "baselines.csv", help="CSV written when flying")
+    p.add_argument("--backend", default="jsbsim", help="jsbsim (default), fake, or module:callable")
+    p.add_argument("--workers", type=int, default=None, help="processes (default: the CPUs; 0: in this process)")
+    p.add_argument("--short", type=float, default=None, metavar="D", help="compress each run into D seconds")
+    p.add_argument("--figure", default="rms_error_3d_m", help="summary figure to tabulate (default rms_error_3d_m)")
+    a = p.parse_args(argv)
+    path = a.csv if a.csv is not None else fly(a.sweep, a.out, a.backend, a.workers, a.short)
+    table = read_rows(path)
+    if not table:
+        print(f"{path}: no rows labelled 'scenario / controller'", file=sys.stderr)
+        return 1
+    print(markdown(table, a.figure))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
