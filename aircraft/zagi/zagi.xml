@@ -7,7 +7,8 @@
     Princeton University Press, 2012, Appendix E, Table E.1 ("Zagi flying wing").
     Force/moment model: Chapter 4, eqs. (4.6)-(4.15) (stability-axis lift and drag with
     the sigmoid stall blend of eqs. (4.9)-(4.10), induced drag of eq. (4.11)).
-    Values as transcribed in /work/shared/docs/jsbsim-notes.md:
+    Values (cross-checked against public transcriptions of Table E.1, e.g. the
+    parameter files of Beard and McLain's mavsim):
       m 1.56 kg; Jx 0.1147, Jy 0.0576, Jz 0.1712, Jxz 0.0015 kg m^2;
       S 0.2589 m^2, b 1.4224 m, c 0.3302 m; S_prop 0.0314 m^2, k_motor 20, C_prop 1.0
       CL0 0.09167, Cm0 -0.02338, CLa 3.5016, Cma -0.5675, CLq 2.8932, Cmq -1.3990,
@@ -65,8 +66,10 @@
      moments are about the CG. Thrust acts along the body x axis through the CG line
      (Beard has no thrust moment); the propeller torque and gyroscopic moments JSBSim
      adds are physical and small (about 0.15 N m at full power).
-  7. Jxz: JSBSim's <ixz> uses the same convention as Beard (product of inertia
-     integral of x z dm, entering the tensor with a minus sign).
+  7. Jxz: JSBSim puts <ixz> into the inertia tensor with a plus sign
+     (FGMassBalance::Load: J13 = +ixz), while the standard tensor (Beard eq. 3.15-3.16)
+     has J13 = -Jxz with Jxz the integral of x z dm; so <ixz> = -Jxz = -0.0015
+     (JSBSim's own f16.xml does the same: Stevens and Lewis' Ixz = +982 is -982 there).
   8. Ground contacts (not from Beard: the Zagi has no gear): three stiff bogeys (nose and
      both wingtips) so the model can rest on the ground; the harness always starts
      airborne.
@@ -103,7 +106,7 @@
     <ixx unit="KG*M2"> 0.1147 </ixx>
     <iyy unit="KG*M2"> 0.0576 </iyy>
     <izz unit="KG*M2"> 0.1712 </izz>
-    <ixz unit="KG*M2"> 0.0015 </ixz>
+    <ixz unit="KG*M2"> -0.0015 </ixz>
     <emptywt unit="KG"> 1.56 </emptywt>
     <location name="CG" unit="M"> <x> 0.25 </x> <y> 0.0 </y> <z> 0.0 </z> </location>
   </mass_balance>
