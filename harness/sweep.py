@@ -27,6 +27,7 @@ import random as _random
 import signal
 import sys
 import time
+import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterable, Iterator, Literal, Mapping, Sequence, Union
@@ -715,7 +716,7 @@ def _pool(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, workers: in
     try:
         futures = {ex.submit(run_one, spec.scenario, backend, keep): spec for spec in todo}
         for fut in as_completed(futures):
-            spec = futures[fut]
+            spec = futures.pop(fut)  # drop the reference: a kept time series is large
             try:
                 outcome = fut.result()
             except BrokenProcessPool:
@@ -748,15 +749,19 @@ def _dask(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, address: st
     except Exception as err:  # noqa: BLE001  an unreachable address is bad input
         raise SweepError(f"--scheduler: cannot connect to {address!r} ({_one_line(str(err), 200)})") from None
     clean = False
-    futures = []
+    pending: dict[str, Any] = {}
+    token = uuid.uuid4().hex[:8]  # one per call: a key is never shared with another sweep's task
     try:
-        futures = [client.submit(run_one, spec.scenario, backend, keep, key=f"aapf-run-{spec.run_id}-{os.getpid()}",
+        futures = [client.submit(run_one, spec.scenario, backend, keep, key=f"aapf-run-{spec.run_id}-{token}",
                                  pure=False) for spec in todo]
         by_key = {f.key: spec for f, spec in zip(futures, todo)}
+        pending = {f.key: f for f in futures}
         with client.as_current():  # as_completed needs a current client; do not change the default
             completed = as_completed(futures)
+        del futures  # only `pending` holds futures now, so each result is released once written
         for fut in completed:
             spec = by_key[fut.key]
+            pending.pop(fut.key, None)
             try:
                 outcome = fut.result()
             except Exception as err:  # noqa: BLE001  KilledWorker: this run took down workers repeatedly
@@ -767,12 +772,14 @@ def _dask(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, address: st
                 else:
                     lost.append(f"the cluster lost the run ({name}: {_one_line(str(err), 120)})")
                     continue
+            fut.release()
+            del fut
             yield spec, outcome
         clean = True
     finally:
-        if not clean:
+        if not clean and pending:
             try:
-                client.cancel(futures)
+                client.cancel(list(pending.values()))
             except Exception:  # noqa: BLE001
                 pass
         client.close()

@@ -319,3 +319,20 @@ def test_ctrl_c_stops_at_once_keeps_the_rows_and_exits_130(tmp_path):
     assert 2 <= n < 40 and out.read_text().endswith("\n")
     assert sweep_main([str(p), "--out", str(out), "--backend", "fake", "--workers", "0", "--resume", "--quiet"]) == 0
     assert sorted(r["run_id"] for r in _rows(out)) == sorted(r.run_id for r in expand(p))
+
+
+def test_dask_run_that_kills_its_worker_becomes_an_error_row(tmp_path):
+    distributed = pytest.importorskip("dask.distributed")
+    import dask
+
+    # One run only: Dask also suspects the tasks queued on a worker that dies, so with no
+    # retries a second run could share the verdict by timing (with the default 3 retries
+    # an innocent run is rerun elsewhere).
+    p = _write_sweep(tmp_path, {"grid": {"controller.gamma": [3]}})
+    with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
+        with distributed.LocalCluster(n_workers=1, processes=True, threads_per_worker=1,
+                                      dashboard_address=None) as cl:
+            res = run_sweep(p, tmp_path / "d.csv", scheduler=cl.scheduler_address, backend=crashing_backend)
+    assert res.complete and res.counts == {"ok": 0, "diverged": 0, "error": 1}
+    (row,) = _rows(tmp_path / "d.csv")
+    assert row["status"] == "error" and row["message"].startswith("KilledWorker") and row["controller.gamma"] == "3"
