@@ -180,7 +180,7 @@ class JSBSimBackend:
         self._set(jp.AP_ENGAGE, 0.0)
         self.set_limits(limits)
         self.set_gust_ned_mps(0.0, 0.0, 0.0)
-        self._apply_turbulence()
+        self._set(jp.TURB_TYPE, 0)  # calm air for the trim; the configured turbulence after it
 
         self._lat0_deg = float(ic.lat_deg)
         self._lon0_deg = float(ic.lon_deg)
@@ -231,6 +231,7 @@ class JSBSimBackend:
                 "qdot {qdot_radps2:.1e} rad/s^2); aileron trim {ail:.4f} rad cancels the propeller torque"
             ).format(ail=self._get(jp.AILERON_CMD) * jp.AILERON_FULL_RAD, **residuals)
 
+        self._apply_turbulence()
         theta = self._get(jp.THETA)
         vt_mps = self._get(jp.VT) * jp.M_PER_FT
         self._n_heading_sp.set_double_value(math.degrees(self._get(jp.PSI)))
