@@ -218,3 +218,30 @@ def test_trim_failure_is_reported_not_raised(zagi, paper_limits):
     rep = zagi.initialize(InitialConditions(52.0, 21.0, 300.0, 0.0, 3.0), paper_limits)
     assert not rep.ok
     assert "trim" in rep.message.lower(), rep.message
+
+
+def test_turbulence_is_repeatable_by_seed(zagi, cruise_ic, paper_limits):
+    def fly(seed):
+        zagi.set_turbulence(kind="milspec", windspeed_20ft_mps=8.0, severity=4, seed=seed)
+        zagi.initialize(cruise_ic, paper_limits)
+        zagi.step_many(int(10.0 / zagi.dt_s))
+        return zagi.state()
+
+    a, b, c = fly(11), fly(11), fly(12)
+    assert a == b, "same seed, different flight"
+    assert a != c, "different seeds gave the same flight"
+
+
+def test_demo_writes_csv_and_png(tmp_path, capsys):
+    from harness import demo
+
+    assert demo.main(["--out", str(tmp_path), "--duration", "12"]) == 0
+    out = capsys.readouterr().out
+    assert out.count("\n") == 1 and out.startswith("demo: aircraft zagi"), out
+    lines = (tmp_path / "demo.csv").read_text().splitlines()
+    assert len(lines) == 1 + 12 * 40, len(lines)
+    header = lines[0].split(",")
+    last = dict(zip(header, map(float, lines[-1].split(","))))
+    # the 90 deg heading step at t = 5 s is done 7 s later
+    assert math.degrees(last["heading_rad"]) == pytest.approx(90.0, abs=3.0), last["heading_rad"]
+    assert (tmp_path / "demo.png").stat().st_size > 10_000
