@@ -39,9 +39,9 @@ class SymmetricApfGains:
     Tuning (docs/baselines.md): ``k`` swept over 0.25-3 on the JSBSim Zagi and the point mass.
     The error falls as ``1/k`` (no integral: a steady wind or the trim pitch leaves an offset
     ``~ needed speed / k``) until the reversal distance ``V_L / k`` comes within the overshoot:
-    at ``k = 2`` (7.5 m) the Zagi loses the point in the turn scenario, at ``k = 3`` in every
-    scenario. ``k = 1`` (reversal 15 m ahead of a 15 m/s point) is the largest value with a
-    factor of two to the first loss.
+    at ``k = 2`` (7.5 m) the Zagi loses the point in every scenario of sweeps/baselines.yaml
+    (3-D RMS 52-196 m against 3.4-4.8 m at ``k = 1.5``). ``k = 1`` (reversal 15 m ahead of a
+    15 m/s point) keeps a factor of two to the first loss.
     """
 
     k: float = 1.0

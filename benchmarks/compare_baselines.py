@@ -5,6 +5,8 @@
     .venv/bin/python benchmarks/compare_baselines.py --backend fake     # on the point mass
     .venv/bin/python benchmarks/compare_baselines.py --short 20         # every run squeezed into 20 s
     .venv/bin/python benchmarks/compare_baselines.py --figure max_error_3d_m
+    .venv/bin/python benchmarks/compare_baselines.py --ahead 40         # the symmetric APF's failure
+    .venv/bin/python benchmarks/compare_baselines.py --only symmetric_apf --set k=2   # other gains
 
 Flying uses :func:`harness.sweep.run_sweep` on the sweep file (the same runs, seeds and figures
 of merit as ``aapf-sweep sweeps/baselines.yaml``), writes the CSV (``--out``, default
@@ -12,6 +14,11 @@ of merit as ``aapf-sweep sweeps/baselines.yaml``), writes the CSV (``--out``, de
 column per scenario; each cell is the figure for the whole 3-D error with its x / y / z parts
 (``rms_error_3d_m (rms_error_x_m / rms_error_y_m / rms_error_z_m)``; the window is the
 scenario's ``metrics.window_start_s``, 40 s), or the run's status when it did not finish.
+
+``--ahead D`` flies instead every controller from ``D`` m ahead of a calm straight point (5 m
+to its right, 60 s) and tabulates what the paper's objection to a symmetric field is about:
+how often the heading setpoint points behind the point's course (``|offset| > 90 deg``), the
+largest offset, the heading setpoint's total travel, and the largest 3-D error after 40 s.
 
 ``--short D`` compresses every run's time line into ``D`` seconds (durations, gust times, the
 point's segments and the metrics window scaled by ``D / duration``): the CI size of the sweep.
@@ -59,11 +66,23 @@ def short_sweep(data: Mapping[str, Any], duration_s: float) -> dict:
             "cases": cases}
 
 
-def fly(sweep_path: Path, out: Path, backend: str, workers: int, short_s: float | None) -> Path:
+def only(data: Mapping[str, Any], ctype: str, gains: Mapping[str, Any]) -> dict:
+    """The cases of one controller type, with ``gains`` merged into their controller mapping."""
+    cases = [{"label": c["label"], "set": {**c["set"], "controller": {**c["set"]["controller"], **gains}}}
+             for c in data["cases"] if c["set"]["controller"].get("type", "aapf_pid") == ctype]
+    if not cases:
+        raise SystemExit(f"--only: no case flies controller.type {ctype!r}")
+    return {**data, "cases": cases}
+
+
+def fly(sweep_path: Path, out: Path, backend: str, workers: int, short_s: float | None,
+        ctype: str | None = None, gains: Mapping[str, Any] | None = None) -> Path:
     from harness import sweep as sw
     from harness.scenario import read_yaml
 
     data = read_yaml(sweep_path)
+    if ctype is not None:
+        data = only(data, ctype, gains or {})
     if short_s is not None:
         data = short_sweep(data, short_s)
     spec = sw.sweep_from_dict(data, root=sweep_path.parent, name=sweep_path.stem)
@@ -119,6 +138,40 @@ def markdown(table: Mapping[tuple[str, str], Mapping[str, str]], figure: str) ->
     return f"{what}\n\n" + "\n".join(lines)
 
 
+FIG11 = {"type": "aapf_pid", "alpha": 10, "beta": 10, "gamma": 10, "epsilon": 0.3, "delta_ix1": 1, "delta_ix2": 1,
+         "delta_iy": 1, "delta_iz": 1, "delta_dx1": 10, "delta_dx2": 10, "delta_dy": 10, "delta_dz": 10}
+
+
+def ahead_table(ahead_m: float, backend: str) -> str:
+    """Markdown: every controller started ``ahead_m`` ahead of a calm straight point."""
+    import numpy as np
+
+    from harness import api
+    from harness.scenario import scenario_from_dict
+
+    base = {"name": f"ahead_{ahead_m:g}", "duration_s": 60,
+            "leader": {"alt_m": 150, "speed": {"initial_mps": 15, "final_mps": 15}},
+            "uav": {"along_track_m": ahead_m, "cross_track_m": 5, "airspeed_mps": 15}}
+    lines = ["| controller | backwards (share of samples) | max abs offset, deg | heading travel, deg | "
+             "max 3-D error after 40 s, m |", "|---|---|---|---|---|"]
+    for ctype in CONTROLLERS:
+        controller = FIG11 if ctype == "aapf_pid" else {"type": ctype}
+        be = None
+        if backend == "fake":
+            from harness.fake_backend import FakeBackend
+
+            be = FakeBackend()
+        res = api.run(scenario_from_dict(dict(base, controller=controller)), backend=be)
+        df = res.timeseries
+        off = df.heading_offset_deg.abs()
+        dh = (np.diff(df.heading_setpoint_deg.to_numpy()) + 180.0) % 360.0 - 180.0
+        tail = df[df.time_s > 40]
+        err = float(np.sqrt(tail.error_x_m ** 2 + tail.error_y_m ** 2 + tail.error_z_m ** 2).max())
+        lines.append(f"| {ctype} | {float((off > 90).mean()):.2f} | {off.max():.1f} | {np.abs(dh).sum():.0f} | "
+                     f"{err:.2f} |")
+    return f"Started {ahead_m:g} m ahead of the point, 5 m right, calm, 60 s ({backend})\n\n" + "\n".join(lines)
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("csv", nargs="?", type=Path, help="an aapf-sweep CSV of sweeps/baselines.yaml (else: fly it)")
@@ -128,8 +181,21 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int, default=None, help="processes (default: the CPUs; 0: in this process)")
     p.add_argument("--short", type=float, default=None, metavar="D", help="compress each run into D seconds")
     p.add_argument("--figure", default="rms_error_3d_m", help="summary figure to tabulate (default rms_error_3d_m)")
+    p.add_argument("--only", default=None, metavar="TYPE", help="fly only the cases of this controller.type")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="with --only: a controller key for those cases, e.g. k=2 (repeatable)")
+    p.add_argument("--ahead", type=float, default=None, metavar="D",
+                   help="instead: every controller started D m ahead of a calm point (the symmetric APF's failure)")
     a = p.parse_args(argv)
-    path = a.csv if a.csv is not None else fly(a.sweep, a.out, a.backend, a.workers, a.short)
+    if a.ahead is not None:
+        print(ahead_table(a.ahead, a.backend))
+        return 0
+    if a.set and a.only is None:
+        p.error("--set needs --only TYPE")
+    from harness.scenario import parse_override
+
+    gains = dict(parse_override(text) for text in a.set)
+    path = a.csv if a.csv is not None else fly(a.sweep, a.out, a.backend, a.workers, a.short, a.only, gains)
     table = read_rows(path)
     if not table:
         print(f"{path}: no rows labelled 'scenario / controller'", file=sys.stderr)
