@@ -101,7 +101,7 @@ def test_process_pool_and_dask_give_the_same_rows_as_serial(tmp_path):
     run_sweep(p, tmp_path / "serial.csv", workers=0, backend="fake")
     res = run_sweep(p, tmp_path / "pool.csv", workers=2, backend="fake")
     assert res.counts["ok"] == 6
-    with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None) as cl:
+    with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=":0") as cl:
         res = run_sweep(p, tmp_path / "dask.csv", scheduler=cl.scheduler_address, backend="fake")
     assert res.counts["ok"] == 6 and res.complete
     serial, pool, dask_ = (_figures_by_id(tmp_path / f"{n}.csv") for n in ("serial", "pool", "dask"))
@@ -157,7 +157,7 @@ def test_a_dead_worker_keeps_finished_rows_reports_the_rest_and_resume_completes
 def test_dask_reports_raising_runs_as_rows(tmp_path):
     distributed = pytest.importorskip("dask.distributed")
     p = _write_sweep(tmp_path, {"grid": {"controller.gamma": [1, 3]}})
-    with distributed.LocalCluster(n_workers=1, processes=True, threads_per_worker=1, dashboard_address=None) as cl:
+    with distributed.LocalCluster(n_workers=1, processes=True, threads_per_worker=1, dashboard_address=":0") as cl:
         res = run_sweep(p, tmp_path / "d.csv", scheduler=cl.scheduler_address, backend=raising_backend)
     assert res.counts == {"ok": 1, "diverged": 0, "error": 1}
 
@@ -331,7 +331,7 @@ def test_dask_run_that_kills_its_worker_becomes_an_error_row(tmp_path):
     p = _write_sweep(tmp_path, {"grid": {"controller.gamma": [3]}})
     with dask.config.set({"distributed.scheduler.allowed-failures": 0}):
         with distributed.LocalCluster(n_workers=1, processes=True, threads_per_worker=1,
-                                      dashboard_address=None) as cl:
+                                      dashboard_address=":0") as cl:
             res = run_sweep(p, tmp_path / "d.csv", scheduler=cl.scheduler_address, backend=crashing_backend)
     assert res.complete and res.counts == {"ok": 0, "diverged": 0, "error": 1}
     (row,) = _rows(tmp_path / "d.csv")
