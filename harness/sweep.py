@@ -907,6 +907,9 @@ def run_sweep(
         stopped = "interrupted"
     elif lost:
         stopped = f"{lost[0]}: {len(missing)} of {len(runs)} runs have no row; rerun with --resume"
+        if ran == 0 and scheduler is None:
+            stopped += (" (no run finished: a script that starts a sweep needs `if __name__ == \"__main__\":`"
+                        " for the spawned workers, or use workers=0)")
     elif missing:
         stopped = f"{len(missing)} of {len(runs)} runs have no row; rerun with --resume"
     return SweepResult(out=out, total=len(runs), resumed=resumed, ran=ran, counts=counts, missing=missing,
