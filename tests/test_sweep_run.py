@@ -120,7 +120,10 @@ def test_a_diverging_case_is_a_row_and_the_sweep_goes_on(tmp_path, capsys):
         {"label": "lost", "set": {"controller.gamma": 1, "divergence.max_error_m": 1}},  # 11 m off at t = 0
         {"label": "fine too", "set": {"controller.gamma": 2}}]})
     out = tmp_path / "r.csv"
-    assert sweep_main([str(p), "--out", str(out), "--backend", "fake", "--workers", "2", "--quiet"]) == 1
+    assert sweep_main([str(p), "--out", str(out), "--backend", "fake", "--workers", "2"]) == 1
+    err = capsys.readouterr().err
+    assert "3 ran, 0 already done; 2 ok, 1 diverged, 0 errors" in err and "runs/min" in err
+    assert "  diverged: lost: diverged at 0.00 s: tracking error" in err
     rows = {r["label"]: r for r in _rows(out)}
     assert [r["status"] for r in rows.values()] == ["ok", "diverged", "ok"]
     assert "tracking error" in rows["lost"]["message"] and rows["lost"]["diverged_at_s"] == "0.0"
