@@ -18,8 +18,13 @@ trim, then set the autopilot setpoints to the trimmed state and engage it.
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
+import io
 import math
 import os
+import sys
+import tempfile
 from pathlib import Path
 
 import jsbsim
@@ -204,12 +209,16 @@ class JSBSimBackend:
         fdm.run_ic()
 
         ok, message = True, ""
-        try:
-            fdm.do_trim(_TRIM_MODE_LONGITUDINAL)
-        except jsbsim.TrimFailureError as exc:
-            ok, message = False, f"JSBSim trim failed: {exc}".strip()
-        except RuntimeError as exc:  # older bindings raise a plain RuntimeError
-            ok, message = False, f"JSBSim trim failed: {exc}".strip()
+        with _captured_stdout() as captured:
+            try:
+                fdm.do_trim(_TRIM_MODE_LONGITUDINAL)
+            except jsbsim.TrimFailureError as exc:
+                ok, message = False, f"JSBSim trim failed: {exc}".strip()
+            except RuntimeError as exc:  # older bindings raise a plain RuntimeError
+                ok, message = False, f"JSBSim trim failed: {exc}".strip()
+        said = " ".join(line.strip() for line in captured.text.splitlines() if line.strip())
+        if not ok and said:
+            message = f"{message} ({said})"
 
         residuals = {
             "udot_fps2": self._get(jp.UDOT),
@@ -337,6 +346,41 @@ class JSBSimBackend:
 
 
 _DEG_PER_RAD = 180.0 / math.pi
+
+
+class _Captured:
+    text = ""
+
+
+@contextlib.contextmanager
+def _captured_stdout():
+    """Capture what JSBSim prints during the trim ("Sorry, ... doesn't appear to be
+    trimmable", whatever the debug level), so that it ends up in the TrimReport message
+    instead of in the harness's own output. The binding may write through Python's
+    ``sys.stdout`` or straight to file descriptor 1: both are captured."""
+    captured = _Captured()
+    py_buf = io.StringIO()
+    try:
+        libc = ctypes.CDLL(None)
+        sys.stdout.flush()
+        libc.fflush(None)
+        saved = os.dup(1)
+    except (OSError, AttributeError, ValueError, io.UnsupportedOperation):  # no fd 1 / libc
+        with contextlib.redirect_stdout(py_buf):
+            yield captured
+        captured.text = py_buf.getvalue()
+        return
+    with tempfile.TemporaryFile(mode="w+b") as tmp:
+        os.dup2(tmp.fileno(), 1)
+        try:
+            with contextlib.redirect_stdout(py_buf):
+                yield captured
+        finally:
+            libc.fflush(None)
+            os.dup2(saved, 1)
+            os.close(saved)
+            tmp.seek(0)
+            captured.text = tmp.read().decode("utf-8", "replace") + py_buf.getvalue()
 
 
 def _validate_limits(limits: Limits) -> None:

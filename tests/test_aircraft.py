@@ -213,11 +213,16 @@ def test_turbulence_configures_and_flies(zagi, cruise_ic, paper_limits):
     assert zagi.get_property(jp.TURB_TYPE) == 0
 
 
-def test_trim_failure_is_reported_not_raised(zagi, paper_limits):
+def test_trim_failure_is_reported_not_raised(zagi, paper_limits, capfd):
     # 3 m/s is far below the stall speed (about 9.8 m/s): no level trim exists
     rep = zagi.initialize(InitialConditions(52.0, 21.0, 300.0, 0.0, 3.0), paper_limits)
     assert not rep.ok
     assert "trim" in rep.message.lower(), rep.message
+    assert "trimmable" in rep.message, rep.message  # JSBSim's own diagnosis, captured
+    out, err = capfd.readouterr()
+    assert out == "" and err == "", (out, err)
+    # and the backend is usable again afterwards
+    assert zagi.initialize(InitialConditions(52.0, 21.0, 300.0, 0.0, 15.0), paper_limits).ok
 
 
 def test_turbulence_is_repeatable_by_seed(zagi, cruise_ic, paper_limits):
