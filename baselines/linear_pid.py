@@ -151,10 +151,10 @@ class LinearPID:
         # x: airspeed. Candidate accumulator; keep it unless saturated in the error's direction.
         c_x = _integrate(a_x, ex, dt_s, g.ki_x, g.i_max_x_mps)
         v_x = leader_speed_mps + g.kp_x * ex + g.kd_x * rx + g.ki_x * c_x
-        sat_x = not lim.airspeed_min_mps <= v_x <= lim.airspeed_max_mps
         if (v_x > lim.airspeed_max_mps and ex > 0.0) or (v_x < lim.airspeed_min_mps and ex < 0.0):
             c_x = a_x  # conditional integration: freeze
             v_x = leader_speed_mps + g.kp_x * ex + g.kd_x * rx + g.ki_x * c_x
+        sat_x = not lim.airspeed_min_mps <= v_x <= lim.airspeed_max_mps
         airspeed = clamp(v_x, lim.airspeed_min_mps, lim.airspeed_max_mps)
 
         # y: lateral velocity -> heading offset.
@@ -162,11 +162,11 @@ class LinearPID:
         c_y = _integrate(a_y, ey, dt_s, g.ki_y, g.i_max_y_mps)
         v_y = g.kp_y * ey + g.kd_y * ry + g.ki_y * c_y
         psi = math.atan2(v_y, airspeed)
-        sat_y = abs(psi) > psi_max
-        if sat_y and (psi > 0.0) == (ey > 0.0) and ey != 0.0:
-            c_y = a_y
+        if abs(psi) > psi_max and (psi > 0.0) == (ey > 0.0) and ey != 0.0:
+            c_y = a_y  # conditional integration: freeze
             v_y = g.kp_y * ey + g.kd_y * ry + g.ki_y * c_y
             psi = math.atan2(v_y, airspeed)
+        sat_y = abs(psi) > psi_max
         heading = clamp(psi, -psi_max, psi_max)
 
         # z: vertical velocity -> pitch.
@@ -174,11 +174,11 @@ class LinearPID:
         c_z = _integrate(a_z, ez, dt_s, g.ki_z, g.i_max_z_mps)
         v_z = g.kp_z * ez + g.kd_z * rz + g.ki_z * c_z
         theta = math.atan2(v_z, airspeed)
-        sat_z = abs(theta) > th_max
-        if sat_z and (theta > 0.0) == (ez > 0.0) and ez != 0.0:
-            c_z = a_z
+        if abs(theta) > th_max and (theta > 0.0) == (ez > 0.0) and ez != 0.0:
+            c_z = a_z  # conditional integration: freeze
             v_z = g.kp_z * ez + g.kd_z * rz + g.ki_z * c_z
             theta = math.atan2(v_z, airspeed)
+        sat_z = abs(theta) > th_max
         pitch = clamp(theta, -th_max, th_max)
 
         self._acc = [c_x, c_y, c_z]
