@@ -102,12 +102,15 @@ def test_heading_wrap_turns_the_short_way(zagi, paper_limits, start_deg, setpoin
 
 
 @pytest.mark.parametrize(
-    "airspeed_mps, pitch_step_deg",
-    [(15.0, 8.3), (15.0, -15.0), (20.0, 10.0), (20.0, -10.0), (10.0, -10.0), (15.0, 5.0)],
+    "airspeed_mps, pitch_step_deg, absolute",
+    [(15.0, 8.3, False), (15.0, -15.0, False), (20.0, 10.0, False), (20.0, -10.0, False),
+     (10.0, -10.0, False), (15.0, 5.0, False),
+     (10.0, -15.0, True), (15.0, -15.0, True), (20.0, -15.0, True), (20.0, 15.0, True), (15.0, 15.0, True)],
 )
-def test_pitch_steps_settle_without_sustained_oscillation(zagi, paper_limits, airspeed_mps, pitch_step_deg):
+def test_pitch_steps_settle_without_sustained_oscillation(zagi, paper_limits, airspeed_mps, pitch_step_deg, absolute):
     rep = zagi.initialize(InitialConditions(52.0, 21.0, 300.0, 0.0, airspeed_mps), paper_limits)
-    target = max(-15.0, min(15.0, math.degrees(rep.pitch_rad) + pitch_step_deg))
+    target = pitch_step_deg if absolute else math.degrees(rep.pitch_rad) + pitch_step_deg
+    target = max(-15.0, min(15.0, target))
     zagi.set_setpoints(heading_rad=0.0, pitch_rad=math.radians(target), airspeed_mps=airspeed_mps)
     states, _ = _fly(zagi, 20.0)
     t = [s.time_s for s in states]
@@ -120,7 +123,9 @@ def test_pitch_steps_settle_without_sustained_oscillation(zagi, paper_limits, ai
     figures = (f"pitch {math.degrees(rep.pitch_rad):.2f} -> {target:.2f} deg at {airspeed_mps} m/s: settle "
                f"{settle:.2f} s, overshoot {overshoot:.2f} deg, last-5 s peak-to-peak {max(tail) - min(tail):.3f} deg")
     assert settle < 6.0, figures
-    assert overshoot < 3.0, figures
+    # overshoot within 20 % of the step (2 deg at least): large nose-down steps accelerate the
+    # aircraft, and the trim moves under the loop
+    assert overshoot < max(2.0, 0.2 * abs(target - math.degrees(rep.pitch_rad))), figures
     assert max(tail) - min(tail) < 0.2, figures
     assert all(math.isfinite(x) for x in pitch)
 

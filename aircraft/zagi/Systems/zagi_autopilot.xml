@@ -15,7 +15,8 @@
       -> roll hold (PID on roll, damping on the Euler roll rate, sideslip feed-forward,
          roll-limit guard) -> aileron (elevon differential)
     pitch setpoint clipped -> pitch hold (PID, damping on the Euler pitch rate,
-      turn-compensation feed-forward) -> elevator (elevon collective)
+      feed-forward of the lift the flight needs: turn compensation and the change of
+      trim with airspeed) -> elevator (elevon collective)
     airspeed setpoint clipped -> airspeed hold (PI) -> throttle
   Why each extra: the Zagi's dutch roll is lightly damped (no fin, no rudder; Table E.1's
   yaw damping is small), so (1) the heading loop closes on the air-path azimuth, which
@@ -77,12 +78,16 @@
   <property value="1.0"> ap/roll-kp </property>
   <property value="0.12"> ap/roll-kd-s </property>
   <property value="0.3"> ap/roll-ki </property>
-  <!-- Pitch: kp = 1.5 -> omega_n = sqrt(a_th2 + kp |a_th3|) = 14.7 rad/s;
-       kd from zeta = 0.7: (2 zeta omega_n - a_th1)/|a_th3| = 0.26 s.
-       The DC gain of the PD loop, kp|a_th3|/(a_th2 + kp|a_th3|) = 0.46, is lifted to 1 by
-       the integrator ki (corner ki/kp = 0.7 rad/s, well below omega_n). -->
-  <property value="1.5"> ap/pitch-kp </property>
-  <property value="0.26"> ap/pitch-kd-s </property>
+  <!-- Pitch: kp = 2.0 -> omega_n = sqrt(a_th2 + kp |a_th3|) = sqrt(116 + 134) = 15.8 rad/s;
+       kd = 0.35 s -> zeta = (a_th1 + kd |a_th3|)/(2 omega_n) = 0.84.
+       The DC gain of the PD loop, kp|a_th3|/(a_th2 + kp|a_th3|) = 0.54, is lifted to 1 by
+       the integrator ki (corner ki/kp = 0.5 rad/s, well below omega_n) and by the
+       elevator feed-forward of the lift the flight needs (ap/turn-dcl). Tried: kp 1.5 /
+       kd 0.26 (1-2 deg more settling time after large steps), ki 0.5 (slower), ki 1.5
+       (more overshoot). Large nose-down steps (-15 deg from trim) overshoot 2.5-3 deg:
+       the aircraft accelerates in the dive and the trim moves under the loop. -->
+  <property value="2.0"> ap/pitch-kp </property>
+  <property value="0.35"> ap/pitch-kd-s </property>
   <property value="1.0"> ap/pitch-ki </property>
   <!-- Airspeed: Va' = b dT - a Va with b = dVa'/dthrottle = 4.5 m/s^2 (about 7 N per unit
        throttle at 15 m/s over 1.56 kg) and a = 0.25 1/s. PI with omega_n = 1.0 rad/s,
@@ -278,16 +283,18 @@
     <fcs_function name="ap/pitch-error-rad">
       <function> <difference> <property> ap/pitch-cmd-rad </property> <property> attitude/theta-rad </property> </difference> </function>
     </fcs_function>
-    <!-- Turn compensation. In a level coordinated turn at bank phi:
-         body pitch rate q_turn = (g/Va) tan(phi) sin(phi) cos(theta), and the lift
-         coefficient rises by dCL = CL_level (1/cos(phi) - 1), CL_level = W/(qbar S).
-         Solving Beard's Cm = 0 and CL balance for the elevator increment:
+    <!-- Lift feed-forward (turn compensation and trim change with airspeed). In level
+         flight, possibly in a coordinated turn at bank phi, the lift coefficient needed
+         is CL_level = W / (qbar S cos(phi)) and the body pitch rate is
+         q_turn = (g/Va) tan(phi) sin(phi) cos(theta). With dCL = CL_level - CL_level at
+         the trim, solving Beard's Cm = 0 and CL balance for the elevator increment:
            Cma da + Cmde dde = -Cmq c/(2Va) q_turn
            CLa da + CLde dde = dCL - CLq c/(2Va) q_turn
          det = Cma CLde - Cmde CLa = 0.98483 gives
            dde = -0.57624 dCL - 3.30701 c/(2Va) q_turn   (rad, negative = nose up).
-         The pitch-rate damping acts on q - q_turn so it does not fight the turn.
-         Bank used here is clipped to +-1.2 rad to keep 1/cos finite. -->
+         (The same solution gives the trim itself, de = -0.03031 - 0.57624 CL: -0.2774 rad
+         at 15 m/s against JSBSim's trimmed -0.2765.) The pitch damping acts on thetadot,
+         zero in a level turn. Bank used here is clipped to +-1.2 rad to keep 1/cos finite. -->
     <fcs_function name="ap/phi-comp-rad">
       <function> <min> <value> 1.2 </value> <max> <value> -1.2 </value> <property> attitude/phi-rad </property> </max> </min> </function>
     </fcs_function>
@@ -301,17 +308,33 @@
         </product>
       </function>
     </fcs_function>
-    <fcs_function name="ap/turn-dcl">
+    <!-- Lift coefficient a level (possibly turning) flight needs now, W / (qbar S cos phi),
+         and its value latched at the trim (while ap/engage = 0). Their difference drives
+         the elevator feed-forward below: the turn's extra lift, and the change of trim
+         with airspeed (a dive from 10 to 16 m/s moves the trim elevon from -32 to -15 deg,
+         far faster than the pitch integrator could follow). -->
+    <fcs_function name="ap/cl-level">
       <function>
-        <product>
-          <quotient> <property> inertia/weight-lbs </property>
-            <product> <max> <value> 0.1 </value> <property> aero/qbar-psf </property> </max> <property> metrics/Sw-sqft </property> </product>
-          </quotient>
-          <difference>
-            <quotient> <value> 1.0 </value> <cos> <property> ap/phi-comp-rad </property> </cos> </quotient>
-            <value> 1.0 </value>
-          </difference>
-        </product>
+        <quotient> <property> inertia/weight-lbs </property>
+          <product> <max> <value> 0.1 </value> <property> aero/qbar-psf </property> </max> <property> metrics/Sw-sqft </property>
+            <cos> <property> ap/phi-comp-rad </property> </cos> </product>
+        </quotient>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/cl-trim">
+      <function>
+        <ifthen> <lt> <property> ap/engage </property> <value> 0.5 </value> </lt>
+          <property> ap/cl-level </property>
+          <property> ap/cl-trim </property>
+        </ifthen>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/turn-dcl">
+      <!-- capped at +1.5 (CL about 2 at 10 m/s is beyond the stall anyway) -->
+      <function>
+        <min> <value> 1.5 </value>
+          <difference> <property> ap/cl-level </property> <property> ap/cl-trim </property> </difference>
+        </min>
       </function>
     </fcs_function>
     <fcs_function name="ap/elevator-ff-rad">
