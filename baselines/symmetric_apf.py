@@ -40,8 +40,9 @@ class SymmetricApfGains:
     The error falls as ``1/k`` (no integral: a steady wind or the trim pitch leaves an offset
     ``~ needed speed / k``) until the reversal distance ``V_L / k`` comes within the overshoot:
     at ``k = 2`` (7.5 m) the Zagi loses the point in every scenario of sweeps/baselines.yaml
-    (3-D RMS 52-196 m against 3.4-4.8 m at ``k = 1.5``). ``k = 1`` (reversal 15 m ahead of a
-    15 m/s point) keeps a factor of two to the first loss.
+    (3-D RMS of tens of metres, against under 4 m at ``k = 1.5``; the table is in
+    docs/baselines.md). ``k = 1`` (reversal 15 m ahead of a 15 m/s point) keeps a factor of
+    two to the first loss.
     """
 
     k: float = 1.0
