@@ -321,10 +321,14 @@ class JSBSimBackend:
 
     def state(self) -> AircraftState:
         """The current state in SI units, positions in the local north/east frame."""
+        return AircraftState(*self.state_values())
+
+    def state_values(self) -> tuple[float, ...]:
+        """:meth:`state` as a plain tuple in :class:`AircraftState` field order (the hot loop's read)."""
         (t, lat, lon, alt, agl, vn, ve, vd, vt, vg, phi, theta, psi, alpha, beta, p, q, r,
          thr, ail, elev, wn, we, wd) = [get() for get in self._state_getters]
         ft = 0.3048
-        return AircraftState(
+        return (
             t - self._t0_s,
             (lat - self._lat0_deg) * self._m_per_deg_lat,
             (lon - self._lon0_deg) * self._m_per_deg_lon,
