@@ -138,7 +138,11 @@ CASES = [
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--duration", type=float, default=40.0, help="seconds after the step")
+    ap.add_argument("--markdown", action="store_true", help="print the tables as in docs/aircraft.md")
     args = ap.parse_args()
+    if args.markdown:
+        _markdown(args.duration)
+        return
     b = JSBSimBackend()
     print(f"JSBSim {b.jsbsim_version}, aircraft {b.aircraft}, {b.sim_rate_hz:g} Hz")
     print("trim (level, 300 m):  V m/s  alpha deg  throttle  elevator norm  elevator deg  prop rpm  thrust N")
@@ -154,6 +158,30 @@ def main() -> None:
     for ch, v0, tgt, rl in CASES:
         r, _ = run_step(ch, v0, tgt, roll_limit_deg=rl, duration_s=args.duration, backend=b)
         print(f"{r.case:42s} {r.settle_s:8.2f} {r.overshoot:7.2f} {r.final_error:7.2f} {r.max_roll_deg:9.2f} {r.alt_change_m:8.2f} {r.tail_pp:7.3f}")
+
+
+def _markdown(duration_s: float) -> None:
+    b = JSBSimBackend()
+    print("| airspeed | alpha = pitch | throttle | elevator (norm / deg) | propeller | thrust |")
+    print("|---|---|---|---|---|---|")
+    for v in (10.0, 15.0, 20.0):
+        rep = b.initialize(InitialConditions(52.0, 21.0, 300.0, 0.0, v), LIMITS)
+        de = math.degrees(b.get_property(jp.ELEVATOR_POS))
+        print(
+            f"| {v:g} m/s | {math.degrees(rep.alpha_rad):.2f} deg | {rep.throttle:.3f} | "
+            f"{rep.elevator_norm:.3f} / {de:.1f} | {b.get_property(jp.PROPELLER_RPM):.0f} rpm | "
+            f"{b.get_property(jp.THRUST) * 4.4482216:.2f} N |"
+        )
+    print()
+    print("| case | settle s | overshoot | final error | max abs roll deg | abs dalt m | tail_pp |")
+    print("|---|---|---|---|---|---|---|")
+    for ch, v0, tgt, rl in CASES:
+        r, _ = run_step(ch, v0, tgt, roll_limit_deg=rl, duration_s=duration_s, backend=b)
+        settle = "never" if math.isnan(r.settle_s) else f"{r.settle_s:.2f}"
+        print(
+            f"| {r.case} | {settle} | {r.overshoot:.2f} | {r.final_error:.2f} | {r.max_roll_deg:.2f} | "
+            f"{r.alt_change_m:.2f} | {r.tail_pp:.3f} |"
+        )
 
 
 if __name__ == "__main__":

@@ -70,6 +70,28 @@ def test_heading_step_settles_and_respects_roll_limit(zagi, airspeed_mps, step_d
     assert alt_dev < 3.0, figures  # turn compensation: no altitude lost in the turn
 
 
+def test_left_and_right_turns_mirror_each_other(zagi, cruise_ic, paper_limits):
+    """A symmetric airframe: +90 and -90 deg steps differ only by the propeller's torque."""
+    figures = {}
+    for step in (90.0, -90.0):
+        rep = zagi.initialize(cruise_ic, paper_limits)
+        zagi.set_setpoints(heading_rad=math.radians(step), pitch_rad=rep.pitch_rad, airspeed_mps=15.0)
+        states, _ = _fly(zagi, 15.0)
+        err = [_wrap_deg(math.degrees(s.heading_rad) - step) for s in states]
+        sgn = math.copysign(1.0, step)
+        figures[step] = (
+            _settle_time([s.time_s for s in states], err, 3.0),
+            max(0.0, max(e * sgn for e in err)),
+            max(abs(s.alt_m - 300.0) for s in states),
+        )
+    (s_r, o_r, a_r), (s_l, o_l, a_l) = figures[90.0], figures[-90.0]
+    text = (f"right: settle {s_r:.2f} s, overshoot {o_r:.2f} deg, max|dalt| {a_r:.2f} m; "
+            f"left: settle {s_l:.2f} s, overshoot {o_l:.2f} deg, max|dalt| {a_l:.2f} m")
+    assert abs(s_r - s_l) < 0.5, text
+    assert o_r < 1.0 and o_l < 1.0, text
+    assert abs(a_r - a_l) < 0.5, text
+
+
 def test_changed_roll_limit_at_run_time(zagi, cruise_ic, paper_limits):
     rep = zagi.initialize(cruise_ic, paper_limits)
     zagi.set_limits(dataclasses.replace(paper_limits, roll_limit_rad=math.radians(12.0)))

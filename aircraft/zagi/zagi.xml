@@ -57,15 +57,15 @@
   4. Elevons. Table E.1 gives the model in terms of virtual elevator de and aileron da
      (rad, positive trailing edge down / right wing down). The FCS below mixes them into
      left/right elevons (left = de + da, right = de - da), limits each elevon to
-     +-45 deg (the low-speed trim needs de = -34 deg at 10 m/s), runs them through servo
+     +-45 deg (the low-speed trim needs de = -32 deg at 10 m/s), runs them through servo
      actuators, and recovers de = (left + right)/2, da = (left - right)/2 for the
      aerodynamics, so elevon saturation is modelled.
   5. Side force is applied in JSBSim's wind axes (SIDE) with lift and drag; Beard applies
      it along body y. The difference is of order beta * CD, negligible here.
   6. Reference point: the aerodynamic reference point is placed at the CG, as Beard's
      moments are about the CG. Thrust acts along the body x axis through the CG line
-     (Beard has no thrust moment); the propeller torque and gyroscopic moments JSBSim
-     adds are physical and small (about 0.15 N m at full power).
+     (Beard has no thrust moment); the propeller torque JSBSim adds is physical (about
+     0.2 N m at full power, trimmed by the aileron); for its gyroscopic moment see note 9.
   7. Jxz: JSBSim puts <ixz> into the inertia tensor with a plus sign
      (FGMassBalance::Load: J13 = +ixz), while the standard tensor (Beard eq. 3.15-3.16)
      has J13 = -Jxz with Jxz the integral of x z dm; so <ixz> = -Jxz = -0.0015
@@ -73,6 +73,16 @@
   8. Ground contacts (not from Beard: the Zagi has no gear): three stiff bogeys (nose and
      both wingtips) so the model can rest on the ground; the harness always starts
      airborne.
+  9. Propeller gyroscopic correction. The propeller's inertia is 5e-4 kg m^2 for a numerical
+     reason (Engines/zagi_prop.xml: JSBSim's trim marches the RPM with a 0.5 s step), five
+     times the physical 1e-4. JSBSim applies the gyroscopic moment PQR x H of that inertia,
+     H = (Ixx omega, 0, 0) along body x (sense +1): pitch r H, yaw -q H. Five times too
+     large, it made left and right turns differ (the overshoot flipped side with the
+     propeller's sense). Two moment terms in the aerodynamics cancel the excess 4/5:
+       pitch -0.8 Ixx omega r, yaw +0.8 Ixx omega q, with
+       0.8 Ixx (2 pi/60) = 0.8 * 3.6878e-4 slug ft^2 * 0.10472 = 3.0897e-5 lbf ft s^2 per rpm,
+     leaving the physical 1e-4 kg m^2 gyroscopic coupling (the propeller torque, which does
+     not depend on the inertia, is left as JSBSim computes it).
 -->
 <fdm_config name="zagi" version="2.0" release="BETA"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -441,6 +451,14 @@
           <property> velocities/q-aero-rad_sec </property>
         </product>
       </function>
+      <function name="aero/moment/pitch-gyro-correction">
+        <description> cancels 4/5 of the propeller's gyroscopic pitch moment r H (header note 9) </description>
+        <product>
+          <value> -3.0897e-5 </value>
+          <property> propulsion/engine/propeller-rpm </property>
+          <property> velocities/r-rad_sec </property>
+        </product>
+      </function>
       <function name="aero/moment/pitch-de">
         <description> Cmde de </description>
         <product>
@@ -476,6 +494,14 @@
           <property> metrics/bw-ft </property>
           <value> -0.0216 </value> <property> aero/bi2vel </property>
           <property> velocities/r-aero-rad_sec </property>
+        </product>
+      </function>
+      <function name="aero/moment/yaw-gyro-correction">
+        <description> cancels 4/5 of the propeller's gyroscopic yaw moment -q H (header note 9) </description>
+        <product>
+          <value> 3.0897e-5 </value>
+          <property> propulsion/engine/propeller-rpm </property>
+          <property> velocities/q-rad_sec </property>
         </product>
       </function>
       <function name="aero/moment/yaw-da">
