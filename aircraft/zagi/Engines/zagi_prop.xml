@@ -26,7 +26,9 @@
   (dP_req/domega up to 0.63 W s/rad at omega about 550 rad/s) that needs I > 3e-4 kg m^2.
   We use 5e-4 kg m^2, a numerical requirement, not a measured value. Consequence: the
   RPM (thrust) time constant is about 0.6 s at cruise instead of about 0.12 s, i.e. a
-  slower, conservative throttle response for the airspeed loop.
+  slower, conservative throttle response for the airspeed loop. The five-times-too-large
+  gyroscopic moment this inertia would cause is cancelled down to the physical value by
+  two moment terms in zagi.xml (header note 9).
 -->
 <propeller name="zagi_prop">
   <ixx unit="KG*M2"> 5.0e-4 </ixx>

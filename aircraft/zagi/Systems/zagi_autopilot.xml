@@ -228,7 +228,7 @@
          about 0.25 deg inside it (kp and the guard share the last degree). -->
     <fcs_function name="ap/roll-guard-rad">
       <function>
-        <product> <value> -1.0 </value> <property> ap/roll-guard-gain </property>
+        <product> <value> -1.0 </value> <property> ap/roll-guard-gain </property> <property> ap/qbar-ratio </property>
           <sum>
             <max> <value> 0.0 </value>
               <difference> <property> attitude/phi-rad </property>
