@@ -25,7 +25,7 @@
      transcriptions; a weathercock-stable airframe needs Cn_beta > 0. Its magnitude is
      the real problem: with +0.00040 this model is directionally divergent. In our JSBSim
      runs (autopilot engaged, 90 deg heading step at 15 m/s, 30 deg bank) the sideslip
-     passes 80 deg within 10 s and the aircraft departs, because the table's adverse yaw
+     passes 80 deg within 12 s and the aircraft departs, because the table's adverse yaw
      terms (Cnp = -0.01297, Cnda = -0.00328) are 30 and 8 times larger than it. A real
      Zagi turns cleanly thanks to its winglets, so we replace the magnitude with the
      standard fin estimate (DATCOM / Nelson, "Flight Stability and Automatic Control",
