@@ -7,8 +7,8 @@ property nodes cached once per model load (``get_node`` then
 ``set_double_value``/``get_double_value``), and SI <-> JSBSim units are converted
 here only.
 
-Initialisation sequence (:meth:`JSBSimBackend.initialize`): load a fresh model (so
-no filter or integrator state survives from a previous run), spin the propeller up
+Initialisation sequence (:meth:`JSBSimBackend.initialize`): load a fresh model (3 ms;
+so no filter, actuator or integrator state survives from a previous run), spin the propeller up
 with the airframe frozen (JSBSim's propeller cannot start from 0 RPM under power
 without a one-step torque spike, and its trim marches the RPM with a 0.5 s step),
 run the initial conditions, trim (longitudinal: the Zagi has no rudder, so JSBSim's
@@ -141,7 +141,7 @@ class JSBSimBackend:
                 self._n_throttle, self._n_aileron, self._n_elevator, *self._n_wind,
             )
         )
-        self._stepped = False
+        self._fresh = True
         self._t0_s = 0.0
         self._spin_up_propeller()
 
@@ -179,8 +179,9 @@ class JSBSimBackend:
     def initialize(self, ic: InitialConditions, limits: Limits) -> TrimReport:
         """Reset to ``ic``, apply ``limits``, trim; setpoints start at the trimmed state."""
         _validate_limits(limits)
-        if self._stepped:
+        if not self._fresh:  # a model that has been initialised before: start from a clean one
             self._load()
+        self._fresh = False
         fdm = self._fdm
         self._set(jp.AP_ENGAGE, 0.0)
         self.set_limits(limits)
@@ -247,7 +248,6 @@ class JSBSimBackend:
         self._n_pitch_sp.set_double_value(math.degrees(theta))
         self._n_airspeed_sp.set_double_value(vt_mps)
         self._set(jp.AP_ENGAGE, 1.0)
-        self._stepped = False
         self._t0_s = self._n_time.get_double_value()  # run_ic does not reset sim time
         return TrimReport(
             ok=ok,
@@ -310,14 +310,12 @@ class JSBSimBackend:
     def step(self) -> None:
         """Advance the model by ``dt_s``."""
         self._fdm.run()
-        self._stepped = True
 
     def step_many(self, n: int) -> None:
         """Advance the model by ``n * dt_s``."""
         run = self._fdm.run
         for _ in range(int(n)):
             run()
-        self._stepped = True
 
     def state(self) -> AircraftState:
         """The current state in SI units, positions in the local north/east frame."""
