@@ -80,6 +80,13 @@ class GustField:
     Call :meth:`advance` once per simulation step with the time at the start of the step,
     the step and the current airspeed; it returns the gust velocity NED (m/s) to apply
     during that step. Deterministic: it depends only on its inputs.
+
+    Most of a run every gust is in a constant phase (not started yet, fully risen, fully
+    reversed): then the value cannot change before the next start or reversal time,
+    :attr:`steady_until_s`, and :meth:`advance` returns the last value (the same tuple)
+    without computing it. A caller may skip the calls entirely while
+    ``time_s + 1e-12 < steady_until_s``: the air distance flown does not matter in a
+    constant phase.
     """
 
     def __init__(self, gusts: Sequence, course_at_s) -> None:
@@ -90,12 +97,25 @@ class GustField:
         ]
         self._course_at_s = course_at_s
         self.active = bool(self._gusts)
+        self._steady_until_s = -math.inf  # nothing computed yet
+        self._steady: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    @property
+    def steady_until_s(self) -> float:
+        """Calls with ``time_s + 1e-12`` below this return the last value (-inf: unknown)."""
+        return self._steady_until_s
 
     def advance(self, time_s: float, dt_s: float, airspeed_mps: float) -> tuple[float, float, float]:
-        n = e = d = 0.0
         step_m = max(airspeed_mps, 0.0) * dt_s
+        if time_s + 1e-12 < self._steady_until_s and 0.0 <= step_m < math.inf:
+            return self._steady
+        n = e = d = 0.0
+        steady = True  # every gust returned its constant value, and will until the next event
+        until = math.inf
         for g in self._gusts:
             if time_s + 1e-12 < g.start_s:
+                if g.start_s < until:
+                    until = g.start_s
                 continue
             if g.phase == 0:
                 g.phase = 1
@@ -106,11 +126,20 @@ class GustField:
                 g.distance_m = 0.0
             if g.phase == 1:
                 v = one_minus_cosine(g.distance_m, g.amplitude_mps, g.length_m)
+                if g.reverse_s is not None and g.reverse_s < until:
+                    until = g.reverse_s
             else:
                 v = reversal(g.distance_m, g.amplitude_mps, g.length_m)
+            # constant from here on: both shapes return +-Vm once 0 < distance >= length
+            steady = steady and 0.0 < g.distance_m >= g.length_m
             g.distance_m += step_m
             u = g.unit_ned
             n += v * u[0]
             e += v * u[1]
             d += v * u[2]
-        return n, e, d
+        out = (n, e, d)
+        if steady:
+            self._steady, self._steady_until_s = out, until
+        else:
+            self._steady_until_s = -math.inf
+        return out

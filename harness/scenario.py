@@ -166,6 +166,20 @@ class Limits(_Model):
         return self
 
 
+class Autopilot(_Model):
+    """How the outer loop's setpoints enter the autopilot channels.
+
+    ``pitch_offset``: eq. 17 gives the elevation of the commanded velocity vector, while
+    the pitch hold holds pitch attitude, which in level flight is the trim angle of
+    attack (about 6.6 deg for the Zagi at 15 m/s). ``trim`` (default) adds the trimmed
+    pitch attitude to eq. 17, so level flight at the trim speed needs no vertical error;
+    ``none`` feeds eq. 17 as printed, and the z terms must hold an error that makes up
+    the trim attitude (docs/controller.md, choices).
+    """
+
+    pitch_offset: Literal["trim", "none"] = "trim"
+
+
 class Metrics(_Model):
     """Window and bands for the figures of merit (docs/metrics.md)."""
 
@@ -207,6 +221,7 @@ class Scenario(_Model):
     uav: Uav = Uav()
     controller: ControllerConfig = AapfPidConfig()
     limits: Limits = Limits()
+    autopilot: Autopilot = Autopilot()
     gusts: tuple[Gust, ...] = ()
     turbulence: Turbulence = Turbulence()
     metrics: Metrics = Metrics()

@@ -7,7 +7,11 @@
 
 from __future__ import annotations
 
+import dataclasses
+import functools
 import math
+import operator
+import struct
 import time
 from dataclasses import dataclass, field
 from typing import Callable
@@ -112,26 +116,32 @@ def backend_limits(scenario: Scenario) -> Limits:
     )
 
 
-def _check_state(st: AircraftState, err3d_m: float, scenario: Scenario, slow_since_s: float | None,
-                 t: float) -> tuple[str | None, float | None]:
-    """Return (cause or None, updated start time of a low-airspeed spell)."""
-    div = scenario.divergence
-    vals = (st.north_m, st.east_m, st.alt_m, st.airspeed_mps, st.roll_rad, st.pitch_rad, st.heading_rad)
-    if not all(math.isfinite(v) for v in vals):
-        return "non-finite state (NaN or inf) from the flight model", slow_since_s
-    if st.alt_agl_m < div.min_alt_agl_m:
-        return f"ground contact: {st.alt_agl_m:.1f} m above ground (limit {div.min_alt_agl_m:g} m)", slow_since_s
-    if err3d_m > div.max_error_m:
-        return f"tracking error {err3d_m:.0f} m beyond {div.max_error_m:g} m", slow_since_s
-    if st.airspeed_mps < div.stall_airspeed_mps:
-        if slow_since_s is None:
-            slow_since_s = t
-        elif t - slow_since_s >= div.stall_time_s:
-            return (f"airspeed below {div.stall_airspeed_mps:g} m/s for {div.stall_time_s:g} s "
-                    f"({st.airspeed_mps:.1f} m/s)"), slow_since_s
-    else:
-        slow_since_s = None
-    return None, slow_since_s
+def _state_reader(backend: Backend) -> Callable[[], tuple[float, ...]]:
+    """A callable returning the state as a tuple in :class:`AircraftState` field order.
+
+    ``backend.state_values()`` when the backend has it (no dataclass built per sample),
+    else the fields of ``backend.state()``.
+    """
+    fast = getattr(backend, "state_values", None)
+    if fast is not None:
+        return fast
+    fields = operator.attrgetter(*_STATE_FIELDS)
+    state = backend.state
+    return lambda: fields(state())
+
+
+def _stepper(backend: Backend) -> Callable[[int], None]:
+    """``backend.step_many`` when the backend has it, else ``step`` in a loop."""
+    many = getattr(backend, "step_many", None)
+    if many is not None:
+        return many
+    step = backend.step
+
+    def step_many(n: int) -> None:
+        for _ in range(n):
+            step()
+
+    return step_many
 
 
 def run_scenario(
@@ -148,78 +158,21 @@ def run_scenario(
     backend = make_backend(scenario) if backend is None else backend
     path, traj = leader_trajectory(scenario)
     controller = build_controller(scenario.controller)
-    term_names = controller.term_names
-    columns = BASE_COLUMNS + term_names
     n = scenario.n_updates
-    log = np.full((n, len(columns)), np.nan)
 
     trim = backend.initialize(initial_conditions(scenario, traj), backend_limits(scenario))
+    # Scenario choice autopilot.pitch_offset: eq. 17 plus the trimmed attitude, or as printed.
+    pitch_offset = trim.pitch_rad if scenario.autopilot.pitch_offset == "trim" else 0.0
     tb = scenario.turbulence
     if tb.kind != "none":
         backend.set_turbulence(kind=tb.kind, windspeed_20ft_mps=tb.windspeed_20ft_mps,
                                severity=tb.severity, seed=scenario.seed)
     gusts = GustField(scenario.gusts, path.course_rad)
-    gust = (0.0, 0.0, 0.0)
-    backend.set_gust_ned_mps(*gust)
-
-    dt_c = 1.0 / scenario.controller_rate_hz
-    dt_sim = backend.dt_s
-    k_sub = scenario.steps_per_update
+    backend.set_gust_ned_mps(*_CALM)
     controller.reset()
-    divergence: Divergence | None = None
-    slow_since: float | None = None
-    rows = 0
-    every = max(1, n // 200)
-    for k in range(n):
-        t = k * dt_c
-        st = backend.state()
-        course = float(traj.course_rad[k])
-        rate = float(traj.course_rate_radps[k])
-        speed = float(traj.speed_mps[k])
-        ex, ey, ez = tracking_error(traj.north_m[k] - st.north_m, traj.east_m[k] - st.east_m,
-                                    traj.alt_m[k] - st.alt_m, course)
-        c, s = math.cos(course), math.sin(course)
-        vz_l = float(traj.vertical_speed_mps[k])
-        de = tracking_error_rate(speed * c - st.vel_north_mps, speed * s - st.vel_east_mps,
-                                 vz_l + st.vel_down_mps, course, rate, ex, ey)
-        u_vel = (c * st.vel_north_mps + s * st.vel_east_mps,
-                 -s * st.vel_north_mps + c * st.vel_east_mps, -st.vel_down_mps)
-        err3d = math.sqrt(ex * ex + ey * ey + ez * ez)
-        cause, slow_since = _check_state(st, err3d, scenario, slow_since, t)
-        if cause is None:
-            cmd = controller.update(TrackingInput((ex, ey, ez), de, speed, rate, u_vel, st.airspeed_mps, dt_c))
-            heading_sp = (course + cmd.heading_offset_rad) % TWO_PI
-            if not all(math.isfinite(v) for v in (heading_sp, cmd.pitch_rad, cmd.airspeed_mps)):
-                cause = "non-finite setpoint from the controller"
-        if cause is not None:
-            divergence = Divergence(time_s=t, cause=cause)
-            log[k, :len(BASE_COLUMNS)] = _row(t, (ex, ey, ez), de, traj, k, st, math.nan, math.nan,
-                                              math.nan, math.nan, gust)
-            rows = k + 1
-            break
-        backend.set_setpoints(heading_rad=heading_sp, pitch_rad=cmd.pitch_rad, airspeed_mps=cmd.airspeed_mps)
-        log[k, :len(BASE_COLUMNS)] = _row(t, (ex, ey, ez), de, traj, k, st, heading_sp, cmd.pitch_rad,
-                                          cmd.airspeed_mps, cmd.heading_offset_rad, gust)
-        log[k, len(BASE_COLUMNS):] = cmd.terms
-        rows = k + 1
-        if progress is not None and (k % every == 0 or k == n - 1):
-            progress(k + 1, n)
-        if k == n - 1:
-            break
-        airspeed = st.airspeed_mps
-        try:
-            for j in range(k_sub):
-                if gusts.active:
-                    g = gusts.advance(t + j * dt_sim, dt_sim, airspeed)
-                    if g != gust:  # written only when it changes: most of a run it is constant
-                        gust = g
-                        backend.set_gust_ned_mps(*g)
-                backend.step()
-        except Exception as exc:  # the flight model gave up: a divergence, not a crash
-            divergence = Divergence(time_s=t, cause=f"flight model error: {exc}")
-            break
+    log, rows, divergence = _fly(scenario, backend, controller, gusts, traj, progress, pitch_offset)
 
-    frame = pd.DataFrame(log[:rows], columns=list(columns))
+    frame = _timeseries(log[:rows], traj, scenario.controller_rate_hz, BASE_COLUMNS + controller.term_names)
     versions = {"aapf_pid_harness": _project_version()}
     jv = getattr(backend, "jsbsim_version", None)
     if jv:
@@ -228,22 +181,160 @@ def run_scenario(
                      wall_s=time.perf_counter() - wall0, versions=versions)
 
 
-def _row(t, err, de, traj: LeaderTrajectory, k: int, st: AircraftState, heading_sp, pitch_sp, airspeed_sp,
-         offset, gust) -> tuple[float, ...]:
-    return (
-        t, err[0], err[1], err[2], de[0], de[1], de[2],
-        traj.north_m[k], traj.east_m[k], traj.alt_m[k], (traj.course_rad[k] * _DEG) % 360.0, traj.speed_mps[k],
-        st.north_m, st.east_m, st.alt_m,
-        st.airspeed_mps, st.groundspeed_mps,
-        st.roll_rad * _DEG, st.pitch_rad * _DEG, (st.heading_rad * _DEG) % 360.0, st.alpha_rad * _DEG,
-        st.beta_rad * _DEG,
-        heading_sp * _DEG, pitch_sp * _DEG, airspeed_sp, offset * _DEG,
-        st.wind_north_mps, st.wind_east_mps, st.wind_down_mps,
-        gust[0], gust[1], gust[2],
-        st.throttle, st.aileron_rad * _DEG, st.elevator_rad * _DEG, st.rudder_rad * _DEG,
+# The raw log, one row per controller update: the state (AircraftState order), then
+# _LOOP_FIELDS, then the controller's terms. Degrees, wraps and the leader's columns are
+# made from it once, vectorised, by _timeseries.
+_STATE_FIELDS = tuple(f.name for f in dataclasses.fields(AircraftState))
+_LOOP_FIELDS = ("error_x_m", "error_y_m", "error_z_m", "error_rate_x_mps", "error_rate_y_mps", "error_rate_z_mps",
+                "heading_setpoint_rad", "pitch_setpoint_rad", "airspeed_setpoint_mps", "heading_offset_rad",
+                "gust_north_mps", "gust_east_mps", "gust_down_mps")
+_CALM = (0.0, 0.0, 0.0)
+
+
+def _fly(scenario: Scenario, backend: Backend, controller, gusts: GustField, traj: LeaderTrajectory,
+         progress: Callable[[int, int], None] | None,
+         pitch_offset: float = 0.0) -> tuple[np.ndarray, int, Divergence | None]:
+    """The loop of Figure 5; returns the raw log, the number of rows and the divergence.
+
+    Written for speed (docs/performance.md): locals bound once, the state read as a tuple,
+    the log packed into a preallocated buffer, the gust skipped while it is constant, the
+    sub-steps in one ``step_many`` call when no gust changes during them.
+    """
+    n = scenario.n_updates
+    n_terms = len(controller.term_names)
+    width = len(_STATE_FIELDS) + len(_LOOP_FIELDS) + n_terms
+    row_format = struct.Struct(f"{width}d")
+    buf = bytearray(row_format.size * n)
+    pack_into, row_bytes = row_format.pack_into, row_format.size
+    nan_terms = (math.nan,) * n_terms
+
+    read_state = _state_reader(backend)
+    step_many = _stepper(backend)
+    step = backend.step
+    set_setpoints = backend.set_setpoints
+    set_gust = backend.set_gust_ned_mps
+    update = controller.update
+    advance = gusts.advance
+    isfinite, cos, sin, sqrt = math.isfinite, math.cos, math.sin, math.sqrt
+    # the leader's samples as Python floats (same values as the float64 arrays)
+    l_north, l_east, l_alt = traj.north_m.tolist(), traj.east_m.tolist(), traj.alt_m.tolist()
+    l_course, l_rate = traj.course_rad.tolist(), traj.course_rate_radps.tolist()
+    l_speed, l_vz = traj.speed_mps.tolist(), traj.vertical_speed_mps.tolist()
+    div = scenario.divergence
+    min_agl, max_err = div.min_alt_agl_m, div.max_error_m
+    stall_mps, stall_s = div.stall_airspeed_mps, div.stall_time_s
+
+    dt_c = 1.0 / scenario.controller_rate_hz
+    dt_sim = backend.dt_s
+    k_sub = scenario.steps_per_update
+    last_sub_s = (k_sub - 1) * dt_sim
+    gust = _CALM
+    divergence: Divergence | None = None
+    slow_since: float | None = None
+    rows = 0
+    every = max(1, n // 200)
+    for k in range(n):
+        t = k * dt_c
+        st = read_state()
+        (_, north, east, alt, agl, vn, ve, vd, airspeed, _, roll, pitch, heading,
+         _, _, _, _, _, _, _, _, _, _, _, _) = st
+        # tracked point -> tracking error in the point's axes
+        course = l_course[k]
+        rate = l_rate[k]
+        speed = l_speed[k]
+        ex, ey, ez = tracking_error(l_north[k] - north, l_east[k] - east, l_alt[k] - alt, course)
+        c, s = cos(course), sin(course)
+        de = tracking_error_rate(speed * c - vn, speed * s - ve, l_vz[k] + vd, course, rate, ex, ey)
+        u_vel = (c * vn + s * ve, -s * vn + c * ve, -vd)
+        err3d = sqrt(ex * ex + ey * ey + ez * ez)
+        # divergence checks, in order (the sum is a fast test; the exact one only if it fails)
+        cause = None
+        if not isfinite(north + east + alt + airspeed + roll + pitch + heading) and not all(
+                isfinite(v) for v in (north, east, alt, airspeed, roll, pitch, heading)):
+            cause = "non-finite state (NaN or inf) from the flight model"
+        elif agl < min_agl:
+            cause = f"ground contact: {agl:.1f} m above ground (limit {min_agl:g} m)"
+        elif err3d > max_err:
+            cause = f"tracking error {err3d:.0f} m beyond {max_err:g} m"
+        elif airspeed < stall_mps:
+            if slow_since is None:
+                slow_since = t
+            elif t - slow_since >= stall_s:
+                cause = f"airspeed below {stall_mps:g} m/s for {stall_s:g} s ({airspeed:.1f} m/s)"
+        else:
+            slow_since = None
+        # error -> outer loop (AAPF-PID) -> setpoints
+        if cause is None:
+            cmd = update(TrackingInput((ex, ey, ez), de, speed, rate, u_vel, airspeed, dt_c))
+            heading_sp = (course + cmd.heading_offset_rad) % TWO_PI
+            pitch_sp, airspeed_sp = cmd.pitch_rad + pitch_offset, cmd.airspeed_mps
+            if not isfinite(heading_sp + pitch_sp + airspeed_sp) and not all(
+                    isfinite(v) for v in (heading_sp, pitch_sp, airspeed_sp)):
+                cause = "non-finite setpoint from the controller"
+        if cause is not None:
+            divergence = Divergence(time_s=t, cause=cause)
+            pack_into(buf, k * row_bytes, *st, ex, ey, ez, de[0], de[1], de[2],
+                      math.nan, math.nan, math.nan, math.nan, gust[0], gust[1], gust[2], *nan_terms)
+            rows = k + 1
+            break
+        # setpoints -> autopilot channels -> aircraft
+        set_setpoints(heading_rad=heading_sp, pitch_rad=pitch_sp, airspeed_mps=airspeed_sp)
+        pack_into(buf, k * row_bytes, *st, ex, ey, ez, de[0], de[1], de[2],
+                  heading_sp, pitch_sp, airspeed_sp, cmd.heading_offset_rad, gust[0], gust[1], gust[2], *cmd.terms)
+        rows = k + 1
+        if progress is not None and (k % every == 0 or k == n - 1):
+            progress(k + 1, n)
+        if k == n - 1:
+            break
+        try:
+            if t + last_sub_s + 1e-12 < gusts.steady_until_s:
+                step_many(k_sub)  # no gust changes during these sub-steps
+            else:
+                for j in range(k_sub):
+                    g = advance(t + j * dt_sim, dt_sim, airspeed)
+                    if g != gust:  # written only when it changes: most of a run it is constant
+                        gust = g
+                        set_gust(*g)
+                    step()
+        except Exception as exc:  # the flight model gave up: a divergence, not a crash
+            divergence = Divergence(time_s=t, cause=f"flight model error: {exc}")
+            break
+    log = np.frombuffer(buf, dtype=np.float64).reshape(n, width)
+    return log, rows, divergence
+
+
+def _timeseries(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: float,
+                columns: tuple[str, ...]) -> pd.DataFrame:
+    """The time series (``BASE_COLUMNS`` + terms) from the raw log, vectorised."""
+    rows = len(log)
+    ns = len(_STATE_FIELDS)
+    st = {name: log[:, i] for i, name in enumerate(_STATE_FIELDS)}
+    lp = {name: log[:, ns + i] for i, name in enumerate(_LOOP_FIELDS)}
+    out = np.empty((rows, len(columns)))
+    cols = (
+        np.arange(rows) * (1.0 / controller_rate_hz),
+        lp["error_x_m"], lp["error_y_m"], lp["error_z_m"],
+        lp["error_rate_x_mps"], lp["error_rate_y_mps"], lp["error_rate_z_mps"],
+        traj.north_m[:rows], traj.east_m[:rows], traj.alt_m[:rows], (traj.course_rad[:rows] * _DEG) % 360.0,
+        traj.speed_mps[:rows],
+        st["north_m"], st["east_m"], st["alt_m"],
+        st["airspeed_mps"], st["groundspeed_mps"],
+        st["roll_rad"] * _DEG, st["pitch_rad"] * _DEG, (st["heading_rad"] * _DEG) % 360.0, st["alpha_rad"] * _DEG,
+        st["beta_rad"] * _DEG,
+        lp["heading_setpoint_rad"] * _DEG, lp["pitch_setpoint_rad"] * _DEG, lp["airspeed_setpoint_mps"],
+        lp["heading_offset_rad"] * _DEG,
+        st["wind_north_mps"], st["wind_east_mps"], st["wind_down_mps"],
+        lp["gust_north_mps"], lp["gust_east_mps"], lp["gust_down_mps"],
+        st["throttle"], st["aileron_rad"] * _DEG, st["elevator_rad"] * _DEG, st["rudder_rad"] * _DEG,
     )
+    assert len(cols) == len(BASE_COLUMNS)
+    for i, col in enumerate(cols):
+        out[:, i] = col
+    out[:, len(BASE_COLUMNS):] = log[:, ns + len(_LOOP_FIELDS):]
+    return pd.DataFrame(out, columns=list(columns))
 
 
+@functools.lru_cache(maxsize=None)
 def _project_version() -> str:
     try:
         from importlib.metadata import version

@@ -119,12 +119,17 @@ def test_each_baseline_tracks_a_calm_straight_point_on_jsbsim(ctype, bound_xy_m,
 @needs_jsbsim
 def test_symmetric_apf_steady_height_error_is_the_trim_pitch_over_k():
     """No integral: level flight needs the trim pitch theta, so atan(k e_z / V) = theta, i.e.
-    e_z = V tan(theta) / k (independent oracle: the backend's trim report)."""
-    res = _jsb(CALM, {"type": "symmetric_apf", "k": 1.0})
+    e_z = V tan(theta) / k (independent oracle: the backend's trim report). That is with
+    eq. 17 fed as printed (autopilot.pitch_offset: none); with the default trim offset the
+    same law holds height with no steady error."""
+    res = api.run(scenario_from_dict(dict(CALM, controller={"type": "symmetric_apf", "k": 1.0},
+                                          autopilot={"pitch_offset": "none"})))
     t = _tail(res.timeseries, 50.0)
     expected = 15.0 * math.tan(res.trim.pitch_rad) / 1.0
     assert expected > 0.5
     assert float(t.error_z_m.mean()) == pytest.approx(expected, rel=0.2)
+    trimmed = _tail(_jsb(CALM, {"type": "symmetric_apf", "k": 1.0}).timeseries, 50.0)
+    assert abs(float(trimmed.error_z_m.mean())) < 0.2 * expected
 
 
 @needs_jsbsim
