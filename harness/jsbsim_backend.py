@@ -42,7 +42,7 @@ _TRIM_TOL_TRANS_FPS2 = 1e-2
 _TRIM_TOL_ROT_RADPS2 = 1e-3
 
 _TRIM_MODE_LONGITUDINAL = 0
-_SPINUP_STEPS = 360  # 3 s at 120 Hz with the airframe frozen
+_SPINUP_S = 3.0  # propeller spin-up time with the airframe frozen
 _SPINUP_THROTTLE = 0.5
 
 
@@ -167,7 +167,7 @@ class JSBSimBackend:
         for p in jp.INTEGRATORS:
             self._set(p, 0.0)
         self._set(jp.THROTTLE_CMD, _SPINUP_THROTTLE)
-        for _ in range(_SPINUP_STEPS):
+        for _ in range(int(round(_SPINUP_S / self.dt_s))):
             fdm.run()
         for p, v in zip(jp.INTEGRATORS, saved):
             self._set(p, v)
