@@ -15,7 +15,7 @@ from pathlib import Path
 import pytest
 
 from harness import properties as jp
-from harness.backend import InitialConditions, Limits
+from harness.backend import InitialConditions
 from harness.jsbsim_backend import JSBSimBackend
 
 ROOT = Path(__file__).resolve().parent.parent
