@@ -110,7 +110,8 @@ class GustField:
         if time_s + 1e-12 < self._steady_until_s and 0.0 <= step_m < math.inf:
             return self._steady
         n = e = d = 0.0
-        steady = True  # every gust returned its constant value, and will until the next event
+        # steady: every gust returned its constant value, and will until the next event
+        steady = 0.0 <= step_m < math.inf
         until = math.inf
         for g in self._gusts:
             if time_s + 1e-12 < g.start_s:

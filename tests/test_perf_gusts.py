@@ -1,0 +1,107 @@
+"""GustField's constant-phase shortcut returns exactly what the full computation returns.
+
+The reference below is GustField.advance as it was before the shortcut (every gust
+evaluated every call); the optimised field must agree with it bit for bit, whether the
+caller calls every step or skips the calls while ``steady_until_s`` says nothing changes.
+"""
+
+import math
+
+from hypothesis import given, settings, strategies as st
+
+from harness.gusts import GustField, gust_unit_vector_ned, one_minus_cosine, reversal
+from harness.scenario import Gust
+
+
+class _ReferenceField:
+    def __init__(self, gusts, course_at_s):
+        self._g = [dict(g=g, phase=0, dist=0.0, unit=None) for g in gusts]
+        self._course_at_s = course_at_s
+
+    def advance(self, time_s, dt_s, airspeed_mps):
+        n = e = d = 0.0
+        step_m = max(airspeed_mps, 0.0) * dt_s
+        for s in self._g:
+            g = s["g"]
+            if time_s + 1e-12 < g.start_s:
+                continue
+            if s["phase"] == 0:
+                s["phase"], s["dist"] = 1, 0.0
+                s["unit"] = gust_unit_vector_ned(g.direction, g.direction_ned, self._course_at_s(g.start_s))
+            elif s["phase"] == 1 and g.reverse_s is not None and time_s + 1e-12 >= g.reverse_s:
+                s["phase"], s["dist"] = 2, 0.0
+            if s["phase"] == 1:
+                v = one_minus_cosine(s["dist"], g.amplitude_mps, g.length_m)
+            else:
+                v = reversal(s["dist"], g.amplitude_mps, g.length_m)
+            s["dist"] += step_m
+            u = s["unit"]
+            n += v * u[0]
+            e += v * u[1]
+            d += v * u[2]
+        return n, e, d
+
+
+_gust = st.builds(
+    lambda direction, amp, length, start, rev: Gust(
+        direction=direction, amplitude_mps=amp, length_m=length, start_s=start,
+        reverse_s=None if rev is None else start + rev),
+    st.sampled_from(["lateral_from_left", "tailwind", "headwind", "updraft", "downdraft"]),
+    st.floats(0.5, 8.0), st.floats(1.0, 60.0), st.floats(0.0, 6.0),
+    st.one_of(st.none(), st.floats(0.5, 4.0)),
+)
+
+
+def _course(t):
+    return 0.3 + 0.05 * t
+
+
+@settings(max_examples=60, deadline=None)
+@given(gusts=st.lists(_gust, min_size=1, max_size=3), speeds=st.lists(st.floats(-2.0, 25.0), min_size=1, max_size=7))
+def test_advance_every_step_matches_the_reference(gusts, speeds):
+    dt = 1.0 / 120.0
+    fast, ref = GustField(gusts, _course), _ReferenceField(gusts, _course)
+    for k in range(1500):
+        v = speeds[k % len(speeds)]
+        assert fast.advance(k * dt, dt, v) == ref.advance(k * dt, dt, v), k
+
+
+@settings(max_examples=60, deadline=None)
+@given(gusts=st.lists(_gust, min_size=1, max_size=3), speed=st.floats(1.0, 25.0))
+def test_skipping_calls_while_steady_matches_the_reference(gusts, speed):
+    # the loop's use: no call at all while steady_until_s says the value cannot change
+    dt = 1.0 / 120.0
+    fast, ref = GustField(gusts, _course), _ReferenceField(gusts, _course)
+    last = (0.0, 0.0, 0.0)
+    for k in range(1500):
+        t = k * dt
+        expected = ref.advance(t, dt, speed)
+        if t + 1e-12 < fast.steady_until_s:
+            got = last
+        else:
+            got = last = fast.advance(t, dt, speed)
+        assert got == expected, k
+
+
+def test_steady_value_is_the_same_tuple_and_until_is_the_next_event():
+    g = Gust(direction="lateral_from_left", amplitude_mps=5.0, length_m=30.0, start_s=1.0, reverse_s=4.0)
+    field = GustField([g], lambda t: 0.0)
+    assert field.steady_until_s == -math.inf
+    assert field.advance(0.0, 0.01, 15.0) == (0.0, 0.0, 0.0)
+    assert field.steady_until_s == 1.0  # calm until the gust starts
+    for k in range(1, 350):
+        w = field.advance(k * 0.01, 0.01, 15.0)
+    assert w == (0.0, 5.0, 0.0)
+    assert field.steady_until_s == 4.0  # fully risen until the reversal
+    assert field.advance(3.5, 0.01, 15.0) is w
+
+
+def test_a_non_finite_airspeed_in_a_constant_phase_still_poisons_the_next_value():
+    g = Gust(direction="tailwind", amplitude_mps=3.0, length_m=1.0, start_s=0.0)
+    fast, ref = GustField([g], lambda t: 0.0), _ReferenceField([g], lambda t: 0.0)
+    for k in range(100):
+        assert fast.advance(k * 0.01, 0.01, 15.0) == ref.advance(k * 0.01, 0.01, 15.0)
+    a, b = fast.advance(1.0, 0.01, math.nan), ref.advance(1.0, 0.01, math.nan)
+    assert a == b
+    a, b = fast.advance(1.01, 0.01, 15.0), ref.advance(1.01, 0.01, 15.0)
+    assert all(math.isnan(x) for x in a[:1]) and all(math.isnan(x) for x in b[:1])
