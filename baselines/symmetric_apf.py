@@ -36,13 +36,12 @@ __all__ = ["SymmetricApfGains", "SymmetricAPF", "SymmetricApfOutput", "SYMMETRIC
 class SymmetricApfGains:
     """``k`` [1/s]: the stiffness of the bowl, the speed per metre of error, > 0.
 
-    Tuning (docs/baselines.md): ``k`` swept over 0.25-3 on the JSBSim Zagi and the point mass.
-    The error falls as ``1/k`` (no integral: a steady wind or the trim pitch leaves an offset
-    ``~ needed speed / k``) until the reversal distance ``V_L / k`` comes within the overshoot:
-    at ``k = 2`` (7.5 m) the Zagi loses the point in every scenario of sweeps/baselines.yaml
-    (3-D RMS of tens of metres, against under 4 m at ``k = 1.5``; the table is in
-    docs/baselines.md). ``k = 1`` (reversal 15 m ahead of a 15 m/s point) keeps a factor of
-    two to the first loss.
+    Tuning (docs/baselines.md): ``k`` swept over 0.5-3 on the JSBSim Zagi and the point mass.
+    The error falls as ``1/k`` (no integral: a steady wind leaves an offset ``~ needed speed / k``)
+    until the reversal distance ``V_L / k`` comes within the overshoot and the Zagi loses the
+    point in every scenario of sweeps/baselines.yaml: at ``k = 3`` (5 m), on an earlier version
+    of its autopilot already at ``k = 2`` (7.5 m). ``k = 1`` (reversal 15 m ahead of a 15 m/s
+    point) keeps a factor of two to three to that cliff.
     """
 
     k: float = 1.0
