@@ -3,8 +3,9 @@
 #
 # 4 scenarios x 4 controllers = 16 cases. The base is scenarios/lateral.yaml; each case sets
 # what makes it one of the four scenario files (name, duration, the point's segments, the
-# gusts; everything else -- aircraft, seed, start, limits, metrics -- is the same in all four
-# files) and the controller. The lateral, longitudinal and combined gusts are those of
+# gusts; everything else -- aircraft, seed, start, limits, autopilot, metrics -- is the same
+# in all four files) and the controller. The files' `expect` bounds, which are the AAPF-PID's,
+# are dropped. The lateral, longitudinal and combined gusts are those of
 # scenarios/{lateral,longitudinal,combined}.yaml, the turn those of scenarios/turn.yaml.
 #
 # One gain set per controller for every scenario, as a user would fly it: the AAPF-PID with
@@ -17,6 +18,8 @@
 name: baselines
 description: AAPF-PID vs linear PID, symmetric APF and L1 pursuit on the lateral, longitudinal, combined and turn scenarios
 base: ../scenarios/lateral.yaml
+set:
+  expect: {}   # the scenario files' `expect` bounds are the AAPF-PID's; no pass/fail here
 cases:
   # --- lateral: 5 m/s from the left at 50 s, reversing at 70 s (paper Figure 9)
   - label: lateral / aapf_pid

@@ -33,12 +33,14 @@ def test_every_controller_on_every_scenario():
 
 
 def test_each_case_is_its_scenario_file_but_for_the_controller():
-    """Same aircraft, start, gusts, seed, limits and figures of merit as scenarios/<name>.yaml."""
+    """Same aircraft, start, gusts, seed, limits, autopilot and figures of merit as
+    scenarios/<name>.yaml; the files' `expect` bounds (the AAPF-PID's) are dropped."""
     for r in sweep.expand(SWEEP):
         mine = r.scenario.canonical_dict()
         ref = load_scenario(ROOT / "scenarios" / f"{r.scenario.name}.yaml").canonical_dict()
         differ = {k for k in mine if mine[k] != ref[k]}
-        assert differ <= {"controller", "description"}, (r.label, differ)
+        assert differ <= {"controller", "description", "expect"}, (r.label, differ)
+        assert r.scenario.expect == {}
 
 
 def test_the_aapf_pid_flies_the_figure_11_gains_everywhere():
