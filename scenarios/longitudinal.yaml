@@ -43,3 +43,11 @@ metrics:
   window_start_s: 40
   settling_band_m: 0.5
   steady_window_s: 5
+# Regression bounds: measured on the JSBSim Zagi (aapf-run, this file as it is) plus 30 %.
+# The paper's gains limit-cycle on this aircraft (docs/reproduction, docs/tuning.md), hence
+# bounds of tens of metres; they guard against a change that makes it worse, or a divergence.
+expect:
+  rms_error_x_m: {max: 30}
+  rms_error_y_m: {max: 56}
+  rms_error_z_m: {max: 6}
+  max_error_3d_m: {max: 107}
