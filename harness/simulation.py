@@ -157,7 +157,7 @@ def run_scenario(
     wall0 = time.perf_counter()
     backend = make_backend(scenario) if backend is None else backend
     path, traj = leader_trajectory(scenario)
-    controller = build_controller(scenario.controller)
+    controller = build_controller(scenario.controller, backend_limits(scenario))
     n = scenario.n_updates
 
     trim = backend.initialize(initial_conditions(scenario, traj), backend_limits(scenario))

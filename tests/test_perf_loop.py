@@ -91,7 +91,7 @@ def _row(t, err, de, traj, k, st, heading_sp, pitch_sp, airspeed_sp, offset, gus
 
 def _reference_run(scenario, backend):
     path, traj = leader_trajectory(scenario)
-    controller = build_controller(scenario.controller)
+    controller = build_controller(scenario.controller, backend_limits(scenario))
     columns = BASE_COLUMNS + controller.term_names
     n = scenario.n_updates
     log = np.full((n, len(columns)), np.nan)
