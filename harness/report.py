@@ -112,9 +112,76 @@ def build(out: Path, workers: int) -> Path:
 
     for x_form in X_FORMS:
         sections.append(f"### `x_form: {x_form}`\n\n" + _claims_md(all_claims[x_form]))
+    sections.append(_x_form_section(tables))
+    sections.append(_discussion(all_claims))
     text = _render(tables, extra, sections, steps, baselines_md, time.perf_counter() - t0)
     (out / "README.md").write_text(text)
     return out / "README.md"
+
+
+def _x_form_section(tables) -> str:
+    """Where each reading settles with P alone in calm air: measured vs the analytic equilibrium."""
+    from aapf_pid import Gains, equilibrium_error_x_m
+
+    lines = ["### Which `x_form` behaves as the paper describes",
+             "",
+             "With P alone in calm air the UAV settles where the field's forward speed equals the point's "
+             "(`aapf_pid.equilibrium_error_x_m`). Measured: mean E_x over the 5 s before the gust "
+             "(`steady_error_x_m_before_e1`), Table 3's P rows.",
+             "",
+             "| row | alpha = beta | x_form | analytic E_x [m] | measured E_x [m] | RMS E_x [m] |",
+             "|---|---|---|---|---|---|"]
+    for xf in X_FORMS:
+        df = tables[("table3", xf)]
+        for lab in ("P 1a", "P 1b", "P 1c"):
+            r = df[df["label"] == lab].iloc[0]
+            a = {"P 1a": 0.1, "P 1b": 1.0, "P 1c": 10.0}[lab]
+            eq = equilibrium_error_x_m(Gains(alpha=a, beta=a), 15.0, xf)
+            lines.append(f"| {lab} | {a:g} | {xf} | {eq:.3g} | {float(r['steady_error_x_m_before_e1']):.3g} | "
+                         f"{float(r['rms_error_x_m']):.3g} |")
+    lines += ["",
+              "The `normalized` reading is the one the paper's text describes (Section 4: the UAV's speed "
+              "limit equals the point's speed, so with P alone it settles on the point whatever alpha is). "
+              "The `printed` reading commands alpha * V_L at zero error: for alpha > 1 the UAV settles "
+              "sqrt((alpha - 1)/alpha) ahead of the point (0.95 m for alpha = 10) and for alpha < 1 it "
+              "falls behind (11.6 m for Table 3's P 1a, alpha = beta = 0.1), and for alpha = 10 the commanded "
+              "speed at the point is 150 m/s, far above the 20 m/s limit, so the along-track channel works "
+              "as a relay. For alpha = 1 (Table 3's PI and PID rows) the two readings are the same law.", ""]
+    return "\n".join(lines)
+
+
+def _discussion(all_claims) -> str:
+    held = {xf: sum(c.holds for c in all_claims[xf]) for xf in X_FORMS}
+    n = len(all_claims[X_FORMS[0]])
+    return "\n".join([
+        "### Comparison with the paper, honestly",
+        "",
+        f"Of the {n} checks, {held['printed']} hold with `printed` and {held['normalized']} with "
+        "`normalized`. On this aircraft the paper's gains do not give the paper's results:",
+        "",
+        "- The paper's Table 2 runs the along-track channel with P only and alpha = beta = 10. Near the "
+        "equilibrium the field's forward speed changes by tens of m/s per metre of E_x, against an "
+        "airspeed hold that the Zagi's low drag makes slow to decelerate (20 -> 10 m/s in about 8 s, "
+        "docs/aircraft.md). The along-track error limit-cycles by metres; whenever the UAV gets ahead, "
+        "the deceleration branch collapses V_x, so atan2(V_y, V_x) (eq. 16) swings the heading setpoint "
+        "towards +-90 deg and eq. 17 saturates the pitch. This couples into E_y and E_z.",
+        "- The quadratic lateral term's gain grows with |E_y|; in a crosswind of 3 m/s or more it outruns "
+        "the heading hold (a 90 deg heading step settles in about 5 s at the 30 deg bank limit), and "
+        "delta_Dy = 10 feeds the UAV's own heading back with a gain of about 10 around that loop. Raising "
+        "gamma or delta_D therefore raises the error here instead of lowering it.",
+        "- The aircraft is not the limit: the baseline controllers track the same scenarios on the same "
+        "aircraft with RMS errors of about 1 m (table below), and AAPF-PID gains tuned for this aircraft "
+        "(damping in x, moderate gamma and delta_Dy) do as well: see docs/tuning.md and "
+        "scenarios/tuned_*.yaml.",
+        "- What does reproduce: raising alpha and beta lowers RMS E_x under the longitudinal gust, and raising "
+        "delta_Dx lowers the overshoot of E_x (Table 3, both readings); gains of 20,000 fly 100 s without "
+        "divergence or loss of the aircraft (bounded at tens of metres, not the paper's damped small oscillation).",
+        "",
+        "The paper's simulation model [26] and its inner loops are not published in enough detail to say "
+        "which of their properties (a faster heading loop, a faster or braked airspeed loop, a lower "
+        "controller rate) made its gains work; this harness lets a user test each of those hypotheses.",
+        "",
+    ])
 
 
 def _step_figure(path: Path) -> str:
