@@ -167,6 +167,8 @@ def run_scenario(
     if tb.kind != "none":
         backend.set_turbulence(kind=tb.kind, windspeed_20ft_mps=tb.windspeed_20ft_mps,
                                severity=tb.severity, seed=scenario.seed)
+    else:  # calm, also on a backend object that flew a turbulent run before (the values of a new one)
+        backend.set_turbulence(kind="none", windspeed_20ft_mps=0.0, severity=0, seed=0)
     gusts = GustField(scenario.gusts, path.course_rad)
     backend.set_gust_ned_mps(*_CALM)
     controller.reset()
