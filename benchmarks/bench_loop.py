@@ -67,10 +67,19 @@ def bare_seconds(scenario) -> float:
     return time.perf_counter() - t0
 
 
-def loop_seconds(scenario) -> tuple[float, float, object]:
-    """(run_scenario wall without the initialisation, the initialisation, the result)."""
+def loop_seconds(scenario, cold: bool = True) -> tuple[float, float, object]:
+    """(run_scenario wall without the initialisation, the initialisation, the result).
+
+    ``cold``: the leader's trajectory computed in the run, as in one ``aapf-run``; else taken
+    from the per-process cache, as for the second and later runs of a sweep.
+    """
+    from harness import simulation
     from harness.simulation import make_backend, run_scenario
 
+    if cold:
+        simulation._leader_trajectory.cache_clear()
+    else:
+        simulation.leader_trajectory(scenario)
     backend = make_backend(scenario)
     init = backend.initialize
     spent = []
@@ -248,7 +257,7 @@ def main(argv: list[str] | None = None) -> int:
     sc = load_scenario(args.scenario)
     steps = n_steps(sc)
     mem = memory(args.scenario)  # first, in a fresh process, before this one warms up
-    bare, loop, init = [], [], []
+    bare, loop, warm, init = [], [], [], []
     result = None
     bare_seconds(sc), loop_seconds(sc)  # warm-up (imports, caches)
     for _ in range(args.repeat):
@@ -256,6 +265,7 @@ def main(argv: list[str] | None = None) -> int:
         lp, ini, result = loop_seconds(sc)
         loop.append(lp)
         init.append(ini)
+        warm.append(loop_seconds(sc, cold=False)[0])
     ctrl_alone, ctrl_adapter, ctrl_input = controller_us(sc, result, args.repeat)
     pack_us, frame_ms = logging_cost(sc, result, args.repeat)
     construct_ms, init_ms = startup_ms(sc, args.repeat)
@@ -271,6 +281,8 @@ def main(argv: list[str] | None = None) -> int:
         "bare_steps_per_s": steps / b_best, "loop_steps_per_s": steps / l_best,
         "ratio_best": l_best / b_best, "ratio_median": l_med / b_med,
         "ratio_with_init_best": whole_best / (b_best + min(init)),
+        "loop_cached_leader_steps_per_s": steps / min(warm), "ratio_cached_leader_best": min(warm) / b_best,
+        "ratio_cached_leader_median": statistics.median(warm) / b_med,
         "controller_law_us": ctrl_alone, "controller_adapter_us": ctrl_adapter,
         "controller_adapter_with_input_us": ctrl_input,
         "log_pack_us_per_row": pack_us, "log_frame_ms": frame_ms,
@@ -289,6 +301,9 @@ def main(argv: list[str] | None = None) -> int:
     print(f"  ratio loop / bare         {l_best / b_best:10.3f}            (median {l_med / b_med:.3f}; "
           f"{per_update_us:.1f} us of harness per update; with the initialisation on both sides "
           f"{figures['ratio_with_init_best']:.3f})")
+    print(f"  same, leader cached       {steps / min(warm):10,.0f} steps/s  {min(warm) * 1e3:7.1f} ms "
+          f"({statistics.median(warm) * 1e3:.1f})  ratio {min(warm) / b_best:.3f} (median "
+          f"{statistics.median(warm) / b_med:.3f}): a sweep's second and later runs of one point")
     print(f"  controller per update     {ctrl_alone:10.2f} us law alone, {ctrl_adapter:.2f} us through the "
           f"adapter, {ctrl_input:.2f} us with the TrackingInput built")
     print(f"  logging                   {pack_us:10.2f} us per row packed, {frame_ms:.2f} ms to build the "

@@ -83,9 +83,21 @@ def make_backend(scenario: Scenario) -> Backend:
 
 
 def leader_trajectory(scenario: Scenario) -> tuple[LeaderPath, LeaderTrajectory]:
-    path = LeaderPath(scenario.leader)
-    times = np.arange(scenario.n_updates) / scenario.controller_rate_hz
-    return path, path.sample(times)
+    """The point's path and its samples at the controller's times (arrays read-only).
+
+    Kept for the last few leaders in the process: sampling costs about 10 ms for 100 s at
+    40 Hz, an eighth of the flight itself, and a sweep flies the same point many times.
+    """
+    return _leader_trajectory(scenario.leader, scenario.n_updates, scenario.controller_rate_hz)
+
+
+@functools.lru_cache(maxsize=16)
+def _leader_trajectory(leader, n_updates: int, controller_rate_hz: float) -> tuple[LeaderPath, LeaderTrajectory]:
+    path = LeaderPath(leader)
+    traj = path.sample(np.arange(n_updates) / controller_rate_hz)
+    for f in dataclasses.fields(traj):
+        getattr(traj, f.name).setflags(write=False)  # shared between runs: nobody may change them
+    return path, traj
 
 
 def initial_conditions(scenario: Scenario, traj: LeaderTrajectory) -> InitialConditions:

@@ -230,3 +230,19 @@ def test_optimised_loop_equals_the_reference_on_jsbsim(name):
 
     sc = load_scenario(f"scenarios/{name}.yaml")
     _assert_same(sc, lambda: JSBSimBackend(aircraft=sc.aircraft, sim_rate_hz=sc.sim_rate_hz))
+
+
+def test_the_cached_leader_trajectory_is_the_sampled_one_and_read_only():
+    from harness.leader import LeaderPath
+
+    sc = scenario_from_dict(FAKE)
+    path, traj = leader_trajectory(sc)
+    assert leader_trajectory(sc)[1] is traj  # the second run of the same point reuses it
+    fresh = LeaderPath(sc.leader).sample(np.arange(sc.n_updates) / sc.controller_rate_hz)
+    for name in ("time_s", "north_m", "east_m", "alt_m", "course_rad", "speed_mps", "course_rate_radps",
+                 "vertical_speed_mps"):
+        assert np.array_equal(getattr(traj, name), getattr(fresh, name)), name
+        with pytest.raises(ValueError):
+            getattr(traj, name)[0] = 1.0
+    longer = scenario_from_dict({**FAKE, "duration_s": 41})
+    assert len(leader_trajectory(longer)[1].time_s) == longer.n_updates
