@@ -345,7 +345,7 @@ def _timeseries(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: flo
     for i, col in enumerate(cols):
         out[:, i] = col
     out[:, len(BASE_COLUMNS):] = log[:, ns + len(_LOOP_FIELDS):]
-    return pd.DataFrame(out, columns=list(columns))
+    return pd.DataFrame(out, columns=list(columns), copy=False)  # out is ours alone: no second copy
 
 
 @functools.lru_cache(maxsize=None)
