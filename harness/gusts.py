@@ -97,7 +97,7 @@ class GustField:
         ]
         self._course_at_s = course_at_s
         self.active = bool(self._gusts)
-        self._steady_until_s = -math.inf  # nothing computed yet
+        self._steady_until_s = -math.inf if self._gusts else math.inf  # -inf: nothing computed yet
         self._steady: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
     @property

@@ -105,3 +105,9 @@ def test_a_non_finite_airspeed_in_a_constant_phase_still_poisons_the_next_value(
     assert a == b
     a, b = fast.advance(1.01, 0.01, 15.0), ref.advance(1.01, 0.01, 15.0)
     assert all(math.isnan(x) for x in a[:1]) and all(math.isnan(x) for x in b[:1])
+
+
+def test_no_gusts_is_calm_and_steady_from_the_start():
+    field = GustField([], lambda t: 0.0)
+    assert not field.active and field.steady_until_s == math.inf
+    assert field.advance(0.0, 0.01, 15.0) == (0.0, 0.0, 0.0)
