@@ -93,7 +93,9 @@ class AapfPidLoop:
             leader_course_rate_radps=inp.leader_course_rate_radps,
             dt_s=inp.dt_s,
         )
-        return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, tuple(out.terms().values()))
+        # The terms in TERM_NAMES order without building the dict of out.terms() (a third of
+        # the adapter's cost); bools pack as 0.0/1.0 like terms() gives them.
+        return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + out[1:])
 
 
 class LinearPidLoop:

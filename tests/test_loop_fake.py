@@ -96,3 +96,21 @@ def test_same_scenario_same_csv(tmp_path):
     api.write(b, tmp_path / "b", plots=False)
     assert (tmp_path / "a" / "timeseries.csv").read_bytes() == (tmp_path / "b" / "timeseries.csv").read_bytes()
     assert (tmp_path / "a" / "summary.json").read_bytes() == (tmp_path / "b" / "summary.json").read_bytes()
+
+
+def test_aapf_adapter_terms_are_the_libraries_terms_in_order():
+    """The adapter's fast tuple equals ControllerOutput.terms(), key by key, as floats."""
+    from aapf_pid import TERM_NAMES, Gains, NonlinearPID
+    from harness.controllers import TrackingInput, build_controller
+
+    sc = scenario_from_dict(BASE)
+    loop = build_controller(sc.controller)
+    ref = NonlinearPID(Gains(**sc.controller.gains_dict()), x_form=sc.controller.x_form)
+    assert loop.term_names == TERM_NAMES
+    for err in ((3.0, -2.0, 1.0), (-4.0, 0.5, -0.2), (0.0, 0.0, 0.0)):
+        cmd = loop.update(TrackingInput(err, (0.3, -0.1, 0.05), 15.0, 0.02, (15.0, 0.0, 0.0), 15.0, 0.025))
+        out = ref.update(error_m=err, error_rate_mps=(0.3, -0.1, 0.05), leader_speed_mps=15.0,
+                         leader_course_rate_radps=0.02, dt_s=0.025)
+        assert [float(v) for v in cmd.terms] == list(out.terms().values())
+        assert (cmd.heading_offset_rad, cmd.pitch_rad, cmd.airspeed_mps) == (out.heading_offset_rad, out.pitch_rad,
+                                                                             out.airspeed_mps)
