@@ -74,12 +74,16 @@ def main(argv: list[str] | None = None) -> int:
     def progress(done: int, total: int) -> None:
         bar.update(done - bar.n)
 
+    from harness.simulation import make_backend
+
     try:
-        result = api.run(scenario, progress=progress)
-    except (FileNotFoundError, ValueError) as err:  # e.g. the aircraft files cannot be loaded
+        backend = make_backend(scenario)  # only loading the model here: its errors are bad input
+    except (FileNotFoundError, ValueError, RuntimeError) as err:
         bar.close()
-        print(f"aapf-run: error: aircraft: {err}", file=sys.stderr)
+        reason = " ".join(str(err).split())  # JSBSim's messages span lines; ours is one
+        print(f"aapf-run: error: aircraft: cannot load {scenario.aircraft!r}: {reason}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    result = api.run(scenario, backend=backend, progress=progress)
     bar.close()
     api.write(result, out_dir, plots=not args.no_plots)
     summary = result.summary

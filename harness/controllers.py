@@ -94,8 +94,8 @@ class AapfPidLoop:
             dt_s=inp.dt_s,
         )
         # The terms in TERM_NAMES order without building the dict of out.terms() (a third of
-        # the adapter's cost); bools pack as 0.0/1.0 like terms() gives them.
-        return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + out[1:])
+        # the adapter's cost); the two flags become 0.0/1.0 as in terms().
+        return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + tuple(map(float, out[1:])))
 
 
 class LinearPidLoop:

@@ -27,6 +27,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+from harness.aircraft import aircraft_file, project_root
 import jsbsim
 
 from harness import properties as jp
@@ -59,8 +60,9 @@ class JSBSimBackend:
     """A JSBSim aircraft flown through its own FCS autopilot channels.
 
     ``aircraft`` names a folder ``<root_dir>/aircraft/<aircraft>/`` holding
-    ``<aircraft>.xml``; ``root_dir`` defaults to the project root (the parent of the
-    ``harness`` package).
+    ``<aircraft>.xml``; ``root_dir`` defaults to the project root
+    (:func:`harness.aircraft.project_root`: ``$AAPF_ROOT`` or the parent of ``harness``), the
+    same folder the scenario validator looks in.
     """
 
     jsbsim_version: str = str(jsbsim.__version__)
@@ -68,8 +70,8 @@ class JSBSimBackend:
     def __init__(self, *, aircraft: str = "zagi", sim_rate_hz: float = 120.0, root_dir: Path | None = None) -> None:
         if not (isinstance(sim_rate_hz, (int, float)) and math.isfinite(sim_rate_hz) and sim_rate_hz > 0):
             raise ValueError(f"sim_rate_hz must be a positive finite number, got {sim_rate_hz!r}")
-        root = Path(root_dir) if root_dir is not None else Path(__file__).resolve().parent.parent
-        xml = root / "aircraft" / aircraft / f"{aircraft}.xml"
+        root = Path(root_dir) if root_dir is not None else project_root()
+        xml = aircraft_file(aircraft, root)
         if not xml.is_file():
             raise FileNotFoundError(f"aircraft {aircraft!r} not found: no file {xml}")
         self.aircraft = aircraft
@@ -89,7 +91,9 @@ class JSBSimBackend:
         os.environ.setdefault("JSBSIM_DEBUG", "0")
         fdm = jsbsim.FGFDMExec(str(self.root_dir), None)
         fdm.set_debug_level(0)
-        if not fdm.load_model(self.aircraft):
+        with _captured_stdout():  # a broken XML is reported by the exception, not printed
+            loaded = fdm.load_model(self.aircraft)
+        if not loaded:
             raise ValueError(f"JSBSim failed to load aircraft {self.aircraft!r} from {self.root_dir}")
         fdm.set_dt(self.dt_s)
         self._fdm = fdm

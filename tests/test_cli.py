@@ -105,3 +105,15 @@ def test_same_scenario_gives_byte_identical_csv(short_yaml, tmp_path):
     for d in ("a", "b"):
         assert main([str(short_yaml), "--out", str(tmp_path / d), "--no-plots", "--quiet"]) == 0
     assert (tmp_path / "a" / "timeseries.csv").read_bytes() == (tmp_path / "b" / "timeseries.csv").read_bytes()
+
+
+def test_broken_aircraft_xml_exits_2_with_one_line(short_yaml, tmp_path):
+    root = tmp_path / "root"
+    (root / "aircraft" / "zagi").mkdir(parents=True)
+    (root / "aircraft" / "zagi" / "zagi.xml").write_text("<fdm_config>\n")
+    proc = subprocess.run([sys.executable, "-m", "harness.cli", str(short_yaml), "--quiet", "--out", str(tmp_path / "o")],
+                          capture_output=True, text=True, env={**__import__("os").environ, "AAPF_ROOT": str(root)})
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stdout == ""
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("aapf-run: error: aircraft: cannot load 'zagi'"), proc.stderr
