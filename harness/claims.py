@@ -74,8 +74,8 @@ def table_claims(df: pd.DataFrame, axis: str, scenario: str) -> list[Claim]:
                      _all_ok(rows, p) and _decreasing(v), "RMS E_" + axis + ": " + _fmt(p, v)))
     pi = ["PI 2a", "PI 2b", "PI 2c"]
     v = [abs(_f(rows[lab][ss])) for lab in pi]
-    out.append(Claim(f"2-{scenario}", f"raising delta_I lowers the steady-state |E_{axis}| under the steady gust",
-                     _all_ok(rows, pi) and _decreasing(v), f"|E_{axis}| before the reversal: " + _fmt(pi, v)))
+    out.append(Claim(f"2-{scenario}", f"raising delta_I lowers the steady-state abs(E_{axis}) under the steady gust",
+                     _all_ok(rows, pi) and _decreasing(v), f"abs(E_{axis}) before the reversal: " + _fmt(pi, v)))
     pid = ["PID 3a", "PID 3b", "PID 3c"]
     v = [_f(rows[lab][ov]) for lab in pid]
     out.append(Claim(f"3-{scenario}", f"raising delta_D lowers the overshoot of E_{axis}",

@@ -100,11 +100,12 @@ def build(out: Path, workers: int) -> Path:
                                                       "combined gusts, Figure 11 gains: the error stays bounded"))
             all_claims[x_form].append(C.fig11_under_1m(extra[("combined", x_form)].summary))
             all_claims[x_form].append(C.bounded_claim(extra[("high_gain", x_form)].summary, "6-high-gain",
-                                                      "every gain above 10,000: no divergence, no loss of the aircraft"))
+                                                      "every gain above 10,000: the error stays bounded"))
         scen2 = api.load(_root() / "scenarios" / "lateral.yaml")
         for x_form in X_FORMS:
             cfg = scen2.controller.model_copy(update={"x_form": x_form, "gamma": 1.0})
             field_figure(cfg, 15.0, out / f"field_{x_form}.png")
+        tuned_md = _tuned_table()
         steps = _step_figure(out / "steps.png")
         baselines_md = _baselines(work, workers)
     finally:
@@ -115,38 +116,53 @@ def build(out: Path, workers: int) -> Path:
     sections.append(_x_form_section(tables))
     sections.append(_discussion(all_claims))
     text = _render(tables, extra, sections, steps, baselines_md, time.perf_counter() - t0)
+    text += "\n## AAPF-PID gains tuned for this aircraft\n\n" + tuned_md + "\n"
     (out / "README.md").write_text(text)
     return out / "README.md"
 
 
 def _x_form_section(tables) -> str:
-    """Where each reading settles with P alone in calm air: measured vs the analytic equilibrium."""
+    """Where each reading settles with no wind: measured vs the analytic equilibrium.
+
+    The paper's own gains never settle on this aircraft (their rows limit-cycle), so the
+    check flies the tuned longitudinal scenarios in calm air with the x integrals off (an x
+    integral moves the equilibrium): E_x then settles where P_x = V_L.
+    """
     from aapf_pid import Gains, equilibrium_error_x_m
+    from harness import api
 
     lines = ["### Which `x_form` behaves as the paper describes",
              "",
-             "With P alone in calm air the UAV settles where the field's forward speed equals the point's "
-             "(`aapf_pid.equilibrium_error_x_m`). Measured: mean E_x over the 5 s before the gust "
-             "(`steady_error_x_m_before_e1`), Table 3's P rows.",
+             "With no wind and no x integral the UAV settles where the field's forward speed equals the "
+             "point's (`aapf_pid.equilibrium_error_x_m`). Measured: `steady_error_x_m_end` (mean E_x over "
+             "the last 5 s) of `scenarios/tuned_longitudinal*.yaml` flown with `gusts: []` and "
+             "`delta_ix1 = delta_ix2 = 0`.",
              "",
-             "| row | alpha = beta | x_form | analytic E_x [m] | measured E_x [m] | RMS E_x [m] |",
+             "| scenario | x_form | alpha | beta | analytic E_x [m] | measured E_x [m] |",
              "|---|---|---|---|---|---|"]
-    for xf in X_FORMS:
-        df = tables[("table3", xf)]
-        for lab in ("P 1a", "P 1b", "P 1c"):
-            r = df[df["label"] == lab].iloc[0]
-            a = {"P 1a": 0.1, "P 1b": 1.0, "P 1c": 10.0}[lab]
-            eq = equilibrium_error_x_m(Gains(alpha=a, beta=a), 15.0, xf)
-            lines.append(f"| {lab} | {a:g} | {xf} | {eq:.3g} | {float(r['steady_error_x_m_before_e1']):.3g} | "
-                         f"{float(r['rms_error_x_m']):.3g} |")
+    for name in ("tuned_longitudinal", "tuned_longitudinal_normalized"):
+        path = _root() / "scenarios" / f"{name}.yaml"
+        if not path.is_file():
+            continue
+        res = api.run(path, {"gusts": [], "controller.delta_ix1": 0.0, "controller.delta_ix2": 0.0, "expect": {}})
+        cfg = res.scenario.controller
+        eq = equilibrium_error_x_m(Gains(**cfg.gains_dict()), res.scenario.leader.speed.final_mps, cfg.x_form)
+        lines.append(f"| {name} | {cfg.x_form} | {cfg.alpha:g} | {cfg.beta:g} | {eq:.3f} | "
+                     f"{res.summary['steady_error_x_m_end']:.3f} |")
+    df = tables[("table3", "printed")]
+    p1a = df[df["label"] == "P 1a"].iloc[0]
     lines += ["",
               "The `normalized` reading is the one the paper's text describes (Section 4: the UAV's speed "
               "limit equals the point's speed, so with P alone it settles on the point whatever alpha is). "
               "The `printed` reading commands alpha * V_L at zero error: for alpha > 1 the UAV settles "
-              "sqrt((alpha - 1)/alpha) ahead of the point (0.95 m for alpha = 10) and for alpha < 1 it "
-              "falls behind (11.6 m for Table 3's P 1a, alpha = beta = 0.1), and for alpha = 10 the commanded "
-              "speed at the point is 150 m/s, far above the 20 m/s limit, so the along-track channel works "
-              "as a relay. For alpha = 1 (Table 3's PI and PID rows) the two readings are the same law.", ""]
+              "sqrt((alpha - 1)/alpha) ahead of the point (0.95 m for alpha = 10) and for alpha < 1 behind "
+              "it (11.6 m for Table 3's P 1a, alpha = beta = 0.1; that row measures a mean E_x of "
+              f"{float(p1a['steady_error_x_m_before_e1']):.3g} m before the gust, while limit-cycling); "
+              "for alpha = 10 the commanded speed at the point is 150 m/s, far above the 20 m/s limit, so the "
+              "along-track channel works as a relay. For alpha = 1 (Table 3's PI and PID rows) the two "
+              "readings are the same law. Neither reading reproduces the paper's trends with the paper's "
+              "gains here (claims above); with tuned gains `printed` gives the lower errors nominally and "
+              "`normalized` the more robust set (docs/tuning.md).", ""]
     return "\n".join(lines)
 
 
@@ -169,10 +185,13 @@ def _discussion(all_claims) -> str:
         "the heading hold (a 90 deg heading step settles in about 5 s at the 30 deg bank limit), and "
         "delta_Dy = 10 feeds the UAV's own heading back with a gain of about 10 around that loop. Raising "
         "gamma or delta_D therefore raises the error here instead of lowering it.",
+        "- Once the UAV is a few metres ahead, the deceleration branch traps it there: V_x falls to a "
+        "fraction of a m/s, the heading offset sits near +-90 deg and |V| (eq. 18), now almost all V_y, "
+        "keeps the airspeed at its 20 m/s limit, so the weaving UAV keeps pace with the point and never "
+        "falls back (docs/tuning.md measures this 'ahead trap').",
         "- The aircraft is not the limit: the baseline controllers track the same scenarios on the same "
         "aircraft with RMS errors of about 1 m (table below), and AAPF-PID gains tuned for this aircraft "
-        "(damping in x, moderate gamma and delta_Dy) do as well: see docs/tuning.md and "
-        "scenarios/tuned_*.yaml.",
+        "(gamma 0.2-0.4, delta_Dy 1-3, damping in x) reach 2.5-3.3 m (table below, docs/tuning.md).",
         "- What does reproduce: raising alpha and beta lowers RMS E_x under the longitudinal gust, and raising "
         "delta_Dx lowers the overshoot of E_x (Table 3, both readings); gains of 20,000 fly 100 s without "
         "divergence or loss of the aircraft (bounded at tens of metres, not the paper's damped small oscillation).",
@@ -182,6 +201,24 @@ def _discussion(all_claims) -> str:
         "controller rate) made its gains work; this harness lets a user test each of those hypotheses.",
         "",
     ])
+
+
+def _tuned_table() -> str:
+    """The tuned scenarios (docs/tuning.md): the same four scenarios with gains found for the Zagi."""
+    from harness import api
+
+    files = sorted((_root() / "scenarios").glob("tuned_*.yaml"))
+    if not files:
+        return "(no scenarios/tuned_*.yaml)"
+    lines = ["`scenarios/tuned_*.yaml` (start 20 m behind, 10 m left; window from 40 s):", "",
+             "| scenario | x_form | status | RMS 3-D [m] | RMS x / y / z [m] | max 3-D [m] |", "|---|---|---|---|---|---|"]
+    for f in files:
+        res = api.run(f)
+        s = res.summary
+        lines.append(f"| {f.stem} | {res.scenario.controller.x_form} | {res.status} | {s['rms_error_3d_m']:.2f} | "
+                     f"{s['rms_error_x_m']:.2f} / {s['rms_error_y_m']:.2f} / {s['rms_error_z_m']:.2f} | "
+                     f"{s['max_error_3d_m']:.2f} |")
+    return "\n".join(lines)
 
 
 def _step_figure(path: Path) -> str:

@@ -53,7 +53,7 @@ def _claims_for(x_form: str, tmp_path_factory) -> dict[str, claims.Claim]:
         high = api.run(ROOT / "scenarios" / "high_gain.yaml", {"controller.x_form": x_form}).summary
         found.append(claims.bounded_claim(comb, "5-combined", "combined gusts: bounded"))
         found.append(claims.fig11_under_1m(comb))
-        found.append(claims.bounded_claim(high, "6-high-gain", "gains above 10,000: bounded"))
+        found.append(claims.bounded_claim(high, "6-high-gain", "every gain above 10,000: the error stays bounded"))
         _cache[x_form] = {c.key: c for c in found}
     return _cache[x_form]
 

@@ -53,3 +53,21 @@ def test_point_to_the_east_gives_positive_cross_track_error_on_jsbsim():
     row = res.timeseries.iloc[0]
     assert row.error_y_m == pytest.approx(30.0, abs=1e-6) and row.error_x_m == pytest.approx(0.0, abs=1e-6)
     assert row.uav_east_m == pytest.approx(-30.0, abs=1e-6)
+
+
+@pytest.mark.parametrize("name,tol_m", [("tuned_longitudinal", 0.1), ("tuned_longitudinal_normalized", 0.15)])
+def test_calm_along_track_offset_is_the_analytic_equilibrium(name, tol_m):
+    """Closed loop vs closed form: with no wind and no x integral the UAV settles where
+    P_x = V_L (aapf_pid.equilibrium_error_x_m): -sqrt((alpha-1)/alpha) for the printed form
+    (-0.784 m for alpha = 2.592; measured -0.815), 0 for the normalized one (measured 0.076)."""
+    from pathlib import Path
+
+    from aapf_pid import Gains, equilibrium_error_x_m
+
+    path = Path(__file__).resolve().parent.parent / "scenarios" / f"{name}.yaml"
+    res = api.run(path, {"gusts": [], "controller.delta_ix1": 0.0, "controller.delta_ix2": 0.0, "expect": {}})
+    cfg = res.scenario.controller
+    expected = equilibrium_error_x_m(Gains(**cfg.gains_dict()), 15.0, cfg.x_form)
+    tail = res.timeseries[res.timeseries.time_s > 80]
+    assert float(tail.error_x_m.mean()) == pytest.approx(expected, abs=tol_m), (cfg.x_form, expected)
+    assert float(tail.error_x_m.std()) < 0.1
