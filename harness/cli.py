@@ -21,13 +21,16 @@ TABLE_KEYS = (
 )
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):  # one line, exit 2, as for any bad input
+class OneLineParser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line and exit 2, as for any bad input
+    (argparse's own print the usage too); every ``aapf-*`` command uses it."""
+
+    def error(self, message: str):
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="aapf-run", description="Fly an AAPF-PID position-tracking scenario on JSBSim.")
+    p = OneLineParser(prog="aapf-run", description="Fly an AAPF-PID position-tracking scenario on JSBSim.")
     p.add_argument("scenario", type=Path, help="scenario YAML file")
     p.add_argument("--out", type=Path, default=None, help="output folder (default runs/<scenario name>)")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",

@@ -11,17 +11,14 @@ import argparse
 import sys
 from pathlib import Path
 
+from harness.cli import OneLineParser
+
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INCOMPLETE, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 PROG = "aapf-sweep"
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):  # one line, exit 2, as for any bad input
-        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
-
-
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog=PROG, description="Run a sweep of AAPF-PID scenario variants to a CSV (docs/sweeps.md).")
+    p = OneLineParser(prog=PROG, description="Run a sweep of AAPF-PID scenario variants to a CSV (docs/sweeps.md).")
     p.add_argument("sweep", type=Path, help="sweep YAML file")
     p.add_argument("--out", type=Path, default=None, help="results CSV (default runs/<sweep name>.csv)")
     p.add_argument("--workers", type=int, default=None, metavar="N",

@@ -25,6 +25,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
+from harness.cli import OneLineParser  # noqa: E402
+
 AXIS_LABELS = {"x": "E$_x$ [m]", "y": "E$_y$ [m]", "z": "E$_z$ [m]"}
 NON_PARAM = {"run_id", "label", "diverged_at_s", "trim_ok", "scenario_hash", "status", "message", "wall_s"}
 MAX_PANELS = 100
@@ -207,13 +209,8 @@ def plot_sweep(csv_path: str | Path, timeseries_dir: str | Path | None = None, o
     return paths
 
 
-class _Parser(argparse.ArgumentParser):
-    def error(self, message: str):
-        self.exit(2, f"{self.prog}: error: {message}\n")
-
-
 def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="aapf-plot", description="Figures of an aapf-sweep CSV (docs/sweeps.md).")
+    p = OneLineParser(prog="aapf-plot", description="Figures of an aapf-sweep CSV (docs/sweeps.md).")
     p.add_argument("csv", type=Path, help="results CSV written by aapf-sweep")
     p.add_argument("--timeseries", type=Path, default=None, metavar="DIR",
                    help="the folder given to aapf-sweep --keep-timeseries (for the error panels)")
