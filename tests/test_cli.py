@@ -117,3 +117,27 @@ def test_broken_aircraft_xml_exits_2_with_one_line(short_yaml, tmp_path):
     assert proc.stdout == ""
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("aapf-run: error: aircraft: cannot load 'zagi'"), proc.stderr
+
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["--workers", "-3"], "--workers: must be >= 0, got -3"),
+    (["--workers", "x"], "--workers"),
+    (["--out", "{file}/sub"], "--out: cannot create"),
+])
+def test_aapf_report_bad_input_exits_2_with_one_line_before_flying(tmp_path, capsys, args, needle):
+    from harness.report import main as report_main
+
+    afile = tmp_path / "afile"
+    afile.write_text("")
+    args = [a.format(file=afile) for a in args]
+    if "--out" not in args:
+        args += ["--out", str(tmp_path / "report")]
+    try:
+        code = report_main(args)
+    except SystemExit as exc:  # argparse's errors exit from inside parse_args
+        code = exc.code
+    err = capsys.readouterr().err
+    assert code == 2
+    assert needle in err and err.count("\n") == 1 and "Traceback" not in err
+    assert not (tmp_path / "report" / "README.md").exists()
