@@ -169,10 +169,10 @@ def run_scenario(
     wall0 = time.perf_counter()
     backend = make_backend(scenario) if backend is None else backend
     path, traj = leader_trajectory(scenario)
-    controller = build_controller(scenario.controller, backend_limits(scenario))
-    n = scenario.n_updates
+    limits = backend_limits(scenario)
+    controller = build_controller(scenario.controller, limits)
 
-    trim = backend.initialize(initial_conditions(scenario, traj), backend_limits(scenario))
+    trim = backend.initialize(initial_conditions(scenario, traj), limits)
     # Scenario choice autopilot.pitch_offset: eq. 17 plus the trimmed attitude, or as printed.
     pitch_offset = trim.pitch_rad if scenario.autopilot.pitch_offset == "trim" else 0.0
     tb = scenario.turbulence
