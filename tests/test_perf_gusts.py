@@ -1,7 +1,7 @@
 """GustField's constant-phase shortcut returns exactly what the full computation returns.
 
-The reference below is GustField.advance as it was before the shortcut (every gust
-evaluated every call); the optimised field must agree with it bit for bit, whether the
+The reference (tests/_reference_gusts.py) is GustField.advance as it was before the
+shortcut (every gust evaluated every call); the optimised field must agree with it bit for bit, whether the
 caller calls every step or skips the calls while ``steady_until_s`` says nothing changes.
 """
 
@@ -9,38 +9,10 @@ import math
 
 from hypothesis import given, settings, strategies as st
 
-from harness.gusts import GustField, gust_unit_vector_ned, one_minus_cosine, reversal
+from harness.gusts import GustField
 from harness.scenario import Gust
 
-
-class _ReferenceField:
-    def __init__(self, gusts, course_at_s):
-        self._g = [dict(g=g, phase=0, dist=0.0, unit=None) for g in gusts]
-        self._course_at_s = course_at_s
-
-    def advance(self, time_s, dt_s, airspeed_mps):
-        n = e = d = 0.0
-        step_m = max(airspeed_mps, 0.0) * dt_s
-        for s in self._g:
-            g = s["g"]
-            if time_s + 1e-12 < g.start_s:
-                continue
-            if s["phase"] == 0:
-                s["phase"], s["dist"] = 1, 0.0
-                s["unit"] = gust_unit_vector_ned(g.direction, g.direction_ned, self._course_at_s(g.start_s))
-            elif s["phase"] == 1 and g.reverse_s is not None and time_s + 1e-12 >= g.reverse_s:
-                s["phase"], s["dist"] = 2, 0.0
-            if s["phase"] == 1:
-                v = one_minus_cosine(s["dist"], g.amplitude_mps, g.length_m)
-            else:
-                v = reversal(s["dist"], g.amplitude_mps, g.length_m)
-            s["dist"] += step_m
-            u = s["unit"]
-            n += v * u[0]
-            e += v * u[1]
-            d += v * u[2]
-        return n, e, d
-
+from _reference_gusts import ReferenceGusts
 
 _gust = st.builds(
     lambda direction, amp, length, start, rev: Gust(
@@ -60,7 +32,7 @@ def _course(t):
 @given(gusts=st.lists(_gust, min_size=1, max_size=3), speeds=st.lists(st.floats(-2.0, 25.0), min_size=1, max_size=7))
 def test_advance_every_step_matches_the_reference(gusts, speeds):
     dt = 1.0 / 120.0
-    fast, ref = GustField(gusts, _course), _ReferenceField(gusts, _course)
+    fast, ref = GustField(gusts, _course), ReferenceGusts(gusts, _course)
     for k in range(1500):
         v = speeds[k % len(speeds)]
         assert fast.advance(k * dt, dt, v) == ref.advance(k * dt, dt, v), k
@@ -71,7 +43,7 @@ def test_advance_every_step_matches_the_reference(gusts, speeds):
 def test_skipping_calls_while_steady_matches_the_reference(gusts, speed):
     # the loop's use: no call at all while steady_until_s says the value cannot change
     dt = 1.0 / 120.0
-    fast, ref = GustField(gusts, _course), _ReferenceField(gusts, _course)
+    fast, ref = GustField(gusts, _course), ReferenceGusts(gusts, _course)
     last = (0.0, 0.0, 0.0)
     for k in range(1500):
         t = k * dt
@@ -98,7 +70,7 @@ def test_steady_value_is_the_same_tuple_and_until_is_the_next_event():
 
 def test_a_non_finite_airspeed_in_a_constant_phase_still_poisons_the_next_value():
     g = Gust(direction="tailwind", amplitude_mps=3.0, length_m=1.0, start_s=0.0)
-    fast, ref = GustField([g], lambda t: 0.0), _ReferenceField([g], lambda t: 0.0)
+    fast, ref = GustField([g], lambda t: 0.0), ReferenceGusts([g], lambda t: 0.0)
     for k in range(100):
         assert fast.advance(k * 0.01, 0.01, 15.0) == ref.advance(k * 0.01, 0.01, 15.0)
     a, b = fast.advance(1.0, 0.01, math.nan), ref.advance(1.0, 0.01, math.nan)

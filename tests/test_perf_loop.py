@@ -19,42 +19,14 @@ from harness.backend import AircraftState
 from harness.controllers import TrackingInput, build_controller
 from harness.fake_backend import FakeBackend
 from harness.frames import tracking_error, tracking_error_rate
-from harness.gusts import gust_unit_vector_ned, one_minus_cosine, reversal
 from harness.scenario import load_scenario, scenario_from_dict
 from harness.simulation import (BASE_COLUMNS, Divergence, backend_limits, initial_conditions, leader_trajectory,
                                 run_scenario)
 
+from _reference_gusts import ReferenceGusts
+
 _DEG = 180.0 / math.pi
 TWO_PI = 2.0 * math.pi
-
-
-class _ReferenceGusts:
-    """GustField.advance before the constant-phase shortcut."""
-
-    def __init__(self, gusts, course_at_s):
-        self._g = [dict(g=g, phase=0, dist=0.0, unit=None) for g in gusts]
-        self._course_at_s = course_at_s
-        self.active = bool(self._g)
-
-    def advance(self, time_s, dt_s, airspeed_mps):
-        n = e = d = 0.0
-        step_m = max(airspeed_mps, 0.0) * dt_s
-        for s in self._g:
-            g = s["g"]
-            if time_s + 1e-12 < g.start_s:
-                continue
-            if s["phase"] == 0:
-                s["phase"], s["dist"] = 1, 0.0
-                s["unit"] = gust_unit_vector_ned(g.direction, g.direction_ned, self._course_at_s(g.start_s))
-            elif s["phase"] == 1 and g.reverse_s is not None and time_s + 1e-12 >= g.reverse_s:
-                s["phase"], s["dist"] = 2, 0.0
-            v = (one_minus_cosine if s["phase"] == 1 else reversal)(s["dist"], g.amplitude_mps, g.length_m)
-            s["dist"] += step_m
-            u = s["unit"]
-            n += v * u[0]
-            e += v * u[1]
-            d += v * u[2]
-        return n, e, d
 
 
 def _check_state(st: AircraftState, err3d_m, scenario, slow_since_s, t):
@@ -101,7 +73,7 @@ def _reference_run(scenario, backend):
     if tb.kind != "none":
         backend.set_turbulence(kind=tb.kind, windspeed_20ft_mps=tb.windspeed_20ft_mps,
                                severity=tb.severity, seed=scenario.seed)
-    gusts = _ReferenceGusts(scenario.gusts, path.course_rad)
+    gusts = ReferenceGusts(scenario.gusts, path.course_rad)
     gust = (0.0, 0.0, 0.0)
     backend.set_gust_ned_mps(*gust)
     dt_c = 1.0 / scenario.controller_rate_hz
