@@ -137,7 +137,7 @@ def _check_type(value: Any) -> Any:
         if not isinstance(t, str) or t not in CONTROLLER_TYPES:
             from harness.scenario import _FieldError  # lazy: harness.scenario imports this module
 
-            raise _FieldError("controller.type", t, f"must be one of {', '.join(CONTROLLER_TYPES)}")
+            raise _FieldError("type", t, f"must be one of {', '.join(CONTROLLER_TYPES)}")
     return value
 
 

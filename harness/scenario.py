@@ -137,11 +137,11 @@ class Gust(_Model):
     @model_validator(mode="after")
     def _check(self) -> "Gust":
         if (self.direction is None) == (self.direction_ned is None):
-            raise ValueError("give exactly one of direction, direction_ned")
+            raise _FieldError("direction_ned", self.direction_ned, "give exactly one of direction, direction_ned")
         if self.direction_ned is not None and math.hypot(*self.direction_ned) == 0.0:
-            raise ValueError(f"direction_ned must not be zero, got {list(self.direction_ned)}")
+            raise _FieldError("direction_ned", list(self.direction_ned), "must not be zero")
         if self.reverse_s is not None and self.reverse_s <= self.start_s:
-            raise ValueError(f"reverse_s must come after start_s, got {self.reverse_s}")
+            raise _FieldError("reverse_s", self.reverse_s, f"must come after start_s ({self.start_s:g})")
         return self
 
 
@@ -160,8 +160,8 @@ class Limits(_Model):
     @model_validator(mode="after")
     def _order(self) -> "Limits":
         if self.airspeed_min_mps >= self.airspeed_max_mps:
-            raise ValueError(
-                f"airspeed_min_mps must be below airspeed_max_mps, got {self.airspeed_min_mps}"
+            raise _FieldError(
+                "airspeed_min_mps", self.airspeed_min_mps, f"must be below airspeed_max_mps ({self.airspeed_max_mps:g})"
             )
         return self
 
@@ -287,6 +287,8 @@ class Scenario(_Model):
 
 
 class _FieldError(ValueError):
+    """A validator's error naming its field (dotted, relative to the model that raises it)."""
+
     def __init__(self, field: str, value: Any, reason: str):
         super().__init__(f"{field}: {reason}, got {value!r}")
         self.field, self.value, self.reason = field, value, reason
@@ -340,8 +342,8 @@ def _format_validation_error(err: ValidationError) -> str:
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, "):]
     inner = first.get("ctx", {}).get("error")
-    if isinstance(inner, _FieldError):
-        return str(inner)
+    if isinstance(inner, _FieldError):  # its field is relative to the model that raised it
+        return f"{loc}.{inner}" if loc else str(inner)
     shown = _short(value)
     return f"{loc or '(top level)'}: {msg}, got {shown}"
 

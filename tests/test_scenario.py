@@ -52,6 +52,20 @@ def test_bad_input_names_field_and_value(data, field, value):
     assert value in msg, msg
 
 
+
+@pytest.mark.parametrize("data,message", [
+    ({"limits": {"airspeed_min_mps": 20, "airspeed_max_mps": 10}},
+     "limits.airspeed_min_mps: must be below airspeed_max_mps (10), got 20.0"),
+    ({"gusts": [{"direction": "tailwind", "amplitude_mps": 1, "start_s": 10, "reverse_s": 5}]},
+     "gusts.0.reverse_s: must come after start_s (10), got 5.0"),
+    ({"gusts": [{"direction_ned": [0, 0, 0], "amplitude_mps": 1, "start_s": 10}]},
+     "gusts.0.direction_ned: must not be zero, got [0.0, 0.0, 0.0]"),
+    ({"controller": {"type": "pid"}},
+     "controller.type: must be one of aapf_pid, linear_pid, symmetric_apf, pursuit, got 'pid'"),
+])
+def test_a_nested_validator_names_the_dotted_field_and_its_value_once(data, message):
+    assert _err(data) == message
+
 def test_malformed_yaml_is_one_line(tmp_path):
     p = tmp_path / "bad.yaml"
     p.write_text("duration_s: [1, 2\nname: x\n")
