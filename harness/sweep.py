@@ -68,6 +68,10 @@ class _Model(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, strict=False, populate_by_name=True)
 
 
+class _Stated(ValueError):
+    """A validator's message that already names the field and the value (shown as is)."""
+
+
 def _check_path(key: str) -> str:
     if not isinstance(key, str) or not key or any(not p.strip() for p in key.split(".")):
         raise ValueError(f"bad dotted path {key!r}")
@@ -119,11 +123,11 @@ class RandomParam(_Model):
         if self.min is None or self.max is None:
             raise ValueError("needs min and max (or choices)")
         if self.min > self.max:
-            raise ValueError(f"min must not exceed max, got min={self.min:g} max={self.max:g}")
+            raise _Stated(f"min must not exceed max, got min={self.min:g} max={self.max:g}")
         if self.scale == "log" and self.min <= 0:
-            raise ValueError(f"scale: log needs min > 0, got min={self.min:g}")
+            raise _Stated(f"scale: log needs min > 0, got min={self.min:g}")
         if self.integer and (self.min != math.floor(self.min) or self.max != math.floor(self.max)):
-            raise ValueError(f"integer needs whole min and max, got min={self.min:g} max={self.max:g}")
+            raise _Stated(f"integer needs whole min and max, got min={self.min:g} max={self.max:g}")
         return self
 
 
@@ -173,7 +177,7 @@ class SweepSpec(_Model):
         seen: dict[str, int] = {}
         for i, c in enumerate(self.cases):
             if c.label in seen:
-                raise ValueError(f"cases.{i}.label: repeats cases.{seen[c.label]}.label, got {c.label!r}")
+                raise _Stated(f"cases.{i}.label: repeats cases.{seen[c.label]}.label, got {c.label!r}")
             seen[c.label] = i
         blocks = {
             "cases": {k for c in self.cases for k in c.set_},
@@ -185,7 +189,7 @@ class SweepSpec(_Model):
             for ka in blocks[a]:
                 for kb in blocks[b]:
                     if ka == kb or ka.startswith(kb + ".") or kb.startswith(ka + "."):
-                        raise ValueError(f"{b}: {kb!r} is also varied in {a} ({ka!r}); vary a path in one block only")
+                        raise _Stated(f"{b}: {kb!r} is also varied in {a} ({ka!r}); vary a path in one block only")
         return self
 
 
@@ -202,6 +206,8 @@ def _format_error(err: ValidationError) -> str:
         return f"{loc}: unknown key"
     if first["type"] == "missing":
         return f"{loc}: required key missing"
+    if isinstance(first.get("ctx", {}).get("error"), _Stated):
+        return f"{loc}: {msg}" if loc else msg
     text = repr(first.get("input"))
     text = text if len(text) <= 60 else text[:57] + "..."
     return f"{loc or '(top level)'}: {msg}, got {text}"

@@ -277,6 +277,19 @@ def test_bad_sweeps_fail_up_front_with_one_line_naming_the_field(tmp_path, base,
     assert not (tmp_path / "o.csv").exists()
 
 
+
+@pytest.mark.parametrize("body,message", [
+    ({"cases": [{"label": "A"}, {"label": "A"}]}, "cases.1.label: repeats cases.0.label, got 'A'"),
+    ({"random": {"n": 2, "params": {"seed": {"min": 3, "max": 2}}}},
+     "random.params.seed: min must not exceed max, got min=3 max=2"),
+    ({"cases": [{"label": "A", "set": {"seed": 1}}], "grid": {"seed": [1, 2]}},
+     "grid: 'seed' is also varied in cases ('seed'); vary a path in one block only"),
+])
+def test_a_message_that_names_its_value_is_not_followed_by_the_whole_input(tmp_path, base, body, message):
+    with pytest.raises(SweepError) as err:
+        expand(_sweep(tmp_path, body))
+    assert str(err.value) == message
+
 def test_all_invalid_runs_are_counted_in_the_message(tmp_path, base):
     p = _sweep(tmp_path, {"grid": {"controller.gamma": [-1, -2, 1]}})
     with pytest.raises(SweepError, match=r"\(2 of 3 runs invalid\)"):
