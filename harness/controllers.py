@@ -98,52 +98,59 @@ class AapfPidLoop:
         return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + tuple(map(float, out[1:])))
 
 
-class LinearPidLoop:
+class _BaselineLoop:
+    """A law of :mod:`baselines` as an outer loop: built from ``config.gains()`` and the
+    limits, its output tuple ``(heading offset, pitch, airspeed, *terms)`` made a Command."""
+
+    _law_class: type
+    term_names: tuple[str, ...]
+
+    def __init__(self, config, limits=None) -> None:
+        self._law = self._law_class(config.gains(), output_limits(limits))
+
+    def reset(self) -> None:
+        self._law.reset()
+
+    @staticmethod
+    def _command(out) -> Command:
+        return Command(out[0], out[1], out[2], tuple(float(v) for v in out[3:]))
+
+
+class LinearPidLoop(_BaselineLoop):
     """``controller.type: linear_pid`` (:class:`baselines.LinearPID`)."""
 
-    def __init__(self, config, limits=None) -> None:
-        self._law = LinearPID(config.gains(), output_limits(limits))
-        self._use_rate = config.error_rate == "velocity"
-        self.term_names = LINEAR_PID_TERM_NAMES
+    _law_class = LinearPID
+    term_names = LINEAR_PID_TERM_NAMES
 
-    def reset(self) -> None:
-        self._law.reset()
+    def __init__(self, config, limits=None) -> None:
+        super().__init__(config, limits)
+        self._use_rate = config.error_rate == "velocity"
 
     def update(self, inp: TrackingInput) -> Command:
-        out = self._law.update(inp.error_m, inp.error_rate_mps if self._use_rate else None,
-                               leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s)
-        return Command(out[0], out[1], out[2], tuple(float(v) for v in out[3:]))
+        return self._command(self._law.update(inp.error_m, inp.error_rate_mps if self._use_rate else None,
+                                              leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s))
 
 
-class SymmetricApfLoop:
+class SymmetricApfLoop(_BaselineLoop):
     """``controller.type: symmetric_apf`` (:class:`baselines.SymmetricAPF`)."""
 
-    def __init__(self, config, limits=None) -> None:
-        self._law = SymmetricAPF(config.gains(), output_limits(limits))
-        self.term_names = SYMMETRIC_APF_TERM_NAMES
-
-    def reset(self) -> None:
-        self._law.reset()
+    _law_class = SymmetricAPF
+    term_names = SYMMETRIC_APF_TERM_NAMES
 
     def update(self, inp: TrackingInput) -> Command:
-        out = self._law.update(inp.error_m, leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s)
-        return Command(out[0], out[1], out[2], tuple(float(v) for v in out[3:]))
+        return self._command(self._law.update(inp.error_m, leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s))
 
 
-class PursuitLoop:
+class PursuitLoop(_BaselineLoop):
     """``controller.type: pursuit`` (:class:`baselines.PursuitL1`)."""
 
-    def __init__(self, config, limits=None) -> None:
-        self._law = PursuitL1(config.gains(), output_limits(limits))
-        self.term_names = PURSUIT_TERM_NAMES
-
-    def reset(self) -> None:
-        self._law.reset()
+    _law_class = PursuitL1
+    term_names = PURSUIT_TERM_NAMES
 
     def update(self, inp: TrackingInput) -> Command:
-        out = self._law.update(inp.error_m, inp.uav_velocity_mps, leader_speed_mps=inp.leader_speed_mps,
-                               leader_course_rate_radps=inp.leader_course_rate_radps, dt_s=inp.dt_s)
-        return Command(out[0], out[1], out[2], tuple(float(v) for v in out[3:]))
+        return self._command(self._law.update(
+            inp.error_m, inp.uav_velocity_mps, leader_speed_mps=inp.leader_speed_mps,
+            leader_course_rate_radps=inp.leader_course_rate_radps, dt_s=inp.dt_s))
 
 
 _FACTORIES: dict[str, Callable[..., OuterLoop]] = {
