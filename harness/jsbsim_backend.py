@@ -329,7 +329,7 @@ class JSBSimBackend:
         """:meth:`state` as a plain tuple in :class:`AircraftState` field order (the hot loop's read)."""
         (t, lat, lon, alt, agl, vn, ve, vd, vt, vg, phi, theta, psi, alpha, beta, p, q, r,
          thr, ail, elev, wn, we, wd) = [get() for get in self._state_getters]
-        ft = 0.3048
+        ft = jp.M_PER_FT  # bound locally: read 9 times a sample
         return (
             t - self._t0_s,
             (lat - self._lat0_deg) * self._m_per_deg_lat,
