@@ -30,7 +30,7 @@ import time
 import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Iterable, Iterator, Literal, Mapping, Sequence, Union
+from typing import Any, Callable, Iterator, Literal, Mapping, Sequence, Union
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
@@ -933,7 +933,3 @@ def _sort_csv(out: Path, columns: Sequence[str], runs: Sequence[RunSpec]) -> Non
     text = header + "".join(lines + rest)
     if text.encode() != out.read_bytes():
         _atomic_write(out, text)
-
-
-def iter_labels(runs: Iterable[RunSpec]) -> list[str]:
-    return list(dict.fromkeys(r.label for r in runs))

@@ -15,7 +15,7 @@ import yaml
 
 from harness import sweep
 from harness.metrics import summary_keys
-from harness.sweep import SweepError, expand, load_sweep, sweep_from_dict
+from harness.sweep import SweepError, expand
 from harness.sweep_cli import main as sweep_main
 
 ROOT = Path(__file__).resolve().parent.parent
