@@ -20,9 +20,15 @@ def _clean(obj):
     return obj
 
 
+def timeseries_to_csv(timeseries, path: Path) -> None:
+    """The one CSV format of a time series (``aapf-run`` and ``aapf-sweep --keep-timeseries``).
+
+    A fixed float format and line ending make the file byte-identical run to run."""
+    timeseries.to_csv(path, index=False, float_format="%.9g", lineterminator="\n")
+
+
 def write_timeseries(result: RunResult, path: Path) -> Path:
-    # A fixed float format and line ending make the file byte-identical run to run.
-    result.timeseries.to_csv(path, index=False, float_format="%.9g", lineterminator="\n")
+    timeseries_to_csv(result.timeseries, path)
     return path
 
 

@@ -657,8 +657,10 @@ def _atomic_write(path: Path, text: str) -> None:
 
 
 def _write_timeseries(df, path: Path) -> None:
+    from harness.output import timeseries_to_csv
+
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    df.to_csv(tmp, index=False, float_format="%.9g", lineterminator="\n")
+    timeseries_to_csv(df, tmp)
     os.replace(tmp, path)
 
 
