@@ -864,6 +864,7 @@ def run_sweep(
                        disable=None, leave=True)
         lost: list[str] = []
         statuses = {rid: s for rid, s in state.status.items() if rid in ids}
+        failed_before = sum(1 for s in statuses.values() if s != "ok")  # resumed rows; new ones are `failures`
         failures: list[tuple[str, str, str]] = []
         done_ids: set[str] = set(state.lines)
         ran = 0
@@ -893,7 +894,7 @@ def run_sweep(
                     on_row(spec, row)
                 if bar is not None:
                     bar.update(1)
-                    bar.set_postfix_str(f"failed {sum(1 for s in statuses.values() if s != 'ok')}", refresh=False)
+                    bar.set_postfix_str(f"failed {failed_before + len(failures)}", refresh=False)
         except KeyboardInterrupt:
             interrupted = True
         finally:
@@ -930,7 +931,8 @@ def _sort_csv(out: Path, columns: Sequence[str], runs: Sequence[RunSpec]) -> Non
     state = read_csv_rows(out, columns)
     order = [r.run_id for r in runs]
     lines = [state.lines[rid] for rid in order if rid in state.lines]
-    rest = [line for rid, line in state.lines.items() if rid not in set(order)]
+    in_sweep = set(order)
+    rest = [line for rid, line in state.lines.items() if rid not in in_sweep]
     header = format_line(columns, {c: c for c in columns})
     text = header + "".join(lines + rest)
     if text.encode() != out.read_bytes():
