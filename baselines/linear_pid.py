@@ -113,6 +113,21 @@ def _integrate(acc: float, e: float, dt: float, ki: float, i_max: float) -> floa
     return acc
 
 
+def _angle_axis(acc: float, e: float, rate: float, dt: float, kp: float, ki: float, kd: float, i_max: float,
+                airspeed: float, angle_max: float) -> tuple[float, float, float, bool]:
+    """The y or z axis: the PID's velocity ``v`` [m/s] as the angle ``atan2(v, airspeed)``,
+    clamped to ``+-angle_max``; the accumulator frozen (conditional integration) when the
+    angle is beyond the limit on the error's side. Returns ``(A, v, clamped angle, saturated)``."""
+    c = _integrate(acc, e, dt, ki, i_max)
+    v = kp * e + kd * rate + ki * c
+    angle = math.atan2(v, airspeed)
+    if abs(angle) > angle_max and (angle > 0.0) == (e > 0.0) and e != 0.0:
+        c = acc  # conditional integration: freeze
+        v = kp * e + kd * rate + ki * c
+        angle = math.atan2(v, airspeed)
+    return c, v, clamp(angle, -angle_max, angle_max), abs(angle) > angle_max
+
+
 class LinearPID:
     """Stateful linear PID tracker; ``update`` once per outer-loop step."""
 
@@ -157,29 +172,11 @@ class LinearPID:
         sat_x = not lim.airspeed_min_mps <= v_x <= lim.airspeed_max_mps
         airspeed = clamp(v_x, lim.airspeed_min_mps, lim.airspeed_max_mps)
 
-        # y: lateral velocity -> heading offset.
-        psi_max = g.heading_offset_max_rad
-        c_y = _integrate(a_y, ey, dt_s, g.ki_y, g.i_max_y_mps)
-        v_y = g.kp_y * ey + g.kd_y * ry + g.ki_y * c_y
-        psi = math.atan2(v_y, airspeed)
-        if abs(psi) > psi_max and (psi > 0.0) == (ey > 0.0) and ey != 0.0:
-            c_y = a_y  # conditional integration: freeze
-            v_y = g.kp_y * ey + g.kd_y * ry + g.ki_y * c_y
-            psi = math.atan2(v_y, airspeed)
-        sat_y = abs(psi) > psi_max
-        heading = clamp(psi, -psi_max, psi_max)
-
-        # z: vertical velocity -> pitch.
-        th_max = lim.pitch_max_rad
-        c_z = _integrate(a_z, ez, dt_s, g.ki_z, g.i_max_z_mps)
-        v_z = g.kp_z * ez + g.kd_z * rz + g.ki_z * c_z
-        theta = math.atan2(v_z, airspeed)
-        if abs(theta) > th_max and (theta > 0.0) == (ez > 0.0) and ez != 0.0:
-            c_z = a_z  # conditional integration: freeze
-            v_z = g.kp_z * ez + g.kd_z * rz + g.ki_z * c_z
-            theta = math.atan2(v_z, airspeed)
-        sat_z = abs(theta) > th_max
-        pitch = clamp(theta, -th_max, th_max)
+        # y: lateral velocity -> heading offset; z: vertical velocity -> pitch.
+        c_y, v_y, heading, sat_y = _angle_axis(a_y, ey, ry, dt_s, g.kp_y, g.ki_y, g.kd_y, g.i_max_y_mps,
+                                               airspeed, g.heading_offset_max_rad)
+        c_z, v_z, pitch, sat_z = _angle_axis(a_z, ez, rz, dt_s, g.kp_z, g.ki_z, g.kd_z, g.i_max_z_mps,
+                                             airspeed, lim.pitch_max_rad)
 
         self._acc = [c_x, c_y, c_z]
         return LinearPidOutput(
