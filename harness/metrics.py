@@ -103,10 +103,11 @@ def figures(df: pd.DataFrame, events_s: list[float], window_start_s: float, wind
     out["window_end_s"] = float(t[-1]) if len(t) else math.nan
     for a in AXES:
         out[f"rms_error_{a}_m"] = _rms(e[a])
-    out["rms_error_3d_m"] = _rms(np.sqrt(e["x"] ** 2 + e["y"] ** 2 + e["z"] ** 2))
+    e_3d = np.sqrt(e["x"] ** 2 + e["y"] ** 2 + e["z"] ** 2)
+    out["rms_error_3d_m"] = _rms(e_3d)
     for a in AXES:
         out[f"max_abs_error_{a}_m"] = float(np.max(np.abs(e[a]))) if len(t) else math.nan
-    out["max_error_3d_m"] = float(np.max(np.sqrt(e["x"] ** 2 + e["y"] ** 2 + e["z"] ** 2))) if len(t) else math.nan
+    out["max_error_3d_m"] = float(np.max(e_3d)) if len(t) else math.nan
     for a in AXES:
         out[f"mean_error_{a}_m"] = float(np.mean(e[a])) if len(t) else math.nan
 
