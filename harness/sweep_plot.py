@@ -39,6 +39,8 @@ class PlotError(ValueError):
 
 def read_results(csv_path: str | Path) -> pd.DataFrame:
     path = Path(csv_path)
+    if path.is_dir():
+        raise PlotError(f"{path}: is a folder, not a sweep CSV")
     if not path.is_file():
         raise PlotError(f"{path}: no such file")
     try:
@@ -46,6 +48,8 @@ def read_results(csv_path: str | Path) -> pd.DataFrame:
                          keep_default_na=False, na_values=[""])
     except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
         raise PlotError(f"{path}: not a sweep CSV ({' '.join(str(err).split())[:120]})") from None
+    except OSError as err:
+        raise PlotError(f"{path}: cannot read ({err.strerror})") from None
     for col in ("run_id", "label", "status"):
         if col not in df.columns:
             raise PlotError(f"{path}: not a sweep CSV (no {col} column)")

@@ -339,3 +339,11 @@ def test_dask_run_that_kills_its_worker_becomes_an_error_row(tmp_path):
     assert res.complete and res.counts == {"ok": 0, "diverged": 0, "error": 1}
     (row,) = _rows(tmp_path / "d.csv")
     assert row["status"] == "error" and row["message"].startswith("KilledWorker") and row["controller.gamma"] == "3"
+
+
+def test_aapf_plot_on_a_folder_says_so_in_one_line(tmp_path, capsys):
+    from harness.sweep_plot import main as plot_main
+
+    assert plot_main([str(tmp_path)]) == 2
+    err = capsys.readouterr().err
+    assert err == f"aapf-plot: error: {tmp_path}: is a folder, not a sweep CSV\n"
