@@ -830,10 +830,13 @@ def run_sweep(
     ts_dir = Path(keep_timeseries) if keep_timeseries is not None else None
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
-        if ts_dir is not None:
-            ts_dir.mkdir(parents=True, exist_ok=True)
     except OSError as err:
         raise SweepError(f"--out: cannot create a folder for {str(out)!r} ({err.strerror})") from None
+    if ts_dir is not None:
+        try:
+            ts_dir.mkdir(parents=True, exist_ok=True)
+        except OSError as err:
+            raise SweepError(f"--keep-timeseries: cannot create {str(ts_dir)!r} ({err.strerror})") from None
     if out.exists() and out.is_dir():
         raise SweepError(f"--out: is a folder, got {str(out)!r}")
 

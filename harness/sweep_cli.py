@@ -78,6 +78,11 @@ def _main(args: argparse.Namespace) -> int:
         out = args.out if args.out is not None else Path("runs") / f"{sw.name}.csv"
         if args.resume and args.force:
             raise SweepError("--force: not with --resume")
+        if args.plot is not None:  # bad input: refused before anything runs, not after the sweep
+            try:
+                args.plot.mkdir(parents=True, exist_ok=True)
+            except OSError as err:
+                raise SweepError(f"--plot: cannot create {str(args.plot)!r} ({err.strerror})") from None
         if args.scheduler:
             where = f"the Dask cluster at {args.scheduler}"
         elif args.workers == 0:

@@ -347,3 +347,19 @@ def test_aapf_plot_on_a_folder_says_so_in_one_line(tmp_path, capsys):
     assert plot_main([str(tmp_path)]) == 2
     err = capsys.readouterr().err
     assert err == f"aapf-plot: error: {tmp_path}: is a folder, not a sweep CSV\n"
+
+
+@pytest.mark.parametrize("option, message", [
+    ("--keep-timeseries", "--keep-timeseries: cannot create '{path}' (Not a directory)"),
+    ("--plot", "--plot: cannot create '{path}' (Not a directory)"),
+])
+def test_an_output_folder_that_cannot_be_made_is_named_and_nothing_runs(tmp_path, capsys, option, message):
+    p = _write_sweep(tmp_path, {"grid": {"seed": [0, 1]}})
+    afile = tmp_path / "afile"
+    afile.write_text("")
+    path = afile / "sub"
+    out = tmp_path / "o.csv"
+    assert sweep_main([str(p), "--backend", "fake", "--workers", "0", "--quiet", "--out", str(out),
+                       option, str(path)]) == 2
+    assert capsys.readouterr().err == f"aapf-sweep: error: {message.format(path=path)}\n"
+    assert not out.exists()
