@@ -26,8 +26,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from harness.cli import OneLineParser  # noqa: E402
-
-AXIS_LABELS = {"x": "E$_x$ [m]", "y": "E$_y$ [m]", "z": "E$_z$ [m]"}
+from harness.plots import AXIS_LABELS  # noqa: E402  the run's figures and the sweep's: one set of labels
 NON_PARAM = {"run_id", "label", "diverged_at_s", "trim_ok", "scenario_hash", "status", "message", "wall_s"}
 MAX_PANELS = 100
 MAX_BARS = 30
