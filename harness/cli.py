@@ -86,7 +86,13 @@ def main(argv: list[str] | None = None) -> int:
         reason = " ".join(str(err).split())  # JSBSim's messages span lines; ours is one
         print(f"aapf-run: error: aircraft: cannot load {scenario.aircraft!r}: {reason}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    result = api.run(scenario, backend=backend, progress=progress)
+    try:
+        result = api.run(scenario, backend=backend, progress=progress)
+    except MemoryError:  # the log and the point's samples are allocated up front, for every update
+        bar.close()
+        print(f"aapf-run: error: duration_s: {scenario.n_updates} updates at {scenario.controller_rate_hz:g} Hz "
+              f"need more memory than there is, got {scenario.duration_s!r}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     bar.close()
     api.write(result, out_dir, plots=not args.no_plots)
     summary = result.summary

@@ -141,3 +141,16 @@ def test_aapf_report_bad_input_exits_2_with_one_line_before_flying(tmp_path, cap
     assert code == 2
     assert needle in err and err.count("\n") == 1 and "Traceback" not in err
     assert not (tmp_path / "report" / "README.md").exists()
+
+
+def test_a_run_too_long_for_memory_is_bad_input_in_one_line(short_yaml, tmp_path, capsys, monkeypatch):
+    from harness import api
+
+    def no_memory(*args, **kwargs):
+        raise MemoryError
+
+    monkeypatch.setattr(api, "run", no_memory)  # as np.arange does for duration_s: 1e9
+    assert main([str(short_yaml), "--out", str(tmp_path / "o"), "--quiet", "--no-plots"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("aapf-run: error: duration_s: ") and "need more memory than there is" in err
+    assert err.count("\n") == 1
