@@ -250,8 +250,7 @@ def main(argv: list[str] | None = None) -> int:
         memory_child(args.memory_child)
         return 0
 
-    import jsbsim
-
+    from harness.jsbsim_backend import JSBSimBackend
     from harness.scenario import load_scenario
 
     sc = load_scenario(args.scenario)
@@ -289,7 +288,7 @@ def main(argv: list[str] | None = None) -> int:
         "real_time_factor": {name: f for name, _, f in rtf},
         "construct_ms": construct_ms, "initialize_ms": init_ms,
         "memory": mem,
-        "python": platform.python_version(), "jsbsim": str(jsbsim.__version__), "machine": platform.machine(),
+        "python": platform.python_version(), "jsbsim": JSBSimBackend.jsbsim_version, "machine": platform.machine(),
     }
     per_update_us = (l_best - b_best) / sc.n_updates * 1e6
     print(f"bench_loop: {sc.name} on {sc.aircraft}, {sc.sim_rate_hz:g} Hz, controller {sc.controller_rate_hz:g} Hz, "
