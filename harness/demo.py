@@ -8,7 +8,6 @@ and prints a one-line summary.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import math
 import sys
@@ -18,6 +17,7 @@ from pathlib import Path
 from harness.backend import AircraftState, InitialConditions, Limits
 
 DURATION_S = 60.0
+OUTER_RATE_HZ = 40.0
 IC = InitialConditions(lat_deg=52.0, lon_deg=21.0, alt_m=300.0, heading_rad=0.0, airspeed_mps=15.0)
 LIMITS = Limits(roll_limit_rad=math.radians(30.0), pitch_limit_rad=math.radians(15.0), airspeed_min_mps=10.0, airspeed_max_mps=20.0)
 
@@ -30,7 +30,7 @@ def schedule(t_s: float, trim_pitch_rad: float) -> tuple[float, float, float]:
     return heading, pitch, airspeed
 
 
-def fly(duration_s: float = DURATION_S, *, outer_rate_hz: float = 40.0):
+def fly(duration_s: float = DURATION_S, *, outer_rate_hz: float = OUTER_RATE_HZ):
     """Fly the demo; returns (trim report, list of (setpoints, state) rows)."""
     from harness.jsbsim_backend import JSBSimBackend
 
@@ -91,10 +91,15 @@ def write_png(path: Path, rows) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m harness.demo", description=__doc__.splitlines()[0])
+    from harness.cli import OneLineParser
+
+    ap = OneLineParser(prog="python -m harness.demo", description=__doc__.splitlines()[0])
     ap.add_argument("--out", type=Path, required=True, help="output directory")
     ap.add_argument("--duration", type=float, default=DURATION_S, help="seconds (default 60)")
     args = ap.parse_args(argv)
+    if not (math.isfinite(args.duration) and args.duration * OUTER_RATE_HZ >= 1.0):  # at least one tick
+        ap.error(f"--duration: must be at least {1.0 / OUTER_RATE_HZ:g} s (one tick at {OUTER_RATE_HZ:g} Hz), "
+                 f"got {args.duration:g}")
     args.out.mkdir(parents=True, exist_ok=True)
     trim, rows, backend = fly(args.duration)
     write_csv(args.out / "demo.csv", rows)

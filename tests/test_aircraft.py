@@ -250,3 +250,15 @@ def test_demo_writes_csv_and_png(tmp_path, capsys):
     # the 90 deg heading step at t = 5 s is done 7 s later
     assert math.degrees(last["heading_rad"]) == pytest.approx(90.0, abs=3.0), last["heading_rad"]
     assert (tmp_path / "demo.png").stat().st_size > 10_000
+
+
+@pytest.mark.parametrize("duration", ["0", "nan", "-3"])
+def test_demo_refuses_a_duration_without_a_tick_in_one_line(tmp_path, capsys, duration):
+    from harness import demo
+
+    with pytest.raises(SystemExit) as exc:
+        demo.main(["--out", str(tmp_path), "--duration", duration])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.startswith("python -m harness.demo: error: --duration: must be at least 0.025 s") and err.count("\n") == 1
+    assert not (tmp_path / "demo.csv").exists()
