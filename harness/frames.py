@@ -2,7 +2,10 @@
 
 Axes of the point: x along its horizontal course, y to its right, z up. The error is the
 point's position relative to the UAV in those axes: ``e_x > 0`` the point is ahead,
-``e_y > 0`` to the right, ``e_z > 0`` above. This is the only place the rotation is done.
+``e_y > 0`` to the right, ``e_z > 0`` above. These functions define the rotation; the hot
+loop (``harness.simulation._fly``) inlines the same arithmetic for speed, and
+``tests/test_perf_loop.py`` holds it to these functions bit for bit (its reference loop
+calls them).
 """
 
 from __future__ import annotations
