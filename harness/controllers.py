@@ -18,8 +18,7 @@ paper's (airspeed 10-20 m/s, pitch +-15 deg, roll +-30 deg).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Callable, Protocol
+from typing import Callable, NamedTuple, Protocol
 
 from aapf_pid import TERM_NAMES, Gains, NonlinearPID
 from baselines import (
@@ -33,9 +32,12 @@ from baselines import (
 )
 
 
-@dataclass(frozen=True, slots=True)
-class TrackingInput:
-    """What an outer loop may use, in the point's axes (x ahead, y right, z up), SI."""
+class TrackingInput(NamedTuple):
+    """What an outer loop may use, in the point's axes (x ahead, y right, z up), SI.
+
+    A NamedTuple, not a frozen dataclass: one is built every update and the dataclass's
+    ``__init__`` cost more than the AAPF law itself (docs/performance.md).
+    """
 
     error_m: tuple[float, float, float]
     error_rate_mps: tuple[float, float, float] | None
@@ -46,8 +48,9 @@ class TrackingInput:
     dt_s: float
 
 
-@dataclass(frozen=True, slots=True)
-class Command:
+class Command(NamedTuple):
+    """The outer loop's setpoints (offset from the point's course) and its logged terms."""
+
     heading_offset_rad: float
     pitch_rad: float
     airspeed_mps: float
