@@ -13,18 +13,13 @@ from __future__ import annotations
 import math
 from typing import Annotated, Any, Literal, Mapping, Union
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Discriminator, Field, Tag, field_validator
+from pydantic import BeforeValidator, Discriminator, Field, Tag, field_validator
 
 from aapf_pid import X_FORMS
 from baselines import LinearPidGains, PursuitGains, SymmetricApfGains
+from harness.config_types import ConfigModel as _Model
+from harness.config_types import NonNegFloat, PositiveFloat
 
-
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
-
-
-NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
-PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 AngleDeg = Annotated[float, Field(gt=0, le=90, allow_inf_nan=False)]
 
 CONTROLLER_TYPES = ("aapf_pid", "linear_pid", "symmetric_apf", "pursuit")

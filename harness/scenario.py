@@ -16,22 +16,15 @@ from pathlib import Path
 from typing import Annotated, Any, Literal, Mapping, Sequence, Union
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import Field, ValidationError, field_validator, model_validator
 
+from harness.config_types import ConfigModel as _Model
+from harness.config_types import FiniteFloat, NonNegFloat, PositiveFloat
 from harness.controller_config import AapfPidConfig, ControllerConfig
 
 
 class ScenarioError(ValueError):
     """Bad scenario input; ``str()`` is one line naming the field and the value."""
-
-
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
-
-
-PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
-FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
 
 
 # --- leader (the tracked point) -------------------------------------------------------
