@@ -8,7 +8,7 @@ Prints:
 - bare JSBSim stepping, the floor: the same aircraft loaded and trimmed the way the loop does
   it (``JSBSimBackend`` constructed and initialised), then ``fdm.run()`` in a Python loop for
   the number of steps the scenario takes; steps per second;
-- the full ``aapf-run`` loop without plots, ``harness.simulation.run_scenario`` on the same
+- the full ``aapf-run`` loop without plots, ``harness.sim.loop.run_scenario`` on the same
   scenario (gusts included), with the initialisation (ICs and trim) timed apart, and its ratio
   to bare stepping;
 - the controller's cost per update, alone and through the harness adapter, on the inputs of
@@ -43,7 +43,7 @@ sys.path.insert(0, str(ROOT))
 
 
 def _setup(scenario):
-    from harness.simulation import backend_limits, initial_conditions, leader_trajectory, make_backend
+    from harness.sim.loop import backend_limits, initial_conditions, leader_trajectory, make_backend
 
     backend = make_backend(scenario)
     _, traj = leader_trajectory(scenario)
@@ -73,8 +73,8 @@ def loop_seconds(scenario, cold: bool = True) -> tuple[float, float, object]:
     ``cold``: the leader's trajectory computed in the run, as in one ``aapf-run``; else taken
     from the per-process cache, as for the second and later runs of a sweep.
     """
-    from harness import simulation
-    from harness.simulation import make_backend, run_scenario
+    from harness.sim import loop as simulation
+    from harness.sim.loop import make_backend, run_scenario
 
     if cold:
         simulation._leader_trajectory.cache_clear()
@@ -150,7 +150,7 @@ def logging_cost(scenario, result, repeat: int) -> tuple[float, float]:
     """(us per row to pack it into the preallocated log, ms to build the frame from the log)."""
     import numpy as np
 
-    from harness import simulation as sim
+    from harness.sim import loop as sim
 
     n = len(result.timeseries)
     n_terms = len(result.timeseries.columns) - len(sim.BASE_COLUMNS)
@@ -175,7 +175,7 @@ def logging_cost(scenario, result, repeat: int) -> tuple[float, float]:
 
 def startup_ms(scenario, repeat: int) -> tuple[float, float]:
     """(construct: load + propeller spin-up, initialise: ICs + trim), median ms."""
-    from harness.simulation import make_backend
+    from harness.sim.loop import make_backend
 
     construct, init = [], []
     _, ic, limits = _setup(scenario)
@@ -192,8 +192,8 @@ def startup_ms(scenario, repeat: int) -> tuple[float, float]:
 
 def real_time_factors(repeat: int) -> list[tuple[str, float, float]]:
     """(name, duration, best simulated s per wall s) for every scenario file."""
-    from harness.scenario import load_scenario
-    from harness.simulation import run_scenario
+    from harness.config import load_scenario
+    from harness.sim.loop import run_scenario
 
     out = []
     for path in sorted((ROOT / "scenarios").glob("*.yaml")):
@@ -215,8 +215,8 @@ def memory_child(scenario_path: str) -> None:
     t0 = time.perf_counter()
     import jsbsim  # noqa: F401
 
-    from harness.scenario import load_scenario
-    from harness.simulation import make_backend, run_scenario
+    from harness.config import load_scenario
+    from harness.sim.loop import make_backend, run_scenario
 
     import_s = time.perf_counter() - t0
     sc = load_scenario(scenario_path)
@@ -250,8 +250,8 @@ def main(argv: list[str] | None = None) -> int:
         memory_child(args.memory_child)
         return 0
 
-    from harness.jsbsim_backend import JSBSimBackend
-    from harness.scenario import load_scenario
+    from harness.backends.jsbsim import JSBSimBackend
+    from harness.config import load_scenario
 
     sc = load_scenario(args.scenario)
     steps = n_steps(sc)

@@ -35,7 +35,7 @@ def measure(n_runs: int, workers: int, backend: str, duration_s: float | None) -
 
 
 def main(argv: list[str] | None = None) -> int:
-    from harness.sweep import default_workers
+    from harness.sweep.executors import default_workers
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--runs", type=int, default=8)

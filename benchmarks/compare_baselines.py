@@ -78,7 +78,7 @@ def only(data: Mapping[str, Any], ctype: str, gains: Mapping[str, Any]) -> dict:
 def fly(sweep_path: Path, out: Path, backend: str, workers: int, short_s: float | None,
         ctype: str | None = None, gains: Mapping[str, Any] | None = None) -> Path:
     from harness import sweep as sw
-    from harness.scenario import read_yaml
+    from harness.config import read_yaml
 
     data = read_yaml(sweep_path)
     if ctype is not None:
@@ -147,7 +147,7 @@ def ahead_table(ahead_m: float, backend: str) -> str:
     import numpy as np
 
     from harness import api
-    from harness.scenario import scenario_from_dict
+    from harness.config import scenario_from_dict
 
     base = {"name": f"ahead_{ahead_m:g}", "duration_s": 60,
             "leader": {"alt_m": 150, "speed": {"initial_mps": 15, "final_mps": 15}},
@@ -158,7 +158,7 @@ def ahead_table(ahead_m: float, backend: str) -> str:
         controller = FIG11 if ctype == "aapf_pid" else {"type": ctype}
         be = None
         if backend == "fake":
-            from harness.fake_backend import FakeBackend
+            from harness.backends.point_mass import FakeBackend
 
             be = FakeBackend()
         res = api.run(scenario_from_dict(dict(base, controller=controller)), backend=be)
@@ -192,7 +192,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if a.set and a.only is None:
         p.error("--set needs --only TYPE")
-    from harness.scenario import parse_override
+    from harness.config import parse_override
 
     gains = dict(parse_override(text) for text in a.set)
     path = a.csv if a.csv is not None else fly(a.sweep, a.out, a.backend, a.workers, a.short, a.only, gains)

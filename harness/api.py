@@ -10,9 +10,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
-from harness.backend import Backend
-from harness.scenario import Scenario, load_scenario, scenario_from_dict
-from harness.simulation import RunResult, run_scenario
+from harness.backends.base import Backend
+from harness.config import Scenario, load_scenario, scenario_from_dict
+from harness.sim.loop import RunResult, run_scenario
 
 __all__ = ["Scenario", "RunResult", "load", "run", "load_scenario", "scenario_from_dict", "write"]
 
@@ -32,7 +32,7 @@ def run(
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario, overrides)
     elif overrides:
-        from harness.scenario import apply_overrides
+        from harness.config import apply_overrides
 
         scenario = scenario_from_dict(apply_overrides(scenario.canonical_dict(), overrides))
     return run_scenario(scenario, backend=backend, progress=progress)
@@ -40,12 +40,12 @@ def run(
 
 def write(result: RunResult, out_dir: str | Path, plots: bool = True) -> dict[str, Path]:
     """Write ``timeseries.csv``, ``summary.json`` and (optionally) the PNGs into ``out_dir``."""
-    from harness.output import write_run
+    from harness.outputs.files import write_run
 
     out = Path(out_dir)
     paths = write_run(result, out)
     if plots:
-        from harness.plots import write_plots
+        from harness.outputs.plots import write_plots
 
         paths.update(write_plots(result, out))
     return paths

@@ -6,7 +6,7 @@ import math
 
 import pytest
 
-from harness.backend import InitialConditions, Limits
+from harness.backends.base import InitialConditions, Limits
 
 
 @pytest.fixture
@@ -29,6 +29,6 @@ def cruise_ic() -> InitialConditions:
 @pytest.fixture
 def zagi():
     """A fresh JSBSim backend on the project's Zagi model (loading takes a few ms)."""
-    from harness.jsbsim_backend import JSBSimBackend
+    from harness.backends.jsbsim import JSBSimBackend
 
     return JSBSimBackend(aircraft="zagi")

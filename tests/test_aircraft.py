@@ -14,9 +14,9 @@ from pathlib import Path
 
 import pytest
 
-from harness import properties as jp
-from harness.backend import InitialConditions
-from harness.jsbsim_backend import JSBSimBackend
+from harness.backends import properties as jp
+from harness.backends.base import InitialConditions
+from harness.backends.jsbsim import JSBSimBackend
 
 ROOT = Path(__file__).resolve().parent.parent
 G = 9.80665
@@ -48,7 +48,7 @@ def test_model_loads_and_every_catalogued_property_exists(zagi):
 def test_property_catalog_is_unique_and_has_units():
     props = [p for p in vars(jp).values() if isinstance(p, jp.Prop)]
     names = [p.name for p in props]
-    assert len(names) == len(set(names)), "duplicate property names in harness.properties"
+    assert len(names) == len(set(names)), "duplicate property names in harness.backends.properties"
     assert all(p.unit for p in props), [p.name for p in props if not p.unit]
 
 
@@ -238,7 +238,7 @@ def test_turbulence_is_repeatable_by_seed(zagi, cruise_ic, paper_limits):
 
 
 def test_demo_writes_csv_and_png(tmp_path, capsys):
-    from harness import demo
+    from harness.cli import demo
 
     assert demo.main(["--out", str(tmp_path), "--duration", "12"]) == 0
     out = capsys.readouterr().out
@@ -254,11 +254,11 @@ def test_demo_writes_csv_and_png(tmp_path, capsys):
 
 @pytest.mark.parametrize("duration", ["0", "nan", "-3"])
 def test_demo_refuses_a_duration_without_a_tick_in_one_line(tmp_path, capsys, duration):
-    from harness import demo
+    from harness.cli import demo
 
     with pytest.raises(SystemExit) as exc:
         demo.main(["--out", str(tmp_path), "--duration", duration])
     assert exc.value.code == 2
     err = capsys.readouterr().err
-    assert err.startswith("python -m harness.demo: error: --duration: must be at least 0.025 s") and err.count("\n") == 1
+    assert err.startswith("python -m harness.cli.demo: error: --duration: must be at least 0.025 s") and err.count("\n") == 1
     assert not (tmp_path / "demo.csv").exists()

@@ -13,8 +13,8 @@ import math
 
 import pytest
 
-from harness import properties as jp
-from harness.backend import InitialConditions, Limits
+from harness.backends import properties as jp
+from harness.backends.base import InitialConditions, Limits
 
 
 def _wrap_deg(x: float) -> float:

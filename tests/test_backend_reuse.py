@@ -21,9 +21,9 @@ from __future__ import annotations
 
 import pytest
 
-from harness.jsbsim_backend import JSBSimBackend
-from harness.scenario import load_scenario
-from harness.simulation import run_scenario
+from harness.backends.jsbsim import JSBSimBackend
+from harness.config import load_scenario
+from harness.sim.loop import run_scenario
 
 A_SCENARIOS = {
     "lateral gusts": ("scenarios/lateral.yaml", {}),

@@ -5,26 +5,28 @@ import math
 import pytest
 
 from baselines import LinearPidGains, PursuitGains, SymmetricApfGains
-from harness.backend import Limits
-from harness.controller_config import (
-    CONTROLLER_TYPES,
+from harness.backends.base import Limits
+from harness.controllers import (
     AapfPidConfig,
     LinearPidConfig,
     PursuitConfig,
     SymmetricApfConfig,
+    TrackingInput,
+    build_controller,
+    controller_types,
 )
-from harness.controllers import TrackingInput, build_controller
-from harness.scenario import ScenarioError, apply_overrides, scenario_from_dict
+from harness.config import ScenarioError, apply_overrides, scenario_from_dict
 
 
 def _s(controller):
     return scenario_from_dict({"controller": controller})
 
 
-def test_types_are_the_union_tags_the_scenario_formatter_strips():
-    from harness.scenario import _UNION_TAGS
+CONTROLLER_TYPES = controller_types()
 
-    assert set(CONTROLLER_TYPES) <= _UNION_TAGS
+
+def test_the_built_in_controllers_are_registered_in_order():
+    assert CONTROLLER_TYPES[:4] == ("aapf_pid", "linear_pid", "symmetric_apf", "pursuit")
 
 
 def test_no_type_means_aapf_pid_and_old_mappings_keep_working():

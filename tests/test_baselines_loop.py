@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from harness import api
-from harness.fake_backend import FakeBackend
-from harness.scenario import scenario_from_dict
+from harness.backends.point_mass import FakeBackend
+from harness.config import scenario_from_dict
 
 BASELINES = ("linear_pid", "symmetric_apf", "pursuit")
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from harness import sweep
-from harness.scenario import load_scenario, read_yaml
+from harness.config import load_scenario, read_yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 SWEEP = ROOT / "sweeps" / "baselines.yaml"

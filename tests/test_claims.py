@@ -12,8 +12,9 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from harness import api, claims
-from harness.scenario import read_yaml
+from harness import api
+from harness.metrics import claims
+from harness.config import read_yaml
 from harness.sweep import run_sweep, sweep_from_dict
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -8,7 +8,7 @@ import textwrap
 import pandas as pd
 import pytest
 
-from harness.cli import main
+from harness.cli.run import main
 
 SHORT = textwrap.dedent("""
     name: short
@@ -30,7 +30,7 @@ def short_yaml(tmp_path):
 
 
 def _run_cli(args):
-    return subprocess.run([sys.executable, "-m", "harness.cli", *map(str, args)], capture_output=True, text=True)
+    return subprocess.run([sys.executable, "-m", "harness.cli.run", *map(str, args)], capture_output=True, text=True)
 
 
 @pytest.mark.parametrize(
@@ -111,7 +111,7 @@ def test_broken_aircraft_xml_exits_2_with_one_line(short_yaml, tmp_path):
     root = tmp_path / "root"
     (root / "aircraft" / "zagi").mkdir(parents=True)
     (root / "aircraft" / "zagi" / "zagi.xml").write_text("<fdm_config>\n")
-    proc = subprocess.run([sys.executable, "-m", "harness.cli", str(short_yaml), "--quiet", "--out", str(tmp_path / "o")],
+    proc = subprocess.run([sys.executable, "-m", "harness.cli.run", str(short_yaml), "--quiet", "--out", str(tmp_path / "o")],
                           capture_output=True, text=True, env={**__import__("os").environ, "AAPF_ROOT": str(root)})
     assert proc.returncode == 2, proc.stderr
     assert proc.stdout == ""
@@ -126,7 +126,7 @@ def test_broken_aircraft_xml_exits_2_with_one_line(short_yaml, tmp_path):
     (["--out", "{file}/sub"], "--out: cannot create"),
 ])
 def test_aapf_report_bad_input_exits_2_with_one_line_before_flying(tmp_path, capsys, args, needle):
-    from harness.report import main as report_main
+    from harness.cli.report import main as report_main
 
     afile = tmp_path / "afile"
     afile.write_text("")

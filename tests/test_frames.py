@@ -5,7 +5,7 @@ import math
 import pytest
 from hypothesis import given, strategies as st
 
-from harness.frames import tracking_error, tracking_error_rate, wrap_deg_360
+from harness.sim.frames import tracking_error, tracking_error_rate, wrap_deg_360
 
 
 @pytest.mark.parametrize("course_deg", range(0, 360, 15))

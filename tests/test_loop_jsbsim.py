@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from harness import api
-from harness.scenario import scenario_from_dict
+from harness.config import scenario_from_dict
 
 BASE = {
     "duration_s": 20,

@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness.metrics import check_expect, event_figures, figures
+from harness.metrics.compute import check_expect, event_figures, figures
 
 
 def _frame(t, ex, ey, ez):

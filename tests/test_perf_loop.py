@@ -1,4 +1,4 @@
-"""The optimised loop (harness.simulation) gives exactly what the plain loop gave.
+"""The optimised loop (harness.sim.loop) gives exactly what the plain loop gave.
 
 ``_reference_run`` below is ``run_scenario`` as it was before the speed work
 (docs/performance.md): an ``AircraftState`` per sample, a row of floats per update, every
@@ -15,12 +15,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness.backend import AircraftState
+from harness.backends.base import AircraftState
 from harness.controllers import TrackingInput, build_controller
-from harness.fake_backend import FakeBackend
-from harness.frames import tracking_error, tracking_error_rate
-from harness.scenario import load_scenario, scenario_from_dict
-from harness.simulation import (BASE_COLUMNS, Divergence, backend_limits, initial_conditions, leader_trajectory,
+from harness.backends.point_mass import FakeBackend
+from harness.sim.frames import tracking_error, tracking_error_rate
+from harness.config import load_scenario, scenario_from_dict
+from harness.sim.loop import (BASE_COLUMNS, Divergence, backend_limits, initial_conditions, leader_trajectory,
                                 run_scenario)
 
 from _reference_gusts import ReferenceGusts
@@ -198,14 +198,14 @@ def test_a_flight_model_error_mid_run_is_the_same_divergence():
 
 @pytest.mark.parametrize("name", ["lateral", "combined"])
 def test_optimised_loop_equals_the_reference_on_jsbsim(name):
-    from harness.jsbsim_backend import JSBSimBackend
+    from harness.backends.jsbsim import JSBSimBackend
 
     sc = load_scenario(f"scenarios/{name}.yaml")
     _assert_same(sc, lambda: JSBSimBackend(aircraft=sc.aircraft, sim_rate_hz=sc.sim_rate_hz))
 
 
 def test_the_cached_leader_trajectory_is_the_sampled_one_and_read_only():
-    from harness.leader import LeaderPath
+    from harness.sim.leader import LeaderPath
 
     sc = scenario_from_dict(FAKE)
     path, traj = leader_trajectory(sc)

@@ -4,7 +4,7 @@ import textwrap
 
 import pytest
 
-from harness.scenario import ScenarioError, apply_overrides, load_scenario, parse_override, scenario_from_dict
+from harness.config import ScenarioError, apply_overrides, load_scenario, parse_override, scenario_from_dict
 
 
 def _err(data) -> str:

@@ -14,9 +14,9 @@ import pytest
 import yaml
 
 from harness import sweep
-from harness.metrics import summary_keys
+from harness.metrics.compute import summary_keys
 from harness.sweep import SweepError, expand
-from harness.sweep_cli import main as sweep_main
+from harness.cli.sweep import main as sweep_main
 
 ROOT = Path(__file__).resolve().parent.parent
 GAINS = ("alpha", "beta", "gamma", "epsilon", "delta_ix1", "delta_ix2", "delta_iy", "delta_iz",
@@ -300,7 +300,7 @@ def test_cli_bad_input_has_no_traceback(tmp_path, base):
     p = tmp_path / "broken.yaml"
     p.write_text("base: scen/base.yaml\ngrid: {seed: [1, 2\n")
     for args in ([str(p)], [str(tmp_path / "missing.yaml")], [str(p), "--workers", "x"]):
-        proc = subprocess.run([sys.executable, "-m", "harness.sweep_cli", *args], capture_output=True, text=True)
+        proc = subprocess.run([sys.executable, "-m", "harness.cli.sweep", *args], capture_output=True, text=True)
         assert proc.returncode == 2, proc.stderr
         assert len(proc.stderr.strip().splitlines()) == 1 and "Traceback" not in proc.stderr, proc.stderr
 

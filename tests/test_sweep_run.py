@@ -16,9 +16,10 @@ import pytest
 import yaml
 
 from harness import api, sweep
-from harness.fake_backend import FakeBackend
+from harness.backends.point_mass import FakeBackend
+from harness.sweep import executors as sweep_executors
 from harness.sweep import expand, run_sweep
-from harness.sweep_cli import main as sweep_main
+from harness.cli.sweep import main as sweep_main
 
 BASE = {
     "name": "base",
@@ -167,7 +168,7 @@ def test_dask_reports_raising_runs_as_rows(tmp_path):
 
 def test_unreachable_scheduler_is_bad_input(tmp_path, capsys, monkeypatch):
     pytest.importorskip("dask.distributed")
-    monkeypatch.setattr(sweep, "SCHEDULER_TIMEOUT_S", 1.0)
+    monkeypatch.setattr(sweep_executors, "SCHEDULER_TIMEOUT_S", 1.0)
     p = _write_sweep(tmp_path, GRID)
     code = sweep_main([str(p), "--out", str(tmp_path / "r.csv"), "--scheduler", "tcp://127.0.0.1:9", "--quiet",
                        "--backend", "fake"])
@@ -182,7 +183,7 @@ def test_killed_sweep_leaves_a_valid_csv_and_resume_gives_every_row_once(tmp_pat
     base = dict(BASE, duration_s=60)
     p = _write_sweep(tmp_path, {"grid": {"controller.gamma": [0.5, 1, 2, 4], "seed": list(range(6))}}, base=base)
     out = tmp_path / "r.csv"
-    cmd = [sys.executable, "-m", "harness.sweep_cli", str(p), "--out", str(out), "--backend", "fake",
+    cmd = [sys.executable, "-m", "harness.cli.sweep", str(p), "--out", str(out), "--backend", "fake",
            "--workers", "1", "--quiet"]
     proc = subprocess.Popen(cmd, start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     deadline = time.monotonic() + 90
@@ -257,7 +258,7 @@ def test_kept_time_series_match_their_rows_and_plot(tmp_path):
     assert pngs == ["r_error_y.png", "r_rms_error_y_m.png"]
     assert all((figs / n).read_bytes()[:4] == b"\x89PNG" for n in pngs)
     # aapf-plot on its own: another axis and metric; bad input exits 2.
-    from harness.sweep_plot import main as plot_main
+    from harness.cli.plot import main as plot_main
 
     assert plot_main([str(out), "--timeseries", str(ts), "--out", str(figs), "--axis", "x"]) == 0
     assert (figs / "r_error_x.png").is_file() and (figs / "r_rms_error_x_m.png").is_file()
@@ -267,7 +268,7 @@ def test_kept_time_series_match_their_rows_and_plot(tmp_path):
 
 
 def test_param_columns_are_recognised_for_the_summary_chart(tmp_path):
-    from harness.sweep_plot import param_columns, read_results
+    from harness.outputs.sweep_plots import param_columns, read_results
 
     p = _write_sweep(tmp_path, {"grid": {"controller.gamma": [1, 2], "seed": [0, 1]}})
     run_sweep(p, tmp_path / "r.csv", workers=0, backend="fake")
@@ -280,7 +281,7 @@ def test_param_columns_are_recognised_for_the_summary_chart(tmp_path):
 def test_tiny_sweep_on_jsbsim(tmp_path):
     pytest.importorskip("jsbsim")
     try:
-        import harness.jsbsim_backend  # noqa: F401
+        import harness.backends.jsbsim  # noqa: F401
     except ImportError as err:
         pytest.skip(f"JSBSim backend not available: {err}")
     base = yaml.safe_load((Path(__file__).resolve().parent.parent / "scenarios" / "lateral.yaml").read_text())
@@ -305,7 +306,7 @@ def test_ctrl_c_stops_at_once_keeps_the_rows_and_exits_130(tmp_path):
     base = dict(BASE, duration_s=60)
     p = _write_sweep(tmp_path, {"grid": {"seed": list(range(40))}}, base=base)
     out = tmp_path / "r.csv"
-    cmd = [sys.executable, "-m", "harness.sweep_cli", str(p), "--out", str(out), "--backend", "fake",
+    cmd = [sys.executable, "-m", "harness.cli.sweep", str(p), "--out", str(out), "--backend", "fake",
            "--workers", "2", "--quiet"]
     # SIGINT back to its default in the child (a background shell may have set it to ignored).
     proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
@@ -342,7 +343,7 @@ def test_dask_run_that_kills_its_worker_becomes_an_error_row(tmp_path):
 
 
 def test_aapf_plot_on_a_folder_says_so_in_one_line(tmp_path, capsys):
-    from harness.sweep_plot import main as plot_main
+    from harness.cli.plot import main as plot_main
 
     assert plot_main([str(tmp_path)]) == 2
     err = capsys.readouterr().err

@@ -1,0 +1,417 @@
+"""JSBSim implementation of :class:`harness.backends.base.Backend`.
+
+This is the only module in the project that imports :mod:`jsbsim`. Everything it
+hands out is plain SI data (:mod:`harness.backends.base`); property names come from the
+catalog :mod:`harness.backends.properties`. Values written or read every step go through
+property nodes cached once per model load (``get_node`` then
+``set_double_value``/``get_double_value``), and SI <-> JSBSim units are converted
+here only.
+
+Initialisation sequence (:meth:`JSBSimBackend.initialize`): load a fresh model (3 ms;
+so no filter, actuator or integrator state survives from a previous run), spin the propeller up
+with the airframe frozen (JSBSim's propeller cannot start from 0 RPM under power
+without a one-step torque spike, and its trim marches the RPM with a 0.5 s step),
+run the initial conditions, trim (the mode the aircraft's declaration names: longitudinal
+for the rudderless Zagi, whose yaw axis JSBSim's full trim cannot zero), cancel the
+propeller torque with the aileron trim where the declaration asks for it, then set the
+autopilot setpoints to the trimmed state and engage it. Everything aircraft-specific comes
+from ``aircraft/<name>/aircraft.yaml`` (:class:`harness.config.aircraft.AircraftSpec`).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import io
+import math
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+from typing import Any
+
+import jsbsim
+
+from harness.backends import properties as jp
+from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
+from harness.config.aircraft import AircraftSpec, aircraft_file, load_aircraft, project_root
+
+# WGS84
+_WGS84_A_M = 6378137.0
+_WGS84_E2 = 6.69437999014e-3
+
+# Trim residual tolerances (JSBSim's own: 1e-3 ft/s^2 translational, 1e-4 rad/s^2 rotational,
+# relaxed tenfold because we re-read them after the trim has restored the state).
+_TRIM_TOL_TRANS_FPS2 = 1e-2
+_TRIM_TOL_ROT_RADPS2 = 1e-3
+
+_TRIM_MODES = {"longitudinal": 0, "full": 1}  # JSBSim do_trim modes
+_SPINUP_S = 3.0  # propeller spin-up time with the airframe frozen
+_SPINUP_THROTTLE = 0.5
+
+
+def _radii_m(lat_deg: float) -> tuple[float, float]:
+    """WGS84 meridian and normal (prime vertical) radii of curvature at ``lat_deg``."""
+    s = math.sin(math.radians(lat_deg))
+    w = 1.0 - _WGS84_E2 * s * s
+    normal = _WGS84_A_M / math.sqrt(w)
+    meridian = _WGS84_A_M * (1.0 - _WGS84_E2) / (w * math.sqrt(w))
+    return meridian, normal
+
+
+class JSBSimBackend(BackendBase):
+    """A JSBSim aircraft flown through its own FCS autopilot channels.
+
+    ``aircraft`` names a folder ``<root_dir>/aircraft/<aircraft>/`` holding
+    ``<aircraft>.xml``; ``root_dir`` defaults to the project root
+    (:func:`harness.config.aircraft.project_root`: ``$AAPF_ROOT`` or the parent of ``harness``), the
+    same folder the scenario validator looks in.
+    """
+
+    jsbsim_version: str = str(jsbsim.__version__)
+
+    def __init__(self, *, aircraft: str = "zagi", sim_rate_hz: float = 120.0, root_dir: Path | None = None) -> None:
+        if not (isinstance(sim_rate_hz, (int, float)) and math.isfinite(sim_rate_hz) and sim_rate_hz > 0):
+            raise ValueError(f"sim_rate_hz must be a positive finite number, got {sim_rate_hz!r}")
+        root = Path(root_dir) if root_dir is not None else project_root()
+        xml = aircraft_file(aircraft, root)
+        if not xml.is_file():
+            raise FileNotFoundError(f"aircraft {aircraft!r} not found: no file {xml}")
+        self.aircraft = aircraft
+        self.spec: AircraftSpec = load_aircraft(aircraft, root)
+        self.root_dir = root
+        self.sim_rate_hz = float(sim_rate_hz)
+        self.dt_s = 1.0 / self.sim_rate_hz
+        self._turbulence: tuple[str, float, int, int] = ("none", 0.0, 0, 0)
+        self._lat0_deg = 0.0
+        self._lon0_deg = 0.0
+        self._m_per_deg_lat = 1.0
+        self._m_per_deg_lon = 1.0
+        self._load()
+
+    # ------------------------------------------------------------------ loading
+    def _load(self) -> None:
+        # JSBSim prints a banner to stdout from its constructor unless JSBSIM_DEBUG is 0.
+        os.environ.setdefault("JSBSIM_DEBUG", "0")
+        fdm = jsbsim.FGFDMExec(str(self.root_dir), None)
+        fdm.set_debug_level(0)
+        with _captured_stdout():  # a broken XML is reported by the exception, not printed
+            loaded = fdm.load_model(self.aircraft)
+        if not loaded:
+            raise ValueError(f"JSBSim failed to load aircraft {self.aircraft!r} from {self.root_dir}")
+        fdm.set_dt(self.dt_s)
+        self._fdm = fdm
+        pm = fdm.get_property_manager()
+
+        def node(prop: jp.Prop) -> Any:
+            n = pm.get_node(prop.name, False)
+            if n is None:
+                raise ValueError(f"aircraft {self.aircraft!r} has no property {prop.name!r}")
+            return n
+
+        self._node = node
+        # written every outer-loop tick
+        self._n_heading_sp = node(jp.AP_HEADING_SETPOINT)
+        self._n_pitch_sp = node(jp.AP_PITCH_SETPOINT)
+        self._n_airspeed_sp = node(jp.AP_AIRSPEED_SETPOINT)
+        self._n_gust = (node(jp.GUST_NORTH), node(jp.GUST_EAST), node(jp.GUST_DOWN))
+        # read by state()
+        self._n_time = node(jp.SIM_TIME)
+        self._n_lat = node(jp.LAT_GEOD)
+        self._n_lon = node(jp.LON)
+        self._n_alt = node(jp.ALT_SL)
+        self._n_agl = node(jp.ALT_AGL)
+        self._n_vn = node(jp.V_NORTH)
+        self._n_ve = node(jp.V_EAST)
+        self._n_vd = node(jp.V_DOWN)
+        self._n_vt = node(jp.VT)
+        self._n_vg = node(jp.VG)
+        self._n_phi = node(jp.PHI)
+        self._n_theta = node(jp.THETA)
+        self._n_psi = node(jp.PSI)
+        self._n_alpha = node(jp.ALPHA)
+        self._n_beta = node(jp.BETA)
+        self._n_p = node(jp.P)
+        self._n_q = node(jp.Q)
+        self._n_r = node(jp.R)
+        self._n_throttle = node(jp.THROTTLE_POS)
+        surfaces = self.spec.surfaces
+        self._n_aileron = node(jp.Prop(surfaces.aileron_pos, "rad"))
+        self._n_elevator = node(jp.Prop(surfaces.elevator_pos, "rad"))
+        self._n_rudder = node(jp.Prop(surfaces.rudder_pos, "rad")) if surfaces.rudder_pos else None
+        self._n_wind = (node(jp.TOTAL_WIND_NORTH), node(jp.TOTAL_WIND_EAST), node(jp.TOTAL_WIND_DOWN))
+        # bound getters in the order state() unpacks them (positional AircraftState fields)
+        self._state_getters = tuple(
+            n.get_double_value
+            for n in (
+                self._n_time, self._n_lat, self._n_lon, self._n_alt, self._n_agl,
+                self._n_vn, self._n_ve, self._n_vd, self._n_vt, self._n_vg,
+                self._n_phi, self._n_theta, self._n_psi, self._n_alpha, self._n_beta,
+                self._n_p, self._n_q, self._n_r,
+                self._n_throttle, self._n_aileron, self._n_elevator, *self._n_wind,
+            )
+        )
+        self._rudder_get = self._n_rudder.get_double_value if self._n_rudder is not None else None
+        self._fresh = True
+        self._t0_s = 0.0
+        self._spin_up_propeller()
+
+    def _set(self, prop: jp.Prop, value: float) -> None:
+        self._node(prop).set_double_value(float(value))
+
+    def _get(self, prop: jp.Prop) -> float:
+        return self._node(prop).get_double_value()
+
+    def _spin_up_propeller(self) -> None:
+        """Bring the propeller to a running RPM with the airframe frozen.
+
+        JSBSim's propeller starts at 0 RPM; powering it from rest gives a one-step
+        torque spike, and the trim's steady-state search needs a running propeller.
+        With the four Propagate integrators set to 0 (none) the airframe state does
+        not move while the engine and propeller models run.
+        """
+        fdm = self._fdm
+        self._set(jp.IC_ALT_SL, 1000.0)
+        self._set(jp.IC_VT, 15.0 * jp.FT_PER_M)
+        fdm.run_ic()
+        saved = [self._get(p) for p in jp.INTEGRATORS]
+        for p in jp.INTEGRATORS:
+            self._set(p, 0.0)
+        self._set(jp.THROTTLE_CMD, _SPINUP_THROTTLE)
+        for _ in range(int(round(_SPINUP_S / self.dt_s))):
+            fdm.run()
+        for p, v in zip(jp.INTEGRATORS, saved):
+            self._set(p, v)
+        rpm = self._get(jp.PROPELLER_RPM)
+        if not (math.isfinite(rpm) and rpm > 1000.0):
+            raise RuntimeError(f"propeller spin-up failed: {rpm} rpm")
+
+    # ------------------------------------------------------------------ Backend API
+    def initialize(self, ic: InitialConditions, limits: Limits) -> TrimReport:
+        """Reset to ``ic``, apply ``limits``, trim; setpoints start at the trimmed state."""
+        _validate_limits(limits)
+        if not self._fresh:  # a model that has been initialised before: start from a clean one
+            self._load()
+        self._fresh = False
+        fdm = self._fdm
+        self._set(jp.AP_ENGAGE, 0.0)
+        self.set_limits(limits)
+        self.set_gust_ned_mps(0.0, 0.0, 0.0)
+        self._set(jp.TURB_TYPE, 0)  # calm air for the trim; the configured turbulence after it
+
+        self._lat0_deg = float(ic.lat_deg)
+        self._lon0_deg = float(ic.lon_deg)
+        meridian, normal = _radii_m(self._lat0_deg)
+        self._m_per_deg_lat = math.radians(1.0) * meridian
+        self._m_per_deg_lon = math.radians(1.0) * normal * math.cos(math.radians(self._lat0_deg))
+        lat = self._lat0_deg + ic.north_m / self._m_per_deg_lat
+        lon = self._lon0_deg + ic.east_m / self._m_per_deg_lon
+
+        self._set(jp.IC_TERRAIN_ELEVATION, 0.0)
+        self._set(jp.IC_LAT_GEOD, lat)
+        self._set(jp.IC_LON, lon)
+        self._set(jp.IC_ALT_SL, ic.alt_m * jp.FT_PER_M)
+        self._set(jp.IC_PSI_TRUE, math.degrees(ic.heading_rad))
+        for p in (jp.IC_GAMMA, jp.IC_PHI, jp.IC_BETA, jp.IC_P, jp.IC_Q, jp.IC_R):
+            self._set(p, 0.0)
+        self._set(jp.IC_VT, ic.airspeed_mps * jp.FT_PER_M)
+        for p in (jp.AILERON_CMD, jp.ELEVATOR_CMD, jp.RUDDER_CMD, jp.PITCH_TRIM_CMD):
+            self._set(p, 0.0)
+        self._set(jp.THROTTLE_CMD, _SPINUP_THROTTLE)
+        fdm.run_ic()
+
+        ok, message = True, ""
+        with _captured_stdout() as captured:
+            try:
+                fdm.do_trim(_TRIM_MODES[self.spec.trim.mode])
+            except jsbsim.TrimFailureError as exc:
+                ok, message = False, f"JSBSim trim failed: {exc}".strip()
+            except RuntimeError as exc:  # older bindings raise a plain RuntimeError
+                ok, message = False, f"JSBSim trim failed: {exc}".strip()
+        said = " ".join(line.strip() for line in captured.text.splitlines() if line.strip())
+        if not ok and said:
+            message = f"{message} ({said})"
+
+        residuals = {
+            "udot_fps2": self._get(jp.UDOT),
+            "wdot_fps2": self._get(jp.WDOT),
+            "qdot_radps2": self._get(jp.QDOT),
+        }
+        if ok:
+            bad = [
+                f"{k}={v:.3g}"
+                for k, v in residuals.items()
+                if not math.isfinite(v) or abs(v) > (_TRIM_TOL_ROT_RADPS2 if k.startswith("q") else _TRIM_TOL_TRANS_FPS2)
+            ]
+            if bad:
+                ok, message = False, "trim residuals out of tolerance: " + ", ".join(bad)
+        if ok:
+            message = (
+                "{mode} trim ok (udot {udot_fps2:.1e} ft/s^2, wdot {wdot_fps2:.1e} ft/s^2, "
+                "qdot {qdot_radps2:.1e} rad/s^2)"
+            ).format(mode=self.spec.trim.mode, **residuals)
+            if self.spec.trim.propeller_torque == "aileron":
+                self._trim_aileron()
+                message += "; aileron trim {ail:.4f} rad cancels the propeller torque".format(
+                    ail=self._get(jp.AILERON_CMD) * self.spec.trim.aileron_full_rad)
+
+        self._apply_turbulence()
+        theta = self._get(jp.THETA)
+        vt_mps = self._get(jp.VT) * jp.M_PER_FT
+        self._n_heading_sp.set_double_value(math.degrees(self._get(jp.PSI)))
+        self._n_pitch_sp.set_double_value(math.degrees(theta))
+        self._n_airspeed_sp.set_double_value(vt_mps)
+        self._set(jp.AP_ENGAGE, 1.0)
+        self._t0_s = self._n_time.get_double_value()  # run_ic does not reset sim time
+        return TrimReport(
+            ok=ok,
+            airspeed_mps=vt_mps,
+            alpha_rad=self._get(jp.ALPHA),
+            pitch_rad=theta,
+            throttle=self._get(jp.THROTTLE_CMD),
+            elevator_norm=self._get(jp.PITCH_TRIM_CMD),
+            message=message,
+        )
+
+    def _trim_aileron(self) -> None:
+        """Aileron that cancels the propeller's roll moment: da = -L_prop / (Clda qbar S b)."""
+        qsb = self._get(jp.QBAR) * self._get(jp.WING_AREA) * self._get(jp.WING_SPAN)
+        if qsb <= 0.0:
+            return
+        trim = self.spec.trim
+        assert trim.cl_da_per_rad is not None  # the declaration's validator requires it here
+        da_rad = -self._get(jp.ROLL_MOMENT_PROP) / (trim.cl_da_per_rad * qsb)
+        self._set(jp.AILERON_CMD, max(-1.0, min(1.0, da_rad / trim.aileron_full_rad)))
+
+    def set_limits(self, limits: Limits) -> None:
+        """Write the inner-loop saturations to the autopilot (may be called at any time)."""
+        _validate_limits(limits)
+        self._set(jp.AP_ROLL_LIMIT, math.degrees(limits.roll_limit_rad))
+        self._set(jp.AP_PITCH_LIMIT, math.degrees(limits.pitch_limit_rad))
+        self._set(jp.AP_AIRSPEED_MIN, limits.airspeed_min_mps)
+        self._set(jp.AP_AIRSPEED_MAX, limits.airspeed_max_mps)
+
+    def set_setpoints(self, *, heading_rad: float, pitch_rad: float, airspeed_mps: float) -> None:
+        """Command the autopilot channels (heading any value: wrap handled inside)."""
+        self._n_heading_sp.set_double_value(heading_rad * _DEG_PER_RAD)
+        self._n_pitch_sp.set_double_value(pitch_rad * _DEG_PER_RAD)
+        self._n_airspeed_sp.set_double_value(airspeed_mps)
+
+    def set_gust_ned_mps(self, north_mps: float, east_mps: float, down_mps: float) -> None:
+        """Set the user gust (added to steady wind and turbulence), air-mass velocity NED."""
+        n, e, d = self._n_gust
+        n.set_double_value(north_mps * jp.FT_PER_M)
+        e.set_double_value(east_mps * jp.FT_PER_M)
+        d.set_double_value(down_mps * jp.FT_PER_M)
+
+    def set_turbulence(self, *, kind: str, windspeed_20ft_mps: float, severity: int, seed: int) -> None:
+        """Configure JSBSim turbulence: kind in {"none", "milspec", "tustin"}."""
+        if kind not in jp.TURB_TYPE_CODES:
+            raise ValueError(f"turbulence kind must be one of {sorted(jp.TURB_TYPE_CODES)}, got {kind!r}")
+        if not (0 <= int(severity) <= 7):
+            raise ValueError(f"turbulence severity must be in 0..7, got {severity!r}")
+        if not (math.isfinite(windspeed_20ft_mps) and windspeed_20ft_mps >= 0):
+            raise ValueError(f"windspeed_20ft_mps must be >= 0, got {windspeed_20ft_mps!r}")
+        self._turbulence = (kind, float(windspeed_20ft_mps), int(severity), int(seed))
+        self._apply_turbulence()
+
+    def _apply_turbulence(self) -> None:
+        kind, wind_mps, severity, seed = self._turbulence
+        self._set(jp.SIM_RANDOM_SEED, seed)
+        self._set(jp.ATMOSPHERE_RANDOM_SEED, seed)
+        self._set(jp.TURB_TYPE, jp.TURB_TYPE_CODES[kind])
+        self._set(jp.TURB_WINDSPEED_20FT, wind_mps * jp.FT_PER_M)
+        self._set(jp.TURB_SEVERITY, severity)
+
+    def step(self) -> None:
+        """Advance the model by ``dt_s``."""
+        self._fdm.run()
+
+    def step_many(self, n: int) -> None:
+        """Advance the model by ``n * dt_s``."""
+        run = self._fdm.run
+        for _ in range(int(n)):
+            run()
+
+    def state(self) -> AircraftState:
+        """The current state in SI units, positions in the local north/east frame."""
+        return AircraftState(*self.state_values())
+
+    def state_values(self) -> tuple[float, ...]:
+        """:meth:`state` as a plain tuple in :class:`AircraftState` field order (the hot loop's read)."""
+        (t, lat, lon, alt, agl, vn, ve, vd, vt, vg, phi, theta, psi, alpha, beta, p, q, r,
+         thr, ail, elev, wn, we, wd) = [get() for get in self._state_getters]
+        ft = jp.M_PER_FT  # bound locally: read 9 times a sample
+        return (
+            t - self._t0_s,
+            (lat - self._lat0_deg) * self._m_per_deg_lat,
+            (lon - self._lon0_deg) * self._m_per_deg_lon,
+            alt * ft, agl * ft, vn * ft, ve * ft, vd * ft, vt * ft, vg * ft,
+            phi, theta, psi, alpha, beta, p, q, r,
+            thr, ail, elev,
+            self._rudder_get() if self._rudder_get is not None else 0.0,  # 0 without a rudder
+            wn * ft, we * ft, wd * ft,
+        )
+
+    def versions(self) -> dict[str, str]:
+        return {"jsbsim": self.jsbsim_version}
+
+    # ------------------------------------------------------------------ extras
+    def get_property(self, prop: jp.Prop) -> float:
+        """Read any catalogued property (tests and diagnostics; not for the hot loop)."""
+        return self._get(prop)
+
+    def set_property(self, prop: jp.Prop, value: float) -> None:
+        """Write any catalogued property, e.g. an autopilot gain (tests and tuning)."""
+        self._set(prop, value)
+
+
+_DEG_PER_RAD = 180.0 / math.pi
+
+
+class _Captured:
+    text = ""
+
+
+@contextlib.contextmanager
+def _captured_stdout() -> Any:
+    """Capture what JSBSim prints during the trim ("Sorry, ... doesn't appear to be
+    trimmable", whatever the debug level), so that it ends up in the TrimReport message
+    instead of in the harness's own output. The binding may write through Python's
+    ``sys.stdout`` or straight to file descriptor 1: both are captured."""
+    captured = _Captured()
+    py_buf = io.StringIO()
+    try:
+        libc = ctypes.CDLL(None)
+        sys.stdout.flush()
+        libc.fflush(None)
+        saved = os.dup(1)
+    except (OSError, AttributeError, ValueError, io.UnsupportedOperation):  # no fd 1 / libc
+        with contextlib.redirect_stdout(py_buf):
+            yield captured
+        captured.text = py_buf.getvalue()
+        return
+    with tempfile.TemporaryFile(mode="w+b") as tmp:
+        os.dup2(tmp.fileno(), 1)
+        try:
+            with contextlib.redirect_stdout(py_buf):
+                yield captured
+        finally:
+            libc.fflush(None)
+            os.dup2(saved, 1)
+            os.close(saved)
+            tmp.seek(0)
+            captured.text = tmp.read().decode("utf-8", "replace") + py_buf.getvalue()
+
+
+def _validate_limits(limits: Limits) -> None:
+    checks = (
+        ("roll_limit_rad", limits.roll_limit_rad, 0.0 < limits.roll_limit_rad < math.pi / 2),
+        ("pitch_limit_rad", limits.pitch_limit_rad, 0.0 < limits.pitch_limit_rad < math.pi / 2),
+        ("airspeed_min_mps", limits.airspeed_min_mps, limits.airspeed_min_mps > 0.0),
+        ("airspeed_max_mps", limits.airspeed_max_mps, limits.airspeed_max_mps >= limits.airspeed_min_mps),
+    )
+    for name, value, ok in checks:
+        if not (math.isfinite(value) and ok):
+            raise ValueError(f"Limits.{name} out of range: {value!r}")

@@ -1,0 +1,31 @@
+"""``backend.type: jsbsim`` (the default): the scenario's aircraft as a JSBSim 6-DoF model.
+
+The declaration only; the adapter, :mod:`harness.backends.jsbsim`, is imported when a model
+is built, so listing or validating backends never loads JSBSim.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, Literal
+
+from harness.backends.registry import BackendConfig, BackendSpec, register_backend
+
+if TYPE_CHECKING:
+    from harness.backends.jsbsim import JSBSimBackend
+
+
+class JSBSimConfig(BackendConfig):
+    """The JSBSim backend; the aircraft is the scenario's ``aircraft``."""
+
+    type: Literal["jsbsim"] = "jsbsim"
+
+
+def build(scenario: Any, config: JSBSimConfig) -> "JSBSimBackend":
+    from harness.backends.jsbsim import JSBSimBackend  # the only JSBSim import, kept lazy
+
+    return JSBSimBackend(aircraft=scenario.aircraft, sim_rate_hz=scenario.sim_rate_hz)
+
+
+SPEC = register_backend(BackendSpec(
+    type="jsbsim", config=JSBSimConfig, build=build,
+    summary="the aircraft's JSBSim 6-DoF model, flown by its own autopilot channels"))

@@ -1,0 +1,111 @@
+"""A point-mass stand-in for the JSBSim model, for fast tests of the loop.
+
+Kinematics of a coordinated fixed-wing: first-order roll, pitch and airspeed responses
+to the (saturated) setpoints, a heading hold that banks towards the wrapped heading
+error, turn rate ``g tan(phi) / V``, flight path angle equal to pitch, and the wind added
+to the air-relative velocity. It honours the same :class:`~harness.backends.base.Backend`
+contract, so the loop cannot tell it from the real model except by its fidelity.
+"""
+
+from __future__ import annotations
+
+import math
+
+from typing import Any, Literal
+
+from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
+from harness.backends.registry import BackendConfig, BackendSpec, register_backend
+
+G_MPS2 = 9.80665
+
+
+class FakeBackend(BackendBase):
+    """Point-mass kinematic aircraft; time constants in seconds."""
+
+
+    def __init__(self, *, sim_rate_hz: float = 120.0, tau_roll_s: float = 0.3, tau_pitch_s: float = 0.4,
+                 tau_airspeed_s: float = 1.5, heading_gain: float = 2.0, steady_wind_ned_mps=(0.0, 0.0, 0.0)):
+        self.dt_s = 1.0 / sim_rate_hz
+        self.tau_roll_s, self.tau_pitch_s, self.tau_airspeed_s = tau_roll_s, tau_pitch_s, tau_airspeed_s
+        self.heading_gain = heading_gain
+        self.steady_wind = tuple(steady_wind_ned_mps)
+        self.gust = (0.0, 0.0, 0.0)
+        self.fail_at_s: float | None = None  # tests: make the model produce NaN from then on
+
+    def initialize(self, ic: InitialConditions, limits: Limits) -> TrimReport:
+        self.t = 0.0
+        self.n, self.e, self.alt = ic.north_m, ic.east_m, ic.alt_m
+        self.heading = ic.heading_rad
+        self.v = ic.airspeed_mps
+        self.roll = self.pitch = 0.0
+        self.limits = limits
+        self.sp_heading, self.sp_pitch, self.sp_airspeed = self.heading, 0.0, self.v
+        return TrimReport(ok=True, airspeed_mps=self.v, alpha_rad=0.0, pitch_rad=0.0, throttle=0.5,
+                          elevator_norm=0.0, message="point mass: trimmed by construction")
+
+    def set_setpoints(self, *, heading_rad: float, pitch_rad: float, airspeed_mps: float) -> None:
+        self.sp_heading, self.sp_pitch, self.sp_airspeed = heading_rad, pitch_rad, airspeed_mps
+
+    def set_gust_ned_mps(self, north_mps: float, east_mps: float, down_mps: float) -> None:
+        self.gust = (north_mps, east_mps, down_mps)
+
+    def set_turbulence(self, *, kind: str, windspeed_20ft_mps: float, severity: int, seed: int) -> None:
+        pass  # the point mass has no turbulence model
+
+    def _wind(self) -> tuple[float, float, float]:
+        return tuple(a + b for a, b in zip(self.steady_wind, self.gust))  # type: ignore[return-value]
+
+    def step(self) -> None:
+        dt, lim = self.dt_s, self.limits
+        herr = math.remainder(self.sp_heading - self.heading, 2.0 * math.pi)
+        roll_cmd = max(-lim.roll_limit_rad, min(lim.roll_limit_rad, self.heading_gain * herr))
+        pitch_cmd = max(-lim.pitch_limit_rad, min(lim.pitch_limit_rad, self.sp_pitch))
+        v_cmd = max(lim.airspeed_min_mps, min(lim.airspeed_max_mps, self.sp_airspeed))
+        self.roll += (roll_cmd - self.roll) * dt / self.tau_roll_s
+        self.pitch += (pitch_cmd - self.pitch) * dt / self.tau_pitch_s
+        self.v += (v_cmd - self.v) * dt / self.tau_airspeed_s
+        self.heading = (self.heading + G_MPS2 * math.tan(self.roll) / self.v * dt) % (2.0 * math.pi)
+        wn, we, wd = self._wind()
+        vh = self.v * math.cos(self.pitch)
+        self.n += (vh * math.cos(self.heading) + wn) * dt
+        self.e += (vh * math.sin(self.heading) + we) * dt
+        self.alt += (self.v * math.sin(self.pitch) - wd) * dt
+        self.t += dt
+        if self.fail_at_s is not None and self.t >= self.fail_at_s:
+            self.alt = math.nan
+
+    def state(self) -> AircraftState:
+        wn, we, wd = self._wind()
+        vh = self.v * math.cos(self.pitch)
+        vn = vh * math.cos(self.heading) + wn
+        ve = vh * math.sin(self.heading) + we
+        vd = -self.v * math.sin(self.pitch) + wd
+        return AircraftState(
+            time_s=self.t, north_m=self.n, east_m=self.e, alt_m=self.alt, alt_agl_m=self.alt,
+            vel_north_mps=vn, vel_east_mps=ve, vel_down_mps=vd,
+            airspeed_mps=self.v, groundspeed_mps=math.hypot(vn, ve),
+            roll_rad=self.roll, pitch_rad=self.pitch, heading_rad=self.heading,
+            alpha_rad=0.0, beta_rad=0.0, p_radps=0.0, q_radps=0.0, r_radps=0.0,
+            throttle=0.5, aileron_rad=0.0, elevator_rad=0.0, rudder_rad=0.0,
+            wind_north_mps=wn, wind_east_mps=we, wind_down_mps=wd,
+        )
+
+
+class PointMassConfig(BackendConfig):
+    """``backend.type: point_mass`` (alias ``fake``): the kinematic point mass above."""
+
+    type: Literal["point_mass"] = "point_mass"
+
+
+def build(scenario: Any, config: PointMassConfig, **kwargs: Any) -> FakeBackend:
+    """The point mass at the scenario's rate. ``fail_at_s`` (a keyword) makes the model
+    produce NaN from then on, for tests."""
+    fail_at_s = kwargs.pop("fail_at_s", None)
+    b = FakeBackend(sim_rate_hz=scenario.sim_rate_hz, **kwargs)
+    b.fail_at_s = fail_at_s
+    return b
+
+
+SPEC = register_backend(BackendSpec(
+    type="point_mass", config=PointMassConfig, build=build, aliases=("fake",),
+    summary="a kinematic point mass with first-order roll, pitch and airspeed responses"))

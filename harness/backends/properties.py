@@ -1,0 +1,151 @@
+"""The one catalog of JSBSim property names used by the project.
+
+Every JSBSim property the harness reads or writes is a :class:`Prop` here, with its
+unit, so no property-name string literal appears anywhere else (the adapter
+:mod:`harness.backends.jsbsim` and the tests import from this module). Units follow
+JSBSim's suffix convention (``-ft``, ``-fps``, ``-rad``, ``-deg``, ``-norm``).
+
+The ``ap/`` properties are the interface every aircraft's autopilot system file provides
+(e.g. ``aircraft/zagi/Systems/zagi_autopilot.xml``), and the ``fcs/`` command properties the
+interface of its ``<flight_control>`` section. What differs between aircraft (the surface
+position properties, trim constants, tunable autopilot properties) is in each aircraft's
+``aircraft.yaml`` (:mod:`harness.config.aircraft`), not here.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, slots=True)
+class Prop:
+    """A JSBSim property: its name in the property tree and its unit."""
+
+    name: str
+    unit: str
+    doc: str = ""
+
+    def __str__(self) -> str:
+        return self.name
+
+
+# ---------------------------------------------------------------- initial conditions
+IC_LAT_GEOD = Prop("ic/lat-geod-deg", "deg", "geodetic latitude")
+IC_LON = Prop("ic/long-gc-deg", "deg", "longitude")
+IC_ALT_SL = Prop("ic/h-sl-ft", "ft", "altitude above mean sea level")
+IC_TERRAIN_ELEVATION = Prop("ic/terrain-elevation-ft", "ft", "terrain elevation")
+IC_PSI_TRUE = Prop("ic/psi-true-deg", "deg", "true heading")
+IC_VT = Prop("ic/vt-fps", "ft/s", "true airspeed")
+IC_GAMMA = Prop("ic/gamma-deg", "deg", "flight path angle")
+IC_PHI = Prop("ic/phi-deg", "deg", "roll angle")
+IC_BETA = Prop("ic/beta-deg", "deg", "sideslip")
+IC_P = Prop("ic/p-rad_sec", "rad/s", "roll rate")
+IC_Q = Prop("ic/q-rad_sec", "rad/s", "pitch rate")
+IC_R = Prop("ic/r-rad_sec", "rad/s", "yaw rate")
+
+# ---------------------------------------------------------------- integrators (Propagate)
+# 0 = none (state frozen); used to spin the propeller up with the airframe frozen.
+INTEGRATOR_RATE_ROT = Prop("simulation/integrator/rate/rotational", "enum")
+INTEGRATOR_RATE_TRANS = Prop("simulation/integrator/rate/translational", "enum")
+INTEGRATOR_POS_ROT = Prop("simulation/integrator/position/rotational", "enum")
+INTEGRATOR_POS_TRANS = Prop("simulation/integrator/position/translational", "enum")
+INTEGRATORS = (INTEGRATOR_RATE_ROT, INTEGRATOR_RATE_TRANS, INTEGRATOR_POS_ROT, INTEGRATOR_POS_TRANS)
+SIM_TIME = Prop("simulation/sim-time-sec", "s")
+SIM_RANDOM_SEED = Prop("simulation/randomseed", "int")
+
+# ---------------------------------------------------------------- position and velocity
+LAT_GEOD = Prop("position/lat-geod-deg", "deg")
+LON = Prop("position/long-gc-deg", "deg")
+ALT_SL = Prop("position/h-sl-ft", "ft")
+ALT_AGL = Prop("position/h-agl-ft", "ft")
+V_NORTH = Prop("velocities/v-north-fps", "ft/s", "ground velocity north")
+V_EAST = Prop("velocities/v-east-fps", "ft/s")
+V_DOWN = Prop("velocities/v-down-fps", "ft/s")
+VT = Prop("velocities/vt-fps", "ft/s", "true airspeed")
+VG = Prop("velocities/vg-fps", "ft/s", "ground speed")
+P = Prop("velocities/p-rad_sec", "rad/s")
+Q = Prop("velocities/q-rad_sec", "rad/s")
+R = Prop("velocities/r-rad_sec", "rad/s")
+H_DOT = Prop("velocities/h-dot-fps", "ft/s", "climb rate")
+
+# ---------------------------------------------------------------- attitude and aero angles
+PHI = Prop("attitude/phi-rad", "rad")
+THETA = Prop("attitude/theta-rad", "rad")
+PSI = Prop("attitude/psi-rad", "rad", "true heading in [0, 2 pi)")
+ALPHA = Prop("aero/alpha-rad", "rad")
+BETA = Prop("aero/beta-rad", "rad")
+
+# ---------------------------------------------------------------- accelerations (trim residuals)
+UDOT = Prop("accelerations/udot-ft_sec2", "ft/s^2")
+VDOT = Prop("accelerations/vdot-ft_sec2", "ft/s^2")
+WDOT = Prop("accelerations/wdot-ft_sec2", "ft/s^2")
+PDOT = Prop("accelerations/pdot-rad_sec2", "rad/s^2")
+QDOT = Prop("accelerations/qdot-rad_sec2", "rad/s^2")
+RDOT = Prop("accelerations/rdot-rad_sec2", "rad/s^2")
+
+# ---------------------------------------------------------------- moments and aero reference
+ROLL_MOMENT_PROP = Prop("moments/l-prop-lbsft", "lbf*ft", "propeller torque and gyroscopic roll moment")
+QBAR = Prop("aero/qbar-psf", "lbf/ft^2")
+WING_AREA = Prop("metrics/Sw-sqft", "ft^2")
+WING_SPAN = Prop("metrics/bw-ft", "ft")
+
+# ---------------------------------------------------------------- flight controls (every aircraft)
+THROTTLE_CMD = Prop("fcs/throttle-cmd-norm", "0..1", "pilot/trim throttle")
+THROTTLE_POS = Prop("fcs/throttle-pos-norm", "0..1", "total throttle (trim + autopilot)")
+PITCH_TRIM_CMD = Prop("fcs/pitch-trim-cmd-norm", "-1..1", "trim elevator (1 = 45 deg nose down)")
+ELEVATOR_CMD = Prop("fcs/elevator-cmd-norm", "-1..1")
+AILERON_CMD = Prop("fcs/aileron-cmd-norm", "-1..1", "pilot/trim aileron (1 = 30 deg, right wing down)")
+RUDDER_CMD = Prop("fcs/rudder-cmd-norm", "-1..1")
+ELEVATOR_POS = Prop("fcs/elevator-pos-rad", "rad", "virtual elevator (elevon mean), + trailing edge down")
+AILERON_POS = Prop("fcs/effective-aileron-pos-rad", "rad", "virtual aileron (elevon half difference)")
+
+# ---------------------------------------------------------------- propulsion
+PROPELLER_RPM = Prop("propulsion/engine/propeller-rpm", "rpm")
+THRUST = Prop("propulsion/engine/thrust-lbs", "lbf")
+
+# ---------------------------------------------------------------- trim
+DO_SIMPLE_TRIM = Prop("simulation/do_simple_trim", "mode")
+
+# ---------------------------------------------------------------- wind and turbulence
+GUST_NORTH = Prop("atmosphere/gust-north-fps", "ft/s", "user gust, air-mass velocity north")
+GUST_EAST = Prop("atmosphere/gust-east-fps", "ft/s")
+GUST_DOWN = Prop("atmosphere/gust-down-fps", "ft/s")
+WIND_NORTH = Prop("atmosphere/wind-north-fps", "ft/s", "steady wind")
+WIND_EAST = Prop("atmosphere/wind-east-fps", "ft/s")
+WIND_DOWN = Prop("atmosphere/wind-down-fps", "ft/s")
+TOTAL_WIND_NORTH = Prop("atmosphere/total-wind-north-fps", "ft/s", "steady + gust + turbulence")
+TOTAL_WIND_EAST = Prop("atmosphere/total-wind-east-fps", "ft/s")
+TOTAL_WIND_DOWN = Prop("atmosphere/total-wind-down-fps", "ft/s")
+TURB_TYPE = Prop("atmosphere/turb-type", "enum", "0 none, 3 Milspec, 4 Tustin")
+TURB_WINDSPEED_20FT = Prop("atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", "ft/s")
+TURB_SEVERITY = Prop("atmosphere/turbulence/milspec/severity", "0..7")
+ATMOSPHERE_RANDOM_SEED = Prop("atmosphere/randomseed", "int")
+TURB_TYPE_CODES = {"none": 0, "milspec": 3, "tustin": 4}
+
+# ---------------------------------------------------------------- autopilot (every aircraft's autopilot file)
+AP_ENGAGE = Prop("ap/engage", "0/1", "0: outputs zero, integrators reset")
+AP_HEADING_SETPOINT = Prop("ap/heading-setpoint-deg", "deg", "true heading, any value")
+AP_PITCH_SETPOINT = Prop("ap/pitch-setpoint-deg", "deg")
+AP_AIRSPEED_SETPOINT = Prop("ap/airspeed-setpoint-mps", "m/s", "true airspeed")
+AP_ROLL_LIMIT = Prop("ap/roll-limit-deg", "deg")
+AP_PITCH_LIMIT = Prop("ap/pitch-limit-deg", "deg")
+AP_AIRSPEED_MIN = Prop("ap/airspeed-min-mps", "m/s")
+AP_AIRSPEED_MAX = Prop("ap/airspeed-max-mps", "m/s")
+AP_ROLL_CMD = Prop("ap/roll-cmd-rad", "rad", "roll command after the limit")
+AP_PITCH_CMD = Prop("ap/pitch-cmd-rad", "rad", "pitch command after the limit")
+AP_AIRSPEED_CMD = Prop("ap/airspeed-cmd-mps", "m/s", "airspeed command after the limits")
+AP_HEADING_ERROR = Prop("ap/heading-error-rad", "rad", "wrapped to (-pi, pi]")
+AP_HEADING_TAU = Prop("ap/heading-tau-s", "s")
+AP_ROLL_KP = Prop("ap/roll-kp", "rad/rad")
+AP_ROLL_KD = Prop("ap/roll-kd-s", "s")
+AP_ROLL_KI = Prop("ap/roll-ki", "1/s")
+AP_PITCH_KP = Prop("ap/pitch-kp", "rad/rad")
+AP_PITCH_KD = Prop("ap/pitch-kd-s", "s")
+AP_PITCH_KI = Prop("ap/pitch-ki", "1/s")
+AP_AIRSPEED_KP = Prop("ap/airspeed-kp", "1/(m/s)")
+AP_AIRSPEED_KI = Prop("ap/airspeed-ki", "1/m")
+
+# ---------------------------------------------------------------- unit conversions
+FT_PER_M = 1.0 / 0.3048
+M_PER_FT = 0.3048
+N_M_PER_LBF_FT = 1.3558179483314004

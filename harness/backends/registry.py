@@ -1,0 +1,117 @@
+"""The backend registry: one declaration per flight model, one ``make_backend`` for everyone.
+
+A backend module declares a :class:`BackendSpec` (its ``type`` tag, its configuration model,
+how to build it for a scenario) and calls :func:`register_backend`. ``aapf-run``,
+``aapf-sweep``, the API and the report all build their flight model through
+:func:`make_backend` (docs/architecture.md).
+"""
+
+from __future__ import annotations
+
+import contextlib
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Callable, Iterator, Mapping
+
+from harness.config.base import ConfigModel, FieldError, validate_nested
+
+if TYPE_CHECKING:
+    from harness.backends.base import Backend
+
+DEFAULT_BACKEND = "jsbsim"
+
+
+class BackendConfig(ConfigModel):
+    """Base of every backend's configuration model; ``type`` is its registry tag."""
+
+    type: str
+
+
+@dataclass(frozen=True)
+class BackendSpec:
+    """One flight model: ``type``, ``config`` (pydantic model with ``type: Literal[type]``),
+    ``build(scenario, config) -> Backend``, a one-line ``summary``; ``aliases`` are other names
+    accepted on the command line (``fake`` for the point mass)."""
+
+    type: str
+    config: type[BackendConfig]
+    build: Callable[[Any, Any], "Backend"]
+    summary: str = ""
+    aliases: tuple[str, ...] = ()
+
+
+_REGISTRY: dict[str, BackendSpec] = {}
+_ALIASES: dict[str, str] = {}
+
+
+def register_backend(spec: BackendSpec) -> BackendSpec:
+    if not spec.type or not spec.type.isidentifier():
+        raise ValueError(f"backend type must be an identifier, got {spec.type!r}")
+    if spec.type in _REGISTRY and _REGISTRY[spec.type] is not spec:
+        raise ValueError(f"backend type {spec.type!r} is registered already")
+    _REGISTRY[spec.type] = spec
+    for a in spec.aliases:
+        _ALIASES[a] = spec.type
+    return spec
+
+
+def unregister_backend(name: str) -> None:
+    spec = _REGISTRY.pop(name, None)
+    if spec is not None:
+        for a in spec.aliases:
+            _ALIASES.pop(a, None)
+
+
+@contextlib.contextmanager
+def registered_backend(spec: BackendSpec) -> Iterator[BackendSpec]:
+    """``with registered_backend(spec):`` the backend exists inside the block only."""
+    register_backend(spec)
+    try:
+        yield spec
+    finally:
+        unregister_backend(spec.type)
+
+
+def backend_types() -> tuple[str, ...]:
+    return tuple(_REGISTRY)
+
+
+def canonical_backend(name: str) -> str | None:
+    """The registered type for ``name`` or one of its aliases; None if unknown."""
+    if name in _REGISTRY:
+        return name
+    return _ALIASES.get(name)
+
+
+def backend_spec(name: str) -> BackendSpec:
+    canon = canonical_backend(name)
+    if canon is None:
+        raise ValueError(f"unknown backend {name!r}; one of {', '.join(_REGISTRY)}")
+    return _REGISTRY[canon]
+
+
+def parse_backend(value: Any) -> Any:
+    """The ``backend`` key of a scenario: dispatched on ``type`` (default jsbsim)."""
+    if isinstance(value, BackendConfig):
+        return value
+    if not isinstance(value, Mapping):
+        raise FieldError("", value, "must be a mapping with a 'type'")
+    tag = value.get("type", DEFAULT_BACKEND)
+    canon = canonical_backend(tag) if isinstance(tag, str) else None
+    if canon is None:
+        raise FieldError("type", tag, f"must be one of {', '.join(_REGISTRY)}")
+    return validate_nested(_REGISTRY[canon].config, {**value, "type": canon})
+
+
+def default_backend_config(name: str = DEFAULT_BACKEND, **values: Any) -> BackendConfig:
+    spec = backend_spec(name)
+    return spec.config.model_validate({**values, "type": spec.type})
+
+
+def make_backend(scenario: Any, config: "BackendConfig | str | None" = None) -> "Backend":
+    """The flight model for ``scenario``: ``config`` (a backend config or a type name), else
+    the scenario's own ``backend`` key, else :data:`DEFAULT_BACKEND`."""
+    if config is None:
+        config = getattr(scenario, "backend", None) or default_backend_config()
+    elif isinstance(config, str):
+        config = default_backend_config(config)
+    return backend_spec(config.type).build(scenario, config)

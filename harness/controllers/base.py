@@ -1,0 +1,80 @@
+"""What every outer loop shares: its input, its output, its interface.
+
+The loop hands each controller a :class:`TrackingInput` and gets a :class:`Command`
+(heading offset from the point's course, pitch, airspeed) plus the terms it wants logged.
+Concrete controllers are one module each beside this one (``aapf_pid``, ``linear_pid``,
+``symmetric_apf``, ``pursuit``), declared to :mod:`harness.controllers.registry`.
+
+``output_limits(limits)`` takes the scenario's saturations (a
+:class:`harness.backends.base.Limits`) so that a baseline clamps its outputs, and stops
+integrating, where the aircraft's autopilot will saturate anyway; without them it uses the
+paper's (airspeed 10-20 m/s, pitch +-15 deg, roll +-30 deg).
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any, NamedTuple, Protocol
+
+from baselines import OutputLimits
+
+if TYPE_CHECKING:
+    from harness.backends.base import Limits
+
+
+class TrackingInput(NamedTuple):
+    """What an outer loop may use, in the point's axes (x ahead, y right, z up), SI.
+
+    A NamedTuple, not a frozen dataclass: one is built every update and the dataclass's
+    ``__init__`` cost more than the AAPF law itself (docs/performance.md).
+    """
+
+    error_m: tuple[float, float, float]
+    error_rate_mps: tuple[float, float, float] | None
+    leader_speed_mps: float
+    leader_course_rate_radps: float
+    uav_velocity_mps: tuple[float, float, float]  # ground velocity of the UAV, point axes
+    airspeed_mps: float
+    dt_s: float
+
+
+class Command(NamedTuple):
+    """The outer loop's setpoints (offset from the point's course) and its logged terms."""
+
+    heading_offset_rad: float
+    pitch_rad: float
+    airspeed_mps: float
+    terms: tuple[float, ...]  # in the order of the controller's ``term_names``
+
+
+class OuterLoop(Protocol):
+    term_names: tuple[str, ...]
+
+    def reset(self) -> None: ...
+
+    def update(self, inp: TrackingInput) -> Command: ...
+
+
+def output_limits(limits: "Limits | None" = None) -> OutputLimits:
+    """:class:`baselines.OutputLimits` from a :class:`harness.backends.base.Limits` (None: the paper's)."""
+    if limits is None:
+        return OutputLimits()
+    return OutputLimits(airspeed_min_mps=limits.airspeed_min_mps, airspeed_max_mps=limits.airspeed_max_mps,
+                        pitch_max_rad=limits.pitch_limit_rad, roll_max_rad=limits.roll_limit_rad)
+
+
+class BaselineLoop:
+    """A law of :mod:`baselines` as an outer loop: built from ``config.gains()`` and the
+    limits, its output tuple ``(heading offset, pitch, airspeed, *terms)`` made a Command."""
+
+    _law_class: type
+    term_names: tuple[str, ...]
+
+    def __init__(self, config: Any, limits: "Limits | None" = None) -> None:
+        self._law = self._law_class(config.gains(), output_limits(limits))
+
+    def reset(self) -> None:
+        self._law.reset()
+
+    @staticmethod
+    def _command(out: Any) -> Command:
+        return Command(out[0], out[1], out[2], tuple(float(v) for v in out[3:]))

@@ -1,0 +1,60 @@
+"""``controller.type: linear_pid``: a linear PID per axis (:mod:`baselines.linear_pid`)."""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import Field
+
+from baselines import LINEAR_PID_TERM_NAMES, LinearPID, LinearPidGains
+from harness.config.base import NonNegFloat, PositiveFloat
+from harness.controllers.base import BaselineLoop, Command, TrackingInput
+from harness.controllers.registry import ControllerConfig, ControllerSpec, register_controller
+
+AngleDeg = Annotated[float, Field(gt=0, le=90, allow_inf_nan=False)]
+_LP = LinearPidGains()
+
+
+class LinearPidConfig(ControllerConfig):
+    """Keys as :class:`baselines.LinearPidGains` (its defaults), the heading limit in degrees."""
+
+    type: Literal["linear_pid"]
+    kp_x: NonNegFloat = _LP.kp_x
+    ki_x: NonNegFloat = _LP.ki_x
+    kd_x: NonNegFloat = _LP.kd_x
+    kp_y: NonNegFloat = _LP.kp_y
+    ki_y: NonNegFloat = _LP.ki_y
+    kd_y: NonNegFloat = _LP.kd_y
+    kp_z: NonNegFloat = _LP.kp_z
+    ki_z: NonNegFloat = _LP.ki_z
+    kd_z: NonNegFloat = _LP.kd_z
+    i_max_x_mps: PositiveFloat = _LP.i_max_x_mps
+    i_max_y_mps: PositiveFloat = _LP.i_max_y_mps
+    i_max_z_mps: PositiveFloat = _LP.i_max_z_mps
+    heading_offset_max_deg: AngleDeg = round(math.degrees(_LP.heading_offset_max_rad), 9)
+    error_rate: Literal["velocity", "difference"] = "velocity"
+
+    def gains(self) -> LinearPidGains:
+        d = self.model_dump(exclude={"type", "error_rate", "heading_offset_max_deg"})
+        return LinearPidGains(**d, heading_offset_max_rad=math.radians(self.heading_offset_max_deg))
+
+
+class LinearPidLoop(BaselineLoop):
+    """:class:`baselines.LinearPID` as an outer loop."""
+
+    _law_class = LinearPID
+    term_names = LINEAR_PID_TERM_NAMES
+
+    def __init__(self, config: LinearPidConfig, limits: object = None) -> None:
+        super().__init__(config, limits)  # type: ignore[arg-type]
+        self._use_rate = config.error_rate == "velocity"
+
+    def update(self, inp: TrackingInput) -> Command:
+        return self._command(self._law.update(inp.error_m, inp.error_rate_mps if self._use_rate else None,
+                                              leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s))
+
+
+SPEC = register_controller(ControllerSpec(
+    type="linear_pid", config=LinearPidConfig, build=LinearPidLoop,
+    summary="a linear PID per axis with clamped integrators"))

@@ -1,0 +1,101 @@
+"""The controller registry: one declaration per controller, everything else derived.
+
+A controller module declares a :class:`ControllerSpec` (its ``type`` tag, its configuration
+model, how to build its loop) and calls :func:`register_controller` once. The scenario's
+``controller`` key, the list of types, the loop factory and the CLI's listing all read this
+registry, so adding a controller is one module (docs/architecture.md).
+"""
+
+from __future__ import annotations
+
+import contextlib
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Callable, Iterator, Mapping
+
+from harness.config.base import ConfigModel, FieldError, validate_nested
+
+if TYPE_CHECKING:
+    from harness.backends.base import Limits
+    from harness.controllers.base import OuterLoop
+
+DEFAULT_CONTROLLER = "aapf_pid"
+"""The type of a ``controller`` mapping without ``type`` (the paper's controller)."""
+
+
+class ControllerConfig(ConfigModel):
+    """Base of every controller's configuration model; ``type`` is its registry tag."""
+
+    type: str
+
+
+@dataclass(frozen=True)
+class ControllerSpec:
+    """One controller: ``type`` (the tag in scenario files), ``config`` (its pydantic model,
+    whose ``type`` field is ``Literal[type]``), ``build(config, limits) -> OuterLoop`` and a
+    one-line ``summary`` for listings."""
+
+    type: str
+    config: type[ControllerConfig]
+    build: Callable[[Any, "Limits | None"], "OuterLoop"]
+    summary: str = ""
+
+
+_REGISTRY: dict[str, ControllerSpec] = {}
+
+
+def register_controller(spec: ControllerSpec) -> ControllerSpec:
+    """Add ``spec``; a second spec under the same tag is refused (a typo would shadow one)."""
+    if not spec.type or not spec.type.isidentifier():
+        raise ValueError(f"controller type must be an identifier, got {spec.type!r}")
+    if spec.type in _REGISTRY and _REGISTRY[spec.type] is not spec:
+        raise ValueError(f"controller type {spec.type!r} is registered already")
+    if "type" not in spec.config.model_fields:
+        raise ValueError(f"{spec.config.__name__} has no 'type' field")
+    _REGISTRY[spec.type] = spec
+    return spec
+
+
+def unregister_controller(name: str) -> None:
+    """Remove a registered controller (tests that register a toy one)."""
+    _REGISTRY.pop(name, None)
+
+
+@contextlib.contextmanager
+def registered_controller(spec: ControllerSpec) -> Iterator[ControllerSpec]:
+    """``with registered_controller(spec):`` the controller exists inside the block only."""
+    register_controller(spec)
+    try:
+        yield spec
+    finally:
+        unregister_controller(spec.type)
+
+
+def controller_types() -> tuple[str, ...]:
+    """The registered ``controller.type`` values, in registration order."""
+    return tuple(_REGISTRY)
+
+
+def controller_spec(name: str) -> ControllerSpec:
+    try:
+        return _REGISTRY[name]
+    except KeyError:
+        raise ValueError(f"unknown controller type {name!r}; one of {', '.join(_REGISTRY)}") from None
+
+
+def parse_controller(value: Any) -> Any:
+    """The ``controller`` key of a scenario: a mapping dispatched on ``type`` to its model
+    (no ``type``: :data:`DEFAULT_CONTROLLER`), or a config object as it is."""
+    if isinstance(value, ControllerConfig):
+        return value
+    if not isinstance(value, Mapping):
+        raise FieldError("", value, "must be a mapping")  # shown as 'controller: must be ...'
+    tag = value.get("type", DEFAULT_CONTROLLER)
+    if not isinstance(tag, str) or tag not in _REGISTRY:
+        raise FieldError("type", tag, f"must be one of {', '.join(_REGISTRY)}")
+    return validate_nested(_REGISTRY[tag].config, dict(value))
+
+
+def build_controller(config: ControllerConfig, limits: "Limits | None" = None) -> "OuterLoop":
+    """The outer loop for a ``controller`` config; ``limits``: the scenario's saturations
+    (a :class:`harness.backends.base.Limits`) or None for the paper's."""
+    return controller_spec(config.type).build(config, limits)

@@ -1,0 +1,36 @@
+"""``controller.type: symmetric_apf``: the quadratic potential with feed-forward
+(:mod:`baselines.symmetric_apf`)."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from baselines import SYMMETRIC_APF_TERM_NAMES, SymmetricAPF, SymmetricApfGains
+from harness.config.base import PositiveFloat
+from harness.controllers.base import BaselineLoop, Command, TrackingInput
+from harness.controllers.registry import ControllerConfig, ControllerSpec, register_controller
+
+_SA = SymmetricApfGains()
+
+
+class SymmetricApfConfig(ControllerConfig):
+    type: Literal["symmetric_apf"]
+    k: PositiveFloat = _SA.k
+
+    def gains(self) -> SymmetricApfGains:
+        return SymmetricApfGains(k=self.k)
+
+
+class SymmetricApfLoop(BaselineLoop):
+    """:class:`baselines.SymmetricAPF` as an outer loop."""
+
+    _law_class = SymmetricAPF
+    term_names = SYMMETRIC_APF_TERM_NAMES
+
+    def update(self, inp: TrackingInput) -> Command:
+        return self._command(self._law.update(inp.error_m, leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s))
+
+
+SPEC = register_controller(ControllerSpec(
+    type="symmetric_apf", config=SymmetricApfConfig, build=SymmetricApfLoop,
+    summary="the classic symmetric (quadratic) potential field with feed-forward"))

@@ -1,0 +1,154 @@
+"""Figures of merit of a run, from its time series (definitions: docs/metrics.md).
+
+Pure functions of the data: the same time series always gives the same figures.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Mapping
+
+import numpy as np
+import pandas as pd
+
+from harness.metrics.names import AXES, summary_keys  # noqa: F401  (summary_keys: re-exported)
+
+
+def _window(df: pd.DataFrame, start_s: float, end_s: float | None) -> pd.DataFrame:
+    t = df["time_s"].to_numpy()
+    end = t[-1] if end_s is None else end_s
+    return df[(t >= start_s - 1e-9) & (t <= end + 1e-9)]
+
+
+def _rms(a: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(np.square(a)))) if len(a) else math.nan
+
+
+def _rate_rms(t: np.ndarray, y: np.ndarray, wrap_deg: bool = False) -> float:
+    if len(y) < 2:
+        return math.nan
+    dy = np.diff(y)
+    if wrap_deg:
+        dy = (dy + 180.0) % 360.0 - 180.0
+    return _rms(dy / np.diff(t))
+
+
+def event_figures(t: np.ndarray, e: np.ndarray, events_s: list[float], t_end: float, steady_s: float,
+                  band_m: float) -> list[dict[str, float]]:
+    """Per gust change: steady error before it, overshoot and settling time after it.
+
+    The interval after event i runs to the next event (or the end). ``final`` is the mean
+    error over its last ``steady_s``; overshoot is the largest ``|e - final|`` in the
+    interval; settling time is from the event to the last sample outside ``final +- band``
+    (NaN when the error is still outside the band within the final steady window).
+    """
+    out = []
+    bounds = list(events_s) + [t_end]
+    for i, t0 in enumerate(events_s):
+        t1 = bounds[i + 1]
+        before = e[(t >= t0 - steady_s - 1e-9) & (t < t0 - 1e-9)]
+        sel = (t >= t0 - 1e-9) & (t < t1 - 1e-9) if i + 1 < len(events_s) else (t >= t0 - 1e-9)
+        ti, ei = t[sel], e[sel]
+        fig = {"steady_before": float(np.mean(before)) if len(before) else math.nan,
+               "overshoot": math.nan, "settling_time": math.nan, "final": math.nan}
+        if len(ei):
+            tail = ei[ti >= ti[-1] - steady_s + 1e-9]
+            final = float(np.mean(tail))
+            dev = np.abs(ei - final)
+            fig["final"] = final
+            fig["overshoot"] = float(np.max(dev))
+            outside = np.nonzero(dev > band_m)[0]
+            if len(outside) == 0:
+                fig["settling_time"] = 0.0
+            elif ti[outside[-1]] < ti[-1] - steady_s:
+                fig["settling_time"] = float(ti[outside[-1]] - t0)
+        out.append(fig)
+    return out
+
+
+def summarize(result) -> dict:
+    """The summary of a :class:`~harness.sim.loop.RunResult` (JSON-ready)."""
+    sc = result.scenario
+    df = result.timeseries
+    m = sc.metrics
+    summary: dict = {"status": result.status}
+    if result.divergence is not None:
+        summary["cause"] = result.divergence.cause
+        summary["diverged_at_s"] = result.divergence.time_s
+    summary.update(figures(df, sc.gust_event_times_s(), m.window_start_s, m.window_end_s,
+                           m.steady_window_s, m.settling_band_m))
+    summary["scenario_name"] = sc.name
+    summary["scenario_hash"] = sc.hash()
+    summary["versions"] = dict(result.versions)
+    summary["trim"] = {"ok": result.trim.ok, "airspeed_mps": result.trim.airspeed_mps,
+                       "alpha_deg": math.degrees(result.trim.alpha_rad),
+                       "throttle": result.trim.throttle, "message": result.trim.message}
+    summary["wall_s"] = result.wall_s
+    summary["expect_failures"] = check_expect(summary, {k: b.model_dump() for k, b in sc.expect.items()})
+    summary["scenario"] = sc.canonical_dict()
+    return summary
+
+
+def figures(df: pd.DataFrame, events_s: list[float], window_start_s: float, window_end_s: float | None,
+            steady_s: float, band_m: float) -> dict[str, float]:
+    """Scalar figures of merit (flat keys, so a sweep row can hold them)."""
+    out: dict[str, float] = {}
+    t_all = df["time_s"].to_numpy()
+    if len(t_all) == 0:
+        return out
+    w = _window(df, window_start_s, window_end_s)
+    t = w["time_s"].to_numpy()
+    e = {a: w[f"error_{a}_m"].to_numpy() for a in AXES}
+    out["window_start_s"] = float(t[0]) if len(t) else math.nan
+    out["window_end_s"] = float(t[-1]) if len(t) else math.nan
+    for a in AXES:
+        out[f"rms_error_{a}_m"] = _rms(e[a])
+    e_3d = np.sqrt(e["x"] ** 2 + e["y"] ** 2 + e["z"] ** 2)
+    out["rms_error_3d_m"] = _rms(e_3d)
+    for a in AXES:
+        out[f"max_abs_error_{a}_m"] = float(np.max(np.abs(e[a]))) if len(t) else math.nan
+    out["max_error_3d_m"] = float(np.max(e_3d)) if len(t) else math.nan
+    for a in AXES:
+        out[f"mean_error_{a}_m"] = float(np.mean(e[a])) if len(t) else math.nan
+
+    # Gust changes: figures per event and axis, over the whole run (not only the window).
+    t_end = float(t_all[-1])
+    ev = [x for x in events_s if x <= t_end]
+    for a in AXES:
+        e_all = df[f"error_{a}_m"].to_numpy()
+        figs = event_figures(t_all, e_all, ev, t_end, steady_s, band_m)
+        for i, f in enumerate(figs, start=1):
+            out[f"steady_error_{a}_m_before_e{i}"] = f["steady_before"]
+            out[f"overshoot_{a}_m_e{i}"] = f["overshoot"]
+            out[f"settling_time_{a}_s_e{i}"] = f["settling_time"]
+        tail = e_all[t_all >= t_end - steady_s + 1e-9]
+        out[f"steady_error_{a}_m_end"] = float(np.mean(tail))
+        out[f"max_overshoot_{a}_m"] = max((f["overshoot"] for f in figs), default=math.nan)
+        st = [f["settling_time"] for f in figs]
+        out[f"max_settling_time_{a}_s"] = (math.nan if any(math.isnan(s) for s in st) else max(st)) if st else math.nan
+
+    # Control effort over the window.
+    out["rms_roll_deg"] = _rms(w["roll_deg"].to_numpy())
+    out["rms_heading_setpoint_rate_dps"] = _rate_rms(t, w["heading_setpoint_deg"].to_numpy(), wrap_deg=True)
+    out["rms_pitch_setpoint_rate_dps"] = _rate_rms(t, w["pitch_setpoint_deg"].to_numpy())
+    out["rms_airspeed_setpoint_rate_mps2"] = _rate_rms(t, w["airspeed_setpoint_mps"].to_numpy())
+    out["rms_aileron_deg"] = _rms(w["aileron_deg"].to_numpy())
+    out["rms_elevator_deg"] = _rms(w["elevator_deg"].to_numpy())
+    out["mean_throttle"] = float(np.mean(w["throttle"].to_numpy())) if len(t) else math.nan
+    return out
+
+
+def check_expect(summary: Mapping, expect: Mapping[str, Mapping]) -> list[str]:
+    """One line per failed ``expect`` bound (empty: all met)."""
+    fails = []
+    for key, bound in expect.items():
+        value = summary.get(key)
+        if value is None or (isinstance(value, float) and math.isnan(value)):
+            fails.append(f"{key}: no value (run {summary.get('status')})")
+            continue
+        lo, hi = bound.get("min"), bound.get("max")
+        if lo is not None and value < lo:
+            fails.append(f"{key} = {value:.4g} below min {lo:g}")
+        if hi is not None and value > hi:
+            fails.append(f"{key} = {value:.4g} above max {hi:g}")
+    return fails

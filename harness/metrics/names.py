@@ -1,0 +1,81 @@
+"""The one table of the figures of merit: every scalar of a run's summary, with its unit.
+
+``summary.json`` keys, the sweep CSV's headers, the console table, ``expect`` validation and
+plot labels read this table; :func:`harness.metrics.compute.figures` computes them (a test holds
+the two to each other). Definitions: docs/metrics.md. Pure data: importing it costs nothing.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+AXES = ("x", "y", "z")
+
+
+@dataclass(frozen=True, slots=True)
+class Figure:
+    """A figure of merit. ``key`` may hold ``{a}`` (an axis) and ``{i}`` (a gust change, from 1)."""
+
+    key: str
+    unit: str
+    label: str  # for a table or a plot axis, without the unit
+    console: bool = False  # in aapf-run's table after a run
+
+    def keys(self, n_events: int) -> list[str]:
+        axes = AXES if "{a}" in self.key else ("",)
+        events = range(1, n_events + 1) if "{i}" in self.key else (0,)
+        return [self.key.format(a=a, i=i) for a in axes for i in events]
+
+
+FIGURES: tuple[Figure, ...] = (
+    Figure("window_start_s", "s", "window start"),
+    Figure("window_end_s", "s", "window end"),
+    Figure("rms_error_{a}_m", "m", "RMS error E_{a}", console=True),
+    Figure("rms_error_3d_m", "m", "RMS 3-D error", console=True),
+    Figure("max_abs_error_{a}_m", "m", "max |E_{a}|", console=True),
+    Figure("max_error_3d_m", "m", "max 3-D error", console=True),
+    Figure("mean_error_{a}_m", "m", "mean E_{a}"),
+    Figure("steady_error_{a}_m_before_e{i}", "m", "steady E_{a} before gust change {i}"),
+    Figure("overshoot_{a}_m_e{i}", "m", "overshoot of E_{a} after gust change {i}"),
+    Figure("settling_time_{a}_s_e{i}", "s", "settling time of E_{a} after gust change {i}"),
+    Figure("steady_error_{a}_m_end", "m", "steady E_{a} at the end", console=True),
+    Figure("max_overshoot_{a}_m", "m", "largest overshoot of E_{a}", console=True),
+    Figure("max_settling_time_{a}_s", "s", "longest settling time of E_{a}", console=True),
+    Figure("rms_roll_deg", "deg", "RMS roll", console=True),
+    Figure("rms_heading_setpoint_rate_dps", "deg/s", "RMS heading-setpoint rate"),
+    Figure("rms_pitch_setpoint_rate_dps", "deg/s", "RMS pitch-setpoint rate"),
+    Figure("rms_airspeed_setpoint_rate_mps2", "m/s^2", "RMS airspeed-setpoint rate"),
+    Figure("rms_aileron_deg", "deg", "RMS aileron"),
+    Figure("rms_elevator_deg", "deg", "RMS elevator"),
+    Figure("mean_throttle", "0..1", "mean throttle", console=True),
+)
+
+_CONSOLE_SKIP = {"max_overshoot_z_m", "max_settling_time_z_s"}  # no vertical gust in most cases: kept short
+
+
+def summary_keys(n_events: int) -> set[str]:
+    """Every scalar key :func:`harness.metrics.compute.figures` can produce for ``n_events``."""
+    return {k for f in FIGURES for k in f.keys(n_events)}
+
+
+def console_keys() -> tuple[str, ...]:
+    """The figures ``aapf-run`` prints after a run, in the order of its table."""
+    first = [k for f in FIGURES if f.console and "{i}" not in f.key and "rms_error" in f.key for k in f.keys(0)]
+    maxes = [k for f in FIGURES if f.console and f.key.startswith("max_") and "error" in f.key for k in f.keys(0)]
+    rest = [k for f in FIGURES if f.console and not ("rms_error" in f.key or (f.key.startswith("max_") and "error" in f.key))
+            for k in f.keys(0)]
+    return tuple(k for k in first + maxes + rest if k not in _CONSOLE_SKIP)
+
+
+def axis_label(axis: str) -> str:
+    """The label of a tracking-error axis on a plot: quantity and unit."""
+    return f"E$_{axis}$ [m]"
+
+
+def unit_of(key: str) -> str:
+    """The unit of a summary key (empty if the key is not a figure of merit)."""
+    for f in FIGURES:
+        for k in f.keys(max(1, 9)):
+            if k == key:
+                return f.unit
+    return ""

@@ -1,0 +1,1 @@
+"""The reproduction report: flies the paper's tables and figures and writes docs/reproduction/."""

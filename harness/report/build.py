@@ -1,0 +1,310 @@
+"""``aapf-report [--out docs/reproduction]``: the reproduction report, regenerated in one command.
+
+Flies the paper's experiments on JSBSim (Tables 2 and 3 with both ``x_form`` readings,
+Figures 11 and 12, the baseline comparison), draws the figures in the paper's layouts and
+writes ``OUT/README.md`` with the tables of figures of merit and the claims, each stated as
+holding or not with the figures it compares (the same checks as tests/test_claims.py).
+"""
+
+from __future__ import annotations
+
+import math
+import shutil
+import tempfile
+import time
+from pathlib import Path
+
+import pandas as pd
+
+from harness.metrics import claims as C
+
+X_FORMS = ("printed", "normalized")
+TABLE_FIGURES = {
+    "y": ("rms_error_y_m", "max_abs_error_y_m", "steady_error_y_m_before_e2", "steady_error_y_m_end",
+          "max_overshoot_y_m", "max_settling_time_y_s", "rms_error_x_m", "rms_error_z_m", "rms_roll_deg"),
+    "x": ("rms_error_x_m", "max_abs_error_x_m", "steady_error_x_m_before_e2", "steady_error_x_m_end",
+          "max_overshoot_x_m", "max_settling_time_x_s", "rms_error_y_m", "rms_error_z_m", "rms_roll_deg"),
+}
+
+
+def _root() -> Path:
+    from harness.config.aircraft import project_root
+
+    return project_root()
+
+
+def run_table(name: str, x_form: str, work: Path, workers: int) -> tuple[pd.DataFrame, Path]:
+    """Fly sweeps/<name>.yaml with ``controller.x_form`` set; keep the time series."""
+    from harness.config import read_yaml
+    from harness.sweep import run_sweep, sweep_from_dict
+
+    path = _root() / "sweeps" / f"{name}.yaml"
+    data = read_yaml(path)
+    data["set"] = {**(data.get("set") or {}), "controller.x_form": x_form}
+    sweep = sweep_from_dict(data, root=path.parent, name=f"{name}_{x_form}")
+    ts_dir = work / f"{name}_{x_form}"
+    out = work / f"{name}_{x_form}.csv"
+    run_sweep(sweep, out=out, workers=workers, force=True, keep_timeseries=ts_dir)
+    return pd.read_csv(out), ts_dir
+
+
+def _md_table(df: pd.DataFrame, figures: tuple[str, ...]) -> str:
+    head = "| row | status | " + " | ".join(f"`{f}`" for f in figures) + " |"
+    sep = "|---|---|" + "---|" * len(figures)
+    lines = [head, sep]
+    for _, r in df.iterrows():
+        cells = []
+        for f in figures:
+            v = r.get(f)
+            cells.append("n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{float(v):.3g}")
+        lines.append(f"| {r['label']} | {r['status']} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _claims_md(items: list[C.Claim]) -> str:
+    lines = ["| claim | statement | verdict | measured |", "|---|---|---|---|"]
+    for c in items:
+        lines.append(f"| {c.key} | {c.statement} | {'holds' if c.holds else '**does not hold**'} | {c.figures} |")
+    return "\n".join(lines)
+
+
+def build(out: Path, workers: int) -> Path:
+    from harness import api
+    from harness.outputs.plots import errors_figure, field_figure, track_figure
+    from harness.outputs.sweep_plots import errors_panels
+
+    t0 = time.perf_counter()
+    out.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix="aapf-report-"))
+    sections: list[str] = []
+    all_claims: dict[str, list[C.Claim]] = {}
+    try:
+        tables: dict[tuple[str, str], pd.DataFrame] = {}
+        for x_form in X_FORMS:
+            for name, axis, scen, fig in (("table2", "y", "lateral", "fig9"), ("table3", "x", "longitudinal", "fig10")):
+                df, ts_dir = run_table(name, x_form, work, workers)
+                tables[(name, x_form)] = df
+                errors_panels(df, ts_dir, out / f"{fig}_{x_form}.png", axis=axis)
+                all_claims.setdefault(x_form, []).extend(C.table_claims(df, axis, scen))
+        extra: dict[tuple[str, str], object] = {}
+        for x_form in X_FORMS:
+            for scen, fig in (("combined", "fig11"), ("high_gain", "fig12")):
+                res = api.run(_root() / "scenarios" / f"{scen}.yaml", {"controller.x_form": x_form})
+                extra[(scen, x_form)] = res
+                errors_figure(res, out / f"{fig}_{x_form}.png")
+                if scen == "combined":
+                    track_figure(res, out / f"track_combined_{x_form}.png")
+            all_claims[x_form].append(C.bounded_claim(extra[("combined", x_form)].summary, "5-combined",
+                                                      "combined gusts, Figure 11 gains: the error stays bounded"))
+            all_claims[x_form].append(C.fig11_under_1m(extra[("combined", x_form)].summary))
+            all_claims[x_form].append(C.bounded_claim(extra[("high_gain", x_form)].summary, "6-high-gain",
+                                                      "every gain above 10,000: the error stays bounded"))
+        scen2 = api.load(_root() / "scenarios" / "lateral.yaml")
+        for x_form in X_FORMS:
+            cfg = scen2.controller.model_copy(update={"x_form": x_form, "gamma": 1.0})
+            field_figure(cfg, 15.0, out / f"field_{x_form}.png")
+        tuned_md = _tuned_table()
+        steps = _step_figure(out / "steps.png")
+        baselines_md = _baselines(work, workers)
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+    for x_form in X_FORMS:
+        sections.append(f"### `x_form: {x_form}`\n\n" + _claims_md(all_claims[x_form]))
+    sections.append(_x_form_section(tables))
+    sections.append(_discussion(all_claims))
+    text = _render(tables, extra, sections, steps, baselines_md, time.perf_counter() - t0)
+    text += "\n## AAPF-PID gains tuned for this aircraft\n\n" + tuned_md + "\n"
+    (out / "README.md").write_text(text)
+    return out / "README.md"
+
+
+def _x_form_section(tables) -> str:
+    """Where each reading settles with no wind: measured vs the analytic equilibrium.
+
+    The paper's own gains never settle on this aircraft (their rows limit-cycle), so the
+    check flies the tuned longitudinal scenarios in calm air with the x integrals off (an x
+    integral moves the equilibrium): E_x then settles where P_x = V_L.
+    """
+    from aapf_pid import Gains, equilibrium_error_x_m
+    from harness import api
+
+    lines = ["### Which `x_form` behaves as the paper describes",
+             "",
+             "With no wind and no x integral the UAV settles where the field's forward speed equals the "
+             "point's (`aapf_pid.equilibrium_error_x_m`). Measured: `steady_error_x_m_end` (mean E_x over "
+             "the last 5 s) of `scenarios/tuned_longitudinal*.yaml` flown with `gusts: []` and "
+             "`delta_ix1 = delta_ix2 = 0`.",
+             "",
+             "| scenario | x_form | alpha | beta | analytic E_x [m] | measured E_x [m] |",
+             "|---|---|---|---|---|---|"]
+    for name in ("tuned_longitudinal", "tuned_longitudinal_normalized"):
+        path = _root() / "scenarios" / f"{name}.yaml"
+        if not path.is_file():
+            continue
+        res = api.run(path, {"gusts": [], "controller.delta_ix1": 0.0, "controller.delta_ix2": 0.0, "expect": {}})
+        cfg = res.scenario.controller
+        eq = equilibrium_error_x_m(Gains(**cfg.gains_dict()), res.scenario.leader.speed.final_mps, cfg.x_form)
+        lines.append(f"| {name} | {cfg.x_form} | {cfg.alpha:g} | {cfg.beta:g} | {eq:.3f} | "
+                     f"{res.summary['steady_error_x_m_end']:.3f} |")
+    df = tables[("table3", "printed")]
+    p1a = df[df["label"] == "P 1a"].iloc[0]
+    lines += ["",
+              "The `normalized` reading is the one the paper's text describes (Section 4: the UAV's speed "
+              "limit equals the point's speed, so with P alone it settles on the point whatever alpha is). "
+              "The `printed` reading commands alpha * V_L at zero error: for alpha > 1 the UAV settles "
+              "sqrt((alpha - 1)/alpha) ahead of the point (0.95 m for alpha = 10) and for alpha < 1 behind "
+              "it (11.6 m for Table 3's P 1a, alpha = beta = 0.1; that row measures a mean E_x of "
+              f"{float(p1a['steady_error_x_m_before_e1']):.3g} m before the gust, while limit-cycling); "
+              "for alpha = 10 the commanded speed at the point is 150 m/s, far above the 20 m/s limit, so the "
+              "along-track channel works as a relay. For alpha = 1 (Table 3's PI and PID rows) the two "
+              "readings are the same law. Neither reading reproduces the paper's trends with the paper's "
+              "gains here (claims above); with tuned gains `printed` gives the lower errors nominally and "
+              "`normalized` the more robust set (docs/tuning.md).", ""]
+    return "\n".join(lines)
+
+
+def _discussion(all_claims) -> str:
+    held = {xf: sum(c.holds for c in all_claims[xf]) for xf in X_FORMS}
+    n = len(all_claims[X_FORMS[0]])
+    return "\n".join([
+        "### Comparison with the paper, honestly",
+        "",
+        f"Of the {n} checks, {held['printed']} hold with `printed` and {held['normalized']} with "
+        "`normalized`. On this aircraft the paper's gains do not give the paper's results:",
+        "",
+        "- The paper's Table 2 runs the along-track channel with P only and alpha = beta = 10. Near the "
+        "equilibrium the field's forward speed changes by tens of m/s per metre of E_x, against an "
+        "airspeed hold that the Zagi's low drag makes slow to decelerate (20 -> 10 m/s in about 8 s, "
+        "docs/aircraft.md). The along-track error limit-cycles by metres; whenever the UAV gets ahead, "
+        "the deceleration branch collapses V_x, so atan2(V_y, V_x) (eq. 16) swings the heading setpoint "
+        "towards +-90 deg and eq. 17 saturates the pitch. This couples into E_y and E_z.",
+        "- The quadratic lateral term's gain grows with |E_y|; in a crosswind of 3 m/s or more it outruns "
+        "the heading hold (a 90 deg heading step settles in about 5 s at the 30 deg bank limit), and "
+        "delta_Dy = 10 feeds the UAV's own heading back with a gain of about 10 around that loop. Raising "
+        "gamma or delta_D therefore raises the error here instead of lowering it.",
+        "- Once the UAV is a few metres ahead, the deceleration branch traps it there: V_x falls to a "
+        "fraction of a m/s, the heading offset sits near +-90 deg and |V| (eq. 18), now almost all V_y, "
+        "keeps the airspeed at its 20 m/s limit, so the weaving UAV keeps pace with the point and never "
+        "falls back (docs/tuning.md measures this 'ahead trap').",
+        "- The aircraft is not the limit: the baseline controllers track the same scenarios on the same "
+        "aircraft with RMS errors of about 1 m (table below), and AAPF-PID gains tuned for this aircraft "
+        "(gamma 0.2-0.4, delta_Dy 1-3, damping in x) reach 2.5-3.3 m (table below, docs/tuning.md).",
+        "- What does reproduce: raising alpha and beta lowers RMS E_x under the longitudinal gust, and raising "
+        "delta_Dx lowers the overshoot of E_x (Table 3, both readings); gains of 20,000 fly 100 s without "
+        "divergence or loss of the aircraft (bounded at tens of metres, not the paper's damped small oscillation).",
+        "",
+        "The paper's simulation model [26] and its inner loops are not published in enough detail to say "
+        "which of their properties (a faster heading loop, a faster or braked airspeed loop, a lower "
+        "controller rate) made its gains work; this harness lets a user test each of those hypotheses.",
+        "",
+    ])
+
+
+def _tuned_table() -> str:
+    """The tuned scenarios (docs/tuning.md): the same four scenarios with gains found for the Zagi."""
+    from harness import api
+
+    files = sorted((_root() / "scenarios").glob("tuned_*.yaml"))
+    if not files:
+        return "(no scenarios/tuned_*.yaml)"
+    lines = ["`scenarios/tuned_*.yaml` (start 20 m behind, 10 m left; window from 40 s):", "",
+             "| scenario | x_form | status | RMS 3-D [m] | RMS x / y / z [m] | max 3-D [m] |", "|---|---|---|---|---|---|"]
+    for f in files:
+        res = api.run(f)
+        s = res.summary
+        lines.append(f"| {f.stem} | {res.scenario.controller.x_form} | {res.status} | {s['rms_error_3d_m']:.2f} | "
+                     f"{s['rms_error_x_m']:.2f} / {s['rms_error_y_m']:.2f} / {s['rms_error_z_m']:.2f} | "
+                     f"{s['max_error_3d_m']:.2f} |")
+    return "\n".join(lines)
+
+
+def _step_figure(path: Path) -> str:
+    """The autopilot's step responses (harness.cli.demo): heading 90 deg, airspeed, pitch."""
+    from harness.cli.run import demo
+
+    trim, rows, _ = demo.fly()
+    demo.write_png(path, rows)
+    return (f"Trim at 15 m/s: alpha {math.degrees(trim.alpha_rad):.2f} deg, pitch "
+            f"{math.degrees(trim.pitch_rad):.2f} deg, throttle {trim.throttle:.3f}.")
+
+
+def _baselines(work: Path, workers: int) -> str:
+    path = _root() / "sweeps" / "baselines.yaml"
+    if not path.is_file():
+        return "(no sweeps/baselines.yaml)"
+    from harness.sweep import load_sweep, run_sweep
+
+    out = work / "baselines.csv"
+    run_sweep(load_sweep(path), out=out, workers=workers, force=True)
+    df = pd.read_csv(out)
+    df["scenario"] = df["label"].str.split(" / ").str[0]
+    df["controller"] = df["label"].str.split(" / ").str[1]
+    scen = list(dict.fromkeys(df["scenario"]))
+    lines = ["| controller | " + " | ".join(scen) + " |", "|---|" + "---|" * len(scen)]
+    for ctl in dict.fromkeys(df["controller"]):
+        cells = []
+        for s in scen:
+            r = df[(df.controller == ctl) & (df.scenario == s)]
+            if r.empty:
+                cells.append("")
+                continue
+            r = r.iloc[0]
+            cells.append(f"{r['rms_error_3d_m']:.2f} ({r['rms_error_x_m']:.2f} / {r['rms_error_y_m']:.2f} / "
+                         f"{r['rms_error_z_m']:.2f})" if r["status"] == "ok" else str(r["status"]))
+        lines.append(f"| {ctl} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _render(tables, extra, claim_sections, steps_note, baselines_md, wall_s) -> str:
+    def summ(scen, xf, key):
+        v = extra[(scen, xf)].summary.get(key)
+        return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.3g}"
+
+    parts = [
+        "# Reproduction report: AAPF nonlinear PID on the JSBSim Zagi",
+        "",
+        "Regenerate with `aapf-report --out docs/reproduction` (or `make report`); every figure and "
+        f"number below comes from that one command (this build took {wall_s:.0f} s).",
+        "The claims are the same checks as `tests/test_claims.py` (`harness/claims.py`).",
+        "",
+        "## Claims, as measured",
+        "",
+        "Thresholds: 'clearly' = RMS at least "
+        f"{C.CLEARLY_FACTOR:g}x lower; 'bounded' = no divergence and the 3-D error under {C.BOUNDED_M:g} m "
+        "from 40 s on; steady-state error = mean over the 5 s before the gust reversal; overshoot = "
+        "largest peak deviation from the settled value after a gust change (docs/metrics.md).",
+        "",
+        *claim_sections,
+        "",
+        "## Figure 9: Table 2 under the lateral gust (E_y)",
+        "",
+    ]
+    for xf in X_FORMS:
+        parts += [f"`x_form: {xf}`", "", f"![Figure 9, {xf}](fig9_{xf}.png)", "",
+                  _md_table(tables[("table2", xf)], TABLE_FIGURES["y"]), ""]
+    parts += ["## Figure 10: Table 3 under the longitudinal gust (E_x)", ""]
+    for xf in X_FORMS:
+        parts += [f"`x_form: {xf}`", "", f"![Figure 10, {xf}](fig10_{xf}.png)", "",
+                  _md_table(tables[("table3", xf)], TABLE_FIGURES["x"]), ""]
+    parts += ["## Figure 11: combined gusts, alpha = beta = gamma = 10, delta_I = 1, delta_D = 10", ""]
+    for xf in X_FORMS:
+        parts += [f"`x_form: {xf}`: max 3-D error {summ('combined', xf, 'max_error_3d_m')} m "
+                  f"(paper: under {C.PAPER_FIG11_M:g} m), RMS 3-D {summ('combined', xf, 'rms_error_3d_m')} m, "
+                  f"status {extra[('combined', xf)].status}.", "",
+                  f"![Figure 11, {xf}](fig11_{xf}.png) ![track, {xf}](track_combined_{xf}.png)", ""]
+    parts += ["## Figure 12: every gain above 10,000 (20,000), combined gusts", ""]
+    for xf in X_FORMS:
+        parts += [f"`x_form: {xf}`: status {extra[('high_gain', xf)].status}, max 3-D error "
+                  f"{summ('high_gain', xf, 'max_error_3d_m')} m, RMS roll {summ('high_gain', xf, 'rms_roll_deg')} deg.",
+                  "", f"![Figure 12, {xf}](fig12_{xf}.png)", ""]
+    parts += ["## Figures 1-2: the AAPF velocity field (alpha = beta = 10, gamma = 1, V_L = 15 m/s)", "",
+              "![field, printed](field_printed.png) ![field, normalized](field_normalized.png)", "",
+              "## The aircraft's inner loops", "",
+              "Heading 90 deg step at 5 s, airspeed 15 -> 18 m/s at 25 s, pitch +5 deg from 40 to 50 s "
+              "(`python -m harness.cli.demo`; figures in docs/aircraft.md). " + steps_note, "",
+              "![step responses](steps.png)", "",
+              "## Baselines on the same scenarios", "",
+              "`rms_error_3d_m` (x / y / z) in m, window from 40 s (`aapf-sweep sweeps/baselines.yaml`):", "",
+              baselines_md, ""]
+    return "\n".join(parts)

@@ -1,0 +1,113 @@
+"""The tracked point ("virtual leader"): its path, speed profile and axes over time.
+
+The point flies a list of segments (straight, constant-rate turn, constant vertical speed
+climb) and then straight on; its speed ramps linearly from the initial to the final value.
+The trajectory is computed once, before the loop, at the controller's sample times.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from harness.config.scenario import Leader
+
+
+@dataclass(frozen=True)
+class LeaderTrajectory:
+    """Samples of the point's state at ``time_s`` (arrays of equal length, SI, NE-up)."""
+
+    time_s: np.ndarray
+    north_m: np.ndarray
+    east_m: np.ndarray
+    alt_m: np.ndarray
+    course_rad: np.ndarray  # horizontal course, unwrapped
+    speed_mps: np.ndarray  # horizontal speed
+    course_rate_radps: np.ndarray
+    vertical_speed_mps: np.ndarray  # positive up
+
+
+class LeaderPath:
+    """Piecewise description of the point; evaluates course analytically at any time."""
+
+    def __init__(self, leader: Leader) -> None:
+        self.leader = leader
+        self._pieces: list[tuple[float, float, float, float]] = []  # (t0, t1, rate_radps, vz_mps)
+        t = 0.0
+        for seg in leader.segments:
+            rate = math.radians(getattr(seg, "course_rate_deg_s", 0.0))
+            vz = getattr(seg, "vertical_speed_mps", 0.0)
+            self._pieces.append((t, t + seg.duration_s, rate, vz))
+            t += seg.duration_s
+        self._pieces.append((t, math.inf, 0.0, 0.0))
+
+    def speed_mps(self, t: float) -> float:
+        sp = self.leader.speed
+        if sp.ramp_s <= 0.0 or t >= sp.ramp_s:
+            return sp.final_mps
+        return sp.initial_mps + (sp.final_mps - sp.initial_mps) * max(t, 0.0) / sp.ramp_s
+
+    def piece_at(self, t: float) -> tuple[float, float, float, float]:
+        for piece in self._pieces:
+            if t < piece[1]:
+                return piece
+        return self._pieces[-1]
+
+    def course_rad(self, t: float) -> float:
+        course = math.radians(self.leader.course_deg)
+        for t0, t1, rate, _ in self._pieces:
+            if t <= t0:
+                break
+            course += rate * (min(t, t1) - t0)
+        return course
+
+    def breakpoints(self, t_end: float) -> list[float]:
+        pts = {p[0] for p in self._pieces} | {p[1] for p in self._pieces if math.isfinite(p[1])}
+        if 0.0 < self.leader.speed.ramp_s:
+            pts.add(self.leader.speed.ramp_s)
+        return sorted(p for p in pts if 0.0 < p < t_end)
+
+    def sample(self, time_s: np.ndarray) -> LeaderTrajectory:
+        """Integrate the path; exact in course and altitude, chord rule for position."""
+        times = np.asarray(time_s, dtype=float)
+        t_end = float(times[-1]) if len(times) else 0.0
+        grid = sorted(set(times.tolist()) | set(self.breakpoints(t_end)))
+        n = e = 0.0
+        alt = self.leader.alt_m
+        pos = {}
+        prev = 0.0
+        pos[0.0] = (n, e, alt)
+        for t in grid:
+            if t <= prev:
+                continue
+            h = t - prev
+            _, _, rate, vz = self.piece_at(prev + 0.5 * h)
+            v0, v1 = self.speed_mps(prev), self.speed_mps(t)
+            dist = 0.5 * (v0 + v1) * h  # the speed is linear within a piece
+            c0 = self.course_rad(prev)
+            turn = rate * h
+            # Chord of a circular arc: exact at constant speed and rate.
+            chord = dist * (math.sin(0.5 * turn) / (0.5 * turn) if turn != 0.0 else 1.0)
+            mid = c0 + 0.5 * turn
+            n += chord * math.cos(mid)
+            e += chord * math.sin(mid)
+            alt += vz * h
+            pos[t] = (n, e, alt)
+            prev = t
+        north = np.array([pos[t][0] for t in times]) + self.leader.north_m
+        east = np.array([pos[t][1] for t in times]) + self.leader.east_m
+        alts = np.array([pos[t][2] for t in times])
+        course = np.array([self.course_rad(t) for t in times])
+        pieces = [self.piece_at(t) for t in times]
+        return LeaderTrajectory(
+            time_s=times,
+            north_m=north,
+            east_m=east,
+            alt_m=alts,
+            course_rad=course,
+            speed_mps=np.array([self.speed_mps(t) for t in times]),
+            course_rate_radps=np.array([p[2] for p in pieces]),
+            vertical_speed_mps=np.array([p[3] for p in pieces]),
+        )

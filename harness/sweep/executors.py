@@ -1,0 +1,110 @@
+"""Where runs execute: in this process, on a process pool, or on a Dask cluster; each yields (run, outcome)."""
+
+from __future__ import annotations
+
+import math
+import os
+import uuid
+from typing import Any, Iterator, Sequence
+
+from harness.sweep.expand import RunSpec
+from harness.sweep.spec import SweepError
+from harness.sweep.worker import BackendSpec, Outcome, _one_line, _worker_init, run_one
+
+SCHEDULER_TIMEOUT_S = 10.0  # to connect to a Dask scheduler
+
+
+def default_workers() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        return os.cpu_count() or 1
+
+
+
+def _serial(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool) -> Iterator[tuple[RunSpec, Outcome]]:
+    for spec in todo:
+        yield spec, run_one(spec.scenario, backend, keep)
+
+
+def _pool(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, workers: int,
+          lost: list[str]) -> Iterator[tuple[RunSpec, Outcome]]:
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures.process import BrokenProcessPool
+
+    ex = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                             initializer=_worker_init)
+    clean = False
+    try:
+        futures = {ex.submit(run_one, spec.scenario, backend, keep): spec for spec in todo}
+        for fut in as_completed(futures):
+            spec = futures.pop(fut)  # drop the reference: a kept time series is large
+            try:
+                outcome = fut.result()
+            except BrokenProcessPool:
+                lost.append("a worker process died (BrokenProcessPool)")
+                continue
+            yield spec, outcome
+        clean = True
+    finally:
+        if clean:
+            ex.shutdown(wait=True)
+        else:  # interrupted or the consumer stopped: do not wait for runs in flight
+            procs = list((getattr(ex, "_processes", None) or {}).values())
+            ex.shutdown(wait=False, cancel_futures=True)
+            for p in procs:
+                if p.is_alive():
+                    p.terminate()
+            for p in procs:
+                p.join(timeout=5)
+
+
+def _dask(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, address: str,
+          lost: list[str]) -> Iterator[tuple[RunSpec, Outcome]]:
+    try:
+        from dask.distributed import Client, as_completed
+    except ImportError:
+        raise SweepError("--scheduler: dask.distributed is not installed (pip install 'aapf-pid-harness[cluster]')") \
+            from None
+    try:
+        client = Client(address, timeout=f"{SCHEDULER_TIMEOUT_S}s", set_as_default=False)
+    except Exception as err:  # noqa: BLE001  an unreachable address is bad input
+        raise SweepError(f"--scheduler: cannot connect to {address!r} ({_one_line(str(err), 200)})") from None
+    clean = False
+    pending: dict[str, Any] = {}
+    token = uuid.uuid4().hex[:8]  # one per call: a key is never shared with another sweep's task
+    try:
+        futures = [client.submit(run_one, spec.scenario, backend, keep, key=f"aapf-run-{spec.run_id}-{token}",
+                                 pure=False) for spec in todo]
+        by_key = {f.key: spec for f, spec in zip(futures, todo)}
+        pending = {f.key: f for f in futures}
+        with client.as_current():  # as_completed needs a current client; do not change the default
+            completed = as_completed(futures)
+        del futures  # only `pending` holds futures now, so each result is released once written
+        for fut in completed:
+            spec = by_key[fut.key]
+            pending.pop(fut.key, None)
+            try:
+                outcome = fut.result()
+            except Exception as err:  # noqa: BLE001  KilledWorker: this run took down workers repeatedly
+                name = type(err).__name__
+                if name == "KilledWorker":
+                    outcome = Outcome(status="error", message=_one_line(f"{name}: {err}"), values={},
+                                      wall_s=math.nan, timeseries=None)
+                else:
+                    lost.append(f"the cluster lost the run ({name}: {_one_line(str(err), 120)})")
+                    continue
+            fut.release()
+            del fut
+            yield spec, outcome
+        clean = True
+    finally:
+        if not clean and pending:
+            try:
+                client.cancel(list(pending.values()))
+            except Exception:  # noqa: BLE001
+                pass
+        client.close()
+
+

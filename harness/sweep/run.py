@@ -1,0 +1,206 @@
+"""run_sweep: what the CSV does not hold yet, run on an executor, each row appended as it finishes."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Mapping, Sequence
+
+from harness.sweep.executors import _dask, _pool, _serial, default_workers
+from harness.sweep.expand import RunSpec, _as_sweep, columns_for, expand
+from harness.sweep.spec import STATUSES, Sweep, SweepError
+from harness.sweep.store import (
+    CsvAppender,
+    CsvState,
+    _atomic_write,
+    _fsync_dir,
+    _Lock,
+    _write_timeseries,
+    format_line,
+    read_csv_rows,
+)
+from harness.sweep.worker import BackendSpec, resolve_backend
+
+# --- execution ---------------------------------------------------------------------------------
+
+
+@dataclass
+class SweepResult:
+    """What a sweep did. ``counts`` covers every run of the sweep in the CSV (resumed ones too)."""
+
+    out: Path
+    total: int  # runs in the sweep
+    resumed: int  # already in the CSV, not run again
+    ran: int  # finished in this call
+    counts: dict[str, int]  # status -> rows of this sweep in the CSV
+    missing: list[str]  # run ids with no row (interrupted, worker lost)
+    wall_s: float
+    stopped: str | None = None  # why the sweep stopped early, one line (None: it did not)
+    interrupted: bool = False  # Ctrl-C
+    failures: list[tuple[str, str, str]] = field(default_factory=list)  # (label, status, message) this call
+    dropped_torn: bool = False
+    foreign_rows: int = 0  # rows in the CSV whose run id is not in this sweep
+
+    @property
+    def failed(self) -> int:
+        return sum(n for s, n in self.counts.items() if s != "ok")
+
+    @property
+    def complete(self) -> bool:
+        return not self.missing
+
+    @property
+    def runs_per_min(self) -> float:
+        return 60.0 * self.ran / self.wall_s if self.wall_s > 0 else math.nan
+
+
+def run_sweep(
+    sweep: Sweep | Mapping | str | Path,
+    out: str | Path | None = None,
+    *,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    resume: bool = False,
+    force: bool = False,
+    keep_timeseries: str | Path | None = None,
+    backend: BackendSpec = None,
+    progress: bool = False,
+    runs: Sequence[RunSpec] | None = None,
+    on_row: Callable[[RunSpec, Mapping[str, Any]], None] | None = None,
+    on_start: Callable[[int, int], None] | None = None,
+) -> SweepResult:
+    """Run the sweep's runs that ``out`` does not hold yet and append one row per finished run.
+
+    ``workers``: processes of the local pool (default: the CPUs available; 0 runs in this
+    process). ``scheduler``: a Dask scheduler address instead of the pool. ``backend``: None
+    or ``"jsbsim"`` for JSBSim, ``"fake"``, ``"module:callable"`` or a picklable callable
+    ``scenario -> Backend``, built in the worker for each run. Raises :class:`SweepError` for
+    bad input (before anything runs); a run's failure is a row, never an exception.
+    ``on_start(to_run, resumed)`` is called once the CSV is open, ``on_row(spec, row)`` per row.
+    """
+    t0 = time.perf_counter()
+    sw = _as_sweep(sweep)
+    runs = list(expand(sw) if runs is None else runs)
+    columns = columns_for(runs)
+    out = Path(out) if out is not None else Path("runs") / f"{sw.name}.csv"
+    if workers is not None and workers < 0:
+        raise SweepError(f"--workers: must be >= 0, got {workers}")
+    if scheduler is not None and workers is not None:
+        raise SweepError("--workers: not with --scheduler (the cluster has its own workers)")
+    resolve_backend(backend)  # fail early on a bad name, in this process
+    ts_dir = Path(keep_timeseries) if keep_timeseries is not None else None
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise SweepError(f"--out: cannot create a folder for {str(out)!r} ({err.strerror})") from None
+    if ts_dir is not None:
+        try:
+            ts_dir.mkdir(parents=True, exist_ok=True)
+        except OSError as err:
+            raise SweepError(f"--keep-timeseries: cannot create {str(ts_dir)!r} ({err.strerror})") from None
+    if out.exists() and out.is_dir():
+        raise SweepError(f"--out: is a folder, got {str(out)!r}")
+
+    existing = out.exists() and out.stat().st_size > 0
+    if existing and not resume and not force:
+        raise SweepError(f"--out: {str(out)!r} exists; use --resume to finish it or --force to overwrite it")
+    with _Lock(out):
+        state = CsvState(header=columns, lines={}, status={})
+        if existing and resume:
+            state = read_csv_rows(out, columns, repair=True)  # drops a torn last line
+        else:
+            out.write_bytes(b"")  # new, or --force
+        ids = {r.run_id for r in runs}
+        todo = [r for r in runs if r.run_id not in state.lines]
+        resumed = len(runs) - len(todo)
+        writer = CsvAppender(out, columns)
+        if out.stat().st_size == 0:  # new, forced, or only a torn header was there
+            writer.write_header()
+            _fsync_dir(out.parent)
+
+        if on_start is not None:
+            on_start(len(todo), resumed)
+        bar = None
+        if progress:
+            from tqdm import tqdm
+
+            bar = tqdm(total=len(todo), unit="run", desc=sw.name, file=sys.stderr, dynamic_ncols=True,
+                       disable=None, leave=True)
+        lost: list[str] = []
+        statuses = {rid: s for rid, s in state.status.items() if rid in ids}
+        failed_before = sum(1 for s in statuses.values() if s != "ok")  # resumed rows; new ones are `failures`
+        failures: list[tuple[str, str, str]] = []
+        done_ids: set[str] = set(state.lines)
+        ran = 0
+        interrupted = False
+        keep = ts_dir is not None
+        if scheduler is not None:
+            stream = _dask(todo, backend, keep, scheduler, lost)
+        else:
+            n = default_workers() if workers is None else workers
+            stream = _serial(todo, backend, keep) if n == 0 or not todo else _pool(todo, backend, keep,
+                                                                                     min(n, len(todo)), lost)
+        try:
+            for spec, outcome in stream:
+                if spec.run_id in done_ids:
+                    continue  # never write a run twice
+                if ts_dir is not None and outcome.get("timeseries") is not None:
+                    _write_timeseries(outcome["timeseries"], ts_dir / f"{spec.run_id}.csv")
+                row = {"run_id": spec.run_id, "label": spec.label, **spec.params, **outcome["values"],
+                       "status": outcome["status"], "message": outcome["message"], "wall_s": outcome["wall_s"]}
+                writer.append(row)
+                done_ids.add(spec.run_id)
+                statuses[spec.run_id] = outcome["status"]
+                ran += 1
+                if outcome["status"] != "ok":
+                    failures.append((spec.label, outcome["status"], outcome["message"]))
+                if on_row is not None:
+                    on_row(spec, row)
+                if bar is not None:
+                    bar.update(1)
+                    bar.set_postfix_str(f"failed {failed_before + len(failures)}", refresh=False)
+        except KeyboardInterrupt:
+            interrupted = True
+        finally:
+            close = getattr(stream, "close", None)
+            if close is not None:
+                close()  # stops the pool or cancels the cluster's futures
+            writer.close()
+            if bar is not None:
+                bar.close()
+        missing = [r.run_id for r in runs if r.run_id not in done_ids]
+        foreign = len(set(state.lines) - ids)
+        if not missing and (ran or state.dropped_torn or resumed):
+            _sort_csv(out, columns, runs)
+    counts = {s: 0 for s in STATUSES}
+    for s in statuses.values():
+        counts[s] = counts.get(s, 0) + 1
+    stopped = None
+    if interrupted:
+        stopped = "interrupted"
+    elif lost:
+        stopped = f"{lost[0]}: {len(missing)} of {len(runs)} runs have no row; rerun with --resume"
+        if ran == 0 and scheduler is None:
+            stopped += (" (no run finished: a script that starts a sweep needs `if __name__ == \"__main__\":`"
+                        " for the spawned workers, or use workers=0)")
+    elif missing:
+        stopped = f"{len(missing)} of {len(runs)} runs have no row; rerun with --resume"
+    return SweepResult(out=out, total=len(runs), resumed=resumed, ran=ran, counts=counts, missing=missing,
+                       wall_s=time.perf_counter() - t0, stopped=stopped, interrupted=interrupted,
+                       failures=failures, dropped_torn=state.dropped_torn, foreign_rows=foreign)
+
+
+def _sort_csv(out: Path, columns: Sequence[str], runs: Sequence[RunSpec]) -> None:
+    """Rewrite a complete CSV in expansion order (rows of other sweeps last), atomically."""
+    state = read_csv_rows(out, columns)
+    order = [r.run_id for r in runs]
+    lines = [state.lines[rid] for rid in order if rid in state.lines]
+    in_sweep = set(order)
+    rest = [line for rid, line in state.lines.items() if rid not in in_sweep]
+    header = format_line(columns, {c: c for c in columns})
+    text = header + "".join(lines + rest)
+    if text.encode() != out.read_bytes():
+        _atomic_write(out, text)

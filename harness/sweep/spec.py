@@ -1,0 +1,233 @@
+"""The sweep file format: the validated models of a sweep file and its loading."""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal, Mapping
+
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    field_validator,
+    model_validator,
+)
+
+from harness.config import (
+    ScenarioError,
+    read_yaml,
+)
+
+
+ID_COLUMNS = ("run_id", "label")
+META_COLUMNS = ("diverged_at_s", "trim_ok", "scenario_hash")
+TAIL_COLUMNS = ("status", "message", "wall_s")
+STATUSES = ("ok", "diverged", "error")
+# Figures shown first in a row, in this order; the other summary figures follow, sorted.
+HEADLINE = (
+    "rms_error_x_m", "rms_error_y_m", "rms_error_z_m", "rms_error_3d_m",
+    "max_abs_error_x_m", "max_abs_error_y_m", "max_abs_error_z_m", "max_error_3d_m",
+    "steady_error_x_m_end", "steady_error_y_m_end", "steady_error_z_m_end",
+    "max_overshoot_x_m", "max_overshoot_y_m", "max_overshoot_z_m",
+    "max_settling_time_x_s", "max_settling_time_y_s", "max_settling_time_z_s",
+)
+RUN_ID_CHARS = 16  # hex digits kept of the sha256 (64 bits)
+
+
+class SweepError(ValueError):
+    """Bad sweep input; ``str()`` is one line naming the field (or the run) and the value."""
+
+
+# --- the file format ---------------------------------------------------------------------
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True, strict=False, populate_by_name=True)
+
+
+class _Stated(ValueError):
+    """A validator's message that already names the field and the value (shown as is)."""
+
+
+def _check_path(key: str) -> str:
+    if not isinstance(key, str) or not key or any(not p.strip() for p in key.split(".")):
+        raise ValueError(f"bad dotted path {key!r}")
+    return key
+
+
+def _check_paths(d: Mapping[str, Any]) -> Mapping[str, Any]:
+    for k in d:
+        _check_path(k)
+    return d
+
+
+class Case(_Model):
+    """One labelled row: its overrides by dotted path."""
+
+    label: str = Field(min_length=1)
+    set_: dict[str, Any] = Field(default_factory=dict, alias="set")
+
+    @field_validator("label")
+    @classmethod
+    def _label(cls, v: str) -> str:
+        if v != v.strip() or "\n" in v:
+            raise ValueError("must have no leading/trailing blanks or newlines")
+        return v
+
+    @field_validator("set_")
+    @classmethod
+    def _keys(cls, v):
+        return _check_paths(v)
+
+
+class RandomParam(_Model):
+    """A sampled parameter: ``min``/``max`` (``scale: log`` for gains, ``integer``) or ``choices``."""
+
+    min: float | None = Field(default=None, allow_inf_nan=False)
+    max: float | None = Field(default=None, allow_inf_nan=False)
+    scale: Literal["linear", "log"] = "linear"
+    integer: bool = False
+    choices: tuple[Any, ...] | None = None
+
+    @model_validator(mode="after")
+    def _check(self) -> "RandomParam":
+        if self.choices is not None:
+            if self.min is not None or self.max is not None or self.scale != "linear" or self.integer:
+                raise ValueError("give either choices or min/max (with scale, integer), not both")
+            if not self.choices:
+                raise ValueError("choices must not be empty")
+            return self
+        if self.min is None or self.max is None:
+            raise ValueError("needs min and max (or choices)")
+        if self.min > self.max:
+            raise _Stated(f"min must not exceed max, got min={self.min:g} max={self.max:g}")
+        if self.scale == "log" and self.min <= 0:
+            raise _Stated(f"scale: log needs min > 0, got min={self.min:g}")
+        if self.integer and (self.min != math.floor(self.min) or self.max != math.floor(self.max)):
+            raise _Stated(f"integer needs whole min and max, got min={self.min:g} max={self.max:g}")
+        return self
+
+
+class RandomSpec(_Model):
+    """``n`` samples of ``params``, seeded; ``method: lhs`` for a Latin hypercube."""
+
+    n: int = Field(ge=1, le=1_000_000)
+    seed: int = Field(default=0, ge=0)
+    method: Literal["uniform", "lhs"] = "uniform"
+    params: dict[str, RandomParam]
+
+    @field_validator("params")
+    @classmethod
+    def _params(cls, v):
+        if not v:
+            raise ValueError("must name at least one parameter")
+        return _check_paths(v)
+
+
+class SweepSpec(_Model):
+    """A sweep file, validated (nothing is read or expanded yet)."""
+
+    name: str | None = None
+    description: str = ""
+    base: str = Field(min_length=1)
+    set_: dict[str, Any] = Field(default_factory=dict, alias="set")
+    cases: tuple[Case, ...] = ()
+    grid: dict[str, list[Any]] = Field(default_factory=dict)
+    random: RandomSpec | None = None
+
+    @field_validator("set_")
+    @classmethod
+    def _set_keys(cls, v):
+        return _check_paths(v)
+
+    @field_validator("grid")
+    @classmethod
+    def _grid(cls, v):
+        _check_paths(v)
+        for k, values in v.items():
+            if not values:
+                raise ValueError(f"{k}: needs at least one value")
+        return v
+
+    @model_validator(mode="after")
+    def _blocks(self) -> "SweepSpec":
+        seen: dict[str, int] = {}
+        for i, c in enumerate(self.cases):
+            if c.label in seen:
+                raise _Stated(f"cases.{i}.label: repeats cases.{seen[c.label]}.label, got {c.label!r}")
+            seen[c.label] = i
+        blocks = {
+            "cases": {k for c in self.cases for k in c.set_},
+            "grid": set(self.grid),
+            "random": set(self.random.params) if self.random else set(),
+        }
+        names = list(blocks)
+        for a, b in itertools.combinations(names, 2):
+            for ka in blocks[a]:
+                for kb in blocks[b]:
+                    if ka == kb or ka.startswith(kb + ".") or kb.startswith(ka + "."):
+                        raise _Stated(f"{b}: {kb!r} is also varied in {a} ({ka!r}); vary a path in one block only")
+        return self
+
+
+# --- loading -----------------------------------------------------------------------------
+
+
+def _format_error(err: ValidationError) -> str:
+    first = err.errors()[0]
+    loc = ".".join(str(p) for p in first["loc"])
+    msg = first["msg"]
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, "):]
+    if first["type"] == "extra_forbidden":
+        return f"{loc}: unknown key"
+    if first["type"] == "missing":
+        return f"{loc}: required key missing"
+    if isinstance(first.get("ctx", {}).get("error"), _Stated):
+        return f"{loc}: {msg}" if loc else msg
+    text = repr(first.get("input"))
+    text = text if len(text) <= 60 else text[:57] + "..."
+    return f"{loc or '(top level)'}: {msg}, got {text}"
+
+
+@dataclass(frozen=True)
+class Sweep:
+    """A validated sweep file: its spec and where its base scenario is."""
+
+    spec: SweepSpec
+    name: str
+    base_path: Path
+    path: Path | None = None  # the sweep file, if read from one
+
+
+def sweep_from_dict(data: Mapping[str, Any], root: str | Path | None = None, name: str | None = None,
+                    path: Path | None = None) -> Sweep:
+    """Validate a sweep given as a mapping; a relative ``base`` is taken from ``root`` (default CWD)."""
+    if not isinstance(data, Mapping):
+        raise SweepError(f"(top level): a sweep must be a mapping, got {type(data).__name__}")
+    try:
+        spec = SweepSpec.model_validate(dict(data))
+    except ValidationError as err:
+        raise SweepError(_format_error(err)) from None
+    root = Path.cwd() if root is None else Path(root)
+    base = Path(spec.base).expanduser()
+    base_path = base if base.is_absolute() else root / base
+    if not base_path.is_file():
+        raise SweepError(f"base: no such scenario file (relative to {root}), got {spec.base!r}")
+    return Sweep(spec=spec, name=spec.name or name or "sweep", base_path=base_path, path=path)
+
+
+def load_sweep(path: str | Path) -> Sweep:
+    """Read and validate a sweep file; ``base`` is relative to the sweep file's folder."""
+    path = Path(path)
+    try:
+        data = read_yaml(path)
+    except ScenarioError as err:
+        raise SweepError(str(err).replace("a scenario must", "a sweep must")) from None
+    return sweep_from_dict(data, root=path.parent, name=path.stem, path=path)
+
+

@@ -1,0 +1,113 @@
+"""One run of a sweep, in a worker process: the backend resolved, the outcome as plain data (never raises)."""
+
+from __future__ import annotations
+
+import math
+import signal
+import time
+from typing import Any, Callable, TypedDict, Union
+
+from harness.backends import backend_types, canonical_backend, make_backend
+from harness.config import (
+    Scenario,
+)
+from harness.sweep.spec import SweepError
+
+# --- one run (in a worker) -----------------------------------------------------------------
+
+BackendSpec = Union[None, str, Callable[[Scenario], Any]]
+
+
+def fake_backend(scenario: Scenario, **kwargs: Any) -> Any:
+    """The point mass at the scenario's rate (``--backend fake``); ``fail_at_s`` (a keyword)
+    makes the model produce NaN from then on, for tests."""
+    from harness.backends.point_mass import PointMassConfig, build
+
+    return build(scenario, PointMassConfig(), **kwargs)
+
+
+def resolve_backend(backend: BackendSpec) -> Callable[[Scenario], Any] | None:
+    """``None``/``"jsbsim"`` -> None (the scenario's own backend), a registered backend's name
+    (``point_mass``, alias ``fake``), ``"module:callable"``, or a callable."""
+    if backend is None or backend == "jsbsim":
+        return None
+    if isinstance(backend, str) and canonical_backend(backend) is not None:
+        name = canonical_backend(backend)
+        if name == "point_mass":
+            return fake_backend
+        return lambda scenario: make_backend(scenario, name)
+    if isinstance(backend, str):
+        mod, sep, attr = backend.partition(":")
+        if not sep or not mod or not attr:
+            raise SweepError(f"--backend: expected one of {', '.join(backend_types())} or module:callable, "
+                             f"got {backend!r}")
+        import importlib
+
+        try:
+            obj: Any = importlib.import_module(mod)
+            for part in attr.split("."):
+                obj = getattr(obj, part)
+        except (ImportError, AttributeError) as err:
+            raise SweepError(f"--backend: cannot import {backend!r} ({err})") from None
+        if not callable(obj):
+            raise SweepError(f"--backend: {backend!r} is not callable")
+        return obj  # type: ignore[no-any-return]
+    if callable(backend):
+        return backend
+    raise SweepError(f"--backend: expected a name or a callable, got {backend!r}")
+
+
+def _one_line(text: str, limit: int = 400) -> str:
+    text = " ".join(str(text).split())
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+class Outcome(TypedDict):
+    """What one run of a sweep gives back (plain data: it crosses process boundaries)."""
+
+    status: str  # ok, diverged or error
+    message: str  # one line; empty when there is nothing to say
+    values: dict[str, Any]  # the summary's scalars, trim_ok and scenario_hash
+    wall_s: float
+    timeseries: Any  # the DataFrame when kept, else None
+
+
+def run_one(scenario: Scenario, backend: BackendSpec = None, keep_timeseries: bool = False) -> Outcome:
+    """Fly one scenario and return its outcome as plain data; never raises for a run's failure.
+
+    Returns ``{"status", "message", "values": {summary scalars}, "wall_s", "timeseries"}``
+    (``timeseries`` is the DataFrame when ``keep_timeseries``, else None).
+    """
+    from harness import api
+
+    t0 = time.perf_counter()
+    out = Outcome(status="error", message="", values={}, wall_s=math.nan, timeseries=None)
+    try:
+        factory = resolve_backend(backend)
+        result = api.run(scenario, backend=None if factory is None else factory(scenario))
+        summary = result.summary
+        values = {k: v for k, v in summary.items()
+                  if isinstance(v, (int, float)) and not isinstance(v, bool) and k != "wall_s"}
+        values["trim_ok"] = bool(result.trim.ok)
+        values["scenario_hash"] = summary["scenario_hash"]  # summarize() always sets it
+        notes = []
+        if result.divergence is not None:
+            notes.append(f"diverged at {result.divergence.time_s:.2f} s: {result.divergence.cause}")
+        if not result.trim.ok:
+            notes.append(f"trim: {result.trim.message}")
+        if summary.get("expect_failures"):
+            notes.append("expect: " + "; ".join(summary["expect_failures"]))
+        out.update(status=result.status, message=_one_line("; ".join(notes)), values=values)
+        if keep_timeseries:
+            out["timeseries"] = result.timeseries
+    except Exception as exc:  # noqa: BLE001  a failed run is a row, never a crash of the sweep
+        out.update(status="error", message=_one_line(f"{type(exc).__name__}: {exc}"))
+    out["wall_s"] = time.perf_counter() - t0
+    return out
+
+
+def _worker_init() -> None:
+    # Ctrl-C goes to the whole process group; the parent alone decides what to do with it.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
