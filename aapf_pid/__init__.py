@@ -1,7 +1,7 @@
 """The AAPF nonlinear PID of Kownacki & Ambroziak (Sensors 2022, 22(15), 5474) as a pure library.
 
 No simulator, no configuration files, no plotting, no I/O: the control law of the paper's
-Sections 2-5 as read in ``/work/shared/docs/equations.md`` (see ``docs/controller.md``).
+Sections 2-5 as read in ``docs/equations.md`` (see ``docs/controller.md``).
 
 - :class:`Gains`, :data:`X_FORMS` (:mod:`aapf_pid.gains`);
 - :class:`NonlinearPID`, :class:`ControllerOutput`, :data:`TERM_NAMES` and the pure pieces of

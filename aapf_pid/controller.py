@@ -1,7 +1,7 @@
 """The AAPF nonlinear PID (Kownacki & Ambroziak, Sensors 2022, eq. 3-18) as a stateful update.
 
 One :meth:`NonlinearPID.update` per outer-loop step: tracking error in, velocity vector and
-inner-loop setpoints out. The reading of the paper is ``/work/shared/docs/equations.md``;
+inner-loop setpoints out. The reading of the paper is ``docs/equations.md``;
 where this code makes one of its choices a one-line comment says so. The hot path is plain
 floats and :mod:`math` (a few microseconds in CPython, see ``benchmarks/bench_controller.py``).
 

@@ -2,7 +2,7 @@
 
 Grid functions for plotting the paper's Figures 1 and 2: numpy arrays (or scalars) of the
 tracking error in, arrays out, all broadcast to one shape. Frames and signs are those of
-``/work/shared/docs/equations.md``: ``e = (e_x, e_y, e_z)`` is the tracked point relative to
+``docs/equations.md``: ``e = (e_x, e_y, e_z)`` is the tracked point relative to
 the UAV (ahead, right, above positive), ``r = -e_x`` is the UAV relative to the point along
 track; ``r >= 0`` (``e_x <= 0``) is the deceleration zone, ``r < 0`` the acceleration zone.
 

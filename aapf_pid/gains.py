@@ -1,7 +1,7 @@
 """The gains of the AAPF nonlinear PID and the ``x_form`` switch.
 
 Symbols follow the paper (Kownacki & Ambroziak, Sensors 2022, Table 1); names follow
-``/work/shared/docs/equations.md``. Units, with ``r`` in metres and ``V_L`` in m/s:
+``docs/equations.md``. Units, with ``r`` in metres and ``V_L`` in m/s:
 
 - ``alpha`` [1/m^2]: slope of the deceleration branch of ``P_x`` (eq. 2); in the ``printed``
   form also the factor of ``V_L`` in the numerator (then dimensionless there).

@@ -1,5 +1,5 @@
 # Paper, Table 2 and Figure 9: the nine gain sets under the lateral gust (scenarios/lateral.yaml).
-# Gains as decoded in /work/shared/docs/equations.md ("Gains used in the paper"); P 1a's gamma is
+# Gains as decoded in docs/equations.md ("Gains used in the paper"); P 1a's gamma is
 # 0.01 as Table 2 prints it (the text says 0.1). Longitudinal channel P only: every delta_x = 0.
 # Every row sets all twelve gains, so the table does not depend on the gains of the base file.
 name: table2

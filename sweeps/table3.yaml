@@ -1,5 +1,5 @@
 # Paper, Table 3 and Figure 10: the nine gain sets under the longitudinal gust
-# (scenarios/longitudinal.yaml). Gains as decoded in /work/shared/docs/equations.md. The
+# (scenarios/longitudinal.yaml). Gains as decoded in docs/equations.md. The
 # lateral channel: gamma = 10 as Table 3 prints it, with the lateral I and D of Table 2's
 # PID 3c as the text says (delta_iy = delta_iz = 1, delta_dy = delta_dz = 10).
 # Every row sets all twelve gains, so the table does not depend on the gains of the base file.
