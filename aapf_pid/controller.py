@@ -17,7 +17,7 @@ Per update, with ``n = alpha V_L`` (printed) or ``V_L`` (normalized):
    (zero counted as positive), else 0; ``k_I = |I_x|``;
 3. x: ``k_D = sign(r) dr/dt`` and the slope ``s = alpha + delta_Ix1 k_I + delta_Dx1 k_D``
    (r >= 0) or ``beta + delta_Ix2 k_I + delta_Dx2 k_D`` (r < 0); ``PID_x = n / (1 + max(0, s) r^2)``
-   or ``n + max(0, s) r^2`` (eq. 12);
+   or ``n + max(0, s) r^2`` (eq. 12, 13);
 4. y, z: ``PID_y = P_y + delta_Iy I_y + delta_Dy de_y/dt`` (eq. 9, 14), same for z (eq. 15);
 5. turn (eq. 3): rotate ``(PID_x, PID_y)`` by ``a = epsilon psi_L_dot``;
 6. setpoints (eq. 16-18): heading offset ``atan2(V_y, V_x)``, pitch
@@ -91,7 +91,7 @@ def f_pid_x(
     leader_speed_mps: float,
     x_form: str = "printed",
 ) -> tuple[float, float]:
-    """Eq. 12: the x output ``f_PID(x, I(x), D(x))`` [m/s] and the raw slope inside ``max(0, .)``.
+    """Eq. 13: the x output ``f_PID(x, I(x), D(x))`` [m/s] and the raw slope inside ``max(0, .)``.
 
     ``r_m`` is ``-e_x`` [m]; ``k_i = |I_x|`` [m s]; ``k_d = sign(r) dr/dt`` [m/s]. Returns
     ``(PID_x, slope_raw)``; ``f_pid_x(r, 0, 0) == P_x`` (eq. 2) and ``PID_x(0, ., .) = n``.
@@ -161,7 +161,7 @@ class ControllerOutput(NamedTuple):
     d_contrib_x: float  # delta_Dx(1|2) * k_D: derivative contribution to the x slope
     d_contrib_y: float  # delta_Dy * de_y/dt [m/s]
     d_contrib_z: float  # delta_Dz * de_z/dt [m/s]
-    slope_x_raw: float  # the value inside max(0, .) of eq. 12
+    slope_x_raw: float  # the value inside max(0, .) of eq. 13
     slope_x: float  # max(0, slope_x_raw), the slope used
     clamp_active: bool  # slope_x_raw < 0
     pid_x: float  # eq. 12, 14, 15 outputs before the rotation [m/s]
@@ -297,7 +297,7 @@ class NonlinearPID:
         i_z = acc_z if (acc_z >= 0.0) == (ez >= 0.0) else 0.0
         k_i = abs(i_x)  # equations.md: |I_x| in the slope, not I(x)
 
-        # x axis (eq. 12): the integral and derivative change the slope of the active branch
+        # x axis (eq. 12, 13): the integral and derivative change the slope of the active branch
         # equations.md: x_form "printed" keeps alpha in the numerator, "normalized" drops it
         n = alpha * leader_speed_mps if self._printed else leader_speed_mps
         if r >= 0.0:  # deceleration zone

@@ -9,8 +9,8 @@ Symbols follow the paper (Kownacki & Ambroziak, Sensors 2022, Table 1); names fo
 - ``gamma`` [1/(m s)]: heading and pitch rate of the field, ``P_y = gamma sgn(e_y) e_y^2``.
 - ``epsilon`` [s]: turn feed-forward, the field is rotated by ``epsilon * psi_L_dot`` (eq. 3).
 - ``delta_ix1``, ``delta_ix2``: integral gains inside the x slope, deceleration / acceleration
-  zone (eq. 7, 12); ``delta_iy``, ``delta_iz`` [1/s]: additive integral gains (eq. 9).
-- ``delta_dx1``, ``delta_dx2``: derivative gains inside the x slope (eq. 12);
+  zone (eq. 7, 13); ``delta_iy``, ``delta_iz`` [1/s]: additive integral gains (eq. 9).
+- ``delta_dx1``, ``delta_dx2``: derivative gains inside the x slope (eq. 13);
   ``delta_dy``, ``delta_dz`` [dimensionless]: additive derivative gains (eq. 14, 15).
 
 Defaults: ``alpha = beta = 10``, ``gamma = 1``, ``epsilon = 0.3`` are the paper's constant
@@ -26,7 +26,7 @@ from numbers import Real
 from typing import Any, Mapping
 
 X_FORMS = ("printed", "normalized")
-"""Readings of the x numerator: ``printed`` keeps ``alpha * V_L`` (eq. 2, 7, 12 as printed),
+"""Readings of the x numerator: ``printed`` keeps ``alpha * V_L`` (eq. 2, 7, 13 as printed),
 ``normalized`` drops the ``alpha`` so the speed at zero error is ``V_L`` (equations.md)."""
 
 
