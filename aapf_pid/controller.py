@@ -182,12 +182,12 @@ class ControllerOutput(NamedTuple):
     def as_dict(self) -> dict[str, float]:
         """Every scalar as a flat ``{field: float}`` dict; ``velocity_mps`` becomes ``vel_x/y/z``."""
         v_x, v_y, v_z = self[0]
-        return dict(zip(_FLAT_NAMES, (v_x, v_y, v_z, *map(float, self[1:]))))
+        return dict(zip(_FLAT_NAMES, (v_x, v_y, v_z, *map(float, self[1:])), strict=True))
 
     def terms(self) -> dict[str, float]:
         """:meth:`as_dict` with keys prefixed ``term_`` (``term_p_x``, ...): the logged columns."""
         v_x, v_y, v_z = self[0]
-        return dict(zip(TERM_NAMES, (v_x, v_y, v_z, *map(float, self[1:]))))
+        return dict(zip(TERM_NAMES, (v_x, v_y, v_z, *map(float, self[1:])), strict=True))
 
 
 _FLAT_NAMES = ("vel_x", "vel_y", "vel_z") + ControllerOutput._fields[1:]
@@ -207,6 +207,7 @@ class NonlinearPID:
     """
 
     __slots__ = ("_gains", "_x_form", "_printed", "_k", "_acc_x", "_acc_y", "_acc_z", "_prev")
+    _prev: tuple[float, float, float] | None  # the last error, for the finite difference
 
     def __init__(self, gains: Gains, x_form: str = "printed") -> None:
         if not isinstance(gains, Gains):
@@ -358,10 +359,10 @@ class NonlinearPID:
 
 
 def _raise_non_finite(error_m, rates, differenced: bool, course_rate) -> None:
-    for i, (axis, value) in enumerate(zip("xyz", error_m)):
+    for i, (axis, value) in enumerate(zip("xyz", error_m, strict=True)):
         if not _isfinite(value):
             raise ValueError(f"error_m[{i}] (e_{axis}) must be finite, got {value!r}")
-    for i, (axis, value) in enumerate(zip("xyz", rates)):
+    for i, (axis, value) in enumerate(zip("xyz", rates, strict=True)):
         if not _isfinite(value):
             source = "the finite difference of error_m" if differenced else "error_rate_mps"
             raise ValueError(f"{source}[{i}] (de_{axis}/dt) must be finite, got {value!r}")

@@ -21,9 +21,10 @@ controller is the plain AAPF (the nonlinear P).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from numbers import Real
-from typing import Any, Mapping
+from typing import Any
 
 X_FORMS = ("printed", "normalized")
 """Readings of the x numerator: ``printed`` keeps ``alpha * V_L`` (eq. 2, 7, 13 as printed),
@@ -74,7 +75,7 @@ class Gains:
         return tuple(f.name for f in fields(cls))
 
     @classmethod
-    def from_mapping(cls, values: Mapping[str, Any]) -> "Gains":
+    def from_mapping(cls, values: Mapping[str, Any]) -> Gains:
         """Build from a mapping of gain name to value; an unknown name raises ``ValueError``."""
         names = cls.field_names()
         for key in values:

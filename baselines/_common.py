@@ -83,9 +83,10 @@ def check_inputs(error_m, rates, leader_speed_mps: float, dt_s: float) -> None:
         raise ValueError(f"dt_s must be finite and > 0, got {dt_s!r}")
     if not 0.0 <= leader_speed_mps < math.inf:
         raise ValueError(f"leader_speed_mps must be finite and >= 0, got {leader_speed_mps!r}")
-    for i, (axis, value) in enumerate(zip("xyz", error_m)):
+    # strict=False: a wrong length is the caller's to report, where it unpacks the tuple
+    for i, (axis, value) in enumerate(zip("xyz", error_m, strict=False)):
         if not math.isfinite(value):
             raise ValueError(f"error_m[{i}] (e_{axis}) must be finite, got {value!r}")
-    for i, (axis, value) in enumerate(zip("xyz", rates)):
+    for i, (axis, value) in enumerate(zip("xyz", rates, strict=False)):
         if not math.isfinite(value):
             raise ValueError(f"error rate [{i}] (de_{axis}/dt) must be finite, got {value!r}")

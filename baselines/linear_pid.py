@@ -152,6 +152,7 @@ class LinearPID:
         """One step: ``error_m`` (e_x, e_y, e_z) [m], ``error_rate_mps`` or ``None`` (finite
         difference of errors, zero on the first call), ``leader_speed_mps`` V_L, ``dt_s``."""
         ex, ey, ez = (float(v) for v in error_m)
+        rates: tuple[float, ...]
         if error_rate_mps is None:
             p = self._prev
             rates = (0.0, 0.0, 0.0) if p is None else ((ex - p[0]) / dt_s, (ey - p[1]) / dt_s, (ez - p[2]) / dt_s)
