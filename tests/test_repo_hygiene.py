@@ -109,10 +109,10 @@ W, R, T = _S + "work" + _S, _S + "root" + _S, _S + "tmp" + _S
 @pytest.mark.parametrize(
     ("name", "text"),
     [
-        ("a.md", f"see `{W}shared/docs/equations.md`"),
+        ("a.md", f"see `{W}shared{_S}docs/equations.md`"),
         ("a.md", f"(source: {R}notes.txt)"),
         ("a.md", f"written to {T}report.md"),
-        ("a.md", f"[paper](..{_S}shared/paper/x.txt)"),
+        ("a.md", f"[paper](..{_S}shared{_S}paper/x.txt)"),
         ("a.yaml", f"# gains as in shared{_S}docs/equations.md"),
         ("Makefile", f"\tcp x {W}main/y"),
         ("a.py", f'"""Doc, see {T}x.md."""\n'),
