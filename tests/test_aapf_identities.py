@@ -12,12 +12,12 @@ from aapf_pid import (
     equilibrium_error_x_m,
     f_pid_x,
     gate_integral,
+    heading_setpoint_rad,
     potential_gradient,
     rotate_by_turn,
     setpoints,
     wrap_angle_rad,
     wrap_heading_rad,
-    heading_setpoint_rad,
 )
 
 V_L = 15.0

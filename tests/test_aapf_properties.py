@@ -6,8 +6,7 @@ reference pieces (gate, f_PID(x), rotation, setpoints) and, for P-only gains, th
 import math
 
 import numpy as np
-from hypothesis import given, settings
-from hypothesis import strategies as st
+from hypothesis import given, settings, strategies as st
 
 from aapf_pid import (
     Gains,

@@ -83,7 +83,8 @@ def test_trims_level_and_satisfies_beards_equations(zagi, paper_limits, airspeed
     assert rep.ok, rep.message
     assert rep.airspeed_mps == pytest.approx(airspeed_mps, abs=0.01)
     for p, tol in ((jp.UDOT, 1e-2), (jp.WDOT, 1e-2), (jp.QDOT, 1e-3)):
-        assert abs(zagi.get_property(p)) < tol, f"{p.name} = {zagi.get_property(p):.3g} after trim at {airspeed_mps} m/s"
+        value = zagi.get_property(p)
+        assert abs(value) < tol, f"{p.name} = {value:.3g} after trim at {airspeed_mps} m/s"
     assert 0.0 < rep.throttle < 1.0, f"trim throttle {rep.throttle:.3f} at {airspeed_mps} m/s"
     # level flight: pitch = alpha (gamma = 0, wings level)
     assert rep.pitch_rad == pytest.approx(rep.alpha_rad, abs=1e-3)
@@ -145,7 +146,8 @@ def test_local_frame_offset_and_velocity_integral(zagi, paper_limits):
                            airspeed_mps=15.0, north_m=-1200.0, east_m=350.0)
     zagi.initialize(ic, paper_limits)
     s = zagi.state()
-    assert s.north_m == pytest.approx(-1200.0, abs=0.05) and s.east_m == pytest.approx(350.0, abs=0.05), (s.north_m, s.east_m)
+    assert s.north_m == pytest.approx(-1200.0, abs=0.05), (s.north_m, s.east_m)
+    assert s.east_m == pytest.approx(350.0, abs=0.05), (s.north_m, s.east_m)
     assert s.alt_m == pytest.approx(500.0, abs=0.05)
     assert s.alt_agl_m == pytest.approx(500.0, abs=0.5)
     n_int, e_int = s.north_m, s.east_m
@@ -178,7 +180,7 @@ def test_crosswind_300s_no_nan_no_loss_of_control(zagi, cruise_ic, paper_limits)
     assert rep.ok, rep.message
     zagi.set_gust_ned_mps(0.0, 5.0, 0.0)
     worst_roll_late, worst_alt, worst_hdg_late = 0.0, 0.0, 0.0
-    for k in range(int(300.0 / zagi.dt_s)):
+    for _ in range(int(300.0 / zagi.dt_s)):
         zagi.step()
         s = zagi.state()
         values = dataclasses.astuple(s)
@@ -260,5 +262,6 @@ def test_demo_refuses_a_duration_without_a_tick_in_one_line(tmp_path, capsys, du
         demo.main(["--out", str(tmp_path), "--duration", duration])
     assert exc.value.code == 2
     err = capsys.readouterr().err
-    assert err.startswith("python -m harness.demo: error: --duration: must be at least 0.025 s") and err.count("\n") == 1
+    assert err.startswith("python -m harness.demo: error: --duration: must be at least 0.025 s")
+    assert err.count("\n") == 1
     assert not (tmp_path / "demo.csv").exists()

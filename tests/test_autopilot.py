@@ -199,7 +199,9 @@ def test_setpoints_beyond_limits_give_the_limits(zagi, cruise_ic, paper_limits):
     states, _ = _fly(zagi, 30.0)
     assert zagi.get_property(jp.AP_AIRSPEED_CMD) == pytest.approx(10.0, abs=1e-9)
     v_tail = [s.airspeed_mps for s in states[-int(5.0 / zagi.dt_s):]]
-    assert min(v_tail) > 9.7 and max(v_tail) < 10.3, f"airspeed with a 2 m/s setpoint: {min(v_tail):.2f}..{max(v_tail):.2f}"
+    assert min(v_tail) > 9.7 and max(v_tail) < 10.3, (
+        f"airspeed with a 2 m/s setpoint: {min(v_tail):.2f}..{max(v_tail):.2f}"
+    )
     # pitch below the negative limit
     zagi.set_setpoints(heading_rad=0.0, pitch_rad=math.radians(-60.0), airspeed_mps=15.0)
     zagi.step()

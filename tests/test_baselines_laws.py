@@ -214,12 +214,15 @@ def test_symmetric_apf_field_is_feed_forward_plus_gradient():
     for e in [(3.0, -1.0, 2.0), (-5.0, 2.0, 0.5), (0.1, 0.0, -4.0)]:
         v = velocity(e, k, V_L)
         for i in range(3):
-            ep = list(e); em = list(e)
-            ep[i] += h; em[i] -= h
+            ep = list(e)
+            em = list(e)
+            ep[i] += h
+            em[i] -= h
             grad = (potential(ep, k) - potential(em, k)) / (2 * h)
             assert v[i] - (V_L if i == 0 else 0.0) == pytest.approx(grad, rel=1e-6)
     # symmetric: |k e| depends on |e| only
-    assert math.dist(velocity((3, 4, 0), k, 0), (0, 0, 0)) == pytest.approx(math.dist(velocity((0, 0, -5), k, 0), (0, 0, 0)))
+    speed_345 = math.dist(velocity((3, 4, 0), k, 0), (0, 0, 0))
+    assert speed_345 == pytest.approx(math.dist(velocity((0, 0, -5), k, 0), (0, 0, 0)))
 
 
 @pytest.mark.parametrize("error, check", [
@@ -327,7 +330,8 @@ def test_pursuit_heading_setpoint_golden_first_step():
     # L1 = 0.75 * 6 * 15 / pi = 21.486 m; eta = asin(4 / 21.486);
     # a = 2.25 * 225 / 21.486 * sin(eta) = 2.25 * 225 * 4 / 21.486^2 = 4.3865 m/s^2 (below g tan 30 = 5.662);
     # omega = a / 15; heading = 0 + omega dt + turn_lead * omega.
-    out = PursuitL1(PursuitGains(l1_period_s=6.0, l1_damping=0.75, turn_lead_s=1.0)).update((0.0, 4.0, 0.0), (V_L, 0.0, 0.0), leader_speed_mps=V_L, dt_s=DT)
+    law = PursuitL1(PursuitGains(l1_period_s=6.0, l1_damping=0.75, turn_lead_s=1.0))
+    out = law.update((0.0, 4.0, 0.0), (V_L, 0.0, 0.0), leader_speed_mps=V_L, dt_s=DT)
     l1 = 0.75 * 6.0 * 15.0 / math.pi
     a = 2.25 * 225.0 * 4.0 / l1 ** 2
     assert out.l1_m == pytest.approx(l1)

@@ -59,7 +59,8 @@ def test_short_sweep_compresses_time_and_leaves_the_file_alone():
     assert len(runs) == 16
     for r in runs:
         s = r.scenario
-        assert s.duration_s == 20.0 and s.metrics.window_start_s == pytest.approx(40.0 * 20.0 / (120 if s.name == "turn" else 100))
+        assert s.duration_s == 20.0
+        assert s.metrics.window_start_s == pytest.approx(40.0 * 20.0 / (120 if s.name == "turn" else 100))
         if s.name == "lateral":
             assert (s.gusts[0].start_s, s.gusts[0].reverse_s) == (10.0, 14.0)
 

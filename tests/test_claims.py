@@ -76,15 +76,16 @@ def test_high_gain_run_does_not_lose_the_aircraft(tmp_path_factory):
         res = api.run(ROOT / "scenarios" / "high_gain.yaml", {"controller.x_form": x_form})
         df = res.timeseries
         assert res.status == "ok", (x_form, res.divergence)
-        assert df.uav_alt_m.min() > 100.0 and df.airspeed_mps.min() > 8.0, (x_form, df.uav_alt_m.min(), df.airspeed_mps.min())
+        lowest = (x_form, df.uav_alt_m.min(), df.airspeed_mps.min())
+        assert df.uav_alt_m.min() > 100.0 and df.airspeed_mps.min() > 8.0, lowest
 
 
 def test_claims_checker_on_a_table_that_follows_the_paper():
     """The checker itself: a synthetic table with the paper's trends passes every claim."""
     rows = []
-    for i, (lab, rms, ss, ov) in enumerate([("P 1a", 9, 3, 9), ("P 1b", 6, 3, 8), ("P 1c", 3, 3, 7),
-                                           ("PI 2a", 5, 2, 8), ("PI 2b", 5, 1, 9), ("PI 2c", 5, 0.5, 10),
-                                           ("PID 3a", 4, 0.5, 6), ("PID 3b", 3, 0.4, 4), ("PID 3c", 2, 0.3, 2)]):
+    for lab, rms, ss, ov in [("P 1a", 9, 3, 9), ("P 1b", 6, 3, 8), ("P 1c", 3, 3, 7),
+                             ("PI 2a", 5, 2, 8), ("PI 2b", 5, 1, 9), ("PI 2c", 5, 0.5, 10),
+                             ("PID 3a", 4, 0.5, 6), ("PID 3b", 3, 0.4, 4), ("PID 3c", 2, 0.3, 2)]:
         rows.append({"label": lab, "status": "ok", "rms_error_y_m": rms, "steady_error_y_m_before_e2": -ss,
                      "max_overshoot_y_m": ov})
     got = claims.table_claims(pd.DataFrame(rows), "y", "lateral")

@@ -111,8 +111,9 @@ def test_broken_aircraft_xml_exits_2_with_one_line(short_yaml, tmp_path):
     root = tmp_path / "root"
     (root / "aircraft" / "zagi").mkdir(parents=True)
     (root / "aircraft" / "zagi" / "zagi.xml").write_text("<fdm_config>\n")
-    proc = subprocess.run([sys.executable, "-m", "harness.cli", str(short_yaml), "--quiet", "--out", str(tmp_path / "o")],
-                          capture_output=True, text=True, env={**__import__("os").environ, "AAPF_ROOT": str(root)})
+    argv = [sys.executable, "-m", "harness.cli", str(short_yaml), "--quiet", "--out", str(tmp_path / "o")]
+    env = {**__import__("os").environ, "AAPF_ROOT": str(root)}
+    proc = subprocess.run(argv, capture_output=True, text=True, env=env)
     assert proc.returncode == 2, proc.stderr
     assert proc.stdout == ""
     lines = proc.stderr.strip().splitlines()

@@ -20,7 +20,8 @@ def test_straight_with_ramp_covers_the_integral_of_the_speed():
 
 def test_constant_turn_lies_on_its_circle():
     rate_deg = 6.0
-    leader = Leader(alt_m=100, course_deg=0, segments=[{"type": "turn", "duration_s": 60, "course_rate_deg_s": rate_deg}])
+    turn = {"type": "turn", "duration_s": 60, "course_rate_deg_s": rate_deg}
+    leader = Leader(alt_m=100, course_deg=0, segments=[turn])
     traj = LeaderPath(leader).sample(np.arange(0, 60.01, 0.025))
     radius = 15.0 / math.radians(rate_deg)
     # Turning right from north at the origin: the centre is due east at one radius.

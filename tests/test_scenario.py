@@ -17,7 +17,8 @@ def _err(data) -> str:
 
 def test_defaults_are_the_paper_settings():
     s = scenario_from_dict({})
-    assert (s.limits.roll_deg, s.limits.pitch_deg, s.limits.airspeed_min_mps, s.limits.airspeed_max_mps) == (30, 15, 10, 20)
+    lim = s.limits
+    assert (lim.roll_deg, lim.pitch_deg, lim.airspeed_min_mps, lim.airspeed_max_mps) == (30, 15, 10, 20)
     assert s.sim_rate_hz == 120 and s.controller_rate_hz == 40 and s.steps_per_update == 3
     assert s.n_updates == 4001  # 100 s at 40 Hz, both ends included
 
@@ -116,5 +117,5 @@ def test_scenario_is_frozen_and_hash_is_stable():
     a, b = scenario_from_dict({"duration_s": 10}), scenario_from_dict({"duration_s": 10.0})
     assert a.hash() == b.hash()
     assert a.hash() != scenario_from_dict({"duration_s": 11}).hash()
-    with pytest.raises(Exception):
+    with pytest.raises(Exception):  # noqa: B017 - the test pins that assignment fails, not how
         a.duration_s = 3  # type: ignore[misc]

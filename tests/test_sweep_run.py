@@ -287,9 +287,9 @@ def test_tiny_sweep_on_jsbsim(tmp_path):
     base.update(duration_s=20)
     base["gusts"] = [dict(base["gusts"][0], start_s=10, reverse_s=15)]
     base["metrics"] = dict(base["metrics"], window_start_s=5)
-    p = _write_sweep(tmp_path, {"cases": [{"label": "P 1b", "set": {"controller.delta_dy": 0, "controller.delta_iy": 0}},
-                                          {"label": "PID 3c", "set": {"controller.delta_dy": 10,
-                                                                      "controller.delta_iy": 1}}]}, base=base)
+    cases = [{"label": "P 1b", "set": {"controller.delta_dy": 0, "controller.delta_iy": 0}},
+             {"label": "PID 3c", "set": {"controller.delta_dy": 10, "controller.delta_iy": 1}}]
+    p = _write_sweep(tmp_path, {"cases": cases}, base=base)
     out = tmp_path / "r.csv"
     res = run_sweep(p, out, workers=2)  # backend None: each worker builds its own JSBSim
     assert res.complete, res.stopped
