@@ -1,7 +1,7 @@
 """The AAPF nonlinear PID (Kownacki & Ambroziak, Sensors 2022, eq. 3-18) as a stateful update.
 
 One :meth:`NonlinearPID.update` per outer-loop step: tracking error in, velocity vector and
-inner-loop setpoints out. The reading of the paper is ``/work/shared/docs/equations.md``;
+inner-loop setpoints out. The reading of the paper is ``docs/equations.md``;
 where this code makes one of its choices a one-line comment says so. The hot path is plain
 floats and :mod:`math` (a few microseconds in CPython, see ``benchmarks/bench_controller.py``).
 
@@ -17,7 +17,7 @@ Per update, with ``n = alpha V_L`` (printed) or ``V_L`` (normalized):
    (zero counted as positive), else 0; ``k_I = |I_x|``;
 3. x: ``k_D = sign(r) dr/dt`` and the slope ``s = alpha + delta_Ix1 k_I + delta_Dx1 k_D``
    (r >= 0) or ``beta + delta_Ix2 k_I + delta_Dx2 k_D`` (r < 0); ``PID_x = n / (1 + max(0, s) r^2)``
-   or ``n + max(0, s) r^2`` (eq. 12);
+   or ``n + max(0, s) r^2`` (eq. 12, 13);
 4. y, z: ``PID_y = P_y + delta_Iy I_y + delta_Dy de_y/dt`` (eq. 9, 14), same for z (eq. 15);
 5. turn (eq. 3): rotate ``(PID_x, PID_y)`` by ``a = epsilon psi_L_dot``;
 6. setpoints (eq. 16-18): heading offset ``atan2(V_y, V_x)``, pitch
@@ -91,7 +91,7 @@ def f_pid_x(
     leader_speed_mps: float,
     x_form: str = "printed",
 ) -> tuple[float, float]:
-    """Eq. 12: the x output ``f_PID(x, I(x), D(x))`` [m/s] and the raw slope inside ``max(0, .)``.
+    """Eq. 13: the x output ``f_PID(x, I(x), D(x))`` [m/s] and the raw slope inside ``max(0, .)``.
 
     ``r_m`` is ``-e_x`` [m]; ``k_i = |I_x|`` [m s]; ``k_d = sign(r) dr/dt`` [m/s]. Returns
     ``(PID_x, slope_raw)``; ``f_pid_x(r, 0, 0) == P_x`` (eq. 2) and ``PID_x(0, ., .) = n``.
@@ -161,7 +161,7 @@ class ControllerOutput(NamedTuple):
     d_contrib_x: float  # delta_Dx(1|2) * k_D: derivative contribution to the x slope
     d_contrib_y: float  # delta_Dy * de_y/dt [m/s]
     d_contrib_z: float  # delta_Dz * de_z/dt [m/s]
-    slope_x_raw: float  # the value inside max(0, .) of eq. 12
+    slope_x_raw: float  # the value inside max(0, .) of eq. 13
     slope_x: float  # max(0, slope_x_raw), the slope used
     clamp_active: bool  # slope_x_raw < 0
     pid_x: float  # eq. 12, 14, 15 outputs before the rotation [m/s]
@@ -182,12 +182,12 @@ class ControllerOutput(NamedTuple):
     def as_dict(self) -> dict[str, float]:
         """Every scalar as a flat ``{field: float}`` dict; ``velocity_mps`` becomes ``vel_x/y/z``."""
         v_x, v_y, v_z = self[0]
-        return dict(zip(_FLAT_NAMES, (v_x, v_y, v_z, *map(float, self[1:]))))
+        return dict(zip(_FLAT_NAMES, (v_x, v_y, v_z, *map(float, self[1:])), strict=True))
 
     def terms(self) -> dict[str, float]:
         """:meth:`as_dict` with keys prefixed ``term_`` (``term_p_x``, ...): the logged columns."""
         v_x, v_y, v_z = self[0]
-        return dict(zip(TERM_NAMES, (v_x, v_y, v_z, *map(float, self[1:]))))
+        return dict(zip(TERM_NAMES, (v_x, v_y, v_z, *map(float, self[1:])), strict=True))
 
 
 _FLAT_NAMES = ("vel_x", "vel_y", "vel_z") + ControllerOutput._fields[1:]
@@ -207,6 +207,7 @@ class NonlinearPID:
     """
 
     __slots__ = ("_gains", "_x_form", "_printed", "_k", "_acc_x", "_acc_y", "_acc_z", "_prev")
+    _prev: tuple[float, float, float] | None  # the last error, for the finite difference
 
     def __init__(self, gains: Gains, x_form: str = "printed") -> None:
         if not isinstance(gains, Gains):
@@ -297,7 +298,7 @@ class NonlinearPID:
         i_z = acc_z if (acc_z >= 0.0) == (ez >= 0.0) else 0.0
         k_i = abs(i_x)  # equations.md: |I_x| in the slope, not I(x)
 
-        # x axis (eq. 12): the integral and derivative change the slope of the active branch
+        # x axis (eq. 12, 13): the integral and derivative change the slope of the active branch
         # equations.md: x_form "printed" keeps alpha in the numerator, "normalized" drops it
         n = alpha * leader_speed_mps if self._printed else leader_speed_mps
         if r >= 0.0:  # deceleration zone
@@ -358,10 +359,10 @@ class NonlinearPID:
 
 
 def _raise_non_finite(error_m, rates, differenced: bool, course_rate) -> None:
-    for i, (axis, value) in enumerate(zip("xyz", error_m)):
+    for i, (axis, value) in enumerate(zip("xyz", error_m, strict=True)):
         if not _isfinite(value):
             raise ValueError(f"error_m[{i}] (e_{axis}) must be finite, got {value!r}")
-    for i, (axis, value) in enumerate(zip("xyz", rates)):
+    for i, (axis, value) in enumerate(zip("xyz", rates, strict=True)):
         if not _isfinite(value):
             source = "the finite difference of error_m" if differenced else "error_rate_mps"
             raise ValueError(f"{source}[{i}] (de_{axis}/dt) must be finite, got {value!r}")

@@ -1,7 +1,7 @@
 """The gains of the AAPF nonlinear PID and the ``x_form`` switch.
 
 Symbols follow the paper (Kownacki & Ambroziak, Sensors 2022, Table 1); names follow
-``/work/shared/docs/equations.md``. Units, with ``r`` in metres and ``V_L`` in m/s:
+``docs/equations.md``. Units, with ``r`` in metres and ``V_L`` in m/s:
 
 - ``alpha`` [1/m^2]: slope of the deceleration branch of ``P_x`` (eq. 2); in the ``printed``
   form also the factor of ``V_L`` in the numerator (then dimensionless there).
@@ -9,8 +9,8 @@ Symbols follow the paper (Kownacki & Ambroziak, Sensors 2022, Table 1); names fo
 - ``gamma`` [1/(m s)]: heading and pitch rate of the field, ``P_y = gamma sgn(e_y) e_y^2``.
 - ``epsilon`` [s]: turn feed-forward, the field is rotated by ``epsilon * psi_L_dot`` (eq. 3).
 - ``delta_ix1``, ``delta_ix2``: integral gains inside the x slope, deceleration / acceleration
-  zone (eq. 7, 12); ``delta_iy``, ``delta_iz`` [1/s]: additive integral gains (eq. 9).
-- ``delta_dx1``, ``delta_dx2``: derivative gains inside the x slope (eq. 12);
+  zone (eq. 7, 13); ``delta_iy``, ``delta_iz`` [1/s]: additive integral gains (eq. 9).
+- ``delta_dx1``, ``delta_dx2``: derivative gains inside the x slope (eq. 13);
   ``delta_dy``, ``delta_dz`` [dimensionless]: additive derivative gains (eq. 14, 15).
 
 Defaults: ``alpha = beta = 10``, ``gamma = 1``, ``epsilon = 0.3`` are the paper's constant
@@ -21,12 +21,13 @@ controller is the plain AAPF (the nonlinear P).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, fields
 from numbers import Real
-from typing import Any, Mapping
+from typing import Any
 
 X_FORMS = ("printed", "normalized")
-"""Readings of the x numerator: ``printed`` keeps ``alpha * V_L`` (eq. 2, 7, 12 as printed),
+"""Readings of the x numerator: ``printed`` keeps ``alpha * V_L`` (eq. 2, 7, 13 as printed),
 ``normalized`` drops the ``alpha`` so the speed at zero error is ``V_L`` (equations.md)."""
 
 
@@ -74,7 +75,7 @@ class Gains:
         return tuple(f.name for f in fields(cls))
 
     @classmethod
-    def from_mapping(cls, values: Mapping[str, Any]) -> "Gains":
+    def from_mapping(cls, values: Mapping[str, Any]) -> Gains:
         """Build from a mapping of gain name to value; an unknown name raises ``ValueError``."""
         names = cls.field_names()
         for key in values:

@@ -4,11 +4,14 @@ import json
 import subprocess
 import sys
 import textwrap
+from pathlib import Path
 
 import pandas as pd
 import pytest
 
 from harness.cli.run import main
+
+ROOT = Path(__file__).resolve().parent.parent
 
 SHORT = textwrap.dedent("""
     name: short
@@ -111,8 +114,10 @@ def test_broken_aircraft_xml_exits_2_with_one_line(short_yaml, tmp_path):
     root = tmp_path / "root"
     (root / "aircraft" / "zagi").mkdir(parents=True)
     (root / "aircraft" / "zagi" / "zagi.xml").write_text("<fdm_config>\n")
-    proc = subprocess.run([sys.executable, "-m", "harness.cli.run", str(short_yaml), "--quiet", "--out", str(tmp_path / "o")],
-                          capture_output=True, text=True, env={**__import__("os").environ, "AAPF_ROOT": str(root)})
+    (root / "aircraft" / "zagi" / "aircraft.yaml").write_text((ROOT / "aircraft/zagi/aircraft.yaml").read_text())
+    argv = [sys.executable, "-m", "harness.cli.run", str(short_yaml), "--quiet", "--out", str(tmp_path / "o")]
+    env = {**__import__("os").environ, "AAPF_ROOT": str(root)}
+    proc = subprocess.run(argv, capture_output=True, text=True, env=env)
     assert proc.returncode == 2, proc.stderr
     assert proc.stdout == ""
     lines = proc.stderr.strip().splitlines()
