@@ -28,7 +28,7 @@ RATES = [(0.1, -0.2, 0.05), (-0.3, 0.1, 0.0), (0.2, 0.4, -0.1), (-0.1, -0.3, 0.0
 def bench(gains: Gains, with_rate: bool, course_rate: float, number: int, repeat: int) -> float:
     ctrl = NonlinearPID(gains, x_form="printed")
     update = ctrl.update
-    cases = itertools.cycle(list(zip(ERRORS, RATES if with_rate else [None] * len(ERRORS))))
+    cases = itertools.cycle(list(zip(ERRORS, RATES if with_rate else [None] * len(ERRORS), strict=False)))
     nxt = cases.__next__
 
     def one() -> None:

@@ -105,7 +105,7 @@ def controller_us(scenario, result, repeat: int) -> tuple[float, float, float]:
     df = result.timeseries
     dt = 1.0 / scenario.controller_rate_hz
     rows = list(zip(df.error_x_m, df.error_y_m, df.error_z_m, df.error_rate_x_mps, df.error_rate_y_mps,
-                    df.error_rate_z_mps, df.leader_speed_mps, df.airspeed_mps))
+                    df.error_rate_z_mps, df.leader_speed_mps, df.airspeed_mps, strict=False))
     inputs = [TrackingInput((ex, ey, ez), (dx, dy, dz), v, 0.0, (v, 0.0, 0.0), va, dt)
               for ex, ey, ez, dx, dy, dz, v, va in rows]
     ctrl = build_controller(scenario.controller)
@@ -272,7 +272,7 @@ def main(argv: list[str] | None = None) -> int:
 
     b_best, l_best = min(bare), min(loop)
     b_med, l_med = statistics.median(bare), statistics.median(loop)
-    whole_best = min(lp + ini for lp, ini in zip(loop, init))
+    whole_best = min(lp + ini for lp, ini in zip(loop, init, strict=False))
     figures = {
         "scenario": sc.name, "aircraft": sc.aircraft, "sim_rate_hz": sc.sim_rate_hz,
         "controller_rate_hz": sc.controller_rate_hz, "duration_s": sc.duration_s, "steps": steps,

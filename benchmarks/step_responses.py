@@ -11,9 +11,9 @@ import argparse
 import math
 from dataclasses import dataclass
 
+from harness.backends import properties as jp
 from harness.backends.base import InitialConditions, Limits
 from harness.backends.jsbsim import JSBSimBackend
-from harness.backends import properties as jp
 
 LIMITS = Limits(math.radians(30.0), math.radians(15.0), 10.0, 20.0)
 

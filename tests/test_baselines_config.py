@@ -6,6 +6,7 @@ import pytest
 
 from baselines import LinearPidGains, PursuitGains, SymmetricApfGains
 from harness.backends.base import Limits
+from harness.config import ScenarioError, apply_overrides, scenario_from_dict
 from harness.controllers import (
     AapfPidConfig,
     LinearPidConfig,
@@ -15,7 +16,6 @@ from harness.controllers import (
     build_controller,
     controller_types,
 )
-from harness.config import ScenarioError, apply_overrides, scenario_from_dict
 
 
 def _s(controller):

@@ -13,8 +13,8 @@ import pandas as pd
 import pytest
 
 from harness import api
-from harness.metrics import claims
 from harness.config import read_yaml
+from harness.metrics import claims
 from harness.sweep import run_sweep, sweep_from_dict
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -5,8 +5,8 @@ import math
 import pytest
 from hypothesis import given, strategies as st
 
-from harness.sim.gusts import GustField, gust_unit_vector_ned, one_minus_cosine, reversal
 from harness.config.scenario import Gust
+from harness.sim.gusts import GustField, gust_unit_vector_ned, one_minus_cosine, reversal
 
 
 @given(d=st.floats(0, 100), vm=st.floats(0, 20), dm=st.floats(1, 200))

@@ -5,8 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from harness.sim.leader import LeaderPath
 from harness.config.scenario import Leader
+from harness.sim.leader import LeaderPath
 
 
 def test_straight_with_ramp_covers_the_integral_of_the_speed():

@@ -9,8 +9,8 @@ import math
 
 from hypothesis import given, settings, strategies as st
 
-from harness.sim.gusts import GustField
 from harness.config.scenario import Gust
+from harness.sim.gusts import GustField
 
 from _reference_gusts import ReferenceGusts
 

@@ -16,12 +16,18 @@ import pandas as pd
 import pytest
 
 from harness.backends.base import AircraftState
-from harness.controllers import TrackingInput, build_controller
 from harness.backends.point_mass import FakeBackend
-from harness.sim.frames import tracking_error, tracking_error_rate
 from harness.config import load_scenario, scenario_from_dict
-from harness.sim.loop import (BASE_COLUMNS, Divergence, backend_limits, initial_conditions, leader_trajectory,
-                                run_scenario)
+from harness.controllers import TrackingInput, build_controller
+from harness.sim.frames import tracking_error, tracking_error_rate
+from harness.sim.loop import (
+    BASE_COLUMNS,
+    Divergence,
+    backend_limits,
+    initial_conditions,
+    leader_trajectory,
+    run_scenario,
+)
 
 from _reference_gusts import ReferenceGusts
 

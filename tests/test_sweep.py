@@ -14,9 +14,9 @@ import pytest
 import yaml
 
 from harness import sweep
+from harness.cli.sweep import main as sweep_main
 from harness.metrics.compute import summary_keys
 from harness.sweep import SweepError, expand
-from harness.cli.sweep import main as sweep_main
 
 ROOT = Path(__file__).resolve().parent.parent
 GAINS = ("alpha", "beta", "gamma", "epsilon", "delta_ix1", "delta_ix2", "delta_iy", "delta_iz",

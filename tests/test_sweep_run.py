@@ -17,9 +17,8 @@ import yaml
 
 from harness import api, sweep
 from harness.backends.point_mass import FakeBackend
-from harness.sweep import executors as sweep_executors
-from harness.sweep import expand, run_sweep
 from harness.cli.sweep import main as sweep_main
+from harness.sweep import executors as sweep_executors, expand, run_sweep
 
 BASE = {
     "name": "base",

@@ -4,6 +4,7 @@ Importing this package registers the built-in backends (``jsbsim``, the default,
 ``point_mass``) without importing JSBSim; :func:`make_backend` builds one for a scenario.
 """
 
+from harness.backends import jsbsim_spec, point_mass  # noqa: E402,F401,I001  (register the built-ins)
 from harness.backends.base import (
     STATE_FIELDS,
     AircraftState,
@@ -26,8 +27,6 @@ from harness.backends.registry import (
     registered_backend,
     unregister_backend,
 )
-
-from harness.backends import jsbsim_spec, point_mass  # noqa: E402,F401,I001  (register the built-ins)
 
 __all__ = [
     "DEFAULT_BACKEND", "STATE_FIELDS", "AircraftState", "Backend", "BackendBase", "BackendConfig", "BackendSpec",

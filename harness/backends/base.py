@@ -14,9 +14,9 @@ Angles in radians; heading is true heading in [0, 2*pi).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 import dataclasses
 import operator
+from dataclasses import dataclass
 from typing import Protocol
 
 

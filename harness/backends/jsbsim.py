@@ -28,7 +28,6 @@ import os
 import sys
 import tempfile
 from pathlib import Path
-
 from typing import Any
 
 import jsbsim
@@ -181,7 +180,7 @@ class JSBSimBackend(BackendBase):
         self._set(jp.THROTTLE_CMD, _SPINUP_THROTTLE)
         for _ in range(int(round(_SPINUP_S / self.dt_s))):
             fdm.run()
-        for p, v in zip(jp.INTEGRATORS, saved):
+        for p, v in zip(jp.INTEGRATORS, saved, strict=False):
             self._set(p, v)
         rpm = self._get(jp.PROPELLER_RPM)
         if not (math.isfinite(rpm) and rpm > 1000.0):
@@ -242,7 +241,8 @@ class JSBSimBackend(BackendBase):
             bad = [
                 f"{k}={v:.3g}"
                 for k, v in residuals.items()
-                if not math.isfinite(v) or abs(v) > (_TRIM_TOL_ROT_RADPS2 if k.startswith("q") else _TRIM_TOL_TRANS_FPS2)
+                if not math.isfinite(v)
+                or abs(v) > (_TRIM_TOL_ROT_RADPS2 if k.startswith("q") else _TRIM_TOL_TRANS_FPS2)
             ]
             if bad:
                 ok, message = False, "trim residuals out of tolerance: " + ", ".join(bad)
@@ -253,8 +253,8 @@ class JSBSimBackend(BackendBase):
             ).format(mode=self.spec.trim.mode, **residuals)
             if self.spec.trim.propeller_torque == "aileron":
                 self._trim_aileron()
-                message += "; aileron trim {ail:.4f} rad cancels the propeller torque".format(
-                    ail=self._get(jp.AILERON_CMD) * self.spec.trim.aileron_full_rad)
+                ail_rad = self._get(jp.AILERON_CMD) * self.spec.trim.aileron_full_rad
+                message += f"; aileron trim {ail_rad:.4f} rad cancels the propeller torque"
 
         self._apply_turbulence()
         theta = self._get(jp.THETA)

@@ -20,7 +20,7 @@ class JSBSimConfig(BackendConfig):
     type: Literal["jsbsim"] = "jsbsim"
 
 
-def build(scenario: Any, config: JSBSimConfig) -> "JSBSimBackend":
+def build(scenario: Any, config: JSBSimConfig) -> JSBSimBackend:
     from harness.backends.jsbsim import JSBSimBackend  # the only JSBSim import, kept lazy
 
     return JSBSimBackend(aircraft=scenario.aircraft, sim_rate_hz=scenario.sim_rate_hz)

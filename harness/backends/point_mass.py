@@ -10,7 +10,6 @@ contract, so the loop cannot tell it from the real model except by its fidelity.
 from __future__ import annotations
 
 import math
-
 from typing import Any, Literal
 
 from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
@@ -53,7 +52,7 @@ class FakeBackend(BackendBase):
         pass  # the point mass has no turbulence model
 
     def _wind(self) -> tuple[float, float, float]:
-        return tuple(a + b for a, b in zip(self.steady_wind, self.gust))  # type: ignore[return-value]
+        return tuple(a + b for a, b in zip(self.steady_wind, self.gust, strict=False))  # type: ignore[return-value]
 
     def step(self) -> None:
         dt, lim = self.dt_s, self.limits

@@ -9,8 +9,9 @@ how to build it for a scenario) and calls :func:`register_backend`. ``aapf-run``
 from __future__ import annotations
 
 import contextlib
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Callable, Iterator, Mapping
+from typing import TYPE_CHECKING, Any
 
 from harness.config.base import ConfigModel, FieldError, validate_nested
 
@@ -34,7 +35,7 @@ class BackendSpec:
 
     type: str
     config: type[BackendConfig]
-    build: Callable[[Any, Any], "Backend"]
+    build: Callable[[Any, Any], Backend]
     summary: str = ""
     aliases: tuple[str, ...] = ()
 
@@ -107,7 +108,7 @@ def default_backend_config(name: str = DEFAULT_BACKEND, **values: Any) -> Backen
     return spec.config.model_validate({**values, "type": spec.type})
 
 
-def make_backend(scenario: Any, config: "BackendConfig | str | None" = None) -> "Backend":
+def make_backend(scenario: Any, config: BackendConfig | str | None = None) -> Backend:
     """The flight model for ``scenario``: ``config`` (a backend config or a type name), else
     the scenario's own ``backend`` key, else :data:`DEFAULT_BACKEND`."""
     if config is None:

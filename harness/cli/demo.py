@@ -19,7 +19,8 @@ from harness.backends.base import AircraftState, InitialConditions, Limits
 DURATION_S = 60.0
 OUTER_RATE_HZ = 40.0
 IC = InitialConditions(lat_deg=52.0, lon_deg=21.0, alt_m=300.0, heading_rad=0.0, airspeed_mps=15.0)
-LIMITS = Limits(roll_limit_rad=math.radians(30.0), pitch_limit_rad=math.radians(15.0), airspeed_min_mps=10.0, airspeed_max_mps=20.0)
+LIMITS = Limits(roll_limit_rad=math.radians(30.0), pitch_limit_rad=math.radians(15.0),
+                airspeed_min_mps=10.0, airspeed_max_mps=20.0)
 
 
 def schedule(t_s: float, trim_pitch_rad: float) -> tuple[float, float, float]:
@@ -111,7 +112,8 @@ def main(argv: list[str] | None = None) -> int:
         f"demo: aircraft {backend.aircraft}, JSBSim {backend.jsbsim_version}, trim {'ok' if trim.ok else 'FAILED'} "
         f"(alpha {math.degrees(trim.alpha_rad):.2f} deg, throttle {trim.throttle:.3f}); {args.duration:g} s: "
         f"final heading {math.degrees(last.heading_rad):.1f} deg, airspeed {last.airspeed_mps:.2f} m/s, "
-        f"altitude {last.alt_m - alt0:+.1f} m, max |roll| {max_roll:.1f} deg -> {args.out / 'demo.csv'}, {args.out / 'demo.png'}"
+        f"altitude {last.alt_m - alt0:+.1f} m, max |roll| {max_roll:.1f} deg "
+        f"-> {args.out / 'demo.csv'}, {args.out / 'demo.png'}"
     )
     return 0 if trim.ok else 1
 

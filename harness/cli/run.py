@@ -10,9 +10,8 @@ import math
 import sys
 from pathlib import Path
 
-
-from harness.metrics.names import console_keys
 from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_OK, OneLineParser  # noqa: F401
+from harness.metrics.names import console_keys
 
 TABLE_KEYS = console_keys()
 """The figures printed after a run (harness.metrics.names marks them)."""

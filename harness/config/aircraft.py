@@ -54,7 +54,7 @@ class Trim(ConfigModel):
     elevator_full_rad: PositiveFloat = math.radians(45.0)  # fcs/elevator-cmd-norm = 1
 
     @model_validator(mode="after")
-    def _torque_needs_cl_da(self) -> "Trim":
+    def _torque_needs_cl_da(self) -> Trim:
         if self.propeller_torque == "aileron" and self.cl_da_per_rad is None:
             raise FieldError("cl_da_per_rad", None, "needed for propeller_torque: aileron")
         return self
@@ -78,7 +78,7 @@ class Tunable(ConfigModel):
     doc: str = ""
 
     @model_validator(mode="after")
-    def _ordered(self) -> "Tunable":
+    def _ordered(self) -> Tunable:
         if not self.min <= self.max:
             raise FieldError("min", self.min, f"must not exceed max ({self.max:g})")
         return self

@@ -12,13 +12,12 @@ import hashlib
 import itertools
 import json
 import math
-from typing import Annotated, Any, Literal, Sequence, Union
+from collections.abc import Sequence
+from typing import Annotated, Any, Literal
 
 from pydantic import BeforeValidator, Field, SerializeAsAny, field_validator, model_validator
 
-from harness.config.base import ConfigError, FieldError
-from harness.config.base import ConfigModel as _Model
-from harness.config.base import FiniteFloat, NonNegFloat, PositiveFloat
+from harness.config.base import ConfigError, ConfigModel as _Model, FieldError, FiniteFloat, NonNegFloat, PositiveFloat
 from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
 from harness.metrics.names import summary_keys
 
@@ -77,7 +76,7 @@ class ClimbSegment(_Model):
         return v
 
 
-Segment = Annotated[Union[StraightSegment, TurnSegment, ClimbSegment], Field(discriminator="type")]
+Segment = Annotated[StraightSegment | TurnSegment | ClimbSegment, Field(discriminator="type")]
 
 
 class Leader(_Model):
@@ -130,7 +129,7 @@ class Gust(_Model):
     reverse_s: NonNegFloat | None = None
 
     @model_validator(mode="after")
-    def _check(self) -> "Gust":
+    def _check(self) -> Gust:
         if (self.direction is None) == (self.direction_ned is None):
             raise _FieldError("direction_ned", self.direction_ned, "give exactly one of direction, direction_ned")
         if self.direction_ned is not None and math.hypot(*self.direction_ned) == 0.0:
@@ -153,7 +152,7 @@ class Limits(_Model):
     airspeed_max_mps: PositiveFloat = 20.0
 
     @model_validator(mode="after")
-    def _order(self) -> "Limits":
+    def _order(self) -> Limits:
         if self.airspeed_min_mps >= self.airspeed_max_mps:
             raise _FieldError(
                 "airspeed_min_mps", self.airspeed_min_mps, f"must be below airspeed_max_mps ({self.airspeed_max_mps:g})"
@@ -224,7 +223,7 @@ class Scenario(_Model):
     expect: dict[str, Bound] = {}
 
     @model_validator(mode="after")
-    def _consistent(self) -> "Scenario":
+    def _consistent(self) -> Scenario:
         ratio = self.sim_rate_hz / self.controller_rate_hz
         if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
             raise _FieldError(
@@ -297,7 +296,7 @@ def _check_gusts_flyable(s: Scenario) -> None:
     for signs in itertools.product(*signs_options):
         # Each gust may also not have started yet (0) at the moment of interest.
         for active in itertools.product((0, 1), repeat=len(s.gusts)):
-            w = [sum(a * sg * v[k] for a, sg, v in zip(active, signs, vectors)) for k in range(3)]
+            w = [sum(a * sg * v[k] for a, sg, v in zip(active, signs, vectors, strict=False)) for k in range(3)]
             need = math.sqrt(sum((v_l[k] - w[k]) ** 2 for k in range(3)))
             if need > s.limits.airspeed_max_mps or (need < s.limits.airspeed_min_mps and s.leader.speed.final_mps > 0):
                 idx = max(range(len(s.gusts)), key=lambda i: s.gusts[i].amplitude_mps * active[i])

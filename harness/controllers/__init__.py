@@ -6,7 +6,14 @@ the three baselines of docs/baselines.md). A new controller is one module that c
 :func:`register_controller` (docs/architecture.md).
 """
 
+# The built-ins register themselves on import, in the order of the listings.
+# isort: off
+from harness.controllers import aapf_pid, linear_pid, symmetric_apf, pursuit  # noqa: E402,F401
+# isort: on
+from harness.controllers.aapf_pid import AapfPidConfig, AapfPidLoop
 from harness.controllers.base import BaselineLoop, Command, OuterLoop, TrackingInput, output_limits
+from harness.controllers.linear_pid import LinearPidConfig, LinearPidLoop
+from harness.controllers.pursuit import PursuitConfig, PursuitLoop
 from harness.controllers.registry import (
     DEFAULT_CONTROLLER,
     ControllerConfig,
@@ -19,13 +26,7 @@ from harness.controllers.registry import (
     registered_controller,
     unregister_controller,
 )
-
-# The built-ins register themselves on import (order = the order of the listings).
-from harness.controllers import aapf_pid, linear_pid, symmetric_apf, pursuit  # noqa: E402,F401,I001
-from harness.controllers.aapf_pid import AapfPidConfig, AapfPidLoop  # noqa: E402
-from harness.controllers.linear_pid import LinearPidConfig, LinearPidLoop  # noqa: E402
-from harness.controllers.pursuit import PursuitConfig, PursuitLoop  # noqa: E402
-from harness.controllers.symmetric_apf import SymmetricApfConfig, SymmetricApfLoop  # noqa: E402
+from harness.controllers.symmetric_apf import SymmetricApfConfig, SymmetricApfLoop
 
 __all__ = [
     "DEFAULT_CONTROLLER", "AapfPidConfig", "AapfPidLoop", "BaselineLoop", "Command", "ControllerConfig",

@@ -54,7 +54,7 @@ class OuterLoop(Protocol):
     def update(self, inp: TrackingInput) -> Command: ...
 
 
-def output_limits(limits: "Limits | None" = None) -> OutputLimits:
+def output_limits(limits: Limits | None = None) -> OutputLimits:
     """:class:`baselines.OutputLimits` from a :class:`harness.backends.base.Limits` (None: the paper's)."""
     if limits is None:
         return OutputLimits()
@@ -69,7 +69,7 @@ class BaselineLoop:
     _law_class: type
     term_names: tuple[str, ...]
 
-    def __init__(self, config: Any, limits: "Limits | None" = None) -> None:
+    def __init__(self, config: Any, limits: Limits | None = None) -> None:
         self._law = self._law_class(config.gains(), output_limits(limits))
 
     def reset(self) -> None:

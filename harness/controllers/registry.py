@@ -9,8 +9,9 @@ registry, so adding a controller is one module (docs/architecture.md).
 from __future__ import annotations
 
 import contextlib
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Callable, Iterator, Mapping
+from typing import TYPE_CHECKING, Any
 
 from harness.config.base import ConfigModel, FieldError, validate_nested
 
@@ -36,7 +37,7 @@ class ControllerSpec:
 
     type: str
     config: type[ControllerConfig]
-    build: Callable[[Any, "Limits | None"], "OuterLoop"]
+    build: Callable[[Any, Limits | None], OuterLoop]
     summary: str = ""
 
 
@@ -95,7 +96,7 @@ def parse_controller(value: Any) -> Any:
     return validate_nested(_REGISTRY[tag].config, dict(value))
 
 
-def build_controller(config: ControllerConfig, limits: "Limits | None" = None) -> "OuterLoop":
+def build_controller(config: ControllerConfig, limits: Limits | None = None) -> OuterLoop:
     """The outer loop for a ``controller`` config; ``limits``: the scenario's saturations
     (a :class:`harness.backends.base.Limits`) or None for the paper's."""
     return controller_spec(config.type).build(config, limits)

@@ -8,8 +8,8 @@ says exactly what the tests assert.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Mapping
 
 import pandas as pd
 
@@ -43,11 +43,11 @@ def _f(v) -> float:
 
 
 def _decreasing(values: list[float]) -> bool:
-    return all(math.isfinite(v) for v in values) and all(a > b for a, b in zip(values, values[1:]))
+    return all(math.isfinite(v) for v in values) and all(a > b for a, b in zip(values, values[1:], strict=False))
 
 
 def _fmt(labels: list[str], values: list[float], unit: str = "m") -> str:
-    return ", ".join(f"{lab} {v:.3g} {unit}" for lab, v in zip(labels, values))
+    return ", ".join(f"{lab} {v:.3g} {unit}" for lab, v in zip(labels, values, strict=False))
 
 
 def _all_ok(rows: Mapping[str, Mapping], labels: list[str]) -> bool:

@@ -6,7 +6,7 @@ Pure functions of the data: the same time series always gives the same figures.
 from __future__ import annotations
 
 import math
-from typing import Mapping
+from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd

@@ -62,8 +62,8 @@ def console_keys() -> tuple[str, ...]:
     """The figures ``aapf-run`` prints after a run, in the order of its table."""
     first = [k for f in FIGURES if f.console and "{i}" not in f.key and "rms_error" in f.key for k in f.keys(0)]
     maxes = [k for f in FIGURES if f.console and f.key.startswith("max_") and "error" in f.key for k in f.keys(0)]
-    rest = [k for f in FIGURES if f.console and not ("rms_error" in f.key or (f.key.startswith("max_") and "error" in f.key))
-            for k in f.keys(0)]
+    taken = set(first) | set(maxes)
+    rest = [k for f in FIGURES if f.console for k in f.keys(0) if k not in taken]
     return tuple(k for k in first + maxes + rest if k not in _CONSOLE_SKIP)
 
 

@@ -30,7 +30,7 @@ def errors_figure(result: RunResult, path: Path) -> Path:
     fig, axes = plt.subplots(3, 1, figsize=(8, 6.5), sharex=True, constrained_layout=True)
     events = result.scenario.gust_event_times_s()
     div = result.divergence.time_s if result.divergence else None
-    for ax, a in zip(axes, "xyz"):
+    for ax, a in zip(axes, "xyz", strict=False):
         ax.plot(t, df[f"error_{a}_m"].to_numpy(), lw=1.0)
         ax.axhline(0.0, color="0.7", lw=0.6)
         _mark_events(ax, events, div)

@@ -23,6 +23,7 @@ import numpy as np  # noqa: E402
 import pandas as pd  # noqa: E402
 
 from harness.outputs.plots import AXIS_LABELS  # noqa: E402  the run's figures and the sweep's: one set of labels
+
 NON_PARAM = {"run_id", "label", "diverged_at_s", "trim_ok", "scenario_hash", "status", "message", "wall_s"}
 MAX_PANELS = 100
 MAX_BARS = 30
@@ -86,7 +87,7 @@ def errors_panels(df: pd.DataFrame, timeseries_dir: Path, path: Path, axis: str 
     fig, axes = plt.subplots(nrows, ncols, figsize=(3.4 * ncols, 2.5 * nrows), sharex=True, sharey=True,
                              squeeze=False, constrained_layout=True)
     col = f"error_{axis}_m"
-    for ax, label in zip(axes.flat, labels):
+    for ax, label in zip(axes.flat, labels, strict=False):
         rows = df[df["label"] == label]
         events: list[float] = []
         bad = []

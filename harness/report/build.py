@@ -209,7 +209,8 @@ def _tuned_table() -> str:
     if not files:
         return "(no scenarios/tuned_*.yaml)"
     lines = ["`scenarios/tuned_*.yaml` (start 20 m behind, 10 m left; window from 40 s):", "",
-             "| scenario | x_form | status | RMS 3-D [m] | RMS x / y / z [m] | max 3-D [m] |", "|---|---|---|---|---|---|"]
+             "| scenario | x_form | status | RMS 3-D [m] | RMS x / y / z [m] | max 3-D [m] |",
+             "|---|---|---|---|---|---|"]
     for f in files:
         res = api.run(f)
         s = res.summary
@@ -221,7 +222,7 @@ def _tuned_table() -> str:
 
 def _step_figure(path: Path) -> str:
     """The autopilot's step responses (harness.cli.demo): heading 90 deg, airspeed, pitch."""
-    from harness.cli.run import demo
+    from harness.cli import demo
 
     trim, rows, _ = demo.fly()
     demo.write_png(path, rows)

@@ -10,8 +10,8 @@ the gust (or the reversal) began, so the ramp time follows from the airspeed.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Sequence
 
 from harness.config.scenario import gust_unit_vector_ned
 

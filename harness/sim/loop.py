@@ -12,18 +12,19 @@ import functools
 import math
 import struct
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 import pandas as pd
 
 from harness.backends import STATE_FIELDS, Backend, InitialConditions, Limits, TrimReport, make_backend
+from harness.config.scenario import Scenario
 from harness.controllers import OuterLoop, TrackingInput, build_controller
 from harness.sim.frames import tracking_error, tracking_error_rate
 from harness.sim.gusts import GustField
 from harness.sim.leader import LeaderPath, LeaderTrajectory
-from harness.config.scenario import Scenario
 
 _DEG = 180.0 / math.pi
 TWO_PI = 2.0 * math.pi
@@ -310,7 +311,7 @@ def _timeseries(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: flo
     return pd.DataFrame(out, columns=list(columns), copy=False)  # out is ours alone: no second copy
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _project_version() -> str:
     try:
         from importlib.metadata import version

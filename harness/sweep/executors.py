@@ -5,7 +5,8 @@ from __future__ import annotations
 import math
 import os
 import uuid
-from typing import Any, Iterator, Sequence
+from collections.abc import Iterator, Sequence
+from typing import Any
 
 from harness.sweep.expand import RunSpec
 from harness.sweep.spec import SweepError
@@ -77,7 +78,7 @@ def _dask(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, address: st
     try:
         futures = [client.submit(run_one, spec.scenario, backend, keep, key=f"aapf-run-{spec.run_id}-{token}",
                                  pure=False) for spec in todo]
-        by_key = {f.key: spec for f, spec in zip(futures, todo)}
+        by_key = {f.key: spec for f, spec in zip(futures, todo, strict=False)}
         pending = {f.key: f for f in futures}
         with client.as_current():  # as_completed needs a current client; do not change the default
             completed = as_completed(futures)

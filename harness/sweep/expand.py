@@ -7,9 +7,10 @@ import itertools
 import json
 import math
 import random as _random
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from harness.config import (
     Scenario,
@@ -71,13 +72,13 @@ def _fmt(v: Any) -> str:
 def _short_names(paths: Sequence[str]) -> dict[str, str]:
     """The last component of each path, or the whole path where last components collide."""
     last = [p.rsplit(".", 1)[-1] for p in paths]
-    return {p: (s if last.count(s) == 1 else p) for p, s in zip(paths, last)}
+    return {p: (s if last.count(s) == 1 else p) for p, s in zip(paths, last, strict=False)}
 
 
 def _grid_rows(grid: Mapping[str, list[Any]]) -> list[dict[str, Any]]:
     """Cartesian product in file order, the last key varying fastest."""
     keys = list(grid)
-    return [dict(zip(keys, combo)) for combo in itertools.product(*(grid[k] for k in keys))]
+    return [dict(zip(keys, combo, strict=False)) for combo in itertools.product(*(grid[k] for k in keys))]
 
 
 def _permutation(rng: _random.Random, n: int) -> list[int]:
@@ -122,7 +123,7 @@ def _random_rows(spec: RandomSpec | None) -> list[dict[str, Any]]:
     if spec is None:
         return [{}]
     keys = list(spec.params)
-    return [{k: _map_sample(spec.params[k], u) for k, u in zip(keys, row)} for row in _unit_samples(spec)]
+    return [{k: _map_sample(spec.params[k], u) for k, u in zip(keys, row, strict=False)} for row in _unit_samples(spec)]
 
 
 def _as_sweep(sweep: Sweep | SweepSpec | Mapping | str | Path) -> Sweep:

@@ -5,9 +5,10 @@ from __future__ import annotations
 import math
 import sys
 import time
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable, Mapping, Sequence
+from typing import Any
 
 from harness.sweep.executors import _dask, _pool, _serial, default_workers
 from harness.sweep.expand import RunSpec, _as_sweep, columns_for, expand

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal, Mapping
+from typing import Any, Literal
 
 from pydantic import (
     BaseModel,
@@ -21,7 +22,6 @@ from harness.config import (
     ScenarioError,
     read_yaml,
 )
-
 
 ID_COLUMNS = ("run_id", "label")
 META_COLUMNS = ("diverged_at_s", "trim_ok", "scenario_hash")
@@ -94,7 +94,7 @@ class RandomParam(_Model):
     choices: tuple[Any, ...] | None = None
 
     @model_validator(mode="after")
-    def _check(self) -> "RandomParam":
+    def _check(self) -> RandomParam:
         if self.choices is not None:
             if self.min is not None or self.max is not None or self.scale != "linear" or self.integer:
                 raise ValueError("give either choices or min/max (with scale, integer), not both")
@@ -154,7 +154,7 @@ class SweepSpec(_Model):
         return v
 
     @model_validator(mode="after")
-    def _blocks(self) -> "SweepSpec":
+    def _blocks(self) -> SweepSpec:
         seen: dict[str, int] = {}
         for i, c in enumerate(self.cases):
             if c.label in seen:

@@ -7,9 +7,10 @@ import io
 import json
 import math
 import os
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any
 
 from harness.sweep.spec import SweepError
 from harness.sweep.worker import _one_line

@@ -5,7 +5,8 @@ from __future__ import annotations
 import math
 import signal
 import time
-from typing import Any, Callable, TypedDict, Union
+from collections.abc import Callable
+from typing import Any, TypedDict
 
 from harness.backends import backend_types, canonical_backend, make_backend
 from harness.config import (
@@ -15,7 +16,7 @@ from harness.sweep.spec import SweepError
 
 # --- one run (in a worker) -----------------------------------------------------------------
 
-BackendSpec = Union[None, str, Callable[[Scenario], Any]]
+BackendSpec = None | str | Callable[[Scenario], Any]
 
 
 def fake_backend(scenario: Scenario, **kwargs: Any) -> Any:
