@@ -1,27 +1,42 @@
-# Each target makes its own virtual environment, so both work on a fresh clone.
-PYTHON ?= python3
-VENV   ?= .venv
-BIN    := $(VENV)/bin
-STAMP  := $(VENV)/.installed
+# Each target makes (or repairs) its own virtual environment, so both work on a fresh clone.
+# tools/venv_setup.py checks .venv on every call (its python runs and is >= 3.11, and
+# .venv/.installed records an install of the current pyproject.toml and constraints with the
+# extras asked for) and rebuilds it when not; run installs the runtime dependencies, test the
+# test extra too, both pinned by requirements/constraints.txt.
+PYTHON      ?= python3
+VENV        ?= .venv
+BIN         := $(VENV)/bin
+CONSTRAINTS := requirements/constraints.txt
+SETUP       := PYTHON_NAME='$(PYTHON)' $(PYTHON) tools/venv_setup.py
 
-.PHONY: run test report setup clean
+.DEFAULT_GOAL := help
+.PHONY: help run test report setup lock clean venv-run venv-test have-python
 
-$(STAMP): pyproject.toml
-	$(PYTHON) -m venv $(VENV)
-	$(BIN)/pip install --quiet --upgrade pip
-	$(BIN)/pip install --quiet -e '.[test]'
-	touch $(STAMP)
+help: ## list the targets
+	@awk 'BEGIN {FS = ":.*## "} /^[a-z][a-z-]*:.*## / {printf "  make %-7s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
 
-setup: $(STAMP)
+have-python:
+	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "make: $(PYTHON) not found; this project needs Python >= 3.11: make PYTHON=/path/to/python3.11" >&2; exit 1; }
 
-run: $(STAMP)
+venv-run: have-python
+	@$(SETUP) ensure $(VENV) ''
+
+venv-test: have-python
+	@$(SETUP) ensure $(VENV) test
+
+setup: venv-test ## make .venv with the runtime and test dependencies (run/test do this themselves)
+
+run: venv-run ## fly scenarios/lateral.yaml into runs/lateral (sets up .venv with the runtime deps)
 	$(BIN)/aapf-run scenarios/lateral.yaml --out runs/lateral
 
-report: $(STAMP)
+report: venv-run ## fly Tables 2-3 and the baselines, write docs/reproduction
 	$(BIN)/aapf-report --out docs/reproduction
 
-test: $(STAMP)
+test: venv-test ## run the test suite, as CI does (sets up .venv with the test extra too)
 	$(BIN)/python -m pytest -n 2 --dist loadgroup -q
 
-clean:
+lock: have-python ## rewrite requirements/constraints.txt from pyproject.toml in a throwaway venv
+	@$(SETUP) lock $(CONSTRAINTS)
+
+clean: ## remove .venv and runs/
 	rm -rf $(VENV) runs
