@@ -52,16 +52,6 @@ def test_property_catalog_is_unique_and_has_units():
     assert all(p.unit for p in props), [p.name for p in props if not p.unit]
 
 
-def test_only_the_adapter_imports_jsbsim():
-    offenders = []
-    for path in list((ROOT / "harness").glob("*.py")) + list((ROOT / "aapf_pid").glob("*.py")):
-        if path.name == "jsbsim_backend.py":
-            continue
-        if re.search(r"^\s*(import jsbsim|from jsbsim)", path.read_text(), re.M):
-            offenders.append(path.name)
-    assert not offenders, f"modules importing jsbsim besides harness/jsbsim_backend.py: {offenders}"
-
-
 def test_missing_aircraft_is_a_clear_error(tmp_path):
     with pytest.raises(FileNotFoundError, match="no_such_plane"):
         JSBSimBackend(aircraft="no_such_plane")

@@ -222,10 +222,12 @@ def _tuned_table() -> str:
 
 def _step_figure(path: Path) -> str:
     """The autopilot's step responses (harness.cli.demo): heading 90 deg, airspeed, pitch."""
-    from harness.cli import demo
+    from harness.sim import demo_flight as demo
 
     trim, rows, _ = demo.fly()
-    demo.write_png(path, rows)
+    from harness.outputs.demo import write_png
+
+    write_png(path, rows)
     return (f"Trim at 15 m/s: alpha {math.degrees(trim.alpha_rad):.2f} deg, pitch "
             f"{math.degrees(trim.pitch_rad):.2f} deg, throttle {trim.throttle:.3f}.")
 
