@@ -53,22 +53,52 @@
   <property value="10.0"> ap/airspeed-min-mps </property>
   <property value="20.0"> ap/airspeed-max-mps </property>
 
-  <!-- GAINS (design notes: GAIN-NOTES below are filled in from the analysis) -->
-  <property value="0.7"> ap/heading-tau-s </property>
-  <property value="1.5"> ap/roll-cmd-rate-limit-radps </property>
-  <property value="3.0"> ap/roll-guard-gain </property>
-  <property value="0.8"> ap/roll-kp </property>
-  <property value="0.02"> ap/roll-kd-s </property>
+  <!-- GAINS. Margins: linear loops at 15 m/s with the 50.27 rad/s servo lag and one 120 Hz
+       frame of delay, loop broken at the surface command (benchmarks/step_responses.py
+       measures the nonlinear responses quoted in docs/aircraft.md).
+       Heading: tau = 0.8 s, K_psi = Va/(g tau) = 1.9 at 15 m/s; crossover 1.25 rad/s,
+         phase margin 81 deg, a factor of 13 below the roll loop's bandwidth. tau 0.7 s
+         overshoots a 90 deg step by about 1 deg (the roll-out cannot follow faster).
+       Roll: kp = 1.0 -> omega_n = sqrt(kp a_phi2) = 16.4 rad/s; kd = 0.05 s ->
+         zeta = (a_phi1 + kd a_phi2)/(2 omega_n) = 1.0; ki = 0.5 1/s only trims out the
+         propeller torque and asymmetries (frozen for |error| > 5 deg). Crossover 12.7 rad/s,
+         phase margin 68 deg, gain margin 19.6 dB (at 73 rad/s). kp 1.2 / kd 0.02 is no
+         faster on a 30 deg step (the command rate limit sets the pace) and kd 0.02 gives
+         a 0.7 deg bank overshoot.
+       Roll-command rate limit 2.0 rad/s (115 deg/s: 30 deg of bank in 0.26 s, below the
+         airframe's 150 deg/s at half aileron and with the aileron within its 150 deg/s
+         servo rate); 2.5 rad/s overshoots the bank limit by 10 deg at 10 m/s.
+       Roll-limit guard 1.5 rad of aileron per rad beyond (limit - 1 deg); 3 made a 5 Hz
+         limit cycle with the servo at the bank limit (local stiffness too close to the servo).
+       Pitch: kp = 2.0 -> omega_n = sqrt(a_th2 + kp |a_th3|) = 23.3 rad/s; kd = 0.13 s ->
+         zeta = (a_th1 + kd |a_th3|)/(2 omega_n) = 0.70; PD DC gain 324/541 = 0.60, lifted to
+         1 by ki = 2.5 1/s and the lift feed-forward. Crossover 26 rad/s, phase margin 53 deg,
+         gain margin 14.6 dB. kp 0.6 / kd 0.08 / ki 1: 1.6 deg overshoot on a 5 deg step and
+         6.9 deg on a step to -15 deg (now 0.65 and 2.4); kp 3 overshoots 5 deg at 10 m/s.
+       Airspeed: Va' = b dT - a Va, b = about 5.4 m/s^2 per unit power fraction at 15 m/s
+         (240 W, propulsive efficiency about 0.6, 1.793 kg), a = 2 D/(m Va) = 0.19 1/s, and a
+         propeller lag of about 0.15 s. PI kp = 0.5, ki = 0.4: crossover 2.6 rad/s, phase
+         margin 56 deg.
+       Yaw: the rudder's yaw damper (0.3 s on the washed-out yaw rate, washout 1 s) raises
+         the dutch roll's damping from 0.18 (autopilot off, fitted to a rudder doublet) to
+         about 0.75; sideslip feedback 0.5 rad/rad and its integral 0.5 1/s null the steady
+         sideslip. Sideslip 1.0 / 1.0 stiffens the dutch roll to 6.8 rad/s and lowers the
+         damping to 0.36, with larger rudder activity at 10 m/s. -->
+  <property value="0.8"> ap/heading-tau-s </property>
+  <property value="2.0"> ap/roll-cmd-rate-limit-radps </property>
+  <property value="1.5"> ap/roll-guard-gain </property>
+  <property value="1.0"> ap/roll-kp </property>
+  <property value="0.05"> ap/roll-kd-s </property>
   <property value="0.5"> ap/roll-ki </property>
-  <property value="0.6"> ap/pitch-kp </property>
-  <property value="0.08"> ap/pitch-kd-s </property>
-  <property value="1.0"> ap/pitch-ki </property>
+  <property value="2.0"> ap/pitch-kp </property>
+  <property value="0.13"> ap/pitch-kd-s </property>
+  <property value="2.5"> ap/pitch-ki </property>
   <property value="0.5"> ap/airspeed-kp </property>
   <property value="0.4"> ap/airspeed-ki </property>
-  <property value="0.2"> ap/yaw-damper-gain-s </property>
+  <property value="0.3"> ap/yaw-damper-gain-s </property>
   <property value="1.0"> ap/yaw-damper-washout-s </property>
-  <property value="1.0"> ap/sideslip-to-rudder-gain </property>
-  <property value="1.0"> ap/sideslip-to-rudder-ki </property>
+  <property value="0.5"> ap/sideslip-to-rudder-gain </property>
+  <property value="0.5"> ap/sideslip-to-rudder-ki </property>
 
   <channel name="common">
     <fcs_function name="ap/vt-mps">
@@ -173,6 +203,50 @@
       <kd> 0.0 </kd>
       <trigger> ap/roll-int-trigger </trigger>
     </pid>
+    <!-- Sideslip/yaw-rate feed-forward: the aileron that cancels the rolling moments
+         Cl_beta beta + Cl_r r b/(2V) (source tables over airspeed, ultrastick25e.xml):
+           da_ff = -(Cl_beta/Cl_da) beta - (Cl_r/Cl_da) r b/(2V).
+         The source's dihedral effect and Cl_r grow with CL (at 10 m/s Cl_beta = -0.122,
+         Cl_r = 0.250): the sideslip of a turn entry and the turn's yaw rate would
+         otherwise roll the aircraft past the command. -->
+    <fcs_function name="ap/aileron-ff-rad">
+      <function>
+        <sum>
+          <product> <property> aero/beta-rad </property>
+          <table>
+            <independentVar lookup="row"> ap/vt-mps </independentVar>
+            <tableData>
+                10    0.6000
+                12    0.4043
+                14    0.2946
+                16    0.2256
+                18    0.1789
+                20    0.1457
+                25    0.0950
+                30    0.0676
+                40    0.0404
+            </tableData>
+          </table>
+          </product>
+          <product> <property> aero/bi2vel </property> <property> velocities/r-aero-rad_sec </property>
+          <table>
+            <independentVar lookup="row"> ap/vt-mps </independentVar>
+            <tableData>
+                10   -1.2332
+                12   -0.8169
+                14   -0.5904
+                16   -0.4497
+                18   -0.3552
+                20   -0.2882
+                25   -0.1863
+                30   -0.1312
+                40   -0.0765
+            </tableData>
+          </table>
+          </product>
+        </sum>
+      </function>
+    </fcs_function>
     <!-- Roll-limit guard (envelope protection): beyond 1 deg inside the roll limit, an
          extra aileron of ap/roll-guard-gain rad per rad of excess opposes further bank. -->
     <fcs_function name="ap/roll-guard-rad">
@@ -197,6 +271,7 @@
       <function>
         <sum>
           <property> ap/roll-guard-rad </property>
+          <property> ap/aileron-ff-rad </property>
           <product> <property> ap/qbar-ratio </property>
             <difference>
               <product> <property> ap/roll-kp </property> <property> ap/roll-error-rad </property> </product>
@@ -221,9 +296,12 @@
          Turn coordinator: rudder against sideslip, proportional + integral, so that the
          steady sideslip in turns, climbs and with the propeller's torque goes to zero.
          Rudder + is trailing edge left (nose left), so: dr = k_r r_wo - k_b beta - k_bi int(beta). -->
+    <fcs_function name="ap/yaw-washout-c1">
+      <function> <quotient> <value> 1.0 </value> <max> <value> 0.1 </value> <property> ap/yaw-damper-washout-s </property> </max> </quotient> </function>
+    </fcs_function>
     <washout_filter name="ap/yaw-rate-washout-radps">
       <input> velocities/r-rad_sec </input>
-      <c1> 1.0 </c1>
+      <c1> ap/yaw-washout-c1 </c1>
     </washout_filter>
     <fcs_function name="ap/sideslip-int-trigger">
       <function>
@@ -248,15 +326,73 @@
       <kd> 0.0 </kd>
       <trigger> ap/sideslip-int-trigger </trigger>
     </pid>
+    <!-- Crossfeeds (turn coordination by feed-forward): the rudder that cancels the yaw
+         moments of the roll rate (Cn_p, adverse: -0.104 at 10 m/s, -0.041 at 15 m/s) and of
+         the steady turn's yaw rate r_turn = (g/V) sin(phi) cos(theta) (Cn_r):
+           dr_ff = -(Cn_p/Cn_dr) p b/(2V) - (Cn_r/Cn_dr) r_turn b/(2V)
+         (source tables over airspeed). The damping of the dutch roll is left to the yaw
+         damper: the crossfeed uses the kinematic turn rate, not the measured one. -->
+    <fcs_function name="ap/r-turn-rad_sec">
+      <function>
+        <product>
+          <quotient> <value> 9.80665 </value> <max> <value> 5.0 </value> <property> ap/vt-mps </property> </max> </quotient>
+          <sin> <property> attitude/phi-rad </property> </sin>
+          <cos> <property> attitude/theta-rad </property> </cos>
+        </product>
+      </function>
+    </fcs_function>
+    <fcs_function name="ap/rudder-ff-rad">
+      <function>
+        <product> <property> aero/bi2vel </property>
+          <sum>
+            <product> <property> velocities/p-aero-rad_sec </property>
+            <table>
+            <independentVar lookup="row"> ap/vt-mps </independentVar>
+            <tableData>
+                10   -1.9556
+                12   -1.2547
+                14   -0.8863
+                16   -0.6587
+                18   -0.5053
+                20   -0.3971
+                25   -0.2310
+                30   -0.1407
+                40   -0.0505
+            </tableData>
+          </table>
+            </product>
+            <product> <property> ap/r-turn-rad_sec </property>
+            <table>
+            <independentVar lookup="row"> ap/vt-mps </independentVar>
+            <tableData>
+                10   -1.6259
+                12   -1.4080
+                14   -1.3137
+                16   -1.2654
+                18   -1.2372
+                20   -1.2215
+                25   -1.2006
+                30   -1.1926
+                40   -1.1860
+            </tableData>
+          </table>
+            </product>
+          </sum>
+        </product>
+      </function>
+    </fcs_function>
     <fcs_function name="ap/rudder-cmd-rad">
       <function>
         <difference>
+          <sum>
+          <property> ap/rudder-ff-rad </property>
           <product> <property> ap/qbar-ratio </property>
             <difference>
               <product> <property> ap/yaw-damper-gain-s </property> <property> ap/yaw-rate-washout-radps </property> </product>
               <product> <property> ap/sideslip-to-rudder-gain </property> <property> aero/beta-rad </property> </product>
             </difference>
           </product>
+          </sum>
           <property> ap/sideslip-int-rad </property>
         </difference>
       </function>
