@@ -13,14 +13,24 @@ from __future__ import annotations
 import argparse
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
+import yaml
 
 from harness.backend import InitialConditions, Limits
 from harness.jsbsim_backend import JSBSimBackend
 from harness import properties as jp
 
-RUDDER_POS = jp.Prop("fcs/rudder-pos-rad", "rad", "rudder position, + trailing edge left")
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _declaration(aircraft: str) -> dict:
+    """The aircraft's aircraft.yaml (surfaces.rudder_pos null: no rudder, aileron doublet)."""
+    path = ROOT / "aircraft" / aircraft / "aircraft.yaml"
+    return yaml.safe_load(path.read_text()) if path.is_file() else {}
+
+
 LIMITS = Limits(math.radians(30.0), math.radians(15.0), 10.0, 20.0)
 
 
@@ -227,11 +237,7 @@ def roll_path(b: JSBSimBackend, v_mps: float = 15.0) -> dict[str, float]:
     out["bank_reversal_overshoot_deg"] = -lim - min(phi)
     out["bank_reversal_max_rate_degps"] = -min(np.diff(phi) / dt)
     # dutch roll: doublet, autopilot off and on
-    try:  # an aircraft with a rudder has its position property (the Zagi has none)
-        b.get_property(RUDDER_POS)
-        has_rudder = True
-    except ValueError:
-        has_rudder = False
+    has_rudder = _declaration(b.aircraft).get("surfaces", {}).get("rudder_pos") is not None
     for engaged in (0.0, 1.0):
         _trim(b, v_mps)
         b.set_property(jp.AP_ENGAGE, engaged)
