@@ -69,7 +69,7 @@
      the source's matrix has -Ixz off the diagonal (Ixz the product of inertia); so
      <ixz> = -Ixz = +0.000241577 kg m^2.
   7. Actuators [1]: every surface has a bandwidth of 8 Hz (a first-order lag of
-     2 pi 8 = 50.27 rad/s), a rate limit of 150 deg/s (2.618 rad/s) and position limits of
+     2 pi 8 = 50.27 rad/s), a rate limit of 150 deg/s (2.61799 rad/s) and position limits of
      +-25 deg (0.4363 rad). The ailerons are two servos (left and right), each with its
      own actuator; a normalised command of 1 is 25 deg for every surface. Throttle: the
      source's 0..1 limits, no lag (the propeller's inertia is the lag).
@@ -196,7 +196,7 @@
       <actuator name="fcs/elevator-pos-rad">
         <input> fcs/elevator-cmd-rad </input>
         <lag> 50.27 </lag>
-        <rate_limit> 2.618 </rate_limit>
+        <rate_limit> 2.61799 </rate_limit>
         <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
       </actuator>
     </channel>
@@ -215,13 +215,13 @@
       <actuator name="fcs/left-aileron-pos-rad">
         <input> fcs/aileron-cmd-rad </input>
         <lag> 50.27 </lag>
-        <rate_limit> 2.618 </rate_limit>
+        <rate_limit> 2.61799 </rate_limit>
         <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
       </actuator>
       <actuator name="fcs/right-aileron-pos-rad">
         <input> -fcs/aileron-cmd-rad </input>
         <lag> 50.27 </lag>
-        <rate_limit> 2.618 </rate_limit>
+        <rate_limit> 2.61799 </rate_limit>
         <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
       </actuator>
       <fcs_function name="fcs/effective-aileron-pos-rad">
@@ -256,7 +256,7 @@
       <actuator name="fcs/rudder-pos-rad">
         <input> fcs/rudder-cmd-rad </input>
         <lag> 50.27 </lag>
-        <rate_limit> 2.618 </rate_limit>
+        <rate_limit> 2.61799 </rate_limit>
         <clipto> <min> -0.4363 </min> <max> 0.4363 </max> </clipto>
       </actuator>
     </channel>

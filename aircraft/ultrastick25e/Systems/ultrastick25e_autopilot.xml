@@ -381,11 +381,44 @@
         </product>
       </function>
     </fcs_function>
+    <!-- Yaw-acceleration crossfeed: the turn rate r_turn must be spun up as the bank
+         changes, r_turn' = (g/V) cos(phi) p, which takes a yaw moment Izz r_turn'; the
+         rudder that gives it: dr = Izz r_turn' / (qbar S b Cn_dr),
+         Izz/(S b) = 0.119344/(0.30937 * 1.26365) = 0.30528 kg/m (qbar in Pa). Without it the
+         sideslip at turn entry and roll-out reaches 2.5 deg at 15 m/s. -->
+    <fcs_function name="ap/rudder-ff-accel-rad">
+      <function>
+        <quotient>
+          <product> <value> 0.30528 </value>
+            <quotient> <value> 9.80665 </value> <max> <value> 5.0 </value> <property> ap/vt-mps </property> </max> </quotient>
+            <cos> <property> attitude/phi-rad </property> </cos>
+            <property> velocities/p-rad_sec </property>
+          </product>
+          <product> <max> <value> 5.0 </value> <product> <property> aero/qbar-psf </property> <value> 47.880259 </value> </product> </max>
+            <table>
+              <independentVar lookup="row"> ap/vt-mps </independentVar>
+              <tableData>
+                  10   -0.05340
+                  12   -0.05351
+                  14   -0.05306
+                  16   -0.05260
+                  18   -0.05225
+                  20   -0.05191
+                  25   -0.05139
+                  30   -0.05105
+                  40   -0.05071
+              </tableData>
+            </table>
+          </product>
+        </quotient>
+      </function>
+    </fcs_function>
     <fcs_function name="ap/rudder-cmd-rad">
       <function>
         <difference>
           <sum>
           <property> ap/rudder-ff-rad </property>
+          <property> ap/rudder-ff-accel-rad </property>
           <product> <property> ap/qbar-ratio </property>
             <difference>
               <product> <property> ap/yaw-damper-gain-s </property> <property> ap/yaw-rate-washout-radps </property> </product>
