@@ -83,6 +83,19 @@
      for the Zagi's elevons) are the left and right aileron positions here.
   10. Ground contacts (not in the source): a taildragger's two main wheels and tail wheel,
      so the model can rest on the ground; the harness always starts airborne.
+  11. Propeller inertia 3.0e-4 kg m^2, not the source's measured 1.2991e-4. JSBSim's trim
+     finds the propeller's steady state by explicit time marching with a fixed 0.5 s step
+     (FGPropulsion::GetSteadyState), which diverges for a light rotor: with 1.3e-4 and
+     2.0e-4 kg m^2 the trim fails at 10, 15 and 20 m/s (the RPM ends at 0); 3.0e-4 trims
+     all three (tried: 2e-4, 3e-4, 5e-4). Consequence: the RPM (thrust) time constant is
+     about 2.3 times the physical one (about 0.15 s at cruise instead of 0.07 s). JSBSim
+     would also apply 2.3 times the physical gyroscopic moment H = I omega along body x;
+     two moment terms (aero/moment/ultrastick-pitch-gyro-correction, -yaw-) cancel the
+     excess: pitch -k rpm r, yaw +k rpm q with
+       k = (3.0e-4 - 1.2991e-4) kg m^2 / 1.35582 (slug ft^2 per kg m^2) x 2 pi/60
+         = 1.3137e-5 lbf ft s^2 per rpm (tools/make_aero.py),
+     leaving the source's measured 1.2991e-4 kg m^2 of gyroscopic coupling.
+  12. Throttle is the fraction of the motor's 240.2 W shaft power (Engines/ultrastick25e_motor.xml).
 -->
 <fdm_config name="ultrastick25e" version="2.0" release="BETA"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"

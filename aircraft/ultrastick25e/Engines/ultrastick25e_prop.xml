@@ -14,7 +14,9 @@
   (at J = 1 the C_P fit would be +0.055, a windmilling propeller absorbing power), both
   coefficients continue with their slope at J = 0.8; the harness envelope (10-20 m/s)
   flies at J = 0.3-0.5.
-  Inertia: the source's measured 1.2991e-4 kg m^2 is used unchanged.
+  DEPARTURE, inertia: 3.0e-4 kg m^2 instead of the source's measured 1.2991e-4, because
+  JSBSim's trim marches the RPM with a fixed 0.5 s step and diverges for the light rotor
+  (ultrastick25e.xml note 11, which also cancels the excess gyroscopic moment).
 -->
 <propeller name="ultrastick25e_prop">
   <ixx unit="KG*M2"> 3.0e-4 </ixx>
