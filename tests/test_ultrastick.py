@@ -328,6 +328,74 @@ def test_turbulence_flight_stays_bounded(us):
     assert abs(_wrap_deg(math.degrees(states[-1].heading_rad) - 60.0)) < 5.0
 
 
+def _lateral_modes_from_the_source(v=15.0, alpha_rad=math.radians(7.27)):
+    """Eigenvalues of the textbook 4-state lateral model (beta, p, r, phi; body axes) built
+    from the source's beta = 0 derivatives at 15 m/s (mean of its 14 and 16 m/s rows)."""
+    import numpy as np
+
+    rho = _isa_density(300.0)
+    q = 0.5 * rho * v * v
+    k = SPAN_M / (2 * v)
+    cyb, cyp, cyr = (-0.116094 - 0.114736) / 2, (0.196059 + 0.148078) / 2, (0.105366 + 0.115283) / 2
+    clb, clp, clr = (-0.064032 - 0.04947) / 2, (-0.388288 - 0.392379) / 2, (0.128344 + 0.098639) / 2
+    cnb, cnp, cnr = (0.065406 + 0.060357) / 2, (-0.047023 - 0.034644) / 2, (-0.069698 - 0.066558) / 2
+    ixx, izz, ixz = 0.0437912, 0.119344, -0.000241577  # the source's matrix has -Ixz off the diagonal
+    mom = np.linalg.solve(np.array([[ixx, -ixz], [-ixz, izz]]),
+                          q * S_M2 * SPAN_M * np.array([[clb, clp * k, clr * k], [cnb, cnp * k, cnr * k]]))
+    a = np.zeros((4, 4))
+    y = q * S_M2 / (MASS_KG * v)
+    a[0] = [y * cyb, y * cyp * k + math.sin(alpha_rad), y * cyr * k - math.cos(alpha_rad), G * math.cos(alpha_rad) / v]
+    a[1, :3], a[2, :3] = mom[0], mom[1]
+    a[3] = [0.0, 1.0, math.tan(alpha_rad), 0.0]
+    return np.linalg.eigvals(a)
+
+
+def _prony_oscillation(t, x):
+    """omega_n, zeta of the least-damped oscillatory mode of x(t) (4th-order linear prediction)."""
+    import numpy as np
+
+    dt = 1.0 / 30.0
+    ts = np.arange(t[0], t[-1], dt)
+    xs = np.interp(ts, t, x)
+    rows = np.array([xs[i:i + 4][::-1] for i in range(len(xs) - 4)])
+    coef, *_ = np.linalg.lstsq(rows, xs[4:], rcond=None)
+    best = (math.nan, math.inf)
+    for z in np.roots(np.concatenate([[1.0], -coef])):
+        if z.imag > 1e-9:
+            sp = np.log(z) / dt
+            if 1.0 < abs(sp) < 20.0 and -sp.real / abs(sp) < best[1]:
+                best = (abs(sp), -sp.real / abs(sp))
+    return best
+
+
+def test_open_loop_dutch_roll_matches_the_sources_linear_model(us):
+    """A rudder doublet with the autopilot off excites the dutch roll; its frequency and
+    damping, fitted to the sideslip, must match the eigenvalues of the lateral model built
+    here from the source's derivatives (5.74 rad/s, zeta 0.18; roll mode -19 1/s, and a
+    slightly unstable spiral, +0.15 1/s)."""
+    ev = _lateral_modes_from_the_source()
+    dr = next(e for e in ev if e.imag > 0.1)
+    wn_src, zeta_src = abs(dr), -dr.real / abs(dr)
+    roll_mode = min(e.real for e in ev if abs(e.imag) < 1e-9)
+    assert -25.0 < roll_mode < -15.0, ev
+    rep = us.initialize(_ic(15.0), PAPER)
+    assert math.radians(7.27) == pytest.approx(rep.alpha_rad, abs=0.01)
+    us.set_property(jp.AP_ENGAGE, 0.0)
+    t, beta = [], []
+    for i in range(int(8.0 / us.dt_s)):
+        tt = (i + 1) * us.dt_s
+        us.set_property(jp.RUDDER_CMD, 0.3 if tt <= 0.3 else -0.3 if tt <= 0.6 else 0.0)
+        us.step()
+        if tt > 0.6:
+            t.append(tt)
+            beta.append(us.state().beta_rad)
+    assert max(abs(b) for b in beta) > math.radians(2.0)  # the doublet did excite it
+    wn, zeta = _prony_oscillation(t, beta)
+    figures = f"JSBSim fit {wn:.3f} rad/s, zeta {zeta:.3f}; source model {wn_src:.3f} rad/s, zeta {zeta_src:.3f}"
+    assert wn == pytest.approx(wn_src, rel=0.05), figures
+    assert zeta == pytest.approx(zeta_src, abs=0.03), figures
+
+
 @pytest.mark.parametrize("name", ["ultrastick25e", "zagi"])
 def test_aircraft_yaml_declares_what_the_model_has(name):
     d = yaml.safe_load((ROOT / "aircraft" / name / "aircraft.yaml").read_text())
