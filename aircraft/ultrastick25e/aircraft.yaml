@@ -5,8 +5,13 @@ sources:
   - "University of Minnesota UAV Laboratory, OpenFlight, UASLab/OpenFlight: Simulation/Config/UltraStick25e/ParamDef_UltraStick25e.m (AVL aerodynamic tables, mass properties, APC 12x6E / E-flite Power 25 wind-tunnel data, actuator models)"
   - "A. Dorobantu, A. Murch, B. Mettler, G. Balas, System Identification for Small, Low-Cost, Fixed-Wing Unmanned Aircraft, Journal of Aircraft 50(4), 2013"
 trim:
-  mode: longitudinal        # JSBSim do_trim mode 0; the sideslip PI of the autopilot nulls the small yaw left over
-  propeller_torque: aileron # cancel moments/l-prop-lbsft with aileron trim using cl_da
+  # JSBSim do_trim mode 1: with a rudder the full trim zeroes all six axes (checked at 10, 15 and
+  # 20 m/s: at 15 m/s aileron 0.0196 and rudder 0.0019 normalised, phi -0.02 deg, and 60 s
+  # hands-off afterwards within 0.03 deg of roll). The tables of docs/aircraft.md were measured
+  # with the adapter's present longitudinal trim + aileron torque trim, which also works
+  # (cl_da below is for that path).
+  mode: full
+  propeller_torque: none    # the full trim balances the propeller torque itself
   cl_da_per_rad: 0.2184     # Cl_daL - Cl_daR at 15 m/s (source tables; 0.203 at 10 m/s, 0.221 at 20 m/s)
   aileron_full_rad: 0.4363  # 25 deg servo limit
   elevator_full_rad: 0.4363
