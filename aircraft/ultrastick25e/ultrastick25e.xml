@@ -42,8 +42,11 @@
      are odd in beta in the source: CL falls and Cm rises as beta^2). Beyond +-10 deg the
      term continues with the end slope to +-20 deg and is held beyond that.
      Every other derivative is taken from the beta = 0 column (the symmetric-flight
-     linearisation). Over +-10 deg of sideslip the source's columns move them by less than
-     4 % (e.g. Clp -0.3883 at beta 0, -0.3818 at 10 deg, 14 m/s). The derivatives that are
+     linearisation). Over +-10 deg of sideslip the source's columns move them by about 5 %
+     at most (e.g. Clp -0.3883 at beta 0, -0.3818 at 10 deg, 14 m/s; Cl_da 0.2029 at 0,
+     0.1954 at 10 deg, 10 m/s), the exception being CY_r at 10-12 m/s (0.016 at +-10 deg
+     against 0.025 at 0, 10 m/s: a side-force difference of about 0.005 N at the yaw rates
+     flown). The derivatives that are
      antisymmetric in beta (CL_p, CL_r, CY_alpha, CY_q, Cl_alpha, Cl_q, Cn_alpha, Cn_q,
      Cm_p, Cm_r, CL_dr, Cm_dr, CY_de, Cl_de, Cn_de) are zero at beta = 0 (|x| < 3e-5) and
      are the second-order sideslip cross terms; they are omitted.

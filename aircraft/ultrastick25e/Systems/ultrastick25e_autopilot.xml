@@ -14,7 +14,12 @@
     heading error (wrapped, on the azimuth of the air-relative velocity)
       -> roll command, clipped to the roll limit, rate limited
       -> roll hold (PID on roll, damping on the Euler roll rate, roll-limit guard) -> ailerons
-    sideslip and washed-out yaw rate -> rudder (turn coordinator + yaw damper)
+    sideslip (PI) and washed-out yaw rate -> rudder (turn coordinator + yaw damper), plus
+      crossfeeds from the source's tables: rudder for the adverse yaw of the roll rate
+      (Cn_p), the steady turn's yaw damping (Cn_r) and the yaw acceleration of turn entry;
+      aileron for the rolling moments of sideslip and yaw rate (Cl_beta, Cl_r).
+      Sideslip is measured: the source's airframe carries an air-data boom with alpha and
+      beta vanes (ParamDef_UltraStick25e.m, AirData.beta sensor model).
     pitch setpoint clipped -> pitch hold (PID, damping on the Euler pitch rate, feed-forward
       of the lift the flight needs: turn compensation and the change of trim with airspeed)
       -> elevator
@@ -33,10 +38,13 @@
     pitch: theta'' = -a_th1 theta' - a_th2 theta + a_th3 de,
            a_th1 = -qSc Cmq c/(2V) / Iyy = 11.8 1/s, a_th2 = -qSc Cma / Iyy = 217 1/s^2,
            a_th3 = qSc Cmde / Iyy = -162 1/s^2
-    yaw:   dutch roll omega ~ sqrt(qSb Cnb / Izz) = 5.3 rad/s, lightly damped;
+    yaw:   dutch roll omega ~ sqrt(qSb Cnb / Izz) = 5.3 rad/s, lightly damped (the full
+           lateral model of the source's derivatives: 5.74 rad/s, zeta 0.18; roll mode
+           -19 1/s; spiral +0.15 1/s, slightly unstable);
            rudder power N_dr = qSb Cndr / Izz = -23.8 1/s^2 per rad
-    actuators: 50.3 rad/s lag, 2.618 rad/s rate limit, +-0.436 rad (the loops are kept
-           a factor of >= 3 below the 50 rad/s servo pole).
+    actuators: 50.3 rad/s lag, 2.618 rad/s rate limit, +-0.436 rad. The roll loop crosses
+           over at 12.7 rad/s (4x below the servo pole), the pitch loop at 26 rad/s (2x below;
+           its phase margin of 53 deg includes the servo's 27 deg there).
   Roll, pitch and rudder gains are scheduled with 1/qbar (ap/qbar-ratio, 1 at 15 m/s);
   the heading gain with airspeed. The design numbers and the margins (linear analysis with
   the servo lag and one 120 Hz frame of delay) are at each gain.
