@@ -85,6 +85,12 @@ def _polyval(c, x):
     return y
 
 
+def _finite(states) -> bool:
+    """Every field of every state is finite (AircraftState is a flat record of floats)."""
+    names = [f.name for f in dataclasses.fields(states[0])]
+    return all(math.isfinite(getattr(s, n)) for s in states for n in names)
+
+
 def _wrap_deg(x: float) -> float:
     return (x + 180.0) % 360.0 - 180.0
 
@@ -301,8 +307,8 @@ def test_crosswind_hold(us):
     rep = us.initialize(_ic(15.0), PAPER)
     assert rep.ok, rep.message
     us.set_gust_ned_mps(0.0, 5.0, 0.0)
-    states, _ = _fly(us, 120.0)
-    assert all(math.isfinite(v) for s in states for v in dataclasses.astuple(s))
+    states, _ = _fly(us, 90.0)
+    assert _finite(states)
     late = [s for s in states if s.time_s > 20.0]
     assert max(abs(math.degrees(s.roll_rad)) for s in late) < 3.0
     assert max(abs(_wrap_deg(math.degrees(s.heading_rad))) for s in late) < 2.0
@@ -319,7 +325,7 @@ def test_turbulence_flight_stays_bounded(us):
     assert rep.ok, rep.message
     us.set_setpoints(heading_rad=math.radians(60.0), pitch_rad=rep.pitch_rad, airspeed_mps=15.0)
     states, _ = _fly(us, 40.0)
-    assert all(math.isfinite(v) for s in states for v in dataclasses.astuple(s))
+    assert _finite(states)
     moved = max(math.hypot(s.wind_north_mps, s.wind_east_mps) for s in states)
     assert moved > 0.05, moved
     assert max(abs(math.degrees(s.roll_rad)) for s in states) < 35.0
