@@ -149,14 +149,18 @@ def _x_form_section(tables) -> str:
                      f"{res.summary['steady_error_x_m_end']:.3f} |")
     df = tables[("table3", "printed")]
     p1a = df[df["label"] == "P 1a"].iloc[0]
+    v_l = 15.0  # the paper scenarios' point speed
+    ahead_10 = -equilibrium_error_x_m(Gains(alpha=10.0, beta=10.0), v_l, "printed")
+    behind_p1a = equilibrium_error_x_m(Gains(alpha=0.1, beta=0.1), v_l, "printed")
     lines += ["",
               "The `normalized` reading is the one the paper's text describes (Section 4: the UAV's speed "
               "limit equals the point's speed, so with P alone it settles on the point whatever alpha is). "
               "The `printed` reading commands alpha * V_L at zero error: for alpha > 1 the UAV settles "
-              "sqrt((alpha - 1)/alpha) ahead of the point (0.95 m for alpha = 10) and for alpha < 1 behind "
-              "it (11.6 m for Table 3's P 1a, alpha = beta = 0.1; that row measures a mean E_x of "
-              f"{float(p1a['steady_error_x_m_before_e1']):.3g} m before the gust, while limit-cycling); "
-              "for alpha = 10 the commanded speed at the point is 150 m/s, far above the 20 m/s limit, so the "
+              f"sqrt((alpha - 1)/alpha) ahead of the point ({ahead_10:.2f} m for alpha = 10) and for alpha < 1 "
+              f"behind it ({behind_p1a:.1f} m for Table 3's P 1a, alpha = beta = 0.1; that row measures a mean "
+              f"E_x of {float(p1a['steady_error_x_m_before_e1']):.3g} m before the gust, while limit-cycling); "
+              f"for alpha = 10 the commanded speed at the point is {10.0 * v_l:g} m/s, far above the 20 m/s "
+              "limit, so the "
               "along-track channel works as a relay. For alpha = 1 (Table 3's PI and PID rows) the two "
               "readings are the same law. Neither reading reproduces the paper's trends with the paper's "
               "gains here (claims above); with tuned gains `printed` gives the lower errors nominally and "
