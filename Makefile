@@ -8,6 +8,8 @@ VENV        ?= .venv
 BIN         := $(VENV)/bin
 CONSTRAINTS := requirements/constraints.txt
 SETUP       := PYTHON_NAME='$(PYTHON)' $(PYTHON) tools/venv_setup.py
+TYPED       := aapf_pid baselines harness
+CHECKED     := $(TYPED) tests benchmarks tools
 
 .DEFAULT_GOAL := help
 .PHONY: help run test report setup lock clean venv-run venv-test have-python
@@ -32,7 +34,9 @@ run: venv-run ## fly scenarios/lateral.yaml into runs/lateral (sets up .venv wit
 report: venv-run ## fly Tables 2-3 and the baselines, write docs/reproduction
 	$(BIN)/aapf-report --out docs/reproduction
 
-test: venv-test ## run the test suite, as CI does (sets up .venv with the test extra too)
+test: venv-test ## static checks (ruff, mypy), then the test suite, as CI does (sets up .venv with the test extra)
+	$(BIN)/ruff check $(CHECKED)
+	$(BIN)/mypy $(TYPED)
 	$(BIN)/python -m pytest -n 2 --dist loadgroup -q
 
 lock: have-python ## rewrite requirements/constraints.txt from pyproject.toml in a throwaway venv

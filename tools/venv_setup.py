@@ -85,7 +85,7 @@ def venv_python_version(venv):
     try:
         out = subprocess.run([exe, "-c", "import sys; print('%d.%d.%d' % sys.version_info[:3])"],
                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                             timeout=30, universal_newlines=True)
+                             timeout=30, text=True)
     except (OSError, subprocess.SubprocessError) as exc:
         return "%s does not run (%s)" % (exe, exc.__class__.__name__)
     m = re.match(r"^\s*(\d+)\.(\d+)(?:\.(\d+))?", out.stdout or "")
@@ -212,7 +212,7 @@ def lock(out):
             return 1
         freeze = subprocess.run([os.path.join(venv, "bin", "python"), "-m", "pip", "freeze",
                                  "--exclude", PROJECT], stdout=subprocess.PIPE, check=True,
-                                universal_newlines=True).stdout
+                                text=True).stdout
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     pins = sorted((line.strip() for line in freeze.splitlines()

@@ -154,7 +154,7 @@ class BackendBase:
             step()
 
     def state_values(self) -> tuple[float, ...]:
-        return _STATE_GETTER(self.state())  # type: ignore[no-any-return]
+        return _STATE_GETTER(self.state())
 
     def versions(self) -> dict[str, str]:
         return {}

@@ -52,7 +52,7 @@ class FakeBackend(BackendBase):
         pass  # the point mass has no turbulence model
 
     def _wind(self) -> tuple[float, float, float]:
-        return tuple(a + b for a, b in zip(self.steady_wind, self.gust, strict=False))  # type: ignore[return-value]
+        return tuple(a + b for a, b in zip(self.steady_wind, self.gust, strict=False))
 
     def step(self) -> None:
         dt, lim = self.dt_s, self.limits

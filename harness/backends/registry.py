@@ -8,6 +8,7 @@ how to build it for a scenario) and calls :func:`register_backend`. ``aapf-run``
 
 from __future__ import annotations
 
+import builtins
 import contextlib
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
@@ -34,7 +35,7 @@ class BackendSpec:
     accepted on the command line (``fake`` for the point mass)."""
 
     type: str
-    config: type[BackendConfig]
+    config: builtins.type[BackendConfig]
     build: Callable[[Any, Any], Backend]
     summary: str = ""
     aliases: tuple[str, ...] = ()

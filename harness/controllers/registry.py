@@ -8,6 +8,7 @@ registry, so adding a controller is one module (docs/architecture.md).
 
 from __future__ import annotations
 
+import builtins
 import contextlib
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
@@ -36,7 +37,7 @@ class ControllerSpec:
     one-line ``summary`` for listings."""
 
     type: str
-    config: type[ControllerConfig]
+    config: builtins.type[ControllerConfig]
     build: Callable[[Any, Limits | None], OuterLoop]
     summary: str = ""
 

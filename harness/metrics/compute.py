@@ -7,9 +7,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pandas as pd
+
+if TYPE_CHECKING:
+    from harness.sim.loop import RunResult
 
 from harness.metrics.names import AXES, summary_keys  # noqa: F401  (summary_keys: re-exported)
 
@@ -66,7 +70,7 @@ def event_figures(t: np.ndarray, e: np.ndarray, events_s: list[float], t_end: fl
     return out
 
 
-def summarize(result) -> dict:
+def summarize(result: RunResult) -> dict[str, Any]:
     """The summary of a :class:`~harness.sim.loop.RunResult` (JSON-ready)."""
     sc = result.scenario
     df = result.timeseries

@@ -13,10 +13,14 @@ import shutil
 import tempfile
 import time
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
 from harness.metrics import claims as C
+
+if TYPE_CHECKING:
+    from harness.sim.loop import RunResult
 
 X_FORMS = ("printed", "normalized")
 TABLE_FIGURES = {
@@ -86,7 +90,7 @@ def build(out: Path, workers: int) -> Path:
                 tables[(name, x_form)] = df
                 errors_panels(df, ts_dir, out / f"{fig}_{x_form}.png", axis=axis)
                 all_claims.setdefault(x_form, []).extend(C.table_claims(df, axis, scen))
-        extra: dict[tuple[str, str], object] = {}
+        extra: dict[tuple[str, str], RunResult] = {}
         for x_form in X_FORMS:
             for scen, fig in (("combined", "fig11"), ("high_gain", "fig12")):
                 res = api.run(_root() / "scenarios" / f"{scen}.yaml", {"controller.x_form": x_form})
@@ -143,7 +147,7 @@ def _x_form_section(tables) -> str:
         if not path.is_file():
             continue
         res = api.run(path, {"gusts": [], "controller.delta_ix1": 0.0, "controller.delta_ix2": 0.0, "expect": {}})
-        cfg = res.scenario.controller
+        cfg: Any = res.scenario.controller  # an aapf_pid config (the tuned scenarios)
         eq = equilibrium_error_x_m(Gains(**cfg.gains_dict()), res.scenario.leader.speed.final_mps, cfg.x_form)
         lines.append(f"| {name} | {cfg.x_form} | {cfg.alpha:g} | {cfg.beta:g} | {eq:.3f} | "
                      f"{res.summary['steady_error_x_m_end']:.3f} |")
@@ -218,7 +222,8 @@ def _tuned_table() -> str:
     for f in files:
         res = api.run(f)
         s = res.summary
-        lines.append(f"| {f.stem} | {res.scenario.controller.x_form} | {res.status} | {s['rms_error_3d_m']:.2f} | "
+        xf = getattr(res.scenario.controller, "x_form", "-")
+        lines.append(f"| {f.stem} | {xf} | {res.status} | {s['rms_error_3d_m']:.2f} | "
                      f"{s['rms_error_x_m']:.2f} / {s['rms_error_y_m']:.2f} / {s['rms_error_z_m']:.2f} | "
                      f"{s['max_error_3d_m']:.2f} |")
     return "\n".join(lines)

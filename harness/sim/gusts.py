@@ -10,10 +10,10 @@ the gust (or the reversal) began, so the ramp time follows from the airspeed.
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from harness.config.scenario import gust_unit_vector_ned
+from harness.config.scenario import Gust, gust_unit_vector_ned
 
 
 def one_minus_cosine(distance_m: float, amplitude_mps: float, length_m: float) -> float:
@@ -62,10 +62,10 @@ class GustField:
     constant phase.
     """
 
-    def __init__(self, gusts: Sequence, course_at_s) -> None:
+    def __init__(self, gusts: Sequence[Gust], course_at_s: Callable[[float], float]) -> None:
         self._gusts = [
             _GustState(None, g.amplitude_mps, g.length_m, g.start_s, g.reverse_s, g.direction,
-                       None if g.direction_ned is None else tuple(g.direction_ned))
+                       g.direction_ned)  # a validated 3-tuple (or None)
             for g in gusts
         ]
         self._course_at_s = course_at_s
@@ -108,6 +108,7 @@ class GustField:
             steady = steady and 0.0 < g.distance_m >= g.length_m
             g.distance_m += step_m
             u = g.unit_ned
+            assert u is not None  # frozen when the gust started (phase >= 1)
             n += v * u[0]
             e += v * u[1]
             d += v * u[2]

@@ -73,12 +73,12 @@ def _dask(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, address: st
     except Exception as err:  # noqa: BLE001  an unreachable address is bad input
         raise SweepError(f"--scheduler: cannot connect to {address!r} ({_one_line(str(err), 200)})") from None
     clean = False
-    pending: dict[str, Any] = {}
+    pending: dict[Any, Any] = {}
     token = uuid.uuid4().hex[:8]  # one per call: a key is never shared with another sweep's task
     try:
         futures = [client.submit(run_one, spec.scenario, backend, keep, key=f"aapf-run-{spec.run_id}-{token}",
                                  pure=False) for spec in todo]
-        by_key = {f.key: spec for f, spec in zip(futures, todo, strict=False)}
+        by_key: dict[Any, RunSpec] = {f.key: spec for f, spec in zip(futures, todo, strict=False)}
         pending = {f.key: f for f in futures}
         with client.as_current():  # as_completed needs a current client; do not change the default
             completed = as_completed(futures)

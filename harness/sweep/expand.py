@@ -107,6 +107,7 @@ def _unit_samples(spec: RandomSpec) -> list[list[float]]:
 def _map_sample(p: RandomParam, u: float) -> Any:
     if p.choices is not None:
         return p.choices[min(int(u * len(p.choices)), len(p.choices) - 1)]
+    assert p.min is not None and p.max is not None  # the model requires both without choices
     lo, hi = float(p.min), float(p.max)
     if p.integer:
         if p.scale == "log":
@@ -150,7 +151,7 @@ def expand(sweep: Sweep | Mapping | str | Path) -> list[RunSpec]:
     except ScenarioError as err:
         raise SweepError(f"base: {err}") from None
     raw.setdefault("name", sw.base_path.stem)
-    cases = [(c.label, dict(c.set_)) for c in spec.cases] or [(None, {})]
+    cases: list[tuple[str | None, dict[str, Any]]] = [(c.label, dict(c.set_)) for c in spec.cases] or [(None, {})]
     grid_rows = _grid_rows(spec.grid) if spec.grid else [{}]
     random_rows = _random_rows(spec.random)
     varied = list(dict.fromkeys([k for c in spec.cases for k in c.set_] + list(spec.grid)

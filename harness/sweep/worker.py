@@ -52,7 +52,7 @@ def resolve_backend(backend: BackendSpec) -> Callable[[Scenario], Any] | None:
             raise SweepError(f"--backend: cannot import {backend!r} ({err})") from None
         if not callable(obj):
             raise SweepError(f"--backend: {backend!r} is not callable")
-        return obj  # type: ignore[no-any-return]
+        return obj
     if callable(backend):
         return backend
     raise SweepError(f"--backend: expected a name or a callable, got {backend!r}")
@@ -98,11 +98,11 @@ def run_one(scenario: Scenario, backend: BackendSpec = None, keep_timeseries: bo
             notes.append(f"trim: {result.trim.message}")
         if summary.get("expect_failures"):
             notes.append("expect: " + "; ".join(summary["expect_failures"]))
-        out.update(status=result.status, message=_one_line("; ".join(notes)), values=values)
+        out["status"], out["message"], out["values"] = result.status, _one_line("; ".join(notes)), values
         if keep_timeseries:
             out["timeseries"] = result.timeseries
     except Exception as exc:  # noqa: BLE001  a failed run is a row, never a crash of the sweep
-        out.update(status="error", message=_one_line(f"{type(exc).__name__}: {exc}"))
+        out["status"], out["message"] = "error", _one_line(f"{type(exc).__name__}: {exc}")
     out["wall_s"] = time.perf_counter() - t0
     return out
 
