@@ -30,7 +30,7 @@ ALLOWED = {
     "controllers": {"config", "backends"},  # backends.base: the Limits message type
     "backends": {"config"},
     "config": {"controllers", "backends", "metrics"},
-    "metrics": {"config"},
+    "metrics": {"config", "backends"},  # backends.base: the TrimReport type a summary holds
 }
 
 

@@ -4,7 +4,10 @@ Importing this package registers the built-in backends (``jsbsim``, the default,
 ``point_mass``) without importing JSBSim; :func:`make_backend` builds one for a scenario.
 """
 
-from harness.backends import jsbsim_spec, point_mass  # noqa: E402,F401,I001  (register the built-ins)
+# The built-ins register themselves on import; then any other module of this package (a new
+# backend) and any installed plugin (entry-point group aapf_harness.backends). jsbsim.py is
+# the adapter itself, imported only when a model is built.
+from harness.backends import jsbsim_spec, point_mass  # noqa: E402,F401,I001
 from harness.backends.base import (
     STATE_FIELDS,
     AircraftState,
@@ -27,6 +30,10 @@ from harness.backends.registry import (
     registered_backend,
     unregister_backend,
 )
+from harness.config.discovery import discover as _discover  # noqa: E402
+
+_discover(__name__, __path__, skip={"base", "registry", "properties", "jsbsim", "jsbsim_spec", "point_mass"},
+          group="aapf_harness.backends")
 
 __all__ = [
     "DEFAULT_BACKEND", "STATE_FIELDS", "AircraftState", "Backend", "BackendBase", "BackendConfig", "BackendSpec",

@@ -1,19 +1,14 @@
 """Outer-loop controllers: one module each, declared to the registry.
 
 ``from harness.controllers import build_controller, controller_types`` is all the loop and
-the CLIs need; importing this package registers the built-in controllers (the AAPF-PID and
-the three baselines of docs/baselines.md). A new controller is one module that calls
-:func:`register_controller` (docs/architecture.md).
+the CLIs need. Importing this package registers the built-in controllers (the AAPF-PID and
+the three baselines of docs/baselines.md) in the order of the listings, then any other module
+of this package and any installed plugin (entry-point group ``aapf_harness.controllers``):
+a new controller is one module that calls :func:`register_controller` (docs/architecture.md).
 """
+# ruff: noqa: I001  (the import order is the registration order)
 
-# The built-ins register themselves on import, in the order of the listings.
-# isort: off
-from harness.controllers import aapf_pid, linear_pid, symmetric_apf, pursuit  # noqa: E402,F401
-# isort: on
-from harness.controllers.aapf_pid import AapfPidConfig, AapfPidLoop
 from harness.controllers.base import BaselineLoop, Command, OuterLoop, TrackingInput, output_limits
-from harness.controllers.linear_pid import LinearPidConfig, LinearPidLoop
-from harness.controllers.pursuit import PursuitConfig, PursuitLoop
 from harness.controllers.registry import (
     DEFAULT_CONTROLLER,
     ControllerConfig,
@@ -26,7 +21,15 @@ from harness.controllers.registry import (
     registered_controller,
     unregister_controller,
 )
+from harness.controllers import aapf_pid, linear_pid, symmetric_apf, pursuit  # noqa: F401
+from harness.controllers.aapf_pid import AapfPidConfig, AapfPidLoop
+from harness.controllers.linear_pid import LinearPidConfig, LinearPidLoop
+from harness.controllers.pursuit import PursuitConfig, PursuitLoop
 from harness.controllers.symmetric_apf import SymmetricApfConfig, SymmetricApfLoop
+
+from harness.config.discovery import discover  # noqa: E402
+
+discover(__name__, __path__, skip={"base", "registry"}, group="aapf_harness.controllers")
 
 __all__ = [
     "DEFAULT_CONTROLLER", "AapfPidConfig", "AapfPidLoop", "BaselineLoop", "Command", "ControllerConfig",

@@ -7,15 +7,32 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 import pandas as pd
 
-if TYPE_CHECKING:
-    from harness.sim.loop import RunResult
-
 from harness.metrics.names import AXES, summary_keys  # noqa: F401  (summary_keys: re-exported)
+
+if TYPE_CHECKING:
+    from harness.backends.base import TrimReport
+    from harness.config.scenario import Scenario
+
+
+class RunLike(Protocol):
+    """What :func:`summarize` reads of a run (:class:`harness.sim.loop.RunResult` has it);
+    a protocol, so the figures of merit do not depend on the simulation package."""
+
+    scenario: Scenario
+    timeseries: pd.DataFrame
+    trim: TrimReport
+    divergence: Any
+    wall_s: float
+    versions: dict[str, str]
+
+    @property
+    def status(self) -> str: ...
+
 
 
 def _window(df: pd.DataFrame, start_s: float, end_s: float | None) -> pd.DataFrame:
@@ -70,7 +87,7 @@ def event_figures(t: np.ndarray, e: np.ndarray, events_s: list[float], t_end: fl
     return out
 
 
-def summarize(result: RunResult) -> dict[str, Any]:
+def summarize(result: RunLike) -> dict[str, Any]:
     """The summary of a :class:`~harness.sim.loop.RunResult` (JSON-ready)."""
     sc = result.scenario
     df = result.timeseries
