@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import dataclasses
 import operator
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -132,6 +133,11 @@ class Backend(Protocol):
         """Versions of the flight model's software, for the summary (may be empty)."""
         ...
 
+    def apply_tuning(self, values: Mapping[str, float]) -> None:
+        """Write autopilot properties (``autopilot.tuning``: name -> value in the declared
+        unit) after :meth:`initialize`, before the first step."""
+        ...
+
 
 STATE_FIELDS: tuple[str, ...] = tuple(f.name for f in dataclasses.fields(AircraftState))
 """The field names of :class:`AircraftState`, in order (the order of ``state_values``)."""
@@ -158,3 +164,9 @@ class BackendBase:
 
     def versions(self) -> dict[str, str]:
         return {}
+
+    def apply_tuning(self, values: Mapping[str, float]) -> None:
+        # A backend without autopilot properties: the scenario validator refuses a non-empty
+        # tuning for it already; this is the guard for a direct caller.
+        if values:
+            raise ValueError(f"{type(self).__name__} has no autopilot properties to tune, got {sorted(values)}")

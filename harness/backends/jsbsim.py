@@ -27,6 +27,7 @@ import math
 import os
 import sys
 import tempfile
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -356,6 +357,17 @@ class JSBSimBackend(BackendBase):
 
     def versions(self) -> dict[str, str]:
         return {"jsbsim": self.jsbsim_version}
+
+    def apply_tuning(self, values: Mapping[str, float]) -> None:
+        """Write the scenario's ``autopilot.tuning`` (names and ranges validated against the
+        aircraft's declaration) after the trim. :meth:`initialize` engages the autopilot
+        without stepping the model, so values written here act from the first step on, as if
+        written before engaging; the trim itself does not use the autopilot."""
+        tunable = self.spec.autopilot.tunable
+        for name, value in values.items():
+            if name not in tunable:
+                raise ValueError(f"aircraft {self.aircraft!r} declares no tunable property {name!r}")
+            self._set(jp.Prop(name, tunable[name].unit), value)
 
     # ------------------------------------------------------------------ extras
     def get_property(self, prop: jp.Prop) -> float:

@@ -6,7 +6,7 @@ is built, so listing or validating backends never loads JSBSim.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any, ClassVar, Literal
 
 from harness.backends.registry import BackendConfig, BackendSpec, register_backend
 
@@ -16,6 +16,8 @@ if TYPE_CHECKING:
 
 class JSBSimConfig(BackendConfig):
     """The JSBSim backend; the aircraft is the scenario's ``aircraft``."""
+
+    accepts_tuning: ClassVar[bool] = True  # the aircraft's declared autopilot tunables
 
     type: Literal["jsbsim"] = "jsbsim"
 

@@ -5,12 +5,25 @@ to the (saturated) setpoints, a heading hold that banks towards the wrapped head
 error, turn rate ``g tan(phi) / V``, flight path angle equal to pitch, and the wind added
 to the air-relative velocity. It honours the same :class:`~harness.backends.base.Backend`
 contract, so the loop cannot tell it from the real model except by its fidelity.
+
+As a scenario's plant (``backend: {type: point_mass, ...}``, :class:`PointMassConfig`) every
+inner-loop property is a key, so the plant is an experimental variable: time constants
+(``roll_tau_s``, ``pitch_tau_s``, ``airspeed_tau_s``), the heading hold's time constant
+(``heading_tau_s``: bank command ``V / (g tau) * heading error`` as in the Zagi autopilot,
+so the small-angle heading response is first order with that time constant; unset, the
+fixed gain of 2 rad of bank per rad of heading error, about 0.77 s at 15 m/s), a rate limit
+of the bank command (``roll_rate_limit_deg_s``, the Zagi autopilot's
+``ap/roll-cmd-rate-limit-radps``) and of the airspeed (``airspeed_rate_limit_mps2``). The
+paper's saturations (roll, pitch, airspeed range) are always on. The defaults are the
+model as it was before these keys existed, so old results stay byte-identical.
 """
 
 from __future__ import annotations
 
 import math
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
+
+from pydantic import Field
 
 from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
 from harness.backends.registry import BackendConfig, BackendSpec, register_backend
@@ -23,10 +36,15 @@ class FakeBackend(BackendBase):
 
 
     def __init__(self, *, sim_rate_hz: float = 120.0, tau_roll_s: float = 0.3, tau_pitch_s: float = 0.4,
-                 tau_airspeed_s: float = 1.5, heading_gain: float = 2.0, steady_wind_ned_mps=(0.0, 0.0, 0.0)):
+                 tau_airspeed_s: float = 1.5, heading_gain: float = 2.0, steady_wind_ned_mps=(0.0, 0.0, 0.0),
+                 heading_tau_s: float | None = None, roll_rate_limit_radps: float | None = None,
+                 airspeed_rate_limit_mps2: float | None = None):
         self.dt_s = 1.0 / sim_rate_hz
         self.tau_roll_s, self.tau_pitch_s, self.tau_airspeed_s = tau_roll_s, tau_pitch_s, tau_airspeed_s
-        self.heading_gain = heading_gain
+        self.heading_gain = heading_gain  # rad of bank per rad of heading error, if heading_tau_s is None
+        self.heading_tau_s = heading_tau_s
+        self.roll_rate_limit_radps = roll_rate_limit_radps
+        self.airspeed_rate_limit_mps2 = airspeed_rate_limit_mps2
         self.steady_wind = tuple(steady_wind_ned_mps)
         self.gust = (0.0, 0.0, 0.0)
         self.fail_at_s: float | None = None  # tests: make the model produce NaN from then on
@@ -37,6 +55,7 @@ class FakeBackend(BackendBase):
         self.heading = ic.heading_rad
         self.v = ic.airspeed_mps
         self.roll = self.pitch = 0.0
+        self.roll_cmd = 0.0  # the bank command after its rate limit
         self.limits = limits
         self.sp_heading, self.sp_pitch, self.sp_airspeed = self.heading, 0.0, self.v
         return TrimReport(ok=True, airspeed_mps=self.v, alpha_rad=0.0, pitch_rad=0.0, throttle=0.5,
@@ -57,12 +76,22 @@ class FakeBackend(BackendBase):
     def step(self) -> None:
         dt, lim = self.dt_s, self.limits
         herr = math.remainder(self.sp_heading - self.heading, 2.0 * math.pi)
-        roll_cmd = max(-lim.roll_limit_rad, min(lim.roll_limit_rad, self.heading_gain * herr))
+        # The unset options keep the original arithmetic exactly (byte-identical outputs).
+        gain = (self.heading_gain if self.heading_tau_s is None
+                else max(5.0, self.v) / (G_MPS2 * self.heading_tau_s))  # the Zagi autopilot's law
+        roll_cmd = max(-lim.roll_limit_rad, min(lim.roll_limit_rad, gain * herr))
+        if self.roll_rate_limit_radps is not None:
+            step_max = self.roll_rate_limit_radps * dt
+            roll_cmd = self.roll_cmd + max(-step_max, min(step_max, roll_cmd - self.roll_cmd))
+            self.roll_cmd = roll_cmd
         pitch_cmd = max(-lim.pitch_limit_rad, min(lim.pitch_limit_rad, self.sp_pitch))
         v_cmd = max(lim.airspeed_min_mps, min(lim.airspeed_max_mps, self.sp_airspeed))
         self.roll += (roll_cmd - self.roll) * dt / self.tau_roll_s
         self.pitch += (pitch_cmd - self.pitch) * dt / self.tau_pitch_s
-        self.v += (v_cmd - self.v) * dt / self.tau_airspeed_s
+        dv = (v_cmd - self.v) * dt / self.tau_airspeed_s
+        if self.airspeed_rate_limit_mps2 is not None:
+            dv = max(-self.airspeed_rate_limit_mps2 * dt, min(self.airspeed_rate_limit_mps2 * dt, dv))
+        self.v += dv
         self.heading = (self.heading + G_MPS2 * math.tan(self.roll) / self.v * dt) % (2.0 * math.pi)
         wn, we, wd = self._wind()
         vh = self.v * math.cos(self.pitch)
@@ -90,17 +119,39 @@ class FakeBackend(BackendBase):
         )
 
 
+_Tau = Annotated[float, Field(ge=0.01, le=30.0, allow_inf_nan=False)]  # explicit Euler: stays >= dt at 120 Hz
+_Rate = Annotated[float, Field(gt=0.0, allow_inf_nan=False)] | None
+
+
 class PointMassConfig(BackendConfig):
-    """``backend.type: point_mass`` (alias ``fake``): the kinematic point mass above."""
+    """``backend.type: point_mass`` (alias ``fake``): the kinematic point mass above.
+
+    Seconds, deg/s and m/s^2. ``heading_tau_s`` None keeps the fixed heading gain of 2 rad
+    of bank per rad of heading error (a heading time constant of ``V / (2 g)``, 0.77 s at
+    15 m/s); a number makes the bank command ``max(V, 5) / (g heading_tau_s)`` times the
+    heading error, the Zagi autopilot's law (``ap/heading-tau-s``). Rate limits None are off.
+    """
 
     type: Literal["point_mass"] = "point_mass"
+    roll_tau_s: _Tau = 0.3
+    pitch_tau_s: _Tau = 0.4
+    airspeed_tau_s: _Tau = 1.5
+    heading_tau_s: _Tau | None = None
+    roll_rate_limit_deg_s: _Rate = None
+    airspeed_rate_limit_mps2: _Rate = None
 
 
 def build(scenario: Any, config: PointMassConfig, **kwargs: Any) -> FakeBackend:
-    """The point mass at the scenario's rate. ``fail_at_s`` (a keyword) makes the model
-    produce NaN from then on, for tests."""
+    """The point mass at the scenario's rate, as ``config`` says. ``fail_at_s`` (a keyword)
+    makes the model produce NaN from then on, for tests; other keywords override the config."""
     fail_at_s = kwargs.pop("fail_at_s", None)
-    b = FakeBackend(sim_rate_hz=scenario.sim_rate_hz, **kwargs)
+    rate = config.roll_rate_limit_deg_s
+    params: dict[str, Any] = {
+        "tau_roll_s": config.roll_tau_s, "tau_pitch_s": config.pitch_tau_s, "tau_airspeed_s": config.airspeed_tau_s,
+        "heading_tau_s": config.heading_tau_s, "airspeed_rate_limit_mps2": config.airspeed_rate_limit_mps2,
+        "roll_rate_limit_radps": None if rate is None else math.radians(rate),
+    }
+    b = FakeBackend(sim_rate_hz=scenario.sim_rate_hz, **{**params, **kwargs})
     b.fail_at_s = fail_at_s
     return b
 

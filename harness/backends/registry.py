@@ -11,7 +11,9 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Annotated, Any, ClassVar
+
+from pydantic import Field
 
 from harness.config.base import ConfigModel, FieldError, validate_nested
 
@@ -22,9 +24,18 @@ DEFAULT_BACKEND = "jsbsim"
 
 
 class BackendConfig(ConfigModel):
-    """Base of every backend's configuration model; ``type`` is its registry tag."""
+    """Base of every backend's configuration model; ``type`` is its registry tag.
+
+    ``setpoint_delay_s``: a transport delay of the outer loop's setpoints (heading, pitch,
+    airspeed), for every backend alike (:mod:`harness.backends.delay`); 0 (default) is none.
+    ``accepts_tuning`` (a class constant): whether the backend has autopilot properties that
+    a scenario's ``autopilot.tuning`` may write.
+    """
+
+    accepts_tuning: ClassVar[bool] = False
 
     type: str
+    setpoint_delay_s: Annotated[float, Field(ge=0.0, le=5.0, allow_inf_nan=False)] = 0.0
 
 
 @dataclass(frozen=True)
@@ -115,4 +126,9 @@ def make_backend(scenario: Any, config: BackendConfig | str | None = None) -> Ba
         config = getattr(scenario, "backend", None) or default_backend_config()
     elif isinstance(config, str):
         config = default_backend_config(config)
-    return backend_spec(config.type).build(scenario, config)
+    backend = backend_spec(config.type).build(scenario, config)
+    if config.setpoint_delay_s > 0.0:  # no wrapper at 0: the undelayed loop stays byte-identical
+        from harness.backends.delay import DelayedSetpoints
+
+        backend = DelayedSetpoints(backend, config.setpoint_delay_s)
+    return backend

@@ -17,6 +17,8 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BeforeValidator, Field, SerializeAsAny, field_validator, model_validator
 
+from harness.backends import BackendConfig, parse_backend
+from harness.backends.jsbsim_spec import JSBSimConfig
 from harness.config.base import ConfigError, ConfigModel as _Model, FieldError, FiniteFloat, NonNegFloat, PositiveFloat
 from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
 from harness.metrics.names import summary_keys
@@ -169,9 +171,14 @@ class Autopilot(_Model):
     pitch attitude to eq. 17, so level flight at the trim speed needs no vertical error;
     ``none`` feeds eq. 17 as printed, and the z terms must hold an error that makes up
     the trim attitude (docs/controller.md, choices).
+
+    ``tuning``: autopilot properties written after the trim, before the first step, e.g.
+    ``{ap/roll-cmd-rate-limit-radps: 3.2}``; only those the aircraft's declaration lists as
+    tunable (``aircraft/<name>/aircraft.yaml``), inside their ranges, in their units.
     """
 
     pitch_offset: Literal["trim", "none"] = "trim"
+    tuning: dict[str, FiniteFloat] = {}
 
 
 class Metrics(_Model):
@@ -214,6 +221,8 @@ class Scenario(_Model):
     leader: Leader = Leader()
     uav: Uav = Uav()
     controller: Annotated[SerializeAsAny[ControllerConfig], BeforeValidator(parse_controller)] = AapfPidConfig()
+    # the plant (harness/backends/registry.py): jsbsim (the aircraft's 6-DoF model) or point_mass
+    backend: Annotated[SerializeAsAny[BackendConfig], BeforeValidator(parse_backend)] = JSBSimConfig()
     limits: Limits = Limits()
     autopilot: Autopilot = Autopilot()
     gusts: tuple[Gust, ...] = ()
@@ -245,6 +254,7 @@ class Scenario(_Model):
                 if t is not None and t >= self.duration_s:
                     raise _FieldError(f"gusts.{i}.{t_name}", t, f"beyond duration_s ({self.duration_s:g})")
         _check_gusts_flyable(self)
+        _check_tuning(self)
         known = summary_keys(len(self.gust_event_times_s()))
         for key in self.expect:
             if key not in known:
@@ -276,6 +286,31 @@ class Scenario(_Model):
             if g.reverse_s is not None:
                 times.add(g.reverse_s)
         return sorted(times)
+
+
+def _check_tuning(s: Scenario) -> None:
+    """``autopilot.tuning`` against the aircraft's declared tunables (name, range)."""
+    tuning = s.autopilot.tuning
+    if not tuning:
+        return
+    if not type(s.backend).accepts_tuning:
+        key = next(iter(tuning))
+        raise _FieldError(f"autopilot.tuning.{key}", tuning[key],
+                          f"the {s.backend.type} backend has no autopilot properties (set its backend keys instead)")
+    from harness.config.aircraft import AircraftError, load_aircraft
+
+    try:
+        tunable = load_aircraft(s.aircraft).autopilot.tunable
+    except AircraftError:
+        return  # the missing aircraft is reported on its own (loading.scenario_from_dict)
+    for key, value in tuning.items():
+        spec = tunable.get(key)
+        if spec is None:
+            raise _FieldError(f"autopilot.tuning.{key}", value,
+                              f"not a tunable property of aircraft {s.aircraft!r} (one of {', '.join(tunable)})")
+        if not spec.min <= value <= spec.max:
+            raise _FieldError(f"autopilot.tuning.{key}", value,
+                              f"outside {spec.min:g}-{spec.max:g} {spec.unit} (aircraft/{s.aircraft}/aircraft.yaml)")
 
 
 def _check_gusts_flyable(s: Scenario) -> None:

@@ -139,6 +139,8 @@ def run_scenario(
     controller = build_controller(scenario.controller, limits)
 
     trim = backend.initialize(initial_conditions(scenario, traj), limits)
+    if scenario.autopilot.tuning:  # after the trim, before the first step (harness/backends/jsbsim.py)
+        backend.apply_tuning(scenario.autopilot.tuning)
     # Scenario choice autopilot.pitch_offset: eq. 17 plus the trimmed attitude, or as printed.
     pitch_offset = trim.pitch_rad if scenario.autopilot.pitch_offset == "trim" else 0.0
     tb = scenario.turbulence
