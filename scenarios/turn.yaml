@@ -17,6 +17,12 @@ leader:
     - {type: straight, duration_s: 30}
     - {type: turn, duration_s: 60, course_rate_deg_s: 6}
 uav:
+  # The start: 20 m behind and 10 m left of a point that ramps 10 -> 15 m/s in 2 s, a catch-up
+  # the harness chose because the paper does not state its start. Its figures' errors begin
+  # near zero, as a start on the point at speed gives (--set uav.along_track_m=0 --set
+  # uav.cross_track_m=0 --set leader.speed.initial_mps=15 --set leader.speed.ramp_s=0). The
+  # catch-up winds up the gated integrals before the gusts; docs/reproduction/plant.md flies
+  # every claim from both starts.
   along_track_m: -20
   cross_track_m: -10
   airspeed_mps: 15

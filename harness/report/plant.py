@@ -1,0 +1,296 @@
+"""Where the paper's claims hold: the plant as an experimental variable (issue 12).
+
+``python -m harness.report.plant [--out docs/reproduction] [--workers 2]`` flies
+
+- the ladder: every claim of :mod:`harness.metrics.claims` (Tables 2 and 3, Figure 11,
+  the high gains) on each plant of ``sweeps/plant_ladder.yaml`` plus "JSBSim <name> as
+  shipped" for every aircraft in ``aircraft/``, with both ``x_form`` readings and both starts;
+- the boundaries: ``sweeps/plant_roll_tau.yaml``, ``plant_roll_rate.yaml``,
+  ``plant_delay.yaml``, ``plant_airspeed_tau.yaml`` (Figure 11 on the near-ideal point mass,
+  one inner-loop property varied),
+
+and writes ``OUT/plant.md`` with the table and the figures ``OUT/plant_<name>.png``. Every
+number in the text is computed from these runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import shutil
+import sys
+import tempfile
+import time
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from harness.metrics import claims as C
+
+X_FORMS = ("printed", "normalized")
+# The two starts. "behind" is every paper scenario as written (20 m behind, 10 m left of a
+# point ramping 10 -> 15 m/s in 2 s); "on the point" starts on it with both at 15 m/s, so no
+# integral winds up during a catch-up (the start the paper's figures suggest: their errors
+# begin near zero). The boundary sweeps (sweeps/plant_*.yaml) write the same keys.
+STARTS: dict[str, dict[str, Any]] = {
+    "behind": {},
+    "on the point": {"uav.along_track_m": 0, "uav.cross_track_m": 0,
+                     "leader.speed.initial_mps": 15, "leader.speed.ramp_s": 0},
+}
+BOUNDARIES = (  # sweep file stem, varied key, axis label, True if a larger value is the better plant
+    ("plant_roll_tau", "backend.roll_tau_s", "roll time constant [s]", False),
+    ("plant_roll_rate", "backend.roll_rate_limit_deg_s", "bank-command rate limit [deg/s]", True),
+    ("plant_delay", "backend.setpoint_delay_s", "setpoint delay [s]", False),
+    ("plant_airspeed_tau", "backend.airspeed_tau_s", "airspeed time constant [s]", False),
+)
+SEP = " | "
+
+
+def _root() -> Path:
+    from harness.config.aircraft import project_root
+
+    return project_root()
+
+
+def ladder_plants() -> list[tuple[str, dict[str, Any]]]:
+    """(label, overrides): the point masses of sweeps/plant_ladder.yaml, every aircraft as
+    shipped, then the ladder's other JSBSim rows."""
+    from harness.config import read_yaml
+    from harness.config.aircraft import aircraft_names
+
+    cases = [(c["label"], dict(c.get("set") or {})) for c in read_yaml(_root() / "sweeps" / "plant_ladder.yaml")["cases"]]
+    point = [c for c in cases if c[1].get("backend.type") == "point_mass"]
+    rest = [c for c in cases if c[1].get("backend.type") != "point_mass"]
+    shipped = [(f"JSBSim {name} as shipped", {"aircraft": name}) for name in aircraft_names()]
+    return point + shipped + rest
+
+
+def _fly(base: str, rows: list[tuple[str, Mapping[str, Any]]], work: Path, workers: int | None,
+         extra_set: Mapping[str, Any] | None = None) -> pd.DataFrame:
+    """One sweep on scenarios/<base>.yaml with the given labelled cases; its results table."""
+    from harness.sweep import run_sweep, sweep_from_dict
+
+    data = {"name": base, "base": str(_root() / "scenarios" / f"{base}.yaml"), "set": dict(extra_set or {}),
+            "cases": [{"label": lab, "set": dict(s)} for lab, s in rows]}
+    out = work / f"{base}.csv"
+    run_sweep(sweep_from_dict(data), out=out, workers=workers, force=True)
+    return pd.read_csv(out)
+
+
+def _table_rows(name: str) -> list[tuple[str, dict[str, Any]]]:
+    from harness.config import read_yaml
+
+    data = read_yaml(_root() / "sweeps" / f"{name}.yaml")
+    common = dict(data.get("set") or {})
+    return [(c["label"], {**common, **(c.get("set") or {})}) for c in data["cases"]]
+
+
+def run_ladder(work: Path, workers: int | None) -> dict[tuple[str, str, str], list[C.Claim]]:
+    """Every claim on every (plant, x_form, start)."""
+    plants = ladder_plants()
+    combos = [(p, xf, st) for p, _ in plants for xf in X_FORMS for st in STARTS]
+    sets = {p: s for p, s in plants}
+
+    def over(p: str, xf: str, st: str) -> dict[str, Any]:
+        return {**sets[p], **STARTS[st], "controller.x_form": xf}
+
+    out: dict[tuple[str, str, str], list[C.Claim]] = {c: [] for c in combos}
+    for table, axis, scen in (("table2", "y", "lateral"), ("table3", "x", "longitudinal")):
+        rows = _table_rows(table)
+        cases = [(SEP.join((*c, lab)), {**s, **over(*c)}) for c in combos for lab, s in rows]
+        df = _fly(scen, cases, work, workers)
+        parts = df["label"].str.split(SEP, regex=False)
+        for c in combos:
+            mask = parts.str[:3].apply(tuple) == c
+            sub = df[mask].copy()
+            sub["label"] = parts[mask].str[3]
+            out[c].extend(C.table_claims(sub, axis, scen))
+    for scen in ("combined", "high_gain"):
+        df = _fly(scen, [(SEP.join(c), over(*c)) for c in combos], work, workers)
+        for c in combos:
+            row = df[df["label"] == SEP.join(c)].iloc[0].to_dict()
+            if scen == "combined":
+                out[c].append(C.bounded_claim(row, "5-combined", "combined gusts, Figure 11 gains: the error stays bounded"))
+                out[c].append(C.fig11_under_1m(row))
+            else:
+                out[c].append(C.bounded_claim(row, "6-high-gain", "every gain above 10,000: the error stays bounded"))
+    return out
+
+
+def run_boundaries(work: Path, workers: int | None) -> dict[str, pd.DataFrame]:
+    from harness.sweep import load_sweep, run_sweep
+
+    out = {}
+    for stem, key, _, _ in BOUNDARIES:
+        path = _root() / "sweeps" / f"{stem}.yaml"
+        csv = work / f"{stem}.csv"
+        run_sweep(load_sweep(path), out=csv, workers=workers, force=True)
+        df = pd.read_csv(csv)
+        df["value"] = df[key]  # the varied path is a column of its own (harness/sweep/expand.py)
+        df["case"] = df["label"]
+        out[stem] = df
+    return out
+
+
+def boundary_value(df: pd.DataFrame, case: str, larger_is_better: bool, bound_m: float = C.PAPER_FIG11_M) -> float:
+    """The worst plant value still flying Figure 11 under ``bound_m`` RMS 3-D, every better
+    value too; NaN if even the best value tested does not."""
+    sub = df[df["case"] == case].sort_values("value", ascending=not larger_is_better)
+    best = math.nan
+    for _, r in sub.iterrows():  # from the best plant towards the worst
+        if r["status"] == "ok" and float(r["rms_error_3d_m"]) < bound_m:
+            best = float(r["value"])
+        else:
+            break
+    return best
+
+
+def _plot(df: pd.DataFrame, label: str, log_x: bool, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
+    for ax, fig_key, title in zip(axes, ("rms_error_3d_m", "max_error_3d_m"),
+                                  ("RMS 3-D error (window from 40 s)", "max 3-D error"), strict=True):
+        for case in dict.fromkeys(df["case"]):
+            sub = df[df["case"] == case].sort_values("value")
+            ax.plot(sub["value"], sub[fig_key], marker="o", label=case)
+        ax.axhline(C.PAPER_FIG11_M, color="k", ls="--", lw=1, label="1 m (the paper)")
+        ax.set_yscale("log")
+        if log_x:
+            ax.set_xscale("log")
+        ax.set_xlabel(label)
+        ax.set_ylabel("m")
+        ax.set_title(title)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle("Figure 11 gains, combined gusts, near-ideal point mass otherwise")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _ladder_md(claims: dict[tuple[str, str, str], list[C.Claim]]) -> str:
+    cols = [(xf, st) for xf in X_FORMS for st in STARTS]
+    plants = list(dict.fromkeys(p for p, _, _ in claims))
+    keys = [c.key for c in claims[next(iter(claims))]]
+    head = "| claim | plant | " + " | ".join(f"{xf}, {st}" for xf, st in cols) + " |"
+    lines = [head, "|---|---|" + "---|" * len(cols)]
+    for i, key in enumerate(keys):
+        for p in plants:
+            cells = []
+            for xf, st in cols:
+                c = claims[(p, xf, st)][i]
+                cells.append(f"{'**holds**' if c.holds else 'no'}: {c.figures}")
+            lines.append(f"| {key} | {p} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _summary_md(claims: dict[tuple[str, str, str], list[C.Claim]]) -> str:
+    cols = [(xf, st) for xf in X_FORMS for st in STARTS]
+    plants = list(dict.fromkeys(p for p, _, _ in claims))
+    keys = [c.key for c in claims[next(iter(claims))]]
+    lines = ["| plant | " + " | ".join(keys) + " |", "|---|" + "---|" * len(keys)]
+    for p in plants:
+        cells = []
+        for i in range(len(keys)):
+            marks = "".join("Y" if claims[(p, xf, st)][i].holds else "n" for xf, st in cols)
+            cells.append(marks)
+        lines.append(f"| {p} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def build(out: Path, workers: int | None) -> Path:
+    t0 = time.perf_counter()
+    out.mkdir(parents=True, exist_ok=True)
+    work = Path(tempfile.mkdtemp(prefix="aapf-plant-"))
+    try:
+        bounds = run_boundaries(work, workers)
+        claims = run_ladder(work, workers)
+        for stem, key, label, _ in BOUNDARIES:
+            _plot(bounds[stem], label, stem in ("plant_roll_tau", "plant_roll_rate", "plant_airspeed_tau"),
+                  out / f"{stem}.png")
+            bounds[stem].to_csv(out / f"{stem}.csv", index=False, float_format="%.6g",
+                                columns=["case", "value", "status", "rms_error_3d_m", "max_error_3d_m",
+                                         "rms_error_x_m", "rms_error_y_m", "rms_error_z_m"])
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    text = _render(claims, bounds, time.perf_counter() - t0)
+    path = out / "plant.md"
+    path.write_text(text)
+    return path
+
+
+def _render(claims, bounds, wall_s: float) -> str:
+    cases = list(dict.fromkeys(bounds[BOUNDARIES[0][0]]["case"]))
+    bl = ["| boundary | " + " | ".join(cases) + " |", "|---|" + "---|" * len(cases)]
+    for stem, _, label, better in BOUNDARIES:
+        df = bounds[stem]
+        word = "at least" if better else "at most"
+        cells = []
+        for case in cases:
+            v = boundary_value(df, case, better)
+            cells.append("none tested" if math.isnan(v) else f"{word} {v:g}")
+        bl.append(f"| {label} | " + " | ".join(cells) + " |")
+    ref = bounds["plant_delay"]
+    ref0 = ref[ref["value"] == 0]
+    ref_txt = ", ".join(f"{r['case']}: RMS {r['rms_error_3d_m']:.2f} m, max {r['max_error_3d_m']:.2f} m"
+                        for _, r in ref0.iterrows())
+    n_runs = sum(len(v) for v in bounds.values())
+    n_ladder = len(claims)
+    plants = list(dict.fromkeys(p for p, _, _ in claims))
+    return "\n".join([
+        "# Where the paper's claims hold: the plant as an experimental variable",
+        "",
+        "Generated by `python -m harness.report.plant --out docs/reproduction --workers 2` "
+        f"({wall_s / 60:.1f} min here). Every number below comes from these runs.",
+        "",
+        "## The boundaries of Figure 11",
+        "",
+        "Figure 11's gains and gusts (`scenarios/combined.yaml`) on the point mass with near-ideal inner "
+        "loops (roll and pitch 0.02 s, airspeed and heading 0.05 s), one property varied at a time "
+        f"(`sweeps/plant_roll_tau.yaml`, `plant_roll_rate.yaml`, `plant_delay.yaml`, `plant_airspeed_tau.yaml`; "
+        f"{n_runs} runs). Near-ideal, no delay: {ref_txt}.",
+        "",
+        "The worst value of each property for which the RMS 3-D error stays under 1 m "
+        "(every better value tested too):",
+        "",
+        *bl,
+        "",
+        *[f"![{label}]({stem}.png)\n" for stem, _, label, _ in BOUNDARIES],
+        "The values behind the figures: `plant_*.csv` next to this file.",
+        "",
+        "## The ladder of plants",
+        "",
+        "Every claim of `harness/metrics/claims.py` on each plant (`sweeps/plant_ladder.yaml`; plus "
+        "each aircraft in `aircraft/` as shipped): "
+        + ", ".join(f"*{p}*" for p in plants)
+        + f"; both `x_form` readings, both starts ({n_ladder} combinations, "
+        "Tables 2 and 3 nine runs each, Figure 11 and the high gains one each).",
+        "",
+        "Summary: one letter per column (printed behind, printed on the point, normalized behind, "
+        "normalized on the point): Y holds, n does not.",
+        "",
+        _summary_md(claims),
+        "",
+        "In full, with the figures each claim compares:",
+        "",
+        _ladder_md(claims),
+        "",
+    ])
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(prog="python -m harness.report.plant", description=__doc__.splitlines()[0])
+    p.add_argument("--out", type=Path, default=Path("docs/reproduction"))
+    p.add_argument("--workers", type=int, default=None)
+    args = p.parse_args(argv)
+    print(f"wrote {build(args.out, args.workers)}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
