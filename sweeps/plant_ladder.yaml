@@ -1,11 +1,11 @@
 # The ladder of plants (issue 12, docs/reproduction/plant.md): the same scenario on plants from
 # near-ideal to the JSBSim Zagi. `aapf-sweep sweeps/plant_ladder.yaml` flies Figure 11 on each;
 # the report (python -m harness.report.plant) flies every claim of harness/metrics/claims.py on
-# each, with both x_form readings and both starts, and adds "JSBSim <name> as shipped" for
-# every aircraft in aircraft/.
-# The Zagi's time constants: roll 0.12 s and airspeed 1.6 s as measured by step responses of
-# the JSBSim Zagi (issue 12's independent study), heading 1.2 s = its ap/heading-tau-s (the
-# same law: bank command V / (g tau) * heading error); pitch 0.4 s is the point mass default.
+# each, with both x_form readings and both starts, and adds for every aircraft in aircraft/
+# "point mass, <name> time constants" (its inner loops measured as first-order lags on its
+# JSBSim model, harness/report/plant.py measure_time_constants) and "JSBSim <name> as shipped".
+# The row below with the Zagi's time constants as issue 12's independent study measured them
+# (roll 0.12 s, airspeed 1.6 s; heading 1.2 s = ap/heading-tau-s; pitch: the default 0.4 s).
 name: plant_ladder
 description: Figure 11 on the ladder of plants
 base: ../scenarios/combined.yaml
@@ -13,7 +13,7 @@ cases:
   - label: point mass, near-ideal
     set: {backend.type: point_mass, backend.roll_tau_s: 0.02, backend.pitch_tau_s: 0.02,
           backend.airspeed_tau_s: 0.05, backend.heading_tau_s: 0.05}
-  - label: point mass, Zagi time constants
+  - label: point mass, Zagi time constants (issue 12's values)
     set: {backend.type: point_mass, backend.roll_tau_s: 0.12, backend.pitch_tau_s: 0.4,
           backend.airspeed_tau_s: 1.6, backend.heading_tau_s: 1.2}
   - label: JSBSim zagi, roll path opened (bank rate limit 10 rad/s)

@@ -24,4 +24,4 @@ cases:
     set: {controller.x_form: normalized, uav.along_track_m: 0, uav.cross_track_m: 0,
           leader.speed.initial_mps: 15, leader.speed.ramp_s: 0}
 grid:
-  backend.roll_rate_limit_deg_s: [23, 46, 92, 183, 367, 573]
+  backend.roll_rate_limit_deg_s: [23, 46, 92, 183, 367, 573, 1146]

@@ -8,8 +8,7 @@ from pathlib import Path
 import pytest
 
 from harness import api
-from harness.backends import make_backend
-from harness.backends import properties as jp
+from harness.backends import make_backend, properties as jp
 from harness.backends.delay import DelayedSetpoints
 from harness.backends.point_mass import FakeBackend
 from harness.config import ScenarioError, load_scenario, scenario_from_dict

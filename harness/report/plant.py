@@ -54,17 +54,79 @@ def _root() -> Path:
     return project_root()
 
 
-def ladder_plants() -> list[tuple[str, dict[str, Any]]]:
-    """(label, overrides): the point masses of sweeps/plant_ladder.yaml, every aircraft as
-    shipped, then the ladder's other JSBSim rows."""
+def _first_order_fit(u: list[float], y: list[float], dt_s: float) -> float:
+    """The time constant [s] of ``y' = (u - y) / tau`` (explicit Euler at ``dt_s``, from
+    ``y[0]``) that fits the samples ``y`` driven by ``u`` best (least squares on a log grid)."""
+    import numpy as np
+
+    ua, ya = np.asarray(u), np.asarray(y)
+    best, best_tau = math.inf, math.nan
+    for tau in np.geomspace(max(dt_s, 0.01), 10.0, 300):
+        a = dt_s / tau
+        yh = np.empty_like(ya)
+        yh[0] = ya[0]
+        for k in range(len(ya) - 1):
+            yh[k + 1] = yh[k] + (ua[k] - yh[k]) * a
+        err = float(np.sum((yh - ya) ** 2))
+        if err < best:
+            best, best_tau = err, float(tau)
+    return best_tau
+
+
+def measure_time_constants(aircraft: str, airspeed_mps: float = 15.0) -> dict[str, float]:
+    """The aircraft's inner loops as first-order lags, measured on its JSBSim model from the
+    trimmed state at ``airspeed_mps``: roll (attitude vs the roll hold's command, in a 15 deg
+    heading step, the command after its rate limit), pitch (a 3 deg pitch step), airspeed
+    (a 2 m/s step, the response vs the command after the limits); heading is the autopilot's
+    own ``ap/heading-tau-s`` (the point mass's heading law is the same). Seconds."""
+    from harness.backends import properties as jp
+    from harness.backends.base import InitialConditions, Limits
+    from harness.backends.jsbsim import JSBSimBackend
+
+    b = JSBSimBackend(aircraft=aircraft, sim_rate_hz=120.0)
+    lim = Limits(math.radians(30.0), math.radians(15.0), 10.0, 20.0)
+
+    def step_response(setpoints: dict[str, float], cmd: jp.Prop, out: jp.Prop, scale: float, seconds: float):
+        trim = b.initialize(InitialConditions(52.0, 21.0, 150.0, 0.0, airspeed_mps), lim)
+        base = {"heading_rad": 0.0, "pitch_rad": trim.pitch_rad, "airspeed_mps": trim.airspeed_mps}
+        b.set_setpoints(**base)
+        b.step_many(120)
+        b.set_setpoints(**{k: base[k] + setpoints.get(k, 0.0) for k in base})
+        u, y = [], []
+        for _ in range(int(seconds * 120)):
+            u.append(b.get_property(cmd))
+            y.append(b.get_property(out) * scale)
+            b.step()
+        return _first_order_fit(u, y, b.dt_s)
+
+    ft = jp.M_PER_FT
+    return {
+        "roll_tau_s": step_response({"heading_rad": math.radians(15.0)}, jp.AP_ROLL_CMD, jp.PHI, 1.0, 3.0),
+        "pitch_tau_s": step_response({"pitch_rad": math.radians(3.0)}, jp.AP_PITCH_CMD, jp.THETA, 1.0, 4.0),
+        "airspeed_tau_s": step_response({"airspeed_mps": 2.0}, jp.AP_AIRSPEED_CMD, jp.VT, ft, 12.0),
+        "heading_tau_s": b.get_property(jp.AP_HEADING_TAU),
+    }
+
+
+def ladder_plants(measured: Mapping[str, Mapping[str, float]] | None = None) -> list[tuple[str, dict[str, Any]]]:
+    """(label, overrides): the point masses of sweeps/plant_ladder.yaml, then for every aircraft
+    in aircraft/ a point mass with its measured time constants (``measured``, by aircraft) and
+    its JSBSim model as shipped, then the ladder's other JSBSim rows."""
     from harness.config import read_yaml
     from harness.config.aircraft import aircraft_names
 
-    cases = [(c["label"], dict(c.get("set") or {})) for c in read_yaml(_root() / "sweeps" / "plant_ladder.yaml")["cases"]]
+    ladder = read_yaml(_root() / "sweeps" / "plant_ladder.yaml")
+    cases = [(c["label"], dict(c.get("set") or {})) for c in ladder["cases"]]
     point = [c for c in cases if c[1].get("backend.type") == "point_mass"]
     rest = [c for c in cases if c[1].get("backend.type") != "point_mass"]
-    shipped = [(f"JSBSim {name} as shipped", {"aircraft": name}) for name in aircraft_names()]
-    return point + shipped + rest
+    own = []
+    for name in aircraft_names():
+        if measured and name in measured:
+            tc = measured[name]
+            own.append((f"point mass, {name} time constants",
+                        {"backend.type": "point_mass", **{f"backend.{k}": round(v, 3) for k, v in tc.items()}}))
+        own.append((f"JSBSim {name} as shipped", {"aircraft": name}))
+    return point + own + rest
 
 
 def _fly(base: str, rows: list[tuple[str, Mapping[str, Any]]], work: Path, workers: int | None,
@@ -87,9 +149,10 @@ def _table_rows(name: str) -> list[tuple[str, dict[str, Any]]]:
     return [(c["label"], {**common, **(c.get("set") or {})}) for c in data["cases"]]
 
 
-def run_ladder(work: Path, workers: int | None) -> dict[tuple[str, str, str], list[C.Claim]]:
+def run_ladder(work: Path, workers: int | None,
+               measured: Mapping[str, Mapping[str, float]] | None = None) -> dict[tuple[str, str, str], list[C.Claim]]:
     """Every claim on every (plant, x_form, start)."""
-    plants = ladder_plants()
+    plants = ladder_plants(measured)
     combos = [(p, xf, st) for p, _ in plants for xf in X_FORMS for st in STARTS]
     sets = {p: s for p, s in plants}
 
@@ -112,7 +175,8 @@ def run_ladder(work: Path, workers: int | None) -> dict[tuple[str, str, str], li
         for c in combos:
             row = df[df["label"] == SEP.join(c)].iloc[0].to_dict()
             if scen == "combined":
-                out[c].append(C.bounded_claim(row, "5-combined", "combined gusts, Figure 11 gains: the error stays bounded"))
+                out[c].append(C.bounded_claim(row, "5-combined",
+                                              "combined gusts, Figure 11 gains: the error stays bounded"))
                 out[c].append(C.fig11_under_1m(row))
             else:
                 out[c].append(C.bounded_claim(row, "6-high-gain", "every gain above 10,000: the error stays bounded"))
@@ -208,9 +272,12 @@ def build(out: Path, workers: int | None) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="aapf-plant-"))
     try:
+        from harness.config.aircraft import aircraft_names
+
+        measured = {name: measure_time_constants(name) for name in aircraft_names()}
         bounds = run_boundaries(work, workers)
-        claims = run_ladder(work, workers)
-        for stem, key, label, _ in BOUNDARIES:
+        claims = run_ladder(work, workers, measured)
+        for stem, _, label, _ in BOUNDARIES:
             _plot(bounds[stem], label, stem in ("plant_roll_tau", "plant_roll_rate", "plant_airspeed_tau"),
                   out / f"{stem}.png")
             bounds[stem].to_csv(out / f"{stem}.csv", index=False, float_format="%.6g",
@@ -218,13 +285,13 @@ def build(out: Path, workers: int | None) -> Path:
                                          "rms_error_x_m", "rms_error_y_m", "rms_error_z_m"])
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    text = _render(claims, bounds, time.perf_counter() - t0)
+    text = _render(claims, bounds, measured, time.perf_counter() - t0)
     path = out / "plant.md"
     path.write_text(text)
     return path
 
 
-def _render(claims, bounds, wall_s: float) -> str:
+def _render(claims, bounds, measured, wall_s: float) -> str:
     cases = list(dict.fromkeys(bounds[BOUNDARIES[0][0]]["case"]))
     bl = ["| boundary | " + " | ".join(cases) + " |", "|---|" + "---|" * len(cases)]
     for stem, _, label, better in BOUNDARIES:
@@ -264,6 +331,15 @@ def _render(claims, bounds, wall_s: float) -> str:
         "The values behind the figures: `plant_*.csv` next to this file.",
         "",
         "## The ladder of plants",
+        "",
+        "Each aircraft's inner loops as first-order lags, measured on its JSBSim model "
+        "(`measure_time_constants` in `harness/report/plant.py`: step responses from the trim at 15 m/s; "
+        "the roll lag excludes the bank-command rate limit, which the point mass of that row does not have):",
+        "",
+        "| aircraft | roll [s] | pitch [s] | airspeed [s] | heading (ap/heading-tau-s) [s] |",
+        "|---|---|---|---|---|",
+        *[f"| {n} | {tc['roll_tau_s']:.3g} | {tc['pitch_tau_s']:.3g} | {tc['airspeed_tau_s']:.3g} | "
+          f"{tc['heading_tau_s']:.3g} |" for n, tc in measured.items()],
         "",
         "Every claim of `harness/metrics/claims.py` on each plant (`sweeps/plant_ladder.yaml`; plus "
         "each aircraft in `aircraft/` as shipped): "
