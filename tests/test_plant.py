@@ -122,3 +122,27 @@ def test_cli_refuses_bad_tuning_with_exit_2_and_one_line():
     assert proc.returncode == 2, proc.stderr
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "autopilot.tuning.ap/roll-cmd-rate-limit-radps" in lines[0], proc.stderr
+
+
+def test_first_order_fit_recovers_a_known_time_constant():
+    from harness.report.plant import _first_order_fit
+
+    dt, tau = 1 / 120, 0.37
+    u = [1.0] * 360
+    y = [0.0]
+    for k in range(359):
+        y.append(y[-1] + (u[k] - y[-1]) * dt / tau)
+    assert _first_order_fit(u, y, dt) == pytest.approx(tau, rel=0.03)  # the log grid's spacing
+
+
+def test_boundary_value_is_the_worst_plant_with_every_better_one_under_the_bound():
+    import pandas as pd
+
+    from harness.report.plant import boundary_value
+
+    df = pd.DataFrame({"case": ["a"] * 5, "value": [0.1, 0.2, 0.3, 0.4, 0.5], "status": ["ok"] * 5,
+                       "rms_error_3d_m": [0.5, 0.9, 1.5, 0.8, 3.0]})
+    assert boundary_value(df, "a", larger_is_better=False) == 0.2  # 0.4 is under 1 m but 0.3 is not
+    assert boundary_value(df, "a", larger_is_better=True) == pytest.approx(float("nan"), nan_ok=True)
+    df.loc[4, "rms_error_3d_m"] = 0.7
+    assert boundary_value(df, "a", larger_is_better=True) == 0.4

@@ -46,6 +46,8 @@ BOUNDARIES = (  # sweep file stem, varied key, axis label, True if a larger valu
     ("plant_airspeed_tau", "backend.airspeed_tau_s", "airspeed time constant [s]", False),
 )
 SEP = " | "
+FIG11_COLUMNS = ("plant", "x_form", "start", "rms_error_x_m", "rms_error_y_m", "rms_error_z_m", "rms_error_3d_m",
+                 "max_error_3d_m")
 
 
 def _root() -> Path:
@@ -150,8 +152,10 @@ def _table_rows(name: str) -> list[tuple[str, dict[str, Any]]]:
 
 
 def run_ladder(work: Path, workers: int | None,
-               measured: Mapping[str, Mapping[str, float]] | None = None) -> dict[tuple[str, str, str], list[C.Claim]]:
-    """Every claim on every (plant, x_form, start)."""
+               measured: Mapping[str, Mapping[str, float]] | None = None,
+               ) -> tuple[dict[tuple[str, str, str], list[C.Claim]], pd.DataFrame]:
+    """Every claim on every (plant, x_form, start); and the Figure 11 rows (plant, x_form,
+    start, the figures)."""
     plants = ladder_plants(measured)
     combos = [(p, xf, st) for p, _ in plants for xf in X_FORMS for st in STARTS]
     sets = {p: s for p, s in plants}
@@ -170,8 +174,13 @@ def run_ladder(work: Path, workers: int | None,
             sub = df[mask].copy()
             sub["label"] = parts[mask].str[3]
             out[c].extend(C.table_claims(sub, axis, scen))
+    fig11 = pd.DataFrame()
     for scen in ("combined", "high_gain"):
         df = _fly(scen, [(SEP.join(c), over(*c)) for c in combos], work, workers)
+        if scen == "combined":
+            fig11 = df.copy()
+            parts = fig11["label"].str.split(SEP, regex=False)
+            fig11["plant"], fig11["x_form"], fig11["start"] = parts.str[0], parts.str[1], parts.str[2]
         for c in combos:
             row = df[df["label"] == SEP.join(c)].iloc[0].to_dict()
             if scen == "combined":
@@ -180,7 +189,7 @@ def run_ladder(work: Path, workers: int | None,
                 out[c].append(C.fig11_under_1m(row))
             else:
                 out[c].append(C.bounded_claim(row, "6-high-gain", "every gain above 10,000: the error stays bounded"))
-    return out
+    return out, fig11
 
 
 def run_boundaries(work: Path, workers: int | None) -> dict[str, pd.DataFrame]:
@@ -276,7 +285,9 @@ def build(out: Path, workers: int | None) -> Path:
 
         measured = {name: measure_time_constants(name) for name in aircraft_names()}
         bounds = run_boundaries(work, workers)
-        claims = run_ladder(work, workers, measured)
+        claims, fig11 = run_ladder(work, workers, measured)
+        fig11.to_csv(out / "plant_ladder_fig11.csv", index=False, float_format="%.6g",
+                     columns=[*FIG11_COLUMNS[:3], "status", *FIG11_COLUMNS[3:]])
         for stem, _, label, _ in BOUNDARIES:
             _plot(bounds[stem], label, stem in ("plant_roll_tau", "plant_roll_rate", "plant_airspeed_tau"),
                   out / f"{stem}.png")
@@ -285,13 +296,23 @@ def build(out: Path, workers: int | None) -> Path:
                                          "rms_error_x_m", "rms_error_y_m", "rms_error_z_m"])
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    text = _render(claims, bounds, measured, time.perf_counter() - t0)
+    text = _render(claims, bounds, measured, fig11, time.perf_counter() - t0)
     path = out / "plant.md"
     path.write_text(text)
     return path
 
 
-def _render(claims, bounds, measured, wall_s: float) -> str:
+def _fig11_md(fig11: pd.DataFrame) -> str:
+    lines = ["| plant | x_form | start | status | RMS x / y / z [m] | RMS 3-D [m] | max 3-D [m] |",
+             "|---|---|---|---|---|---|---|"]
+    for _, r in fig11.iterrows():
+        lines.append(f"| {r['plant']} | {r['x_form']} | {r['start']} | {r['status']} | "
+                     f"{r['rms_error_x_m']:.2f} / {r['rms_error_y_m']:.2f} / {r['rms_error_z_m']:.2f} | "
+                     f"{r['rms_error_3d_m']:.2f} | {r['max_error_3d_m']:.2f} |")
+    return "\n".join(lines)
+
+
+def _render(claims, bounds, measured, fig11, wall_s: float) -> str:
     cases = list(dict.fromkeys(bounds[BOUNDARIES[0][0]]["case"]))
     bl = ["| boundary | " + " | ".join(cases) + " |", "|---|" + "---|" * len(cases)]
     for stem, _, label, better in BOUNDARIES:
@@ -346,6 +367,11 @@ def _render(claims, bounds, measured, wall_s: float) -> str:
         + ", ".join(f"*{p}*" for p in plants)
         + f"; both `x_form` readings, both starts ({n_ladder} combinations, "
         "Tables 2 and 3 nine runs each, Figure 11 and the high gains one each).",
+        "",
+        "Figure 11 (`scenarios/combined.yaml`, the paper's gains) on each plant "
+        "(also in `plant_ladder_fig11.csv`):",
+        "",
+        _fig11_md(fig11),
         "",
         "Summary: one letter per column (printed behind, printed on the point, normalized behind, "
         "normalized on the point): Y holds, n does not.",
