@@ -173,12 +173,13 @@ def _discussion(all_claims) -> str:
         f"Of the {n} checks, {held['printed']} hold with `printed` and {held['normalized']} with "
         "`normalized`. On this aircraft the paper's gains do not give the paper's results:",
         "",
-        "- The paper's Table 2 runs the along-track channel with P only and alpha = beta = 10. Near the "
-        "equilibrium the field's forward speed changes by tens of m/s per metre of E_x, against an "
-        "airspeed hold that the Zagi's low drag makes slow to decelerate (20 -> 10 m/s in about 8 s, "
-        "docs/aircraft.md). The along-track error limit-cycles by metres; whenever the UAV gets ahead, "
-        "the deceleration branch collapses V_x, so atan2(V_y, V_x) (eq. 16) swings the heading setpoint "
-        "towards +-90 deg and eq. 17 saturates the pitch. This couples into E_y and E_z.",
+        "- The paper's Table 2 runs the along-track channel with P only and alpha = beta = 10. The along-track "
+        "error limit-cycles by metres; whenever the UAV gets ahead, the deceleration branch collapses V_x, so "
+        "atan2(V_y, V_x) (eq. 16) swings the heading setpoint towards +-90 deg and eq. 17 saturates the pitch. "
+        "This couples into E_y and E_z. The Zagi's airspeed loop is not what breaks the paper's gains: on the "
+        "point mass with near-ideal inner loops Figure 11 stays near 1 m RMS with airspeed time constants up "
+        "to the Zagi's, while the roll path (the bank-command rate limit, the roll lag) and a setpoint delay "
+        "of a few hundredths of a second break it (plant.md, `python -m harness.report.plant`).",
         "- The quadratic lateral term's gain grows with |E_y|; in a crosswind of 3 m/s or more it outruns "
         "the heading hold (a 90 deg heading step settles in about 5 s at the 30 deg bank limit), and "
         "delta_Dy = 10 feeds the UAV's own heading back with a gain of about 10 around that loop. Raising "
@@ -194,9 +195,10 @@ def _discussion(all_claims) -> str:
         "delta_Dx lowers the overshoot of E_x (Table 3, both readings); gains of 20,000 fly 100 s without "
         "divergence or loss of the aircraft (bounded at tens of metres, not the paper's damped small oscillation).",
         "",
-        "The paper's simulation model [26] and its inner loops are not published in enough detail to say "
-        "which of their properties (a faster heading loop, a faster or braked airspeed loop, a lower "
-        "controller rate) made its gains work; this harness lets a user test each of those hypotheses.",
+        "The paper's simulation model [26] and its inner loops are not published; [plant.md](plant.md) "
+        "makes the plant an experimental variable (`backend:` and `autopilot.tuning` in a scenario) and maps "
+        "where each claim holds: on a near-ideal point mass the Figure 11 gains give about 1 m, and the roll "
+        "path, not the airspeed loop, decides whether they do.",
         "",
     ])
 

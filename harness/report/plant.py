@@ -277,9 +277,13 @@ def _summary_md(claims: dict[tuple[str, str, str], list[C.Claim]]) -> str:
 
 
 def build(out: Path, workers: int | None) -> Path:
+    """Fly the study, keep its data next to the report (``plant_*.csv``, ``plant_data.json``),
+    draw the figures and write ``plant.md``."""
+    import json
+
     t0 = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
-    work = Path(tempfile.mkdtemp(prefix="aapf-plant-"))
+    work = Path(tempfile.mkdtemp(prefix="plant-work-"))
     try:
         from harness.config.aircraft import aircraft_names
 
@@ -288,17 +292,33 @@ def build(out: Path, workers: int | None) -> Path:
         claims, fig11 = run_ladder(work, workers, measured)
         fig11.to_csv(out / "plant_ladder_fig11.csv", index=False, float_format="%.6g",
                      columns=[*FIG11_COLUMNS[:3], "status", *FIG11_COLUMNS[3:]])
-        for stem, _, label, _ in BOUNDARIES:
-            _plot(bounds[stem], label, stem in ("plant_roll_tau", "plant_roll_rate", "plant_airspeed_tau"),
-                  out / f"{stem}.png")
+        for stem, _, _, _ in BOUNDARIES:
             bounds[stem].to_csv(out / f"{stem}.csv", index=False, float_format="%.6g",
                                 columns=["case", "value", "status", "rms_error_3d_m", "max_error_3d_m",
                                          "rms_error_x_m", "rms_error_y_m", "rms_error_z_m"])
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    text = _render(claims, bounds, measured, fig11, time.perf_counter() - t0)
+    data = {"wall_s": time.perf_counter() - t0, "measured": measured,
+            "claims": [{"plant": p, "x_form": xf, "start": st,
+                        "claims": [{"key": c.key, "statement": c.statement, "holds": c.holds, "figures": c.figures}
+                                   for c in cl]} for (p, xf, st), cl in claims.items()]}
+    (out / "plant_data.json").write_text(json.dumps(data, indent=1) + "\n")
+    return render(out)
+
+
+def render(out: Path) -> Path:
+    """``plant.md`` and the boundary figures from the data :func:`build` kept in ``out``."""
+    import json
+
+    data = json.loads((out / "plant_data.json").read_text())
+    claims = {(d["plant"], d["x_form"], d["start"]): [C.Claim(**c) for c in d["claims"]] for d in data["claims"]}
+    bounds = {stem: pd.read_csv(out / f"{stem}.csv") for stem, _, _, _ in BOUNDARIES}
+    for stem, _, label, _ in BOUNDARIES:
+        _plot(bounds[stem], label, stem in ("plant_roll_tau", "plant_roll_rate", "plant_airspeed_tau"),
+              out / f"{stem}.png")
+    fig11 = pd.read_csv(out / "plant_ladder_fig11.csv")
     path = out / "plant.md"
-    path.write_text(text)
+    path.write_text(_render(claims, bounds, data["measured"], fig11, data["wall_s"]))
     return path
 
 
@@ -310,6 +330,65 @@ def _fig11_md(fig11: pd.DataFrame) -> str:
                      f"{r['rms_error_x_m']:.2f} / {r['rms_error_y_m']:.2f} / {r['rms_error_z_m']:.2f} | "
                      f"{r['rms_error_3d_m']:.2f} | {r['max_error_3d_m']:.2f} |")
     return "\n".join(lines)
+
+
+def _findings_md(claims, fig11: pd.DataFrame, bounds) -> str:
+    """The mechanisms, each with the measured figures that support it."""
+    cols = [(xf, st) for xf in X_FORMS for st in STARTS]
+
+    def row(plant: str, xf: str, st: str):
+        r = fig11[(fig11["plant"] == plant) & (fig11["x_form"] == xf) & (fig11["start"] == st)]
+        return r.iloc[0] if len(r) else None
+
+    plants = list(dict.fromkeys(fig11["plant"]))
+    out = ["## What the measurements say", ""]
+    for p in plants:
+        if p.startswith("point mass"):
+            vals = [row(p, xf, st) for xf, st in cols]
+            out.append(f"- *{p}*, Figure 11: RMS 3-D " + ", ".join(
+                f"{r['rms_error_3d_m']:.2f} m (max {r['max_error_3d_m']:.2f} m, {xf}, {st})"
+                for r, (xf, st) in zip(vals, cols, strict=True) if r is not None) + ".")
+    for p in plants:
+        if "opened" not in p:
+            continue
+        shipped = f"JSBSim {p.split()[1].rstrip(',')} as shipped"
+        if shipped not in plants:
+            continue
+        parts = []
+        for xf, st in cols:
+            a, b = row(shipped, xf, st), row(p, xf, st)
+            parts.append(f"{xf}, {st}: RMS E_y {a['rms_error_y_m']:.1f} -> {b['rms_error_y_m']:.1f} m, "
+                         f"RMS E_x {a['rms_error_x_m']:.1f} -> {b['rms_error_x_m']:.1f} m")
+        out.append(f"- The roll path: *{shipped}* -> *{p}*, Figure 11: " + "; ".join(parts) + ". What the "
+                   "opened roll path leaves in E_x is the ahead trap of eq. 16-18: once the UAV is ahead, the "
+                   "deceleration branch drives V_x towards 0, the heading offset atan2(V_y, V_x) towards "
+                   "+-90 deg and |V| (eq. 18), now mostly V_y, holds the airspeed at its limit: a property "
+                   "of the law, not of the aircraft.")
+    df = bounds["plant_airspeed_tau"]
+    per_value = []
+    for v in sorted(set(df["value"])):
+        sub = df[df["value"] == v]["rms_error_3d_m"]
+        per_value.append(f"{v:g} s: {sub.min():.2f}-{sub.max():.2f} m")
+    out.append("- The airspeed loop is not the cause: Figure 11's RMS 3-D error over the four cases against the "
+               "airspeed time constant, the rest near-ideal: " + "; ".join(per_value) + ". The bank-command rate "
+               "limit, the roll lag and the setpoint delay move it by orders of magnitude (table above).")
+    out.append("- Why the roll path: a UAV heading change d psi changes de_y/dt by -V d psi, so eq. 14's "
+               "delta_Dy term changes V_y by -delta_Dy V d psi and eq. 16's heading setpoint by "
+               "-delta_Dy V d psi / V_x. The D term feeds the UAV's own heading back with a gain of "
+               "delta_Dy V / V_x, on top of the heading hold's own unit feedback: the heading loop's gain is "
+               "about 1 + delta_Dy V / V_x, 11 for delta_Dy = 10 and V close to V_x. That puts the "
+               "crossover where only a fast, unlimited roll response can follow.")
+    for p in plants:
+        parts = []
+        for xf, st in cols:
+            c = next(c for c in claims[(p, xf, st)] if c.key == "2-longitudinal")
+            parts.append(f"{xf}, {st}: {'holds' if c.holds else 'no'} ({c.figures.split(': ', 1)[-1]})")
+        out.append(f"- Claim 2-longitudinal (delta_I lowers the steady E_x) on *{p}*: " + "; ".join(parts) + ".")
+    out.append("  From behind, the catch-up winds the x integral's accumulator negative before the gusts; its "
+               "sign gate (eq. 8) then holds I_x at zero while the steady tailwind holds the UAV ahead, so "
+               "delta_I has nothing to act on (the logged `term_i_x`, `term_acc_x` of any such run show it). "
+               "Started on the point there is no catch-up to wind it.")
+    return "\n".join(out)
 
 
 def _render(claims, bounds, measured, fig11, wall_s: float) -> str:
@@ -378,7 +457,9 @@ def _render(claims, bounds, measured, fig11, wall_s: float) -> str:
         "",
         _summary_md(claims),
         "",
-        "In full, with the figures each claim compares:",
+        _findings_md(claims, fig11, bounds),
+        "",
+        "## Every claim in full, with the figures it compares",
         "",
         _ladder_md(claims),
         "",
@@ -389,8 +470,10 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(prog="python -m harness.report.plant", description=__doc__.splitlines()[0])
     p.add_argument("--out", type=Path, default=Path("docs/reproduction"))
     p.add_argument("--workers", type=int, default=None)
+    p.add_argument("--render-only", action="store_true",
+                   help="redraw plant.md and its figures from the data a previous run kept in --out")
     args = p.parse_args(argv)
-    print(f"wrote {build(args.out, args.workers)}")
+    print(f"wrote {render(args.out) if args.render_only else build(args.out, args.workers)}")
     return 0
 
 
