@@ -26,8 +26,8 @@ venv-test: have-python
 
 setup: venv-test ## make .venv with the runtime and test dependencies (run/test do this themselves)
 
-run: venv-run ## fly scenarios/lateral.yaml into runs/lateral (sets up .venv with the runtime deps)
-	$(BIN)/aapf-run scenarios/lateral.yaml --out runs/lateral
+run: venv-run ## fly scenarios/lateral.yaml into runs/lateral, replacing an earlier run (sets up .venv)
+	$(BIN)/aapf-run scenarios/lateral.yaml --out runs/lateral --force
 
 report: venv-run ## fly Tables 2-3 and the baselines, write docs/reproduction
 	$(BIN)/aapf-report --out docs/reproduction

@@ -1,6 +1,11 @@
 """``aapf-run SCENARIO.yaml``: fly one scenario, write its data, figures and summary.
 
-Exit codes: 0 ok; 1 the run diverged or an ``expect`` bound failed; 2 bad input.
+Exit codes: 0 ok; 1 the run diverged or an ``expect`` bound failed; 2 bad input; 130 Ctrl-C.
+
+The output folder (default ``runs/<scenario name>``, or ``runs/<name>-<8 hex of the scenario
+hash>`` when ``--set`` changes it) is refused if it holds files already, unless ``--force``;
+the run is written into a temporary sibling folder renamed into place when complete, so a
+folder holds one whole run or none (never a truncated CSV, never an earlier run's PNGs).
 """
 
 from __future__ import annotations
@@ -8,19 +13,25 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+import time
 from pathlib import Path
 
-from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_OK, OneLineParser  # noqa: F401
-from harness.metrics.names import console_keys
+from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_OK, OneLineParser, interruptible
 
-TABLE_KEYS = console_keys()
-"""The figures printed after a run (harness.metrics.names marks them)."""
+PROG = "aapf-run"
+PAPER_SCENARIOS = ("lateral", "longitudinal", "combined", "high_gain")
+"""scenarios/<name>.yaml that fly the paper's own gains (tens of metres on this aircraft)."""
+REPORT = "docs/reproduction/README.md"
+NA_NOTE = ("n/a: not measurable in this run: a settling time whose error never settled in the band, "
+           "or an overshoot with no gust change in the window")
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = OneLineParser(prog="aapf-run", description="Fly an AAPF-PID position-tracking scenario on JSBSim.")
+    p = OneLineParser(prog=PROG, description="Fly an AAPF-PID position-tracking scenario on JSBSim.")
     p.add_argument("scenario", type=Path, help="scenario YAML file")
-    p.add_argument("--out", type=Path, default=None, help="output folder (default runs/<scenario name>)")
+    p.add_argument("--out", type=Path, default=None,
+                   help="output folder (default runs/<scenario name>, or runs/<name>-<hash> with --set)")
+    p.add_argument("--force", action="store_true", help="replace an output folder that holds files already")
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario value by dotted path, e.g. controller.gamma=10 (repeatable)")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
@@ -28,31 +39,89 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def table_keys() -> tuple[str, ...]:
+    """The figures printed after a run (harness.metrics.names marks them)."""
+    from harness.metrics.names import console_keys
+
+    return console_keys()
+
+
+def _is_na(v) -> bool:
+    return v is None or (isinstance(v, float) and math.isnan(v))
+
+
 def format_table(summary: dict) -> str:
-    rows = [(k, summary[k]) for k in TABLE_KEYS if k in summary]
+    rows = [(k, summary[k]) for k in table_keys() if k in summary]
     width = max(len(k) for k, _ in rows) if rows else 10
     lines = [f"{'figure':<{width}}  value", f"{'-' * width}  ---------"]
     for k, v in rows:
-        text = "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.4g}"
+        text = "n/a" if _is_na(v) else f"{v:.4g}"
         lines.append(f"{k:<{width}}  {text}")
+    if any(_is_na(v) for _, v in rows):
+        lines.append(NA_NOTE)
     return "\n".join(lines)
 
 
+def status_words(result) -> str:
+    """``ok``, ``diverged at 18.20 s: <cause>`` or ``expect failed: <bounds>``."""
+    if result.divergence is not None:
+        return f"diverged at {result.divergence.time_s:.2f} s: {result.divergence.cause}"
+    failures = result.summary["expect_failures"]
+    if failures:
+        return "expect failed: " + "; ".join(failures)
+    return "ok"
+
+
+def paper_note(path: Path, overrides: list[str]) -> str | None:
+    """For a paper scenario flown with the paper's gains: say what its tens of metres are."""
+    from harness.config.aircraft import project_root
+
+    try:
+        in_repo = path.resolve().parent == (project_root() / "scenarios").resolve()
+    except OSError:
+        return None
+    if not in_repo or path.stem not in PAPER_SCENARIOS or any(o.startswith("controller.") for o in overrides):
+        return None
+    return (f"note: errors of metres to tens of metres are the measured result of the paper's gains on this "
+            f"aircraft (they limit-cycle here), not a fault of the run; {REPORT} compares them with the paper, "
+            f"and scenarios/tuned_{path.stem}.yaml flies the same case with gains tuned for it.")
+
+
+def default_out(scenario, overrides: list[str]) -> Path:
+    """runs/<name>; with --set, runs/<name>-<8 hex of the scenario hash> so variants do not collide."""
+    name = scenario.name if not overrides else f"{scenario.name}-{scenario.hash()[:8]}"
+    return Path("runs") / name
+
+
 def main(argv: list[str] | None = None) -> int:
+    t0 = time.perf_counter()
     args = build_parser().parse_args(argv)
+    return interruptible(PROG, lambda: _main(args, t0))
+
+
+def _err(message: str) -> None:
+    print(f"{PROG}: error: {message}", file=sys.stderr)
+
+
+def _main(args: argparse.Namespace, t0: float) -> int:
+    from harness.cli.common import OutputExists, check_output_folder, staged_folder
     from harness.config import ScenarioError, load_scenario, parse_override
 
     try:
         overrides = [parse_override(text) for text in args.overrides]
         scenario = load_scenario(args.scenario, overrides)
     except ScenarioError as err:
-        print(f"aapf-run: error: {err}", file=sys.stderr)
+        _err(str(err))
         return EXIT_BAD_INPUT
-    out_dir = args.out if args.out is not None else Path("runs") / scenario.name
+    out_dir = args.out if args.out is not None else default_out(scenario, args.overrides)
     try:
-        out_dir.mkdir(parents=True, exist_ok=True)
+        check_output_folder(out_dir, args.force)
+        out_dir.parent.mkdir(parents=True, exist_ok=True)
+    except OutputExists as err:
+        _err(str(err))
+        return EXIT_BAD_INPUT
     except OSError as err:
-        print(f"aapf-run: error: --out: cannot create {str(out_dir)!r} ({err.strerror})", file=sys.stderr)
+        _err(f"--out: cannot create {str(out_dir)!r} ({err.strerror})")
         return EXIT_BAD_INPUT
 
     from tqdm import tqdm
@@ -68,34 +137,43 @@ def main(argv: list[str] | None = None) -> int:
     from harness.sim.loop import make_backend
 
     try:
-        backend = make_backend(scenario)  # only loading the model here: its errors are bad input
-    except (FileNotFoundError, ValueError, RuntimeError) as err:
+        try:
+            backend = make_backend(scenario)  # only loading the model here: its errors are bad input
+        except (FileNotFoundError, ValueError, RuntimeError) as err:
+            reason = " ".join(str(err).split())  # JSBSim's messages span lines; ours is one
+            _err(f"aircraft: cannot load {scenario.aircraft!r}: {reason}")
+            return EXIT_BAD_INPUT
+        try:
+            result = api.run(scenario, backend=backend, progress=progress)
+        except MemoryError:  # the log and the point's samples are allocated up front, for every update
+            _err(f"duration_s: {scenario.n_updates} updates at {scenario.controller_rate_hz:g} Hz "
+                 f"need more memory than there is, got {scenario.duration_s!r}")
+            return EXIT_BAD_INPUT
+    finally:
         bar.close()
-        reason = " ".join(str(err).split())  # JSBSim's messages span lines; ours is one
-        print(f"aapf-run: error: aircraft: cannot load {scenario.aircraft!r}: {reason}", file=sys.stderr)
-        return EXIT_BAD_INPUT
     try:
-        result = api.run(scenario, backend=backend, progress=progress)
-    except MemoryError:  # the log and the point's samples are allocated up front, for every update
-        bar.close()
-        print(f"aapf-run: error: duration_s: {scenario.n_updates} updates at {scenario.controller_rate_hz:g} Hz "
-              f"need more memory than there is, got {scenario.duration_s!r}", file=sys.stderr)
+        with staged_folder(out_dir) as tmp:
+            paths = api.write(result, tmp, plots=not args.no_plots)
+    except OSError as err:
+        _err(f"--out: cannot write {str(out_dir)!r} ({err.strerror})")
         return EXIT_BAD_INPUT
-    bar.close()
-    api.write(result, out_dir, plots=not args.no_plots)
     summary = result.summary
+    status = status_words(result)
     if not args.quiet:
+        flown_s = result.divergence.time_s if result.divergence is not None else scenario.duration_s
         print(format_table(summary))
-        print(f"wrote {out_dir}/ ({result.wall_s:.1f} s wall, "
-              f"{scenario.duration_s / max(result.wall_s, 1e-9):.0f}x real time)")
+        print(f"status: {status}")
+        print(f"wrote {out_dir}/: {', '.join(p.name for p in paths.values())}")
+        note = paper_note(args.scenario, args.overrides)
+        if note:
+            print(note)
+        print(f"flew {flown_s:.1f} s of {scenario.duration_s:g} s in {result.wall_s:.1f} s "
+              f"({flown_s / max(result.wall_s, 1e-9):.0f}x real time); {time.perf_counter() - t0:.1f} s wall "
+              f"for the whole command")
     if not result.trim.ok:
-        print(f"aapf-run: warning: trim: {result.trim.message}", file=sys.stderr)
-    if result.divergence is not None:
-        print(f"aapf-run: diverged at {result.divergence.time_s:.2f} s: {result.divergence.cause}",
-              file=sys.stderr)
-        return EXIT_FAILED
-    if summary["expect_failures"]:
-        print("aapf-run: expect failed: " + "; ".join(summary["expect_failures"]), file=sys.stderr)
+        print(f"{PROG}: warning: trim: {result.trim.message}", file=sys.stderr)
+    if status != "ok":
+        print(f"{PROG}: {status}", file=sys.stderr)
         return EXIT_FAILED
     return EXIT_OK
 

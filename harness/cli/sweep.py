@@ -11,7 +11,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from harness.cli.common import OneLineParser
+from harness.cli.common import OneLineParser, interruptible
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INCOMPLETE, EXIT_INTERRUPTED = 0, 1, 2, 3, 130
 PROG = "aapf-sweep"
@@ -44,25 +44,23 @@ def _err(message: str) -> None:
     print(f"{PROG}: error: {message}", file=sys.stderr)
 
 
-def _terminate(signum, frame):  # SIGTERM (a batch scheduler's stop) ends the sweep as Ctrl-C does
-    raise KeyboardInterrupt
-
-
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    import signal
-    import threading
+    # SIGTERM (a batch scheduler's stop) ends the sweep as Ctrl-C does; a Ctrl-C during the
+    # runs is the sweep's own (the rows so far are kept, exit 130), one before or after is one line too.
+    return interruptible(PROG, lambda: _main(args))
 
-    if threading.current_thread() is not threading.main_thread():
-        return _main(args)
-    previous = signal.signal(signal.SIGTERM, _terminate)
-    try:
-        return _main(args)
-    finally:
-        signal.signal(signal.SIGTERM, previous)
+
+def _remove_empty(folders: list[Path]) -> None:
+    for folder in folders:  # deepest first
+        try:
+            folder.rmdir()
+        except OSError:
+            pass
 
 
 def _main(args: argparse.Namespace) -> int:
+    made_plot: list[Path] = []
     from harness.sweep import SweepError, columns_for, expand, load_sweep, run_sweep, varied_paths
 
     try:
@@ -80,6 +78,7 @@ def _main(args: argparse.Namespace) -> int:
             raise SweepError("--force: not with --resume")
         if args.plot is not None:  # bad input: refused before anything runs, not after the sweep
             try:
+                made_plot = [p for p in (args.plot, *args.plot.parents) if not p.exists()]
                 args.plot.mkdir(parents=True, exist_ok=True)
             except OSError as err:
                 raise SweepError(f"--plot: cannot create {str(args.plot)!r} ({err.strerror})") from None
@@ -100,7 +99,13 @@ def _main(args: argparse.Namespace) -> int:
                            progress=not args.quiet, runs=runs, on_start=on_start)
     except SweepError as err:
         _err(str(err))
+        _remove_empty(made_plot)
         return EXIT_BAD_INPUT
+    except BaseException:
+        _remove_empty(made_plot)  # a sweep that ran nothing leaves nothing behind
+        raise
+    if result.ran == 0 and not result.resumed:
+        _remove_empty(made_plot)
 
     if result.dropped_torn and not args.quiet:
         print(f"{PROG}: dropped a torn last line from {out} (a run killed mid-write); it is run again",

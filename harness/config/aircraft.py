@@ -18,7 +18,14 @@ from typing import Annotated, Literal
 import yaml
 from pydantic import Field, ValidationError, model_validator
 
-from harness.config.base import ConfigError, ConfigModel, FieldError, PositiveFloat, format_validation_error
+from harness.config.base import (
+    ConfigError,
+    ConfigModel,
+    FieldError,
+    FiniteFloat,
+    PositiveFloat,
+    format_validation_error,
+)
 
 DECLARATION = "aircraft.yaml"
 
@@ -73,8 +80,8 @@ class Tunable(ConfigModel):
     """An autopilot property a scenario may set after the trim: unit, range and meaning."""
 
     unit: str
-    min: float = Field(allow_inf_nan=False)
-    max: float = Field(allow_inf_nan=False)
+    min: FiniteFloat
+    max: FiniteFloat
     doc: str = ""
 
     @model_validator(mode="after")
@@ -124,7 +131,7 @@ def _load(name: str, root: str) -> AircraftSpec:
     try:
         spec = AircraftSpec.model_validate(data)
     except ValidationError as err:
-        raise AircraftError(f"{path}: {format_validation_error(err)}") from None
+        raise AircraftError(f"{path}: {format_validation_error(err, model=AircraftSpec)}") from None
     if spec.name != name:
         raise AircraftError(f"{path}: name: must be the folder's name {name!r}, got {spec.name!r}")
     if not (folder / spec.autopilot.file).is_file():

@@ -8,18 +8,37 @@ configuration module can import it without a cycle.
 
 from __future__ import annotations
 
+import difflib
+import typing
 from typing import Annotated, Any
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
 
 
 class ConfigModel(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
 
 
-PositiveFloat = Annotated[float, Field(gt=0, allow_inf_nan=False)]
-NonNegFloat = Annotated[float, Field(ge=0, allow_inf_nan=False)]
-FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+def not_a_boolean(value: Any) -> Any:
+    """Refuse ``True``/``False`` where a number is expected.
+
+    pydantic's lax mode reads ``alpha: true`` as 1.0 (bool is an int subclass); in a scenario
+    that is always a typing slip, never a gain. Ints stay numbers, and so does a quoted number
+    (``"10"``): YAML users quote by habit and the value is unambiguous.
+    """
+    if isinstance(value, bool):
+        raise ValueError("must be a number, not a boolean")
+    return value
+
+
+Number = BeforeValidator(not_a_boolean)
+"""Annotate any ``float``/``int`` field of a configuration model with this (the types below do)."""
+
+StrictFloat = Annotated[float, Number]
+StrictInt = Annotated[int, Number]
+PositiveFloat = Annotated[float, Number, Field(gt=0, allow_inf_nan=False)]
+NonNegFloat = Annotated[float, Number, Field(ge=0, allow_inf_nan=False)]
+FiniteFloat = Annotated[float, Number, Field(allow_inf_nan=False)]
 
 
 class ConfigError(ValueError):
@@ -48,17 +67,95 @@ def short(value: Any) -> str:
     return text if len(text) <= 60 else text[:57] + "..."
 
 
-def format_validation_error(err: ValidationError, skip_tags: frozenset[str] = frozenset()) -> str:
+_MAPPING_ERRORS = frozenset({"model_type", "model_attributes_type", "dict_type", "dataclass_type"})
+
+
+def _models_in(annotation: Any) -> list[type[BaseModel]]:
+    """The pydantic models an annotation can hold (through Annotated, unions, tuples, dicts)."""
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    origin = typing.get_origin(annotation)
+    if origin is None:
+        return []
+    args = typing.get_args(annotation)
+    if origin is Annotated:
+        args = args[:1]
+    elif origin is dict or (isinstance(origin, type) and issubclass(origin, dict)):
+        args = args[1:]
+    out: list[type[BaseModel]] = []
+    for a in args:
+        out.extend(_models_in(a))
+    return out
+
+
+def _field_names(model: type[BaseModel]) -> list[str]:
+    return [f.alias or name for name, f in model.model_fields.items()]
+
+
+def _model_at(model: type[BaseModel], loc: tuple) -> type[BaseModel] | None:
+    """Walk pydantic's error location from ``model`` to the model that holds its last part.
+
+    A list index keeps the candidates; a discriminated union (two or more models under one
+    field) is resolved by the next part of the location, which pydantic sets to the tag.
+    """
+    current: type[BaseModel] | dict[str, type[BaseModel]] | None = model
+    for part in loc[:-1]:
+        if isinstance(part, int):
+            continue
+        if isinstance(current, dict):  # the tag of a union picks its model
+            current = current.get(part)
+            continue
+        if current is None:
+            return None
+        fields = {(f.alias or n): f for n, f in current.model_fields.items()}
+        if part not in fields:
+            return None
+        candidates = _models_in(fields[part].annotation)
+        current = candidates[0] if len(candidates) == 1 else (_by_tag(candidates) or None)
+    return current if isinstance(current, type) else None
+
+
+def _by_tag(models: list[type[BaseModel]]) -> dict[str, type[BaseModel]]:
+    tags: dict[str, type[BaseModel]] = {}
+    for m in models:
+        field = m.model_fields.get("type")
+        for tag in typing.get_args(field.annotation) if field is not None else ():
+            tags[tag] = m
+    return tags
+
+
+def unknown_key_message(key: str, valid: list[str]) -> str:
+    """``unknown key (did you mean gamma?)``, or the valid keys when none is close."""
+    close = difflib.get_close_matches(key, valid, n=1, cutoff=0.6)
+    if close:
+        return f"unknown key (did you mean {close[0]}?)"
+    return f"unknown key (valid keys: {', '.join(valid)})"
+
+
+def unknown_key_reason(model: type[BaseModel] | None, loc: tuple) -> str:
+    """What to say of the unknown key at pydantic's ``loc`` in ``model``."""
+    holder = _model_at(model, loc) if model is not None else None
+    if holder is None:
+        return "unknown key"
+    return unknown_key_message(str(loc[-1]), _field_names(holder))
+
+
+def format_validation_error(err: ValidationError, skip_tags: frozenset[str] = frozenset(),
+                            model: type[BaseModel] | None = None) -> str:
     """The first error of ``err`` as ``dotted.field: reason, got value``.
 
     ``skip_tags``: the tags of discriminated unions, which pydantic puts in the location.
+    ``model``: the model validated, so that an unknown key is answered with the closest
+    valid one (or the list of them); without it the line just says ``unknown key``.
     """
     first = err.errors()[0]
     loc = ".".join(str(p) for p in first["loc"] if not (isinstance(p, str) and p in skip_tags))
     msg = first["msg"]
     if first["type"] == "extra_forbidden":
-        return f"{loc}: unknown key"
+        return f"{loc}: {unknown_key_reason(model, tuple(first['loc']))}"
     value = first.get("input")
+    if first["type"] in _MAPPING_ERRORS:  # pydantic says 'a valid dictionary or instance of Leader'
+        return f"{loc or '(top level)'}: must be a mapping, got {short(value)}"
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, "):]
     inner = first.get("ctx", {}).get("error")
@@ -75,7 +172,7 @@ def validate_nested(model: type[BaseModel], value: Any, skip_tags: frozenset[str
     try:
         return model.model_validate(value)
     except ValidationError as err:
-        raise NestedError(format_validation_error(err, skip_tags)) from None
+        raise NestedError(format_validation_error(err, skip_tags, model)) from None
     except NestedError:
         raise
     except FieldError as err:

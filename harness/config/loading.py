@@ -26,7 +26,9 @@ def parse_override(text: str) -> tuple[str, Any]:
     if not key or any(not part for part in key.split(".")):
         raise ScenarioError(f"--set: bad key in {text!r}")
     try:
-        value = yaml.safe_load(raw) if raw.strip() else ""
+        value = yaml_load(raw) if raw.strip() else ""
+    except DuplicateKeyError as err:
+        raise ScenarioError(f"--set {key}: {err}") from None
     except yaml.YAMLError:
         value = raw
     return key, value
@@ -79,7 +81,7 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
     try:
         scenario = Scenario.model_validate(dict(data))
     except ValidationError as err:
-        raise ScenarioError(format_validation_error(err, _SEGMENT_TAGS)) from None
+        raise ScenarioError(format_validation_error(err, _SEGMENT_TAGS, Scenario)) from None
     except FieldError as err:  # raised inside a model validator not wrapped by pydantic
         raise ScenarioError(str(err)) from None
     if not aircraft_exists(scenario.aircraft):
@@ -87,25 +89,89 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
     return scenario
 
 
-def read_yaml(path: str | Path) -> dict[str, Any]:
+class DuplicateKeyError(yaml.YAMLError):
+    def __init__(self, path: str, first_line: int, second_line: int):
+        super().__init__(f"duplicate key {path} at lines {first_line} and {second_line}; give each key once")
+        self.path, self.first_line, self.second_line = path, first_line, second_line
+
+
+_MERGE_TAG = "tag:yaml.org,2002:merge"
+
+
+def _check_unique_keys(node: yaml.Node, where: tuple[str, ...], seen_nodes: set[int]) -> None:
+    """Walk the composed node tree; raise on the first mapping that gives a key twice."""
+    if id(node) in seen_nodes:  # an alias: checked where its anchor is
+        return
+    seen_nodes.add(id(node))
+    if isinstance(node, yaml.MappingNode):
+        lines: dict[tuple[str, str], int] = {}
+        for key_node, value_node in node.value:
+            name = str(key_node.value) if isinstance(key_node, yaml.ScalarNode) else "?"
+            if isinstance(key_node, yaml.ScalarNode) and key_node.tag != _MERGE_TAG:
+                key = (key_node.tag, key_node.value)  # the tag tells 1 from "1"
+                line = key_node.start_mark.line + 1
+                if key in lines:
+                    raise DuplicateKeyError(".".join((*where, name)), lines[key], line)
+                lines[key] = line
+            _check_unique_keys(value_node, (*where, name), seen_nodes)
+    elif isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            _check_unique_keys(item, (*where, str(i)), seen_nodes)
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that refuses a key given twice in one mapping, naming it by its dotted path.
+
+    PyYAML keeps the last of ``gamma: 1`` ... ``gamma: 10`` without a word, so a scenario
+    edited by appending a line flies a value its author may not have meant. Keys brought
+    in by a ``<<`` merge may be overridden (that is what a merge is for).
+    """
+
+    def construct_document(self, node):
+        _check_unique_keys(node, (), set())
+        return super().construct_document(node)
+
+
+def yaml_load(text: str) -> Any:
+    """``yaml.safe_load`` that refuses duplicate keys (:class:`DuplicateKeyError`)."""
+    return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506  a SafeLoader subclass
+
+
+def read_yaml(path: str | Path, what: str = "scenario") -> dict[str, Any]:
+    """Read a YAML mapping (a scenario, or a sweep with ``what="sweep"``).
+
+    Refused, one line each: a missing or unreadable file, bytes that are not UTF-8, malformed
+    YAML, a key given twice, a document that is empty or only comments (a scenario left
+    empty by mistake would otherwise fly the 100 s defaults), and a document that is not a mapping.
+    """
     path = Path(path)
     try:
-        text = path.read_text()
+        raw = path.read_bytes()
     except FileNotFoundError:
         raise ScenarioError(f"{path}: no such file") from None
+    except IsADirectoryError:
+        raise ScenarioError(f"{path}: is a folder, not a {what} file") from None
     except OSError as err:
         raise ScenarioError(f"{path}: cannot read ({err.strerror})") from None
     try:
-        data = yaml.safe_load(text)
+        text = raw.decode("utf-8-sig")  # strict; a byte-order mark is allowed
+    except UnicodeDecodeError as err:
+        line = raw[: err.start].count(b"\n") + 1
+        raise ScenarioError(f"{path}: not UTF-8 text (byte 0x{raw[err.start]:02x} at line {line}); "
+                            f"save the file as UTF-8") from None
+    try:
+        data = yaml_load(text)
+    except DuplicateKeyError as err:
+        raise ScenarioError(f"{path}: {err}") from None
     except yaml.YAMLError as err:
         mark = getattr(err, "problem_mark", None)
         where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = getattr(err, "problem", None) or "malformed YAML"
         raise ScenarioError(f"{path}: malformed YAML{where}: {problem}") from None
     if data is None:
-        data = {}
+        raise ScenarioError(f"{path}: empty {what} file (no keys, only blanks or comments)")
     if not isinstance(data, dict):
-        raise ScenarioError(f"{path}: a scenario must be a mapping, got {short(data)}")
+        raise ScenarioError(f"{path}: a {what} must be a mapping, got {short(data)}")
     return data
 
 

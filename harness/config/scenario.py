@@ -17,7 +17,15 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BeforeValidator, Field, SerializeAsAny, field_validator, model_validator
 
-from harness.config.base import ConfigError, ConfigModel as _Model, FieldError, FiniteFloat, NonNegFloat, PositiveFloat
+from harness.config.base import (
+    ConfigError,
+    ConfigModel as _Model,
+    FieldError,
+    FiniteFloat,
+    NonNegFloat,
+    Number,
+    PositiveFloat,
+)
 from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
 from harness.metrics.names import summary_keys
 
@@ -82,7 +90,7 @@ Segment = Annotated[StraightSegment | TurnSegment | ClimbSegment, Field(discrimi
 class Leader(_Model):
     north_m: FiniteFloat = 0.0
     east_m: FiniteFloat = 0.0
-    alt_m: Annotated[float, Field(gt=0, le=10000)] = 150.0
+    alt_m: Annotated[float, Number, Field(gt=0, le=10000)] = 150.0
     course_deg: FiniteFloat = 0.0
     speed: SpeedProfile = SpeedProfile()
     segments: tuple[Segment, ...] = ()  # after the last segment the point flies straight
@@ -142,12 +150,12 @@ class Gust(_Model):
 class Turbulence(_Model):
     kind: Literal["none", "milspec", "tustin"] = "none"
     windspeed_20ft_mps: NonNegFloat = 0.0
-    severity: Annotated[int, Field(ge=0, le=7)] = 0
+    severity: Annotated[int, Number, Field(ge=0, le=7)] = 0
 
 
 class Limits(_Model):
-    roll_deg: Annotated[float, Field(gt=0, le=80)] = 30.0
-    pitch_deg: Annotated[float, Field(gt=0, le=45)] = 15.0
+    roll_deg: Annotated[float, Number, Field(gt=0, le=80)] = 30.0
+    pitch_deg: Annotated[float, Number, Field(gt=0, le=45)] = 15.0
     airspeed_min_mps: PositiveFloat = 10.0
     airspeed_max_mps: PositiveFloat = 20.0
 
@@ -198,8 +206,8 @@ class Bound(_Model):
 
 
 class Origin(_Model):
-    lat_deg: Annotated[float, Field(ge=-89, le=89)] = 52.0
-    lon_deg: Annotated[float, Field(ge=-180, le=180)] = 21.0
+    lat_deg: Annotated[float, Number, Field(ge=-89, le=89)] = 52.0
+    lon_deg: Annotated[float, Number, Field(ge=-180, le=180)] = 21.0
 
 
 class Scenario(_Model):
@@ -209,7 +217,7 @@ class Scenario(_Model):
     duration_s: PositiveFloat = 100.0
     sim_rate_hz: PositiveFloat = 120.0
     controller_rate_hz: PositiveFloat = 40.0
-    seed: Annotated[int, Field(ge=0)] = 0
+    seed: Annotated[int, Number, Field(ge=0)] = 0
     origin: Origin = Origin()
     leader: Leader = Leader()
     uav: Uav = Uav()

@@ -9,11 +9,11 @@ from typing import Annotated, Literal
 from pydantic import Field
 
 from baselines import PURSUIT_TERM_NAMES, PursuitGains, PursuitL1
-from harness.config.base import NonNegFloat, PositiveFloat
+from harness.config.base import NonNegFloat, Number, PositiveFloat
 from harness.controllers.base import BaselineLoop, Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, register_controller
 
-AngleDeg = Annotated[float, Field(gt=0, le=90, allow_inf_nan=False)]
+AngleDeg = Annotated[float, Number, Field(gt=0, le=90, allow_inf_nan=False)]
 _PU = PursuitGains()
 
 

@@ -13,57 +13,120 @@ import numpy as np  # noqa: E402
 from harness.metrics.names import AXES, axis_label  # noqa: E402
 from harness.sim.loop import RunResult  # noqa: E402
 
-AXIS_LABELS = {a: axis_label(a) for a in AXES}
+AXIS_NAMES = {"x": "along-track error", "y": "cross-track error", "z": "vertical error"}
+AXIS_LABELS = {a: f"{AXIS_NAMES[a]} {axis_label(a)}" for a in AXES}
+"""Each axis label: the quantity in words, its symbol (the paper's E_x, E_y, E_z) and its unit."""
 
 
-def _mark_events(ax, events_s, divergence_s=None) -> None:
-    for t in events_s:
+def gust_events(scenario) -> list[tuple[float, str]]:
+    """(time s, label) of every gust change: 'gust 1 starts', 'gust 1 reverses', merged when equal."""
+    by_time: dict[float, list[str]] = {}
+    for i, g in enumerate(scenario.gusts, start=1):
+        by_time.setdefault(g.start_s, []).append(f"gust {i} starts")
+        if g.reverse_s is not None:
+            by_time.setdefault(g.reverse_s, []).append(f"gust {i} reverses")
+    if len(scenario.gusts) == 1:
+        by_time = {t: [x.replace("gust 1", "gust") for x in v] for t, v in by_time.items()}
+    return [(t, ", ".join(v)) for t, v in sorted(by_time.items())]
+
+
+def _mark_events(ax, events, divergence_s=None, label: bool = False) -> None:
+    """Dashed line at each gust change; with ``label``, its name above the axes."""
+    for t, text in events:
         ax.axvline(t, color="0.5", lw=0.8, ls="--")
+        if label:
+            ax.annotate(text, xy=(t, 1.0), xycoords=("data", "axes fraction"), xytext=(2, 2),
+                        textcoords="offset points", fontsize=8, color="0.3", va="bottom", ha="left")
     if divergence_s is not None:
         ax.axvline(divergence_s, color="red", lw=1.0)
+        if label:
+            ax.annotate("diverged", xy=(divergence_s, 1.0), xycoords=("data", "axes fraction"), xytext=(2, 2),
+                        textcoords="offset points", fontsize=8, color="red", va="bottom")
+
+
+def errors_axes(result: RunResult):
+    """The figure of :func:`errors_figure`, not yet saved (tests read its labels)."""
+    df = result.timeseries
+    t = df["time_s"].to_numpy()
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True, constrained_layout=True)
+    events = gust_events(result.scenario)
+    div = result.divergence.time_s if result.divergence else None
+    for i, (ax, a) in enumerate(zip(axes, "xyz", strict=True)):
+        ax.plot(t, df[f"error_{a}_m"].to_numpy(), lw=1.0)
+        ax.axhline(0.0, color="0.7", lw=0.6)
+        _mark_events(ax, events, div, label=(i == 0))
+        ax.set_ylabel(AXIS_LABELS[a])
+        ax.grid(True, alpha=0.3)
+    axes[-1].set_xlabel("time t [s]")
+    title = f"{result.scenario.name}: tracking error (point relative to the UAV)"
+    if result.divergence:
+        title += f", diverged at {result.divergence.time_s:.1f} s"
+    fig.suptitle(title)
+    return fig
 
 
 def errors_figure(result: RunResult, path: Path) -> Path:
-    """E_x, E_y, E_z against time, stacked, gust changes dashed (paper, Figures 9-11)."""
-    df = result.timeseries
-    t = df["time_s"].to_numpy()
-    fig, axes = plt.subplots(3, 1, figsize=(8, 6.5), sharex=True, constrained_layout=True)
-    events = result.scenario.gust_event_times_s()
-    div = result.divergence.time_s if result.divergence else None
-    for ax, a in zip(axes, "xyz", strict=False):
-        ax.plot(t, df[f"error_{a}_m"].to_numpy(), lw=1.0)
-        ax.axhline(0.0, color="0.7", lw=0.6)
-        _mark_events(ax, events, div)
-        ax.set_ylabel(AXIS_LABELS[a])
-        ax.grid(True, alpha=0.3)
-    axes[-1].set_xlabel("time [s]")
-    title = f"{result.scenario.name}: tracking error"
-    if result.divergence:
-        title += f" (diverged at {result.divergence.time_s:.1f} s)"
-    axes[0].set_title(title)
+    """E_x, E_y, E_z against time, stacked, gust changes dashed and named (paper, Figures 9-11)."""
+    fig = errors_axes(result)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
 
 
-def track_figure(result: RunResult, path: Path) -> Path:
-    """Top view of the point and the UAV, with arrows of the wind actually applied."""
+def _start_end(ax, x, y) -> None:
+    ax.plot(x[0], y[0], "o", color="tab:green", ms=7, label="start", zorder=5)
+    ax.plot(x[-1], y[-1], "s", color="tab:purple", ms=7, label="end", zorder=5)
+
+
+def track_axes(result: RunResult):
+    """The figure of :func:`track_figure`, not yet saved (tests read its labels)."""
     df = result.timeseries
-    fig, ax = plt.subplots(figsize=(6, 7), constrained_layout=True)
+    fig, (ax, rel) = plt.subplots(1, 2, figsize=(11, 6.5), layout="constrained",
+                                  gridspec_kw={"width_ratios": [1.15, 1]})
+    east, north = df["uav_east_m"].to_numpy(), df["uav_north_m"].to_numpy()
     ax.plot(df["leader_east_m"], df["leader_north_m"], "k--", lw=1.0, label="tracked point")
-    ax.plot(df["uav_east_m"], df["uav_north_m"], lw=1.2, label="UAV")
+    ax.plot(east, north, lw=1.2, color="tab:blue", label="UAV")
+    _start_end(ax, east, north)
     step = max(1, len(df) // 25)
     sub = df.iloc[::step]
-    wind = np.hypot(sub["wind_north_mps"].to_numpy(), sub["wind_east_mps"].to_numpy())
-    if float(np.max(wind, initial=0.0)) > 1e-6:
-        ax.quiver(sub["uav_east_m"], sub["uav_north_m"], sub["wind_east_mps"], sub["wind_north_mps"],
-                  color="tab:red", width=0.004, alpha=0.7, label="wind")
-    ax.set_xlabel("east [m]")
-    ax.set_ylabel("north [m]")
+    wn, we = sub["wind_north_mps"].to_numpy(), sub["wind_east_mps"].to_numpy()
+    peak = float(np.max(np.hypot(wn, we), initial=0.0))
+    if peak > 1e-6:
+        q = ax.quiver(sub["uav_east_m"], sub["uav_north_m"], we, wn, color="tab:red", width=0.004, alpha=0.7,
+                      label="wind (where the air moves)")
+        key = float(max(1, round(peak)))
+        ax.quiverkey(q, 0.84, 1.02, key, f"wind {key:g} m/s", labelpos="W", coordinates="axes",
+                     fontproperties={"size": 8})
+    ax.set_xlabel("east position [m]")
+    ax.set_ylabel("north position [m]")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, alpha=0.3)
-    ax.legend(loc="best")
-    ax.set_title(f"{result.scenario.name}: track (top view)")
+    ax.set_title("top view")
+
+    # The same flight seen from the point: metres of tracking error, invisible at the scale of
+    # the path, fill this panel. Position of the UAV relative to the point = -e, point axes.
+    cross, along = -df["error_y_m"].to_numpy(), -df["error_x_m"].to_numpy()
+    rel.plot(cross, along, lw=0.9, color="tab:blue")
+    rel.plot([0], [0], "k*", ms=12, label="tracked point (origin)")
+    _start_end(rel, cross, along)
+    rel.set_xlabel("UAV cross-track offset from the point, -E$_y$ [m] (right +)")
+    rel.set_ylabel("UAV along-track offset from the point, -E$_x$ [m] (ahead +)")
+    rel.set_aspect("equal", adjustable="datalim")
+    rel.grid(True, alpha=0.3)
+    rel.set_title("UAV relative to the point")
+    handles, labels = ax.get_legend_handles_labels()
+    extra = [(h, lab) for h, lab in zip(*rel.get_legend_handles_labels(), strict=True) if lab not in labels]
+    handles += [h for h, _ in extra]
+    labels += [lab for _, lab in extra]
+    fig.legend(handles, labels, loc="outside lower center", ncols=min(len(labels), 6), fontsize=9)  # clear of the data
+    fig.suptitle(f"{result.scenario.name}: track")
+    return fig
+
+
+def track_figure(result: RunResult, path: Path) -> Path:
+    """Top view of the point and the UAV with the wind (arrows and their scale), start and end
+    marked, beside the UAV's position relative to the point (where metre-level errors show)."""
+    fig = track_axes(result)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
@@ -85,7 +148,7 @@ def field_figure(controller_config, leader_speed_mps: float, path: Path, extent_
     vx, vy, _ = velocity_field(-px, -py, np.zeros_like(px), gains, leader_speed_mps,
                                x_form=controller_config.x_form)
     speed = np.hypot(vx, vy)
-    fig, ax = plt.subplots(figsize=(6, 5.5), constrained_layout=True)
+    fig, ax = plt.subplots(figsize=(6, 6), layout="constrained")
     from matplotlib.colors import LogNorm
 
     # Log colours: the acceleration branch grows with r^2 and would wash out the rest.
@@ -97,7 +160,7 @@ def field_figure(controller_config, leader_speed_mps: float, path: Path, extent_
     ax.set_xlabel("cross-track position of the UAV, y [m] (right +)")
     ax.set_ylabel("along-track position of the UAV, x [m] (ahead +)")
     ax.set_aspect("equal")
-    ax.legend(loc="upper right")
+    fig.legend(loc="outside lower center", fontsize=9)  # clear of the arrows
     ax.set_title(title or f"AAPF velocity field ({controller_config.x_form}), V_L = {leader_speed_mps:g} m/s\n"
                           f"alpha={gains.alpha:g}  beta={gains.beta:g}  gamma={gains.gamma:g}")
     fig.savefig(path, dpi=110)

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import math
 import shutil
+import sys
 import tempfile
-import time
 from pathlib import Path
 
 import pandas as pd
@@ -68,12 +68,33 @@ def _claims_md(items: list[C.Claim]) -> str:
     return "\n".join(lines)
 
 
-def build(out: Path, workers: int) -> Path:
+STAGES = 10  # the steps of build() that take a while, for its progress bar
+
+
+def _progress_bar(enabled: bool):
+    from tqdm import tqdm
+
+    return tqdm(total=STAGES, unit="step", desc="aapf-report", file=sys.stderr, disable=None if enabled else True,
+                bar_format="{desc}: {n_fmt}/{total_fmt} steps [{elapsed}]{postfix}", leave=False)
+
+
+def build(out: Path, workers: int, progress: bool = False) -> Path:
+    """Fly everything and write ``out/README.md`` and its figures.
+
+    The text depends on the results only (no timing, no date), so a rebuild on the same
+    versions rewrites the committed report byte for byte. ``progress``: a tqdm bar of the steps.
+    """
     from harness import api
     from harness.outputs.plots import errors_figure, field_figure, track_figure
     from harness.outputs.sweep_plots import errors_panels
 
-    t0 = time.perf_counter()
+    bar = _progress_bar(progress)
+
+    def step(what: str) -> None:
+        bar.set_postfix_str(what, refresh=False)
+        bar.update(1)
+
+    bar.set_postfix_str("Table 2, printed")
     out.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="aapf-report-"))
     sections: list[str] = []
@@ -83,6 +104,7 @@ def build(out: Path, workers: int) -> Path:
         for x_form in X_FORMS:
             for name, axis, scen, fig in (("table2", "y", "lateral", "fig9"), ("table3", "x", "longitudinal", "fig10")):
                 df, ts_dir = run_table(name, x_form, work, workers)
+                step(f"{name} {x_form} flown")
                 tables[(name, x_form)] = df
                 errors_panels(df, ts_dir, out / f"{fig}_{x_form}.png", axis=axis)
                 all_claims.setdefault(x_form, []).extend(C.table_claims(df, axis, scen))
@@ -99,21 +121,27 @@ def build(out: Path, workers: int) -> Path:
             all_claims[x_form].append(C.fig11_under_1m(extra[("combined", x_form)].summary))
             all_claims[x_form].append(C.bounded_claim(extra[("high_gain", x_form)].summary, "6-high-gain",
                                                       "every gain above 10,000: the error stays bounded"))
+            step(f"Figures 11-12 {x_form} flown")
         scen2 = api.load(_root() / "scenarios" / "lateral.yaml")
         for x_form in X_FORMS:
             cfg = scen2.controller.model_copy(update={"x_form": x_form, "gamma": 1.0})
             field_figure(cfg, 15.0, out / f"field_{x_form}.png")
         tuned_md = _tuned_table()
+        step("tuned scenarios flown")
         steps = _step_figure(out / "steps.png")
+        step("step responses flown")
         baselines_md = _baselines(work, workers)
+        step("baselines flown")
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
     for x_form in X_FORMS:
         sections.append(f"### `x_form: {x_form}`\n\n" + _claims_md(all_claims[x_form]))
     sections.append(_x_form_section(tables))
+    step("x_form check flown")
     sections.append(_discussion(all_claims))
-    text = _render(tables, extra, sections, steps, baselines_md, time.perf_counter() - t0)
+    bar.close()
+    text = _render(tables, extra, sections, steps, baselines_md)
     text += "\n## AAPF-PID gains tuned for this aircraft\n\n" + tuned_md + "\n"
     (out / "README.md").write_text(text)
     return out / "README.md"
@@ -257,7 +285,7 @@ def _baselines(work: Path, workers: int) -> str:
     return "\n".join(lines)
 
 
-def _render(tables, extra, claim_sections, steps_note, baselines_md, wall_s) -> str:
+def _render(tables, extra, claim_sections, steps_note, baselines_md) -> str:
     def summ(scen, xf, key):
         v = extra[(scen, xf)].summary.get(key)
         return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.3g}"
@@ -266,7 +294,8 @@ def _render(tables, extra, claim_sections, steps_note, baselines_md, wall_s) -> 
         "# Reproduction report: AAPF nonlinear PID on the JSBSim Zagi",
         "",
         "Regenerate with `aapf-report --out docs/reproduction` (or `make report`); every figure and "
-        f"number below comes from that one command (this build took {wall_s:.0f} s).",
+        "number below comes from that one command, and rebuilding it on the same versions rewrites "
+        "this file byte for byte.",
         "The claims are the same checks as `tests/test_claims.py` (`harness/claims.py`).",
         "",
         "## Claims, as measured",

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
+import re
+import sys
 import uuid
 from collections.abc import Iterator, Sequence
 from typing import Any
@@ -13,6 +16,47 @@ from harness.sweep.spec import SweepError
 from harness.sweep.worker import BackendSpec, Outcome, _one_line, _worker_init, run_one
 
 SCHEDULER_TIMEOUT_S = 10.0  # to connect to a Dask scheduler
+_ADDRESS = re.compile(r"^(?:(?:tcp|tls|ucx|ws|wss)://)?(?:\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9][A-Za-z0-9_.-]*):\d{1,5}/?$")
+ADDRESS_FORM = "tcp://HOST:PORT, e.g. tcp://10.0.0.5:8786"
+
+
+def check_scheduler_address(address: str) -> None:
+    """Refuse at once what cannot be a Dask scheduler's address (Dask would try it for its
+    whole timeout and then print a traceback from a destructor)."""
+    if not isinstance(address, str) or not _ADDRESS.match(address.strip()):
+        raise SweepError(f"--scheduler: not a scheduler address (expected {ADDRESS_FORM}), got {address!r}")
+
+
+@contextlib.contextmanager
+def _quiet_unraisable():
+    """Swallow 'Exception ignored in ...' reports while a failed Client is torn down."""
+    import gc
+
+    previous = sys.unraisablehook
+    sys.unraisablehook = lambda unraisable: None
+    try:
+        yield
+        gc.collect()
+    finally:
+        sys.unraisablehook = previous
+
+
+def connect_scheduler(address: str) -> Any:
+    """A Dask client of the scheduler at ``address``; :class:`SweepError` in one line if it
+    is not an address, dask is missing or nothing answers within the timeout."""
+    check_scheduler_address(address)
+    try:
+        from dask.distributed import Client
+    except ImportError:
+        raise SweepError("--scheduler: dask.distributed is not installed (pip install 'aapf-pid-harness[cluster]')") \
+            from None
+    message = None
+    with _quiet_unraisable():
+        try:
+            return Client(address.strip(), timeout=f"{SCHEDULER_TIMEOUT_S}s", set_as_default=False)
+        except Exception as err:  # noqa: BLE001  an unreachable address is bad input
+            message = _one_line(str(err), 200) or type(err).__name__
+    raise SweepError(f"--scheduler: cannot connect to {address!r} within {SCHEDULER_TIMEOUT_S:g} s ({message})")
 
 
 def default_workers() -> int:
@@ -61,17 +105,11 @@ def _pool(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, workers: in
                 p.join(timeout=5)
 
 
-def _dask(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, address: str,
+def _dask(todo: Sequence[RunSpec], backend: BackendSpec, keep: bool, client: Any,
           lost: list[str]) -> Iterator[tuple[RunSpec, Outcome]]:
-    try:
-        from dask.distributed import Client, as_completed
-    except ImportError:
-        raise SweepError("--scheduler: dask.distributed is not installed (pip install 'aapf-pid-harness[cluster]')") \
-            from None
-    try:
-        client = Client(address, timeout=f"{SCHEDULER_TIMEOUT_S}s", set_as_default=False)
-    except Exception as err:  # noqa: BLE001  an unreachable address is bad input
-        raise SweepError(f"--scheduler: cannot connect to {address!r} ({_one_line(str(err), 200)})") from None
+    """Run on the cluster of ``client`` (from :func:`connect_scheduler`); closes it at the end."""
+    from dask.distributed import as_completed
+
     clean = False
     pending: dict[str, Any] = {}
     token = uuid.uuid4().hex[:8]  # one per call: a key is never shared with another sweep's task

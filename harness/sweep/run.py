@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from harness.sweep.executors import _dask, _pool, _serial, default_workers
+from harness.sweep.executors import _dask, _pool, _serial, check_scheduler_address, connect_scheduler, default_workers
 from harness.sweep.expand import RunSpec, _as_sweep, columns_for, expand
 from harness.sweep.spec import STATUSES, Sweep, SweepError
 from harness.sweep.store import (
@@ -91,23 +91,31 @@ def run_sweep(
         raise SweepError(f"--workers: must be >= 0, got {workers}")
     if scheduler is not None and workers is not None:
         raise SweepError("--workers: not with --scheduler (the cluster has its own workers)")
+    if scheduler is not None:
+        check_scheduler_address(scheduler)
     resolve_backend(backend)  # fail early on a bad name, in this process
     ts_dir = Path(keep_timeseries) if keep_timeseries is not None else None
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as err:
-        raise SweepError(f"--out: cannot create a folder for {str(out)!r} ({err.strerror})") from None
-    if ts_dir is not None:
-        try:
-            ts_dir.mkdir(parents=True, exist_ok=True)
-        except OSError as err:
-            raise SweepError(f"--keep-timeseries: cannot create {str(ts_dir)!r} ({err.strerror})") from None
     if out.exists() and out.is_dir():
         raise SweepError(f"--out: is a folder, got {str(out)!r}")
-
     existing = out.exists() and out.stat().st_size > 0
     if existing and not resume and not force:
         raise SweepError(f"--out: {str(out)!r} exists; use --resume to finish it or --force to overwrite it")
+    # Connect before anything is created: an unreachable cluster leaves no file behind.
+    client = connect_scheduler(scheduler) if scheduler is not None else None
+    made: list[Path] = []  # folders this call created, removed again if it ran nothing
+    try:
+        for folder, flag in ((out.parent, "--out"), (ts_dir, "--keep-timeseries")):
+            if folder is None:
+                continue
+            try:
+                made += _mkdirs(folder)
+            except OSError as err:
+                what = f"a folder for {str(out)!r}" if flag == "--out" else repr(str(folder))
+                raise SweepError(f"{flag}: cannot create {what} ({err.strerror})") from None
+    except BaseException:
+        if client is not None:
+            client.close()
+        raise
     with _Lock(out):
         state = CsvState(header=columns, lines={}, status={})
         if existing and resume:
@@ -138,8 +146,8 @@ def run_sweep(
         ran = 0
         interrupted = False
         keep = ts_dir is not None
-        if scheduler is not None:
-            stream = _dask(todo, backend, keep, scheduler, lost)
+        if client is not None:
+            stream = _dask(todo, backend, keep, client, lost)
         else:
             n = default_workers() if workers is None else workers
             stream = _serial(todo, backend, keep) if n == 0 or not todo else _pool(todo, backend, keep,
@@ -172,6 +180,10 @@ def run_sweep(
             writer.close()
             if bar is not None:
                 bar.close()
+            if client is not None:
+                client.close()  # idempotent; the stream closes it too once it has started
+            if not done_ids:
+                _leave_nothing(out, made)  # a sweep that ran nothing leaves no header-only CSV
         missing = [r.run_id for r in runs if r.run_id not in done_ids]
         foreign = len(set(state.lines) - ids)
         if not missing and (ran or state.dropped_torn or resumed):
@@ -192,6 +204,22 @@ def run_sweep(
     return SweepResult(out=out, total=len(runs), resumed=resumed, ran=ran, counts=counts, missing=missing,
                        wall_s=time.perf_counter() - t0, stopped=stopped, interrupted=interrupted,
                        failures=failures, dropped_torn=state.dropped_torn, foreign_rows=foreign)
+
+
+def _mkdirs(folder: Path) -> list[Path]:
+    """``folder.mkdir(parents=True)``; returns the folders it created, deepest first."""
+    new = [p for p in (folder, *folder.parents) if not p.exists()]
+    folder.mkdir(parents=True, exist_ok=True)
+    return new
+
+
+def _leave_nothing(out: Path, made: Sequence[Path]) -> None:
+    out.unlink(missing_ok=True)
+    for folder in made:
+        try:
+            folder.rmdir()  # only if still empty
+        except OSError:
+            pass
 
 
 def _sort_csv(out: Path, columns: Sequence[str], runs: Sequence[RunSpec]) -> None:

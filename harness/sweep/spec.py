@@ -7,7 +7,7 @@ import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import (
     BaseModel,
@@ -22,6 +22,7 @@ from harness.config import (
     ScenarioError,
     read_yaml,
 )
+from harness.config.base import FiniteFloat, Number, unknown_key_reason
 
 ID_COLUMNS = ("run_id", "label")
 META_COLUMNS = ("diverged_at_s", "trim_ok", "scenario_hash")
@@ -87,8 +88,8 @@ class Case(_Model):
 class RandomParam(_Model):
     """A sampled parameter: ``min``/``max`` (``scale: log`` for gains, ``integer``) or ``choices``."""
 
-    min: float | None = Field(default=None, allow_inf_nan=False)
-    max: float | None = Field(default=None, allow_inf_nan=False)
+    min: FiniteFloat | None = None
+    max: FiniteFloat | None = None
     scale: Literal["linear", "log"] = "linear"
     integer: bool = False
     choices: tuple[Any, ...] | None = None
@@ -115,8 +116,8 @@ class RandomParam(_Model):
 class RandomSpec(_Model):
     """``n`` samples of ``params``, seeded; ``method: lhs`` for a Latin hypercube."""
 
-    n: int = Field(ge=1, le=1_000_000)
-    seed: int = Field(default=0, ge=0)
+    n: Annotated[int, Number, Field(ge=1, le=1_000_000)]
+    seed: Annotated[int, Number, Field(ge=0)] = 0
     method: Literal["uniform", "lhs"] = "uniform"
     params: dict[str, RandomParam]
 
@@ -184,7 +185,10 @@ def _format_error(err: ValidationError) -> str:
     if msg.startswith("Value error, "):
         msg = msg[len("Value error, "):]
     if first["type"] == "extra_forbidden":
-        return f"{loc}: unknown key"
+        return f"{loc}: {unknown_key_reason(SweepSpec, tuple(first['loc']))}"
+    if first["type"] in ("model_type", "dict_type", "model_attributes_type"):
+        text = repr(first.get("input"))
+        return f"{loc or '(top level)'}: must be a mapping, got {text if len(text) <= 60 else text[:57] + '...'}"
     if first["type"] == "missing":
         return f"{loc}: required key missing"
     if isinstance(first.get("ctx", {}).get("error"), _Stated):
@@ -225,9 +229,9 @@ def load_sweep(path: str | Path) -> Sweep:
     """Read and validate a sweep file; ``base`` is relative to the sweep file's folder."""
     path = Path(path)
     try:
-        data = read_yaml(path)
+        data = read_yaml(path, what="sweep")
     except ScenarioError as err:
-        raise SweepError(str(err).replace("a scenario must", "a sweep must")) from None
+        raise SweepError(str(err)) from None
     return sweep_from_dict(data, root=path.parent, name=path.stem, path=path)
 
 
