@@ -56,7 +56,8 @@ class _VersionAction(argparse.Action):
         super().__init__(option_strings, dest, **kwargs)
 
     def __call__(self, parser, namespace, values, option_string=None):
-        parser.exit(0, version_line(parser.prog) + "\n")
+        print(version_line(parser.prog))  # stdout, as argparse's own version action
+        parser.exit(0)
 
 
 def interruptible(prog: str, main: Callable[[], int]) -> int:

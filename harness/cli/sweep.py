@@ -63,7 +63,11 @@ def _main(args: argparse.Namespace) -> int:
     made_plot: list[Path] = []
     from harness.sweep import SweepError, columns_for, expand, load_sweep, run_sweep, varied_paths
 
+    from harness.sweep.executors import check_scheduler_address
+
     try:
+        if args.scheduler is not None:  # at once, before the sweep file is read and expanded
+            check_scheduler_address(args.scheduler)
         sw = load_sweep(args.sweep)
         runs = expand(sw)
         if args.dry_run:

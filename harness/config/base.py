@@ -9,6 +9,7 @@ configuration module can import it without a cycle.
 from __future__ import annotations
 
 import difflib
+import types
 import typing
 from typing import Annotated, Any
 
@@ -99,8 +100,12 @@ def _model_at(model: type[BaseModel], loc: tuple) -> type[BaseModel] | None:
     field) is resolved by the next part of the location, which pydantic sets to the tag.
     """
     current: type[BaseModel] | dict[str, type[BaseModel]] | None = model
+    skip_key = False
     for part in loc[:-1]:
         if isinstance(part, int):
+            continue
+        if skip_key:  # a key of a dict of models (a sweep's random.params.<path>)
+            skip_key = False
             continue
         if isinstance(current, dict):  # the tag of a union picks its model
             current = current.get(part)
@@ -111,8 +116,16 @@ def _model_at(model: type[BaseModel], loc: tuple) -> type[BaseModel] | None:
         if part not in fields:
             return None
         candidates = _models_in(fields[part].annotation)
+        skip_key = _is_dict(fields[part].annotation)
         current = candidates[0] if len(candidates) == 1 else (_by_tag(candidates) or None)
     return current if isinstance(current, type) else None
+
+
+def _is_dict(annotation: Any) -> bool:
+    origin = typing.get_origin(annotation)
+    if origin is Annotated or origin in (typing.Union, types.UnionType):
+        return any(_is_dict(a) for a in typing.get_args(annotation)[:1 if origin is Annotated else None])
+    return origin is dict or (isinstance(origin, type) and issubclass(origin, dict))
 
 
 def _by_tag(models: list[type[BaseModel]]) -> dict[str, type[BaseModel]]:
@@ -148,11 +161,15 @@ def format_validation_error(err: ValidationError, skip_tags: frozenset[str] = fr
     ``model``: the model validated, so that an unknown key is answered with the closest
     valid one (or the list of them); without it the line just says ``unknown key``.
     """
-    first = err.errors()[0]
+    errors = err.errors()
+    # A typo in a key explains the 'required' error of the key it meant: name the typo first.
+    first = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])
     loc = ".".join(str(p) for p in first["loc"] if not (isinstance(p, str) and p in skip_tags))
     msg = first["msg"]
     if first["type"] == "extra_forbidden":
         return f"{loc}: {unknown_key_reason(model, tuple(first['loc']))}"
+    if first["type"] == "missing":
+        return f"{loc}: required key missing"
     value = first.get("input")
     if first["type"] in _MAPPING_ERRORS:  # pydantic says 'a valid dictionary or instance of Leader'
         return f"{loc or '(top level)'}: must be a mapping, got {short(value)}"

@@ -116,12 +116,14 @@ def run_sweep(
         if client is not None:
             client.close()
         raise
-    with _Lock(out):
+    guard = _LeaveNothing(out, made, client)
+    with guard, _Lock(out):
         state = CsvState(header=columns, lines={}, status={})
         if existing and resume:
             state = read_csv_rows(out, columns, repair=True)  # drops a torn last line
         else:
             out.write_bytes(b"")  # new, or --force
+        guard.fresh = not state.lines  # the CSV holds no row of anyone's: ours to remove if none comes
         ids = {r.run_id for r in runs}
         todo = [r for r in runs if r.run_id not in state.lines]
         resumed = len(runs) - len(todo)
@@ -143,6 +145,7 @@ def run_sweep(
         failed_before = sum(1 for s in statuses.values() if s != "ok")  # resumed rows; new ones are `failures`
         failures: list[tuple[str, str, str]] = []
         done_ids: set[str] = set(state.lines)
+        guard.done = done_ids
         ran = 0
         interrupted = False
         keep = ts_dir is not None
@@ -180,10 +183,6 @@ def run_sweep(
             writer.close()
             if bar is not None:
                 bar.close()
-            if client is not None:
-                client.close()  # idempotent; the stream closes it too once it has started
-            if not done_ids:
-                _leave_nothing(out, made)  # a sweep that ran nothing leaves no header-only CSV
         missing = [r.run_id for r in runs if r.run_id not in done_ids]
         foreign = len(set(state.lines) - ids)
         if not missing and (ran or state.dropped_torn or resumed):
@@ -213,13 +212,30 @@ def _mkdirs(folder: Path) -> list[Path]:
     return new
 
 
-def _leave_nothing(out: Path, made: Sequence[Path]) -> None:
-    out.unlink(missing_ok=True)
-    for folder in made:
-        try:
-            folder.rmdir()  # only if still empty
-        except OSError:
-            pass
+class _LeaveNothing:
+    """A sweep that ran nothing leaves nothing behind: on the way out (normally, on an error
+    or on Ctrl-C), a CSV that this call emptied or made and that got no row is removed with the
+    folders this call created (if still empty). Also closes the Dask client."""
+
+    def __init__(self, out: Path, made: Sequence[Path], client: Any):
+        self.out, self.made, self.client = out, made, client
+        self.fresh = False  # set once the CSV is known to hold no earlier row
+        self.done: set[str] = set()
+
+    def __enter__(self) -> _LeaveNothing:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self.client is not None:
+            self.client.close()  # idempotent; the stream closes it too once it has started
+        if self.fresh and not self.done:
+            self.out.unlink(missing_ok=True)
+        if not self.done:
+            for folder in self.made:
+                try:
+                    folder.rmdir()  # only if still empty
+                except OSError:
+                    pass
 
 
 def _sort_csv(out: Path, columns: Sequence[str], runs: Sequence[RunSpec]) -> None:

@@ -179,7 +179,8 @@ class SweepSpec(_Model):
 
 
 def _format_error(err: ValidationError) -> str:
-    first = err.errors()[0]
+    errors = err.errors()
+    first = next((e for e in errors if e["type"] == "extra_forbidden"), errors[0])  # a typo first
     loc = ".".join(str(p) for p in first["loc"])
     msg = first["msg"]
     if msg.startswith("Value error, "):

@@ -170,7 +170,11 @@ def _write_timeseries(df, path: Path) -> None:
     from harness.outputs.files import timeseries_to_csv
 
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    timeseries_to_csv(df, tmp)
-    os.replace(tmp, path)
+    try:
+        timeseries_to_csv(df, tmp)
+        os.replace(tmp, path)  # a whole file under its name, or none
+    except BaseException:  # Ctrl-C mid-write included: no half file left under a temporary name
+        tmp.unlink(missing_ok=True)
+        raise
 
 
