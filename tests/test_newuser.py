@@ -3,7 +3,6 @@ all, Ctrl-C as one line and exit 130, a console that says what happened, plots a
 """
 
 import json
-import os
 import signal
 import subprocess
 import sys
@@ -14,11 +13,10 @@ import typing
 from pathlib import Path
 
 import pytest
-import yaml
 from pydantic import BaseModel
 
 from harness.cli.run import main as run_main
-from harness.config import ScenarioError, Scenario, load_scenario
+from harness.config import Scenario, ScenarioError, load_scenario
 from harness.config.loading import read_yaml
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -117,7 +115,6 @@ def test_a_utf8_byte_order_mark_is_fine(tmp_path):
 
 
 def _models(root: type[BaseModel]) -> list[type[BaseModel]]:
-    from harness.backends.registry import backend_types, backend_spec  # noqa: F401
     from harness.config.base import _models_in
     from harness.controllers import registry
 

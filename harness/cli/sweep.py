@@ -62,7 +62,6 @@ def _remove_empty(folders: list[Path]) -> None:
 def _main(args: argparse.Namespace) -> int:
     made_plot: list[Path] = []
     from harness.sweep import SweepError, columns_for, expand, load_sweep, run_sweep, varied_paths
-
     from harness.sweep.executors import check_scheduler_address
 
     try:
