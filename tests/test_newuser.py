@@ -339,7 +339,24 @@ def test_kept_time_series_are_whole_files_or_none(tmp_path, capsys, monkeypatch)
     names = sorted(p.name for p in ts.iterdir())
     assert len(names) == 1 and names[0].endswith(".csv") and not names[0].startswith(".")
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "interrupted" in err[0]
+    assert len(err) == 1 and "interrupted: 1 of 2 runs have no row; rerun with --resume" in err[0]
+
+
+def test_a_sweep_interrupted_before_its_first_row_says_nothing_was_written(tmp_path, capsys, monkeypatch):
+    from harness.cli.sweep import main as sweep_main
+    from harness.sweep import worker
+
+    def interrupt(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(worker, "run_one", interrupt)
+    monkeypatch.setattr("harness.sweep.executors.run_one", interrupt)
+    s = _sweep_file(tmp_path)
+    out = tmp_path / "o.csv"
+    assert sweep_main([str(s), "--backend", "fake", "--workers", "0", "--out", str(out), "--quiet"]) == 130
+    assert capsys.readouterr().err == ("aapf-sweep: error: interrupted before any run finished; "
+                                       f"nothing was written ({out} not made)\n")
+    assert not out.exists()
 
 
 # --- output folders: one whole run or none ---------------------------------------------------------
@@ -411,8 +428,10 @@ def test_an_interrupted_write_leaves_no_folder_and_keeps_the_old_one(short_yaml,
 def test_ctrl_c_mid_flight_is_one_line_exit_130_and_no_folder(tmp_path):
     long = _bad(tmp_path, SHORT.replace("duration_s: 20", "duration_s: 3000"), "long.yaml")
     out = tmp_path / "o"
+    # SIGINT back to its default in the child (a background shell may have set it to ignored).
     proc = subprocess.Popen([PY, "-m", "harness.cli.run", str(long), "--out", str(out), "--no-plots"],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     # Wait until the flight is under way: JSBSim loaded means the process is past its imports.
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline and proc.poll() is None:

@@ -126,7 +126,10 @@ def _main(args: argparse.Namespace) -> int:
             print(f"{PROG}: note: {result.foreign_rows} rows of {out} are not runs of this sweep (kept)",
                   file=sys.stderr)
     if result.interrupted:
-        _err(f"interrupted: {len(result.missing)} of {result.total} runs have no row; rerun with --resume")
+        if result.ran == 0 and not result.resumed:
+            _err(f"interrupted before any run finished; nothing was written ({out} not made)")
+        else:
+            _err(f"interrupted: {len(result.missing)} of {result.total} runs have no row; rerun with --resume")
         return EXIT_INTERRUPTED
     if result.stopped:
         _err(result.stopped)
