@@ -369,7 +369,7 @@ def short_yaml(tmp_path):
 
 def test_an_existing_output_folder_is_refused_without_force(short_yaml, tmp_path, capsys):
     out = tmp_path / "o"
-    assert run_main([str(short_yaml), "--out", str(out), "--quiet"]) == 0
+    assert run_main([str(short_yaml), "--out", str(out), "--quiet", "--no-plots"]) == 0
     before = {p.name: p.read_bytes() for p in out.iterdir()}
     assert run_main([str(short_yaml), "--out", str(out), "--quiet", "--no-plots"]) == 2
     _one_line_error(capsys, "holds files already; use --force")
@@ -378,8 +378,8 @@ def test_an_existing_output_folder_is_refused_without_force(short_yaml, tmp_path
 
 def test_force_replaces_the_folder_whole_no_stale_plots(short_yaml, tmp_path):
     out = tmp_path / "o"
-    assert run_main([str(short_yaml), "--out", str(out), "--quiet"]) == 0
-    assert (out / "errors.png").exists()
+    assert run_main([str(short_yaml), "--out", str(out), "--quiet", "--no-plots"]) == 0
+    (out / "errors.png").write_bytes(b"a figure of an earlier run")  # as a run with plots leaves it
     (out / "mine.txt").write_text("a file of the user's")
     assert run_main([str(short_yaml), "--out", str(out), "--quiet", "--no-plots", "--force"]) == 0
     assert sorted(p.name for p in out.iterdir()) == ["summary.json", "timeseries.csv"]
