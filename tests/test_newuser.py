@@ -416,7 +416,7 @@ def test_an_interrupted_write_leaves_no_folder_and_keeps_the_old_one(short_yaml,
     assert run_main([str(short_yaml), "--out", str(out), "--quiet", "--no-plots"]) == 130
     assert not out.exists() and list(tmp_path.iterdir()) == [short_yaml]
     err = capsys.readouterr().err
-    assert err.strip() == "aapf-run: interrupted; nothing half-written was left behind"
+    assert err == "aapf-run: interrupted; nothing half-written was left behind\n"
     monkeypatch.undo()
     assert run_main([str(short_yaml), "--out", str(out), "--quiet", "--no-plots"]) == 0
     before = (out / "timeseries.csv").read_bytes()

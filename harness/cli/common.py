@@ -60,7 +60,8 @@ class _VersionAction(argparse.Action):
         parser.exit(0)
 
 
-def interruptible(prog: str, main: Callable[[], int]) -> int:
+def interruptible(prog: str, main: Callable[[], int],
+                  note: str = "nothing half-written was left behind") -> int:
     """Run ``main``; Ctrl-C (and SIGTERM) is one line on stderr and exit 130, not a traceback.
 
     Whatever ``main`` was writing is cleaned up by its own ``finally``/context managers
@@ -79,7 +80,7 @@ def interruptible(prog: str, main: Callable[[], int]) -> int:
         return main()
     except KeyboardInterrupt:
         try:
-            print(f"\n{prog}: interrupted; nothing half-written was left behind", file=sys.stderr)
+            print(f"{prog}: interrupted; {note}", file=sys.stderr)
         except (KeyboardInterrupt, OSError):
             pass
         return EXIT_INTERRUPTED

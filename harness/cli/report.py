@@ -32,7 +32,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"wrote {path}")
         return 0
 
-    return interruptible("aapf-report", run)
+    # The report's figures are written one by one into --out: say so rather than claim a clean stop.
+    return interruptible("aapf-report", run, note=f"{args.out} may hold some new figures beside the old "
+                         "README.md; run aapf-report again to finish it")
 
 
 if __name__ == "__main__":
