@@ -645,3 +645,17 @@ def test_the_track_plot_has_start_end_wind_scale_and_a_close_view(fake_result):
     for ax in (top, rel):
         assert not lb.overlaps(ax.get_window_extent())
     plots.plt.close(fig)
+
+
+def test_ctrl_c_in_aapf_report_is_one_line_and_honest(tmp_path, capsys, monkeypatch):
+    from harness.cli.report import main as report_main
+    from harness.report import build
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(build, "build", interrupted)
+    assert report_main(["--out", str(tmp_path / "r"), "--quiet"]) == 130
+    err = capsys.readouterr().err
+    assert err == (f"aapf-report: interrupted; {tmp_path / 'r'} may hold some new figures beside the old "
+                   "README.md; run aapf-report again to finish it\n")
