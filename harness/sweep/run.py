@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from harness.sweep.executors import _dask, _pool, _serial, default_workers
+from harness.sweep.executors import _dask, _pool, _serial, check_scheduler_address, connect_scheduler, default_workers
 from harness.sweep.expand import RunSpec, _as_sweep, columns_for, expand
 from harness.sweep.spec import STATUSES, Sweep, SweepError
 from harness.sweep.store import (
@@ -91,29 +91,39 @@ def run_sweep(
         raise SweepError(f"--workers: must be >= 0, got {workers}")
     if scheduler is not None and workers is not None:
         raise SweepError("--workers: not with --scheduler (the cluster has its own workers)")
+    if scheduler is not None:
+        check_scheduler_address(scheduler)
     resolve_backend(backend)  # fail early on a bad name, in this process
     ts_dir = Path(keep_timeseries) if keep_timeseries is not None else None
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-    except OSError as err:
-        raise SweepError(f"--out: cannot create a folder for {str(out)!r} ({err.strerror})") from None
-    if ts_dir is not None:
-        try:
-            ts_dir.mkdir(parents=True, exist_ok=True)
-        except OSError as err:
-            raise SweepError(f"--keep-timeseries: cannot create {str(ts_dir)!r} ({err.strerror})") from None
     if out.exists() and out.is_dir():
         raise SweepError(f"--out: is a folder, got {str(out)!r}")
-
     existing = out.exists() and out.stat().st_size > 0
     if existing and not resume and not force:
         raise SweepError(f"--out: {str(out)!r} exists; use --resume to finish it or --force to overwrite it")
-    with _Lock(out):
+    # Connect before anything is created: an unreachable cluster leaves no file behind.
+    client = connect_scheduler(scheduler) if scheduler is not None else None
+    made: list[Path] = []  # folders this call created, removed again if it ran nothing
+    try:
+        for folder, flag in ((out.parent, "--out"), (ts_dir, "--keep-timeseries")):
+            if folder is None:
+                continue
+            try:
+                made += _mkdirs(folder)
+            except OSError as err:
+                what = f"a folder for {str(out)!r}" if flag == "--out" else repr(str(folder))
+                raise SweepError(f"{flag}: cannot create {what} ({err.strerror})") from None
+    except BaseException:
+        if client is not None:
+            client.close()
+        raise
+    guard = _LeaveNothing(out, made, client)
+    with guard, _Lock(out):
         state = CsvState(header=columns, lines={}, status={})
         if existing and resume:
             state = read_csv_rows(out, columns, repair=True)  # drops a torn last line
         else:
             out.write_bytes(b"")  # new, or --force
+        guard.fresh = not state.lines  # the CSV holds no row of anyone's: ours to remove if none comes
         ids = {r.run_id for r in runs}
         todo = [r for r in runs if r.run_id not in state.lines]
         resumed = len(runs) - len(todo)
@@ -135,11 +145,12 @@ def run_sweep(
         failed_before = sum(1 for s in statuses.values() if s != "ok")  # resumed rows; new ones are `failures`
         failures: list[tuple[str, str, str]] = []
         done_ids: set[str] = set(state.lines)
+        guard.done = done_ids
         ran = 0
         interrupted = False
         keep = ts_dir is not None
-        if scheduler is not None:
-            stream = _dask(todo, backend, keep, scheduler, lost)
+        if client is not None:
+            stream = _dask(todo, backend, keep, client, lost)
         else:
             n = default_workers() if workers is None else workers
             stream = _serial(todo, backend, keep) if n == 0 or not todo else _pool(todo, backend, keep,
@@ -192,6 +203,39 @@ def run_sweep(
     return SweepResult(out=out, total=len(runs), resumed=resumed, ran=ran, counts=counts, missing=missing,
                        wall_s=time.perf_counter() - t0, stopped=stopped, interrupted=interrupted,
                        failures=failures, dropped_torn=state.dropped_torn, foreign_rows=foreign)
+
+
+def _mkdirs(folder: Path) -> list[Path]:
+    """``folder.mkdir(parents=True)``; returns the folders it created, deepest first."""
+    new = [p for p in (folder, *folder.parents) if not p.exists()]
+    folder.mkdir(parents=True, exist_ok=True)
+    return new
+
+
+class _LeaveNothing:
+    """A sweep that ran nothing leaves nothing behind: on the way out (normally, on an error
+    or on Ctrl-C), a CSV that this call emptied or made and that got no row is removed with the
+    folders this call created (if still empty). Also closes the Dask client."""
+
+    def __init__(self, out: Path, made: Sequence[Path], client: Any):
+        self.out, self.made, self.client = out, made, client
+        self.fresh = False  # set once the CSV is known to hold no earlier row
+        self.done: set[str] = set()
+
+    def __enter__(self) -> _LeaveNothing:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self.client is not None:
+            self.client.close()  # idempotent; the stream closes it too once it has started
+        if self.fresh and not self.done:
+            self.out.unlink(missing_ok=True)
+        if not self.done:
+            for folder in self.made:
+                try:
+                    folder.rmdir()  # only if still empty
+                except OSError:
+                    pass
 
 
 def _sort_csv(out: Path, columns: Sequence[str], runs: Sequence[RunSpec]) -> None:
