@@ -60,3 +60,12 @@ expect:
   rms_error_y_m: {max: 41}
   rms_error_z_m: {max: 4}
   max_error_3d_m: {max: 92}
+# The Ultra Stick 25e flying this scenario (--set aircraft=ultrastick25e): its own measured
+# bounds, 1.3x the worse of the two x_form readings (docs/reproduction/aircraft.md). E_x runs
+# away there: the ahead trap of eq. 16-18 (docs/reproduction/plant.md).
+expect_for:
+  ultrastick25e:
+    rms_error_x_m: {max: 157}
+    rms_error_y_m: {max: 46}
+    rms_error_z_m: {max: 2.6}
+    max_error_3d_m: {max: 230}

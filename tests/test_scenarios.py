@@ -23,3 +23,33 @@ def test_scenario_meets_its_expect_bounds(path):
     figures = ", ".join(f"{k}={s[k]:.3g}" for k in scenario.expect)
     assert result.status == "ok", f"{path.name}: {s.get('cause')} at {s.get('diverged_at_s')} s"
     assert not s["expect_failures"], f"{path.name}: {'; '.join(s['expect_failures'])} (measured {figures})"
+
+
+def _other_aircraft_cases():
+    cases = []
+    for path in SCENARIOS:
+        for name in api.load(path).expect_for:
+            cases.append(pytest.param(path, name, id=f"{path.stem}-{name}"))
+    return cases
+
+
+@pytest.mark.parametrize("path, aircraft", _other_aircraft_cases())
+def test_scenario_on_another_aircraft_meets_its_bounds(path, aircraft):
+    """``--set aircraft=NAME``: the same scenario on another airframe, held to that aircraft's
+    own measured bounds (``expect_for``), which then replace ``expect``."""
+    scenario = api.load(path, {"aircraft": aircraft})
+    assert scenario.expectations == scenario.expect_for[aircraft] != scenario.expect
+    result = api.run(scenario)
+    s = result.summary
+    assert result.status == "ok", f"{path.name} on {aircraft}: {s.get('cause')} at {s.get('diverged_at_s')} s"
+    assert not s["expect_failures"], f"{path.name} on {aircraft}: {'; '.join(s['expect_failures'])}"
+
+
+def test_the_paper_scenarios_name_bounds_for_every_other_aircraft():
+    from harness.config.aircraft import aircraft_names
+
+    others = set(aircraft_names()) - {"zagi"}
+    for stem in ("lateral", "longitudinal", "combined", "high_gain", "turn"):
+        scenario = api.load(Path(SCENARIOS[0]).parent / f"{stem}.yaml")
+        missing = others - set(scenario.expect_for)
+        assert not missing, f"{stem}.yaml has no expect_for for {missing}"

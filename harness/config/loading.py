@@ -86,6 +86,9 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
         raise ScenarioError(str(err)) from None
     if not aircraft_exists(scenario.aircraft):
         raise ScenarioError(f"aircraft: no such aircraft in aircraft/, got {scenario.aircraft!r}")
+    for name in scenario.expect_for:
+        if not aircraft_exists(name):
+            raise ScenarioError(f"expect_for.{name}: no such aircraft in aircraft/, got {name!r}")
     return scenario
 
 

@@ -238,6 +238,10 @@ class Scenario(_Model):
     metrics: Metrics = Metrics()
     divergence: Divergence = Divergence()
     expect: dict[str, Bound] = {}
+    # Bounds for another aircraft flying the same scenario (--set aircraft=NAME): replace
+    # ``expect`` when the scenario's aircraft is listed. The paper's gains give different, but
+    # each measured, errors on each airframe (docs/reproduction/aircraft.md).
+    expect_for: dict[str, dict[str, Bound]] = {}
 
     @model_validator(mode="after")
     def _consistent(self) -> Scenario:
@@ -267,7 +271,16 @@ class Scenario(_Model):
         for key in self.expect:
             if key not in known:
                 raise _FieldError(f"expect.{key}", key, "not a summary figure (see docs/metrics.md)")
+        for name, bounds in self.expect_for.items():
+            for key in bounds:
+                if key not in known:
+                    raise _FieldError(f"expect_for.{name}.{key}", key, "not a summary figure (see docs/metrics.md)")
         return self
+
+    @property
+    def expectations(self) -> dict[str, Bound]:
+        """The ``expect`` bounds that apply to this scenario's aircraft."""
+        return self.expect_for.get(self.aircraft, self.expect)
 
     # -- derived ----------------------------------------------------------------------
     @property

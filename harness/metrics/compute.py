@@ -105,7 +105,7 @@ def summarize(result: RunLike) -> dict[str, Any]:
                        "alpha_deg": math.degrees(result.trim.alpha_rad),
                        "throttle": result.trim.throttle, "message": result.trim.message}
     summary["wall_s"] = result.wall_s
-    summary["expect_failures"] = check_expect(summary, {k: b.model_dump() for k, b in sc.expect.items()})
+    summary["expect_failures"] = check_expect(summary, {k: b.model_dump() for k, b in sc.expectations.items()})
     summary["scenario"] = sc.canonical_dict()
     return summary
 
