@@ -20,6 +20,7 @@ description: AAPF-PID vs linear PID, symmetric APF and L1 pursuit on the lateral
 base: ../scenarios/lateral.yaml
 set:
   expect: {}   # the scenario files' `expect` bounds are the AAPF-PID's; no pass/fail here
+  expect_for: {}
 cases:
   # --- lateral: 5 m/s from the left at 50 s, reversing at 70 s (paper Figure 9)
   - label: lateral / aapf_pid

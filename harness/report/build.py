@@ -37,17 +37,20 @@ def _root() -> Path:
     return project_root()
 
 
-def run_table(name: str, x_form: str, work: Path, workers: int) -> tuple[pd.DataFrame, Path]:
-    """Fly sweeps/<name>.yaml with ``controller.x_form`` set; keep the time series."""
+def run_table(name: str, x_form: str, work: Path, workers: int,
+              aircraft: str | None = None) -> tuple[pd.DataFrame, Path]:
+    """Fly sweeps/<name>.yaml with ``controller.x_form`` (and ``aircraft``) set; keep the time series."""
     from harness.config import read_yaml
     from harness.sweep import run_sweep, sweep_from_dict
 
     path = _root() / "sweeps" / f"{name}.yaml"
     data = read_yaml(path)
-    data["set"] = {**(data.get("set") or {}), "controller.x_form": x_form}
-    sweep = sweep_from_dict(data, root=path.parent, name=f"{name}_{x_form}")
-    ts_dir = work / f"{name}_{x_form}"
-    out = work / f"{name}_{x_form}.csv"
+    extra = {"aircraft": aircraft} if aircraft else {}
+    data["set"] = {**(data.get("set") or {}), "controller.x_form": x_form, **extra}
+    tag = f"{name}_{x_form}" + (f"_{aircraft}" if aircraft else "")
+    sweep = sweep_from_dict(data, root=path.parent, name=tag)
+    ts_dir = work / tag
+    out = work / f"{tag}.csv"
     run_sweep(sweep, out=out, workers=workers, force=True, keep_timeseries=ts_dir)
     return pd.read_csv(out), ts_dir
 
@@ -271,14 +274,18 @@ def _step_figure(path: Path) -> str:
             f"{math.degrees(trim.pitch_rad):.2f} deg, throttle {trim.throttle:.3f}.")
 
 
-def _baselines(work: Path, workers: int) -> str:
+def _baselines(work: Path, workers: int, aircraft: str | None = None) -> str:
     path = _root() / "sweeps" / "baselines.yaml"
     if not path.is_file():
         return "(no sweeps/baselines.yaml)"
-    from harness.sweep import load_sweep, run_sweep
+    from harness.config import read_yaml
+    from harness.sweep import run_sweep, sweep_from_dict
 
-    out = work / "baselines.csv"
-    run_sweep(load_sweep(path), out=out, workers=workers, force=True)
+    data = read_yaml(path)
+    if aircraft:
+        data["set"] = {**(data.get("set") or {}), "aircraft": aircraft}
+    out = work / f"baselines{'_' + aircraft if aircraft else ''}.csv"
+    run_sweep(sweep_from_dict(data, root=path.parent, name=out.stem), out=out, workers=workers, force=True)
     df = pd.read_csv(out)
     df["scenario"] = df["label"].str.split(" / ").str[0]
     df["controller"] = df["label"].str.split(" / ").str[1]
