@@ -9,15 +9,36 @@ import math
 from collections.abc import Mapping
 
 import numpy as np
-import pandas as pd
 
 from harness.metrics.names import AXES, summary_keys  # noqa: F401  (summary_keys: re-exported)
 
 
-def _window(df: pd.DataFrame, start_s: float, end_s: float | None) -> pd.DataFrame:
-    t = df["time_s"].to_numpy()
+class _Columns:
+    """Columns by name as numpy arrays, from a DataFrame or any ``name -> array`` mapping
+    (a run's :meth:`~harness.sim.loop.RunResult.column`), optionally restricted to the rows
+    of a mask. Summaries are computed without pandas: the same arrays, so the same figures."""
+
+    __slots__ = ("_get", "_mask")
+
+    def __init__(self, get, mask: np.ndarray | None = None) -> None:
+        self._get, self._mask = get, mask
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        col = np.asarray(self._get(name))
+        return col if self._mask is None else col[self._mask]
+
+
+def _columns(df) -> _Columns:
+    if isinstance(df, _Columns):
+        return df
+    return _Columns(df.__getitem__)
+
+
+def _window(df, start_s: float, end_s: float | None) -> _Columns:
+    cols = _columns(df)
+    t = cols["time_s"]
     end = t[-1] if end_s is None else end_s
-    return df[(t >= start_s - 1e-9) & (t <= end + 1e-9)]
+    return _Columns(cols._get, (t >= start_s - 1e-9) & (t <= end + 1e-9))
 
 
 def _rms(a: np.ndarray) -> float:
@@ -69,7 +90,7 @@ def event_figures(t: np.ndarray, e: np.ndarray, events_s: list[float], t_end: fl
 def summarize(result) -> dict:
     """The summary of a :class:`~harness.sim.loop.RunResult` (JSON-ready)."""
     sc = result.scenario
-    df = result.timeseries
+    df = _Columns(result.column)
     m = sc.metrics
     summary: dict = {"status": result.status}
     if result.divergence is not None:
@@ -89,16 +110,19 @@ def summarize(result) -> dict:
     return summary
 
 
-def figures(df: pd.DataFrame, events_s: list[float], window_start_s: float, window_end_s: float | None,
+def figures(df, events_s: list[float], window_start_s: float, window_end_s: float | None,
             steady_s: float, band_m: float) -> dict[str, float]:
-    """Scalar figures of merit (flat keys, so a sweep row can hold them)."""
+    """Scalar figures of merit (flat keys, so a sweep row can hold them).
+
+    ``df``: the time series, a DataFrame or anything that gives a column's array by name."""
     out: dict[str, float] = {}
-    t_all = df["time_s"].to_numpy()
+    df = _columns(df)
+    t_all = df["time_s"]
     if len(t_all) == 0:
         return out
     w = _window(df, window_start_s, window_end_s)
-    t = w["time_s"].to_numpy()
-    e = {a: w[f"error_{a}_m"].to_numpy() for a in AXES}
+    t = w["time_s"]
+    e = {a: w[f"error_{a}_m"] for a in AXES}
     out["window_start_s"] = float(t[0]) if len(t) else math.nan
     out["window_end_s"] = float(t[-1]) if len(t) else math.nan
     for a in AXES:
@@ -115,7 +139,7 @@ def figures(df: pd.DataFrame, events_s: list[float], window_start_s: float, wind
     t_end = float(t_all[-1])
     ev = [x for x in events_s if x <= t_end]
     for a in AXES:
-        e_all = df[f"error_{a}_m"].to_numpy()
+        e_all = df[f"error_{a}_m"]
         figs = event_figures(t_all, e_all, ev, t_end, steady_s, band_m)
         for i, f in enumerate(figs, start=1):
             out[f"steady_error_{a}_m_before_e{i}"] = f["steady_before"]
@@ -128,13 +152,13 @@ def figures(df: pd.DataFrame, events_s: list[float], window_start_s: float, wind
         out[f"max_settling_time_{a}_s"] = (math.nan if any(math.isnan(s) for s in st) else max(st)) if st else math.nan
 
     # Control effort over the window.
-    out["rms_roll_deg"] = _rms(w["roll_deg"].to_numpy())
-    out["rms_heading_setpoint_rate_dps"] = _rate_rms(t, w["heading_setpoint_deg"].to_numpy(), wrap_deg=True)
-    out["rms_pitch_setpoint_rate_dps"] = _rate_rms(t, w["pitch_setpoint_deg"].to_numpy())
-    out["rms_airspeed_setpoint_rate_mps2"] = _rate_rms(t, w["airspeed_setpoint_mps"].to_numpy())
-    out["rms_aileron_deg"] = _rms(w["aileron_deg"].to_numpy())
-    out["rms_elevator_deg"] = _rms(w["elevator_deg"].to_numpy())
-    out["mean_throttle"] = float(np.mean(w["throttle"].to_numpy())) if len(t) else math.nan
+    out["rms_roll_deg"] = _rms(w["roll_deg"])
+    out["rms_heading_setpoint_rate_dps"] = _rate_rms(t, w["heading_setpoint_deg"], wrap_deg=True)
+    out["rms_pitch_setpoint_rate_dps"] = _rate_rms(t, w["pitch_setpoint_deg"])
+    out["rms_airspeed_setpoint_rate_mps2"] = _rate_rms(t, w["airspeed_setpoint_mps"])
+    out["rms_aileron_deg"] = _rms(w["aileron_deg"])
+    out["rms_elevator_deg"] = _rms(w["elevator_deg"])
+    out["mean_throttle"] = float(np.mean(w["throttle"])) if len(t) else math.nan
     return out
 
 

@@ -1,12 +1,121 @@
-"""Files from a run: ``timeseries.csv`` and ``summary.json`` (I/O lives here, at the edge)."""
+"""Files from a run: the time series (``timeseries.csv`` or ``.parquet``) and ``summary.json``
+(I/O lives here, at the edge).
+
+The CSV format is the one ``DataFrame.to_csv(index=False, float_format="%.9g",
+lineterminator="\\n")`` writes: a header of the column names, then one line per row, every
+value ``"%.9g" % value``, NaN as an empty field. :func:`csv_text` writes the same bytes
+without pandas: the values of a block of rows go through one ``%`` operation (CPython's C
+formatter, a value costs about 0.1 us instead of about 2 us through pandas' per-value
+Python formatter), so a 600 s run's 24,001 rows take about 0.1 s instead of 2 s
+(docs/performance.md). ``tests/test_outputs_files.py`` holds the two writers to each other,
+byte for byte.
+"""
 
 from __future__ import annotations
 
+import csv
+import io
 import json
 import math
+from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from harness.sim.loop import RunResult
+import numpy as np
+
+if TYPE_CHECKING:
+    from harness.sim.loop import RunResult
+
+FORMATS = ("csv", "parquet")
+"""Time-series file formats: ``csv`` (the default, text, byte-identical run to run) or
+``parquet`` (pyarrow; for loading many runs into pandas)."""
+
+SUFFIX = {"csv": ".csv", "parquet": ".parquet"}
+
+_FLOAT_FORMAT = "%.9g"
+_BLOCK_ROWS = 4096  # rows formatted per % operation: bounds the temporary Python floats to a few MB
+
+
+def _header(columns: Sequence[str]) -> str:
+    """The header line as pandas writes it (the csv module, minimal quoting)."""
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerow(list(columns))
+    return buf.getvalue()
+
+
+def csv_text(columns: Sequence[str], values: np.ndarray) -> str:
+    """The CSV text of a float table (rows x columns), as pandas' ``to_csv`` with ``%.9g``.
+
+    ``"%.9g" % v`` writes NaN as ``nan`` and nothing else as ``nan`` (``inf`` and ``-inf``
+    stay as they are, as in pandas; no column name reaches the body), so removing ``nan``
+    leaves the empty field pandas writes for a missing value.
+    """
+    values = np.asarray(values, dtype=np.float64)
+    if values.ndim != 2 or values.shape[1] != len(columns):
+        raise ValueError(f"values: expected a 2-D array of {len(columns)} columns, got shape {values.shape}")
+    rows, width = values.shape
+    parts = [_header(columns)]
+    line = ",".join([_FLOAT_FORMAT] * width) + "\n"
+    if width == 1:
+        line_nan = '""\n'  # the csv module quotes a lone empty field, so a NaN row reads back as a row
+    for start in range(0, rows, _BLOCK_ROWS):
+        block = values[start:start + _BLOCK_ROWS]
+        text = (line * len(block)) % tuple(block.ravel().tolist())
+        if width == 1 and "nan" in text:
+            text = text.replace("nan\n", line_nan)
+        parts.append(text.replace("nan", ""))
+    return "".join(parts)
+
+
+def _float_table(timeseries) -> tuple[tuple[str, ...], np.ndarray] | None:
+    """(columns, values) of a DataFrame whose columns are all float64, else None."""
+    if not all(dt == np.float64 for dt in timeseries.dtypes):
+        return None
+    return tuple(str(c) for c in timeseries.columns), timeseries.to_numpy(dtype=np.float64)
+
+
+def timeseries_to_csv(timeseries, path: Path, columns: Sequence[str] | None = None) -> None:
+    """The one CSV format of a time series (``aapf-run`` and ``aapf-sweep --keep-timeseries``).
+
+    ``timeseries``: a DataFrame, or a float array with ``columns``. A fixed float format and
+    line ending make the file byte-identical run to run."""
+    if columns is not None:
+        table: tuple[Sequence[str], np.ndarray] | None = (columns, timeseries)
+    else:
+        table = _float_table(timeseries)
+    if table is None:  # not all float: pandas' own writer (the format it defines)
+        timeseries.to_csv(path, index=False, float_format=_FLOAT_FORMAT, lineterminator="\n")
+        return
+    with open(path, "w", encoding="utf-8", newline="") as f:
+        f.write(csv_text(*table))
+
+
+def timeseries_to_parquet(timeseries, path: Path, columns: Sequence[str] | None = None) -> None:
+    """The time series as Parquet (pyarrow): float64 columns, no index, zstd, one row group.
+
+    Deterministic for one pyarrow version (the file records it): the same run gives the same bytes.
+    ``pandas.read_parquet(path)`` gives back the frame ``aapf-run`` holds, every value exact."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    if columns is not None:
+        values = np.asarray(timeseries, dtype=np.float64)
+        table = pa.table({str(c): values[:, i] for i, c in enumerate(columns)})
+    else:
+        table = pa.Table.from_pandas(timeseries, preserve_index=False)
+    pq.write_table(table, path, compression="zstd", row_group_size=max(1, table.num_rows),
+                   write_statistics=False, store_schema=True)
+
+
+def write_timeseries_file(timeseries, path: Path, fmt: str = "csv", columns: Sequence[str] | None = None) -> Path:
+    """Write a time series in ``fmt`` (one of :data:`FORMATS`) to ``path``."""
+    if fmt == "csv":
+        timeseries_to_csv(timeseries, path, columns)
+    elif fmt == "parquet":
+        timeseries_to_parquet(timeseries, path, columns)
+    else:
+        raise ValueError(f"format: expected one of {', '.join(FORMATS)}, got {fmt!r}")
+    return path
 
 
 def _clean(obj):
@@ -20,16 +129,9 @@ def _clean(obj):
     return obj
 
 
-def timeseries_to_csv(timeseries, path: Path) -> None:
-    """The one CSV format of a time series (``aapf-run`` and ``aapf-sweep --keep-timeseries``).
-
-    A fixed float format and line ending make the file byte-identical run to run."""
-    timeseries.to_csv(path, index=False, float_format="%.9g", lineterminator="\n")
-
-
-def write_timeseries(result: RunResult, path: Path) -> Path:
-    timeseries_to_csv(result.timeseries, path)
-    return path
+def write_timeseries(result: RunResult, path: Path, fmt: str = "csv") -> Path:
+    """The run's time series from its array (no pandas for CSV)."""
+    return write_timeseries_file(result.data, path, fmt, columns=result.columns)
 
 
 def summary_for_file(result: RunResult) -> dict:
@@ -43,9 +145,10 @@ def write_summary(result: RunResult, path: Path) -> Path:
     return path
 
 
-def write_run(result: RunResult, out_dir: Path) -> dict[str, Path]:
+def write_run(result: RunResult, out_dir: Path, fmt: str = "csv") -> dict[str, Path]:
+    """``timeseries.csv`` (or ``timeseries.parquet`` with ``fmt="parquet"``) and ``summary.json``."""
     out_dir.mkdir(parents=True, exist_ok=True)
     return {
-        "timeseries": write_timeseries(result, out_dir / "timeseries.csv"),
+        "timeseries": write_timeseries(result, out_dir / f"timeseries{SUFFIX[fmt]}", fmt),
         "summary": write_summary(result, out_dir / "summary.json"),
     }

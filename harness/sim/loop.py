@@ -14,10 +14,9 @@ import struct
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import pandas as pd
 
 from harness.backends import STATE_FIELDS, Backend, InitialConditions, Limits, TrimReport, make_backend
 from harness.config.scenario import Scenario
@@ -25,6 +24,9 @@ from harness.controllers import OuterLoop, TrackingInput, build_controller
 from harness.sim.frames import tracking_error, tracking_error_rate
 from harness.sim.gusts import GustField
 from harness.sim.leader import LeaderPath, LeaderTrajectory
+
+if TYPE_CHECKING:  # pandas costs about 0.4 s to import: only a caller who asks for the frame pays it
+    import pandas as pd
 
 _DEG = 180.0 / math.pi
 TWO_PI = 2.0 * math.pi
@@ -53,19 +55,41 @@ class Divergence:
 
 @dataclass
 class RunResult:
-    """Everything a run produced; files, plots and tables are made from this."""
+    """Everything a run produced; files, plots and tables are made from this.
+
+    The time series is held as one float64 array (``data``, a row per controller update, the
+    columns named by ``columns``); :attr:`timeseries` wraps it in a pandas DataFrame on first
+    use, without a copy. The writers and the summary read the array, so a run that asks for
+    neither the frame nor a plot never imports pandas (docs/performance.md).
+    """
 
     scenario: Scenario
-    timeseries: pd.DataFrame
+    columns: tuple[str, ...]
+    data: np.ndarray
     trim: TrimReport
     divergence: Divergence | None
     wall_s: float
     versions: dict[str, str] = field(default_factory=dict)
     _summary: dict[str, Any] | None = field(default=None, repr=False)
+    _frame: Any = field(default=None, repr=False, compare=False)
 
     @property
     def status(self) -> str:
         return "ok" if self.divergence is None else "diverged"
+
+    @property
+    def timeseries(self) -> pd.DataFrame:
+        """The time series as a DataFrame (a view of ``data``: built once, never copied)."""
+        if self._frame is None:
+            import pandas as pd
+
+            self._frame = pd.DataFrame(self.data, columns=list(self.columns), copy=False)
+        return self._frame
+
+    def column(self, name: str) -> np.ndarray:
+        """One column of the time series, a view of ``data`` (the same values and layout as
+        ``timeseries[name].to_numpy()``)."""
+        return self.data[:, self.columns.index(name)]
 
     @property
     def summary(self) -> dict[str, Any]:
@@ -152,9 +176,10 @@ def run_scenario(
     controller.reset()
     log, rows, divergence = _fly(scenario, backend, controller, gusts, traj, progress, pitch_offset)
 
-    frame = _timeseries(log[:rows], traj, scenario.controller_rate_hz, BASE_COLUMNS + controller.term_names)
+    columns = BASE_COLUMNS + tuple(controller.term_names)
+    data = _timeseries_array(log[:rows], traj, scenario.controller_rate_hz, columns)
     versions = {"aapf_pid_harness": _project_version(), **backend.versions()}
-    return RunResult(scenario=scenario, timeseries=frame, trim=trim, divergence=divergence,
+    return RunResult(scenario=scenario, columns=columns, data=data, trim=trim, divergence=divergence,
                      wall_s=time.perf_counter() - wall0, versions=versions)
 
 
@@ -282,7 +307,17 @@ def _fly(scenario: Scenario, backend: Backend, controller: OuterLoop, gusts: Gus
 
 def _timeseries(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: float,
                 columns: tuple[str, ...]) -> pd.DataFrame:
-    """The time series (``BASE_COLUMNS`` + terms) from the raw log, vectorised."""
+    """The time series (``BASE_COLUMNS`` + terms) from the raw log as a DataFrame, vectorised."""
+    import pandas as pd
+
+    out = _timeseries_array(log, traj, controller_rate_hz, columns)
+    return pd.DataFrame(out, columns=list(columns), copy=False)  # out is ours alone: no second copy
+
+
+def _timeseries_array(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: float,
+                      columns: tuple[str, ...]) -> np.ndarray:
+    """The time series (``BASE_COLUMNS`` + terms) from the raw log, vectorised: a C-ordered
+    float64 array, a row per update (``RunResult.data``)."""
     rows = len(log)
     ns = len(_STATE_FIELDS)
     st = {name: log[:, i] for i, name in enumerate(_STATE_FIELDS)}
@@ -308,7 +343,7 @@ def _timeseries(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: flo
     for i, col in enumerate(cols):
         out[:, i] = col
     out[:, len(BASE_COLUMNS):] = log[:, ns + len(_LOOP_FIELDS):]
-    return pd.DataFrame(out, columns=list(columns), copy=False)  # out is ours alone: no second copy
+    return out
 
 
 @functools.cache
