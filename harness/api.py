@@ -39,12 +39,13 @@ def run(
     return run_scenario(scenario, backend=backend, progress=progress)
 
 
-def write(result: RunResult, out_dir: str | Path, plots: bool = True) -> dict[str, Path]:
-    """Write ``timeseries.csv``, ``summary.json`` and (optionally) the PNGs into ``out_dir``."""
+def write(result: RunResult, out_dir: str | Path, plots: bool = True, fmt: str = "csv") -> dict[str, Path]:
+    """Write ``timeseries.csv`` (``timeseries.parquet`` with ``fmt="parquet"``), ``summary.json``
+    and (optionally) the PNGs into ``out_dir``."""
     from harness.outputs.files import write_run
 
     out = Path(out_dir)
-    paths = write_run(result, out)
+    paths = write_run(result, out, fmt)
     if plots:
         from harness.outputs.plots import write_plots
 

@@ -24,6 +24,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario value by dotted path, e.g. controller.gamma=10 (repeatable)")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
+    p.add_argument("--format", dest="fmt", choices=("csv", "parquet"), default="csv",
+                   help="time series file: timeseries.csv (default) or timeseries.parquet (pyarrow)")
     p.add_argument("--quiet", action="store_true", help="no progress bar and no summary table")
     return p
 
@@ -74,15 +76,24 @@ def main(argv: list[str] | None = None) -> int:
         reason = " ".join(str(err).split())  # JSBSim's messages span lines; ours is one
         print(f"aapf-run: error: aircraft: cannot load {scenario.aircraft!r}: {reason}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    plotter = None
+    if not args.no_plots:  # drawn in forked processes while this one flies (harness.outputs.background)
+        from harness.outputs import background
+
+        plotter = background.start(scenario, out_dir)
     try:
         result = api.run(scenario, backend=backend, progress=progress)
     except MemoryError:  # the log and the point's samples are allocated up front, for every update
+        if plotter is not None:
+            plotter.cancel()
         bar.close()
         print(f"aapf-run: error: duration_s: {scenario.n_updates} updates at {scenario.controller_rate_hz:g} Hz "
               f"need more memory than there is, got {scenario.duration_s!r}", file=sys.stderr)
         return EXIT_BAD_INPUT
     bar.close()
-    api.write(result, out_dir, plots=not args.no_plots)
+    api.write(result, out_dir, plots=False, fmt=args.fmt)
+    if plotter is not None:
+        plotter.finish(result)
     summary = result.summary
     if not args.quiet:
         print(format_table(summary))

@@ -28,7 +28,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--resume", action="store_true", help="run only the runs the CSV has no row for yet")
     p.add_argument("--force", action="store_true", help="overwrite an existing CSV")
     p.add_argument("--keep-timeseries", type=Path, default=None, metavar="DIR",
-                   help="write each run's time series as DIR/<run_id>.csv")
+                   help="write each run's time series as DIR/<run_id>.csv (or .parquet, see --format)")
+    p.add_argument("--format", dest="fmt", choices=("csv", "parquet"), default="csv",
+                   help="with --keep-timeseries: the file format, csv (default) or parquet (pyarrow)")
     p.add_argument("--plot", type=Path, default=None, metavar="DIR",
                    help="draw the sweep's figures into DIR at the end (see aapf-plot)")
     p.add_argument("--axis", choices=("x", "y", "z"), default="y",
@@ -96,7 +98,8 @@ def _main(args: argparse.Namespace) -> int:
                 print(f"{sw.name}: {to_run} of {len(runs)} runs to run{done} on {where} -> {out}", file=sys.stderr)
 
         result = run_sweep(sw, out, workers=args.workers, scheduler=args.scheduler, resume=args.resume,
-                           force=args.force, keep_timeseries=args.keep_timeseries, backend=args.backend,
+                           force=args.force, keep_timeseries=args.keep_timeseries, timeseries_format=args.fmt,
+                           backend=args.backend,
                            progress=not args.quiet, runs=runs, on_start=on_start)
     except SweepError as err:
         _err(str(err))

@@ -93,9 +93,11 @@ def errors_panels(df: pd.DataFrame, timeseries_dir: Path, path: Path, axis: str 
         bad = []
         for _, row in rows.iterrows():
             f = timeseries_dir / f"{row['run_id']}.csv"
-            if not f.is_file():
-                continue
-            ts = pd.read_csv(f)
+            if not f.is_file():  # aapf-sweep --format parquet
+                f = f.with_suffix(".parquet")
+                if not f.is_file():
+                    continue
+            ts = pd.read_csv(f) if f.suffix == ".csv" else pd.read_parquet(f)
             if col not in ts.columns:
                 raise PlotError(f"{f}: no {col} column")
             found += 1

@@ -67,6 +67,7 @@ def run_sweep(
     resume: bool = False,
     force: bool = False,
     keep_timeseries: str | Path | None = None,
+    timeseries_format: str = "csv",
     backend: BackendSpec = None,
     progress: bool = False,
     runs: Sequence[RunSpec] | None = None,
@@ -93,6 +94,9 @@ def run_sweep(
         raise SweepError("--workers: not with --scheduler (the cluster has its own workers)")
     resolve_backend(backend)  # fail early on a bad name, in this process
     ts_dir = Path(keep_timeseries) if keep_timeseries is not None else None
+    if timeseries_format not in ("csv", "parquet"):
+        raise SweepError(f"--format: expected csv or parquet, got {timeseries_format!r}")
+    ts_suffix = f".{timeseries_format}"
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
     except OSError as err:
@@ -149,7 +153,7 @@ def run_sweep(
                 if spec.run_id in done_ids:
                     continue  # never write a run twice
                 if ts_dir is not None and outcome.get("timeseries") is not None:
-                    _write_timeseries(outcome["timeseries"], ts_dir / f"{spec.run_id}.csv")
+                    _write_timeseries(outcome["timeseries"], ts_dir / f"{spec.run_id}{ts_suffix}", timeseries_format)
                 row = {"run_id": spec.run_id, "label": spec.label, **spec.params, **outcome["values"],
                        "status": outcome["status"], "message": outcome["message"], "wall_s": outcome["wall_s"]}
                 writer.append(row)

@@ -166,11 +166,11 @@ def _atomic_write(path: Path, text: str) -> None:
     _fsync_dir(path.parent)
 
 
-def _write_timeseries(df, path: Path) -> None:
-    from harness.outputs.files import timeseries_to_csv
+def _write_timeseries(df, path: Path, fmt: str = "csv") -> None:
+    from harness.outputs.files import write_timeseries_file
 
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    timeseries_to_csv(df, tmp)
+    write_timeseries_file(df, tmp, fmt)
     os.replace(tmp, path)
 
 
