@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/bench_sweep.py                # 8 runs of scenarios/lateral.yaml
     .venv/bin/python benchmarks/bench_sweep.py --runs 16 --workers 2 --backend fake
+    .venv/bin/python benchmarks/bench_sweep.py --keep-timeseries csv   # the same, every time series written
 
 The runs are seeds of the lateral scenario (identical flights, distinct run ids), so every
 run costs the same. Wall time is the whole ``run_sweep`` call as a user sees it: starting the
@@ -19,7 +20,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def measure(n_runs: int, workers: int, backend: str, duration_s: float | None) -> tuple[float, float, int]:
+def measure(n_runs: int, workers: int, backend: str, duration_s: float | None, keep: str | None = None
+            ) -> tuple[float, float, int]:
     from harness.sweep import run_sweep
 
     sweep = {"name": "bench", "base": str(ROOT / "scenarios" / "lateral.yaml"), "grid": {"seed": list(range(n_runs))}}
@@ -27,7 +29,8 @@ def measure(n_runs: int, workers: int, backend: str, duration_s: float | None) -
         sweep["set"] = {"duration_s": duration_s}
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
-        res = run_sweep(sweep, Path(tmp) / "bench.csv", workers=workers, backend=backend)
+        res = run_sweep(sweep, Path(tmp) / "bench.csv", workers=workers, backend=backend,
+                        keep_timeseries=None if keep is None else Path(tmp) / "ts", timeseries_format=keep or "csv")
         wall = time.perf_counter() - t0
     if not res.complete or res.counts.get("ok", 0) != n_runs:
         raise SystemExit(f"bench_sweep: runs failed: {res.counts} {res.stopped or ''}")
@@ -42,13 +45,16 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int, default=default_workers(), help="the 'all' case (default: CPUs available)")
     p.add_argument("--backend", default="jsbsim", help="jsbsim (default) or fake")
     p.add_argument("--duration", type=float, default=None, help="override duration_s (default: the scenario's)")
+    p.add_argument("--keep-timeseries", choices=("csv", "parquet"), default=None,
+                   help="also write every run's time series in this format (aapf-sweep --keep-timeseries --format)")
     args = p.parse_args(argv)
     print(f"sweep throughput: {args.runs} runs of scenarios/lateral.yaml"
           f"{f' ({args.duration:g} s)' if args.duration else ''}, backend {args.backend}, "
+          f"{f'time series kept as {args.keep_timeseries}, ' if args.keep_timeseries else ''}"
           f"{default_workers()} CPUs available")
     results = {}
     for w in sorted({1, args.workers}):
-        wall, rpm, _ = measure(args.runs, w, args.backend, args.duration)
+        wall, rpm, _ = measure(args.runs, w, args.backend, args.duration, args.keep_timeseries)
         results[w] = rpm
         print(f"  workers={w}: {wall:6.2f} s wall, {rpm:7.1f} runs/min")
     if len(results) > 1:
