@@ -135,3 +135,19 @@ def test_no_plots_run_imports_neither_pandas_nor_matplotlib(tmp_path):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
     assert out.stdout.strip().splitlines()[-1] == "0 []"
     assert (tmp_path / "timeseries.csv").read_bytes().startswith(b"time_s,error_x_m,")
+
+
+def test_sweep_keeps_parquet_time_series_that_equal_the_csv_ones(tmp_path):
+    from harness.sweep import run_sweep
+
+    sweep = {"name": "pq", "base": str(ROOT / "scenarios" / "lateral.yaml"), "set": {"duration_s": 80},
+             "grid": {"seed": [1]}}
+    for fmt in ("csv", "parquet"):
+        res = run_sweep(sweep, tmp_path / f"{fmt}.csv", workers=0, backend="fake", keep_timeseries=tmp_path / fmt,
+                        timeseries_format=fmt)
+        assert res.counts.get("ok") == 1
+    (csv_file,) = (tmp_path / "csv").glob("*.csv")
+    (pq_file,) = (tmp_path / "parquet").glob("*.parquet")
+    assert csv_file.stem == pq_file.stem
+    from_pq = pd.read_parquet(pq_file)
+    assert csv_text(list(from_pq.columns), from_pq.to_numpy()) == csv_file.read_text()

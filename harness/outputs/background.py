@@ -156,7 +156,9 @@ def start(scenario: Scenario, out_dir: Path) -> Plotter:
         try:
             os.close(w1)
             os.close(w2)
-            import harness.outputs.plots  # noqa: F401  matplotlib and pandas, once for both
+            import pandas  # noqa: F401  the figures read the DataFrame: imported before the data comes
+
+            import harness.outputs.plots  # noqa: F401  matplotlib, once for both
 
             pid2 = os.fork()
             if pid2 == 0:
