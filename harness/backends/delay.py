@@ -39,7 +39,7 @@ class DelayedSetpoints:
         return self.inner.initialize(ic, limits)
 
     def apply_tuning(self, values: Mapping[str, float]) -> None:
-        self.inner.apply_tuning(values)  # type: ignore[attr-defined]
+        self.inner.apply_tuning(values)
 
     def set_setpoints(self, *, heading_rad: float, pitch_rad: float, airspeed_mps: float) -> None:
         self._queue.append((self._k + self.delay_steps,

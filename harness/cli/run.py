@@ -35,6 +35,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario value by dotted path, e.g. controller.gamma=10 (repeatable)")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG figures")
+    p.add_argument("--format", dest="fmt", choices=("csv", "parquet"), default="csv",
+                   help="time series file: timeseries.csv (default) or timeseries.parquet (pyarrow)")
     p.add_argument("--quiet", action="store_true", help="no progress bar and no summary table")
     return p
 
@@ -99,6 +101,10 @@ def main(argv: list[str] | None = None) -> int:
     return interruptible(PROG, lambda: _main(args, t0))
 
 
+class _TooLong(Exception):
+    """The run's arrays do not fit in memory (bad input: duration_s)."""
+
+
 def _err(message: str) -> None:
     print(f"{PROG}: error: {message}", file=sys.stderr)
 
@@ -137,23 +143,34 @@ def _main(args: argparse.Namespace, t0: float) -> int:
     from harness.sim.loop import make_backend
 
     try:
-        try:
-            backend = make_backend(scenario)  # only loading the model here: its errors are bad input
-        except (FileNotFoundError, ValueError, RuntimeError) as err:
-            reason = " ".join(str(err).split())  # JSBSim's messages span lines; ours is one
-            _err(f"aircraft: cannot load {scenario.aircraft!r}: {reason}")
-            return EXIT_BAD_INPUT
-        try:
-            result = api.run(scenario, backend=backend, progress=progress)
-        except MemoryError:  # the log and the point's samples are allocated up front, for every update
-            _err(f"duration_s: {scenario.n_updates} updates at {scenario.controller_rate_hz:g} Hz "
-                 f"need more memory than there is, got {scenario.duration_s!r}")
-            return EXIT_BAD_INPUT
-    finally:
+        backend = make_backend(scenario)  # only loading the model here: its errors are bad input
+    except (FileNotFoundError, ValueError, RuntimeError) as err:
         bar.close()
+        reason = " ".join(str(err).split())  # JSBSim's messages span lines; ours is one
+        _err(f"aircraft: cannot load {scenario.aircraft!r}: {reason}")
+        return EXIT_BAD_INPUT
     try:
-        with staged_folder(out_dir) as tmp:
-            paths = api.write(result, tmp, plots=not args.no_plots)
+        with staged_folder(out_dir) as tmp:  # a whole run under out_dir, or none
+            plotter = None
+            if not args.no_plots:  # drawn in forked processes while this one flies (harness.outputs.background)
+                from harness.outputs import background
+
+                plotter = background.start(scenario, tmp)
+            try:
+                result = api.run(scenario, backend=backend, progress=progress)
+            except MemoryError:  # the log and the point's samples are allocated up front, for every update
+                if plotter is not None:
+                    plotter.cancel()
+                raise _TooLong from None
+            finally:
+                bar.close()
+            paths = api.write(result, tmp, plots=False, fmt=args.fmt)
+            if plotter is not None:
+                paths.update(plotter.finish(result))
+    except _TooLong:
+        _err(f"duration_s: {scenario.n_updates} updates at {scenario.controller_rate_hz:g} Hz "
+             f"need more memory than there is, got {scenario.duration_s!r}")
+        return EXIT_BAD_INPUT
     except OSError as err:
         _err(f"--out: cannot write {str(out_dir)!r} ({err.strerror})")
         return EXIT_BAD_INPUT

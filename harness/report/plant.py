@@ -21,7 +21,7 @@ import shutil
 import sys
 import tempfile
 import time
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -131,7 +131,7 @@ def ladder_plants(measured: Mapping[str, Mapping[str, float]] | None = None) -> 
     return point + own + rest
 
 
-def _fly(base: str, rows: list[tuple[str, Mapping[str, Any]]], work: Path, workers: int | None,
+def _fly(base: str, rows: Sequence[tuple[str, Mapping[str, Any]]], work: Path, workers: int | None,
          extra_set: Mapping[str, Any] | None = None) -> pd.DataFrame:
     """One sweep on scenarios/<base>.yaml with the given labelled cases; its results table."""
     from harness.sweep import run_sweep, sweep_from_dict

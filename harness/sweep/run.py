@@ -67,6 +67,7 @@ def run_sweep(
     resume: bool = False,
     force: bool = False,
     keep_timeseries: str | Path | None = None,
+    timeseries_format: str = "csv",
     backend: BackendSpec = None,
     progress: bool = False,
     runs: Sequence[RunSpec] | None = None,
@@ -95,6 +96,9 @@ def run_sweep(
         check_scheduler_address(scheduler)
     resolve_backend(backend)  # fail early on a bad name, in this process
     ts_dir = Path(keep_timeseries) if keep_timeseries is not None else None
+    if timeseries_format not in ("csv", "parquet"):
+        raise SweepError(f"--format: expected csv or parquet, got {timeseries_format!r}")
+    ts_suffix = f".{timeseries_format}"
     if out.exists() and out.is_dir():
         raise SweepError(f"--out: is a folder, got {str(out)!r}")
     existing = out.exists() and out.stat().st_size > 0
@@ -160,7 +164,7 @@ def run_sweep(
                 if spec.run_id in done_ids:
                     continue  # never write a run twice
                 if ts_dir is not None and outcome.get("timeseries") is not None:
-                    _write_timeseries(outcome["timeseries"], ts_dir / f"{spec.run_id}.csv")
+                    _write_timeseries(outcome["timeseries"], ts_dir / f"{spec.run_id}{ts_suffix}", timeseries_format)
                 row = {"run_id": spec.run_id, "label": spec.label, **spec.params, **outcome["values"],
                        "status": outcome["status"], "message": outcome["message"], "wall_s": outcome["wall_s"]}
                 writer.append(row)

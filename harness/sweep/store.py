@@ -166,12 +166,12 @@ def _atomic_write(path: Path, text: str) -> None:
     _fsync_dir(path.parent)
 
 
-def _write_timeseries(df, path: Path) -> None:
-    from harness.outputs.files import timeseries_to_csv
+def _write_timeseries(df, path: Path, fmt: str = "csv") -> None:
+    from harness.outputs.files import write_timeseries_file
 
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     try:
-        timeseries_to_csv(df, tmp)
+        write_timeseries_file(df, tmp, fmt)
         os.replace(tmp, path)  # a whole file under its name, or none
     except BaseException:  # Ctrl-C mid-write included: no half file left under a temporary name
         tmp.unlink(missing_ok=True)
