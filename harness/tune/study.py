@@ -1,0 +1,361 @@
+"""The Optuna study of a tune: stored in a database, shared by workers, resumable.
+
+The study lives in an Optuna RDB storage (SQLite at ``OUT/study.db`` by default, any
+SQLAlchemy URL with ``--storage``), so every finished trial is committed as it ends and
+survives a ``kill -9``; ``--resume`` loads the study (``load_if_exists``) and runs trials
+until it holds ``trials`` finished ones. Workers are separate processes (or Dask tasks),
+each running ``study.optimize`` one trial at a time on the shared storage. Optuna is
+imported here only, never by the CLI before its arguments are parsed.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from harness.sweep.worker import BackendSpec, _worker_init, resolve_backend
+from harness.tune.objective import evaluate_params
+from harness.tune.spec import Tune, TuneError
+
+SQLITE_TIMEOUT_S = 60.0  # a worker waits this long for another's write lock
+POLL_S = 1.0  # how often the progress bar reads the storage
+
+
+def storage_url(out: Path, storage: str | None) -> str:
+    if storage:
+        return storage
+    return f"sqlite:///{(out / 'study.db').resolve()}"
+
+
+def make_storage(url: str) -> Any:
+    import optuna
+
+    kwargs: dict[str, Any] = {}
+    if url.startswith("sqlite"):
+        # Workers share one file: wait for the lock instead of failing with "database is locked".
+        kwargs["engine_kwargs"] = {"connect_args": {"timeout": SQLITE_TIMEOUT_S}}
+    try:
+        return optuna.storages.RDBStorage(url, **kwargs)
+    except Exception as err:  # noqa: BLE001  a bad URL or an unreachable server is bad input
+        raise TuneError(f"--storage: cannot open {url!r} ({' '.join(str(err).split())[:160]})") from None
+
+
+def make_sampler(tune: Tune, worker: int = 0) -> Any:
+    import optuna
+
+    s = tune.spec.sampler
+    seed = s.seed + worker  # one stream per worker; a parallel study is not reproducible anyway
+    if s.type == "tpe":
+        return optuna.samplers.TPESampler(seed=seed, n_startup_trials=s.startup_trials, constant_liar=True)
+    if s.type == "cmaes":
+        try:
+            import cmaes  # noqa: F401
+        except ImportError:
+            raise TuneError("sampler.type: cmaes needs the cmaes package (pip install cmaes)") from None
+        return optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False)
+    return optuna.samplers.RandomSampler(seed=seed)
+
+
+def make_pruner(tune: Tune) -> Any:
+    import optuna
+
+    p = tune.spec.pruner
+    if p.type == "none":
+        return optuna.pruners.NopPruner()
+    return optuna.pruners.MedianPruner(n_startup_trials=p.startup_trials, n_warmup_steps=max(0, p.warmup_cases - 1))
+
+
+def suggest(trial: Any, tune: Tune) -> dict[str, Any]:
+    params: dict[str, Any] = {}
+    for k, p in tune.spec.space.items():
+        if p.choices is not None:
+            params[k] = trial.suggest_categorical(k, list(p.choices))
+        elif p.integer:
+            params[k] = trial.suggest_int(k, int(p.min), int(p.max), log=p.scale == "log")  # type: ignore[arg-type]
+        else:
+            params[k] = trial.suggest_float(k, p.min, p.max, log=p.scale == "log")
+    return params
+
+
+def make_objective(tune: Tune, backend: BackendSpec) -> Callable[[Any], float]:
+    import optuna
+
+    def objective(trial: Any) -> float:
+        params = suggest(trial, tune)
+
+        def report(step: int, value: float) -> None:
+            trial.report(value, step)
+            if trial.should_prune():
+                trial.set_user_attr("pruned_after_cases", step + 1)
+                raise optuna.TrialPruned()
+
+        value, results = evaluate_params(tune, params, backend, report)
+        for r in results:
+            trial.set_user_attr(f"case {r.label}", r.metric)
+        failed = [r for r in results if r.status not in ("ok", "skipped")]
+        trial.set_user_attr("failed_cases", len(failed))
+        if failed:
+            trial.set_user_attr("failure", f"{failed[0].label}: {failed[0].status}: {failed[0].message}"[:300])
+        return value
+
+    return objective
+
+
+FINISHED = ("COMPLETE", "PRUNED")
+
+
+def _count(study: Any, running: bool) -> int:
+    import optuna
+
+    states = [optuna.trial.TrialState.COMPLETE, optuna.trial.TrialState.PRUNED]
+    if running:
+        states.append(optuna.trial.TrialState.RUNNING)
+    return len(study.get_trials(deepcopy=False, states=tuple(states)))
+
+
+def _die_with_parent() -> None:
+    """Linux: end this worker when the process that started it dies (even by kill -9), so a
+    killed tune leaves no orphan flying trials into the study."""
+    try:
+        import ctypes
+        import signal
+
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except Exception:  # noqa: BLE001  best effort, other systems
+        pass
+
+
+def optimize_worker(tune: Tune, url: str, name: str, total: int, worker: int, backend: BackendSpec,
+                    callback: Callable[[Any, Any], None] | None = None) -> int:
+    """Run trials on the shared study until it holds ``total`` finished or running ones;
+    returns how many this worker ran. Also the function a Dask task runs."""
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    study = optuna.load_study(study_name=name, storage=make_storage(url), sampler=make_sampler(tune, worker),
+                              pruner=make_pruner(tune))
+    objective = make_objective(tune, backend)
+    ran = 0
+    # One trial per call: the count is read again before each, so N workers stop together.
+    while _count(study, running=True) < total:
+        study.optimize(objective, n_trials=1, callbacks=[callback] if callback else None, catch=())
+        ran += 1
+    return ran
+
+
+def _process_main(tune: Tune, url: str, name: str, total: int, worker: int, backend: BackendSpec) -> None:
+    _worker_init()
+    _die_with_parent()
+    optimize_worker(tune, url, name, total, worker, backend)
+
+
+@dataclass
+class TuneResult:
+    out: Path
+    url: str
+    name: str
+    finished: int
+    resumed: int  # finished trials the study held before this call
+    best_value: float
+    best_params: dict[str, Any]
+    best_trial: int
+    wall_s: float
+    paths: dict[str, Path] = field(default_factory=dict)
+    interrupted: bool = False
+
+
+def open_study(tune: Tune, url: str, resume: bool) -> tuple[Any, int]:
+    """Create the study (the start point enqueued as its first trial) or, with ``resume``,
+    load it; trials left RUNNING by a killed tune are marked FAIL (so they are run again)."""
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    storage = make_storage(url)
+    names = [s.study_name for s in optuna.study.get_all_study_summaries(storage, include_best_trial=False)]
+    if tune.name in names and not resume:
+        raise TuneError(f"--out: the storage already holds a study {tune.name!r}; use --resume to continue it")
+    study = optuna.create_study(study_name=tune.name, storage=storage, direction="minimize",
+                                sampler=make_sampler(tune), pruner=make_pruner(tune), load_if_exists=True)
+    if tune.name not in names:
+        study.set_user_attr("tune_file", str(tune.path) if tune.path else "")
+        study.enqueue_trial(tune.start_params())
+    else:
+        for t in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
+            storage.set_trial_state_values(t._trial_id, optuna.trial.TrialState.FAIL)
+    return study, _count(study, running=False)
+
+
+def run_tune(tune: Tune, out: Path, *, trials: int | None = None, workers: int = 1, scheduler: str | None = None,
+             storage: str | None = None, resume: bool = False, backend: BackendSpec = None,
+             progress: bool = False, plots: bool = True) -> TuneResult:
+    """Run the tune until its study holds ``trials`` (default: the file's) finished trials,
+    then write the outputs (:func:`write_outputs`; ``plots=False``: no PNGs)."""
+    t0 = time.perf_counter()
+    total = tune.spec.trials if trials is None else trials
+    if total < 1:
+        raise TuneError(f"--trials: must be >= 1, got {total}")
+    if workers < 0:
+        raise TuneError(f"--workers: must be >= 0, got {workers}")
+    resolve_backend(backend)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as err:
+        raise TuneError(f"--out: cannot create {str(out)!r} ({err.strerror})") from None
+    url = storage_url(out, storage)
+    study, resumed = open_study(tune, url, resume)
+
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=total, initial=min(resumed, total), unit="trial", desc=tune.name, file=sys.stderr,
+                   dynamic_ncols=True, disable=None)
+
+    def show() -> None:
+        if bar is None:
+            return
+        n = _count(study, running=False)
+        bar.update(max(0, min(n, total) - bar.n))
+        try:
+            bar.set_postfix_str(f"best {study.best_value:.4g}", refresh=True)
+        except ValueError:
+            pass
+
+    interrupted = False
+    try:
+        if scheduler is not None:
+            _run_dask(tune, url, total, backend, scheduler, show)
+        elif workers <= 1:
+            optimize_worker(tune, url, tune.name, total, 0, backend, callback=lambda s, t: show())
+        else:
+            _run_processes(tune, url, total, workers, backend, show)
+    except KeyboardInterrupt:
+        interrupted = True
+    finally:
+        if bar is not None:
+            show()
+            bar.close()
+    import optuna
+
+    study = optuna.load_study(study_name=tune.name, storage=make_storage(url))
+    finished = _count(study, running=False)
+    try:
+        best = study.best_trial
+        best_value, best_params, best_number = float(best.value), dict(best.params), best.number
+    except ValueError:  # no complete trial
+        best_value, best_params, best_number = math.nan, {}, -1
+    result = TuneResult(out=out, url=url, name=tune.name, finished=finished, resumed=resumed,
+                        best_value=best_value, best_params=best_params, best_trial=best_number,
+                        wall_s=time.perf_counter() - t0, interrupted=interrupted)
+    if best_number >= 0:
+        result.paths = write_outputs(tune, study, out, plots=plots)
+    return result
+
+
+def _run_processes(tune: Tune, url: str, total: int, workers: int, backend: BackendSpec,
+                   show: Callable[[], None]) -> None:
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("spawn")
+    procs = [ctx.Process(target=_process_main, args=(tune, url, tune.name, total, w, backend), daemon=True)
+             for w in range(workers)]
+    for p in procs:
+        p.start()
+    try:
+        while any(p.is_alive() for p in procs):
+            show()
+            for p in procs:
+                p.join(timeout=POLL_S / len(procs))
+    finally:
+        for p in procs:
+            if p.is_alive():
+                p.terminate()
+        for p in procs:
+            p.join(timeout=10)
+
+
+def _run_dask(tune: Tune, url: str, total: int, backend: BackendSpec, address: str,
+              show: Callable[[], None]) -> None:
+    try:
+        from dask.distributed import Client, wait
+    except ImportError:
+        raise TuneError("--scheduler: dask.distributed is not installed (pip install 'aapf-pid-harness[cluster]')") \
+            from None
+    try:
+        client = Client(address, timeout="10s", set_as_default=False)
+    except Exception as err:  # noqa: BLE001
+        raise TuneError(f"--scheduler: cannot connect to {address!r} ({' '.join(str(err).split())[:160]})") from None
+    try:
+        n = max(1, len(client.scheduler_info().get("workers", {})))
+        futures = [client.submit(optimize_worker, tune, url, tune.name, total, w, backend, pure=False)
+                   for w in range(n)]
+        while True:
+            done = wait(futures, timeout=POLL_S, return_when="ALL_COMPLETED")
+            show()
+            if not done.not_done:
+                break
+        for f in futures:
+            f.result()  # a worker's exception (e.g. the storage unreachable from it) is raised here
+    finally:
+        client.close()
+
+
+# --- outputs ------------------------------------------------------------------------------------
+
+
+def best_scenario_text(tune: Tune, params: dict[str, Any], value: float, number: int) -> str:
+    """The first training case with the best parameters, as a scenario file for aapf-run."""
+    import yaml
+
+    from harness.config import scenario_from_dict
+
+    raw = tune.raw_for(tune.cases[0], params)
+    raw["name"] = f"{tune.name}_best"
+    raw["description"] = f"best of aapf-tune {tune.name} (trial {number}, objective {value:.6g})"
+    raw.pop("expect", None)
+    scenario_from_dict(raw)  # it must run
+    head = (f"# Written by aapf-tune from {tune.path or tune.name}: the best trial ({number}) of study\n"
+            f"# {tune.name!r}, objective {value:.6g} over {len(tune.cases)} training cases; the scenario is\n"
+            f"# the first training case ({tune.cases[0].label}). Run it: aapf-run THIS_FILE\n")
+    return head + yaml.safe_dump(raw, sort_keys=False, default_flow_style=None, width=110)
+
+
+def write_outputs(tune: Tune, study: Any, out: Path, plots: bool = True) -> dict[str, Path]:
+    """``best.yaml`` (a scenario for aapf-run), ``trials.csv`` (every trial), and Optuna's
+    ``history.png`` and ``importances.png``."""
+    best = study.best_trial
+    paths = {"best": out / "best.yaml", "trials": out / "trials.csv"}
+    paths["best"].write_text(best_scenario_text(tune, dict(best.params), float(best.value), best.number))
+    df = study.trials_dataframe()
+    df.to_csv(paths["trials"], index=False)
+    if not plots:
+        return paths
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    import warnings
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import optuna.visualization.matplotlib as ovm
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # ExperimentalWarning of the matplotlib backend
+        for key, fn in (("history", ovm.plot_optimization_history), ("importances", ovm.plot_param_importances)):
+            try:
+                ax = fn(study)
+                fig = ax.figure if hasattr(ax, "figure") else ax.flat[0].figure
+                fig.set_size_inches(8, 5)
+                fig.tight_layout()
+                fig.savefig(out / f"{key}.png", dpi=100)
+                plt.close(fig)
+                paths[key] = out / f"{key}.png"
+            except Exception:  # noqa: BLE001  importances need two finished trials with varied params
+                plt.close("all")
+    return paths
