@@ -222,3 +222,15 @@ def test_heldout_evaluation_writes_the_comparison(tmp_path):
 
     s = stats([1.0, 2.0, 3.0])
     assert s["mean"] == 2.0 and s["std"] == 1.0 and s["ci95"] == pytest.approx(4.303 / 3 ** 0.5)
+
+
+def test_cmaes_and_tpe_samplers_drive_the_same_study_code(tmp_path):
+    import optuna
+
+    from harness.tune.study import make_sampler, run_tune
+
+    for kind, cls in (("cmaes", optuna.samplers.CmaEsSampler), ("tpe", optuna.samplers.TPESampler)):
+        tune = tune_from_dict(_tune_dict(trials=3, sampler={"type": kind, "seed": 1}), root=tmp_path)
+        assert isinstance(make_sampler(tune), cls)
+        res = run_tune(tune, tmp_path / kind, backend="fake", plots=False)
+        assert res.finished == 3 and 0.2 <= res.best_params["controller.k"] <= 2.0

@@ -152,24 +152,28 @@ def evaluate_files(files: Sequence[Path], *, out: Path | None = None, report: Pa
     """Fly every evaluation file (a CSV each, resumable: a complete CSV is not flown again)
     and write the report section from all of them."""
     from harness.report.compare import write_report
-    from harness.sweep import run_sweep, sweep_from_dict
+    from harness.sweep import expand, run_sweep, sweep_from_dict
 
     evals = [load_evaluation(f) for f in files]
-    csvs: list[tuple[Evaluation, Path]] = []
+    csvs: list[tuple[Evaluation, Path, set[str]]] = []
     total = failed = 0
     interrupted = False
     for ev in evals:
         sw = sweep_from_dict(sweep_dict(ev), root=ev.path.parent, name=ev.name, path=ev.path)
         csv = (out if out is not None else Path("runs") / "heldout") / f"{ev.name}.csv"
         exists = csv.exists() and csv.stat().st_size > 0
+        runs = expand(sw)
+        # A complete CSV is reused (resume); rows of an earlier version of the file (a tune
+        # rerun with a bigger budget changes its best gains, so its run ids) stay in the CSV
+        # but are left out of the report, which reads only this evaluation's run ids.
         res = run_sweep(sw, csv, workers=None if scheduler else workers, scheduler=scheduler,
-                        resume=resume or exists, backend=backend, progress=progress)
+                        resume=resume or exists, backend=backend, progress=progress, runs=runs)
         total += res.total
         failed += res.failed
         if res.interrupted or res.missing:
             interrupted = True
             break
-        csvs.append((ev, csv))
+        csvs.append((ev, csv, {r.run_id for r in runs}))
     md = report if report is not None else Path("docs") / "reproduction" / "which_controller.md"
     if not interrupted:
         write_report(csvs, md)
