@@ -120,7 +120,9 @@ def heldout(aircraft: str, names: list[str]) -> dict:
     controllers += [{"label": k, "scenario": v} for k, v in HAND_SCENARIOS.get(aircraft, {}).items()]
     controllers += [{"label": f"{c}, stated defaults", "controller": {"type": c}}
                     for c in ("linear_pid", "pursuit", "symmetric_apf")]
-    controllers += [{"label": n, "scenario": f"../results/{aircraft}/{n}/best.yaml", "tuned": True} for n in names]
+    pretty = {"aapf_pid_printed": "AAPF-PID printed", "aapf_pid_normalized": "AAPF-PID normalized"}
+    controllers += [{"label": pretty.get(n, n), "scenario": f"../results/{aircraft}/{n}/best.yaml", "tuned": True}
+                    for n in names]
     return {"name": f"{aircraft}_heldout", "aircraft": aircraft,
             "description": (f"The {aircraft}: the paper's gains, the hand-tuned and stated sets and every "
                             "aapf-tune result, on gusts, paths and turbulence seeds no tune was trained on."),

@@ -78,8 +78,8 @@ controllers:
   controller: {type: pursuit}
 - label: symmetric_apf, stated defaults
   controller: {type: symmetric_apf}
-- {label: aapf_pid_printed, scenario: ../results/zagi/aapf_pid_printed/best.yaml, tuned: true}
-- {label: aapf_pid_normalized, scenario: ../results/zagi/aapf_pid_normalized/best.yaml, tuned: true}
+- {label: AAPF-PID printed, scenario: ../results/zagi/aapf_pid_printed/best.yaml, tuned: true}
+- {label: AAPF-PID normalized, scenario: ../results/zagi/aapf_pid_normalized/best.yaml, tuned: true}
 - {label: linear_pid, scenario: ../results/zagi/linear_pid/best.yaml, tuned: true}
 - {label: pursuit, scenario: ../results/zagi/pursuit/best.yaml, tuned: true}
 - {label: symmetric_apf, scenario: ../results/zagi/symmetric_apf/best.yaml, tuned: true}
