@@ -234,3 +234,17 @@ def test_cmaes_and_tpe_samplers_drive_the_same_study_code(tmp_path):
         assert isinstance(make_sampler(tune), cls)
         res = run_tune(tune, tmp_path / kind, backend="fake", plots=False)
         assert res.finished == 3 and 0.2 <= res.best_params["controller.k"] <= 2.0
+
+
+def test_worker_processes_and_a_dask_cluster_share_one_study(tmp_path):
+    from harness.tune.study import run_tune
+
+    tune = tune_from_dict(_tune_dict(trials=4), root=tmp_path)
+    res = run_tune(tune, tmp_path / "procs", workers=2, backend="fake", plots=False)
+    # Each worker reads the count before each trial; two may start the last one together.
+    assert 4 <= res.finished <= 5
+    from dask.distributed import LocalCluster
+
+    with LocalCluster(n_workers=2, processes=False, threads_per_worker=1, dashboard_address=None) as cluster:
+        res = run_tune(tune, tmp_path / "dask", scheduler=cluster.scheduler_address, backend="fake", plots=False)
+    assert 4 <= res.finished <= 5 and res.best_trial >= 0

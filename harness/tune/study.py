@@ -283,7 +283,7 @@ def _run_processes(tune: Tune, url: str, total: int, workers: int, backend: Back
 def _run_dask(tune: Tune, url: str, total: int, backend: BackendSpec, address: str,
               show: Callable[[], None]) -> None:
     try:
-        from dask.distributed import Client, wait
+        from dask.distributed import Client
     except ImportError:
         raise TuneError("--scheduler: dask.distributed is not installed (pip install 'aapf-pid-harness[cluster]')") \
             from None
@@ -295,11 +295,9 @@ def _run_dask(tune: Tune, url: str, total: int, backend: BackendSpec, address: s
         n = max(1, len(client.scheduler_info().get("workers", {})))
         futures = [client.submit(optimize_worker, tune, url, tune.name, total, w, backend, pure=False)
                    for w in range(n)]
-        while True:
-            done = wait(futures, timeout=POLL_S, return_when="ALL_COMPLETED")
+        while not all(f.done() for f in futures):
+            time.sleep(POLL_S)
             show()
-            if not done.not_done:
-                break
         for f in futures:
             f.result()  # a worker's exception (e.g. the storage unreachable from it) is raised here
     finally:
