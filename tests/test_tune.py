@@ -248,3 +248,29 @@ def test_worker_processes_and_a_dask_cluster_share_one_study(tmp_path):
     with LocalCluster(n_workers=2, processes=False, threads_per_worker=1, dashboard_address=None) as cluster:
         res = run_tune(tune, tmp_path / "dask", scheduler=cluster.scheduler_address, backend="fake", plots=False)
     assert 4 <= res.finished <= 5 and res.best_trial >= 0
+
+
+def test_shipped_tunes_are_valid_and_written_by_make_tunes(tmp_path):
+    """Every tunes/<aircraft>/ file loads (its cases validated at the start and range ends), the
+    five controllers share one training set, objective, sampler and budget, and the files are
+    what tools/make_tunes.py writes (so an aircraft added by it gets exactly the same setup)."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    try:
+        import make_tunes
+    finally:
+        sys.path.remove(str(ROOT / "tools"))
+    from harness.tune.evaluate import load_evaluation
+
+    for folder in sorted(p for p in (ROOT / "tunes").iterdir() if p.is_dir() and p.name != "results"):
+        tunes = {p.stem: load_tune(p) for p in sorted(folder.glob("*.yaml")) if p.stem != "heldout"}
+        assert set(tunes) == set(make_tunes.tunes(folder.name))
+        specs = [t.spec for t in tunes.values()]
+        assert len({(s.objective.model_dump_json(), s.sampler, s.pruner, s.trials) for s in specs}) == 1
+        # The same training cases for every controller: equal but for the controller mapping.
+        cases = {tuple((c.label, yaml.safe_dump({k: v for k, v in c.raw.items() if k != "controller"}))
+                       for c in t.cases) for t in tunes.values()}
+        assert len(cases) == 1 and len(next(iter(cases))) >= 4
+        for name, body in make_tunes.tunes(folder.name).items():
+            assert yaml.safe_load((folder / f"{name}.yaml").read_text()) == body
+        ev = load_evaluation(folder / "heldout.yaml")
+        assert ev.spec.aircraft == folder.name and len(ev.spec.families["turbulence"].seed_list()) >= 20
