@@ -36,6 +36,12 @@ def run(
         from harness.config import apply_overrides
 
         scenario = scenario_from_dict(apply_overrides(scenario.canonical_dict(), overrides))
+    if scenario.followers:  # a formation (harness/sim/formation.py): one flight model per aircraft
+        from harness.sim.formation import run_formation
+
+        if backend is not None:
+            raise ValueError("backend: a formation makes one flight model per aircraft; pass none")
+        return run_formation(scenario, progress=progress)  # type: ignore[return-value]
     return run_scenario(scenario, backend=backend, progress=progress)
 
 
@@ -44,6 +50,10 @@ def write(result: RunResult, out_dir: str | Path, plots: bool = True) -> dict[st
     from harness.outputs.files import write_run
 
     out = Path(out_dir)
+    if getattr(result, "followers", None):  # a FormationResult
+        from harness.outputs.formation import write_formation
+
+        return write_formation(result, out, plots=plots)
     paths = write_run(result, out)
     if plots:
         from harness.outputs.plots import write_plots

@@ -54,6 +54,10 @@ def main(argv: list[str] | None = None) -> int:
     except OSError as err:
         print(f"aapf-run: error: --out: cannot create {str(out_dir)!r} ({err.strerror})", file=sys.stderr)
         return EXIT_BAD_INPUT
+    if scenario.followers:  # a formation: its own runner and outputs (harness/cli/formation.py)
+        from harness.cli.formation import run_formation_cli
+
+        return run_formation_cli(scenario, out_dir, plots=not args.no_plots, quiet=args.quiet)
 
     from tqdm import tqdm
 

@@ -84,6 +84,11 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
         raise ScenarioError(str(err)) from None
     if not aircraft_exists(scenario.aircraft):
         raise ScenarioError(f"aircraft: no such aircraft in aircraft/, got {scenario.aircraft!r}")
+    others = [("leader.aircraft", scenario.leader.aircraft)]
+    others += [(f"followers.{i}.aircraft", f.aircraft) for i, f in enumerate(scenario.followers)]
+    for where, name in others:
+        if name is not None and not aircraft_exists(name):
+            raise ScenarioError(f"{where}: no such aircraft in aircraft/, got {name!r}")
     return scenario
 
 

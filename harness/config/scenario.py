@@ -18,6 +18,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BeforeValidator, Field, SerializeAsAny, field_validator, model_validator
 
 from harness.config.base import ConfigError, ConfigModel as _Model, FieldError, FiniteFloat, NonNegFloat, PositiveFloat
+from harness.config.formation import Follower, Formation
 from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
 from harness.metrics.names import summary_keys
 
@@ -80,6 +81,10 @@ Segment = Annotated[StraightSegment | TurnSegment | ClimbSegment, Field(discrimi
 
 
 class Leader(_Model):
+    # virtual: the point flies the route exactly; aircraft: a JSBSim aircraft flies it with its
+    # own autopilot (a formation's leader, harness/sim/formation.py). None: the scenario's aircraft.
+    type: Literal["virtual", "aircraft"] = "virtual"
+    aircraft: str | None = None
     north_m: FiniteFloat = 0.0
     east_m: FiniteFloat = 0.0
     alt_m: Annotated[float, Field(gt=0, le=10000)] = 150.0
@@ -221,6 +226,9 @@ class Scenario(_Model):
     metrics: Metrics = Metrics()
     divergence: Divergence = Divergence()
     expect: dict[str, Bound] = {}
+    # formation flight (harness/config/formation.py): empty, the single-UAV run of Figure 5
+    followers: tuple[Follower, ...] = ()
+    formation: Formation = Formation()
 
     @model_validator(mode="after")
     def _consistent(self) -> Scenario:
@@ -245,6 +253,12 @@ class Scenario(_Model):
                 if t is not None and t >= self.duration_s:
                     raise _FieldError(f"gusts.{i}.{t_name}", t, f"beyond duration_s ({self.duration_s:g})")
         _check_gusts_flyable(self)
+        for i, f in enumerate(self.followers):
+            if not lim.airspeed_min_mps <= f.start.airspeed_mps <= lim.airspeed_max_mps:
+                raise _FieldError(f"followers.{i}.start.airspeed_mps", f.start.airspeed_mps,
+                                  f"outside the airspeed range {lim.airspeed_min_mps:g}-{lim.airspeed_max_mps:g} m/s")
+        if self.leader.type == "aircraft" and not self.followers:
+            raise _FieldError("leader.type", self.leader.type, "a leader aircraft needs followers")
         known = summary_keys(len(self.gust_event_times_s()))
         for key in self.expect:
             if key not in known:
