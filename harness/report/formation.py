@@ -157,7 +157,7 @@ def _plot_vs(df: pd.DataFrame, x: str, fixed: dict[str, float], cases: list[str]
         sel = df[df["case"] == case]
         for k, v in fixed.items():
             sel = sel[sel[k] == v]
-        for j, ctl in enumerate(CONTROLLERS):
+        for ctl in CONTROLLERS:
             s = sel[sel["controller"] == ctl].sort_values(x)
             line, = ax.plot(s[x], s[key], "o-", lw=1.2, ms=4, label=ctl)
             r = _value(ref, ctl, key)
@@ -181,7 +181,7 @@ def build_report(df: pd.DataFrame, out_dir: Path, command: str, wall_s: float | 
     noise_cases = [c for c in ("no noise", "noise 1 m", "noise 3 m") if c in cases]
     variants = [c for c in ("noise 1 m", "noise 1 m, hold", "noise 1 m, differenced rate", "noise 1 m, dropouts")
                 if c in cases]
-    figs = {
+    {  # the plots, written beside formation.md
         "rate": _plot_vs(df, "rate_hz", {"latency_s": 0.2}, noise_cases, "rms_error_3d_m", "RMS 3-D error [m]",
                          out_dir / "formation_rate.png"),
         "latency": _plot_vs(df, "latency_s", {"rate_hz": 10}, noise_cases, "rms_error_3d_m", "RMS 3-D error [m]",
