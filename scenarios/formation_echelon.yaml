@@ -46,3 +46,9 @@ followers:
     controller: *aapf
     start: {along_track_m: -55, cross_track_m: 40}
     slot: {along_m: -45, cross_m: 45}
+# Regression bounds, each on the worst follower: measured (aapf-run, this file as it is) + 30 %.
+expect:
+  rms_error_x_m: {max: 1.02}  # measured 0.783
+  rms_error_y_m: {max: 2.2}  # measured 1.694
+  rms_error_z_m: {max: 0.41}  # measured 0.313
+  max_error_3d_m: {max: 5.8}  # measured 4.458

@@ -46,3 +46,9 @@ followers:
     controller: {type: linear_pid}
     start: {along_track_m: -15, cross_track_m: 55}
     slot: {cross_m: 50}
+# Regression bounds, each on the worst follower: measured (aapf-run, this file as it is) + 30 %.
+expect:
+  rms_error_x_m: {max: 1.23}  # measured 0.944
+  rms_error_y_m: {max: 1.94}  # measured 1.490
+  rms_error_z_m: {max: 0.34}  # measured 0.264
+  max_error_3d_m: {max: 5.12}  # measured 3.942

@@ -46,3 +46,9 @@ followers:
     controller: {type: pursuit}
     start: {along_track_m: -25, cross_track_m: -3, vertical_m: 75}
     slot: {along_m: -20, vertical_m: 75}
+# Regression bounds, each on the worst follower: measured (aapf-run, this file as it is) + 30 %.
+expect:
+  rms_error_x_m: {max: 2.26}  # measured 1.737
+  rms_error_y_m: {max: 2.08}  # measured 1.600
+  rms_error_z_m: {max: 0.58}  # measured 0.447
+  max_error_3d_m: {max: 4.28}  # measured 3.291

@@ -50,3 +50,9 @@ followers:
     controller: *aapf
     start: {along_track_m: -50, cross_track_m: 45}
     slot: {along_m: -40, cross_m: 40}
+# Regression bounds, each on the worst follower: measured (aapf-run, this file as it is) + 30 %.
+expect:
+  rms_error_x_m: {max: 1.28}  # measured 0.980
+  rms_error_y_m: {max: 1.95}  # measured 1.497
+  rms_error_z_m: {max: 0.42}  # measured 0.325
+  max_error_3d_m: {max: 4.87}  # measured 3.743

@@ -12,6 +12,8 @@
 name: formation_datalink
 description: Datalink rate, latency and noise against the AAPF-PID and the baselines in formation
 base: ../scenarios/formation_study.yaml
+set:
+  expect: {}   # the base file's bounds are for the exact link; no pass/fail here
 cases:
   - label: no noise
     set: {formation.datalink.estimator: extrapolate}

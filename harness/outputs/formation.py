@@ -63,7 +63,13 @@ def formation_summary(result) -> dict[str, Any]:
     out["expect_failures"] = failures
     out["versions"] = dict(result.versions)
     out["wall_s"] = result.wall_s
-    # flat scalars (a sweep row): the formation's, then each follower's prefixed by its name
+    # The formation's own figures of merit are its worst follower's (the largest magnitude of
+    # each), so that an `expect` bound and a one-line check read as for a plain run.
+    for key in followers[0]["figures"]:
+        values = [f["figures"].get(key, math.nan) for f in followers]
+        finite = [v for v in values if isinstance(v, (int, float)) and math.isfinite(v)]
+        out[key] = max(finite, key=abs) if finite else math.nan
+    # flat scalars (a sweep row): each follower's prefixed by its name
     for i, f in enumerate(followers):
         for k, v in f["figures"].items():
             out[f"{result.names[i]}.{k}"] = v
