@@ -214,3 +214,23 @@ def test_bad_follower_input_is_one_line_naming_the_field() -> None:
         scenario_from_dict(raw)
     with pytest.raises(ScenarioError, match=r"latency_s"):
         scenario_from_dict(_formation(formation={"datalink": {"latency_s": -1}}))
+
+
+def test_filter_estimator_smooths_position_noise() -> None:
+    """On a steady turn with 2 m position noise at 10 Hz, the alpha filter (tau 0.5 s: each
+    message weighs 1 - exp(-0.2) = 0.18) leaves well under the raw noise, which dead reckoning
+    passes on whole (its RMS error is about 2 m per axis)."""
+    def rms_error(estimator: str) -> float:
+        cfg = Datalink(rate_hz=10, position_noise_m=2.0, estimator=estimator, filter_tau_s=0.5)
+        link = Link(cfg, 5, DT)
+        err = []
+        for k in range(4000):
+            truth = _circle(k * DT)
+            est = link.estimate(truth)
+            if k > 200:
+                err.append(math.hypot(est.north_m - truth.north_m, est.east_m - truth.east_m))
+        return float(np.sqrt(np.mean(np.square(err))))
+
+    raw, filt = rms_error("extrapolate"), rms_error("filter")
+    assert 2.4 < raw < 3.3  # sqrt(2) * 2 m, horizontal
+    assert filt < 0.5 * raw
