@@ -38,6 +38,7 @@ def run_formation_cli(scenario, out_dir: Path, plots: bool = True, quiet: bool =
     from tqdm import tqdm
 
     from harness import api
+    from harness.sim.formation import run_formation
 
     bar = tqdm(total=scenario.n_updates, unit="upd", desc=scenario.name, disable=True if quiet else None,
                delay=0.5, leave=False, file=sys.stderr)
@@ -46,7 +47,7 @@ def run_formation_cli(scenario, out_dir: Path, plots: bool = True, quiet: bool =
         bar.update(done - bar.n)
 
     try:
-        result = api.run(scenario, progress=progress)
+        result = run_formation(scenario, progress=progress)
     except (FileNotFoundError, RuntimeError) as err:  # a flight model that cannot be loaded
         bar.close()
         print(f"aapf-run: error: aircraft: cannot load: {' '.join(str(err).split())}", file=sys.stderr)

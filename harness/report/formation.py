@@ -175,6 +175,10 @@ def _plot_vs(df: pd.DataFrame, x: str, fixed: dict[str, float], cases: list[str]
     return path
 
 
+_Plot = tuple[str, dict[str, float], list[str], str, str, str, bool]
+_Cond = tuple[str, str, float, float]  # title, case, rate_hz, latency_s
+
+
 def build_report(df: pd.DataFrame, out_dir: Path, command: str, wall_s: float | None = None) -> Path:
     out_dir.mkdir(parents=True, exist_ok=True)
     cases = [c for c in dict.fromkeys(df["case"]) if c != REFERENCE]
@@ -182,9 +186,9 @@ def build_report(df: pd.DataFrame, out_dir: Path, command: str, wall_s: float | 
     variants = [c for c in ("noise 1 m", "noise 1 m, hold", "noise 1 m, differenced rate", "noise 1 m, dropouts")
                 if c in cases]
     # the plots, written beside formation.md: (x, fixed, panels, figure, label, file, log y)
-    plots = (("rate_hz", {"latency_s": 0.2}, noise_cases, "rms_error_3d_m", "RMS 3-D error [m]",
+    plots: tuple[_Plot, ...] = (("rate_hz", {"latency_s": 0.2}, noise_cases, "rms_error_3d_m", "RMS 3-D error [m]",
               "formation_rate.png", False),
-             ("latency_s", {"rate_hz": 10}, noise_cases, "rms_error_3d_m", "RMS 3-D error [m]",
+             ("latency_s", {"rate_hz": 10.0}, noise_cases, "rms_error_3d_m", "RMS 3-D error [m]",
               "formation_latency.png", False),
              ("rate_hz", {"latency_s": 0.2}, noise_cases, "rms_heading_setpoint_rate_dps",
               "RMS heading setpoint rate [deg/s]", "formation_effort.png", True),
@@ -192,11 +196,12 @@ def build_report(df: pd.DataFrame, out_dir: Path, command: str, wall_s: float | 
               "formation_estimators.png", False))
     for x, fixed, panels, key, label, name, logy in plots:
         _plot_vs(df, x, fixed, panels, key, label, out_dir / name, logy=logy)
-    conds = [("10 Hz, 0.2 s, no noise", "no noise", 10, 0.2), ("2 Hz, 0.5 s, no noise", "no noise", 2, 0.5),
+    conds: list[_Cond] = [
+             ("10 Hz, 0.2 s, no noise", "no noise", 10, 0.2), ("2 Hz, 0.5 s, no noise", "no noise", 2, 0.5),
              ("10 Hz, 0.2 s, 1 m", "noise 1 m", 10, 0.2), ("10 Hz, 0.2 s, 3 m", "noise 3 m", 10, 0.2),
              ("20 Hz, 0 s, 3 m", "noise 3 m", 20, 0.0), ("10 Hz, 0.2 s, 1 m, dropouts", "noise 1 m, dropouts", 10, 0.2)]
     conds = [c for c in conds if c[1] in cases]
-    est = [("extrapolate", "noise 1 m", 10, 0.2), ("hold", "noise 1 m, hold", 10, 0.2),
+    est: list[_Cond] = [("extrapolate", "noise 1 m", 10, 0.2), ("hold", "noise 1 m, hold", 10, 0.2),
            ("differenced rate", "noise 1 m, differenced rate", 10, 0.2)]
     est = [c for c in est if c[1] in cases]
 

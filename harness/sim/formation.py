@@ -254,6 +254,7 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
         positions = []
         # --- the leader's true state
         if aircraft_leader:
+            assert leader_backend is not None
             lst = leader_backend.state_values()
             (_, ln, le, la, lagl, lvn, lve, lvd, lair, _, lroll, lpitch, lhead, *_rest) = lst
             course = math.atan2(lve, lvn)
@@ -343,9 +344,10 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
             elif err3d > max_err:
                 cause = f"tracking error {err3d:.0f} m beyond {max_err:g} m"
             elif airspeed < stall_mps:
-                if slow_since[i] is None:
+                s0 = slow_since[i]
+                if s0 is None:
                     slow_since[i] = t
-                elif t - slow_since[i] >= stall_s:
+                elif t - s0 >= stall_s:
                     cause = f"airspeed below {stall_mps:g} m/s for {stall_s:g} s ({airspeed:.1f} m/s)"
             else:
                 slow_since[i] = None
@@ -389,6 +391,7 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
         # --- every aircraft through one controller period
         try:
             if aircraft_leader:
+                assert leader_backend is not None and leader_gusts is not None
                 leader_gust = _advance(leader_backend, leader_gusts, leader_gust, t, k_sub, dt_sim, lair)
             for i in range(nf):
                 gusts_now[i] = _advance(backends[i], gust_fields[i], gusts_now[i], t, k_sub, dt_sim, airspeeds[i])
