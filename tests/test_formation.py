@@ -206,7 +206,7 @@ def test_follower_of_a_straight_leader_aircraft_settles_in_its_slot(tmp_path) ->
 def test_bad_follower_input_is_one_line_naming_the_field() -> None:
     raw = _formation()
     raw["followers"][0]["slot"] = {"along": 3}
-    with pytest.raises(ScenarioError, match=r"^followers\.0\.slot\.along: unknown key$"):
+    with pytest.raises(ScenarioError, match=r"^followers\.0\.slot\.along: unknown key"):
         scenario_from_dict(raw)
     raw = _formation()
     raw["followers"][1]["aircraft"] = "nope"

@@ -27,7 +27,8 @@ def format_table(result) -> str:
         lines.append(f"{name:<{width}}  " + "  ".join(f"{_fmt(s.get(c)):>14}" for c in COLUMNS) + f"  {s['status']}")
     sep = result.separation
     if sep.loss:
-        loss = f"LOSS of separation (< {sep.threshold_m:g} m) at {sep.loss_at_s:.2f} s ({' / '.join(sep.loss_pair)})"
+        pair = " / ".join(sep.loss_pair or ())
+        loss = f"LOSS of separation (< {sep.threshold_m:g} m) at {sep.loss_at_s:.2f} s ({pair})"
     else:
         loss = f"no loss of separation (< {sep.threshold_m:g} m)"
     lines.append(f"min separation {_fmt(sep.min_m)} m at {_fmt(sep.at_s)} s ({' / '.join(sep.pair)}); {loss}")
@@ -37,7 +38,7 @@ def format_table(result) -> str:
 def run_formation_cli(scenario, out_dir: Path, plots: bool = True, quiet: bool = False) -> int:
     from tqdm import tqdm
 
-    from harness import api
+    from harness.outputs.formation import write_formation
     from harness.sim.formation import run_formation
 
     bar = tqdm(total=scenario.n_updates, unit="upd", desc=scenario.name, disable=True if quiet else None,
@@ -53,7 +54,7 @@ def run_formation_cli(scenario, out_dir: Path, plots: bool = True, quiet: bool =
         print(f"aapf-run: error: aircraft: cannot load: {' '.join(str(err).split())}", file=sys.stderr)
         return EXIT_BAD_INPUT
     bar.close()
-    api.write(result, out_dir, plots=plots)
+    write_formation(result, out_dir, plots=plots)
     summary = result.summary
     if not quiet:
         print(format_table(result))
@@ -66,7 +67,7 @@ def run_formation_cli(scenario, out_dir: Path, plots: bool = True, quiet: bool =
         return EXIT_FAILED
     if result.separation.loss:
         sep = result.separation
-        print(f"aapf-run: loss of separation at {sep.loss_at_s:.2f} s: {' / '.join(sep.loss_pair)} "
+        print(f"aapf-run: loss of separation at {sep.loss_at_s:.2f} s: {' / '.join(sep.loss_pair or ())} "
               f"closer than {sep.threshold_m:g} m", file=sys.stderr)
         return EXIT_FAILED
     if summary["expect_failures"]:

@@ -17,7 +17,17 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BeforeValidator, Field, SerializeAsAny, field_validator, model_validator
 
-from harness.config.base import ConfigError, ConfigModel as _Model, FieldError, FiniteFloat, NonNegFloat, PositiveFloat
+from harness.backends import BackendConfig, parse_backend
+from harness.backends.jsbsim_spec import JSBSimConfig
+from harness.config.base import (
+    ConfigError,
+    ConfigModel as _Model,
+    FieldError,
+    FiniteFloat,
+    NonNegFloat,
+    Number,
+    PositiveFloat,
+)
 from harness.config.formation import Follower, Formation
 from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
 from harness.metrics.names import summary_keys
@@ -87,7 +97,7 @@ class Leader(_Model):
     aircraft: str | None = None
     north_m: FiniteFloat = 0.0
     east_m: FiniteFloat = 0.0
-    alt_m: Annotated[float, Field(gt=0, le=10000)] = 150.0
+    alt_m: Annotated[float, Number, Field(gt=0, le=10000)] = 150.0
     course_deg: FiniteFloat = 0.0
     speed: SpeedProfile = SpeedProfile()
     segments: tuple[Segment, ...] = ()  # after the last segment the point flies straight
@@ -147,12 +157,12 @@ class Gust(_Model):
 class Turbulence(_Model):
     kind: Literal["none", "milspec", "tustin"] = "none"
     windspeed_20ft_mps: NonNegFloat = 0.0
-    severity: Annotated[int, Field(ge=0, le=7)] = 0
+    severity: Annotated[int, Number, Field(ge=0, le=7)] = 0
 
 
 class Limits(_Model):
-    roll_deg: Annotated[float, Field(gt=0, le=80)] = 30.0
-    pitch_deg: Annotated[float, Field(gt=0, le=45)] = 15.0
+    roll_deg: Annotated[float, Number, Field(gt=0, le=80)] = 30.0
+    pitch_deg: Annotated[float, Number, Field(gt=0, le=45)] = 15.0
     airspeed_min_mps: PositiveFloat = 10.0
     airspeed_max_mps: PositiveFloat = 20.0
 
@@ -174,9 +184,14 @@ class Autopilot(_Model):
     pitch attitude to eq. 17, so level flight at the trim speed needs no vertical error;
     ``none`` feeds eq. 17 as printed, and the z terms must hold an error that makes up
     the trim attitude (docs/controller.md, choices).
+
+    ``tuning``: autopilot properties written after the trim, before the first step, e.g.
+    ``{ap/roll-cmd-rate-limit-radps: 3.2}``; only those the aircraft's declaration lists as
+    tunable (``aircraft/<name>/aircraft.yaml``), inside their ranges, in their units.
     """
 
     pitch_offset: Literal["trim", "none"] = "trim"
+    tuning: dict[str, FiniteFloat] = {}
 
 
 class Metrics(_Model):
@@ -203,8 +218,8 @@ class Bound(_Model):
 
 
 class Origin(_Model):
-    lat_deg: Annotated[float, Field(ge=-89, le=89)] = 52.0
-    lon_deg: Annotated[float, Field(ge=-180, le=180)] = 21.0
+    lat_deg: Annotated[float, Number, Field(ge=-89, le=89)] = 52.0
+    lon_deg: Annotated[float, Number, Field(ge=-180, le=180)] = 21.0
 
 
 class Scenario(_Model):
@@ -214,11 +229,13 @@ class Scenario(_Model):
     duration_s: PositiveFloat = 100.0
     sim_rate_hz: PositiveFloat = 120.0
     controller_rate_hz: PositiveFloat = 40.0
-    seed: Annotated[int, Field(ge=0)] = 0
+    seed: Annotated[int, Number, Field(ge=0)] = 0
     origin: Origin = Origin()
     leader: Leader = Leader()
     uav: Uav = Uav()
     controller: Annotated[SerializeAsAny[ControllerConfig], BeforeValidator(parse_controller)] = AapfPidConfig()
+    # the plant (harness/backends/registry.py): jsbsim (the aircraft's 6-DoF model) or point_mass
+    backend: Annotated[SerializeAsAny[BackendConfig], BeforeValidator(parse_backend)] = JSBSimConfig()
     limits: Limits = Limits()
     autopilot: Autopilot = Autopilot()
     gusts: tuple[Gust, ...] = ()
@@ -253,6 +270,7 @@ class Scenario(_Model):
                 if t is not None and t >= self.duration_s:
                     raise _FieldError(f"gusts.{i}.{t_name}", t, f"beyond duration_s ({self.duration_s:g})")
         _check_gusts_flyable(self)
+        _check_tuning(self)
         for i, f in enumerate(self.followers):
             if not lim.airspeed_min_mps <= f.start.airspeed_mps <= lim.airspeed_max_mps:
                 raise _FieldError(f"followers.{i}.start.airspeed_mps", f.start.airspeed_mps,
@@ -290,6 +308,31 @@ class Scenario(_Model):
             if g.reverse_s is not None:
                 times.add(g.reverse_s)
         return sorted(times)
+
+
+def _check_tuning(s: Scenario) -> None:
+    """``autopilot.tuning`` against the aircraft's declared tunables (name, range)."""
+    tuning = s.autopilot.tuning
+    if not tuning:
+        return
+    if not type(s.backend).accepts_tuning:
+        key = next(iter(tuning))
+        raise _FieldError(f"autopilot.tuning.{key}", tuning[key],
+                          f"the {s.backend.type} backend has no autopilot properties (set its backend keys instead)")
+    from harness.config.aircraft import AircraftError, load_aircraft
+
+    try:
+        tunable = load_aircraft(s.aircraft).autopilot.tunable
+    except AircraftError:
+        return  # the missing aircraft is reported on its own (loading.scenario_from_dict)
+    for key, value in tuning.items():
+        spec = tunable.get(key)
+        if spec is None:
+            raise _FieldError(f"autopilot.tuning.{key}", value,
+                              f"not a tunable property of aircraft {s.aircraft!r} (one of {', '.join(tunable)})")
+        if not spec.min <= value <= spec.max:
+            raise _FieldError(f"autopilot.tuning.{key}", value,
+                              f"outside {spec.min:g}-{spec.max:g} {spec.unit} (aircraft/{s.aircraft}/aircraft.yaml)")
 
 
 def _check_gusts_flyable(s: Scenario) -> None:

@@ -10,13 +10,17 @@ from __future__ import annotations
 
 import math
 import shutil
+import sys
 import tempfile
-import time
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
 from harness.metrics import claims as C
+
+if TYPE_CHECKING:
+    from harness.sim.loop import RunResult
 
 X_FORMS = ("printed", "normalized")
 TABLE_FIGURES = {
@@ -68,12 +72,33 @@ def _claims_md(items: list[C.Claim]) -> str:
     return "\n".join(lines)
 
 
-def build(out: Path, workers: int) -> Path:
+STAGES = 10  # the steps of build() that take a while, for its progress bar
+
+
+def _progress_bar(enabled: bool):
+    from tqdm import tqdm
+
+    return tqdm(total=STAGES, unit="step", desc="aapf-report", file=sys.stderr, disable=None if enabled else True,
+                bar_format="{desc}: {n_fmt}/{total_fmt} steps [{elapsed}]{postfix}", leave=False)
+
+
+def build(out: Path, workers: int, progress: bool = False) -> Path:
+    """Fly everything and write ``out/README.md`` and its figures.
+
+    The text depends on the results only (no timing, no date), so a rebuild on the same
+    versions rewrites the committed report byte for byte. ``progress``: a tqdm bar of the steps.
+    """
     from harness import api
     from harness.outputs.plots import errors_figure, field_figure, track_figure
     from harness.outputs.sweep_plots import errors_panels
 
-    t0 = time.perf_counter()
+    bar = _progress_bar(progress)
+
+    def step(what: str) -> None:
+        bar.set_postfix_str(what, refresh=False)
+        bar.update(1)
+
+    bar.set_postfix_str("Table 2, printed")
     out.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="aapf-report-"))
     sections: list[str] = []
@@ -83,10 +108,11 @@ def build(out: Path, workers: int) -> Path:
         for x_form in X_FORMS:
             for name, axis, scen, fig in (("table2", "y", "lateral", "fig9"), ("table3", "x", "longitudinal", "fig10")):
                 df, ts_dir = run_table(name, x_form, work, workers)
+                step(f"{name} {x_form} flown")
                 tables[(name, x_form)] = df
                 errors_panels(df, ts_dir, out / f"{fig}_{x_form}.png", axis=axis)
                 all_claims.setdefault(x_form, []).extend(C.table_claims(df, axis, scen))
-        extra: dict[tuple[str, str], object] = {}
+        extra: dict[tuple[str, str], RunResult] = {}
         for x_form in X_FORMS:
             for scen, fig in (("combined", "fig11"), ("high_gain", "fig12")):
                 res = api.run(_root() / "scenarios" / f"{scen}.yaml", {"controller.x_form": x_form})
@@ -99,21 +125,27 @@ def build(out: Path, workers: int) -> Path:
             all_claims[x_form].append(C.fig11_under_1m(extra[("combined", x_form)].summary))
             all_claims[x_form].append(C.bounded_claim(extra[("high_gain", x_form)].summary, "6-high-gain",
                                                       "every gain above 10,000: the error stays bounded"))
+            step(f"Figures 11-12 {x_form} flown")
         scen2 = api.load(_root() / "scenarios" / "lateral.yaml")
         for x_form in X_FORMS:
             cfg = scen2.controller.model_copy(update={"x_form": x_form, "gamma": 1.0})
             field_figure(cfg, 15.0, out / f"field_{x_form}.png")
         tuned_md = _tuned_table()
+        step("tuned scenarios flown")
         steps = _step_figure(out / "steps.png")
+        step("step responses flown")
         baselines_md = _baselines(work, workers)
+        step("baselines flown")
     finally:
         shutil.rmtree(work, ignore_errors=True)
 
     for x_form in X_FORMS:
         sections.append(f"### `x_form: {x_form}`\n\n" + _claims_md(all_claims[x_form]))
     sections.append(_x_form_section(tables))
+    step("x_form check flown")
     sections.append(_discussion(all_claims))
-    text = _render(tables, extra, sections, steps, baselines_md, time.perf_counter() - t0)
+    bar.close()
+    text = _render(tables, extra, sections, steps, baselines_md)
     text += "\n## AAPF-PID gains tuned for this aircraft\n\n" + tuned_md + "\n"
     (out / "README.md").write_text(text)
     return out / "README.md"
@@ -143,20 +175,24 @@ def _x_form_section(tables) -> str:
         if not path.is_file():
             continue
         res = api.run(path, {"gusts": [], "controller.delta_ix1": 0.0, "controller.delta_ix2": 0.0, "expect": {}})
-        cfg = res.scenario.controller
+        cfg: Any = res.scenario.controller  # an aapf_pid config (the tuned scenarios)
         eq = equilibrium_error_x_m(Gains(**cfg.gains_dict()), res.scenario.leader.speed.final_mps, cfg.x_form)
         lines.append(f"| {name} | {cfg.x_form} | {cfg.alpha:g} | {cfg.beta:g} | {eq:.3f} | "
                      f"{res.summary['steady_error_x_m_end']:.3f} |")
     df = tables[("table3", "printed")]
     p1a = df[df["label"] == "P 1a"].iloc[0]
+    v_l = 15.0  # the paper scenarios' point speed
+    ahead_10 = -equilibrium_error_x_m(Gains(alpha=10.0, beta=10.0), v_l, "printed")
+    behind_p1a = equilibrium_error_x_m(Gains(alpha=0.1, beta=0.1), v_l, "printed")
     lines += ["",
               "The `normalized` reading is the one the paper's text describes (Section 4: the UAV's speed "
               "limit equals the point's speed, so with P alone it settles on the point whatever alpha is). "
               "The `printed` reading commands alpha * V_L at zero error: for alpha > 1 the UAV settles "
-              "sqrt((alpha - 1)/alpha) ahead of the point (0.95 m for alpha = 10) and for alpha < 1 behind "
-              "it (11.6 m for Table 3's P 1a, alpha = beta = 0.1; that row measures a mean E_x of "
-              f"{float(p1a['steady_error_x_m_before_e1']):.3g} m before the gust, while limit-cycling); "
-              "for alpha = 10 the commanded speed at the point is 150 m/s, far above the 20 m/s limit, so the "
+              f"sqrt((alpha - 1)/alpha) ahead of the point ({ahead_10:.2f} m for alpha = 10) and for alpha < 1 "
+              f"behind it ({behind_p1a:.1f} m for Table 3's P 1a, alpha = beta = 0.1; that row measures a mean "
+              f"E_x of {float(p1a['steady_error_x_m_before_e1']):.3g} m before the gust, while limit-cycling); "
+              f"for alpha = 10 the commanded speed at the point is {10.0 * v_l:g} m/s, far above the 20 m/s "
+              "limit, so the "
               "along-track channel works as a relay. For alpha = 1 (Table 3's PI and PID rows) the two "
               "readings are the same law. Neither reading reproduces the paper's trends with the paper's "
               "gains here (claims above); with tuned gains `printed` gives the lower errors nominally and "
@@ -173,12 +209,13 @@ def _discussion(all_claims) -> str:
         f"Of the {n} checks, {held['printed']} hold with `printed` and {held['normalized']} with "
         "`normalized`. On this aircraft the paper's gains do not give the paper's results:",
         "",
-        "- The paper's Table 2 runs the along-track channel with P only and alpha = beta = 10. Near the "
-        "equilibrium the field's forward speed changes by tens of m/s per metre of E_x, against an "
-        "airspeed hold that the Zagi's low drag makes slow to decelerate (20 -> 10 m/s in about 8 s, "
-        "docs/aircraft.md). The along-track error limit-cycles by metres; whenever the UAV gets ahead, "
-        "the deceleration branch collapses V_x, so atan2(V_y, V_x) (eq. 16) swings the heading setpoint "
-        "towards +-90 deg and eq. 17 saturates the pitch. This couples into E_y and E_z.",
+        "- The paper's Table 2 runs the along-track channel with P only and alpha = beta = 10. The along-track "
+        "error limit-cycles by metres; whenever the UAV gets ahead, the deceleration branch collapses V_x, so "
+        "atan2(V_y, V_x) (eq. 16) swings the heading setpoint towards +-90 deg and eq. 17 saturates the pitch. "
+        "This couples into E_y and E_z. The Zagi's airspeed loop is not what breaks the paper's gains: on the "
+        "point mass with near-ideal inner loops Figure 11 stays near 1 m RMS with airspeed time constants up "
+        "to the Zagi's, while the roll path (the bank-command rate limit, the roll lag) and a setpoint delay "
+        "of a few hundredths of a second break it (plant.md, `python -m harness.report.plant`).",
         "- The quadratic lateral term's gain grows with |E_y|; in a crosswind of 3 m/s or more it outruns "
         "the heading hold (a 90 deg heading step settles in about 5 s at the 30 deg bank limit), and "
         "delta_Dy = 10 feeds the UAV's own heading back with a gain of about 10 around that loop. Raising "
@@ -194,9 +231,10 @@ def _discussion(all_claims) -> str:
         "delta_Dx lowers the overshoot of E_x (Table 3, both readings); gains of 20,000 fly 100 s without "
         "divergence or loss of the aircraft (bounded at tens of metres, not the paper's damped small oscillation).",
         "",
-        "The paper's simulation model [26] and its inner loops are not published in enough detail to say "
-        "which of their properties (a faster heading loop, a faster or braked airspeed loop, a lower "
-        "controller rate) made its gains work; this harness lets a user test each of those hypotheses.",
+        "The paper's simulation model [26] and its inner loops are not published; [plant.md](plant.md) "
+        "makes the plant an experimental variable (`backend:` and `autopilot.tuning` in a scenario) and maps "
+        "where each claim holds: on a near-ideal point mass the Figure 11 gains give about 1 m, and the roll "
+        "path, not the airspeed loop, decides whether they do.",
         "",
     ])
 
@@ -214,7 +252,8 @@ def _tuned_table() -> str:
     for f in files:
         res = api.run(f)
         s = res.summary
-        lines.append(f"| {f.stem} | {res.scenario.controller.x_form} | {res.status} | {s['rms_error_3d_m']:.2f} | "
+        xf = getattr(res.scenario.controller, "x_form", "-")
+        lines.append(f"| {f.stem} | {xf} | {res.status} | {s['rms_error_3d_m']:.2f} | "
                      f"{s['rms_error_x_m']:.2f} / {s['rms_error_y_m']:.2f} / {s['rms_error_z_m']:.2f} | "
                      f"{s['max_error_3d_m']:.2f} |")
     return "\n".join(lines)
@@ -222,10 +261,12 @@ def _tuned_table() -> str:
 
 def _step_figure(path: Path) -> str:
     """The autopilot's step responses (harness.cli.demo): heading 90 deg, airspeed, pitch."""
-    from harness.cli import demo
+    from harness.sim import demo_flight as demo
 
     trim, rows, _ = demo.fly()
-    demo.write_png(path, rows)
+    from harness.outputs.demo import write_png
+
+    write_png(path, rows)
     return (f"Trim at 15 m/s: alpha {math.degrees(trim.alpha_rad):.2f} deg, pitch "
             f"{math.degrees(trim.pitch_rad):.2f} deg, throttle {trim.throttle:.3f}.")
 
@@ -257,7 +298,7 @@ def _baselines(work: Path, workers: int) -> str:
     return "\n".join(lines)
 
 
-def _render(tables, extra, claim_sections, steps_note, baselines_md, wall_s) -> str:
+def _render(tables, extra, claim_sections, steps_note, baselines_md) -> str:
     def summ(scen, xf, key):
         v = extra[(scen, xf)].summary.get(key)
         return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.3g}"
@@ -266,7 +307,8 @@ def _render(tables, extra, claim_sections, steps_note, baselines_md, wall_s) -> 
         "# Reproduction report: AAPF nonlinear PID on the JSBSim Zagi",
         "",
         "Regenerate with `aapf-report --out docs/reproduction` (or `make report`); every figure and "
-        f"number below comes from that one command (this build took {wall_s:.0f} s).",
+        "number below comes from that one command, and rebuilding it on the same versions rewrites "
+        "this file byte for byte.",
         "The claims are the same checks as `tests/test_claims.py` (`harness/claims.py`).",
         "",
         "## Claims, as measured",

@@ -198,6 +198,8 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
                                alt_m=float(traj.alt_m[0]), heading_rad=float(traj.course_rad[0]) % TWO_PI,
                                airspeed_mps=v0, north_m=float(traj.north_m[0]), east_m=float(traj.east_m[0]))
         leader_trim = leader_backend.initialize(ic, limits)
+        if lsc.autopilot.tuning:  # as run_scenario: after the trim, before the first step
+            leader_backend.apply_tuning(lsc.autopilot.tuning)
         leader_pitch_offset = leader_trim.pitch_rad if scenario.autopilot.pitch_offset == "trim" else 0.0
         _set_turbulence(leader_backend, scenario)
         leader_gusts = GustField(scenario.gusts, path.course_rad)
@@ -210,6 +212,8 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
         b = make(sub)
         ctl = build_controller(sub.controller, limits)
         trim = b.initialize(initial_conditions(sub, traj), limits)
+        if sub.autopilot.tuning:  # as run_scenario: after the trim, before the first step
+            b.apply_tuning(sub.autopilot.tuning)
         pitch_offsets.append(trim.pitch_rad if sub.autopilot.pitch_offset == "trim" else 0.0)
         _set_turbulence(b, sub)
         gust_fields.append(GustField(sub.gusts, path.course_rad))
