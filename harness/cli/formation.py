@@ -10,7 +10,7 @@ import math
 import sys
 from pathlib import Path
 
-from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_OK
+from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, EXIT_OK, staged_folder
 
 COLUMNS = ("rms_error_x_m", "rms_error_y_m", "rms_error_z_m", "rms_error_3d_m", "max_error_3d_m")
 
@@ -54,7 +54,12 @@ def run_formation_cli(scenario, out_dir: Path, plots: bool = True, quiet: bool =
         print(f"aapf-run: error: aircraft: cannot load: {' '.join(str(err).split())}", file=sys.stderr)
         return EXIT_BAD_INPUT
     bar.close()
-    write_formation(result, out_dir, plots=plots)
+    try:
+        with staged_folder(out_dir) as tmp:  # the whole formation, or none (as aapf-run's plain runs)
+            write_formation(result, tmp, plots=plots)
+    except OSError as err:
+        print(f"aapf-run: error: --out: cannot write {str(out_dir)!r} ({err.strerror})", file=sys.stderr)
+        return EXIT_BAD_INPUT
     summary = result.summary
     if not quiet:
         print(format_table(result))
