@@ -91,6 +91,9 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
     for where, name in others:
         if name is not None and not aircraft_exists(name):
             raise ScenarioError(f"{where}: no such aircraft in aircraft/, got {name!r}")
+    for name in scenario.expect_for:
+        if not aircraft_exists(name):
+            raise ScenarioError(f"expect_for.{name}: no such aircraft in aircraft/, got {name!r}")
     return scenario
 
 
