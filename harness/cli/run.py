@@ -129,6 +129,10 @@ def _main(args: argparse.Namespace, t0: float) -> int:
     except OSError as err:
         _err(f"--out: cannot create {str(out_dir)!r} ({err.strerror})")
         return EXIT_BAD_INPUT
+    if scenario.followers:  # a formation: its own runner and outputs (harness/cli/formation.py)
+        from harness.cli.formation import run_formation_cli
+
+        return run_formation_cli(scenario, out_dir, plots=not args.no_plots, quiet=args.quiet)
 
     from tqdm import tqdm
 

@@ -28,6 +28,7 @@ from harness.config.base import (
     Number,
     PositiveFloat,
 )
+from harness.config.formation import Follower, Formation
 from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
 from harness.metrics.names import summary_keys
 
@@ -90,6 +91,10 @@ Segment = Annotated[StraightSegment | TurnSegment | ClimbSegment, Field(discrimi
 
 
 class Leader(_Model):
+    # virtual: the point flies the route exactly; aircraft: a JSBSim aircraft flies it with its
+    # own autopilot (a formation's leader, harness/sim/formation.py). None: the scenario's aircraft.
+    type: Literal["virtual", "aircraft"] = "virtual"
+    aircraft: str | None = None
     north_m: FiniteFloat = 0.0
     east_m: FiniteFloat = 0.0
     alt_m: Annotated[float, Number, Field(gt=0, le=10000)] = 150.0
@@ -238,6 +243,9 @@ class Scenario(_Model):
     metrics: Metrics = Metrics()
     divergence: Divergence = Divergence()
     expect: dict[str, Bound] = {}
+    # formation flight (harness/config/formation.py): empty, the single-UAV run of Figure 5
+    followers: tuple[Follower, ...] = ()
+    formation: Formation = Formation()
     # Bounds for another aircraft flying the same scenario (--set aircraft=NAME): replace
     # ``expect`` when the scenario's aircraft is listed. The paper's gains give different, but
     # each measured, errors on each airframe (docs/reproduction/aircraft.md).
@@ -267,6 +275,12 @@ class Scenario(_Model):
                     raise _FieldError(f"gusts.{i}.{t_name}", t, f"beyond duration_s ({self.duration_s:g})")
         _check_gusts_flyable(self)
         _check_tuning(self)
+        for i, f in enumerate(self.followers):
+            if not lim.airspeed_min_mps <= f.start.airspeed_mps <= lim.airspeed_max_mps:
+                raise _FieldError(f"followers.{i}.start.airspeed_mps", f.start.airspeed_mps,
+                                  f"outside the airspeed range {lim.airspeed_min_mps:g}-{lim.airspeed_max_mps:g} m/s")
+        if self.leader.type == "aircraft" and not self.followers:
+            raise _FieldError("leader.type", self.leader.type, "a leader aircraft needs followers")
         known = summary_keys(len(self.gust_event_times_s()))
         for key in self.expect:
             if key not in known:
