@@ -10,7 +10,7 @@ CONSTRAINTS := requirements/constraints.txt
 SETUP       := PYTHON_NAME='$(PYTHON)' $(PYTHON) tools/venv_setup.py
 
 .DEFAULT_GOAL := help
-.PHONY: help run test report setup lock clean venv-run venv-test have-python
+.PHONY: help run test report plant-report setup lock clean venv-run venv-test have-python
 
 help: ## list the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-z][a-z-]*:.*## / {printf "  make %-7s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -31,6 +31,9 @@ run: venv-run ## fly scenarios/lateral.yaml into runs/lateral (sets up .venv wit
 
 report: venv-run ## fly Tables 2-3 and the baselines, write docs/reproduction
 	$(BIN)/aapf-report --out docs/reproduction
+
+plant-report: venv-run ## the plant study: every claim on a ladder of plants, the Figure 11 boundaries
+	$(BIN)/python -m harness.report.plant --out docs/reproduction --workers 2
 
 test: venv-test ## run the test suite, as CI does (sets up .venv with the test extra too)
 	$(BIN)/python -m pytest -n 2 --dist loadgroup -q
