@@ -7,7 +7,8 @@
   shipped" for every aircraft in ``aircraft/``, with both ``x_form`` readings and both starts;
 - the boundaries: ``sweeps/plant_roll_tau.yaml``, ``plant_roll_rate.yaml``,
   ``plant_delay.yaml``, ``plant_airspeed_tau.yaml`` (Figure 11 on the near-ideal point mass,
-  one inner-loop property varied),
+  one inner-loop property varied) and ``plant_delay_zagi.yaml`` (the delay on the point mass
+  with the Zagi's time constants),
 
 and writes ``OUT/plant.md`` with the table and the figures ``OUT/plant_<name>.png``. Every
 number in the text is computed from these runs.
@@ -44,7 +45,9 @@ BOUNDARIES = (  # sweep file stem, varied key, axis label, True if a larger valu
     ("plant_roll_rate", "backend.roll_rate_limit_deg_s", "bank-command rate limit [deg/s]", True),
     ("plant_delay", "backend.setpoint_delay_s", "setpoint delay [s]", False),
     ("plant_airspeed_tau", "backend.airspeed_tau_s", "airspeed time constant [s]", False),
+    ("plant_delay_zagi", "backend.setpoint_delay_s", "setpoint delay [s], Zagi time constants", False),
 )
+_BASE = {"plant_delay_zagi": "point mass with the Zagi's time constants (issue 12's values) otherwise"}
 SEP = " | "
 FIG11_COLUMNS = ("plant", "x_form", "start", "rms_error_x_m", "rms_error_y_m", "rms_error_z_m", "rms_error_3d_m",
                  "max_error_3d_m")
@@ -220,7 +223,7 @@ def boundary_value(df: pd.DataFrame, case: str, larger_is_better: bool, bound_m:
     return best
 
 
-def _plot(df: pd.DataFrame, label: str, log_x: bool, path: Path) -> None:
+def _plot(df: pd.DataFrame, label: str, log_x: bool, path: Path, base: str = "near-ideal point mass otherwise") -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -241,7 +244,7 @@ def _plot(df: pd.DataFrame, label: str, log_x: bool, path: Path) -> None:
         ax.set_title(title)
         ax.grid(True, which="both", alpha=0.3)
     axes[0].legend(fontsize=8)
-    fig.suptitle("Figure 11 gains, combined gusts, near-ideal point mass otherwise")
+    fig.suptitle(f"Figure 11 gains, combined gusts, {base}")
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
@@ -315,7 +318,7 @@ def render(out: Path) -> Path:
     bounds = {stem: pd.read_csv(out / f"{stem}.csv") for stem, _, _, _ in BOUNDARIES}
     for stem, _, label, _ in BOUNDARIES:
         _plot(bounds[stem], label, stem in ("plant_roll_tau", "plant_roll_rate", "plant_airspeed_tau"),
-              out / f"{stem}.png")
+              out / f"{stem}.png", _BASE.get(stem, "near-ideal point mass otherwise"))
     fig11 = pd.read_csv(out / "plant_ladder_fig11.csv")
     path = out / "plant.md"
     path.write_text(_render(claims, bounds, data["measured"], fig11, data["wall_s"]))
@@ -424,7 +427,10 @@ def _render(claims, bounds, measured, fig11, wall_s: float) -> str:
         "Figure 11's gains and gusts (`scenarios/combined.yaml`) on the point mass with near-ideal inner "
         "loops (roll and pitch 0.02 s, airspeed and heading 0.05 s), one property varied at a time "
         f"(`sweeps/plant_roll_tau.yaml`, `plant_roll_rate.yaml`, `plant_delay.yaml`, `plant_airspeed_tau.yaml`; "
-        f"{n_runs} runs). Near-ideal, no delay: {ref_txt}.",
+        f"{n_runs} runs in the five boundary sweeps with the one below). Near-ideal, no delay: {ref_txt}. "
+        "The setpoint delay once more on the point mass with the Zagi's time constants (issue 12's values: roll 0.12 s, pitch 0.4 s, "
+        "airspeed 1.6 s, heading 1.2 s; `sweeps/plant_delay_zagi.yaml`), whose slower heading loop "
+        "tolerates more delay.",
         "",
         "The worst value of each property for which the RMS 3-D error stays under 1 m "
         "(every better value tested too):",
