@@ -427,8 +427,10 @@ def _render(claims, bounds, measured, fig11, wall_s: float) -> str:
         "Figure 11's gains and gusts (`scenarios/combined.yaml`) on the point mass with near-ideal inner "
         "loops (roll and pitch 0.02 s, airspeed and heading 0.05 s), one property varied at a time "
         f"(`sweeps/plant_roll_tau.yaml`, `plant_roll_rate.yaml`, `plant_delay.yaml`, `plant_airspeed_tau.yaml`; "
-        f"{n_runs} runs in the five boundary sweeps with the one below). Near-ideal, no delay: {ref_txt}. "
-        "The setpoint delay once more on the point mass with the Zagi's time constants (issue 12's values: roll 0.12 s, pitch 0.4 s, "
+        f"{n_runs} runs in the five boundary sweeps with the one below). "
+        f"Near-ideal, no delay: {ref_txt}. "
+        "The setpoint delay once more on the point mass with the Zagi's time constants "
+        "(issue 12's values: roll 0.12 s, pitch 0.4 s, "
         "airspeed 1.6 s, heading 1.2 s; `sweeps/plant_delay_zagi.yaml`), whose slower heading loop "
         "tolerates more delay.",
         "",
