@@ -100,7 +100,7 @@ def markdown_table(rows: list[dict[str, Any]], tuned: set[str]) -> str:
     return "\n".join(lines)
 
 
-def _name(label: str, tuned: set[str]) -> str:
+def _name(label: str, tuned: frozenset[str] | set[str]) -> str:
     return f"{label} (tuned)" if label in tuned else label
 
 
@@ -138,7 +138,8 @@ def overall(verdicts: list[tuple[str, list[dict[str, Any]]]], tuned: set[str], a
             f"controllers that lost no run): {top}.")
 
 
-def box_plot(df: pd.DataFrame, order: Sequence[str], aircraft: str, path: Path, tuned: set[str] = frozenset()) -> Path:
+def box_plot(df: pd.DataFrame, order: Sequence[str], aircraft: str, path: Path,
+             tuned: frozenset[str] | set[str] = frozenset()) -> Path:
     import matplotlib
 
     matplotlib.use("Agg")

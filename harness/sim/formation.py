@@ -51,7 +51,7 @@ from harness.sim.loop import (
     Divergence,
     RunResult,
     _project_version,
-    _timeseries,
+    _timeseries_array,
     backend_limits,
     initial_conditions,
     leader_trajectory,
@@ -416,12 +416,13 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
                 alt_m=slot_log[i, :rows, 2], course_rad=np.radians(leader_log[:rows, 4]),
                 speed_mps=leader_log[:rows, 5], course_rate_radps=np.radians(leader_log[:rows, 6]),
                 vertical_speed_mps=leader_log[:rows, 7])
-        frame = _timeseries(log, straj, scenario.controller_rate_hz, BASE_COLUMNS + controllers[i].term_names)
-        if not links[i].exact:
-            for j, col in enumerate(LINK_COLUMNS):
-                frame[col] = link_log[i, :rows, j]
-        results.append(RunResult(scenario=subs[i], timeseries=frame, trim=trims[i], divergence=fdivs[i],
-                                 wall_s=math.nan, versions=versions))
+        columns = BASE_COLUMNS + controllers[i].term_names
+        data = _timeseries_array(log, straj, scenario.controller_rate_hz, columns)
+        if not links[i].exact:  # what the controller saw through the link, beside the truth
+            data = np.hstack([data, link_log[i, :rows, :]])
+            columns = columns + tuple(LINK_COLUMNS)
+        results.append(RunResult(scenario=subs[i], columns=columns, data=np.ascontiguousarray(data),
+                                 trim=trims[i], divergence=fdivs[i], wall_s=math.nan, versions=versions))
     sep = Separation(min_m=sep_min if math.isfinite(sep_min) else math.nan, at_s=sep_at, pair=sep_pair,
                      threshold_m=threshold, loss=loss_at is not None, loss_at_s=loss_at, loss_pair=loss_pair)
     link_stats = [{"sent": lk.sent, "dropped": lk.dropped, "seed": link_seed(scenario, i), "exact": lk.exact}

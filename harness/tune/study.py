@@ -247,7 +247,9 @@ def run_tune(tune: Tune, out: Path, *, trials: int | None = None, workers: int =
     finished = _count(study, running=False)
     try:
         best = study.best_trial
-        best_value, best_params, best_number = float(best.value), dict(best.params), best.number
+        value = best.value
+        best_value = float(value) if value is not None else math.nan
+        best_params, best_number = dict(best.params), best.number
     except ValueError:  # no complete trial
         best_value, best_params, best_number = math.nan, {}, -1
     result = TuneResult(out=out, url=url, name=tune.name, finished=finished, resumed=resumed,
@@ -347,8 +349,8 @@ def write_outputs(tune: Tune, study: Any, out: Path, plots: bool = True) -> dict
         warnings.simplefilter("ignore")  # ExperimentalWarning of the matplotlib backend
         for key, fn in (("history", ovm.plot_optimization_history), ("importances", ovm.plot_param_importances)):
             try:
-                ax = fn(study)
-                fig = ax.figure if hasattr(ax, "figure") else ax.flat[0].figure
+                ax: Any = fn(study)
+                fig: Any = ax.figure if hasattr(ax, "figure") else ax.flat[0].figure
                 fig.set_size_inches(8, 5)
                 fig.tight_layout()
                 fig.savefig(out / f"{key}.png", dpi=100)
