@@ -21,7 +21,7 @@ MAX_LINES = 420  # "no module over about 400 lines"
 # the pure tables.
 ALLOWED = {
     "cli": {"*"},
-    "report": {"api", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends"},
+    "report": {"api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends"},
     "tune": {"api", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends"},
     "sweep": {"api", "sim", "outputs", "metrics", "config", "controllers", "backends"},
     "api": {"sim", "outputs", "metrics", "config", "controllers", "backends"},

@@ -39,8 +39,8 @@ def test_each_case_is_its_scenario_file_but_for_the_controller():
         mine = r.scenario.canonical_dict()
         ref = load_scenario(ROOT / "scenarios" / f"{r.scenario.name}.yaml").canonical_dict()
         differ = {k for k in mine if mine[k] != ref[k]}
-        assert differ <= {"controller", "description", "expect"}, (r.label, differ)
-        assert r.scenario.expect == {}
+        assert differ <= {"controller", "description", "expect", "expect_for"}, (r.label, differ)
+        assert r.scenario.expect == {} and r.scenario.expect_for == {}
 
 
 def test_the_aapf_pid_flies_the_figure_11_gains_everywhere():

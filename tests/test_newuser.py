@@ -320,17 +320,17 @@ def test_kept_time_series_are_whole_files_or_none(tmp_path, capsys, monkeypatch)
     from harness.cli.sweep import main as sweep_main
     from harness.outputs import files
 
-    real = files.timeseries_to_csv
+    real = files.write_timeseries_file
     calls = []
 
-    def half_then_interrupt(df, path):
+    def half_then_interrupt(df, path, *args, **kwargs):
         calls.append(path)
         if len(calls) == 2:
             Path(path).write_text("time_s,err")  # a half-written file, then Ctrl-C
             raise KeyboardInterrupt
-        real(df, path)
+        return real(df, path, *args, **kwargs)
 
-    monkeypatch.setattr(files, "timeseries_to_csv", half_then_interrupt)
+    monkeypatch.setattr(files, "write_timeseries_file", half_then_interrupt)
     s = _sweep_file(tmp_path)
     ts = tmp_path / "ts"
     code = sweep_main([str(s), "--backend", "fake", "--workers", "0", "--out", str(tmp_path / "o.csv"),
@@ -407,7 +407,7 @@ def test_set_variants_get_their_own_default_folder(short_yaml, tmp_path, monkeyp
 def test_an_interrupted_write_leaves_no_folder_and_keeps_the_old_one(short_yaml, tmp_path, monkeypatch, capsys):
     from harness.outputs import files
 
-    def interrupted(result, path):
+    def interrupted(result, path, *args):
         Path(path).write_text("time_s,error_x_m\n0,")  # truncated, as a Ctrl-C mid-write leaves it
         raise KeyboardInterrupt
 

@@ -213,7 +213,10 @@ def test_heldout_evaluation_writes_the_comparison(tmp_path):
     }
     path = _write(tmp_path, ev, "ev.yaml")
     md = tmp_path / "which.md"
-    res = evaluate_files([path], out=tmp_path / "csv", report=md, workers=0, backend="fake")
+    from harness.report.compare import write_report
+
+    res = evaluate_files([path], out=tmp_path / "csv", report=md, workers=0, backend="fake",
+                         write_report=write_report)
     assert res.total == 2 * (1 + 3) and res.failed == 0
     text = md.read_text()
     assert "### zagi: turbulence" in text and "| stiff (tuned) | 3 | 0 |" in text

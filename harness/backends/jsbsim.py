@@ -20,13 +20,8 @@ from ``aircraft/<name>/aircraft.yaml`` (:class:`harness.config.aircraft.Aircraft
 
 from __future__ import annotations
 
-import contextlib
-import ctypes
-import io
 import math
 import os
-import sys
-import tempfile
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -35,6 +30,7 @@ import jsbsim
 
 from harness.backends import properties as jp
 from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
+from harness.backends.capture import _captured_stdout  # noqa: F401
 from harness.config.aircraft import AircraftSpec, aircraft_file, load_aircraft, project_root
 
 # WGS84
@@ -382,39 +378,8 @@ class JSBSimBackend(BackendBase):
 _DEG_PER_RAD = 180.0 / math.pi
 
 
-class _Captured:
-    text = ""
 
 
-@contextlib.contextmanager
-def _captured_stdout() -> Any:
-    """Capture what JSBSim prints during the trim ("Sorry, ... doesn't appear to be
-    trimmable", whatever the debug level), so that it ends up in the TrimReport message
-    instead of in the harness's own output. The binding may write through Python's
-    ``sys.stdout`` or straight to file descriptor 1: both are captured."""
-    captured = _Captured()
-    py_buf = io.StringIO()
-    try:
-        libc = ctypes.CDLL(None)
-        sys.stdout.flush()
-        libc.fflush(None)
-        saved = os.dup(1)
-    except (OSError, AttributeError, ValueError, io.UnsupportedOperation):  # no fd 1 / libc
-        with contextlib.redirect_stdout(py_buf):
-            yield captured
-        captured.text = py_buf.getvalue()
-        return
-    with tempfile.TemporaryFile(mode="w+b") as tmp:
-        os.dup2(tmp.fileno(), 1)
-        try:
-            with contextlib.redirect_stdout(py_buf):
-                yield captured
-        finally:
-            libc.fflush(None)
-            os.dup2(saved, 1)
-            os.close(saved)
-            tmp.seek(0)
-            captured.text = tmp.read().decode("utf-8", "replace") + py_buf.getvalue()
 
 
 def _validate_limits(limits: Limits) -> None:

@@ -27,6 +27,7 @@ from pydantic import Field
 
 from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
 from harness.backends.registry import BackendConfig, BackendSpec, register_backend
+from harness.config.base import Number
 
 G_MPS2 = 9.80665
 
@@ -119,8 +120,8 @@ class FakeBackend(BackendBase):
         )
 
 
-_Tau = Annotated[float, Field(ge=0.01, le=30.0, allow_inf_nan=False)]  # explicit Euler: stays >= dt at 120 Hz
-_Rate = Annotated[float, Field(gt=0.0, allow_inf_nan=False)] | None
+_Tau = Annotated[float, Number, Field(ge=0.01, le=30.0, allow_inf_nan=False)]  # explicit Euler: stays >= dt at 120 Hz
+_Rate = Annotated[float, Number, Field(gt=0.0, allow_inf_nan=False)] | None
 
 
 class PointMassConfig(BackendConfig):

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Annotated, Any, ClassVar
 
 from pydantic import Field
 
-from harness.config.base import ConfigModel, FieldError, validate_nested
+from harness.config.base import ConfigModel, FieldError, Number, validate_nested
 
 if TYPE_CHECKING:
     from harness.backends.base import Backend
@@ -36,7 +36,7 @@ class BackendConfig(ConfigModel):
     accepts_tuning: ClassVar[bool] = False
 
     type: str
-    setpoint_delay_s: Annotated[float, Field(ge=0.0, le=5.0, allow_inf_nan=False)] = 0.0
+    setpoint_delay_s: Annotated[float, Number, Field(ge=0.0, le=5.0, allow_inf_nan=False)] = 0.0
 
 
 @dataclass(frozen=True)

@@ -92,13 +92,14 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def _evaluate(args: argparse.Namespace) -> int:
+    from harness.report.compare import write_report
     from harness.sweep.spec import SweepError
     from harness.tune.evaluate import evaluate_files
 
     try:
         res = evaluate_files(args.files, out=args.out, report=args.report, workers=args.workers,
                              scheduler=args.scheduler, resume=args.resume, backend=args.backend,
-                             progress=not args.quiet)
+                             progress=not args.quiet, write_report=write_report)
     except SweepError as err:
         _err(str(err))
         return EXIT_BAD_INPUT

@@ -16,7 +16,7 @@ from typing import Annotated, Literal
 
 from pydantic import BeforeValidator, Field, SerializeAsAny
 
-from harness.config.base import ConfigModel, FiniteFloat, NonNegFloat, PositiveFloat
+from harness.config.base import ConfigModel, FiniteFloat, NonNegFloat, Number, PositiveFloat
 from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
 
 ESTIMATORS = ("hold", "extrapolate", "filter")
@@ -38,16 +38,16 @@ class Datalink(ConfigModel):
     """
 
     rate_hz: PositiveFloat | None = None
-    latency_s: Annotated[float, Field(ge=0, le=10, allow_inf_nan=False)] = 0.0
+    latency_s: Annotated[float, Number, Field(ge=0, le=10, allow_inf_nan=False)] = 0.0
     position_noise_m: NonNegFloat = 0.0  # horizontal, per axis
     vertical_noise_m: NonNegFloat = 0.0
     velocity_noise_mps: NonNegFloat = 0.0  # per axis (north, east, up)
-    dropout_probability: Annotated[float, Field(ge=0, lt=1, allow_inf_nan=False)] = 0.0
+    dropout_probability: Annotated[float, Number, Field(ge=0, lt=1, allow_inf_nan=False)] = 0.0
     burst_s: NonNegFloat = 0.0  # mean length of a dropout burst; 0: each message independently
     estimator: Literal["hold", "extrapolate", "filter"] = "extrapolate"
     filter_tau_s: PositiveFloat = 0.5
     course_rate: Literal["message", "differenced"] = "message"
-    seed: Annotated[int, Field(ge=0)] | None = None  # None: the scenario's seed + 1000 * (follower index + 1)
+    seed: Annotated[int, Number, Field(ge=0)] | None = None  # None: the scenario's seed + 1000 * (follower index + 1)
 
     @property
     def exact(self) -> bool:

@@ -22,7 +22,8 @@ from harness.metrics import claims as C
 if TYPE_CHECKING:
     from harness.sim.loop import RunResult
 
-X_FORMS = ("printed", "normalized")
+from aapf_pid import X_FORMS  # noqa: E402  (the readings of the x numerator, declared once)
+
 TABLE_FIGURES = {
     "y": ("rms_error_y_m", "max_abs_error_y_m", "steady_error_y_m_before_e2", "steady_error_y_m_end",
           "max_overshoot_y_m", "max_settling_time_y_s", "rms_error_x_m", "rms_error_z_m", "rms_roll_deg"),

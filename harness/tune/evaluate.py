@@ -11,7 +11,7 @@ the CSVs into the report section.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -148,10 +148,13 @@ class EvalResult:
 
 def evaluate_files(files: Sequence[Path], *, out: Path | None = None, report: Path | None = None,
                    workers: int | None = None, scheduler: str | None = None, resume: bool = False,
-                   backend: Any = None, progress: bool = False) -> EvalResult:
+                   backend: Any = None, progress: bool = False,
+                   write_report: Callable[[list[tuple[Evaluation, Path, set[str]]], Path], Any] | None = None,
+                   ) -> EvalResult:
     """Fly every evaluation file (a CSV each, resumable: a complete CSV is not flown again)
-    and write the report section from all of them."""
-    from harness.report.compare import write_report
+    and hand them all to ``write_report`` (the report section,
+    :func:`harness.report.compare.write_report`, passed in by the command line: the tuning
+    package does not depend on the report)."""
     from harness.sweep import expand, run_sweep, sweep_from_dict
 
     evals = [load_evaluation(f) for f in files]
@@ -175,6 +178,6 @@ def evaluate_files(files: Sequence[Path], *, out: Path | None = None, report: Pa
             break
         csvs.append((ev, csv, {r.run_id for r in runs}))
     md = report if report is not None else Path("docs") / "reproduction" / "which_controller.md"
-    if not interrupted:
+    if not interrupted and write_report is not None:
         write_report(csvs, md)
     return EvalResult(report=md, total=total, failed=failed, interrupted=interrupted)

@@ -1,0 +1,254 @@
+"""The plant study's page: its tables, findings and plots from the measured data (harness.report.plant flies them)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from aapf_pid import X_FORMS  # noqa: E402  (the readings of the x numerator, declared once)
+from harness.metrics import claims as C
+
+# The two starts. "behind" is every paper scenario as written (20 m behind, 10 m left of a
+# point ramping 10 -> 15 m/s in 2 s); "on the point" starts on it with both at 15 m/s, so no
+# integral winds up during a catch-up (the start the paper's figures suggest: their errors
+# begin near zero). The boundary sweeps (sweeps/plant_*.yaml) write the same keys.
+STARTS: dict[str, dict[str, Any]] = {
+    "behind": {},
+    "on the point": {"uav.along_track_m": 0, "uav.cross_track_m": 0,
+                     "leader.speed.initial_mps": 15, "leader.speed.ramp_s": 0},
+}
+
+
+BOUNDARIES = (  # sweep file stem, varied key, axis label, True if a larger value is the better plant
+    ("plant_roll_tau", "backend.roll_tau_s", "roll time constant [s]", False),
+    ("plant_roll_rate", "backend.roll_rate_limit_deg_s", "bank-command rate limit [deg/s]", True),
+    ("plant_delay", "backend.setpoint_delay_s", "setpoint delay [s]", False),
+    ("plant_airspeed_tau", "backend.airspeed_tau_s", "airspeed time constant [s]", False),
+    ("plant_delay_zagi", "backend.setpoint_delay_s", "setpoint delay [s], Zagi time constants", False),
+)
+
+
+def boundary_value(df: pd.DataFrame, case: str, larger_is_better: bool, bound_m: float = C.PAPER_FIG11_M) -> float:
+    """The worst plant value still flying Figure 11 under ``bound_m`` RMS 3-D, every better
+    value too; NaN if even the best value tested does not."""
+    sub = df[df["case"] == case].sort_values("value", ascending=not larger_is_better)
+    best = math.nan
+    for _, r in sub.iterrows():  # from the best plant towards the worst
+        if r["status"] == "ok" and float(r["rms_error_3d_m"]) < bound_m:
+            best = float(r["value"])
+        else:
+            break
+    return best
+
+
+def _plot(df: pd.DataFrame, label: str, log_x: bool, path: Path, base: str = "near-ideal point mass otherwise") -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
+    for ax, fig_key, title in zip(axes, ("rms_error_3d_m", "max_error_3d_m"),
+                                  ("RMS 3-D error (window from 40 s)", "max 3-D error"), strict=True):
+        for case in dict.fromkeys(df["case"]):
+            sub = df[df["case"] == case].sort_values("value")
+            ax.plot(sub["value"], sub[fig_key], marker="o", label=case)
+        ax.axhline(C.PAPER_FIG11_M, color="k", ls="--", lw=1, label="1 m (the paper)")
+        ax.set_yscale("log")
+        if log_x:
+            ax.set_xscale("log")
+        ax.set_xlabel(label)
+        ax.set_ylabel("m")
+        ax.set_title(title)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"Figure 11 gains, combined gusts, {base}")
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def _ladder_md(claims: dict[tuple[str, str, str], list[C.Claim]]) -> str:
+    cols = [(xf, st) for xf in X_FORMS for st in STARTS]
+    plants = list(dict.fromkeys(p for p, _, _ in claims))
+    keys = [c.key for c in claims[next(iter(claims))]]
+    head = "| claim | plant | " + " | ".join(f"{xf}, {st}" for xf, st in cols) + " |"
+    lines = [head, "|---|---|" + "---|" * len(cols)]
+    for i, key in enumerate(keys):
+        for p in plants:
+            cells = []
+            for xf, st in cols:
+                c = claims[(p, xf, st)][i]
+                cells.append(f"{'**holds**' if c.holds else 'no'}: {c.figures}")
+            lines.append(f"| {key} | {p} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _summary_md(claims: dict[tuple[str, str, str], list[C.Claim]]) -> str:
+    cols = [(xf, st) for xf in X_FORMS for st in STARTS]
+    plants = list(dict.fromkeys(p for p, _, _ in claims))
+    keys = [c.key for c in claims[next(iter(claims))]]
+    lines = ["| plant | " + " | ".join(keys) + " |", "|---|" + "---|" * len(keys)]
+    for p in plants:
+        cells = []
+        for i in range(len(keys)):
+            marks = "".join("Y" if claims[(p, xf, st)][i].holds else "n" for xf, st in cols)
+            cells.append(marks)
+        lines.append(f"| {p} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _fig11_md(fig11: pd.DataFrame) -> str:
+    lines = ["| plant | x_form | start | status | RMS x / y / z [m] | RMS 3-D [m] | max 3-D [m] |",
+             "|---|---|---|---|---|---|---|"]
+    for _, r in fig11.iterrows():
+        lines.append(f"| {r['plant']} | {r['x_form']} | {r['start']} | {r['status']} | "
+                     f"{r['rms_error_x_m']:.2f} / {r['rms_error_y_m']:.2f} / {r['rms_error_z_m']:.2f} | "
+                     f"{r['rms_error_3d_m']:.2f} | {r['max_error_3d_m']:.2f} |")
+    return "\n".join(lines)
+
+
+def _findings_md(claims, fig11: pd.DataFrame, bounds) -> str:
+    """The mechanisms, each with the measured figures that support it."""
+    cols = [(xf, st) for xf in X_FORMS for st in STARTS]
+
+    def row(plant: str, xf: str, st: str):
+        r = fig11[(fig11["plant"] == plant) & (fig11["x_form"] == xf) & (fig11["start"] == st)]
+        return r.iloc[0] if len(r) else None
+
+    plants = list(dict.fromkeys(fig11["plant"]))
+    out = ["## What the measurements say", ""]
+    for p in plants:
+        if p.startswith("point mass"):
+            vals = [row(p, xf, st) for xf, st in cols]
+            out.append(f"- *{p}*, Figure 11: RMS 3-D " + ", ".join(
+                f"{r['rms_error_3d_m']:.2f} m (max {r['max_error_3d_m']:.2f} m, {xf}, {st})"
+                for r, (xf, st) in zip(vals, cols, strict=True) if r is not None) + ".")
+    for p in plants:
+        if "opened" not in p:
+            continue
+        shipped = f"JSBSim {p.split()[1].rstrip(',')} as shipped"
+        if shipped not in plants:
+            continue
+        parts = []
+        for xf, st in cols:
+            a, b = row(shipped, xf, st), row(p, xf, st)
+            parts.append(f"{xf}, {st}: RMS E_y {a['rms_error_y_m']:.1f} -> {b['rms_error_y_m']:.1f} m, "
+                         f"RMS E_x {a['rms_error_x_m']:.1f} -> {b['rms_error_x_m']:.1f} m")
+        out.append(f"- The roll path: *{shipped}* -> *{p}*, Figure 11: " + "; ".join(parts) + ". What the "
+                   "opened roll path leaves in E_x is the ahead trap of eq. 16-18: once the UAV is ahead, the "
+                   "deceleration branch drives V_x towards 0, the heading offset atan2(V_y, V_x) towards "
+                   "+-90 deg and |V| (eq. 18), now mostly V_y, holds the airspeed at its limit: a property "
+                   "of the law, not of the aircraft.")
+    df = bounds["plant_airspeed_tau"]
+    per_value = []
+    for v in sorted(set(df["value"])):
+        sub = df[df["value"] == v]["rms_error_3d_m"]
+        per_value.append(f"{v:g} s: {sub.min():.2f}-{sub.max():.2f} m")
+    out.append("- The airspeed loop is not the cause: Figure 11's RMS 3-D error over the four cases against the "
+               "airspeed time constant, the rest near-ideal: " + "; ".join(per_value) + ". The bank-command rate "
+               "limit, the roll lag and the setpoint delay move it by orders of magnitude (table above).")
+    out.append("- Why the roll path: a UAV heading change d psi changes de_y/dt by -V d psi, so eq. 14's "
+               "delta_Dy term changes V_y by -delta_Dy V d psi and eq. 16's heading setpoint by "
+               "-delta_Dy V d psi / V_x. The D term feeds the UAV's own heading back with a gain of "
+               "delta_Dy V / V_x, on top of the heading hold's own unit feedback: the heading loop's gain is "
+               "about 1 + delta_Dy V / V_x, 11 for delta_Dy = 10 and V close to V_x. That puts the "
+               "crossover where only a fast, unlimited roll response can follow.")
+    for p in plants:
+        parts = []
+        for xf, st in cols:
+            c = next(c for c in claims[(p, xf, st)] if c.key == "2-longitudinal")
+            parts.append(f"{xf}, {st}: {'holds' if c.holds else 'no'} ({c.figures.split(': ', 1)[-1]})")
+        out.append(f"- Claim 2-longitudinal (delta_I lowers the steady E_x) on *{p}*: " + "; ".join(parts) + ".")
+    out.append("  From behind, the catch-up winds the x integral's accumulator negative before the gusts; its "
+               "sign gate (eq. 8) then holds I_x at zero while the steady tailwind holds the UAV ahead, so "
+               "delta_I has nothing to act on (the logged `term_i_x`, `term_acc_x` of any such run show it). "
+               "Started on the point there is no catch-up to wind it.")
+    return "\n".join(out)
+
+
+def _render(claims, bounds, measured, fig11, wall_s: float) -> str:
+    cases = list(dict.fromkeys(bounds[BOUNDARIES[0][0]]["case"]))
+    bl = ["| boundary | " + " | ".join(cases) + " |", "|---|" + "---|" * len(cases)]
+    for stem, _, label, better in BOUNDARIES:
+        df = bounds[stem]
+        word = "at least" if better else "at most"
+        cells = []
+        for case in cases:
+            v = boundary_value(df, case, better)
+            cells.append("none tested" if math.isnan(v) else f"{word} {v:g}")
+        bl.append(f"| {label} | " + " | ".join(cells) + " |")
+    ref = bounds["plant_delay"]
+    ref0 = ref[ref["value"] == 0]
+    ref_txt = ", ".join(f"{r['case']}: RMS {r['rms_error_3d_m']:.2f} m, max {r['max_error_3d_m']:.2f} m"
+                        for _, r in ref0.iterrows())
+    n_runs = sum(len(v) for v in bounds.values())
+    n_ladder = len(claims)
+    plants = list(dict.fromkeys(p for p, _, _ in claims))
+    return "\n".join([
+        "# Where the paper's claims hold: the plant as an experimental variable",
+        "",
+        "Generated by `make plant-report` (`.venv/bin/python -m harness.report.plant --out docs/reproduction "
+        f"--workers 2`; {wall_s / 60:.1f} min here, on 2 cores shared with other work). Every number below "
+        "comes from these runs; `--render-only` redraws this page and its figures from the data kept next to "
+        "it (`plant_data.json`, `plant_*.csv`). One boundary alone: `.venv/bin/aapf-sweep "
+        "sweeps/plant_delay.yaml --workers 2`; Figure 11 on each plant of the ladder: `.venv/bin/aapf-sweep "
+        "sweeps/plant_ladder.yaml`.",
+        "",
+        "## The boundaries of Figure 11",
+        "",
+        "Figure 11's gains and gusts (`scenarios/combined.yaml`) on the point mass with near-ideal inner "
+        "loops (roll and pitch 0.02 s, airspeed and heading 0.05 s), one property varied at a time "
+        f"(`sweeps/plant_roll_tau.yaml`, `plant_roll_rate.yaml`, `plant_delay.yaml`, `plant_airspeed_tau.yaml`; "
+        f"{n_runs} runs in the five boundary sweeps with the one below). "
+        f"Near-ideal, no delay: {ref_txt}. "
+        "The setpoint delay once more on the point mass with the Zagi's time constants "
+        "(issue 12's values: roll 0.12 s, pitch 0.4 s, "
+        "airspeed 1.6 s, heading 1.2 s; `sweeps/plant_delay_zagi.yaml`), whose slower heading loop "
+        "tolerates more delay.",
+        "",
+        "The worst value of each property for which the RMS 3-D error stays under 1 m "
+        "(every better value tested too):",
+        "",
+        *bl,
+        "",
+        *[f"![{label}]({stem}.png)\n" for stem, _, label, _ in BOUNDARIES],
+        "The values behind the figures: `plant_*.csv` next to this file.",
+        "",
+        "## The ladder of plants",
+        "",
+        "Each aircraft's inner loops as first-order lags, measured on its JSBSim model "
+        "(`measure_time_constants` in `harness/report/plant.py`: step responses from the trim at 15 m/s; "
+        "the roll lag excludes the bank-command rate limit, which the point mass of that row does not have):",
+        "",
+        "| aircraft | roll [s] | pitch [s] | airspeed [s] | heading (ap/heading-tau-s) [s] |",
+        "|---|---|---|---|---|",
+        *[f"| {n} | {tc['roll_tau_s']:.3g} | {tc['pitch_tau_s']:.3g} | {tc['airspeed_tau_s']:.3g} | "
+          f"{tc['heading_tau_s']:.3g} |" for n, tc in measured.items()],
+        "",
+        "Every claim of `harness/metrics/claims.py` on each plant (`sweeps/plant_ladder.yaml`; plus "
+        "each aircraft in `aircraft/` as shipped): "
+        + ", ".join(f"*{p}*" for p in plants)
+        + f"; both `x_form` readings, both starts ({n_ladder} combinations, "
+        "Tables 2 and 3 nine runs each, Figure 11 and the high gains one each).",
+        "",
+        "Figure 11 (`scenarios/combined.yaml`, the paper's gains) on each plant "
+        "(also in `plant_ladder_fig11.csv`):",
+        "",
+        _fig11_md(fig11),
+        "",
+        "Summary: one letter per column (printed behind, printed on the point, normalized behind, "
+        "normalized on the point): Y holds, n does not.",
+        "",
+        _summary_md(claims),
+        "",
+        _findings_md(claims, fig11, bounds),
+        "",
+        "## Every claim in full, with the figures it compares",
+        "",
+        _ladder_md(claims),
+        "",
+    ])
+
