@@ -216,29 +216,34 @@ def _discussion(all_claims) -> str:
         "- The paper's Table 2 runs the along-track channel with P only and alpha = beta = 10. The along-track "
         "error limit-cycles by metres; whenever the UAV gets ahead, the deceleration branch collapses V_x, so "
         "atan2(V_y, V_x) (eq. 16) swings the heading setpoint towards +-90 deg and eq. 17 saturates the pitch. "
-        "This couples into E_y and E_z. The Zagi's airspeed loop is not what breaks the paper's gains: on the "
-        "point mass with near-ideal inner loops Figure 11 stays near 1 m RMS with airspeed time constants up "
-        "to the Zagi's, while the roll path (the bank-command rate limit, the roll lag) and a setpoint delay "
-        "of a few hundredths of a second break it (plant.md, `python -m harness.report.plant`).",
-        "- The quadratic lateral term's gain grows with |E_y|; in a crosswind of 3 m/s or more it outruns "
-        "the heading hold (a 90 deg heading step settles in about 5 s at the 30 deg bank limit), and "
-        "delta_Dy = 10 feeds the UAV's own heading back with a gain of about 10 around that loop. Raising "
-        "gamma or delta_D therefore raises the error here instead of lowering it.",
+        "This couples into E_y and E_z.",
+        "- The Zagi's airspeed loop is not what breaks the paper's gains: on the point mass with near-ideal "
+        "inner loops the Figure 11 gains come close to the paper's figure, also with airspeed time constants "
+        "as slow as the Zagi's, while the roll path (the bank-command rate limit, the roll lag) and a small "
+        "setpoint delay break them ([plant.md](plant.md) measures each boundary, "
+        "`python -m harness.report.plant`).",
+        "- The quadratic lateral term's gain grows with |E_y|; in a crosswind it outruns the heading hold, "
+        "whose turn rate the 30 deg bank limit caps (docs/aircraft.md), and delta_Dy = 10 multiplies the "
+        "heading loop's gain by about 1 + delta_Dy V / V_x (plant.md). Raising gamma or delta_D therefore "
+        "raises the error here instead of lowering it.",
         "- Once the UAV is a few metres ahead, the deceleration branch traps it there: V_x falls to a "
         "fraction of a m/s, the heading offset sits near +-90 deg and |V| (eq. 18), now almost all V_y, "
         "keeps the airspeed at its 20 m/s limit, so the weaving UAV keeps pace with the point and never "
-        "falls back (docs/tuning.md measures this 'ahead trap').",
+        "falls back (docs/tuning.md measures this 'ahead trap'). It is a property of the law: on the Ultra "
+        "Stick 25e, whose roll path is faster, the lateral checks fare better and E_x runs away "
+        "([aircraft.md](aircraft.md)).",
         "- The aircraft is not the limit: the baseline controllers track the same scenarios on the same "
-        "aircraft with RMS errors of about 1 m (table below), and AAPF-PID gains tuned for this aircraft "
-        "(gamma 0.2-0.4, delta_Dy 1-3, damping in x) reach 2.5-3.3 m (table below, docs/tuning.md).",
+        "aircraft far closer (table below), and AAPF-PID gains tuned for this aircraft do too (table below, "
+        "docs/tuning.md; [which_controller.md](which_controller.md) compares every controller, tuned with one "
+        "budget, on cases none was tuned on).",
         "- What does reproduce: raising alpha and beta lowers RMS E_x under the longitudinal gust, and raising "
         "delta_Dx lowers the overshoot of E_x (Table 3, both readings); gains of 20,000 fly 100 s without "
         "divergence or loss of the aircraft (bounded at tens of metres, not the paper's damped small oscillation).",
         "",
         "The paper's simulation model [26] and its inner loops are not published; [plant.md](plant.md) "
         "makes the plant an experimental variable (`backend:` and `autopilot.tuning` in a scenario) and maps "
-        "where each claim holds: on a near-ideal point mass the Figure 11 gains give about 1 m, and the roll "
-        "path, not the airspeed loop, decides whether they do.",
+        "where each claim holds; the roll path, not the airspeed loop, decides whether the Figure 11 gains work. "
+        "[formation.md](formation.md) flies the AAPF-PID in a formation behind a real leader over a datalink.",
         "",
     ])
 
@@ -317,7 +322,7 @@ def _render(tables, extra, claim_sections, steps_note, baselines_md) -> str:
         "Regenerate with `aapf-report --out docs/reproduction` (or `make report`); every figure and "
         "number below comes from that one command, and rebuilding it on the same versions rewrites "
         "this file byte for byte.",
-        "The claims are the same checks as `tests/test_claims.py` (`harness/claims.py`).",
+        "The claims are the same checks as `tests/test_claims.py` (`harness/metrics/claims.py`).",
         "",
         "## Claims, as measured",
         "",
