@@ -7,9 +7,9 @@ sources:
 trim:
   # JSBSim do_trim mode 1: with a rudder the full trim zeroes all six axes (checked at 10, 15 and
   # 20 m/s: at 15 m/s aileron 0.0196 and rudder 0.0019 normalised, phi -0.02 deg, and 60 s
-  # hands-off afterwards within 0.03 deg of roll). The tables of docs/aircraft.md were measured
-  # with the adapter's present longitudinal trim + aileron torque trim, which also works
-  # (cl_da below is for that path).
+  # hands-off afterwards within 0.03 deg of roll). The tables of docs/aircraft.md come from
+  # this mode; the longitudinal trim + aileron torque trim gives the same figures to their
+  # printed precision (cl_da below is for that path).
   mode: full
   propeller_torque: none    # the full trim balances the propeller torque itself
   cl_da_per_rad: 0.2184     # Cl_daL - Cl_daR at 15 m/s (source tables; 0.203 at 10 m/s, 0.221 at 20 m/s)
