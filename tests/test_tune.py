@@ -274,3 +274,36 @@ def test_shipped_tunes_are_valid_and_written_by_make_tunes(tmp_path):
             assert yaml.safe_load((folder / f"{name}.yaml").read_text()) == body
         ev = load_evaluation(folder / "heldout.yaml")
         assert ev.spec.aircraft == folder.name and len(ev.spec.families["turbulence"].seed_list()) >= 20
+
+
+def test_only_worker_0_takes_the_enqueued_start_trial(tmp_path):
+    """SQLite cannot lock the row, so two workers popping the queue together both flew the start
+    trial and the second died on 'Cannot tell a COMPLETE trial' (seen with 2 workers on the
+    Ultra Stick). Worker 1 must leave the WAITING start trial to worker 0."""
+    import threading
+
+    import optuna
+
+    from harness.tune.study import open_study, optimize_worker, storage_url
+
+    tune = tune_from_dict(_tune_dict(trials=3), root=tmp_path)
+    url = storage_url(tmp_path, None)
+    study, _ = open_study(tune, url, resume=False)
+    errors: list[BaseException] = []
+
+    def late() -> None:
+        try:
+            optimize_worker(tune, url, tune.name, 3, 1, "fake")
+        except BaseException as err:  # noqa: BLE001  reported by the assertion below
+            errors.append(err)
+
+    t = threading.Thread(target=late)
+    t.start()
+    time.sleep(0.5)
+    assert [s.state for s in study.get_trials(deepcopy=False)] == [optuna.trial.TrialState.WAITING]
+    optimize_worker(tune, url, tune.name, 3, 0, "fake")
+    t.join(timeout=60)
+    assert not t.is_alive() and not errors
+    trials = study.get_trials(deepcopy=False)
+    assert all(s.state == optuna.trial.TrialState.COMPLETE for s in trials) and 3 <= len(trials) <= 4
+    assert [s.params["controller.k"] for s in trials].count(0.2) == 1 and trials[0].params["controller.k"] == 0.2

@@ -25,6 +25,7 @@ from harness.tune.spec import Tune, TuneError
 
 SQLITE_TIMEOUT_S = 60.0  # a worker waits this long for another's write lock
 POLL_S = 1.0  # how often the progress bar reads the storage
+QUEUE_WAIT_S = 120.0  # longest a worker > 0 waits for worker 0 to take the enqueued start trial
 
 
 def storage_url(out: Path, storage: str | None) -> str:
@@ -141,12 +142,28 @@ def optimize_worker(tune: Tune, url: str, name: str, total: int, worker: int, ba
     study = optuna.load_study(study_name=name, storage=make_storage(url), sampler=make_sampler(tune, worker),
                               pruner=make_pruner(tune))
     objective = make_objective(tune, backend)
+    if worker > 0:
+        _wait_for_empty_queue(study)
     ran = 0
     # One trial per call: the count is read again before each, so N workers stop together.
     while _count(study, running=True) < total:
         study.optimize(objective, n_trials=1, callbacks=[callback] if callback else None, catch=())
         ran += 1
     return ran
+
+
+def _wait_for_empty_queue(study: Any, timeout_s: float = QUEUE_WAIT_S) -> None:
+    """Leave the enqueued trials (the start point) to worker 0. Optuna pops a WAITING trial by
+    reading it and then setting it RUNNING; SQLite has no SELECT ... FOR UPDATE, so two workers
+    starting together both pop the start trial, fly it twice, and the second's tell raises
+    'Cannot tell a COMPLETE trial', killing that worker. The wait ends when the queue is empty
+    (worker 0's RUNNING is committed) or, should worker 0 be gone, after ``timeout_s``."""
+    import optuna
+
+    deadline = time.monotonic() + timeout_s
+    while (study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.WAITING,))
+           and time.monotonic() < deadline):
+        time.sleep(0.05)
 
 
 def _process_main(tune: Tune, url: str, name: str, total: int, worker: int, backend: BackendSpec) -> None:
