@@ -21,18 +21,18 @@ MAX_LINES = 420  # "no module over about 400 lines"
 # the pure tables.
 ALLOWED = {
     "cli": {"*"},
-    "report": {"api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends"},
-    "tune": {"api", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends"},
-    "sweep": {"api", "sim", "outputs", "metrics", "config", "controllers", "backends"},
-    "api": {"sim", "outputs", "metrics", "config", "controllers", "backends"},
-    "outputs": {"sim", "metrics", "config", "controllers", "backends"},
-    "sim": {"metrics", "config", "controllers", "backends"},
-    "controllers": {"config", "backends"},  # backends.base: the Limits message type
-    "backends": {"config"},
-    "config": {"controllers", "backends", "metrics"},
-    "metrics": {"config", "backends"},  # backends.base: the TrimReport type a summary holds
+    "report": {"api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
+    "tune": {"api", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
+    "sweep": {"api", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
+    "api": {"sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
+    "outputs": {"sim", "metrics", "config", "controllers", "backends", "core"},
+    "sim": {"metrics", "config", "controllers", "backends", "core"},
+    "config": {"controllers", "backends", "metrics", "core"},
+    "controllers": {"backends", "core"},  # backends.base: the Limits message type
+    "backends": {"core"},
+    "metrics": {"backends", "core"},  # backends.base: the TrimReport type a summary holds
+    "core": set(),
 }
-
 
 def _modules() -> dict[str, Path]:
     out = {}

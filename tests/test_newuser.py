@@ -115,8 +115,8 @@ def test_a_utf8_byte_order_mark_is_fine(tmp_path):
 
 
 def _models(root: type[BaseModel]) -> list[type[BaseModel]]:
-    from harness.config.base import _models_in
     from harness.controllers import registry
+    from harness.core.base import _models_in
 
     seen: list[type[BaseModel]] = []
     todo = [root, *(registry.controller_spec(t).config for t in registry.controller_types())]

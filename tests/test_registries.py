@@ -30,7 +30,6 @@ from harness.backends import (
     registered_backend,
 )
 from harness.config import ScenarioError, scenario_from_dict
-from harness.config.base import NonNegFloat
 from harness.controllers import (
     Command,
     ControllerConfig,
@@ -42,6 +41,7 @@ from harness.controllers import (
     parse_controller,
     registered_controller,
 )
+from harness.core.base import NonNegFloat
 
 SHORT = {
     "duration_s": 8,

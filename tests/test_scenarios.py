@@ -46,7 +46,7 @@ def test_scenario_on_another_aircraft_meets_its_bounds(path, aircraft):
 
 
 def test_the_paper_scenarios_name_bounds_for_every_other_aircraft():
-    from harness.config.aircraft import aircraft_names
+    from harness.core.aircraft import aircraft_names
 
     others = set(aircraft_names()) - {"zagi"}
     for stem in ("lateral", "longitudinal", "combined", "high_gain", "turn"):

@@ -30,7 +30,7 @@ from harness.backends.registry import (
     registered_backend,
     unregister_backend,
 )
-from harness.config.discovery import discover as _discover  # noqa: E402
+from harness.core.discovery import discover as _discover  # noqa: E402
 
 _discover(__name__, __path__, skip={"base", "registry", "properties", "jsbsim", "jsbsim_spec", "point_mass"},
           group="aapf_harness.backends")

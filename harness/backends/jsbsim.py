@@ -15,7 +15,7 @@ run the initial conditions, trim (the mode the aircraft's declaration names: lon
 for the rudderless Zagi, whose yaw axis JSBSim's full trim cannot zero), cancel the
 propeller torque with the aileron trim where the declaration asks for it, then set the
 autopilot setpoints to the trimmed state and engage it. Everything aircraft-specific comes
-from ``aircraft/<name>/aircraft.yaml`` (:class:`harness.config.aircraft.AircraftSpec`).
+from ``aircraft/<name>/aircraft.yaml`` (:class:`harness.core.aircraft.AircraftSpec`).
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ import jsbsim
 from harness.backends import properties as jp
 from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
 from harness.backends.capture import _captured_stdout  # noqa: F401
-from harness.config.aircraft import AircraftSpec, aircraft_file, load_aircraft, project_root
+from harness.core.aircraft import AircraftSpec, aircraft_file, load_aircraft, project_root
 
 # WGS84
 _WGS84_A_M = 6378137.0
@@ -61,7 +61,7 @@ class JSBSimBackend(BackendBase):
 
     ``aircraft`` names a folder ``<root_dir>/aircraft/<aircraft>/`` holding
     ``<aircraft>.xml``; ``root_dir`` defaults to the project root
-    (:func:`harness.config.aircraft.project_root`: ``$AAPF_ROOT`` or the parent of ``harness``), the
+    (:func:`harness.core.aircraft.project_root`: ``$AAPF_ROOT`` or the parent of ``harness``), the
     same folder the scenario validator looks in.
     """
 

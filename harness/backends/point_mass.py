@@ -27,7 +27,7 @@ from pydantic import Field
 
 from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
 from harness.backends.registry import BackendConfig, BackendSpec, register_backend
-from harness.config.base import Number
+from harness.core.base import Number
 
 G_MPS2 = 9.80665
 

@@ -9,7 +9,7 @@ The ``ap/`` properties are the interface every aircraft's autopilot system file 
 (e.g. ``aircraft/zagi/Systems/zagi_autopilot.xml``), and the ``fcs/`` command properties the
 interface of its ``<flight_control>`` section. What differs between aircraft (the surface
 position properties, trim constants, tunable autopilot properties) is in each aircraft's
-``aircraft.yaml`` (:mod:`harness.config.aircraft`), not here.
+``aircraft.yaml`` (:mod:`harness.core.aircraft`), not here.
 """
 
 from __future__ import annotations

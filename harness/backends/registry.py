@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Annotated, Any, ClassVar
 
 from pydantic import Field
 
-from harness.config.base import ConfigModel, FieldError, Number, validate_nested
+from harness.core.base import ConfigModel, FieldError, Number, validate_nested
 
 if TYPE_CHECKING:
     from harness.backends.base import Backend

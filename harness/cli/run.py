@@ -76,7 +76,7 @@ def status_words(result) -> str:
 
 def paper_note(path: Path, overrides: list[str]) -> str | None:
     """For a paper scenario flown with the paper's gains: say what its tens of metres are."""
-    from harness.config.aircraft import project_root
+    from harness.core.aircraft import project_root
 
     try:
         in_repo = path.resolve().parent == (project_root() / "scenarios").resolve()

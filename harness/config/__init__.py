@@ -1,11 +1,12 @@
 """Configuration: YAML parsed once into frozen, validated objects.
 
-:mod:`.base` (the model base and the one-line errors), :mod:`.scenario` (the scenario
-models), :mod:`.loading` (files and ``--set`` overrides), :mod:`.aircraft` (the per-aircraft
-declarations). The controller and backend blocks of a scenario are validated by the models
-their registries hold (:mod:`harness.controllers`, :mod:`harness.backends`), which build on
-:mod:`.base`; so this package imports its submodules lazily (``from harness.config import
-Scenario`` works, and importing :mod:`.base` alone stays free of cycles).
+:mod:`.scenario` (the scenario models), :mod:`.loading` (files and ``--set`` overrides),
+:mod:`.formation` (followers and datalinks). The scenario's controller and backend blocks
+are validated by the models their registries hold (:mod:`harness.controllers`,
+:mod:`harness.backends`); the model base, the one-line errors and the per-aircraft
+declarations they all build on are in :mod:`harness.core`, beneath the blocks. The
+submodules are imported lazily, so ``from harness.config import Scenario`` costs only what
+it uses.
 """
 
 from __future__ import annotations
@@ -27,4 +28,5 @@ def __getattr__(name: str) -> Any:
         module = _EXPORTS[name]
     except KeyError:
         raise AttributeError(f"module 'harness.config' has no attribute {name!r}") from None
-    return getattr(importlib.import_module(f"harness.config.{module}"), name)
+    package = "harness.core" if module == "base" else "harness.config"
+    return getattr(importlib.import_module(f"{package}.{module}"), name)

@@ -16,8 +16,8 @@ from typing import Annotated, Literal
 
 from pydantic import BeforeValidator, Field, SerializeAsAny
 
-from harness.config.base import ConfigModel, FiniteFloat, NonNegFloat, Number, PositiveFloat
 from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
+from harness.core.base import ConfigModel, FiniteFloat, NonNegFloat, Number, PositiveFloat
 
 ESTIMATORS = ("hold", "extrapolate", "filter")
 

@@ -10,9 +10,9 @@ from typing import Any
 import yaml
 from pydantic import ValidationError
 
-from harness.config.aircraft import aircraft_exists
-from harness.config.base import FieldError, format_validation_error, short
 from harness.config.scenario import Scenario, ScenarioError
+from harness.core.aircraft import aircraft_exists
+from harness.core.base import FieldError, format_validation_error, short
 
 _SEGMENT_TAGS = frozenset({"straight", "turn", "climb"})  # the leader's segment union
 

@@ -19,7 +19,9 @@ from pydantic import BeforeValidator, Field, SerializeAsAny, field_validator, mo
 
 from harness.backends import BackendConfig, parse_backend
 from harness.backends.jsbsim_spec import JSBSimConfig
-from harness.config.base import (
+from harness.config.formation import Follower, Formation
+from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
+from harness.core.base import (
     ConfigError,
     ConfigModel as _Model,
     FieldError,
@@ -28,8 +30,6 @@ from harness.config.base import (
     Number,
     PositiveFloat,
 )
-from harness.config.formation import Follower, Formation
-from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
 from harness.metrics.names import summary_keys
 
 _FieldError = FieldError  # the validators below raise it under its short name
@@ -332,7 +332,7 @@ def _check_tuning(s: Scenario) -> None:
         key = next(iter(tuning))
         raise _FieldError(f"autopilot.tuning.{key}", tuning[key],
                           f"the {s.backend.type} backend has no autopilot properties (set its backend keys instead)")
-    from harness.config.aircraft import AircraftError, load_aircraft
+    from harness.core.aircraft import AircraftError, load_aircraft
 
     try:
         tunable = load_aircraft(s.aircraft).autopilot.tunable

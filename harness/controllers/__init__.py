@@ -27,7 +27,7 @@ from harness.controllers.linear_pid import LinearPidConfig, LinearPidLoop
 from harness.controllers.pursuit import PursuitConfig, PursuitLoop
 from harness.controllers.symmetric_apf import SymmetricApfConfig, SymmetricApfLoop
 
-from harness.config.discovery import discover  # noqa: E402
+from harness.core.discovery import discover  # noqa: E402
 
 discover(__name__, __path__, skip={"base", "registry"}, group="aapf_harness.controllers")
 

@@ -11,9 +11,9 @@ from typing import Literal
 from pydantic import field_validator
 
 from aapf_pid import TERM_NAMES, X_FORMS, Gains, NonlinearPID
-from harness.config.base import NonNegFloat
 from harness.controllers.base import Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, register_controller
+from harness.core.base import NonNegFloat
 
 _G = Gains()
 

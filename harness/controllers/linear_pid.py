@@ -8,9 +8,9 @@ from typing import Annotated, Literal
 from pydantic import Field
 
 from baselines import LINEAR_PID_TERM_NAMES, LinearPID, LinearPidGains
-from harness.config.base import NonNegFloat, Number, PositiveFloat
 from harness.controllers.base import BaselineLoop, Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, register_controller
+from harness.core.base import NonNegFloat, Number, PositiveFloat
 
 AngleDeg = Annotated[float, Number, Field(gt=0, le=90, allow_inf_nan=False)]
 _LP = LinearPidGains()

@@ -14,7 +14,7 @@ from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from harness.config.base import ConfigModel, FieldError, validate_nested
+from harness.core.base import ConfigModel, FieldError, validate_nested
 
 if TYPE_CHECKING:
     from harness.backends.base import Limits

@@ -6,9 +6,9 @@ from __future__ import annotations
 from typing import Literal
 
 from baselines import SYMMETRIC_APF_TERM_NAMES, SymmetricAPF, SymmetricApfGains
-from harness.config.base import PositiveFloat
 from harness.controllers.base import BaselineLoop, Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, register_controller
+from harness.core.base import PositiveFloat
 
 _SA = SymmetricApfGains()
 

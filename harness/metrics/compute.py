@@ -15,14 +15,13 @@ from harness.metrics.names import AXES, summary_keys  # noqa: F401  (summary_key
 
 if TYPE_CHECKING:
     from harness.backends.base import TrimReport
-    from harness.config.scenario import Scenario
 
 
 class RunLike(Protocol):
     """What :func:`summarize` reads of a run (:class:`harness.sim.loop.RunResult` has it);
     a protocol, so the figures of merit do not depend on the simulation package."""
 
-    scenario: Scenario
+    scenario: Any  # a harness.config.scenario.Scenario (metrics sit beneath the configuration)
     trim: TrimReport
     divergence: Any
     wall_s: float

@@ -95,7 +95,7 @@ def render(results: dict[str, dict[str, Any]]) -> str:
 
 
 def build(out: Path, workers: int, aircraft: list[str] | None = None) -> Path:
-    from harness.config.aircraft import aircraft_names
+    from harness.core.aircraft import aircraft_names
 
     names = aircraft or list(aircraft_names())
     out.mkdir(parents=True, exist_ok=True)

@@ -33,7 +33,7 @@ TABLE_FIGURES = {
 
 
 def _root() -> Path:
-    from harness.config.aircraft import project_root
+    from harness.core.aircraft import project_root
 
     return project_root()
 

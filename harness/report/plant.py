@@ -38,7 +38,7 @@ FIG11_COLUMNS = ("plant", "x_form", "start", "rms_error_x_m", "rms_error_y_m", "
 
 
 def _root() -> Path:
-    from harness.config.aircraft import project_root
+    from harness.core.aircraft import project_root
 
     return project_root()
 
@@ -102,7 +102,7 @@ def ladder_plants(measured: Mapping[str, Mapping[str, float]] | None = None) -> 
     in aircraft/ a point mass with its measured time constants (``measured``, by aircraft) and
     its JSBSim model as shipped, then the ladder's other JSBSim rows."""
     from harness.config import read_yaml
-    from harness.config.aircraft import aircraft_names
+    from harness.core.aircraft import aircraft_names
 
     ladder = read_yaml(_root() / "sweeps" / "plant_ladder.yaml")
     cases = [(c["label"], dict(c.get("set") or {})) for c in ladder["cases"]]
@@ -211,7 +211,7 @@ def build(out: Path, workers: int | None) -> Path:
     out.mkdir(parents=True, exist_ok=True)
     work = Path(tempfile.mkdtemp(prefix="plant-work-"))
     try:
-        from harness.config.aircraft import aircraft_names
+        from harness.core.aircraft import aircraft_names
 
         measured = {name: measure_time_constants(name) for name in aircraft_names()}
         bounds = run_boundaries(work, workers)

@@ -22,7 +22,7 @@ from harness.config import (
     ScenarioError,
     read_yaml,
 )
-from harness.config.base import FiniteFloat, Number, unknown_key_reason
+from harness.core.base import FiniteFloat, Number, unknown_key_reason
 
 ID_COLUMNS = ("run_id", "label")
 META_COLUMNS = ("diverged_at_s", "trim_ok", "scenario_hash")

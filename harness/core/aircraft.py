@@ -18,7 +18,7 @@ from typing import Annotated, Literal
 import yaml
 from pydantic import Field, ValidationError, model_validator
 
-from harness.config.base import (
+from harness.core.base import (
     ConfigError,
     ConfigModel,
     FieldError,
