@@ -133,12 +133,12 @@ def main(argv: list[str] | None = None) -> int:
 
         cases = {
             "plots": ("aapf-run lateral.yaml (100 s, three plots)",
-                      [run, str(SCENARIO), "--quiet", "--out", str(out / "plots")], bare(100.0)),
+                      [run, str(SCENARIO), "--quiet", "--force", "--out", str(out / "plots")], bare(100.0)),
             "noplots": ("aapf-run lateral.yaml --set duration_s=600 --no-plots",
-                        [run, str(SCENARIO), "--quiet", "--no-plots", "--set", "duration_s=600", "--out",
+                        [run, str(SCENARIO), "--quiet", "--force", "--no-plots", "--set", "duration_s=600", "--out",
                          str(out / "noplots")], bare(600.0)),
             "parquet": ("  the same, --format parquet",
-                        [run, str(SCENARIO), "--quiet", "--no-plots", "--format", "parquet", "--set",
+                        [run, str(SCENARIO), "--quiet", "--force", "--no-plots", "--format", "parquet", "--set",
                          "duration_s=600", "--out", str(out / "parquet")], bare(600.0)),
         }
         chosen = args.only or ["plots", "noplots", "parquet", "help"]
