@@ -16,8 +16,8 @@ match itself):
 - a relative path climbing out of the repository into a ``shared`` folder, or a citation of
   that folder's ``docs/`` or ``paper/`` as if it were part of the repository.
 
-"Absolute" means the leading slash does not continue a longer name: ``runs/work/x`` and
-``https://host/work/x`` are not flagged.
+"Absolute" means the leading slash does not continue a longer name: a folder of that name
+inside a relative path or a URL is not flagged (the examples below build both).
 """
 
 from __future__ import annotations
