@@ -38,6 +38,7 @@ from harness.backends import Backend, InitialConditions, make_backend
 from harness.config.scenario import Scenario
 from harness.controllers import TrackingInput, build_controller
 from harness.sim.datalink import LeaderState, Link
+from harness.sim.divergence import DivergenceCheck
 from harness.sim.formation_result import FormationResult, Separation, follower_name, follower_scenario, link_seed  # noqa: F401
 from harness.sim.frames import tracking_error, tracking_error_rate
 from harness.sim.gusts import GustField
@@ -166,13 +167,11 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
     leader_log = np.full((n, len(LEADER_COLUMNS)), np.nan)
     slot_log = np.full((nf, n, 3), np.nan)  # the true slot point: north, east, alt
 
-    div = scenario.divergence
-    min_agl, max_err = div.min_alt_agl_m, div.max_error_m
-    stall_mps, stall_s = div.stall_airspeed_mps, div.stall_time_s
+    checks = [DivergenceCheck(scenario.divergence) for _ in range(nf)]
+    leader_check = DivergenceCheck(scenario.divergence)
     dt_sim = backends[0].dt_s
     gusts_now = [_CALM] * nf
     leader_gust = _CALM
-    slow_since: list[float | None] = [None] * nf
     fdivs: list[Divergence | None] = [None] * nf
     divergence: Divergence | None = None
     aircraft_names = (["leader"] if aircraft_leader else []) + names
@@ -202,11 +201,7 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
             prev_course = course
             truth = LeaderState(t, ln, le, la, course, math.hypot(lvn, lve), rate, -lvd)
             positions.append((ln, le, la))
-            cause = None
-            if not all(isfinite(v) for v in (ln, le, la, lair, lroll, lpitch, lhead)):
-                cause = "non-finite state (NaN or inf) from the flight model"
-            elif lagl < min_agl:
-                cause = f"ground contact: {lagl:.1f} m above ground (limit {min_agl:g} m)"
+            cause = leader_check.airframe(ln, le, la, lagl, lair, lroll, lpitch, lhead)
             if cause is not None:
                 divergence = Divergence(time_s=t, cause=f"leader: {cause}")
             else:
@@ -273,22 +268,7 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
                 link_log[i, k] = (ex, ey, ez, links[i].age_s)
             u_vel = (c * vn + s * ve, -s * vn + c * ve, -vd)
             err3d = sqrt(tx * tx + ty * ty + tz * tz)
-            cause = None
-            if not isfinite(north + east + alt + airspeed + roll + pitch + heading) and not all(
-                    isfinite(v) for v in (north, east, alt, airspeed, roll, pitch, heading)):
-                cause = "non-finite state (NaN or inf) from the flight model"
-            elif agl < min_agl:
-                cause = f"ground contact: {agl:.1f} m above ground (limit {min_agl:g} m)"
-            elif err3d > max_err:
-                cause = f"tracking error {err3d:.0f} m beyond {max_err:g} m"
-            elif airspeed < stall_mps:
-                s0 = slow_since[i]
-                if s0 is None:
-                    slow_since[i] = t
-                elif t - s0 >= stall_s:
-                    cause = f"airspeed below {stall_mps:g} m/s for {stall_s:g} s ({airspeed:.1f} m/s)"
-            else:
-                slow_since[i] = None
+            cause = checks[i](t, north, east, alt, agl, airspeed, roll, pitch, heading, err3d)
             if cause is None:
                 cmd = controllers[i].update(TrackingInput((ex, ey, ez), de, speed, rate, u_vel,
                                                           airspeed, dt_c))

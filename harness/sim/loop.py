@@ -21,6 +21,7 @@ import numpy as np
 from harness.backends import STATE_FIELDS, Backend, InitialConditions, Limits, TrimReport, make_backend
 from harness.config.scenario import Scenario
 from harness.controllers import OuterLoop, TrackingInput, build_controller
+from harness.sim.divergence import DivergenceCheck
 from harness.sim.frames import tracking_error, tracking_error_rate
 from harness.sim.gusts import GustField
 from harness.sim.leader import LeaderPath, LeaderTrajectory
@@ -224,9 +225,7 @@ def _fly(scenario: Scenario, backend: Backend, controller: OuterLoop, gusts: Gus
     l_north, l_east, l_alt = traj.north_m.tolist(), traj.east_m.tolist(), traj.alt_m.tolist()
     l_course, l_rate = traj.course_rad.tolist(), traj.course_rate_radps.tolist()
     l_speed, l_vz = traj.speed_mps.tolist(), traj.vertical_speed_mps.tolist()
-    div = scenario.divergence
-    min_agl, max_err = div.min_alt_agl_m, div.max_error_m
-    stall_mps, stall_s = div.stall_airspeed_mps, div.stall_time_s
+    diverged = DivergenceCheck(scenario.divergence)
 
     dt_c = 1.0 / scenario.controller_rate_hz
     dt_sim = backend.dt_s
@@ -234,7 +233,6 @@ def _fly(scenario: Scenario, backend: Backend, controller: OuterLoop, gusts: Gus
     last_sub_s = (k_sub - 1) * dt_sim
     gust = _CALM
     divergence: Divergence | None = None
-    slow_since: float | None = None
     rows = 0
     every = max(1, n // 200)
     for k in range(n):
@@ -251,22 +249,7 @@ def _fly(scenario: Scenario, backend: Backend, controller: OuterLoop, gusts: Gus
         de = tracking_error_rate(speed * c - vn, speed * s - ve, l_vz[k] + vd, course, rate, ex, ey)
         u_vel = (c * vn + s * ve, -s * vn + c * ve, -vd)
         err3d = sqrt(ex * ex + ey * ey + ez * ez)
-        # divergence checks, in order (the sum is a fast test; the exact one only if it fails)
-        cause = None
-        if not isfinite(north + east + alt + airspeed + roll + pitch + heading) and not all(
-                isfinite(v) for v in (north, east, alt, airspeed, roll, pitch, heading)):
-            cause = "non-finite state (NaN or inf) from the flight model"
-        elif agl < min_agl:
-            cause = f"ground contact: {agl:.1f} m above ground (limit {min_agl:g} m)"
-        elif err3d > max_err:
-            cause = f"tracking error {err3d:.0f} m beyond {max_err:g} m"
-        elif airspeed < stall_mps:
-            if slow_since is None:
-                slow_since = t
-            elif t - slow_since >= stall_s:
-                cause = f"airspeed below {stall_mps:g} m/s for {stall_s:g} s ({airspeed:.1f} m/s)"
-        else:
-            slow_since = None
+        cause = diverged(t, north, east, alt, agl, airspeed, roll, pitch, heading, err3d)
         # error -> outer loop (AAPF-PID) -> setpoints
         if cause is None:
             cmd = update(TrackingInput((ex, ey, ez), de, speed, rate, u_vel, airspeed, dt_c))
