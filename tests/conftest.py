@@ -32,3 +32,13 @@ def zagi():
     from harness.backends.jsbsim import JSBSimBackend
 
     return JSBSimBackend(aircraft="zagi")
+
+
+@pytest.fixture
+def short_yaml(tmp_path):
+    """tests/_short_scenario.py's 20 s scenario as a file in the test's folder."""
+    from _short_scenario import SHORT
+
+    p = tmp_path / "short.yaml"
+    p.write_text(SHORT)
+    return p

@@ -3,7 +3,6 @@
 import json
 import subprocess
 import sys
-import textwrap
 from pathlib import Path
 
 import pandas as pd
@@ -12,25 +11,6 @@ import pytest
 from harness.cli.run import main
 
 ROOT = Path(__file__).resolve().parent.parent
-
-SHORT = textwrap.dedent("""
-    name: short
-    duration_s: 20
-    leader: {alt_m: 150, speed: {initial_mps: 15, final_mps: 15}}
-    uav: {along_track_m: -10, cross_track_m: -5, airspeed_mps: 15}
-    controller: {alpha: 10, beta: 10, gamma: 1, delta_iy: 1, delta_iz: 1, delta_dy: 10, delta_dz: 10}
-    gusts:
-      - {direction: lateral_from_left, amplitude_mps: 3, length_m: 30, start_s: 10}
-    metrics: {window_start_s: 5}
-""")
-
-
-@pytest.fixture
-def short_yaml(tmp_path):
-    p = tmp_path / "short.yaml"
-    p.write_text(SHORT)
-    return p
-
 
 def _run_cli(args):
     return subprocess.run([sys.executable, "-m", "harness.cli.run", *map(str, args)], capture_output=True, text=True)

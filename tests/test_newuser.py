@@ -19,19 +19,10 @@ from harness.cli.run import main as run_main
 from harness.config import Scenario, ScenarioError, load_scenario
 from harness.config.loading import read_yaml
 
+from _short_scenario import SHORT
+
 ROOT = Path(__file__).resolve().parent.parent
 PY = sys.executable
-
-SHORT = textwrap.dedent("""\
-    name: short
-    duration_s: 20
-    leader: {alt_m: 150, speed: {initial_mps: 15, final_mps: 15}}
-    uav: {along_track_m: -10, cross_track_m: -5, airspeed_mps: 15}
-    controller: {alpha: 10, beta: 10, gamma: 1, delta_iy: 1, delta_iz: 1, delta_dy: 10, delta_dz: 10}
-    gusts:
-      - {direction: lateral_from_left, amplitude_mps: 3, length_m: 30, start_s: 10}
-    metrics: {window_start_s: 5}
-""")
 
 
 def _one_line_error(capsys, needle=None, prog="aapf-run"):
@@ -362,9 +353,6 @@ def test_a_sweep_interrupted_before_its_first_row_says_nothing_was_written(tmp_p
 # --- output folders: one whole run or none ---------------------------------------------------------
 
 
-@pytest.fixture
-def short_yaml(tmp_path):
-    return _bad(tmp_path, SHORT, "short.yaml")
 
 
 def test_an_existing_output_folder_is_refused_without_force(short_yaml, tmp_path, capsys):
