@@ -32,7 +32,7 @@ from harness.backends.registry import (
 )
 from harness.core.discovery import discover as _discover  # noqa: E402
 
-_discover(__name__, __path__, skip={"base", "registry", "properties", "jsbsim", "jsbsim_spec", "point_mass"},
+_discover(__name__, __path__, skip={"base", "registry", "properties", "jsbsim", "capture", "delay"},
           group="aapf_harness.backends")
 
 __all__ = [

@@ -15,7 +15,6 @@ import importlib
 from typing import Any
 
 _EXPORTS = {
-    "ConfigError": "base", "ConfigModel": "base", "FieldError": "base",
     "Gust": "scenario", "Leader": "scenario", "Scenario": "scenario", "ScenarioError": "scenario",
     "apply_overrides": "loading", "load_scenario": "loading", "parse_override": "loading",
     "read_yaml": "loading", "scenario_from_dict": "loading",
@@ -28,5 +27,4 @@ def __getattr__(name: str) -> Any:
         module = _EXPORTS[name]
     except KeyError:
         raise AttributeError(f"module 'harness.config' has no attribute {name!r}") from None
-    package = "harness.core" if module == "base" else "harness.config"
-    return getattr(importlib.import_module(f"{package}.{module}"), name)
+    return getattr(importlib.import_module(f"harness.config.{module}"), name)

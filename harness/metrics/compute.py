@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
-from harness.metrics.names import AXES, summary_keys  # noqa: F401  (summary_keys: re-exported)
+from harness.metrics.names import AXES
 
 if TYPE_CHECKING:
     from harness.backends.base import TrimReport

@@ -17,12 +17,12 @@ from typing import TYPE_CHECKING, Any
 
 import pandas as pd
 
+from aapf_pid import X_FORMS  # the readings of the x numerator, declared once
 from harness.metrics import claims as C
 
 if TYPE_CHECKING:
     from harness.sim.loop import RunResult
 
-from aapf_pid import X_FORMS  # noqa: E402  (the readings of the x numerator, declared once)
 
 TABLE_FIGURES = {
     "y": ("rms_error_y_m", "max_abs_error_y_m", "steady_error_y_m_before_e2", "steady_error_y_m_end",

@@ -8,7 +8,7 @@ from typing import Any
 
 import pandas as pd
 
-from aapf_pid import X_FORMS  # noqa: E402  (the readings of the x numerator, declared once)
+from aapf_pid import X_FORMS  # the readings of the x numerator, declared once
 from harness.metrics import claims as C
 
 # The two starts. "behind" is every paper scenario as written (20 m behind, 10 m left of a
