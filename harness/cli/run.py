@@ -170,10 +170,7 @@ def _main(args: argparse.Namespace, t0: float) -> int:
                 bar.close()
             paths = api.write(result, tmp, plots=False, fmt=args.fmt)
             if plotter is not None:
-                drawn = plotter.finish(result)
-                # listed in the order of write_plots, whichever process finished first
-                paths.update((k, drawn[k]) for k in ("errors", "track", "field") if k in drawn)
-                paths.update(drawn)
+                paths.update(plotter.finish(result))
     except _TooLong:
         _err(f"duration_s: {scenario.n_updates} updates at {scenario.controller_rate_hz:g} Hz "
              f"need more memory than there is, got {scenario.duration_s!r}")

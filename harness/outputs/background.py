@@ -37,6 +37,12 @@ def _figures(scenario: Scenario) -> tuple[tuple[str, ...], tuple[str, ...]]:
     return first, ("errors",)
 
 
+def _ordered(names: tuple[str, ...]) -> list[str]:
+    from harness.outputs.plots import FIGURE_ORDER
+
+    return [n for n in FIGURE_ORDER if n in names]
+
+
 def _draw(name: str, result: RunResult | None, scenario: Scenario, out_dir: Path) -> Path:
     from harness.outputs import plots
 
@@ -98,7 +104,7 @@ class Plotter:
         first, second = _figures(self.scenario)
         names = first + second
         if self._pid is None:  # no children: draw here
-            return {name: _draw(name, result, self.scenario, self.out_dir) for name in sorted(names)}
+            return {name: _draw(name, result, self.scenario, self.out_dir) for name in _ordered(names)}
         import pickle
 
         import numpy as np
@@ -125,7 +131,7 @@ class Plotter:
             data_path.unlink(missing_ok=True)
         for name in failed:  # again here: the error (if it recurs) is this process's, as without the children
             _draw(name, result, self.scenario, self.out_dir)
-        return {name: self.out_dir / f"{name}.png" for name in sorted(names)}
+        return {name: self.out_dir / f"{name}.png" for name in _ordered(names)}
 
     def _close(self) -> None:
         for fd in self._fds:

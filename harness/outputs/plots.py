@@ -168,6 +168,10 @@ def field_figure(controller_config, leader_speed_mps: float, path: Path, extent_
     return path
 
 
+FIGURE_ORDER = ("errors", "track", "field")
+"""The run's figures in the order they are listed (``field`` for the AAPF-PID only)."""
+
+
 def write_plots(result: RunResult, out_dir: Path) -> dict[str, Path]:
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = {
