@@ -17,8 +17,9 @@ import tempfile
 from pathlib import Path
 from typing import Any
 
+from harness.core.aircraft import project_root
 from harness.metrics import claims as C
-from harness.report.build import X_FORMS, _baselines, _root, run_table
+from harness.report.build import X_FORMS, baselines_table, run_table
 
 FIGURES = (("fig9", "Figure 9: Table 2, lateral gust (E_y)"),
            ("fig10", "Figure 10: Table 3, longitudinal gust (E_x)"),
@@ -41,7 +42,8 @@ def fly(aircraft: str, out: Path, work: Path, workers: int) -> dict[str, Any]:
             errors_panels(df, ts_dir, out / f"{fig}_{aircraft}_{xf}.png", axis=axis)
             items += C.table_claims(df, axis, scen)
         for scen, fig in (("combined", "fig11"), ("high_gain", "fig12")):
-            res = api.run(_root() / "scenarios" / f"{scen}.yaml", {"controller.x_form": xf, "aircraft": aircraft})
+            res = api.run(project_root() / "scenarios" / f"{scen}.yaml",
+                          {"controller.x_form": xf, "aircraft": aircraft})
             errors_figure(res, out / f"{fig}_{aircraft}_{xf}.png")
             summaries[(scen, xf)] = dict(res.summary)
         items.append(C.bounded_claim(summaries[("combined", xf)], "5-combined",
@@ -50,7 +52,7 @@ def fly(aircraft: str, out: Path, work: Path, workers: int) -> dict[str, Any]:
         items.append(C.bounded_claim(summaries[("high_gain", xf)], "6-high-gain",
                                      "every gain above 10,000: the error stays bounded"))
         claims[xf] = items
-    return {"claims": claims, "summaries": summaries, "baselines": _baselines(work, workers, aircraft)}
+    return {"claims": claims, "summaries": summaries, "baselines": baselines_table(work, workers, aircraft)}
 
 
 def render(results: dict[str, dict[str, Any]]) -> str:

@@ -18,6 +18,7 @@ from typing import TYPE_CHECKING, Any
 import pandas as pd
 
 from aapf_pid import X_FORMS  # the readings of the x numerator, declared once
+from harness.core.aircraft import project_root
 from harness.metrics import claims as C
 
 if TYPE_CHECKING:
@@ -32,19 +33,13 @@ TABLE_FIGURES = {
 }
 
 
-def _root() -> Path:
-    from harness.core.aircraft import project_root
-
-    return project_root()
-
-
 def run_table(name: str, x_form: str, work: Path, workers: int,
               aircraft: str | None = None) -> tuple[pd.DataFrame, Path]:
     """Fly sweeps/<name>.yaml with ``controller.x_form`` (and ``aircraft``) set; keep the time series."""
     from harness.config import read_yaml
     from harness.sweep import run_sweep, sweep_from_dict
 
-    path = _root() / "sweeps" / f"{name}.yaml"
+    path = project_root() / "sweeps" / f"{name}.yaml"
     data = read_yaml(path)
     extra = {"aircraft": aircraft} if aircraft else {}
     data["set"] = {**(data.get("set") or {}), "controller.x_form": x_form, **extra}
@@ -119,7 +114,7 @@ def build(out: Path, workers: int, progress: bool = False) -> Path:
         extra: dict[tuple[str, str], RunResult] = {}
         for x_form in X_FORMS:
             for scen, fig in (("combined", "fig11"), ("high_gain", "fig12")):
-                res = api.run(_root() / "scenarios" / f"{scen}.yaml", {"controller.x_form": x_form})
+                res = api.run(project_root() / "scenarios" / f"{scen}.yaml", {"controller.x_form": x_form})
                 extra[(scen, x_form)] = res
                 errors_figure(res, out / f"{fig}_{x_form}.png")
                 if scen == "combined":
@@ -130,7 +125,7 @@ def build(out: Path, workers: int, progress: bool = False) -> Path:
             all_claims[x_form].append(C.bounded_claim(extra[("high_gain", x_form)].summary, "6-high-gain",
                                                       "every gain above 10,000: the error stays bounded"))
             step(f"Figures 11-12 {x_form} flown")
-        scen2 = api.load(_root() / "scenarios" / "lateral.yaml")
+        scen2 = api.load(project_root() / "scenarios" / "lateral.yaml")
         for x_form in X_FORMS:
             cfg = scen2.controller.model_copy(update={"x_form": x_form, "gamma": 1.0})
             field_figure(cfg, 15.0, out / f"field_{x_form}.png")
@@ -138,7 +133,7 @@ def build(out: Path, workers: int, progress: bool = False) -> Path:
         step("tuned scenarios flown")
         steps = _step_figure(out / "steps.png")
         step("step responses flown")
-        baselines_md = _baselines(work, workers)
+        baselines_md = baselines_table(work, workers)
         step("baselines flown")
     finally:
         shutil.rmtree(work, ignore_errors=True)
@@ -175,7 +170,7 @@ def _x_form_section(tables) -> str:
              "| scenario | x_form | alpha | beta | analytic E_x [m] | measured E_x [m] |",
              "|---|---|---|---|---|---|"]
     for name in ("tuned_longitudinal", "tuned_longitudinal_normalized"):
-        path = _root() / "scenarios" / f"{name}.yaml"
+        path = project_root() / "scenarios" / f"{name}.yaml"
         if not path.is_file():
             continue
         res = api.run(path, {"gusts": [], "controller.delta_ix1": 0.0, "controller.delta_ix2": 0.0, "expect": {}})
@@ -252,7 +247,7 @@ def _tuned_table() -> str:
     """The tuned scenarios (docs/tuning.md): the same four scenarios with gains found for the Zagi."""
     from harness import api
 
-    files = sorted((_root() / "scenarios").glob("tuned_*.yaml"))
+    files = sorted((project_root() / "scenarios").glob("tuned_*.yaml"))
     if not files:
         return "(no scenarios/tuned_*.yaml)"
     lines = ["`scenarios/tuned_*.yaml` (start 20 m behind, 10 m left; window from 40 s):", "",
@@ -280,8 +275,8 @@ def _step_figure(path: Path) -> str:
             f"{math.degrees(trim.pitch_rad):.2f} deg, throttle {trim.throttle:.3f}.")
 
 
-def _baselines(work: Path, workers: int, aircraft: str | None = None) -> str:
-    path = _root() / "sweeps" / "baselines.yaml"
+def baselines_table(work: Path, workers: int, aircraft: str | None = None) -> str:
+    path = project_root() / "sweeps" / "baselines.yaml"
     if not path.is_file():
         return "(no sweeps/baselines.yaml)"
     from harness.config import read_yaml

@@ -28,6 +28,7 @@ from typing import Any
 
 import pandas as pd
 
+from harness.core.aircraft import project_root
 from harness.metrics import claims as C
 from harness.report.plant_render import BOUNDARIES, STARTS, X_FORMS, _plot, _render, boundary_value  # noqa: F401
 
@@ -35,12 +36,6 @@ _BASE = {"plant_delay_zagi": "point mass with the Zagi's time constants (issue 1
 SEP = " | "
 FIG11_COLUMNS = ("plant", "x_form", "start", "rms_error_x_m", "rms_error_y_m", "rms_error_z_m", "rms_error_3d_m",
                  "max_error_3d_m")
-
-
-def _root() -> Path:
-    from harness.core.aircraft import project_root
-
-    return project_root()
 
 
 def _first_order_fit(u: list[float], y: list[float], dt_s: float) -> float:
@@ -104,7 +99,7 @@ def ladder_plants(measured: Mapping[str, Mapping[str, float]] | None = None) -> 
     from harness.config import read_yaml
     from harness.core.aircraft import aircraft_names
 
-    ladder = read_yaml(_root() / "sweeps" / "plant_ladder.yaml")
+    ladder = read_yaml(project_root() / "sweeps" / "plant_ladder.yaml")
     cases = [(c["label"], dict(c.get("set") or {})) for c in ladder["cases"]]
     point = [c for c in cases if c[1].get("backend.type") == "point_mass"]
     rest = [c for c in cases if c[1].get("backend.type") != "point_mass"]
@@ -123,7 +118,7 @@ def _fly(base: str, rows: Sequence[tuple[str, Mapping[str, Any]]], work: Path, w
     """One sweep on scenarios/<base>.yaml with the given labelled cases; its results table."""
     from harness.sweep import run_sweep, sweep_from_dict
 
-    data = {"name": base, "base": str(_root() / "scenarios" / f"{base}.yaml"), "set": dict(extra_set or {}),
+    data = {"name": base, "base": str(project_root() / "scenarios" / f"{base}.yaml"), "set": dict(extra_set or {}),
             "cases": [{"label": lab, "set": dict(s)} for lab, s in rows]}
     out = work / f"{base}.csv"
     run_sweep(sweep_from_dict(data), out=out, workers=workers, force=True)
@@ -133,7 +128,7 @@ def _fly(base: str, rows: Sequence[tuple[str, Mapping[str, Any]]], work: Path, w
 def _table_rows(name: str) -> list[tuple[str, dict[str, Any]]]:
     from harness.config import read_yaml
 
-    data = read_yaml(_root() / "sweeps" / f"{name}.yaml")
+    data = read_yaml(project_root() / "sweeps" / f"{name}.yaml")
     common = dict(data.get("set") or {})
     return [(c["label"], {**common, **(c.get("set") or {})}) for c in data["cases"]]
 
@@ -184,7 +179,7 @@ def run_boundaries(work: Path, workers: int | None) -> dict[str, pd.DataFrame]:
 
     out = {}
     for stem, key, _, _ in BOUNDARIES:
-        path = _root() / "sweeps" / f"{stem}.yaml"
+        path = project_root() / "sweeps" / f"{stem}.yaml"
         csv = work / f"{stem}.csv"
         run_sweep(load_sweep(path), out=csv, workers=workers, force=True)
         df = pd.read_csv(csv)
