@@ -151,3 +151,23 @@ def test_sweep_keeps_parquet_time_series_that_equal_the_csv_ones(tmp_path):
     assert csv_file.stem == pq_file.stem
     from_pq = pd.read_parquet(pq_file)
     assert csv_text(list(from_pq.columns), from_pq.to_numpy()) == csv_file.read_text()
+
+
+@pytest.mark.skipif(not hasattr(__import__("os"), "fork"), reason="figures drawn in forked processes on POSIX")
+def test_bad_input_stops_the_plotting_process_and_leaves_nothing(tmp_path, capsys):
+    import os
+
+    from harness.cli.run import main
+    from harness.outputs import background
+
+    plotter = background.start()
+    pid = plotter._pid
+    plotter.cancel()  # before begin(): killed while it imports, and reaped
+    with pytest.raises(ProcessLookupError):
+        os.kill(pid, 0)
+    plotter.cancel()  # idempotent
+    out = tmp_path / "bad"
+    assert main([str(ROOT / "scenarios" / "lateral.yaml"), "--out", str(out), "--set", "duration_s=-1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "duration_s" in err[0] and "-1" in err[0]
+    assert not out.exists()

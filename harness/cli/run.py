@@ -98,7 +98,21 @@ def default_out(scenario, overrides: list[str]) -> Path:
 def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
     args = build_parser().parse_args(argv)
-    return interruptible(PROG, lambda: _main(args, t0))
+    return interruptible(PROG, lambda: _with_plotter(args, t0))
+
+
+def _with_plotter(args: argparse.Namespace, t0: float) -> int:
+    """Fork the plotting process first (harness.outputs.background): matplotlib loads on the
+    other core while this one reads the scenario, loads the model and flies."""
+    if args.no_plots:
+        return _main(args, t0, None)
+    from harness.outputs import background
+
+    plotter = background.start()
+    try:
+        return _main(args, t0, plotter)
+    finally:
+        plotter.cancel()  # nothing to draw after bad input or an error; a no-op after finish()
 
 
 class _TooLong(Exception):
@@ -109,7 +123,7 @@ def _err(message: str) -> None:
     print(f"{PROG}: error: {message}", file=sys.stderr)
 
 
-def _main(args: argparse.Namespace, t0: float) -> int:
+def _main(args: argparse.Namespace, t0: float, plotter) -> int:
     from harness.cli.common import OutputExists, check_output_folder, staged_folder
     from harness.config import ScenarioError, load_scenario, parse_override
 
@@ -131,6 +145,9 @@ def _main(args: argparse.Namespace, t0: float) -> int:
         return EXIT_BAD_INPUT
     if scenario.followers:  # a formation: its own runner and outputs (harness/cli/formation.py)
         from harness.cli.formation import run_formation_cli
+
+        if plotter is not None:
+            plotter.cancel()  # a formation draws its own figures
 
         return run_formation_cli(scenario, out_dir, plots=not args.no_plots, quiet=args.quiet)
 
@@ -155,11 +172,8 @@ def _main(args: argparse.Namespace, t0: float) -> int:
         return EXIT_BAD_INPUT
     try:
         with staged_folder(out_dir) as tmp:  # a whole run under out_dir, or none
-            plotter = None
-            if not args.no_plots:  # drawn in forked processes while this one flies (harness.outputs.background)
-                from harness.outputs import background
-
-                plotter = background.start(scenario, tmp)
+            if plotter is not None:  # drawn in forked processes while this one flies
+                plotter.begin(scenario, tmp)
             try:
                 result = api.run(scenario, backend=backend, progress=progress)
             except MemoryError:  # the log and the point's samples are allocated up front, for every update

@@ -1,13 +1,15 @@
 """``aapf-run``'s figures drawn off the critical path, in forked processes (POSIX).
 
-The three PNGs cost several times the flight of a 100 s scenario: importing matplotlib and
-pandas, then each figure's layout and rendering (docs/performance.md). None of it needs to
-wait for anything but its data, so :func:`start` forks, before the flight, one process that
-imports :mod:`harness.outputs.plots` while the parent flies, then splits in two: one draws
-``field.png`` (it needs the scenario only) and then ``track.png``, the other ``errors.png``.
-After the flight :meth:`Plotter.finish` hands them the time series (a ``.npy`` file next to
-the outputs, named in a short message on a pipe, so the parent never blocks on a child
-that is still drawing), writes nothing itself, and waits for both. On two cores the figures
+The three PNGs cost more than the flight of a 100 s scenario: importing matplotlib and
+loading its font and mathtext parser, then each figure's rendering (docs/performance.md).
+None of it needs to wait for anything but its data, so :func:`start` forks, as soon as the
+command line is parsed, one process that imports :mod:`harness.outputs.plots` while the
+parent reads the scenario and flies. :meth:`Plotter.begin` hands it the scenario and the
+output folder; it then splits in two: one draws ``field.png`` (it needs the scenario only)
+and then ``track.png``, the other ``errors.png``. After the flight :meth:`Plotter.finish`
+hands them the time series, writes nothing itself, and waits for both. Everything handed
+over goes through a file in the output folder named in a short message on a pipe, so the
+parent never blocks on a child that is still importing or drawing. On two cores the figures
 then cost little more than the largest of them.
 
 The figures are the same: the same functions of :mod:`harness.outputs.plots`, on the same
@@ -20,7 +22,7 @@ from __future__ import annotations
 
 import os
 import sys
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -29,6 +31,7 @@ if TYPE_CHECKING:
     from harness.sim.loop import RunResult
 
 _DATA_NAME = ".timeseries-for-plots.npy"
+_SCENARIO_NAME = ".scenario-for-plots.pickle"
 
 
 def _figures(scenario: Scenario) -> tuple[tuple[str, ...], tuple[str, ...]]:
@@ -38,7 +41,7 @@ def _figures(scenario: Scenario) -> tuple[tuple[str, ...], tuple[str, ...]]:
 
 
 def _ordered(names: tuple[str, ...]) -> list[str]:
-    from harness.outputs.plots import FIGURE_ORDER
+    from harness.outputs.figures import FIGURE_ORDER  # not from plots: that imports matplotlib
 
     return [n for n in FIGURE_ORDER if n in names]
 
@@ -55,10 +58,21 @@ def _draw(name: str, result: RunResult | None, scenario: Scenario, out_dir: Path
 
 
 def _read_message(fd: int) -> bytes:
+    """The rest of what the parent writes on ``fd``: empty if it gave up."""
     chunks: list[bytes] = []
     while True:
         b = os.read(fd, 4096)
         if not b:
+            return b"".join(chunks)
+        chunks.append(b)
+
+
+def _read_line(fd: int) -> bytes:
+    """One newline-terminated message (the first of two on the same pipe); empty at end of file."""
+    chunks: list[bytes] = []
+    while True:
+        b = os.read(fd, 1)
+        if not b or b == b"\n":
             return b"".join(chunks)
         chunks.append(b)
 
@@ -72,7 +86,7 @@ def _child(fd: int, names: tuple[str, ...], scenario: Scenario, out_dir: Path) -
         if todo and todo[0] == "field":
             _draw(todo.pop(0), None, scenario, out_dir)
         message = _read_message(fd)
-        if not message:  # the parent gave up (bad input, an error in the flight)
+        if not message:  # the parent gave up (an error in the flight)
             return 0
         columns, data_path, divergence, trim, wall_s, versions = pickle.loads(message)
         if todo:
@@ -89,18 +103,53 @@ def _child(fd: int, names: tuple[str, ...], scenario: Scenario, out_dir: Path) -
         return 1
 
 
+def _plotting_process(r1: int, r2: int) -> int:
+    """The forked process: import, wait for the scenario, split in two, draw (exit code: bit 1
+    the first group failed, bit 2 the second; 0 also when the parent gave up)."""
+    import pickle
+
+    from harness.outputs import plots
+
+    plots.warm_up()  # matplotlib imported, fonts and the mathtext parser loaded: once, for both
+    where = _read_line(r1)
+    if not where:  # the parent gave up before the flight (bad input, a formation, Ctrl-C)
+        return 0
+    scenario, out_dir = pickle.loads(Path(where.decode()).read_bytes())
+    first, second = _figures(scenario)
+    pid2 = os.fork()
+    if pid2 == 0:
+        os.close(r1)
+        os._exit(2 if _child(r2, second, scenario, out_dir) else 0)
+    os.close(r2)
+    code = 1 if _child(r1, first, scenario, out_dir) else 0
+    _, status = os.waitpid(pid2, 0)
+    return code | (0 if os.waitstatus_to_exitcode(status) == 0 else 2)
+
+
 @dataclass
 class Plotter:
-    """The figures of one run being drawn in the background; :meth:`finish` waits for them."""
+    """The figures of one run being drawn in the background: :meth:`begin` once the scenario
+    and the folder are known, :meth:`finish` after the flight (or :meth:`cancel`)."""
 
-    scenario: Scenario
-    out_dir: Path
-    _pid: int | None = None  # the first child; it reaps the second and reports for both
+    scenario: Scenario | None = None
+    out_dir: Path | None = None
+    _pid: int | None = None  # the forked process; it reaps the second and reports for both
     _fds: tuple[int, ...] = ()  # write ends of the pipes to the two children
-    _names: tuple[tuple[str, ...], ...] = field(default_factory=tuple)
+
+    def begin(self, scenario: Scenario, out_dir: Path) -> None:
+        """Hand the scenario and the output folder over: the field is drawn from now on."""
+        self.scenario, self.out_dir = scenario, Path(out_dir)
+        if self._pid is None:
+            return
+        import pickle
+
+        where = self.out_dir / _SCENARIO_NAME
+        where.write_bytes(pickle.dumps((scenario, self.out_dir)))
+        self._send(self._fds[:1], str(where).encode() + b"\n")
 
     def finish(self, result: RunResult) -> dict[str, Path]:
         """Hand the run to the children, wait for them; draw here what they did not."""
+        assert self.scenario is not None and self.out_dir is not None, "begin() first"
         first, second = _figures(self.scenario)
         names = first + second
         if self._pid is None:  # no children: draw here
@@ -113,68 +162,69 @@ class Plotter:
         failed: list[str] = []
         try:
             np.save(data_path, result.data, allow_pickle=False)
-            message = pickle.dumps((result.columns, str(data_path), result.divergence, result.trim,
-                                    result.wall_s, result.versions))
-            for fd in self._fds:
-                try:
-                    os.write(fd, message)  # a few hundred bytes: fits the pipe, never blocks
-                except OSError:
-                    pass  # that child is gone: its figures are drawn again below
-            self._close()
-            _, status = os.waitpid(self._pid, 0)
-            code = os.waitstatus_to_exitcode(status)
+            self._send(self._fds, pickle.dumps((result.columns, str(data_path), result.divergence, result.trim,
+                                                result.wall_s, result.versions)))
+            code = self._wait()
             for bit, group in ((1, first), (2, second)):
                 if code < 0 or code & bit:
                     failed.extend(group)
         finally:
-            self._pid = None
             data_path.unlink(missing_ok=True)
+            (self.out_dir / _SCENARIO_NAME).unlink(missing_ok=True)
         for name in failed:  # again here: the error (if it recurs) is this process's, as without the children
             _draw(name, result, self.scenario, self.out_dir)
         return {name: self.out_dir / f"{name}.png" for name in _ordered(names)}
 
-    def _close(self) -> None:
+    @staticmethod
+    def _send(fds: tuple[int, ...], message: bytes) -> None:
+        for fd in fds:
+            try:
+                os.write(fd, message)  # a few hundred bytes: fits the pipe, never blocks
+            except OSError:
+                pass  # that child is gone: its figures are drawn again by finish()
+
+    def _wait(self) -> int:
         for fd in self._fds:
             os.close(fd)
         self._fds = ()
+        assert self._pid is not None
+        _, status = os.waitpid(self._pid, 0)
+        self._pid = None
+        return os.waitstatus_to_exitcode(status)
 
     def cancel(self) -> None:
-        """No run to draw: the children stop without drawing more."""
+        """No run to draw (or no more): the children stop without drawing more. Idempotent.
+
+        Before :meth:`begin` the process is only importing: it is killed, so that a one-line
+        error after bad input is not held up by matplotlib's import."""
         if self._pid is not None:
-            self._close()
-            os.waitpid(self._pid, 0)
-            self._pid = None
+            if self.scenario is None:
+                import signal
+
+                os.kill(self._pid, signal.SIGKILL)
+            self._wait()
+        if self.out_dir is not None:
+            (self.out_dir / _SCENARIO_NAME).unlink(missing_ok=True)
 
 
-def start(scenario: Scenario, out_dir: Path) -> Plotter:
-    """Start drawing the figures of a run of ``scenario`` into ``out_dir`` (see the module)."""
-    plotter = Plotter(scenario, Path(out_dir))
+def start() -> Plotter:
+    """Fork the plotting process now (see the module); :meth:`Plotter.begin` gives it its run."""
+    plotter = Plotter()
     if not hasattr(os, "fork"):
         return plotter
-    first, second = _figures(scenario)
     r1, w1 = os.pipe()
     r2, w2 = os.pipe()
     sys.stdout.flush()
     sys.stderr.flush()
     pid = os.fork()
-    if pid == 0:  # the child: import the plotting stack while the parent flies, then split in two
+    if pid == 0:
         code = 3
         try:
             os.close(w1)
             os.close(w2)
-            import pandas  # noqa: F401  the figures read the DataFrame: imported before the data comes
-
-            import harness.outputs.plots  # noqa: F401  matplotlib, once for both
-
-            pid2 = os.fork()
-            if pid2 == 0:
-                os.close(r1)
-                code = 3 if _child(r2, second, scenario, plotter.out_dir) else 0
-            else:
-                os.close(r2)
-                code = 1 if _child(r1, first, scenario, plotter.out_dir) else 0
-                _, status = os.waitpid(pid2, 0)
-                code |= 0 if os.waitstatus_to_exitcode(status) == 0 else 2
+            code = _plotting_process(r1, r2)
+        except BaseException:  # noqa: BLE001  (an import failed, Ctrl-C): the parent draws them itself
+            code = 3
         finally:
             os._exit(code)
     os.close(r1)

@@ -11,7 +11,21 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from harness.metrics.names import AXES, axis_label  # noqa: E402
+from harness.outputs.figures import FIGURE_ORDER  # noqa: E402,F401  listed with the figures
 from harness.sim.loop import RunResult  # noqa: E402
+
+# Fixed margins (figure fractions) instead of constrained layout: the layout engine measured
+# every tick label's text extent in two extra passes, half the cost of a figure
+# (docs/performance.md). The labels are known, and the margins leave room for tick labels of
+# up to seven characters (a diverged run's -12500), for the figure legend at the bottom and
+# for the gust names above the first axes.
+_ERRORS_GRID = {"left": 0.105, "right": 0.975, "bottom": 0.075, "top": 0.9, "hspace": 0.12}
+_TRACK_GRID = {"width_ratios": [1.15, 1], "left": 0.075, "right": 0.985, "bottom": 0.17, "top": 0.9,
+               "wspace": 0.22}
+_FIELD_GRID = {"left": 0.135, "right": 0.82, "bottom": 0.16, "top": 0.88}
+_FIELD_COLORBAR = (0.85, 0.16, 0.035, 0.72)  # left, bottom, width, height
+_DPI = 110
+_PNG = {"compress_level": 1}  # zlib's fastest level: a tenth of a figure's cost at level 6, files ~1.3x larger
 
 AXIS_NAMES = {"x": "along-track error", "y": "cross-track error", "z": "vertical error"}
 AXIS_LABELS = {a: f"{AXIS_NAMES[a]} {axis_label(a)}" for a in AXES}
@@ -46,13 +60,13 @@ def _mark_events(ax, events, divergence_s=None, label: bool = False) -> None:
 
 def errors_axes(result: RunResult):
     """The figure of :func:`errors_figure`, not yet saved (tests read its labels)."""
-    df = result.timeseries
-    t = df["time_s"].to_numpy()
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True, constrained_layout=True)
+    col = result.column
+    t = col("time_s")
+    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True, gridspec_kw=_ERRORS_GRID)
     events = gust_events(result.scenario)
     div = result.divergence.time_s if result.divergence else None
     for i, (ax, a) in enumerate(zip(axes, "xyz", strict=True)):
-        ax.plot(t, df[f"error_{a}_m"].to_numpy(), lw=1.0)
+        ax.plot(t, col(f"error_{a}_m"), lw=1.0)
         ax.axhline(0.0, color="0.7", lw=0.6)
         _mark_events(ax, events, div, label=(i == 0))
         ax.set_ylabel(AXIS_LABELS[a])
@@ -68,7 +82,7 @@ def errors_axes(result: RunResult):
 def errors_figure(result: RunResult, path: Path) -> Path:
     """E_x, E_y, E_z against time, stacked, gust changes dashed and named (paper, Figures 9-11)."""
     fig = errors_axes(result)
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=_DPI, pil_kwargs=_PNG)
     plt.close(fig)
     return path
 
@@ -80,19 +94,17 @@ def _start_end(ax, x, y) -> None:
 
 def track_axes(result: RunResult):
     """The figure of :func:`track_figure`, not yet saved (tests read its labels)."""
-    df = result.timeseries
-    fig, (ax, rel) = plt.subplots(1, 2, figsize=(11, 6.5), layout="constrained",
-                                  gridspec_kw={"width_ratios": [1.15, 1]})
-    east, north = df["uav_east_m"].to_numpy(), df["uav_north_m"].to_numpy()
-    ax.plot(df["leader_east_m"], df["leader_north_m"], "k--", lw=1.0, label="tracked point")
+    col = result.column
+    fig, (ax, rel) = plt.subplots(1, 2, figsize=(11, 6.5), gridspec_kw=_TRACK_GRID)
+    east, north = col("uav_east_m"), col("uav_north_m")
+    ax.plot(col("leader_east_m"), col("leader_north_m"), "k--", lw=1.0, label="tracked point")
     ax.plot(east, north, lw=1.2, color="tab:blue", label="UAV")
     _start_end(ax, east, north)
-    step = max(1, len(df) // 25)
-    sub = df.iloc[::step]
-    wn, we = sub["wind_north_mps"].to_numpy(), sub["wind_east_mps"].to_numpy()
+    step = max(1, len(east) // 25)
+    wn, we = col("wind_north_mps")[::step], col("wind_east_mps")[::step]
     peak = float(np.max(np.hypot(wn, we), initial=0.0))
     if peak > 1e-6:
-        q = ax.quiver(sub["uav_east_m"], sub["uav_north_m"], we, wn, color="tab:red", width=0.004, alpha=0.7,
+        q = ax.quiver(east[::step], north[::step], we, wn, color="tab:red", width=0.004, alpha=0.7,
                       label="wind (where the air moves)")
         key = float(max(1, round(peak)))
         ax.quiverkey(q, 0.84, 1.02, key, f"wind {key:g} m/s", labelpos="W", coordinates="axes",
@@ -105,7 +117,7 @@ def track_axes(result: RunResult):
 
     # The same flight seen from the point: metres of tracking error, invisible at the scale of
     # the path, fill this panel. Position of the UAV relative to the point = -e, point axes.
-    cross, along = -df["error_y_m"].to_numpy(), -df["error_x_m"].to_numpy()
+    cross, along = -col("error_y_m"), -col("error_x_m")
     rel.plot(cross, along, lw=0.9, color="tab:blue")
     rel.plot([0], [0], "k*", ms=12, label="tracked point (origin)")
     _start_end(rel, cross, along)
@@ -118,7 +130,7 @@ def track_axes(result: RunResult):
     extra = [(h, lab) for h, lab in zip(*rel.get_legend_handles_labels(), strict=True) if lab not in labels]
     handles += [h for h, _ in extra]
     labels += [lab for _, lab in extra]
-    fig.legend(handles, labels, loc="outside lower center", ncols=min(len(labels), 6), fontsize=9)  # clear of the data
+    fig.legend(handles, labels, loc="lower center", ncols=min(len(labels), 6), fontsize=9)  # in the bottom margin
     fig.suptitle(f"{result.scenario.name}: track")
     return fig
 
@@ -127,7 +139,7 @@ def track_figure(result: RunResult, path: Path) -> Path:
     """Top view of the point and the UAV with the wind (arrows and their scale), start and end
     marked, beside the UAV's position relative to the point (where metre-level errors show)."""
     fig = track_axes(result)
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=_DPI, pil_kwargs=_PNG)
     plt.close(fig)
     return path
 
@@ -148,28 +160,33 @@ def field_figure(controller_config, leader_speed_mps: float, path: Path, extent_
     vx, vy, _ = velocity_field(-px, -py, np.zeros_like(px), gains, leader_speed_mps,
                                x_form=controller_config.x_form)
     speed = np.hypot(vx, vy)
-    fig, ax = plt.subplots(figsize=(6, 6), layout="constrained")
+    fig, ax = plt.subplots(figsize=(6, 6), gridspec_kw=_FIELD_GRID)
     from matplotlib.colors import LogNorm
 
     # Log colours: the acceleration branch grows with r^2 and would wash out the rest.
     q = ax.quiver(py, px, vy / np.maximum(speed, 1e-9), vx / np.maximum(speed, 1e-9), speed,
                   cmap="viridis", pivot="mid", norm=LogNorm(vmin=max(float(speed.min()), 1e-3),
                                                               vmax=max(float(speed.max()), 1e-2)))
-    fig.colorbar(q, ax=ax, label="field speed [m/s]")
+    fig.colorbar(q, cax=fig.add_axes(_FIELD_COLORBAR), label="field speed [m/s]")
     ax.plot([0], [0], "r*", ms=12, label="tracked point")
     ax.set_xlabel("cross-track position of the UAV, y [m] (right +)")
     ax.set_ylabel("along-track position of the UAV, x [m] (ahead +)")
     ax.set_aspect("equal")
-    fig.legend(loc="outside lower center", fontsize=9)  # clear of the arrows
+    fig.legend(loc="lower center", fontsize=9)  # in the bottom margin, clear of the arrows
     ax.set_title(title or f"AAPF velocity field ({controller_config.x_form}), V_L = {leader_speed_mps:g} m/s\n"
                           f"alpha={gains.alpha:g}  beta={gains.beta:g}  gamma={gains.gamma:g}")
-    fig.savefig(path, dpi=110)
+    fig.savefig(path, dpi=_DPI, pil_kwargs=_PNG)
     plt.close(fig)
     return path
 
 
-FIGURE_ORDER = ("errors", "track", "field")
-"""The run's figures in the order they are listed (``field`` for the AAPF-PID only)."""
+def warm_up() -> None:
+    """Load what every figure loads on first use (the font, the mathtext parser of the axis
+    labels' subscripts): a process that forks after this shares it (harness.outputs.background)."""
+    fig = plt.figure(figsize=(1, 1))
+    fig.text(0.5, 0.5, AXIS_LABELS["x"])
+    fig.canvas.draw()
+    plt.close(fig)
 
 
 def write_plots(result: RunResult, out_dir: Path) -> dict[str, Path]:
