@@ -13,7 +13,7 @@ from typing import Any
 
 from harness.backends.base import Backend
 from harness.config import Scenario, load_scenario, scenario_from_dict
-from harness.sim.loop import RunResult, run_scenario
+from harness.sim.loop import LogSink, RunResult, run_scenario
 
 __all__ = ["Scenario", "RunResult", "load", "run", "load_scenario", "scenario_from_dict", "write"]
 
@@ -28,8 +28,10 @@ def run(
     overrides: Mapping[str, Any] | Sequence[tuple[str, Any]] = (),
     backend: Backend | None = None,
     progress: Callable[[int, int], None] | None = None,
+    log_sink: LogSink | None = None,
 ) -> RunResult:
-    """Fly a scenario (object or path) and return its result (time series + summary)."""
+    """Fly a scenario (object or path) and return its result (time series + summary);
+    ``log_sink`` takes the rows as they are flown (not for a formation)."""
     if not isinstance(scenario, Scenario):
         scenario = load_scenario(scenario, overrides)
     elif overrides:
@@ -42,7 +44,7 @@ def run(
         if backend is not None:
             raise ValueError("backend: a formation makes one flight model per aircraft; pass none")
         return run_formation(scenario, progress=progress)  # type: ignore[return-value]
-    return run_scenario(scenario, backend=backend, progress=progress)
+    return run_scenario(scenario, backend=backend, progress=progress, log_sink=log_sink)
 
 
 def write(result: RunResult, out_dir: str | Path, plots: bool = True, fmt: str = "csv") -> dict[str, Path]:

@@ -115,6 +115,13 @@ def _with_plotter(args: argparse.Namespace, t0: float) -> int:
         plotter.cancel()  # nothing to draw after bad input or an error; a no-op after finish()
 
 
+def _csv_stream(folder: Path, fmt: str):
+    """The CSV writer that works while the run flies (harness.outputs.stream), where it can."""
+    from harness.outputs import stream
+
+    return stream.CsvStream(folder / "timeseries.csv") if fmt == "csv" and stream.available() else None
+
+
 class _TooLong(Exception):
     """The run's arrays do not fit in memory (bad input: duration_s)."""
 
@@ -174,15 +181,25 @@ def _main(args: argparse.Namespace, t0: float, plotter) -> int:
         with staged_folder(out_dir) as tmp:  # a whole run under out_dir, or none
             if plotter is not None:  # drawn in forked processes while this one flies
                 plotter.begin(scenario, tmp)
+            stream = _csv_stream(tmp, args.fmt)
             try:
-                result = api.run(scenario, backend=backend, progress=progress)
+                result = api.run(scenario, backend=backend, progress=progress, log_sink=stream)
             except MemoryError:  # the log and the point's samples are allocated up front, for every update
                 if plotter is not None:
                     plotter.cancel()
                 raise _TooLong from None
             finally:
                 bar.close()
-            paths = api.write(result, tmp, plots=False, fmt=args.fmt)
+                if stream is not None and not stream.finished:
+                    stream.cancel()
+            if stream is not None:
+                from harness.outputs.files import write_summary
+
+                summary_path = write_summary(result, tmp / "summary.json")  # while the writer ends
+            if stream is not None and stream.wait():  # timeseries.csv written as the run flew
+                paths = {"timeseries": stream.path, "summary": summary_path}
+            else:
+                paths = api.write(result, tmp, plots=False, fmt=args.fmt)
             if plotter is not None:
                 paths.update(plotter.finish(result))
     except _TooLong:

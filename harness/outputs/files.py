@@ -36,11 +36,28 @@ _FLOAT_FORMAT = "%.9g"
 _BLOCK_ROWS = 4096  # rows formatted per % operation: bounds the temporary Python floats to a few MB
 
 
-def _header(columns: Sequence[str]) -> str:
+def csv_header(columns: Sequence[str]) -> str:
     """The header line as pandas writes it (the csv module, minimal quoting)."""
     buf = io.StringIO()
     csv.writer(buf, lineterminator="\n").writerow(list(columns))
     return buf.getvalue()
+
+
+def csv_rows(values: np.ndarray) -> str:
+    """The lines of :func:`csv_text` below its header: rows are formatted independently, so the
+    text of a table is the text of its blocks of rows, one after another."""
+    rows, width = values.shape
+    parts = []
+    line = ",".join([_FLOAT_FORMAT] * width) + "\n"
+    if width == 1:
+        line_nan = '""\n'  # the csv module quotes a lone empty field, so a NaN row reads back as a row
+    for start in range(0, rows, _BLOCK_ROWS):
+        block = values[start:start + _BLOCK_ROWS]
+        text = (line * len(block)) % tuple(block.ravel().tolist())
+        if width == 1 and "nan" in text:
+            text = text.replace("nan\n", line_nan)
+        parts.append(text.replace("nan", ""))
+    return "".join(parts)
 
 
 def csv_text(columns: Sequence[str], values: np.ndarray) -> str:
@@ -53,18 +70,7 @@ def csv_text(columns: Sequence[str], values: np.ndarray) -> str:
     values = np.asarray(values, dtype=np.float64)
     if values.ndim != 2 or values.shape[1] != len(columns):
         raise ValueError(f"values: expected a 2-D array of {len(columns)} columns, got shape {values.shape}")
-    rows, width = values.shape
-    parts = [_header(columns)]
-    line = ",".join([_FLOAT_FORMAT] * width) + "\n"
-    if width == 1:
-        line_nan = '""\n'  # the csv module quotes a lone empty field, so a NaN row reads back as a row
-    for start in range(0, rows, _BLOCK_ROWS):
-        block = values[start:start + _BLOCK_ROWS]
-        text = (line * len(block)) % tuple(block.ravel().tolist())
-        if width == 1 and "nan" in text:
-            text = text.replace("nan\n", line_nan)
-        parts.append(text.replace("nan", ""))
-    return "".join(parts)
+    return csv_header(columns) + csv_rows(values)
 
 
 def _float_table(timeseries) -> tuple[tuple[str, ...], np.ndarray] | None:

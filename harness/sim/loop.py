@@ -14,7 +14,7 @@ import struct
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING, Any, Protocol
 
 import numpy as np
 
@@ -101,6 +101,21 @@ class RunResult:
         return self._summary
 
 
+class LogSink(Protocol):
+    """Takes the raw log while the run flies (``aapf-run`` writes ``timeseries.csv`` from it in
+    another process: harness.outputs.stream). The loop packs every row into the buffer
+    :meth:`open` returns, says how many rows are complete now and then, and at the end how
+    many there are. ``columns`` names the time series; ``table(log_rows, start)`` gives the
+    time-series rows (``RunResult.data`` from row ``start`` on) of raw log rows."""
+
+    def open(self, nbytes: int, width: int, columns: tuple[str, ...],
+             table: Callable[[np.ndarray, int], np.ndarray]) -> Any: ...
+
+    def rows_done(self, rows: int) -> None: ...
+
+    def close(self, rows: int) -> None: ...
+
+
 def leader_trajectory(scenario: Scenario) -> tuple[LeaderPath, LeaderTrajectory]:
     """The point's path and its samples at the controller's times (arrays read-only).
 
@@ -151,11 +166,13 @@ def run_scenario(
     scenario: Scenario,
     backend: Backend | None = None,
     progress: Callable[[int, int], None] | None = None,
+    log_sink: LogSink | None = None,
 ) -> RunResult:
     """Fly ``scenario`` and return its time series at the controller rate.
 
     A divergence stops the run; the rows up to and including the sample that showed it
-    are kept, and the result says when and why.
+    are kept, and the result says when and why. ``log_sink`` receives the rows as they are
+    flown (see :class:`LogSink`); the result is the same with or without it.
     """
     wall0 = time.perf_counter()
     backend = make_backend(scenario) if backend is None else backend
@@ -177,10 +194,16 @@ def run_scenario(
     gusts = GustField(scenario.gusts, path.course_rad)
     backend.set_gust_ned_mps(*_CALM)
     controller.reset()
-    log, rows, divergence = _fly(scenario, backend, controller, gusts, traj, progress, pitch_offset)
-
     columns = BASE_COLUMNS + tuple(controller.term_names)
-    data = _timeseries_array(log[:rows], traj, scenario.controller_rate_hz, columns)
+
+    def table(log_rows: np.ndarray, start: int) -> np.ndarray:
+        return _timeseries_array(log_rows, traj, scenario.controller_rate_hz, columns, start)
+
+    log, rows, divergence = _fly(scenario, backend, controller, gusts, traj, progress, pitch_offset,
+                                 log_sink, columns, table)
+    if log_sink is not None:
+        log_sink.close(rows)
+    data = table(log[:rows], 0)
     versions = {"aapf_pid_harness": _project_version(), **backend.versions()}
     return RunResult(scenario=scenario, columns=columns, data=data, trim=trim, divergence=divergence,
                      wall_s=time.perf_counter() - wall0, versions=versions)
@@ -198,7 +221,8 @@ _CALM = (0.0, 0.0, 0.0)
 
 def _fly(scenario: Scenario, backend: Backend, controller: OuterLoop, gusts: GustField, traj: LeaderTrajectory,
          progress: Callable[[int, int], None] | None,
-         pitch_offset: float = 0.0) -> tuple[np.ndarray, int, Divergence | None]:
+         pitch_offset: float = 0.0, log_sink: LogSink | None = None, columns: tuple[str, ...] = (),
+         table: Callable[[np.ndarray, int], np.ndarray] | None = None) -> tuple[np.ndarray, int, Divergence | None]:
     """The loop of Figure 5; returns the raw log, the number of rows and the divergence.
 
     Written for speed (docs/performance.md): locals bound once, the state read as a tuple,
@@ -209,7 +233,12 @@ def _fly(scenario: Scenario, backend: Backend, controller: OuterLoop, gusts: Gus
     n_terms = len(controller.term_names)
     width = len(_STATE_FIELDS) + len(_LOOP_FIELDS) + n_terms
     row_format = struct.Struct(f"{width}d")
-    buf = bytearray(row_format.size * n)
+    if log_sink is None:
+        buf = bytearray(row_format.size * n)
+    else:
+        assert table is not None
+        buf = log_sink.open(row_format.size * n, width, columns, table)
+    rows_done = log_sink.rows_done if log_sink is not None else None
     pack_into, row_bytes = row_format.pack_into, row_format.size
     nan_terms = (math.nan,) * n_terms
 
@@ -269,8 +298,11 @@ def _fly(scenario: Scenario, backend: Backend, controller: OuterLoop, gusts: Gus
         pack_into(buf, k * row_bytes, *st, ex, ey, ez, de[0], de[1], de[2],
                   heading_sp, pitch_sp, airspeed_sp, cmd.heading_offset_rad, gust[0], gust[1], gust[2], *cmd.terms)
         rows = k + 1
-        if progress is not None and (k % every == 0 or k == n - 1):
-            progress(k + 1, n)
+        if k % every == 0 or k == n - 1:
+            if progress is not None:
+                progress(k + 1, n)
+            if rows_done is not None:
+                rows_done(k + 1)
         if k == n - 1:
             break
         try:
@@ -300,20 +332,22 @@ def _timeseries(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: flo
 
 
 def _timeseries_array(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: float,
-                      columns: tuple[str, ...]) -> np.ndarray:
+                      columns: tuple[str, ...], start: int = 0) -> np.ndarray:
     """The time series (``BASE_COLUMNS`` + terms) from the raw log, vectorised: a C-ordered
-    float64 array, a row per update (``RunResult.data``)."""
+    float64 array, a row per update (``RunResult.data``); ``log`` holds the raw rows from
+    update ``start`` on (elementwise arithmetic: a block gives the same bits as the whole)."""
     rows = len(log)
+    end = start + rows
     ns = len(_STATE_FIELDS)
     st = {name: log[:, i] for i, name in enumerate(_STATE_FIELDS)}
     lp = {name: log[:, ns + i] for i, name in enumerate(_LOOP_FIELDS)}
     out = np.empty((rows, len(columns)))
     cols = (
-        np.arange(rows) * (1.0 / controller_rate_hz),
+        np.arange(start, end) * (1.0 / controller_rate_hz),
         lp["error_x_m"], lp["error_y_m"], lp["error_z_m"],
         lp["error_rate_x_mps"], lp["error_rate_y_mps"], lp["error_rate_z_mps"],
-        traj.north_m[:rows], traj.east_m[:rows], traj.alt_m[:rows], (traj.course_rad[:rows] * _DEG) % 360.0,
-        traj.speed_mps[:rows],
+        traj.north_m[start:end], traj.east_m[start:end], traj.alt_m[start:end],
+        (traj.course_rad[start:end] * _DEG) % 360.0, traj.speed_mps[start:end],
         st["north_m"], st["east_m"], st["alt_m"],
         st["airspeed_mps"], st["groundspeed_mps"],
         st["roll_rad"] * _DEG, st["pitch_rad"] * _DEG, (st["heading_rad"] * _DEG) % 360.0, st["alpha_rad"] * _DEG,
