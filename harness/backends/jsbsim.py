@@ -336,19 +336,23 @@ class JSBSimBackend(BackendBase):
         return AircraftState(*self.state_values())
 
     def state_values(self) -> tuple[float, ...]:
-        """:meth:`state` as a plain tuple in :class:`AircraftState` field order (the hot loop's read)."""
-        (t, lat, lon, alt, agl, vn, ve, vd, vt, vg, phi, theta, psi, alpha, beta, p, q, r,
-         thr, ail, elev, wn, we, wd) = [get() for get in self._state_getters]
+        """:meth:`state` as a plain tuple in :class:`AircraftState` field order (the hot loop's read).
+
+        The 24 getters are called one by one in one tuple expression: the binding has no batch
+        read, and a list comprehension over them cost a tenth more (docs/performance.md)."""
+        (g_t, g_lat, g_lon, g_alt, g_agl, g_vn, g_ve, g_vd, g_vt, g_vg, g_phi, g_theta, g_psi, g_alpha, g_beta,
+         g_p, g_q, g_r, g_thr, g_ail, g_elev, g_wn, g_we, g_wd) = self._state_getters
         ft = jp.M_PER_FT  # bound locally: read 9 times a sample
+        rudder = self._rudder_get
         return (
-            t - self._t0_s,
-            (lat - self._lat0_deg) * self._m_per_deg_lat,
-            (lon - self._lon0_deg) * self._m_per_deg_lon,
-            alt * ft, agl * ft, vn * ft, ve * ft, vd * ft, vt * ft, vg * ft,
-            phi, theta, psi, alpha, beta, p, q, r,
-            thr, ail, elev,
-            self._rudder_get() if self._rudder_get is not None else 0.0,  # 0 without a rudder
-            wn * ft, we * ft, wd * ft,
+            g_t() - self._t0_s,
+            (g_lat() - self._lat0_deg) * self._m_per_deg_lat,
+            (g_lon() - self._lon0_deg) * self._m_per_deg_lon,
+            g_alt() * ft, g_agl() * ft, g_vn() * ft, g_ve() * ft, g_vd() * ft, g_vt() * ft, g_vg() * ft,
+            g_phi(), g_theta(), g_psi(), g_alpha(), g_beta(), g_p(), g_q(), g_r(),
+            g_thr(), g_ail(), g_elev(),
+            rudder() if rudder is not None else 0.0,  # 0 without a rudder
+            g_wn() * ft, g_we() * ft, g_wd() * ft,
         )
 
     def versions(self) -> dict[str, str]:

@@ -39,9 +39,11 @@ class DivergenceCheck:
     def __call__(self, t: float, north: float, east: float, alt: float, agl: float, airspeed: float,
                  roll: float, pitch: float, heading: float, error_3d_m: float) -> str | None:
         """Every rule: the airframe's, then the tracking error, then the stall (held ``stall_s``)."""
-        cause = self.airframe(north, east, alt, agl, airspeed, roll, pitch, heading)
-        if cause is not None:
-            return cause
+        # airframe()'s two tests first, inline (called every update: one Python call fewer)
+        if not _isfinite(north + east + alt + airspeed + roll + pitch + heading) or agl < self.min_agl_m:
+            cause = self.airframe(north, east, alt, agl, airspeed, roll, pitch, heading)
+            if cause is not None:
+                return cause
         if error_3d_m > self.max_error_m:
             return f"tracking error {error_3d_m:.0f} m beyond {self.max_error_m:g} m"
         if airspeed < self.stall_mps:

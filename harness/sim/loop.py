@@ -22,7 +22,6 @@ from harness.backends import STATE_FIELDS, Backend, InitialConditions, Limits, T
 from harness.config.scenario import Scenario
 from harness.controllers import OuterLoop, TrackingInput, build_controller
 from harness.sim.divergence import DivergenceCheck
-from harness.sim.frames import tracking_error, tracking_error_rate
 from harness.sim.gusts import GustField
 from harness.sim.leader import LeaderPath, LeaderTrajectory
 
@@ -273,9 +272,13 @@ def _fly(scenario: Scenario, backend: Backend, controller: OuterLoop, gusts: Gus
         course = l_course[k]
         rate = l_rate[k]
         speed = l_speed[k]
-        ex, ey, ez = tracking_error(l_north[k] - north, l_east[k] - east, l_alt[k] - alt, course)
+        # harness.sim.frames.tracking_error and tracking_error_rate, inlined (the same
+        # expressions in the same order: tests/test_perf_loop.py holds them to the functions)
         c, s = cos(course), sin(course)
-        de = tracking_error_rate(speed * c - vn, speed * s - ve, l_vz[k] + vd, course, rate, ex, ey)
+        dn, de_ = l_north[k] - north, l_east[k] - east
+        ex, ey, ez = c * dn + s * de_, -s * dn + c * de_, l_alt[k] - alt
+        dvn, dve = speed * c - vn, speed * s - ve
+        de = (c * dvn + s * dve + rate * ey, -s * dvn + c * dve - rate * ex, l_vz[k] + vd)
         u_vel = (c * vn + s * ve, -s * vn + c * ve, -vd)
         err3d = sqrt(ex * ex + ey * ey + ez * ez)
         cause = diverged(t, north, east, alt, agl, airspeed, roll, pitch, heading, err3d)
