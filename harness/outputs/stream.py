@@ -28,6 +28,8 @@ from pathlib import Path
 
 import numpy as np
 
+from harness.outputs import files  # imported here, before any fork: the writer imports nothing
+
 _COUNT = struct.Struct("q")  # rows complete; negative: the final count, the run is over
 
 
@@ -119,16 +121,14 @@ class CsvStream:
 def _writer(fd: int, buf: mmap.mmap, width: int, columns: Sequence[str],
             table: Callable[[np.ndarray, int], np.ndarray], path: Path) -> int:
     """The forked writer: append the rows as they complete; 0 once the final count is written."""
-    import gc
-
-    from harness.outputs.files import csv_header, csv_rows
+    import gc  # built in: no import machinery in the forked process
 
     gc.disable()  # it allocates no cycles; a collection would copy the parent's heap page by page
     log = np.frombuffer(buf, dtype=np.float64).reshape(-1, width)
     done = 0
     pending = b""
     with open(path, "w", encoding="utf-8", newline="") as f:
-        f.write(csv_header(columns))
+        f.write(files.csv_header(columns))
         while True:
             chunk = os.read(fd, 65536)
             if not chunk:  # the parent stopped without a final count: no complete file
@@ -142,7 +142,7 @@ def _writer(fd: int, buf: mmap.mmap, width: int, columns: Sequence[str],
             last = counts[-1]
             ready = -last if last < 0 else last
             if ready > done:
-                f.write(csv_rows(table(log[done:ready], done)))
+                f.write(files.csv_rows(table(log[done:ready], done)))
                 done = ready
             if last < 0:
                 return 0
