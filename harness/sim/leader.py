@@ -70,44 +70,75 @@ class LeaderPath:
         return sorted(p for p in pts if 0.0 < p < t_end)
 
     def sample(self, time_s: np.ndarray) -> LeaderTrajectory:
-        """Integrate the path; exact in course and altitude, chord rule for position."""
+        """Integrate the path; exact in course and altitude, chord rule for position.
+
+        The arithmetic of :meth:`speed_mps`, :meth:`course_rad` and :meth:`piece_at`, with
+        their constants bound once and each value computed once per time (a single ``aapf-run``
+        pays this before the flight: it was a tenth of the loop); ``tests/test_leader.py``
+        holds it to those methods bit for bit."""
         times = np.asarray(time_s, dtype=float)
-        t_end = float(times[-1]) if len(times) else 0.0
-        grid = sorted(set(times.tolist()) | set(self.breakpoints(t_end)))
+        t_times = times.tolist()
+        t_end = t_times[-1] if t_times else 0.0
+        grid = sorted(set(t_times) | set(self.breakpoints(t_end)))
+        sp = self.leader.speed
+        ramp_s, v_initial, v_final = sp.ramp_s, sp.initial_mps, sp.final_mps
+        course0 = math.radians(self.leader.course_deg)
+        pieces = tuple(self._pieces)
+        last_piece = pieces[-1]
+        sin, cos = math.sin, math.cos
+
+        def speed(t: float) -> float:  # speed_mps
+            if ramp_s <= 0.0 or t >= ramp_s:
+                return v_final
+            return v_initial + (v_final - v_initial) * max(t, 0.0) / ramp_s
+
+        def course_at(t: float) -> float:  # course_rad
+            course = course0
+            for t0, t1, rate, _ in pieces:
+                if t <= t0:
+                    break
+                course += rate * (min(t, t1) - t0)
+            return course
+
+        def piece(t: float) -> tuple[float, float, float, float]:  # piece_at
+            for p in pieces:
+                if t < p[1]:
+                    return p
+            return last_piece
+
         n = e = 0.0
         alt = self.leader.alt_m
-        pos = {}
+        pos = {0.0: (n, e, alt)}
+        course_of = {0.0: course_at(0.0)}
         prev = 0.0
-        pos[0.0] = (n, e, alt)
+        v0 = speed(prev)
         for t in grid:
             if t <= prev:
                 continue
             h = t - prev
-            _, _, rate, vz = self.piece_at(prev + 0.5 * h)
-            v0, v1 = self.speed_mps(prev), self.speed_mps(t)
+            _, _, rate, vz = piece(prev + 0.5 * h)
+            v1 = speed(t)
             dist = 0.5 * (v0 + v1) * h  # the speed is linear within a piece
-            c0 = self.course_rad(prev)
+            c0 = course_of[prev]
             turn = rate * h
             # Chord of a circular arc: exact at constant speed and rate.
-            chord = dist * (math.sin(0.5 * turn) / (0.5 * turn) if turn != 0.0 else 1.0)
+            chord = dist * (sin(0.5 * turn) / (0.5 * turn) if turn != 0.0 else 1.0)
             mid = c0 + 0.5 * turn
-            n += chord * math.cos(mid)
-            e += chord * math.sin(mid)
+            n += chord * cos(mid)
+            e += chord * sin(mid)
             alt += vz * h
             pos[t] = (n, e, alt)
-            prev = t
-        north = np.array([pos[t][0] for t in times]) + self.leader.north_m
-        east = np.array([pos[t][1] for t in times]) + self.leader.east_m
-        alts = np.array([pos[t][2] for t in times])
-        course = np.array([self.course_rad(t) for t in times])
-        pieces = [self.piece_at(t) for t in times]
+            course_of[t] = course_at(t)
+            prev, v0 = t, v1
+        at = [pos[t] for t in t_times]
+        at_pieces = [piece(t) for t in t_times]
         return LeaderTrajectory(
             time_s=times,
-            north_m=north,
-            east_m=east,
-            alt_m=alts,
-            course_rad=course,
-            speed_mps=np.array([self.speed_mps(t) for t in times]),
-            course_rate_radps=np.array([p[2] for p in pieces]),
-            vertical_speed_mps=np.array([p[3] for p in pieces]),
+            north_m=np.array([p[0] for p in at]) + self.leader.north_m,
+            east_m=np.array([p[1] for p in at]) + self.leader.east_m,
+            alt_m=np.array([p[2] for p in at]),
+            course_rad=np.array([course_of[t] if t in course_of else course_at(t) for t in t_times]),
+            speed_mps=np.array([speed(t) for t in t_times]),
+            course_rate_radps=np.array([p[2] for p in at_pieces]),
+            vertical_speed_mps=np.array([p[3] for p in at_pieces]),
         )
