@@ -75,8 +75,9 @@ class AapfPidLoop:
             dt_s=inp.dt_s,
         )
         # The terms in TERM_NAMES order without building the dict of out.terms() (a third of
-        # the adapter's cost); the two flags become 0.0/1.0 as in terms().
-        return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + tuple(map(float, out[1:])))
+        # the adapter's cost), and without converting every value to float (another quarter):
+        # the two flags stay bools, which the loop's log packs as 1.0/0.0, the bits float() gives.
+        return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + out[1:])
 
 
 SPEC = register_controller(ControllerSpec(

@@ -249,6 +249,7 @@ def _fly(scenario: Scenario, backend: Backend, controller: OuterLoop, gusts: Gus
     update = controller.update
     advance = gusts.advance
     isfinite, cos, sin, sqrt = math.isfinite, math.cos, math.sin, math.sqrt
+    new_input = tuple.__new__  # TrackingInput(...) without its Python-level __new__: half the cost, the same tuple
     # the leader's samples as Python floats (same values as the float64 arrays)
     l_north, l_east, l_alt = traj.north_m.tolist(), traj.east_m.tolist(), traj.alt_m.tolist()
     l_course, l_rate = traj.course_rad.tolist(), traj.course_rate_radps.tolist()
@@ -284,7 +285,7 @@ def _fly(scenario: Scenario, backend: Backend, controller: OuterLoop, gusts: Gus
         cause = diverged(t, north, east, alt, agl, airspeed, roll, pitch, heading, err3d)
         # error -> outer loop (AAPF-PID) -> setpoints
         if cause is None:
-            cmd = update(TrackingInput((ex, ey, ez), de, speed, rate, u_vel, airspeed, dt_c))
+            cmd = update(new_input(TrackingInput, ((ex, ey, ez), de, speed, rate, u_vel, airspeed, dt_c)))
             heading_sp = (course + cmd.heading_offset_rad) % TWO_PI
             pitch_sp, airspeed_sp = cmd.pitch_rad + pitch_offset, cmd.airspeed_mps
             if not isfinite(heading_sp + pitch_sp + airspeed_sp) and not all(
