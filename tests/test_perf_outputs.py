@@ -171,3 +171,27 @@ def test_bad_input_stops_the_plotting_process_and_leaves_nothing(tmp_path, capsy
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "duration_s" in err[0] and "-1" in err[0]
     assert not out.exists()
+
+
+@pytest.mark.skipif(not hasattr(__import__("os"), "fork"), reason="figures drawn in forked processes on POSIX")
+def test_a_figure_whose_process_failed_is_drawn_again_by_the_command(tmp_path, monkeypatch):
+    import os
+
+    from harness.cli.run import main
+    from harness.outputs import plots
+
+    parent = os.getpid()
+    real = plots.track_figure
+
+    def fails_in_a_child(result, path):
+        if os.getpid() != parent:
+            raise RuntimeError("no room for a figure")
+        return real(result, path)
+
+    monkeypatch.setattr(plots, "track_figure", fails_in_a_child)
+    sets = ["--set", "duration_s=4", "--set", "gusts=[]", "--set", "expect={}"]
+    assert main([str(ROOT / "scenarios" / "lateral.yaml"), "--out", str(tmp_path / "cli"), "--quiet", *sets]) == 0
+    res = api.run(api.load(ROOT / "scenarios" / "lateral.yaml", {"duration_s": 4, "gusts": [], "expect": {}}))
+    ref = real(res, tmp_path / "track.png")
+    assert (tmp_path / "cli" / "track.png").read_bytes() == ref.read_bytes()
+    assert sorted(p.name for p in (tmp_path / "cli").glob("*.png")) == ["errors.png", "field.png", "track.png"]

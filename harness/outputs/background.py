@@ -5,12 +5,12 @@ loading its font and mathtext parser, then each figure's rendering (docs/perform
 None of it needs to wait for anything but its data, so :func:`start` forks, as soon as the
 command line is parsed, one process that imports :mod:`harness.outputs.plots` while the
 parent reads the scenario and flies. :meth:`Plotter.begin` hands it the scenario and the
-output folder; it then splits in two: one draws ``field.png`` (it needs the scenario only)
-and then ``track.png``, the other ``errors.png``. After the flight :meth:`Plotter.finish`
-hands them the time series, writes nothing itself, and waits for both. Everything handed
+output folder; it then forks one process per figure: ``field.png`` is drawn at once (it
+needs the scenario only), ``track.png`` and ``errors.png`` when the data comes. After the
+flight :meth:`Plotter.finish` hands them the time series, writes nothing itself, and waits. Everything handed
 over goes through a file in the output folder named in a short message on a pipe, so the
 parent never blocks on a child that is still importing or drawing. On two cores the figures
-then cost little more than the largest of them.
+then cost little more than half their sum.
 
 The figures are the same: the same functions of :mod:`harness.outputs.plots`, on the same
 values (the array is saved and loaded bit for bit). A figure whose child failed is drawn
@@ -34,10 +34,13 @@ _DATA_NAME = ".timeseries-for-plots.npy"
 _SCENARIO_NAME = ".scenario-for-plots.pickle"
 
 
-def _figures(scenario: Scenario) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    """The figures of each child: (field then track, errors); field only for the AAPF-PID."""
-    first = ("field", "track") if scenario.controller.type == "aapf_pid" else ("track",)
-    return first, ("errors",)
+def _groups(scenario: Scenario) -> tuple[tuple[str, ...], ...]:
+    """The figures of each drawing process: the field (AAPF-PID only: it needs no data, the
+    forked process draws it itself), then one process for each figure of the run's data."""
+    return (("field",) if scenario.controller.type == "aapf_pid" else (), ("track",), ("errors",))
+
+
+_N_GROUPS = 3
 
 
 def _ordered(names: tuple[str, ...]) -> list[str]:
@@ -67,63 +70,64 @@ def _read_message(fd: int) -> bytes:
         chunks.append(b)
 
 
-def _read_line(fd: int) -> bytes:
-    """One newline-terminated message (the first of two on the same pipe); empty at end of file."""
-    chunks: list[bytes] = []
-    while True:
-        b = os.read(fd, 1)
-        if not b or b == b"\n":
-            return b"".join(chunks)
-        chunks.append(b)
-
-
-def _child(fd: int, names: tuple[str, ...], scenario: Scenario, out_dir: Path) -> int:
-    """Draw ``names`` (field first, it needs no data), then the rest once the data has come."""
+def _draw_data_figures(fd: int, names: tuple[str, ...], scenario: Scenario, out_dir: Path) -> int:
+    """Wait for the run's data on ``fd``, draw ``names``; 0 when done (or the parent gave up)."""
     try:
         import pickle
 
-        todo = list(names)
-        if todo and todo[0] == "field":
-            _draw(todo.pop(0), None, scenario, out_dir)
         message = _read_message(fd)
         if not message:  # the parent gave up (an error in the flight)
             return 0
         columns, data_path, divergence, trim, wall_s, versions = pickle.loads(message)
-        if todo:
-            import numpy as np
+        import numpy as np
 
-            from harness.sim.loop import RunResult
+        from harness.sim.loop import RunResult
 
-            result = RunResult(scenario=scenario, columns=columns, data=np.load(data_path), trim=trim,
-                               divergence=divergence, wall_s=wall_s, versions=versions)
-            for name in todo:
-                _draw(name, result, scenario, out_dir)
+        result = RunResult(scenario=scenario, columns=columns, data=np.load(data_path), trim=trim,
+                           divergence=divergence, wall_s=wall_s, versions=versions)
+        for name in names:
+            _draw(name, result, scenario, out_dir)
         return 0
     except BaseException:  # noqa: BLE001  the parent draws it again and reports the error
         return 1
 
 
-def _plotting_process(r1: int, r2: int) -> int:
-    """The forked process: import, wait for the scenario, split in two, draw (exit code: bit 1
-    the first group failed, bit 2 the second; 0 also when the parent gave up)."""
+def _plotting_process(fds: tuple[int, ...]) -> int:
+    """The forked process: import, wait for the scenario, fork one process per data figure,
+    draw the field, wait (exit code: bit ``i`` set when group ``i`` of :func:`_groups`
+    failed; 0 also when the parent gave up)."""
     import pickle
 
     from harness.outputs import plots
 
-    plots.warm_up()  # matplotlib imported, fonts and the mathtext parser loaded: once, for both
-    where = _read_line(r1)
+    plots.warm_up()  # matplotlib imported, fonts and the mathtext parser loaded: once, for all
+    where = _read_message(fds[0])  # the scenario's hand-over file (the parent closes the pipe after it)
     if not where:  # the parent gave up before the flight (bad input, a formation, Ctrl-C)
         return 0
     scenario, out_dir = pickle.loads(Path(where.decode()).read_bytes())
-    first, second = _figures(scenario)
-    pid2 = os.fork()
-    if pid2 == 0:
-        os.close(r1)
-        os._exit(2 if _child(r2, second, scenario, out_dir) else 0)
-    os.close(r2)
-    code = 1 if _child(r1, first, scenario, out_dir) else 0
-    _, status = os.waitpid(pid2, 0)
-    return code | (0 if os.waitstatus_to_exitcode(status) == 0 else 2)
+    groups = _groups(scenario)
+    children = []
+    for i in range(1, _N_GROUPS):
+        pid = os.fork()
+        if pid == 0:
+            for j, fd in enumerate(fds):
+                if j != i:
+                    os.close(fd)
+            os._exit(_draw_data_figures(fds[i], groups[i], scenario, out_dir))
+        children.append((i, pid))
+    for fd in fds[1:]:
+        os.close(fd)
+    code = 0
+    try:
+        for name in groups[0]:
+            _draw(name, None, scenario, out_dir)
+    except BaseException:  # noqa: BLE001  the parent draws it again
+        code |= 1
+    for i, pid in children:
+        _, status = os.waitpid(pid, 0)
+        if os.waitstatus_to_exitcode(status) != 0:
+            code |= 1 << i
+    return code
 
 
 @dataclass
@@ -133,8 +137,8 @@ class Plotter:
 
     scenario: Scenario | None = None
     out_dir: Path | None = None
-    _pid: int | None = None  # the forked process; it reaps the second and reports for both
-    _fds: tuple[int, ...] = ()  # write ends of the pipes to the two children
+    _pid: int | None = None  # the forked process; it reaps the others and reports for all
+    _fds: tuple[int, ...] = ()  # write ends of the pipes: the scenario's, then each data figure's
 
     def begin(self, scenario: Scenario, out_dir: Path) -> None:
         """Hand the scenario and the output folder over: the field is drawn from now on."""
@@ -145,13 +149,15 @@ class Plotter:
 
         where = self.out_dir / _SCENARIO_NAME
         where.write_bytes(pickle.dumps((scenario, self.out_dir)))
-        self._send(self._fds[:1], str(where).encode() + b"\n")
+        self._send(self._fds[:1], str(where).encode())
+        os.close(self._fds[0])  # end of the message
+        self._fds = (-1, *self._fds[1:])
 
     def finish(self, result: RunResult) -> dict[str, Path]:
         """Hand the run to the children, wait for them; draw here what they did not."""
         assert self.scenario is not None and self.out_dir is not None, "begin() first"
-        first, second = _figures(self.scenario)
-        names = first + second
+        groups = _groups(self.scenario)
+        names = tuple(name for group in groups for name in group)
         if self._pid is None:  # no children: draw here
             return {name: _draw(name, result, self.scenario, self.out_dir) for name in _ordered(names)}
         import pickle
@@ -162,11 +168,11 @@ class Plotter:
         failed: list[str] = []
         try:
             np.save(data_path, result.data, allow_pickle=False)
-            self._send(self._fds, pickle.dumps((result.columns, str(data_path), result.divergence, result.trim,
-                                                result.wall_s, result.versions)))
+            self._send(self._fds[1:], pickle.dumps((result.columns, str(data_path), result.divergence, result.trim,
+                                                    result.wall_s, result.versions)))
             code = self._wait()
-            for bit, group in ((1, first), (2, second)):
-                if code < 0 or code & bit:
+            for i, group in enumerate(groups):
+                if code < 0 or code & (1 << i):
                     failed.extend(group)
         finally:
             data_path.unlink(missing_ok=True)
@@ -185,7 +191,8 @@ class Plotter:
 
     def _wait(self) -> int:
         for fd in self._fds:
-            os.close(fd)
+            if fd >= 0:
+                os.close(fd)
         self._fds = ()
         assert self._pid is not None
         _, status = os.waitpid(self._pid, 0)
@@ -212,22 +219,21 @@ def start() -> Plotter:
     plotter = Plotter()
     if not hasattr(os, "fork"):
         return plotter
-    r1, w1 = os.pipe()
-    r2, w2 = os.pipe()
+    pipes = [os.pipe() for _ in range(_N_GROUPS)]
     sys.stdout.flush()
     sys.stderr.flush()
     pid = os.fork()
     if pid == 0:
-        code = 3
+        code = (1 << _N_GROUPS) - 1
         try:
-            os.close(w1)
-            os.close(w2)
-            code = _plotting_process(r1, r2)
+            for _, w in pipes:
+                os.close(w)
+            code = _plotting_process(tuple(r for r, _ in pipes))
         except BaseException:  # noqa: BLE001  (an import failed, Ctrl-C): the parent draws them itself
-            code = 3
+            code = (1 << _N_GROUPS) - 1
         finally:
             os._exit(code)
-    os.close(r1)
-    os.close(r2)
-    plotter._pid, plotter._fds = pid, (w1, w2)
+    for r, _ in pipes:
+        os.close(r)
+    plotter._pid, plotter._fds = pid, tuple(w for _, w in pipes)
     return plotter
