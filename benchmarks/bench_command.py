@@ -42,7 +42,6 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
-SCENARIO = ROOT / "scenarios" / "lateral.yaml"
 
 BARE = r"""
 import os, sys
@@ -79,11 +78,14 @@ def machine() -> dict[str, str]:
             "system": f"{platform.system()} {platform.release()}"}
 
 
+ENV: dict[str, str] = dict(os.environ)  # --code sets PYTHONPATH here
+
+
 def timed(cmd: list[str], cwd: Path) -> tuple[float, float]:
     """(wall s, CPU s of the process and its children) of one run of ``cmd``."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=ENV)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if proc.returncode != 0:
@@ -115,10 +117,16 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--only", choices=("plots", "noplots", "parquet", "help"), action="append", default=None,
                    help="run only these cases (repeatable)")
     p.add_argument("--json", type=Path, default=None, help="also write the figures here")
+    p.add_argument("--code", type=Path, default=ROOT,
+                   help="time the harness of another checkout (e.g. a git worktree of an older commit) with "
+                        "this environment's packages; its scenarios/lateral.yaml is flown")
     args = p.parse_args(argv)
+    code = args.code.resolve()
+    ENV["PYTHONPATH"] = str(code)  # before site-packages, so before this checkout's editable install
     info = machine()
     print("machine: " + ", ".join(f"{k} {v}" for k, v in info.items()))
-    print(f"{args.repeat} alternated pairs per case, medians; scenario {SCENARIO.relative_to(ROOT)}")
+    scenario = code / "scenarios" / "lateral.yaml"
+    print(f"{args.repeat} alternated pairs per case, medians; scenario scenarios/lateral.yaml of {code}")
     py = sys.executable
     run = str(BIN / "aapf-run")
     results: dict[str, dict[str, float]] = {}
@@ -129,16 +137,16 @@ def main(argv: list[str] | None = None) -> int:
 
         def bare(duration_s: float) -> list[str]:
             steps = int(round(duration_s * 40)) * 3 - 3  # the loop's steps: 3 per update, none after the last
-            return [py, str(bare_script), str(ROOT), str(steps)]
+            return [py, str(bare_script), str(code), str(steps)]
 
         cases = {
             "plots": ("aapf-run lateral.yaml (100 s, three plots)",
-                      [run, str(SCENARIO), "--quiet", "--force", "--out", str(out / "plots")], bare(100.0)),
+                      [run, str(scenario), "--quiet", "--force", "--out", str(out / "plots")], bare(100.0)),
             "noplots": ("aapf-run lateral.yaml --set duration_s=600 --no-plots",
-                        [run, str(SCENARIO), "--quiet", "--force", "--no-plots", "--set", "duration_s=600", "--out",
+                        [run, str(scenario), "--quiet", "--force", "--no-plots", "--set", "duration_s=600", "--out",
                          str(out / "noplots")], bare(600.0)),
             "parquet": ("  the same, --format parquet",
-                        [run, str(SCENARIO), "--quiet", "--force", "--no-plots", "--format", "parquet", "--set",
+                        [run, str(scenario), "--quiet", "--force", "--no-plots", "--format", "parquet", "--set",
                          "duration_s=600", "--out", str(out / "parquet")], bare(600.0)),
         }
         chosen = args.only or ["plots", "noplots", "parquet", "help"]
@@ -147,7 +155,7 @@ def main(argv: list[str] | None = None) -> int:
         for key, (label, cmd, floor) in cases.items():
             if key not in chosen:
                 continue
-            r = pairs(cmd, floor, args.repeat, ROOT)
+            r = pairs(cmd, floor, args.repeat, code)
             results[key] = r
             print(f"{label:<58} {r['wall_s']:7.2f} {r['floor_wall_s']:7.2f} {r['ratio']:5.2f}x {r['ratio_of_pairs']:5.2f}x"
                   f"   {r['cpu_s']:6.2f} {r['floor_cpu_s']:6.2f} {r['cpu_ratio']:5.2f}x")

@@ -48,6 +48,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--keep-timeseries", choices=("csv", "parquet"), default=None,
                    help="also write every run's time series in this format (aapf-sweep --keep-timeseries --format)")
     args = p.parse_args(argv)
+    sys.path.insert(0, str(Path(__file__).resolve().parent))
+    from bench_command import machine
+
+    print("machine: " + ", ".join(f"{k} {v}" for k, v in machine().items()))
     print(f"sweep throughput: {args.runs} runs of scenarios/lateral.yaml"
           f"{f' ({args.duration:g} s)' if args.duration else ''}, backend {args.backend}, "
           f"{f'time series kept as {args.keep_timeseries}, ' if args.keep_timeseries else ''}"
