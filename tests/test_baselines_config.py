@@ -96,7 +96,10 @@ def test_built_controller_logs_the_terms_it_names(ctype):
     loop = build_controller(_s({"type": ctype}).controller)
     loop.reset()
     cmd = loop.update(TrackingInput((5.0, 2.0, -1.0), (0.5, -0.2, 0.0), 15.0, 0.0, (14.0, 1.0, 0.0), 15.0, 0.025))
-    assert len(cmd.terms) == len(loop.term_names) and all(isinstance(v, float) for v in cmd.terms)
+    # numbers the log packs as doubles: floats, or bools for the AAPF's two zone flags (1.0/0.0)
+    assert len(cmd.terms) == len(loop.term_names) and all(isinstance(v, (float, bool)) for v in cmd.terms)
+    assert all(isinstance(v, float) for v, n in zip(cmd.terms, loop.term_names, strict=True)
+               if n not in ("term_accel_zone", "term_clamp_active"))
     assert all(n.startswith("term_") for n in loop.term_names)
     assert cmd.heading_offset_rad > 0 and cmd.pitch_rad < 0 and cmd.airspeed_mps > 15.0
 

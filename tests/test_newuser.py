@@ -392,25 +392,32 @@ def test_set_variants_get_their_own_default_folder(short_yaml, tmp_path, monkeyp
     assert "wrote runs/short-" in capsys.readouterr().out
 
 
-def test_an_interrupted_write_leaves_no_folder_and_keeps_the_old_one(short_yaml, tmp_path, monkeypatch, capsys):
+@pytest.mark.parametrize("writer, fmt", [
+    ("write_summary", "csv"),  # the CSV is streamed by another process: the command writes the summary
+    ("write_timeseries", "parquet"),  # written by the command after the run
+])
+def test_an_interrupted_write_leaves_no_folder_and_keeps_the_old_one(short_yaml, tmp_path, monkeypatch, capsys,
+                                                                     writer, fmt):
     from harness.outputs import files
 
     def interrupted(result, path, *args):
         Path(path).write_text("time_s,error_x_m\n0,")  # truncated, as a Ctrl-C mid-write leaves it
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(files, "write_timeseries", interrupted)
+    args = [str(short_yaml), "--quiet", "--no-plots", "--format", fmt]
+    monkeypatch.setattr(files, writer, interrupted)
     out = tmp_path / "o"
-    assert run_main([str(short_yaml), "--out", str(out), "--quiet", "--no-plots"]) == 130
+    assert run_main([*args, "--out", str(out)]) == 130
     assert not out.exists() and list(tmp_path.iterdir()) == [short_yaml]
     err = capsys.readouterr().err
     assert err == "aapf-run: interrupted; nothing half-written was left behind\n"
     monkeypatch.undo()
-    assert run_main([str(short_yaml), "--out", str(out), "--quiet", "--no-plots"]) == 0
-    before = (out / "timeseries.csv").read_bytes()
-    monkeypatch.setattr(files, "write_timeseries", interrupted)
-    assert run_main([str(short_yaml), "--out", str(out), "--quiet", "--no-plots", "--force"]) == 130
-    assert (out / "timeseries.csv").read_bytes() == before and (out / "summary.json").exists()
+    assert run_main([*args, "--out", str(out)]) == 0
+    series = out / f"timeseries.{fmt}"
+    before = series.read_bytes()
+    monkeypatch.setattr(files, writer, interrupted)
+    assert run_main([*args, "--out", str(out), "--force"]) == 130
+    assert series.read_bytes() == before and (out / "summary.json").exists()
 
 
 def test_ctrl_c_mid_flight_is_one_line_exit_130_and_no_folder(tmp_path):

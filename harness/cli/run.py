@@ -183,23 +183,25 @@ def _main(args: argparse.Namespace, t0: float, plotter) -> int:
                 plotter.begin(scenario, tmp)
             stream = _csv_stream(tmp, args.fmt)
             try:
-                result = api.run(scenario, backend=backend, progress=progress, log_sink=stream)
-            except MemoryError:  # the log and the point's samples are allocated up front, for every update
-                if plotter is not None:
-                    plotter.cancel()
-                raise _TooLong from None
-            finally:
-                bar.close()
-                if stream is not None and not stream.finished:
-                    stream.cancel()
-            if stream is not None:
-                from harness.outputs.files import write_summary
+                try:
+                    result = api.run(scenario, backend=backend, progress=progress, log_sink=stream)
+                except MemoryError:  # the log and the point's samples are allocated up front, for every update
+                    if plotter is not None:
+                        plotter.cancel()
+                    raise _TooLong from None
+                finally:
+                    bar.close()
+                if stream is not None:
+                    from harness.outputs.files import write_summary
 
-                summary_path = write_summary(result, tmp / "summary.json")  # while the writer ends
-            if stream is not None and stream.wait():  # timeseries.csv written as the run flew
-                paths = {"timeseries": stream.path, "summary": summary_path}
-            else:
-                paths = api.write(result, tmp, plots=False, fmt=args.fmt)
+                    summary_path = write_summary(result, tmp / "summary.json")  # while the writer ends
+                if stream is not None and stream.wait():  # timeseries.csv written as the run flew
+                    paths = {"timeseries": stream.path, "summary": summary_path}
+                else:
+                    paths = api.write(result, tmp, plots=False, fmt=args.fmt)
+            finally:
+                if stream is not None:
+                    stream.cancel()  # after an error or Ctrl-C; nothing once the writer has answered
             if plotter is not None:
                 paths.update(plotter.finish(result))
     except _TooLong:

@@ -43,7 +43,7 @@ class Command(NamedTuple):
     heading_offset_rad: float
     pitch_rad: float
     airspeed_mps: float
-    terms: tuple[float, ...]  # in the order of the controller's ``term_names``
+    terms: tuple[float, ...]  # in the order of the controller's ``term_names``; a flag may be a bool (logged 1.0/0.0)
 
 
 class OuterLoop(Protocol):

@@ -90,7 +90,10 @@ class CsvStream:
         return self._ok
 
     def cancel(self) -> None:
-        """No file after all (Ctrl-C, an error in the run): the writer is stopped. Idempotent."""
+        """No file after all (Ctrl-C, an error in the run): the writer is stopped. Idempotent;
+        nothing once :meth:`wait` has answered."""
+        if self._ok is not None:
+            return
         if self._pid is not None:
             import signal
 
