@@ -115,3 +115,10 @@ def test_an_interrupted_run_stops_its_writer(tmp_path):
         os.kill(pid, 0)  # killed and reaped
     assert not sink.wait()
     sink.cancel()  # idempotent
+
+
+def test_a_log_too_large_for_memory_is_a_memory_error_and_forks_nothing(tmp_path):
+    sink = stream.CsvStream(tmp_path / "x.csv")
+    with pytest.raises(MemoryError):  # as bytearray() raises it: aapf-run reports duration_s in one line
+        sink.open(1 << 50, 72, ("time_s",) * 72, lambda rows, start: rows)
+    assert sink._pid is None and not (tmp_path / "x.csv").exists()

@@ -52,7 +52,10 @@ class CsvStream:
     def open(self, nbytes: int, width: int, columns: Sequence[str],
              table: Callable[[np.ndarray, int], np.ndarray]) -> mmap.mmap:
         """The log's buffer, shared with the writer forked here."""
-        buf = mmap.mmap(-1, max(nbytes, 1))  # anonymous and shared: the writer sees the rows as they are packed
+        try:  # anonymous and shared: the writer sees the rows as they are packed
+            buf = mmap.mmap(-1, max(nbytes, 1))
+        except OSError as err:  # ENOMEM here is what bytearray() would raise as MemoryError
+            raise MemoryError(f"the log of {nbytes} bytes: {err.strerror}") from None
         r, w = os.pipe()
         sys.stdout.flush()
         sys.stderr.flush()
