@@ -106,6 +106,9 @@ def _with_plotter(args: argparse.Namespace, t0: float) -> int:
     other core while this one reads the scenario, loads the model and flies."""
     if args.no_plots:
         return _main(args, t0, None)
+    # The plotting process needs numpy, pydantic and the scenario's models too: imported here,
+    # before the fork, they are imported once for both (this process needs them next anyway).
+    import harness.api  # noqa: F401
     from harness.outputs import background
 
     plotter = background.start()
