@@ -42,12 +42,16 @@ class LeaderPath:
             self._pieces.append((t, t + seg.duration_s, rate, vz))
             t += seg.duration_s
         self._pieces.append((t, math.inf, 0.0, 0.0))
+        # read once: sample() asks for these at every time (two model lookups and a radians each)
+        sp = leader.speed
+        self._ramp_s, self._v_initial, self._v_final = sp.ramp_s, sp.initial_mps, sp.final_mps
+        self._course0_rad = math.radians(leader.course_deg)
 
     def speed_mps(self, t: float) -> float:
-        sp = self.leader.speed
-        if sp.ramp_s <= 0.0 or t >= sp.ramp_s:
-            return sp.final_mps
-        return sp.initial_mps + (sp.final_mps - sp.initial_mps) * max(t, 0.0) / sp.ramp_s
+        ramp_s = self._ramp_s
+        if ramp_s <= 0.0 or t >= ramp_s:
+            return self._v_final
+        return self._v_initial + (self._v_final - self._v_initial) * max(t, 0.0) / ramp_s
 
     def piece_at(self, t: float) -> tuple[float, float, float, float]:
         for piece in self._pieces:
@@ -56,7 +60,7 @@ class LeaderPath:
         return self._pieces[-1]
 
     def course_rad(self, t: float) -> float:
-        course = math.radians(self.leader.course_deg)
+        course = self._course0_rad
         for t0, t1, rate, _ in self._pieces:
             if t <= t0:
                 break
@@ -72,39 +76,16 @@ class LeaderPath:
     def sample(self, time_s: np.ndarray) -> LeaderTrajectory:
         """Integrate the path; exact in course and altitude, chord rule for position.
 
-        The arithmetic of :meth:`speed_mps`, :meth:`course_rad` and :meth:`piece_at`, with
-        their constants bound once and each value computed once per time (a single ``aapf-run``
-        pays this before the flight: it was a tenth of the loop); ``tests/test_leader.py``
-        holds it to those methods bit for bit."""
+        Each speed and course computed once per time, by :meth:`speed_mps`, :meth:`course_rad`
+        and :meth:`piece_at` (a single ``aapf-run`` pays this before the flight: it was a tenth
+        of the loop); ``tests/test_leader.py`` holds it bit for bit to the plain integration
+        that asked for each twice."""
         times = np.asarray(time_s, dtype=float)
         t_times = times.tolist()
         t_end = t_times[-1] if t_times else 0.0
         grid = sorted(set(t_times) | set(self.breakpoints(t_end)))
-        sp = self.leader.speed
-        ramp_s, v_initial, v_final = sp.ramp_s, sp.initial_mps, sp.final_mps
-        course0 = math.radians(self.leader.course_deg)
-        pieces = tuple(self._pieces)
-        last_piece = pieces[-1]
+        speed, course_at, piece = self.speed_mps, self.course_rad, self.piece_at
         sin, cos = math.sin, math.cos
-
-        def speed(t: float) -> float:  # speed_mps
-            if ramp_s <= 0.0 or t >= ramp_s:
-                return v_final
-            return v_initial + (v_final - v_initial) * max(t, 0.0) / ramp_s
-
-        def course_at(t: float) -> float:  # course_rad
-            course = course0
-            for t0, t1, rate, _ in pieces:
-                if t <= t0:
-                    break
-                course += rate * (min(t, t1) - t0)
-            return course
-
-        def piece(t: float) -> tuple[float, float, float, float]:  # piece_at
-            for p in pieces:
-                if t < p[1]:
-                    return p
-            return last_piece
 
         n = e = 0.0
         alt = self.leader.alt_m
