@@ -189,22 +189,25 @@ def _main(args: argparse.Namespace, t0: float, plotter) -> int:
                 try:
                     result = api.run(scenario, backend=backend, progress=progress, log_sink=stream)
                 except MemoryError:  # the log and the point's samples are allocated up front, for every update
-                    if plotter is not None:
-                        plotter.cancel()
                     raise _TooLong from None
                 finally:
                     bar.close()
-                if stream is not None:
+                if stream is None:
+                    paths = api.write(result, tmp, plots=False, fmt=args.fmt)
+                else:
                     from harness.outputs.files import write_summary
 
-                    summary_path = write_summary(result, tmp / "summary.json")  # while the writer ends
-                if stream is not None and stream.wait():  # timeseries.csv written as the run flew
-                    paths = {"timeseries": stream.path, "summary": summary_path}
-                else:
-                    paths = api.write(result, tmp, plots=False, fmt=args.fmt)
-            finally:
+                    summary_path = write_summary(result, tmp / "summary.json")  # while the writer finishes
+                    if stream.wait():  # timeseries.csv written as the run flew
+                        paths = {"timeseries": stream.path, "summary": summary_path}
+                    else:  # the writer failed: written here, so its error is this command's
+                        paths = api.write(result, tmp, plots=False, fmt=args.fmt)
+            except BaseException:  # bad input, an error, Ctrl-C: the helpers stop before the folder goes
                 if stream is not None:
-                    stream.cancel()  # after an error or Ctrl-C; nothing once the writer has answered
+                    stream.cancel()
+                if plotter is not None:
+                    plotter.cancel()
+                raise
             if plotter is not None:
                 paths.update(plotter.finish(result))
     except _TooLong:

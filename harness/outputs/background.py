@@ -2,14 +2,14 @@
 
 The three PNGs cost more than the flight of a 100 s scenario: importing matplotlib and
 loading its font and mathtext parser, then each figure's rendering (docs/performance.md).
-None of it needs to wait for anything but its data, so :func:`start` forks, as soon as the
-command line is parsed, one process that imports :mod:`harness.outputs.plots` while the
+None of it needs to wait for anything but its data, so :func:`start` forks, once the command
+line is parsed and the harness imported, one process that imports :mod:`harness.outputs.plots` while the
 parent reads the scenario and flies. :meth:`Plotter.begin` hands it the scenario and the
 output folder; it then forks one process per figure: ``field.png`` is drawn at once (it
 needs the scenario only), ``track.png`` and ``errors.png`` when the data comes. After the
-flight :meth:`Plotter.finish` hands them the time series, writes nothing itself, and waits. Everything handed
-over goes through a file in the output folder named in a short message on a pipe, so the
-parent never blocks on a child that is still importing or drawing. On two cores the figures
+flight :meth:`Plotter.finish` hands them the time series, writes nothing itself, and waits.
+Everything handed over goes through a file in the output folder named in a short message on
+a pipe, so the parent never blocks on a child that is still importing or drawing. On two cores the figures
 then cost little more than half their sum.
 
 The figures are the same: the same functions of :mod:`harness.outputs.plots`, on the same

@@ -11,7 +11,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from harness.metrics.names import AXES, axis_label  # noqa: E402
-from harness.outputs.figures import FIGURE_ORDER  # noqa: E402,F401  listed with the figures
 from harness.sim.loop import RunResult  # noqa: E402
 
 # Fixed margins (figure fractions) instead of constrained layout: the layout engine measured
@@ -25,7 +24,7 @@ _TRACK_GRID = {"width_ratios": [1.15, 1], "left": 0.075, "right": 0.985, "bottom
 _FIELD_GRID = {"left": 0.135, "right": 0.82, "bottom": 0.16, "top": 0.88}
 _FIELD_COLORBAR = (0.85, 0.16, 0.035, 0.72)  # left, bottom, width, height
 _DPI = 110
-_PNG = {"compress_level": 1}  # zlib's fastest level: a tenth of a figure's cost at level 6, files ~1.3x larger
+_PNG = {"compress_level": 1}  # zlib's fastest level: a tenth of a figure's cost at level 6, files ~8 % larger
 
 AXIS_NAMES = {"x": "along-track error", "y": "cross-track error", "z": "vertical error"}
 AXIS_LABELS = {a: f"{AXIS_NAMES[a]} {axis_label(a)}" for a in AXES}
