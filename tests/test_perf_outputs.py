@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
+from _point_mass_scenario import BASE as _POINT_MASS_BASE
 from hypothesis import given, settings, strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -24,14 +25,7 @@ from harness.outputs.files import csv_text, timeseries_to_csv, write_timeseries_
 
 ROOT = Path(__file__).resolve().parent.parent
 
-BASE = {
-    "duration_s": 20,
-    "leader": {"alt_m": 150, "course_deg": 30, "speed": {"initial_mps": 15, "final_mps": 15}},
-    "uav": {"along_track_m": -20, "cross_track_m": -10, "vertical_m": -5, "airspeed_mps": 15},
-    "controller": {"alpha": 1, "beta": 1, "gamma": 1, "delta_iy": 0.1, "delta_iz": 0.1, "delta_dy": 1, "delta_dz": 1,
-                   "x_form": "normalized"},
-    "gusts": [{"direction": "lateral_from_left", "amplitude_mps": 3, "start_s": 5, "reverse_s": 12}],
-}
+BASE = _POINT_MASS_BASE
 
 
 def _pandas_csv(columns, values) -> str:

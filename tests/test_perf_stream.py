@@ -7,6 +7,7 @@ import os
 from pathlib import Path
 
 import pytest
+from _point_mass_scenario import BASE as _POINT_MASS_BASE
 
 from harness import api
 from harness.backends.point_mass import FakeBackend
@@ -18,14 +19,8 @@ pytestmark = pytest.mark.skipif(not stream.available(), reason="the stream write
 
 ROOT = Path(__file__).resolve().parent.parent
 
-BASE = {
-    "duration_s": 30,
-    "leader": {"alt_m": 150, "course_deg": 30, "speed": {"initial_mps": 15, "final_mps": 15}},
-    "uav": {"along_track_m": -20, "cross_track_m": -10, "vertical_m": -5, "airspeed_mps": 15},
-    "controller": {"alpha": 1, "beta": 1, "gamma": 1, "delta_iy": 0.1, "delta_iz": 0.1, "delta_dy": 1, "delta_dz": 1,
-                   "x_form": "normalized"},
-    "gusts": [{"direction": "lateral_from_left", "amplitude_mps": 3, "start_s": 5, "reverse_s": 12}],
-}
+# 30 s: 1201 updates, a notification every 6 rows (the diverged case relies on it)
+BASE = {**_POINT_MASS_BASE, "duration_s": 30}
 
 
 def _streamed(scenario, path: Path, progress=None):
