@@ -6,6 +6,7 @@ Both directions:
 
 - the harness writes the engaged switch, the three setpoints and the four limits (and the
   declared tunables): the autopilot file must declare each (a ``<property>``) or compute it;
+  the declaration's ``autopilot.settings`` (written before the trim) must be declared;
 - the harness reads the autopilot's commands after its limits: the file must compute them;
 - the autopilot produces the normalised surface and throttle commands (``ap/*-cmd-norm``; the
   rudder's only where the declaration has a rudder): the file must compute them, and the
@@ -83,6 +84,10 @@ def contract_problems(folder: Path) -> list[str]:
             if tunable not in declared | computed:
                 problems.append(f"autopilot {spec.autopilot.file}: does not declare {tunable} "
                                 f"(a tunable of {DECLARATION})")
+        for setting in spec.autopilot.settings:
+            if setting not in declared:
+                problems.append(f"autopilot {spec.autopilot.file}: does not declare {setting} "
+                                f"(autopilot.settings of {DECLARATION})")
         for prop in HARNESS_READS + commands:
             if prop.name not in computed:
                 problems.append(f"autopilot {spec.autopilot.file}: does not compute {prop.name}")

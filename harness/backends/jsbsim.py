@@ -14,8 +14,10 @@ without a one-step torque spike, and its trim marches the RPM with a 0.5 s step)
 run the initial conditions, trim (the mode the aircraft's declaration names: longitudinal
 for the rudderless Zagi, whose yaw axis JSBSim's full trim cannot zero), cancel the
 propeller torque with the aileron trim where the declaration asks for it, then set the
-autopilot setpoints to the trimmed state and engage it. Everything aircraft-specific comes
-from ``aircraft/<name>/aircraft.yaml`` (:class:`harness.core.aircraft.AircraftSpec`).
+autopilot setpoints to the trimmed state and engage it. The declaration's
+``autopilot.settings`` (the generic autopilot's gains) are written right after each load.
+Everything aircraft-specific comes from ``aircraft/<name>/aircraft.yaml``
+(:class:`harness.core.aircraft.AircraftSpec`).
 """
 
 from __future__ import annotations
@@ -144,6 +146,8 @@ class JSBSimBackend(BackendBase):
             self._attach_output(self._fg_directive)
             fdm.disable_output()
         self._t0_s = 0.0
+        for name, value in self.spec.autopilot.settings.items():  # the declaration's gains, before any run
+            self._set(jp.Prop(name, ""), value)
         self._spin_up_propeller()
 
     def _set(self, prop: jp.Prop, value: float) -> None:

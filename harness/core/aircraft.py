@@ -94,8 +94,13 @@ class Tunable(ConfigModel):
 
 
 class Autopilot(ConfigModel):
+    """The autopilot file, the properties a scenario may tune after the trim (``tunable``), and
+    ``settings``: property -> value written right after the model loads, before the trim (the
+    gains and limits of the generic autopilot, docs/aircraft.md "The generic autopilot")."""
+
     file: str
     tunable: dict[PropName, Tunable] = {}
+    settings: dict[PropName, FiniteFloat] = {}
 
 
 RateLimit = Annotated[float, Number, Field(gt=0, allow_inf_nan=False)] | None

@@ -1,0 +1,184 @@
+"""The generic autopilot against the shipped aircraft's own, step by step, on the real JSBSim model.
+
+Run: ``.venv/bin/python benchmarks/generic_autopilot.py [--aircraft zagi ultrastick25e] [--duration 40]``
+(about a minute per aircraft). Each aircraft is flown twice through the cases of
+benchmarks/step_responses.py (trimmed level at 300 m heading north, step after 2 s): with its own
+autopilot, and as a temporary copy whose model includes ``aircraft/common/generic_autopilot.xml``
+instead, with the settings below (the own autopilot's gains where the structure matches). Prints
+one markdown table per aircraft (settle, overshoot, tail oscillation and final error of each, as
+step_responses.py measures them) and the sentence docs/aircraft.md quotes, produced from the
+numbers by :func:`verdict`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import tempfile
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from step_responses import CASES, StepResult, run_step
+
+from harness.backends.generic_autopilot import copy_with_generic_autopilot
+from harness.backends.jsbsim import JSBSimBackend
+
+# The Zagi's own gains (aircraft/zagi/Systems/zagi_autopilot.xml), all of its structure: the same
+# loops, the sideslip-to-bank term, the constant aileron feed-forward of Clb beta + Clr r and the
+# lift feed-forward. The one difference: the generic file's reference qbar in Pa (137.8 = 2.878 psf).
+ZAGI_SETTINGS: dict[str, float] = {
+    "ap/aileron-full-rad": 0.5236, "ap/elevator-full-rad": 0.7854,
+    "ap/heading-tau-s": 1.2, "ap/roll-cmd-rate-limit-radps": 0.8, "ap/sideslip-to-roll-gain": 1.0,
+    "ap/roll-kp": 1.0, "ap/roll-kd-s": 0.12, "ap/roll-ki": 0.3, "ap/roll-guard-gain": 3.0,
+    "ap/aileron-ff-beta-gain": 0.16968, "ap/aileron-ff-r-gain": -0.18228,
+    "ap/pitch-kp": 2.0, "ap/pitch-kd-s": 0.35, "ap/pitch-ki": 1.0,
+    "ap/elevator-ff-dcl-gain": -0.57624, "ap/elevator-ff-q-gain": -3.30701, "ap/turn-dcl-max": 1.5,
+    "ap/airspeed-kp": 0.39, "ap/airspeed-ki": 0.22,
+}
+
+# The Ultra Stick's own gains (aircraft/ultrastick25e/Systems/ultrastick25e_autopilot.xml). Its
+# crossfeeds are tables over airspeed; the generic file has c + c_lift qbar-ratio instead, fitted by
+# least squares to the tables' 10-20 m/s rows at 300 m (qbar-ratio = 137.8 Pa / qbar, residuals
+# under 0.04): aileron on beta -0.0096 + 0.2611 r, on r b/2V 0.0384 - 0.5427 r; rudder on p b/2V
+# 0.145 - 0.8938 r, on r_turn b/2V -1.0625 - 0.2323 r. The yaw-acceleration crossfeed
+# 0.30528 / (qbar Cn_dr) with Cn_dr = -0.05283 (15 m/s) is -0.0419 s^2 x qbar-ratio.
+ULTRASTICK_SETTINGS: dict[str, float] = {
+    "ap/has-rudder": 1.0,
+    "ap/heading-tau-s": 0.8, "ap/roll-cmd-rate-limit-radps": 2.0,
+    "ap/roll-kp": 1.0, "ap/roll-kd-s": 0.05, "ap/roll-ki": 0.5, "ap/roll-guard-gain": 1.5,
+    "ap/aileron-ff-beta-gain": -0.0096, "ap/aileron-ff-beta-lift-gain": 0.2611,
+    "ap/aileron-ff-r-gain": 0.0384, "ap/aileron-ff-r-lift-gain": -0.5427,
+    "ap/pitch-kp": 2.0, "ap/pitch-kd-s": 0.13, "ap/pitch-ki": 2.5,
+    "ap/elevator-ff-dcl-gain": -0.41924, "ap/elevator-ff-q-gain": -7.19659, "ap/turn-dcl-max": 1.0,
+    "ap/airspeed-kp": 0.5, "ap/airspeed-ki": 0.4,
+    "ap/yaw-damper-gain-s": 0.3, "ap/yaw-damper-washout-s": 1.0,
+    "ap/sideslip-to-rudder-gain": 0.5, "ap/sideslip-to-rudder-ki": 0.5,
+    "ap/rudder-ff-p-gain": 0.145, "ap/rudder-ff-p-lift-gain": -0.8938,
+    "ap/rudder-ff-r-gain": -1.0625, "ap/rudder-ff-r-lift-gain": -0.2323,
+    "ap/rudder-ff-accel-s2": -0.0419,
+}
+
+SETTINGS = {"zagi": ZAGI_SETTINGS, "ultrastick25e": ULTRASTICK_SETTINGS}
+# The airframe facts alone (surface deflections, the rudder switch), every gain at the generic
+# file's default: what a newly adopted aircraft flies before its gains are tuned.
+FACTS = {"zagi": {k: ZAGI_SETTINGS[k] for k in ("ap/aileron-full-rad", "ap/elevator-full-rad")},
+         "ultrastick25e": {"ap/has-rudder": 1.0}}
+
+# a case is a tie unless the settling times differ by more than this (s) or, when both settle
+# alike, the overshoots by more than OVERSHOOT_TIE (the channel's unit)
+SETTLE_TIE_S = 0.1
+OVERSHOOT_TIE = 0.1
+LIST_AT_MOST = 8  # the verdict names the cases of a group this small
+
+
+@dataclass(frozen=True)
+class Row:
+    """One case flown by the aircraft's own autopilot, by the generic one with the own gains,
+    and by the generic one with its default gains."""
+
+    case: str
+    own: StepResult
+    generic: StepResult
+    defaults: StepResult
+
+
+def generic_backend(aircraft: str, tmp: Path, settings: Mapping[str, float] | None = None) -> JSBSimBackend:
+    """A backend on a copy of ``aircraft`` in ``tmp`` flying the generic autopilot (``settings``
+    default: :data:`SETTINGS` of the aircraft)."""
+    copy_with_generic_autopilot(aircraft, tmp, SETTINGS[aircraft] if settings is None else settings)
+    return JSBSimBackend(aircraft=aircraft, root_dir=tmp)
+
+
+def compare(aircraft: str, duration_s: float, cases: Sequence[tuple[str, float, float, float]] = CASES) -> list[Row]:
+    with tempfile.TemporaryDirectory() as tmp:
+        backends = (JSBSimBackend(aircraft=aircraft), generic_backend(aircraft, Path(tmp) / "own"),
+                    generic_backend(aircraft, Path(tmp) / "defaults", FACTS[aircraft]))
+        out = []
+        for ch, v0, tgt, rl in cases:
+            res = [run_step(ch, v0, tgt, roll_limit_deg=rl, duration_s=duration_s, backend=b)[0] for b in backends]
+            out.append(Row(res[0].case, *res))
+    return out
+
+
+def better(own: StepResult, other: StepResult) -> str:
+    """"own", "generic" or "tie": the one that settles sooner (never settling is worst), and
+    when they settle alike the one with less overshoot."""
+    def settle(r: StepResult) -> float:
+        return math.inf if math.isnan(r.settle_s) else r.settle_s
+
+    a, b = settle(own), settle(other)
+    if a == b or abs(a - b) <= SETTLE_TIE_S:
+        d = own.overshoot - other.overshoot
+        return "tie" if abs(d) <= OVERSHOOT_TIE else ("generic" if d > 0 else "own")
+    return "generic" if b < a else "own"
+
+
+def verdict(aircraft: str, which: str, pairs: Sequence[tuple[str, StepResult, StepResult]]) -> str:
+    """The finding docs/aircraft.md quotes, from the numbers: in how many of the (case, own,
+    generic) steps each autopilot is better (:func:`better`)."""
+    wins: dict[str, list[str]] = {"own": [], "generic": [], "tie": []}
+    for case, own, other in pairs:
+        wins[better(own, other)].append(case)
+    parts = [f"{aircraft}, the generic autopilot with {which}: of {len(pairs)} steps it does as well as "
+             f"the own autopilot in {len(wins['tie'])}"]
+    for who, label in (("generic", "better in"), ("own", "worse in")):
+        if wins[who]:
+            named = f" ({'; '.join(wins[who])})" if len(wins[who]) <= LIST_AT_MOST else ""
+            parts.append(f"{label} {len(wins[who])}{named}")
+    return ", ".join(parts) + "."
+
+
+def largest_difference(pairs: Sequence[tuple[str, StepResult, StepResult]]) -> tuple[float, str, str]:
+    """The largest absolute difference between the two autopilots over every figure of every
+    (case, own, generic) step: (difference, figure, case); a step one settles and the other
+    never does counts as infinite."""
+    worst = (0.0, "none", "none")
+    for case, own, other in pairs:
+        for figure in ("settle_s", "overshoot", "tail_pp", "final_error"):
+            a, b = getattr(own, figure), getattr(other, figure)
+            d = 0.0 if (math.isnan(a) and math.isnan(b)) else math.inf if (math.isnan(a) or math.isnan(b)) else abs(a - b)
+            if d > worst[0]:
+                worst = (d, figure, case)
+    return worst
+
+
+def _fmt(x: float) -> str:
+    return "never" if math.isnan(x) else f"{x:.2f}"
+
+
+def table(rows: Sequence[Row]) -> str:
+    lines = ["| case | settle s: own / generic / defaults | overshoot: own / generic / defaults "
+             "| tail_pp: own / generic / defaults | final error: own / generic / defaults |",
+             "|---|---|---|---|---|"]
+    for r in rows:
+        trio = (r.own, r.generic, r.defaults)
+        lines.append(f"| {r.case} | {' / '.join(_fmt(x.settle_s) for x in trio)} "
+                     f"| {' / '.join(f'{x.overshoot:.2f}' for x in trio)} "
+                     f"| {' / '.join(f'{x.tail_pp:.3f}' for x in trio)} "
+                     f"| {' / '.join(f'{x.final_error:.2f}' for x in trio)} |")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--aircraft", nargs="+", default=["zagi", "ultrastick25e"], choices=sorted(SETTINGS))
+    ap.add_argument("--duration", type=float, default=40.0, help="seconds after the step")
+    args = ap.parse_args()
+    print(f"JSBSim {JSBSimBackend.jsbsim_version}, 120 Hz; settle = last time outside the band (3 deg, 1 deg, "
+          f"0.5 m/s); tail_pp = peak-to-peak over the last 10 s of {args.duration:g} s")
+    for aircraft in args.aircraft:
+        rows = compare(aircraft, args.duration)
+        print(f"\n### {aircraft}\n")
+        print(table(rows))
+        print()
+        same = [(r.case, r.own, r.generic) for r in rows]
+        print(verdict(aircraft, "the own gains", same))
+        d, figure, case = largest_difference(same)
+        print(f"{aircraft}: the largest difference between the own autopilot and the generic one with the own "
+              f"gains is {d:.3f} ({figure}, {case}).")
+        print(verdict(aircraft, "its default gains", [(r.case, r.own, r.defaults) for r in rows]))
+
+
+if __name__ == "__main__":
+    main()

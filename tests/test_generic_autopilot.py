@@ -1,0 +1,214 @@
+"""The generic autopilot (aircraft/common/generic_autopilot.xml) and the declaration key
+``autopilot.settings``: the file meets the contract on both shipped airframes, the settings are
+validated and written before the trim, and the autopilot flies closed-loop steps on the real
+JSBSim model (a copy of the Ultra Stick flying it instead of its own) within stated bounds."""
+
+from __future__ import annotations
+
+import math
+import shutil
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from harness.backends import properties as jp
+from harness.backends.base import InitialConditions, Limits
+from harness.backends.contract import contract_problems
+from harness.backends.generic_autopilot import (
+    SYSTEM_FILE,
+    canonical_path,
+    copy_is_current,
+    copy_with_generic_autopilot,
+    declared_defaults,
+)
+from harness.backends.jsbsim import JSBSimBackend
+from harness.core.aircraft import AircraftError, load_aircraft
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+import generic_autopilot as bench  # noqa: E402  (benchmarks/generic_autopilot.py: the settings and the verdict rule)
+from step_responses import StepResult  # noqa: E402
+
+sys.path.remove(str(ROOT / "benchmarks"))
+
+LIMITS = Limits(math.radians(30.0), math.radians(15.0), 10.0, 20.0)
+IC = InitialConditions(52.0, 21.0, 300.0, 0.0, 15.0)
+
+
+def _prop(name: str) -> jp.Prop:
+    return jp.Prop(name, "")
+
+
+@pytest.fixture(scope="module")
+def stick_root(tmp_path_factory) -> Path:
+    root = tmp_path_factory.mktemp("generic")
+    copy_with_generic_autopilot("ultrastick25e", root, bench.ULTRASTICK_SETTINGS)
+    return root
+
+
+@pytest.mark.parametrize("name", ["zagi", "ultrastick25e"])
+def test_a_copy_flying_it_meets_the_contract_and_holds_the_canonical_file(tmp_path, name):
+    folder = copy_with_generic_autopilot(name, tmp_path, bench.SETTINGS[name])
+    assert contract_problems(folder) == []
+    assert copy_is_current(folder, ROOT)
+    assert load_aircraft(name, tmp_path).autopilot.file == SYSTEM_FILE
+    (folder / SYSTEM_FILE).write_text((folder / SYSTEM_FILE).read_text() + "\n")
+    assert not copy_is_current(folder, ROOT)
+
+
+def test_every_setting_of_the_benchmark_is_a_declared_property_and_the_interface_has_the_shipped_names():
+    defaults = declared_defaults()
+    for settings in bench.SETTINGS.values():
+        assert set(settings) <= set(defaults)
+    # the same names as the shipped autopilots for the same role: every tunable either declares
+    shipped = set(load_aircraft("zagi").autopilot.tunable) | set(load_aircraft("ultrastick25e").autopilot.tunable)
+    assert shipped <= set(defaults), shipped - set(defaults)
+    assert defaults["ap/engage"] == 0.0 and defaults["ap/has-rudder"] == 0.0
+
+
+def test_the_shipped_aircraft_have_no_settings():
+    # an empty autopilot.settings writes nothing: the shipped runs stay byte-identical
+    assert load_aircraft("zagi").autopilot.settings == {}
+    assert load_aircraft("ultrastick25e").autopilot.settings == {}
+
+
+@pytest.mark.parametrize(("settings", "field"), [
+    ({"ap/roll-kp": "fast"}, "ap/roll-kp"),
+    ({"ap/roll-kp": float("nan")}, "ap/roll-kp"),
+    ({"ap/roll kp": 1.0}, "settings"),
+])
+def test_bad_settings_are_one_line_naming_the_field(tmp_path, settings, field):
+    folder = tmp_path / "aircraft" / "zagi"
+    shutil.copytree(ROOT / "aircraft" / "zagi", folder)
+    data = yaml.safe_load((folder / "aircraft.yaml").read_text())
+    data["autopilot"]["settings"] = settings
+    (folder / "aircraft.yaml").write_text(yaml.safe_dump(data))
+    with pytest.raises(AircraftError) as err:
+        load_aircraft("zagi", tmp_path)
+    assert "\n" not in str(err.value) and field in str(err.value) and "settings" in str(err.value)
+
+
+def test_a_setting_the_autopilot_does_not_declare_is_a_contract_problem(tmp_path):
+    copied = copy_with_generic_autopilot("zagi", tmp_path / "a", {"ap/roll-kp": 1.1})
+    folder = tmp_path / "aircraft" / "zagi"  # a fresh folder: declarations are cached by path
+    shutil.copytree(copied, folder)
+    text = (folder / "aircraft.yaml").read_text().replace("ap/roll-kp: 1.1", "ap/roll-kpp: 1.1")
+    (folder / "aircraft.yaml").write_text(text)
+    assert contract_problems(folder) == [
+        f"autopilot {SYSTEM_FILE}: does not declare ap/roll-kpp (autopilot.settings of aircraft.yaml)"]
+    with pytest.raises(ValueError, match="ap/roll-kpp"):
+        copy_with_generic_autopilot("zagi", tmp_path / "b", {"ap/roll-kpp": 1.0})
+
+
+def test_settings_are_in_force_from_the_trim_on(tmp_path):
+    copy_with_generic_autopilot("zagi", tmp_path, {**bench.ZAGI_SETTINGS, "ap/roll-kp": 0.77})
+    b = JSBSimBackend(aircraft="zagi", root_dir=tmp_path)
+    assert b.get_property(_prop("ap/roll-kp")) == 0.77  # written on load, before spin-up and trim
+    assert b.initialize(IC, LIMITS).ok
+    assert b.get_property(_prop("ap/roll-kp")) == 0.77
+    assert declared_defaults()["ap/sideslip-to-roll-gain"] == 0.0  # a setting that differs from the file's default
+    assert b.get_property(_prop("ap/sideslip-to-roll-gain")) == 1.0
+
+
+def _fly(b: JSBSimBackend, seconds: float, record: tuple[str, ...] = ()) -> dict[str, list[float]]:
+    hist: dict[str, list[float]] = {k: [] for k in ("t", "heading_deg", "roll_deg", "beta_deg", *record)}
+    for _ in range(int(round(seconds / b.dt_s))):
+        b.step()
+        s = b.state()
+        hist["t"].append(s.time_s)
+        hist["heading_deg"].append(math.degrees(s.heading_rad))
+        hist["roll_deg"].append(math.degrees(s.roll_rad))
+        hist["beta_deg"].append(math.degrees(s.beta_rad))
+        for name in record:
+            hist[name].append(b.get_property(_prop(name)))
+    return hist
+
+
+def test_the_generic_autopilot_turns_the_ultra_stick_45_deg_within_the_bank_limits_pace(stick_root):
+    # Bounds: at the 30 deg bank limit a coordinated turn at 15 m/s runs at g tan(30 deg)/V =
+    # 21.6 deg/s, so 45 deg take at least 2.1 s once banked (the roll-in at the 2 rad/s
+    # bank-command rate adds 0.26 s): inside the 3 deg band no sooner than 1.8 s after the
+    # step, and by 3.0 s (the own autopilot: 2.2 s); no overshoot beyond 0.5 deg, the bank
+    # inside the limit + 1 deg, sideslip (turn coordination) under 4 deg.
+    b = JSBSimBackend(aircraft="ultrastick25e", root_dir=stick_root)
+    rep = b.initialize(IC, LIMITS)
+    assert rep.ok, rep.message
+    b.set_setpoints(heading_rad=math.radians(45.0), pitch_rad=rep.pitch_rad, airspeed_mps=15.0)
+    h = _fly(b, 5.0, ("ap/rudder-cmd-norm", "ap/aileron-cmd-norm", "ap/elevator-cmd-norm",
+                      "ap/elevon-left-cmd-norm", "ap/elevon-right-cmd-norm"))
+    err = [hd - 45.0 for hd in h["heading_deg"]]
+    outside = [t for t, e in zip(h["t"], err, strict=True) if abs(e) > 3.0]
+    assert 1.8 <= outside[-1] <= 3.0, outside[-1]
+    assert max(err) < 0.5 and abs(err[-1]) < 0.5
+    assert max(abs(r) for r in h["roll_deg"]) < 31.0
+    assert max(abs(x) for x in h["beta_deg"]) < 4.0
+    assert max(abs(x) for x in h["ap/rudder-cmd-norm"]) > 0.01  # the rudder works with ap/has-rudder = 1
+    # elevon mixing: left = elevator + aileron, right = elevator - aileron, at every frame
+    for e, a, left, right in zip(h["ap/elevator-cmd-norm"], h["ap/aileron-cmd-norm"],
+                                 h["ap/elevon-left-cmd-norm"], h["ap/elevon-right-cmd-norm"], strict=True):
+        assert left == pytest.approx(e + a, abs=1e-12) and right == pytest.approx(e - a, abs=1e-12)
+
+
+def test_without_the_rudder_switch_the_rudder_stays_neutral_and_the_sideslip_grows(tmp_path, stick_root):
+    copy_with_generic_autopilot("ultrastick25e", tmp_path, {**bench.ULTRASTICK_SETTINGS, "ap/has-rudder": 0.0})
+    sideslip = {}
+    for label, root in (("off", tmp_path), ("on", stick_root)):
+        b = JSBSimBackend(aircraft="ultrastick25e", root_dir=root)
+        rep = b.initialize(IC, LIMITS)
+        b.set_setpoints(heading_rad=math.radians(45.0), pitch_rad=rep.pitch_rad, airspeed_mps=15.0)
+        h = _fly(b, 3.0, ("ap/rudder-cmd-norm",))
+        if label == "off":
+            assert set(h["ap/rudder-cmd-norm"]) == {0.0}
+        sideslip[label] = max(abs(x) for x in h["beta_deg"])
+    assert sideslip["off"] > 1.5 * sideslip["on"], sideslip
+
+
+def test_disengaged_every_output_is_zero_and_the_integrators_reset(stick_root):
+    b = JSBSimBackend(aircraft="ultrastick25e", root_dir=stick_root)
+    rep = b.initialize(IC, LIMITS)
+    b.set_setpoints(heading_rad=math.radians(90.0), pitch_rad=rep.pitch_rad + 0.05, airspeed_mps=17.0)
+    _fly(b, 1.0)
+    outputs = ("ap/aileron-cmd-norm", "ap/elevator-cmd-norm", "ap/rudder-cmd-norm", "ap/throttle-cmd-norm")
+    assert all(abs(b.get_property(_prop(n))) > 1e-4 for n in outputs)
+    assert abs(b.get_property(_prop("ap/airspeed-int-norm"))) > 1e-4
+    b.set_property(jp.AP_ENGAGE, 0.0)
+    b.step()
+    for n in (*outputs, "ap/roll-int-rad", "ap/pitch-int-rad", "ap/airspeed-int-norm", "ap/sideslip-int-rad"):
+        assert b.get_property(_prop(n)) == 0.0, n
+
+
+def _result(settle_s: float, overshoot: float) -> StepResult:
+    return StepResult("c", settle_s, overshoot, 0.0, 0.0, 0.0, 0.0)
+
+
+@pytest.mark.parametrize(("own", "generic", "expected"), [
+    ((2.0, 0.0), (3.0, 0.0), "own"),
+    ((3.0, 0.0), (2.0, 0.0), "generic"),
+    ((2.0, 0.0), (2.05, 0.0), "tie"),
+    ((2.0, 1.0), (2.0, 0.0), "generic"),
+    ((2.0, 0.0), (2.0, 1.0), "own"),
+    ((math.nan, 0.0), (9.0, 5.0), "generic"),
+    ((9.0, 5.0), (math.nan, 0.0), "own"),
+])
+def test_the_verdict_rule_follows_the_numbers(own, generic, expected):
+    a, b = _result(*own), _result(*generic)
+    assert bench.better(a, b) == expected
+    text = bench.verdict("x", "its gains", [("step A", a, b), ("step B", a, a)])
+    assert "does as well as the own autopilot in " + ("2" if expected == "tie" else "1") in text
+    assert ("worse in 1 (step A)" in text) == (expected == "own")
+    assert ("better in 1 (step A)" in text) == (expected == "generic")
+
+
+def test_the_largest_difference_is_found_and_never_settling_is_infinite():
+    a, b = _result(2.0, 0.5), _result(2.0, 0.75)
+    assert bench.largest_difference([("s", a, a), ("t", a, b)]) == (0.25, "overshoot", "t")
+    assert bench.largest_difference([("s", a, a)]) == (0.0, "none", "none")
+    assert bench.largest_difference([("s", a, _result(math.nan, 0.5))])[0] == math.inf
+    assert bench.largest_difference([("s", _result(math.nan, 0.5), _result(math.nan, 0.5))])[0] == 0.0
+
+
+def test_the_canonical_file_is_where_the_docs_say():
+    assert canonical_path(ROOT) == ROOT / "aircraft" / "common" / "generic_autopilot.xml"
+    assert "aircraft/common/generic_autopilot.xml" in (ROOT / "docs" / "aircraft.md").read_text()
