@@ -179,6 +179,53 @@ def test_disengaged_every_output_is_zero_and_the_integrators_reset(stick_root):
         assert b.get_property(_prop(n)) == 0.0, n
 
 
+def _unmixed_zagi(root: Path) -> Path:
+    """A generic-autopilot copy of the Zagi whose FCS does not mix the autopilot's commands: its
+    elevon summers take ap/elevon-left/right-cmd-norm (x 0.7854 rad, the elevon's deflection),
+    the aileron and elevator summers only the pilot and trim commands."""
+    folder = copy_with_generic_autopilot(
+        "zagi", root, {**bench.ZAGI_SETTINGS, "ap/aileron-full-rad": 0.7854, "ap/elevator-full-rad": 0.7854})
+    model = folder / "zagi.xml"
+    text = model.read_text()
+    def gain(side: str) -> str:
+        return (f'<pure_gain name="fcs/ap-elevon-{side}-rad"> <input> ap/elevon-{side}-cmd-norm </input> '
+                "<gain> 0.7854 </gain> </pure_gain>")
+
+    def summer(side: str) -> str:
+        return f'<summer name="fcs/elevon-{side}-cmd-rad">'
+
+    for old, new in (
+        ("<input> ap/elevator-cmd-norm </input>", ""),
+        ("<input> ap/aileron-cmd-norm </input>", ""),
+        (summer("left"), gain("left") + gain("right") + summer("left") + " <input> fcs/ap-elevon-left-rad </input>"),
+        (summer("right"), summer("right") + " <input> fcs/ap-elevon-right-rad </input>"),
+    ):
+        assert text.count(old) == 1, old
+        text = text.replace(old, new)
+    model.write_text(text)
+    return folder
+
+
+def test_a_flying_wing_that_does_not_mix_flies_the_elevon_outputs_as_the_mixing_one(tmp_path):
+    # The same elevon deflections by either wiring (aileron and elevator rad summed per elevon), so
+    # away from saturation the two copies fly the same 45 deg turn; without the elevon commands
+    # the unmixed copy would not turn at all.
+    unmixed = _unmixed_zagi(tmp_path / "unmixed")
+    assert contract_problems(unmixed) == []
+    copy_with_generic_autopilot("zagi", tmp_path / "mixed", bench.ZAGI_SETTINGS)
+    flown = {}
+    for label in ("mixed", "unmixed"):
+        b = JSBSimBackend(aircraft="zagi", root_dir=tmp_path / label)
+        rep = b.initialize(IC, LIMITS)
+        assert rep.ok, rep.message
+        b.set_setpoints(heading_rad=math.radians(45.0), pitch_rad=rep.pitch_rad + 0.03, airspeed_mps=15.0)
+        flown[label] = _fly(b, 5.0)
+    assert flown["unmixed"]["heading_deg"][-1] > 40.0
+    for key in ("heading_deg", "roll_deg", "beta_deg"):
+        diff = max(abs(a - b) for a, b in zip(flown["mixed"][key], flown["unmixed"][key], strict=True))
+        assert diff < 1e-3, (key, diff)
+
+
 def _result(settle_s: float, overshoot: float) -> StepResult:
     return StepResult("c", settle_s, overshoot, 0.0, 0.0, 0.0, 0.0)
 

@@ -10,7 +10,9 @@ Both directions:
 - the harness reads the autopilot's commands after its limits: the file must compute them;
 - the autopilot produces the normalised surface and throttle commands (``ap/*-cmd-norm``; the
   rudder's only where the declaration has a rudder): the file must compute them, and the
-  model's ``<flight_control>`` must consume each as an ``<input>`` (summed into its surface);
+  model's ``<flight_control>`` must consume each as an ``<input>`` (summed into its surface; a
+  flying wing may consume the generic autopilot's two elevon commands instead of the aileron and
+  elevator ones);
 - the model includes the autopilot file (``<system file=...>``) and computes the surface
   positions its declaration names.
 """
@@ -96,7 +98,12 @@ def contract_problems(folder: Path) -> list[str]:
         if not any(Path(s.get("file", "")).stem == stem for s in model.iter("system")):
             problems.append(f"model {name}.xml: no <system file=\"{stem}\"/> (the autopilot is not included)")
         _, computed, consumed = _names(model, "flight_control")
+        # a flying wing whose FCS does not mix may consume the generic autopilot's two elevon
+        # commands in place of the aileron and elevator ones
+        mixed = {p.name for p in P.GENERIC_ELEVONS} <= consumed
         for prop in commands:
+            if mixed and prop in (P.AP_AILERON_CMD, P.AP_ELEVATOR_CMD):
+                continue
             if prop.name not in consumed:
                 problems.append(f"model {name}.xml: its <flight_control> does not consume {prop.name} (an <input>)")
         surfaces = {"aileron_pos": spec.surfaces.aileron_pos, "elevator_pos": spec.surfaces.elevator_pos,

@@ -154,6 +154,10 @@ AP_ELEVATOR_CMD = Prop("ap/elevator-cmd-norm", "-1..1")
 # looks every module-level Prop up on the Zagi, which has none).
 RUDDER_ONLY = (Prop("ap/rudder-cmd-norm", "-1..1", "only where the airframe has a rudder"),)
 AP_THROTTLE_CMD = Prop("ap/throttle-cmd-norm", "-1..1")
+# The generic autopilot's elevator + aileron and elevator - aileron, for a flying wing whose FCS
+# does not mix (aircraft/common/generic_autopilot.xml); a tuple for the same reason as RUDDER_ONLY.
+GENERIC_ELEVONS = (Prop("ap/elevon-left-cmd-norm", "-1..1", "elevator + aileron"),
+                   Prop("ap/elevon-right-cmd-norm", "-1..1", "elevator - aileron"))
 
 # ---------------------------------------------------------------- unit conversions
 FT_PER_M = 1.0 / 0.3048
