@@ -72,8 +72,10 @@
   <property value="0.25"> ap/qbar-ratio-min </property>
   <property value="4.0"> ap/qbar-ratio-max </property>
 
-  <!-- heading and bank command -->
-  <property value="1.2"> ap/heading-tau-s </property>
+  <!-- heading and bank command; the default time constant is slower than the shipped aircraft's
+       (1.2 s, 0.8 s): an untuned airframe's slower roll loop would overshoot the heading (a 45 deg
+       step on the J3Cub of the jsbsim package at 25 m/s: 5.8 deg with 1.2 s, 1.2 deg with 2 s) -->
+  <property value="2.0"> ap/heading-tau-s </property>
   <property value="0.8"> ap/roll-cmd-rate-limit-radps </property>
   <property value="0.0"> ap/sideslip-to-roll-gain </property>
   <!-- roll hold (gains at ap/qbar-ref-pa; rad of aileron per rad, per rad/s) -->
