@@ -59,3 +59,25 @@ def test_the_model_side_is_checked_too_and_a_bad_declaration_is_one_line(tmp_pat
     (other / "Systems" / "zagi_autopilot.xml").unlink()
     problems = contract_problems(other)
     assert len(problems) == 1 and "autopilot.file" in problems[0], problems
+
+
+def test_a_command_consumed_but_cut_off_from_its_surface_or_throttle_is_named(tmp_path):
+    """The FCS graph (harness/backends/fcs_graph.py): consuming ap/* is not enough, it must reach
+    the declared surface position and every engine's throttle, through any chain of components."""
+    folder = tmp_path / "aircraft" / "ultrastick25e"
+    shutil.copytree(ROOT / "aircraft" / "ultrastick25e", folder)
+    model = folder / "ultrastick25e.xml"
+    text = model.read_text()
+    # the throttle summer no longer writes the throttle position (JSBSim then copies the pilot's)
+    assert text.count("<output> fcs/throttle-pos-norm </output>") == 1
+    model.write_text(text.replace("<output> fcs/throttle-pos-norm </output>", "<output> fcs/other </output>"))
+    assert contract_problems(folder) == [
+        "model ultrastick25e.xml: ap/throttle-cmd-norm is consumed but does not reach fcs/throttle-pos-norm[0]"]
+    # restored, and a second engine: its throttle is reached by nothing
+    text = model.read_text().replace("<output> fcs/other </output>", "<output> fcs/throttle-pos-norm </output>")
+    start, end = text.index("<engine "), text.index("</engine>") + len("</engine>")
+    model.write_text(text[:end] + text[start:end] + text[end:])
+    other = tmp_path / "b" / "aircraft" / "ultrastick25e"  # a fresh folder: declarations are cached by path
+    shutil.copytree(folder, other)
+    assert contract_problems(other) == ["model ultrastick25e.xml: ap/throttle-cmd-norm is consumed but does not "
+                                        "reach fcs/throttle-pos-norm[1]"]

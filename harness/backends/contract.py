@@ -10,9 +10,12 @@ Both directions:
 - the harness reads the autopilot's commands after its limits: the file must compute them;
 - the autopilot produces the normalised surface and throttle commands (``ap/*-cmd-norm``; the
   rudder's only where the declaration has a rudder): the file must compute them, and the
-  model's ``<flight_control>`` must consume each as an ``<input>`` (summed into its surface; a
-  flying wing may consume the generic autopilot's two elevon commands instead of the aileron and
-  elevator ones);
+  model's flight controls (its ``<flight_control>`` and the ``<system>`` files it includes,
+  :mod:`harness.backends.fcs_graph`) must consume each (an ``<input>`` or a function's
+  ``<property>``) and carry it to its surface's position, the throttle's to every engine's
+  ``fcs/throttle-pos-norm[i]`` (directly or through other components, e.g. the wiring of an
+  adopted model, :mod:`harness.backends.wiring`; a flying wing may consume the generic
+  autopilot's two elevon commands instead of the aileron and elevator ones);
 - the model includes the autopilot file (``<system file=...>``) and computes the surface
   positions its declaration names.
 """
@@ -22,7 +25,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from harness.backends import properties as P
+from harness.backends import fcs_graph, properties as P
 from harness.core.aircraft import DECLARATION, AircraftError, load_aircraft
 
 HARNESS_WRITES = (P.AP_ENGAGE, P.AP_HEADING_SETPOINT, P.AP_PITCH_SETPOINT, P.AP_AIRSPEED_SETPOINT,
@@ -97,19 +100,43 @@ def contract_problems(folder: Path) -> list[str]:
         stem = Path(spec.autopilot.file).stem
         if not any(Path(s.get("file", "")).stem == stem for s in model.iter("system")):
             problems.append(f"model {name}.xml: no <system file=\"{stem}\"/> (the autopilot is not included)")
-        _, computed, consumed = _names(model, "flight_control")
-        # a flying wing whose FCS does not mix may consume the generic autopilot's two elevon
-        # commands in place of the aileron and elevator ones
-        mixed = {p.name for p in P.GENERIC_ELEVONS} <= consumed
-        for prop in commands:
-            if mixed and prop in (P.AP_AILERON_CMD, P.AP_ELEVATOR_CMD):
-                continue
-            if prop.name not in consumed:
-                problems.append(f"model {name}.xml: its <flight_control> does not consume {prop.name} (an <input>)")
-        surfaces = {"aileron_pos": spec.surfaces.aileron_pos, "elevator_pos": spec.surfaces.elevator_pos,
-                    "rudder_pos": spec.surfaces.rudder_pos}
-        for key, prop_name in surfaces.items():
-            if prop_name and prop_name not in computed:
-                problems.append(f"model {name}.xml: its <flight_control> does not compute {prop_name} "
-                                f"(surfaces.{key} of {DECLARATION})")
+        problems += _fcs_problems(folder / f"{name}.xml", spec, commands)
+    return problems
+
+
+def _fcs_problems(model_path: Path, spec, commands: tuple[P.Prop, ...]) -> list[str]:
+    """The model side: each command consumed by the flight controls and reaching its surface or
+    every engine's throttle; the declared surfaces computed there."""
+    name = model_path.stem
+    try:
+        model = fcs_graph.load_model(model_path)
+    except (ET.ParseError, OSError):  # reported by the caller's parse
+        return []
+    problems = [f"model {name}.xml: {m}" for m in model.missing]
+    autopilot = Path(spec.autopilot.file).as_posix()
+    comps = [c for c in model.components() if c.where != autopilot]
+    surfaces = {"aileron_pos": spec.surfaces.aileron_pos, "elevator_pos": spec.surfaces.elevator_pos,
+                "rudder_pos": spec.surfaces.rudder_pos}
+    targets = {P.AP_AILERON_CMD.name: [spec.surfaces.aileron_pos], P.AP_ELEVATOR_CMD.name: [spec.surfaces.elevator_pos],
+               RUDDER_COMMAND.name: [spec.surfaces.rudder_pos or ""],
+               P.AP_THROTTLE_CMD.name: [f"{P.THROTTLE_POS.name}[{i}]" for i in range(max(1, len(model.engines)))]}
+    # a flying wing whose FCS does not mix may consume the generic autopilot's two elevon
+    # commands in place of the aileron and elevator ones
+    mixed = all(fcs_graph.readers(comps, p.name) for p in P.GENERIC_ELEVONS)
+    for prop in commands:
+        if mixed and prop in (P.AP_AILERON_CMD, P.AP_ELEVATOR_CMD):
+            continue
+        if not fcs_graph.readers(comps, prop.name):
+            problems.append(f"model {name}.xml: its flight control system does not consume {prop.name} "
+                            "(an <input> of a component of <flight_control> or an included <system>)")
+            continue
+        out = fcs_graph.reached(comps, prop.name)
+        lost = [t for t in targets[prop.name] if fcs_graph.canonical(t) not in out]
+        if lost:
+            problems.append(f"model {name}.xml: {prop.name} is consumed but does not reach {', '.join(lost)}")
+    computed = set().union(*(c.writes for c in comps)) if comps else set()
+    for key, prop_name in surfaces.items():
+        if prop_name and fcs_graph.canonical(prop_name) not in computed:
+            problems.append(f"model {name}.xml: its flight control system does not compute {prop_name} "
+                            f"(surfaces.{key} of {DECLARATION})")
     return problems
