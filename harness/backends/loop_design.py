@@ -1,0 +1,277 @@
+"""The inner loops of the generic autopilot as linear loops: gain design and margins.
+
+Pure computation (numpy), no JSBSim: the plants are the transfer functions of Beard & McLain,
+*Small Unmanned Aircraft* (2012), ch. 5-6, identified on the model by
+:mod:`harness.backends.inner_identify`; every gain is in surface radians (or throttle fraction)
+per unit of error, positive, and the autopilot supplies the signs.
+
+- roll: ``phi'' = -a_phi1 phi' + a_phi2 da``; the law ``da = kp (phi_c - phi) - kd phi' + ki
+  int(phi_c - phi)`` closes ``s^2 + (a_phi1 + kd a_phi2) s + kp a_phi2`` (PD part), so for a
+  declared natural frequency ``w`` and damping ``z``: ``kp = w^2 / a_phi2``,
+  ``kd = (2 z w - a_phi1) / a_phi2`` (Beard & McLain eq. 6.7-6.8 with ``w`` declared instead of
+  derived from the aileron's saturation);
+- pitch: ``theta'' = -a_th1 theta' - a_th2 theta + a_th3 de`` (``|a_th3|``: the autopilot flips
+  the elevator's sign): ``s^2 + (a_th1 + kd |a_th3|) s + (a_th2 + kp |a_th3|)``, so
+  ``kp = (w^2 - a_th2) / |a_th3|``, ``kd = (2 z w - a_th1) / |a_th3|`` (eq. 6.19-6.20);
+- airspeed from throttle with the pitch held: ``V' = -a_v V + b_v dt`` (eq. 6.32, an engine lag
+  beside it in the margins): the PI law closes ``s^2 + (a_v + b_v kp) s + b_v ki``, so
+  ``ki = w^2 / b_v``, ``kp = (2 z w - a_v) / b_v``;
+- heading: ``psi' = (g/Va) phi``; ``phi_c = Va/(g tau) e_psi`` makes it first order with time
+  constant ``tau = 1/w`` (the generic autopilot's ``ap/heading-tau-s``);
+- yaw (a rudder): the dutch roll ``beta' = Y_b beta - r``, ``r' = N_b beta + N_r r + N_dr dr``;
+  sideslip feedback ``k_b`` stiffens it (``N_b + |N_dr| k_b``), the yaw damper ``k_r`` on the
+  (washed-out) yaw rate damps it (``N_r - |N_dr| k_r``), :func:`design_yaw`.
+
+Each integrator is placed a decade (``integrator_ratio``) below its loop's frequency:
+``ki = kp w / ratio`` (its zero at ``w / ratio``), except the airspeed PI whose integral is
+part of the second-order design.
+
+Margins (:func:`margins`): the loop broken at the surface (throttle) command, with the
+actuator's first-order lag and one frame of delay ``e^{-s T}``, from its frequency response on
+a log grid, each crossing refined by bisection.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+G_MPS2 = 9.80665
+
+Loop = Callable[[np.ndarray], np.ndarray]  # complex s -> complex loop gain
+
+
+@dataclass(frozen=True)
+class Pid:
+    """Gains of one loop: ``kp`` [unit per rad or per m/s], ``kd_s`` [unit per rad/s],
+    ``ki_per_s`` [unit per rad s or per m]."""
+
+    kp: float
+    kd_s: float
+    ki_per_s: float
+
+
+@dataclass(frozen=True)
+class Margins:
+    """Stability margins of one loop: gain crossover [rad/s], phase margin [deg] there, gain
+    margin [dB] at the phase crossover [rad/s] (inf and nan where the phase never reaches
+    -180 deg with the gain below 1)."""
+
+    crossover_radps: float
+    phase_margin_deg: float
+    gain_margin_db: float
+    phase_crossover_radps: float
+
+
+def design_roll(a_phi1: float, a_phi2: float, omega_radps: float, zeta: float,
+                integrator_ratio: float = 10.0) -> Pid:
+    """Roll-hold PID for the roll plant (Beard & McLain eq. 5.26, 6.7-6.8)."""
+    _positive(a_phi2=a_phi2, omega_radps=omega_radps, zeta=zeta)
+    kp = omega_radps ** 2 / a_phi2
+    kd = max(0.0, (2.0 * zeta * omega_radps - a_phi1) / a_phi2)
+    return Pid(kp, kd, kp * omega_radps / integrator_ratio)
+
+
+def design_pitch(a_th1: float, a_th2: float, a_th3: float, omega_radps: float, zeta: float,
+                 integrator_ratio: float = 10.0) -> Pid:
+    """Pitch-hold PID for the pitch plant (Beard & McLain eq. 5.29, 6.19-6.20); ``a_th3`` of
+    either sign (its magnitude is used)."""
+    b = abs(a_th3)
+    _positive(a_th3=b, omega_radps=omega_radps, zeta=zeta)
+    if omega_radps ** 2 <= a_th2:
+        raise ValueError(f"pitch bandwidth {omega_radps:.3g} rad/s is below the airframe's own "
+                         f"sqrt(a_th2) = {math.sqrt(a_th2):.3g} rad/s: declare a higher one")
+    kp = (omega_radps ** 2 - a_th2) / b
+    kd = max(0.0, (2.0 * zeta * omega_radps - a_th1) / b)
+    return Pid(kp, kd, kp * omega_radps / integrator_ratio)
+
+
+def design_airspeed(a_v: float, b_v: float, omega_radps: float, zeta: float) -> Pid:
+    """Airspeed-from-throttle PI (Beard & McLain eq. 6.32-6.33): ``kd_s`` 0."""
+    _positive(b_v=b_v, omega_radps=omega_radps, zeta=zeta)
+    return Pid(max(0.0, (2.0 * zeta * omega_radps - a_v) / b_v), 0.0, omega_radps ** 2 / b_v)
+
+
+@dataclass(frozen=True)
+class YawGains:
+    """Rudder per rad of sideslip, per rad/s of washed-out yaw rate, and the sideslip
+    integrator [1/s]; the dutch roll's natural frequency [rad/s] and damping they give."""
+
+    sideslip_gain: float
+    yaw_damper_s: float
+    sideslip_ki_per_s: float
+    omega_radps: float
+    zeta: float
+
+
+def design_yaw(y_beta: float, n_beta: float, n_r: float, n_dr: float, zeta: float,
+               stiffening: float = 1.2, integrator_ratio: float = 10.0) -> YawGains:
+    """Sideslip gain that raises the dutch roll's frequency by ``stiffening``, then the yaw
+    damper that gives it damping ``zeta`` (the two-state dutch roll, washout ignored at its
+    frequency): with ``x = N_r'``, ``s^2 - (Y_b + x) s + (N_b' + Y_b x)``, so
+    ``4 z^2 (N_b' + Y_b x) = (Y_b + x)^2``, the root with ``Y_b + x < 0``."""
+    b = abs(n_dr)
+    _positive(n_dr=b, zeta=zeta)
+    w0_sq = n_beta + y_beta * n_r
+    if w0_sq <= 0.0:
+        raise ValueError(f"the dutch roll is statically unstable (omega^2 = {w0_sq:.3g}): "
+                         "a sideslip loop cannot be designed on this model")
+    # N_b' + Y_b N_r = stiffening^2 * w0^2 (the frequency with the damper still off)
+    n_beta2 = stiffening ** 2 * w0_sq - y_beta * n_r
+    k_beta = max(0.0, (n_beta2 - n_beta) / b)
+    n_beta2 = n_beta + b * k_beta
+    c = 1.0 - 2.0 * zeta ** 2
+    disc = (y_beta * c) ** 2 - y_beta ** 2 + 4.0 * zeta ** 2 * n_beta2
+    open_zeta = -(y_beta + n_r) / (2.0 * math.sqrt(n_beta2 + y_beta * n_r))
+    if open_zeta >= zeta or disc < 0.0:  # damped enough already (no damper reaches zeta: none needed)
+        k_r = 0.0
+    else:
+        k_r = max(0.0, (n_r - (-y_beta * c - math.sqrt(disc))) / b)
+    n_r2 = n_r - b * k_r
+    w = math.sqrt(max(0.0, n_beta2 + y_beta * n_r2))
+    z = -(y_beta + n_r2) / (2.0 * w) if w > 0 else math.nan
+    return YawGains(k_beta, k_r, k_beta * w / integrator_ratio, w, z)
+
+
+def heading_tau_s(roll_omega_radps: float, separation: float) -> float:
+    """The heading loop's time constant: its bandwidth ``separation`` times below the roll
+    loop's (Beard & McLain sec. 6.1.2: 5-10)."""
+    _positive(roll_omega_radps=roll_omega_radps, separation=separation)
+    return separation / roll_omega_radps
+
+
+# ---------------------------------------------------------------- linear loops
+
+
+def lag(tau_s: float) -> Loop:
+    """A first-order lag ``1/(tau s + 1)`` (1 for ``tau_s`` 0)."""
+    return lambda s: 1.0 / (tau_s * s + 1.0)
+
+
+def delay(t_s: float) -> Loop:
+    return lambda s: np.exp(-s * t_s)
+
+
+def roll_loop(a_phi1: float, a_phi2: float, pid: Pid, servo_tau_s: float, delay_s: float) -> Loop:
+    """Roll loop broken at the aileron command: ``(kp + ki/s + kd s) a_phi2 / (s (s + a_phi1))``
+    times the servo and the delay."""
+    act, dly = lag(servo_tau_s), delay(delay_s)
+    return lambda s: (pid.kp + pid.ki_per_s / s + pid.kd_s * s) * a_phi2 / (s * (s + a_phi1)) * act(s) * dly(s)
+
+
+def pitch_loop(a_th1: float, a_th2: float, a_th3: float, pid: Pid, servo_tau_s: float, delay_s: float) -> Loop:
+    act, dly = lag(servo_tau_s), delay(delay_s)
+    b = abs(a_th3)
+    return lambda s: (pid.kp + pid.ki_per_s / s + pid.kd_s * s) * b / (s * s + a_th1 * s + a_th2) * act(s) * dly(s)
+
+
+def airspeed_loop(a_v: float, b_v: float, pid: Pid, engine_tau_s: float, delay_s: float) -> Loop:
+    act, dly = lag(engine_tau_s), delay(delay_s)
+    return lambda s: (pid.kp + pid.ki_per_s / s) * b_v / (s + a_v) * act(s) * dly(s)
+
+
+def roll_closed(a_phi1: float, a_phi2: float, pid: Pid, servo_tau_s: float, delay_s: float) -> Loop:
+    """``phi / phi_c`` of the roll hold (the proportional and integral terms act on the error,
+    the derivative on the roll rate)."""
+    act, dly = lag(servo_tau_s), delay(delay_s)
+
+    def t(s: np.ndarray) -> np.ndarray:
+        g = a_phi2 / (s * (s + a_phi1)) * act(s) * dly(s)
+        return g * (pid.kp + pid.ki_per_s / s) / (1.0 + g * (pid.kp + pid.ki_per_s / s + pid.kd_s * s))
+    return t
+
+
+def heading_loop(tau_s: float, roll_closed_loop: Loop) -> Loop:
+    """Heading loop broken at the bank command: ``T_phi(s) / (tau s)``."""
+    return lambda s: roll_closed_loop(s) / (tau_s * s)
+
+
+def yaw_loop(y_beta: float, n_beta: float, n_r: float, n_dr: float, gains: YawGains, washout_s: float,
+             servo_tau_s: float, delay_s: float) -> Loop:
+    """Yaw loop broken at the rudder command: the rudder's path through the two-state dutch
+    roll to the sideslip (PI) and the washed-out yaw rate: ``-K(s) (sI - A)^-1 B``."""
+    b = abs(n_dr)
+    act, dly = lag(servo_tau_s), delay(delay_s)
+
+    def ell(s: np.ndarray) -> np.ndarray:
+        # (sI - A)^-1 B for A = [[Y_b, -1], [N_b, N_r]], B = [0, -b] (the rudder's sense
+        # folded into the feedback's sign): beta = b/det, r = -b (s - Y_b)/det
+        det = (s - y_beta) * (s - n_r) + n_beta
+        beta = b / det
+        r = -b * (s - y_beta) / det
+        washout = washout_s * s / (washout_s * s + 1.0)
+        # the controller's output for a unit rudder, sign flipped (negative feedback):
+        # 1 + L = (det + b (k_b + k_bi/s) + b k_r (s - Y_b)) / det, the design's polynomial
+        return ((gains.sideslip_gain + gains.sideslip_ki_per_s / s) * beta
+                - gains.yaw_damper_s * washout * r) * act(s) * dly(s)
+    return ell
+
+
+# ---------------------------------------------------------------- margins
+
+
+def margins(loop: Loop, w_lo: float = 1e-3, w_hi: float = 2e3, n: int = 6000) -> Margins:
+    """Crossover, phase margin and gain margin of the loop gain ``loop(s)`` (broken loop).
+
+    The gain crossover is the highest frequency where ``|L|`` falls through 1 (for the loops
+    here it is unique); the gain margin is the factor by which the gain may rise before the
+    phase crossover (phase -180 deg + k 360 deg) with ``|L| < 1`` nearest above it reaches 1
+    (the crossings where ``|L| > 1``, at low frequency with an integrator, bound how far the
+    gain may fall instead and are not reported)."""
+    w = np.geomspace(w_lo, w_hi, n)
+    mag = np.abs(loop(1j * w))
+    phase = np.unwrap(np.angle(loop(1j * w)))
+
+    def mag_at(x: float) -> float:
+        return float(np.abs(loop(np.array([1j * x])))[0])
+
+    def phase_at(x: float, near: float) -> float:
+        p = float(np.angle(loop(np.array([1j * x])))[0])
+        return p + 2.0 * math.pi * round((near - p) / (2.0 * math.pi))
+
+    def bisect(f: Callable[[float], float], a: float, b: float) -> float:
+        fa = f(a)
+        for _ in range(60):
+            m = math.sqrt(a * b)
+            fm = f(m)
+            if (fm > 0) == (fa > 0):
+                a, fa = m, fm
+            else:
+                b = m
+        return math.sqrt(a * b)
+
+    down = np.nonzero((mag[:-1] >= 1.0) & (mag[1:] < 1.0))[0]
+    if len(down) == 0:
+        wc, pm = math.nan, math.nan
+    else:
+        i = int(down[-1])
+        wc = bisect(lambda x: mag_at(x) - 1.0, float(w[i]), float(w[i + 1]))
+        ph = phase_at(wc, float(phase[i]))
+        pm = math.degrees(ph) + 180.0
+        pm -= 360.0 * round(pm / 360.0)
+    # phase crossings of -180 + k 360
+    turns = (phase + math.pi) / (2.0 * math.pi)
+    cross = np.nonzero(np.floor(turns[:-1]) != np.floor(turns[1:]))[0]
+    gm, wp = math.inf, math.nan
+    for j in cross:
+        i = int(j)
+        target = -math.pi + 2.0 * math.pi * math.floor(max(turns[i], turns[i + 1]))
+        near = float(phase[i])
+
+        def off(y: float, t: float = target, nr: float = near) -> float:
+            return phase_at(y, nr) - t
+
+        x = bisect(off, float(w[i]), float(w[i + 1]))
+        m = mag_at(x)
+        if m < 1.0 and (math.isnan(wc) or x > wc * 0.999) and -20.0 * math.log10(m) < gm:
+            gm, wp = -20.0 * math.log10(m), x
+    return Margins(wc, pm, gm, wp)
+
+
+def _positive(**values: float) -> None:
+    for name, v in values.items():
+        if not (math.isfinite(v) and v > 0.0):
+            raise ValueError(f"{name} must be positive and finite, got {v!r}")

@@ -1,0 +1,150 @@
+"""The inner-loop design formulas and the margins computation of harness/backends/loop_design.py:
+analytic identities, hand-derived golden values, and the Ultra Stick's documented margins."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import assume, given, settings, strategies as st
+
+from harness.backends import loop_design as ld
+
+
+def _poles_damping(poly: list[float]) -> tuple[float, float]:
+    """(natural frequency, damping) of the complex pair or double root of a quadratic."""
+    w = math.sqrt(poly[2] / poly[0])
+    return w, poly[1] / (2.0 * w * poly[0])
+
+
+def test_roll_design_golden_ultrastick():
+    # a_phi1 20.2 1/s, a_phi2 269 1/s^2 (the Ultra Stick autopilot's header), omega 16.4, zeta 1:
+    # kp = 16.4^2 / 269 = 268.96 / 269 = 0.999851; kd = (2 * 16.4 - 20.2) / 269 = 12.6 / 269 = 0.046840;
+    # ki = kp * 16.4 / 10 = 1.63976 (the header's hand design: kp 1.0, kd 0.05)
+    pid = ld.design_roll(20.2, 269.0, 16.4, 1.0)
+    assert pid.kp == pytest.approx(0.999851, abs=1e-6)
+    assert pid.kd_s == pytest.approx(0.046840, abs=1e-6)
+    assert pid.ki_per_s == pytest.approx(1.63976, abs=1e-5)
+
+
+def test_pitch_design_golden_ultrastick():
+    # a_th1 11.8, a_th2 217, a_th3 -162, omega 23.3, zeta 0.7 (the header's design: kp 2.0, kd 0.13):
+    # kp = (23.3^2 - 217) / 162 = (542.89 - 217) / 162 = 2.011667;
+    # kd = (2 * 0.7 * 23.3 - 11.8) / 162 = (32.62 - 11.8) / 162 = 0.128519
+    pid = ld.design_pitch(11.8, 217.0, -162.0, 23.3, 0.7)
+    assert pid.kp == pytest.approx(2.011667, abs=1e-6)
+    assert pid.kd_s == pytest.approx(0.128519, abs=1e-6)
+
+
+def test_airspeed_design_golden():
+    # a_v 0.19, b_v 5.4, omega 2, zeta 1: kp = (4 - 0.19) / 5.4 = 0.705556, ki = 4 / 5.4 = 0.740741
+    pid = ld.design_airspeed(0.19, 5.4, 2.0, 1.0)
+    assert (pid.kp, pid.kd_s, pid.ki_per_s) == pytest.approx((0.705556, 0.0, 0.740741), abs=1e-6)
+
+
+@settings(max_examples=60, deadline=None)
+@given(a1=st.floats(0.5, 50), a2=st.floats(1, 1000), w=st.floats(0.5, 40), z=st.floats(0.3, 1.5))
+def test_roll_design_places_the_declared_poles(a1, a2, w, z):
+    pid = ld.design_roll(a1, a2, w, z)
+    if 2 * z * w <= a1:  # the airframe is more damped than asked: no negative damping gain
+        assert pid.kd_s == 0.0
+        return
+    wn, zeta = _poles_damping([1.0, a1 + pid.kd_s * a2, pid.kp * a2])
+    assert (wn, zeta) == pytest.approx((w, z), rel=1e-9)
+
+
+@settings(max_examples=60, deadline=None)
+@given(t1=st.floats(0.5, 30), t2=st.floats(0, 400), t3=st.floats(-500, -1), extra=st.floats(1.05, 4),
+       z=st.floats(0.3, 1.5))
+def test_pitch_design_places_the_declared_poles(t1, t2, t3, extra, z):
+    w = extra * math.sqrt(t2 + 1.0)
+    pid = ld.design_pitch(t1, t2, t3, w, z)
+    if 2 * z * w <= t1:
+        assert pid.kd_s == 0.0
+        return
+    wn, zeta = _poles_damping([1.0, t1 + pid.kd_s * abs(t3), t2 + pid.kp * abs(t3)])
+    assert (wn, zeta) == pytest.approx((w, z), rel=1e-9)
+
+
+def test_pitch_bandwidth_below_the_airframes_own_is_refused():
+    with pytest.raises(ValueError, match="below the airframe's own"):
+        ld.design_pitch(10.0, 100.0, -50.0, 9.0, 0.7)
+
+
+@settings(max_examples=60, deadline=None)
+@given(yb=st.floats(-3, -0.05), nb=st.floats(1, 100), nr=st.floats(-5, 0.5), ndr=st.floats(-60, -1),
+       z=st.floats(0.3, 0.95), k=st.floats(1.0, 2.0))
+def test_yaw_design_gives_the_declared_dutch_roll(yb, nb, nr, ndr, z, k):
+    w0_sq = nb + yb * nr
+    assume(w0_sq > 0.1)  # a statically unstable dutch roll is refused (test below)
+    g = ld.design_yaw(yb, nb, nr, ndr, z, k)
+    a = np.array([[yb, -1.0], [nb + abs(ndr) * g.sideslip_gain, nr - abs(ndr) * g.yaw_damper_s]])
+    poles = np.linalg.eigvals(a)
+    w = math.sqrt(abs(poles[0] * poles[1]))
+    zeta = -float(np.real(poles.sum())) / (2.0 * w)
+    assert w == pytest.approx(g.omega_radps, rel=1e-6)
+    # the sideslip gain alone (damper off) raises the frequency by the stiffening factor
+    assert nb + abs(ndr) * g.sideslip_gain + yb * nr == pytest.approx(k * k * w0_sq, rel=1e-6)
+    if g.yaw_damper_s > 0.0:  # else the airframe is already more damped than asked
+        assert zeta == pytest.approx(z, rel=1e-6)
+
+
+def test_yaw_loop_return_difference_vanishes_at_the_designed_poles():
+    # Without servo, delay, integrator and washout (time constant huge), 1 + L(s) is the
+    # characteristic polynomial over the open loop's: zero at the closed-loop poles.
+    g = ld.design_yaw(-0.8, 28.0, -1.3, -23.0, 0.7, 1.2)
+    g = ld.YawGains(g.sideslip_gain, g.yaw_damper_s, 0.0, g.omega_radps, g.zeta)
+    loop = ld.yaw_loop(-0.8, 28.0, -1.3, -23.0, g, 1e9, 0.0, 0.0)
+    wn, z = g.omega_radps, g.zeta
+    pole = complex(-z * wn, wn * math.sqrt(1 - z * z))
+    assert abs(1.0 + loop(np.array([pole]))[0]) < 1e-6
+
+
+def test_unstable_dutch_roll_is_refused():
+    with pytest.raises(ValueError, match="statically unstable"):
+        ld.design_yaw(-0.5, -5.0, -1.0, -20.0, 0.7)
+
+
+def test_heading_tau_is_the_separation_over_the_roll_bandwidth():
+    assert ld.heading_tau_s(16.0, 10.0) == pytest.approx(0.625)
+
+
+def test_margins_of_hand_cases():
+    # sqrt(2)/(s (s + 1)): |L| = 1 where w^2 (w^2 + 1) = 2, w = 1; phase -90 - 45 = -135: PM 45 deg;
+    # the phase never reaches -180: no gain margin
+    m = ld.margins(lambda s: math.sqrt(2.0) / (s * (s + 1.0)))
+    assert (m.crossover_radps, m.phase_margin_deg) == pytest.approx((1.0, 45.0), abs=1e-6)
+    assert m.gain_margin_db == math.inf
+    # 2/(s + 1)^3: phase -180 at w = sqrt(3) (3 x 60 deg), |L| = 2/8: GM 20 log10(4) = 12.04 dB;
+    # |L| = 1 at (1 + w^2)^1.5 = 2, w = sqrt(2^(2/3) - 1) = 0.76642, PM = 180 - 3 atan(0.76642) = 67.598 deg
+    m = ld.margins(lambda s: 2.0 / (s + 1.0) ** 3)
+    assert m.crossover_radps == pytest.approx(math.sqrt(2 ** (2 / 3) - 1), abs=1e-6)
+    assert m.phase_margin_deg == pytest.approx(67.598, abs=1e-3)
+    assert m.gain_margin_db == pytest.approx(20 * math.log10(4), abs=1e-6)
+    assert m.phase_crossover_radps == pytest.approx(math.sqrt(3), abs=1e-6)
+    # the delay alone: e^{-0.1 s}/s crosses at w = 1, PM = 90 - 0.1 rad = 84.27 deg; phase -180 at
+    # w = pi/0.2 = 15.708 where |L| = 0.2/pi: GM 20 log10(pi/0.2) = 23.92 dB
+    m = ld.margins(lambda s: np.exp(-0.1 * s) / s)
+    assert m.phase_margin_deg == pytest.approx(90 - math.degrees(0.1), abs=1e-6)
+    assert m.gain_margin_db == pytest.approx(20 * math.log10(math.pi / 0.2), abs=1e-6)
+
+
+def test_margins_reproduce_the_ultrasticks_documented_table():
+    # docs/aircraft.md's Ultra Stick table (its autopilot's header): the roll loop with kp 1.0,
+    # kd 0.05, ki 0.5 on a_phi1 20.2 / a_phi2 269, the 50.27 rad/s servo, one 120 Hz frame:
+    # crossover 12.7 rad/s, PM 68 deg, GM 19.6 dB at 73 rad/s; the pitch loop (kp 2.0, kd 0.13,
+    # ki 2.5 on 11.8 / 217 / -162): 26 rad/s, 53 deg, 14.6 dB
+    roll = ld.margins(ld.roll_loop(20.2, 269.0, ld.Pid(1.0, 0.05, 0.5), 1 / 50.27, 1 / 120))
+    assert (round(roll.crossover_radps, 1), round(roll.phase_margin_deg), round(roll.gain_margin_db, 1)) \
+        == (12.7, 68, 19.6)
+    assert round(roll.phase_crossover_radps) == 73
+    pitch = ld.margins(ld.pitch_loop(11.8, 217.0, -162.0, ld.Pid(2.0, 0.13, 2.5), 1 / 50.27, 1 / 120))
+    assert (round(pitch.crossover_radps), round(pitch.phase_margin_deg), round(pitch.gain_margin_db, 1)) \
+        == (26, 53, 14.6)
+
+
+def test_more_delay_means_less_margin():
+    loop = [ld.margins(ld.roll_loop(20.0, 260.0, ld.Pid(0.8, 0.03, 1.0), 0.02, t)) for t in (0.0, 1 / 120, 0.05)]
+    assert loop[0].phase_margin_deg > loop[1].phase_margin_deg > loop[2].phase_margin_deg
+    assert loop[0].gain_margin_db > loop[1].gain_margin_db > loop[2].gain_margin_db
