@@ -146,6 +146,29 @@ AP_PITCH_KD = Prop("ap/pitch-kd-s", "s")
 AP_PITCH_KI = Prop("ap/pitch-ki", "1/s")
 AP_AIRSPEED_KP = Prop("ap/airspeed-kp", "1/(m/s)")
 AP_AIRSPEED_KI = Prop("ap/airspeed-ki", "1/m")
+
+
+class GENERIC_AP:  # noqa: N801 - a namespace of Props, not a type
+    """The generic autopilot's (aircraft/common/generic_autopilot.xml) gain scheduling, bank
+    rate and yaw loop, set by ``aapf-aircraft tune`` (harness/backends/inner_tune.py). A class,
+    not module-level Props: tests/test_aircraft.py looks every module-level Prop up on the Zagi,
+    whose own autopilot has none of them."""
+
+    AILERON_FULL = Prop("ap/aileron-full-rad", "rad", "deflection at normalised command 1")
+    ELEVATOR_FULL = Prop("ap/elevator-full-rad", "rad")
+    RUDDER_FULL = Prop("ap/rudder-full-rad", "rad")
+    AILERON_SIGN = Prop("ap/aileron-sign", "+-1", "-1 where + aileron rolls left wing down")
+    ELEVATOR_SIGN = Prop("ap/elevator-sign", "+-1", "-1 where + elevator is nose up")
+    RUDDER_SIGN = Prop("ap/rudder-sign", "+-1", "-1 where + rudder is nose right")
+    HAS_RUDDER = Prop("ap/has-rudder", "0/1")
+    ROLL_RATE_LIMIT = Prop("ap/roll-cmd-rate-limit-radps", "rad/s", "bank-command rate limit")
+    QBAR_REF = Prop("ap/qbar-ref-pa", "Pa", "dynamic pressure at which the gains hold (scaling 1)")
+    YAW_DAMPER = Prop("ap/yaw-damper-gain-s", "s", "rudder per rad/s of washed-out yaw rate")
+    YAW_WASHOUT = Prop("ap/yaw-damper-washout-s", "s")
+    SIDESLIP_KP = Prop("ap/sideslip-to-rudder-gain", "rad/rad")
+    SIDESLIP_KI = Prop("ap/sideslip-to-rudder-ki", "1/s")
+
+
 # The autopilot's outputs the airframe's <flight_control> sums into its surfaces and throttle
 # (the contract: harness/backends/contract.py); increments on the trimmed pilot commands.
 AP_AILERON_CMD = Prop("ap/aileron-cmd-norm", "-1..1")

@@ -18,6 +18,7 @@ from typing import Annotated, Literal
 import yaml
 from pydantic import Field, ValidationError, model_validator
 
+from harness.core.autopilot_design import AutopilotDesign
 from harness.core.base import (
     ConfigError,
     ConfigModel,
@@ -101,6 +102,7 @@ class Autopilot(ConfigModel):
     file: str
     tunable: dict[PropName, Tunable] = {}
     settings: dict[PropName, FiniteFloat] = {}
+    design: AutopilotDesign = AutopilotDesign()  # what `aapf-aircraft tune` designs the gains for
 
 
 RateLimit = Annotated[float, Number, Field(gt=0, allow_inf_nan=False)] | None
@@ -173,20 +175,26 @@ def _load(name: str, root: str) -> AircraftSpec:
 def replace_section(name: str, key: str, block: str, root: Path | None = None) -> Path:
     """Write ``block`` (YAML text starting ``<key>:``) into ``aircraft/<name>/aircraft.yaml`` in
     place of its top-level section ``key`` (up to the next top-level key), or at its end; the
-    rest of the file, comments included, stays as it is. The result must still validate."""
+    rest of the file, comments included, stays as it is. A dotted ``key`` (``autopilot.settings``)
+    is a section of the top-level one: ``block`` is indented by two spaces and replaces it, or
+    goes after the parent's last indented line. The result must still validate."""
     path = (project_root() if root is None else root) / "aircraft" / name / DECLARATION
-    lines = path.read_text(encoding="utf-8").splitlines(keepends=True)
-    start = next((i for i, ln in enumerate(lines) if ln.startswith(f"{key}:")), None)
-    if start is None:
-        kept, tail = lines, []
-        if kept and not kept[-1].endswith("\n"):
-            kept[-1] += "\n"
-    else:
-        end = next((i for i in range(start + 1, len(lines))
-                    if lines[i][:1] not in ("", " ", "\t", "\n", "#")), len(lines))
-        kept, tail = lines[:start], lines[end:]
-    text = "".join(kept) + block.rstrip("\n") + "\n" + "".join(tail)
     old = path.read_text(encoding="utf-8")
+    lines = old.splitlines(keepends=True)
+    if lines and not lines[-1].endswith("\n"):
+        lines[-1] += "\n"
+    parent, _, child = key.partition(".")
+    lo, hi = _section(lines, parent, 0, 0)
+    if child:
+        if lo is None:
+            raise AircraftError(f"{path}: {parent}: no such section (needed for {key})")
+        p_lo, p_hi = lo, hi
+        lo, hi = _section(lines[:p_hi], child, 2, p_lo + 1)
+        if lo is None:
+            lo = hi = 1 + max(i for i in range(p_lo, p_hi) if i == p_lo or lines[i][:1] == " " and lines[i].strip())
+    if lo is None:
+        lo = hi = len(lines)
+    text = "".join(lines[:lo]) + block.rstrip("\n") + "\n" + "".join(lines[hi:])
     path.write_text(text, encoding="utf-8")
     _load.cache_clear()
     try:
@@ -196,3 +204,22 @@ def replace_section(name: str, key: str, block: str, root: Path | None = None) -
         _load.cache_clear()
         raise
     return path
+
+
+def _section(lines: list[str], key: str, indent: int, start: int) -> tuple[int | None, int]:
+    """The lines ``[lo, hi)`` of the section ``key`` written at ``indent`` spaces, searched from
+    ``start``: from its key line to the next non-blank line indented ``indent`` or less (at the top
+    level, comment lines in column 0 belong to the section, as they always have)."""
+    head = " " * indent + f"{key}:"
+    lo = next((i for i in range(start, len(lines)) if lines[i].startswith(head)), None)
+    if lo is None:
+        return None, len(lines)
+    for i in range(lo + 1, len(lines)):
+        text = lines[i]
+        body = text.lstrip(" ")
+        if not body.strip() or len(text) - len(body) > indent:
+            continue
+        if indent == 0 and body[:1] in ("#", "\t"):
+            continue
+        return lo, i
+    return lo, len(lines)

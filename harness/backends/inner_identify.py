@@ -1,0 +1,260 @@
+"""The inner-loop plants of an aircraft, identified on its trimmed JSBSim model.
+
+Each experiment starts from the trim at the tuning speed (:class:`Flight`), excites one axis
+with a doublet or a step on the pilot's normalised command (``fcs/*-cmd-norm``: the generic
+autopilot's outputs are increments summed with it, so the plant seen from the pilot command is
+the one the autopilot drives) and fits a linear model by least squares on the per-frame
+increments of the state (``x[k+1] - x[k] = dt (A x[k] + B d[k])``, ``d`` the surface position:
+JSBSim integrates at the start of a frame the accelerations of the frame before, so a position
+read after frame ``k`` moves the state read after frame ``k + 1``; the fit explains 99.99 % of
+the Ultra Stick's roll increments so, against 96 % with ``d[k+1]``):
+
+- actuators: a command step, ``d[k+1] = c d[k] + b (u[k+1] + u[k])`` (JSBSim's lag filter is
+  the bilinear transform of ``1/(tau s + 1)``: ``c = (2 - dt/tau)/(2 + dt/tau)``): the deflection
+  per unit command ``g = 2 b/(1 - c)`` [rad] (its sign: the sense of the surface) and the lag
+  ``tau`` [s];
+- roll (autopilot off): an aileron doublet, ``p' = -a_phi1 p + a_phi2 da + L_b beta + L_r r + c``
+  (Beard & McLain eq. 5.26, the sideslip and yaw-rate moments fitted beside it);
+- pitch (autopilot off): an elevator doublet, ``q' = -a_th1 q - a_th2 (alpha - alpha0) + a_th3 de + c``
+  (eq. 5.29, its stiffness on alpha);
+- yaw (where there is a rudder; roll held): a rudder doublet, ``beta' + r = Y_b beta + (g/V) phi + c``,
+  ``r' = N_b beta + N_r r + N_p p + N_dr dr + c``;
+- airspeed (roll and pitch held): a throttle step, ``V' = -a_v (V - V0) + b_v x + c`` with ``x`` the
+  throttle through a first-order engine lag, the lag found by a search over it (eq. 6.32).
+
+A fit that explains less than :data:`MIN_R2` of the increments, or whose control derivative is
+not clearly non-zero, raises :class:`IdentificationError` naming the axis and what to try.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from harness.backends import properties as jp
+from harness.backends.base import InitialConditions, Limits
+from harness.backends.loop_design import G_MPS2
+
+SIM_RATE_HZ = 120.0
+MIN_R2 = 0.9
+
+
+class IdentificationError(RuntimeError):
+    """A plant that could not be identified: the message names the axis and what to try."""
+
+
+@dataclass(frozen=True)
+class Actuator:
+    """Deflection per unit normalised command [rad] (signed) and first-order lag [s]."""
+
+    full_rad: float
+    tau_s: float
+
+
+@dataclass(frozen=True)
+class RollPlant:
+    a_phi1: float  # [1/s]
+    a_phi2: float  # [1/s^2 per rad of surface]
+    r2: float
+
+
+@dataclass(frozen=True)
+class PitchPlant:
+    a_th1: float  # [1/s]
+    a_th2: float  # [1/s^2]
+    a_th3: float  # [1/s^2 per rad of surface], negative: + elevator is nose down
+    r2: float
+
+
+@dataclass(frozen=True)
+class YawPlant:
+    y_beta: float  # [1/s]
+    n_beta: float  # [1/s^2]
+    n_r: float  # [1/s]
+    n_dr: float  # [1/s^2 per rad of surface], negative: + rudder is nose left
+    r2: float
+
+
+@dataclass(frozen=True)
+class AirspeedPlant:
+    a_v: float  # [1/s]
+    b_v: float  # [m/s^2 per unit throttle]
+    engine_tau_s: float
+    r2: float
+
+
+@dataclass(frozen=True)
+class Plants:
+    """Everything identified at one trimmed flight condition."""
+
+    airspeed_mps: float
+    alt_m: float
+    qbar_pa: float
+    dt_s: float
+    aileron: Actuator
+    elevator: Actuator
+    rudder: Actuator | None
+    roll: RollPlant
+    pitch: PitchPlant
+    yaw: YawPlant | None
+    airspeed: AirspeedPlant | None  # identified once the attitude loops hold (second pass)
+
+
+@dataclass(frozen=True)
+class Flight:
+    """Where the experiments start: trimmed level flight at ``airspeed_mps`` and ``alt_m``."""
+
+    airspeed_mps: float
+    alt_m: float = 300.0
+
+    def limits(self) -> Limits:
+        v = self.airspeed_mps
+        return Limits(math.radians(30.0), math.radians(15.0), 0.5 * v, 1.5 * v)
+
+
+Record = dict[str, np.ndarray]
+Schedule = Callable[[float], float]  # time from the start [s] -> command increment
+
+
+def _record(backend, flight: Flight, cmd: jp.Prop | tuple[jp.Prop, ...], schedule: Schedule, seconds: float, *,
+            engaged: bool, settings: Mapping[jp.Prop, float] | None = None) -> Record:
+    """Trim, apply ``settings``, then fly ``seconds`` with each of ``cmd`` = its trim + ``schedule(t)``."""
+    cmds = cmd if isinstance(cmd, tuple) else (cmd,)
+    trim = backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, flight.airspeed_mps),
+                              flight.limits())
+    if not trim.ok:
+        raise IdentificationError(f"trim at {flight.airspeed_mps:g} m/s, {flight.alt_m:g} m failed: "
+                                  f"{trim.message} (try another --airspeed)")
+    for prop, value in (settings or {}).items():
+        backend.set_property(prop, value)
+    backend.set_property(jp.AP_ENGAGE, 1.0 if engaged else 0.0)
+    backend.set_setpoints(heading_rad=0.0, pitch_rad=trim.pitch_rad, airspeed_mps=trim.airspeed_mps)
+    base = [backend.get_property(c) for c in cmds]
+    dt = backend.dt_s
+    rows = []
+    s = backend.state()
+    rows.append(s)
+    us = [0.0]
+    for k in range(int(round(seconds / dt))):
+        u = schedule(k * dt)
+        for c, b0 in zip(cmds, base):
+            backend.set_property(c, b0 + u)
+        backend.step()
+        rows.append(backend.state())
+        us.append(u)
+    fields = ("time_s", "airspeed_mps", "roll_rad", "pitch_rad", "alpha_rad", "beta_rad", "p_radps", "q_radps",
+              "r_radps", "aileron_rad", "elevator_rad", "rudder_rad")
+    out = {f: np.array([getattr(r, f) for r in rows]) for f in fields}
+    out["u"] = np.array(us)
+    return out
+
+
+def doublet(amplitude: float, half_s: float) -> Schedule:
+    return lambda t: amplitude if t < half_s else (-amplitude if t < 2.0 * half_s else 0.0)
+
+
+def step(amplitude: float) -> Schedule:
+    return lambda t: amplitude
+
+
+def _lstsq(y: np.ndarray, columns: Mapping[str, np.ndarray]) -> tuple[dict[str, float], float, dict[str, float]]:
+    """Coefficients, R^2 and each coefficient's standard error of ``y ~ sum c_i x_i``."""
+    names = list(columns)
+    x = np.column_stack([columns[n] for n in names])
+    coef, *_ = np.linalg.lstsq(x, y, rcond=None)
+    resid = y - x @ coef
+    ss = float(np.sum((y - np.mean(y)) ** 2))
+    r2 = 1.0 - float(np.sum(resid ** 2)) / ss if ss > 0 else 0.0
+    dof = max(1, len(y) - len(names))
+    cov = np.linalg.pinv(x.T @ x) * float(np.sum(resid ** 2)) / dof
+    se = np.sqrt(np.maximum(np.diag(cov), 0.0))
+    return dict(zip(names, map(float, coef))), r2, dict(zip(names, map(float, se)))
+
+
+def _check(axis: str, r2: float, coef: float, se: float, what: str) -> None:
+    if not (math.isfinite(r2) and r2 >= MIN_R2) or not (math.isfinite(coef) and abs(coef) > 5.0 * se):
+        raise IdentificationError(
+            f"{axis}: the {what} fit explains {r2:.0%} of the response (needs {MIN_R2:.0%}) with the "
+            f"control derivative {coef:.3g} +- {se:.2g}: the model does not respond linearly to a small "
+            f"{axis} input at this speed; try another --airspeed, or check that the FCS sums the command")
+
+
+def fit_actuator(rec: Record, surface: str, axis: str) -> Actuator:
+    """The deflection per unit command and the lag of ``surface`` after a command step."""
+    d, u = rec[surface] - rec[surface][0], rec["u"]
+    dt = rec_dt(rec)
+    coef, r2, _ = _lstsq(d[1:], {"c": d[:-1], "b": u[1:] + u[:-1]})
+    c, b = coef["c"], coef["b"]
+    if abs(c) < 1e-6 or abs(b) < 1e-9 or r2 < MIN_R2 or not -1.0 < c < 1.0:
+        moved = u[1:] != 0
+        gain = float(np.median(d[1:][moved] / u[1:][moved])) if np.any(moved) else 0.0
+        if abs(gain) < 1e-9:
+            raise IdentificationError(
+                f"{axis} actuator: a command step does not move {surface.removesuffix('_rad')} "
+                f"(surfaces.{surface.replace('_rad', '_pos')} of aircraft.yaml); check the declared surface "
+                "property and the FCS wiring")
+        return Actuator(gain, 0.0)  # no lag: the surface is the command scaled
+    return Actuator(2.0 * b / (1.0 - c), dt * (1.0 + c) / (2.0 * (1.0 - c)))
+
+
+def rec_dt(rec: Record) -> float:
+    return float(rec["time_s"][1] - rec["time_s"][0])
+
+
+def _rates(rec: Record, name: str) -> np.ndarray:
+    return np.diff(rec[name]) / rec_dt(rec)
+
+
+def fit_roll(rec: Record) -> RollPlant:
+    n = len(rec["u"]) - 1
+    coef, r2, se = _lstsq(_rates(rec, "p_radps"), {
+        "p": rec["p_radps"][:-1], "da": rec["aileron_rad"][:-1] - rec["aileron_rad"][0],
+        "beta": rec["beta_rad"][:-1], "r": rec["r_radps"][:-1], "c": np.ones(n)})
+    _check("roll", r2, coef["da"], se["da"], "roll-rate")
+    return RollPlant(-coef["p"], coef["da"], r2)
+
+
+def fit_pitch(rec: Record) -> PitchPlant:
+    n = len(rec["u"]) - 1
+    coef, r2, se = _lstsq(_rates(rec, "q_radps"), {
+        "q": rec["q_radps"][:-1], "alpha": rec["alpha_rad"][:-1] - rec["alpha_rad"][0],
+        "de": rec["elevator_rad"][:-1] - rec["elevator_rad"][0], "c": np.ones(n)})
+    _check("pitch", r2, coef["de"], se["de"], "pitch-rate")
+    return PitchPlant(-coef["q"], -coef["alpha"], coef["de"], r2)
+
+
+def fit_yaw(rec: Record, airspeed_mps: float) -> YawPlant:
+    n = len(rec["u"]) - 1
+    beta, r = rec["beta_rad"], rec["r_radps"]
+    side, r2_side, _ = _lstsq(_rates(rec, "beta_rad") + r[:-1], {
+        "beta": beta[:-1], "phi": rec["roll_rad"][:-1] * G_MPS2 / airspeed_mps, "c": np.ones(n)})
+    coef, r2, se = _lstsq(_rates(rec, "r_radps"), {
+        "beta": beta[:-1], "r": r[:-1], "p": rec["p_radps"][:-1],
+        "dr": rec["rudder_rad"][:-1] - rec["rudder_rad"][0], "c": np.ones(n)})
+    _check("yaw", r2, coef["dr"], se["dr"], "yaw-rate")
+    return YawPlant(side["beta"], coef["beta"], coef["r"], coef["dr"], min(r2, r2_side))
+
+
+def fit_airspeed(rec: Record, taus_s: np.ndarray | None = None) -> AirspeedPlant:
+    """The airspeed's first-order response to the throttle through the engine lag that fits best."""
+    taus = np.geomspace(0.01, 5.0, 60) if taus_s is None else taus_s
+    dt = rec_dt(rec)
+    v, u = rec["airspeed_mps"], rec["u"]
+    y = np.diff(v) / dt
+    best: tuple[float, float, dict[str, float], dict[str, float]] | None = None
+    for tau in taus:
+        a = 1.0 - math.exp(-dt / tau)
+        x = np.empty_like(u)
+        x[0] = 0.0
+        for k in range(1, len(u)):
+            x[k] = x[k - 1] + a * (u[k] - x[k - 1])
+        coef, r2, se = _lstsq(y, {"v": v[:-1] - v[0], "x": x[1:], "c": np.ones(len(y))})
+        if best is None or r2 > best[1]:
+            best = (float(tau), r2, coef, se)
+    assert best is not None
+    tau, r2, coef, se = best
+    _check("airspeed", r2, coef["x"], se["x"], "acceleration")
+    return AirspeedPlant(-coef["v"], coef["x"], tau, r2)
