@@ -5,7 +5,10 @@
 - ``aapf-aircraft measure NAME [--airspeed MPS] [--dry-run]``: fly step responses on the
   aircraft's JSBSim model, fit the point mass to them (:mod:`harness.backends.identify`),
   write the result as ``point_mass_model:`` into ``aircraft/NAME/aircraft.yaml`` (what
-  ``backend: {type: point_mass, like: NAME}`` flies) and print the table.
+  ``backend: {type: point_mass, like: NAME}`` flies) and print the table;
+- ``aapf-aircraft tune NAME [--airspeed MPS] [--altitude M] [--dry-run]``: identify the inner-loop
+  plants on the JSBSim model, design the generic autopilot's gains for ``autopilot.design``, write
+  them into ``autopilot.settings`` and print the margins table (:mod:`harness.cli.aircraft_tune`).
 
 A subcommand is a function ``_cmd_<name>(args) -> int`` with its parser built in
 :func:`_parser`; adding one is those two places.
@@ -111,11 +114,17 @@ def _cmd_measure(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"list": _cmd_list, "measure": _cmd_measure}
+def _cmd_tune(args: argparse.Namespace) -> int:
+    from harness.cli.aircraft_tune import cmd_tune
+
+    return cmd_tune(args)
+
+
+COMMANDS = {"list": _cmd_list, "measure": _cmd_measure, "tune": _cmd_tune}
 
 
 def _parser() -> OneLineParser:
-    p = OneLineParser(prog=PROG, description="The aircraft of aircraft/: list them, measure their inner loops.")
+    p = OneLineParser(prog=PROG, description="The aircraft of aircraft/: list them, measure or tune their inner loops.")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=OneLineParser)
     sub.add_parser("list", help="every aircraft with its one-line summary")
     m = sub.add_parser("measure", help="fly step responses on JSBSim, fit the point mass, write it into "
@@ -123,6 +132,9 @@ def _parser() -> OneLineParser:
     m.add_argument("name", metavar="NAME", help="an aircraft folder of aircraft/")
     m.add_argument("--airspeed", type=float, default=15.0, help="trimmed airspeed of the steps [m/s] (default 15)")
     m.add_argument("--dry-run", action="store_true", help="print the table, write nothing")
+    from harness.cli.aircraft_tune import add_parser
+
+    add_parser(sub)
     return p
 
 

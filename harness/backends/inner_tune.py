@@ -1,0 +1,289 @@
+"""``aapf-aircraft tune``: the generic autopilot's inner-loop gains from measured responses.
+
+On the aircraft's trimmed JSBSim model (through the adapter :mod:`harness.backends.jsbsim`):
+
+1. identify the actuators, then roll and pitch with the autopilot off
+   (:mod:`harness.backends.inner_identify`);
+2. design the roll and pitch holds for the declared bandwidth and damping (``autopilot.design``,
+   :mod:`harness.core.autopilot_design`; a bandwidth left null starts from Beard & McLain's
+   saturation rule, full surface at ``saturation_error_deg``, and is lowered in steps of 15 %
+   until the loop's margins hold), then the heading loop ``separation`` times slower;
+3. identify the dutch roll (a rudder) with the roll hold on, and the airspeed with roll and pitch
+   held, and design the yaw damper / sideslip loop and the airspeed PI;
+4. compute every loop's margins (:func:`harness.backends.loop_design.margins`: servo or engine
+   lag and one frame of delay, broken at the surface command);
+5. verify with closed-loop step responses of heading, pitch and airspeed through the generic
+   autopilot with the new gains (settling time, overshoot).
+
+The result is a :class:`Tuning`: the plants, each loop's gains, design and margins, the step
+responses, the ``autopilot.settings`` to write, and the problems (a loop whose margins or step
+response fail, with what to try). Writes nothing: the command does (harness/cli/aircraft_tune.py).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+from harness.backends import inner_identify as ii, loop_design as ld, properties as jp
+from harness.backends.base import InitialConditions
+from harness.core.autopilot_design import AutopilotDesign
+
+GA = jp.GENERIC_AP
+PA_PER_PSF = 47.880259
+_LOWER = 0.85  # the factor an automatic bandwidth is lowered by until the margins hold
+_TRIES = 25
+
+
+@dataclass(frozen=True)
+class LoopResult:
+    """One loop: its gains (property -> value), its design in words, its margins and whether
+    they meet the declared ones."""
+
+    loop: str
+    gains: Mapping[str, float]
+    design: str
+    margins: ld.Margins
+    ok: bool
+
+
+@dataclass(frozen=True)
+class StepCheck:
+    """A closed-loop step of the generic autopilot: size (deg or m/s), settling time into 5 %
+    of it [s] (nan: never), overshoot as a fraction of it, and whether both pass."""
+
+    name: str
+    size: float
+    settle_s: float
+    overshoot: float
+    ok: bool
+
+
+@dataclass(frozen=True)
+class Tuning:
+    plants: ii.Plants
+    loops: tuple[LoopResult, ...]
+    steps: tuple[StepCheck, ...]
+    settings: Mapping[str, float]
+    problems: tuple[str, ...]
+
+
+def _meets(m: ld.Margins, design: AutopilotDesign) -> bool:
+    return (math.isfinite(m.phase_margin_deg) and m.phase_margin_deg >= design.margins.phase_deg
+            and m.gain_margin_db >= design.margins.gain_db)
+
+
+def _search(start_radps: float, declared: bool, build: Callable[[float], tuple[ld.Pid, ld.Margins]],
+            design: AutopilotDesign, floor_radps: float = 0.0) -> tuple[float, ld.Pid, ld.Margins]:
+    """The declared bandwidth, or the highest of ``start * 0.85^k`` whose loop meets the margins."""
+    w = start_radps
+    gains, m = build(w)
+    for _ in range(_TRIES if not declared else 0):
+        if _meets(m, design) or w * _LOWER <= floor_radps:
+            break
+        w *= _LOWER
+        gains, m = build(w)
+    return w, gains, m
+
+
+def _margins_text(m: ld.Margins) -> str:
+    return f"crossover {m.crossover_radps:.3g} rad/s, PM {m.phase_margin_deg:.0f} deg, GM {m.gain_margin_db:.1f} dB"
+
+
+def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult], dict[str, float], list[str]]:
+    """Roll, pitch and heading from the attitude plants (and yaw, airspeed where identified)."""
+    dt, problems, out = p.dt_s, [], []
+    ratio = design.integrator_ratio
+    a1, a2 = p.roll.a_phi1, abs(p.roll.a_phi2)
+    r = design.roll
+    w0 = r.bandwidth_radps or math.sqrt(a2 * abs(p.aileron.full_rad) / math.radians(r.saturation_error_deg))
+
+    def roll(w: float) -> tuple[ld.Pid, ld.Margins]:
+        pid = ld.design_roll(a1, a2, w, r.damping, ratio)
+        return pid, ld.margins(ld.roll_loop(a1, a2, pid, p.aileron.tau_s, dt))
+
+    w_roll, roll_pid, m = _search(w0, r.bandwidth_radps is not None, roll, design)
+    rate = r.bank_rate_fraction * a2 * 0.5 * abs(p.aileron.full_rad) / max(a1, 1e-6)
+    out.append(LoopResult("roll", {jp.AP_ROLL_KP.name: roll_pid.kp, jp.AP_ROLL_KD.name: roll_pid.kd_s,
+                                   jp.AP_ROLL_KI.name: roll_pid.ki_per_s, GA.ROLL_RATE_LIMIT.name: rate},
+                          f"omega_n {w_roll:.3g} rad/s, zeta {r.damping:.2f}", m, _meets(m, design)))
+    h = design.heading
+    tau = ld.heading_tau_s(w_roll, h.separation)
+    mh = ld.margins(ld.heading_loop(tau, ld.roll_closed(a1, a2, roll_pid, p.aileron.tau_s, dt)))
+    out.append(LoopResult("heading", {jp.AP_HEADING_TAU.name: tau},
+                          f"first order, {h.separation:g}x below the roll loop", mh, _meets(mh, design)))
+    t1, t2, t3 = p.pitch.a_th1, p.pitch.a_th2, p.pitch.a_th3
+    pd = design.pitch
+    w0 = pd.bandwidth_radps or math.sqrt(max(t2, 0.0) + abs(t3) * abs(p.elevator.full_rad)
+                                         / math.radians(pd.saturation_error_deg))
+    floor = 1.05 * math.sqrt(max(t2, 0.0))
+
+    def pitch(w: float) -> tuple[ld.Pid, ld.Margins]:
+        pid = ld.design_pitch(t1, t2, t3, max(w, floor), pd.damping, ratio)
+        return pid, ld.margins(ld.pitch_loop(t1, t2, t3, pid, p.elevator.tau_s, dt))
+
+    w_pitch, pitch_pid, m = _search(w0, pd.bandwidth_radps is not None, pitch, design, floor)
+    out.append(LoopResult("pitch", {jp.AP_PITCH_KP.name: pitch_pid.kp, jp.AP_PITCH_KD.name: pitch_pid.kd_s,
+                                    jp.AP_PITCH_KI.name: pitch_pid.ki_per_s},
+                          f"omega_n {w_pitch:.3g} rad/s, zeta {pd.damping:.2f}", m, _meets(m, design)))
+    if p.yaw is not None and p.rudder is not None:
+        y, yd = p.yaw, design.yaw
+        try:
+            g = ld.design_yaw(y.y_beta, y.n_beta, y.n_r, y.n_dr, yd.damping, yd.stiffening, ratio)
+        except ValueError as err:
+            problems.append(f"yaw: {err}; declare no rudder (surfaces.rudder_pos: null) to leave it off")
+        else:
+            my = ld.margins(ld.yaw_loop(y.y_beta, y.n_beta, y.n_r, y.n_dr, g, yd.washout_s, p.rudder.tau_s, dt))
+            out.append(LoopResult("yaw", {GA.YAW_DAMPER.name: g.yaw_damper_s, GA.YAW_WASHOUT.name: yd.washout_s,
+                                          GA.SIDESLIP_KP.name: g.sideslip_gain,
+                                          GA.SIDESLIP_KI.name: g.sideslip_ki_per_s},
+                                  f"dutch roll {math.sqrt(max(y.n_beta + y.y_beta * y.n_r, 0)):.3g} -> "
+                                  f"{g.omega_radps:.3g} rad/s, zeta {g.zeta:.2f}", my, _meets(my, design)))
+    if p.airspeed is not None:
+        a = p.airspeed
+        ad = design.airspeed
+        w0 = ad.bandwidth_radps or min(w_pitch / ad.separation, 1.0 / (3.0 * a.engine_tau_s))
+
+        def speed(w: float) -> tuple[ld.Pid, ld.Margins]:
+            pid = ld.design_airspeed(a.a_v, a.b_v, w, ad.damping)
+            return pid, ld.margins(ld.airspeed_loop(a.a_v, a.b_v, pid, a.engine_tau_s, dt))
+
+        w_v, v_pid, m = _search(w0, ad.bandwidth_radps is not None, speed, design)
+        out.append(LoopResult("airspeed", {jp.AP_AIRSPEED_KP.name: v_pid.kp, jp.AP_AIRSPEED_KI.name: v_pid.ki_per_s},
+                              f"omega_n {w_v:.3g} rad/s, zeta {ad.damping:.2f}", m, _meets(m, design)))
+    for loop in out:
+        if not loop.ok:
+            problems.append(f"{loop.loop}: margins not met ({_margins_text(loop.margins)}; required PM "
+                            f"{design.margins.phase_deg:g} deg, GM {design.margins.gain_db:g} dB): "
+                            + _what_to_try(loop.loop))
+    settings = {k: float(v) for loop in out for k, v in loop.gains.items()}
+    return out, settings, problems
+
+
+def _what_to_try(loop: str) -> str:
+    return {"roll": "declare a lower autopilot.design.roll.bandwidth_radps or more damping",
+            "pitch": "declare a lower autopilot.design.pitch.bandwidth_radps or more damping",
+            "heading": "declare a larger autopilot.design.heading.separation",
+            "airspeed": "declare a lower autopilot.design.airspeed.bandwidth_radps",
+            "yaw": "declare less autopilot.design.yaw.stiffening or damping"}[loop]
+
+
+def airframe_settings(p: ii.Plants, has_rudder: bool) -> dict[str, float]:
+    """The generic autopilot's airframe properties measured on the model: each surface's
+    deflection at full command, its sense, the rudder switch and the reference dynamic pressure."""
+    out = {GA.AILERON_FULL.name: abs(p.aileron.full_rad), GA.ELEVATOR_FULL.name: abs(p.elevator.full_rad),
+           # + aileron rolls right, + elevator pitches down, + rudder yaws left (the autopilot's senses)
+           GA.AILERON_SIGN.name: 1.0 if p.roll.a_phi2 * p.aileron.full_rad > 0 else -1.0,
+           GA.ELEVATOR_SIGN.name: 1.0 if p.pitch.a_th3 * p.elevator.full_rad < 0 else -1.0,
+           GA.HAS_RUDDER.name: 1.0 if has_rudder else 0.0, GA.QBAR_REF.name: p.qbar_pa}
+    if has_rudder and p.rudder is not None and p.yaw is not None:
+        out[GA.RUDDER_FULL.name] = abs(p.rudder.full_rad)
+        out[GA.RUDDER_SIGN.name] = 1.0 if p.yaw.n_dr * p.rudder.full_rad < 0 else -1.0
+    return out
+
+
+def _props(settings: Mapping[str, float]) -> dict[jp.Prop, float]:
+    return {jp.Prop(k, "declared"): v for k, v in settings.items()}
+
+
+def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesign,
+             engines: int = 1) -> tuple[ii.Plants, dict[str, float]]:
+    """Every plant and the airframe settings (yaw and airspeed are identified with the attitude
+    loops of the first design holding; the throttle step moves every engine's throttle)."""
+    def actuator(cmd: jp.Prop, surface: str, axis: str) -> ii.Actuator:
+        return ii.fit_actuator(ii._record(backend, flight, cmd, ii.step(0.05), 0.5, engaged=False), surface, axis)
+
+    ail = actuator(jp.AILERON_CMD, "aileron_rad", "aileron")
+    elev = actuator(jp.ELEVATOR_CMD, "elevator_rad", "elevator")
+    rud = actuator(jp.RUDDER_CMD, "rudder_rad", "rudder") if has_rudder else None
+    roll = ii.fit_roll(ii._record(backend, flight, jp.AILERON_CMD, ii.doublet(0.1, 0.5), 2.0, engaged=False))
+    pitch = ii.fit_pitch(ii._record(backend, flight, jp.ELEVATOR_CMD, ii.doublet(0.1, 0.5), 2.0, engaged=False))
+    backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, flight.airspeed_mps), flight.limits())
+    qbar = backend.get_property(jp.QBAR) * PA_PER_PSF
+    plants = ii.Plants(flight.airspeed_mps, flight.alt_m, qbar, backend.dt_s, ail, elev, rud, roll, pitch, None, None)
+    air = airframe_settings(plants, has_rudder)
+    _, gains, _ = design_loops(plants, design)
+    hold = {**air, **gains, jp.AP_HEADING_TAU.name: 1e3,  # the heading loop off: a sideslip turns it
+            jp.AP_AIRSPEED_KP.name: 0.0, jp.AP_AIRSPEED_KI.name: 0.0}
+    yaw = None
+    if rud is not None:
+        off = {**hold, GA.YAW_DAMPER.name: 0.0, GA.SIDESLIP_KP.name: 0.0, GA.SIDESLIP_KI.name: 0.0}
+        yaw = ii.fit_yaw(ii._record(backend, flight, jp.RUDDER_CMD, ii.doublet(0.1, 0.5), 3.0, engaged=True,
+                                    settings=_props(off)), flight.airspeed_mps)
+        plants = _replace(plants, yaw=yaw)
+        _, gains, _ = design_loops(plants, design)
+        hold = {**hold, **{k: v for k, v in gains.items() if k.startswith(("ap/yaw", "ap/sideslip"))}}
+    thr = backend.get_property(jp.THROTTLE_CMD)
+    du = 0.1 if thr < 0.85 else -0.1
+    throttles = tuple(jp.Prop(f"{jp.THROTTLE_CMD.name}[{i}]", jp.THROTTLE_CMD.unit) for i in range(engines))
+    speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), 6.0, engaged=True,
+                                       settings=_props(hold)))
+    plants = _replace(plants, airspeed=speed)
+    return plants, airframe_settings(plants, has_rudder)
+
+
+def _replace(p: ii.Plants, **changes: object) -> ii.Plants:
+    from dataclasses import replace
+
+    return replace(p, **changes)  # type: ignore[arg-type]
+
+
+def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: AutopilotDesign,
+           taus: Mapping[str, float]) -> list[StepCheck]:
+    """Heading, pitch and airspeed steps through the generic autopilot with ``settings``."""
+    out = []
+    v = flight.airspeed_mps
+    for name, size, seconds in (("heading", 10.0, 4.0 + 8.0 * taus["heading"]),
+                                ("pitch", 3.0, 3.0 + 8.0 * taus["pitch"]),
+                                ("airspeed", round(0.1 * v, 1), 5.0 + 8.0 * taus["airspeed"])):
+        trim = backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, v), flight.limits())
+        for prop, value in _props(settings).items():
+            backend.set_property(prop, value)
+        sp = {"heading_rad": backend.state().heading_rad, "pitch_rad": trim.pitch_rad,
+              "airspeed_mps": trim.airspeed_mps}
+        start = {"heading": math.degrees(sp["heading_rad"]), "pitch": math.degrees(trim.pitch_rad),
+                 "airspeed": trim.airspeed_mps}[name]
+        key = {"heading": "heading_rad", "pitch": "pitch_rad", "airspeed": "airspeed_mps"}[name]
+        sp[key] += math.radians(size) if name != "airspeed" else size
+        backend.set_setpoints(**sp)
+        n = int(round(seconds / backend.dt_s))
+        values = []
+        for _ in range(n):
+            backend.step()
+            s = backend.state()
+            x = getattr(s, key)
+            values.append((math.degrees(x) if name != "airspeed" else x) - start)
+        if name == "heading":
+            values = [(e + 180.0) % 360.0 - 180.0 for e in values]
+        err = [abs(x - size) for x in values]
+        outside = [k for k, e in enumerate(err) if e > 0.05 * size or not math.isfinite(e)]
+        settle = math.nan if outside and outside[-1] == n - 1 else (outside[-1] + 1) * backend.dt_s if outside else 0.0
+        over = max(0.0, max(values) - size) / size
+        ok = math.isfinite(settle) and over <= design.max_overshoot
+        out.append(StepCheck(name, size, settle, over, ok))
+    return out
+
+
+def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design: AutopilotDesign,
+         has_rudder: bool, engines: int = 1) -> Tuning:
+    """Identify, design, compute the margins and verify (module docstring)."""
+    from harness.backends.jsbsim import JSBSimBackend
+
+    backend = JSBSimBackend(aircraft=name, sim_rate_hz=ii.SIM_RATE_HZ, root_dir=root)
+    flight = ii.Flight(airspeed_mps, alt_m)
+    plants, air = identify(backend, flight, has_rudder, design, engines)
+    loops, gains, problems = design_loops(plants, design)
+    settings = {**air, **gains}
+    bw = {lp.loop: lp.margins.crossover_radps for lp in loops}
+    taus = {k: 1.0 / bw[k] if math.isfinite(bw.get(k, math.nan)) and bw[k] > 0 else 5.0
+            for k in ("heading", "pitch", "airspeed")}
+    steps = verify(backend, flight, settings, design, taus)
+    for s in steps:
+        if not s.ok:
+            problems.append(f"{s.name}: the {s.size:g} step " + (
+                "never settled within 5 %" if not math.isfinite(s.settle_s) else
+                f"overshot by {s.overshoot:.0%} (at most {design.max_overshoot:.0%})")
+                + f": {_what_to_try(s.name)}")
+    return Tuning(plants, tuple(loops), tuple(steps), settings, tuple(problems))

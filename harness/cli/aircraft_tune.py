@@ -1,0 +1,134 @@
+"""``aapf-aircraft tune NAME [--airspeed MPS] [--altitude M] [--dry-run]``: the generic
+autopilot's inner-loop gains from responses measured on the aircraft's JSBSim model
+(:mod:`harness.backends.inner_tune`), written into ``autopilot.settings:`` of
+``aircraft/NAME/aircraft.yaml`` with the margins table printed. A loop that cannot be identified,
+or whose margins or step response fail, is named with what to try; nothing is written then and
+the exit status is 1."""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from collections.abc import Mapping
+from pathlib import Path
+
+from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED
+
+PROG = "aapf-aircraft"
+GENERIC = "generic_autopilot.xml"
+
+
+def _g(x: float, fmt: str = ".3g") -> str:
+    return "-" if not math.isfinite(x) else format(x, fmt)
+
+
+def margins_table(name: str, tuning) -> str:
+    """The plants, the gains with their design and margins, and the step responses (Markdown)."""
+    p = tuning.plants
+    lines = [f"{name}: inner loops tuned at {p.airspeed_mps:g} m/s, {p.alt_m:g} m (qbar {p.qbar_pa:.1f} Pa), "
+             f"{1.0 / p.dt_s:g} Hz",
+             f"plants: roll a_phi1 {p.roll.a_phi1:.3g} 1/s, a_phi2 {p.roll.a_phi2:.3g} 1/s^2 "
+             f"(fit R^2 {p.roll.r2:.4f}); "
+             f"pitch a_th1 {p.pitch.a_th1:.3g} 1/s, a_th2 {p.pitch.a_th2:.3g} 1/s^2, a_th3 {p.pitch.a_th3:.3g} 1/s^2 "
+             f"(R^2 {p.pitch.r2:.4f})"]
+    if p.yaw is not None:
+        lines.append(f"        yaw Y_beta {p.yaw.y_beta:.3g} 1/s, N_beta {p.yaw.n_beta:.3g} 1/s^2, N_r {p.yaw.n_r:.3g} "
+                     f"1/s, N_dr {p.yaw.n_dr:.3g} 1/s^2 (R^2 {p.yaw.r2:.4f})")
+    if p.airspeed is not None:
+        a = p.airspeed
+        lines.append(f"        airspeed a_v {a.a_v:.3g} 1/s, b_v {a.b_v:.3g} m/s^2, engine lag {a.engine_tau_s:.3g} s "
+                     f"(R^2 {a.r2:.4f})")
+    acts = [("aileron", p.aileron), ("elevator", p.elevator)] + ([("rudder", p.rudder)] if p.rudder else [])
+    lines.append("actuators: " + ", ".join(f"{k} {abs(a.full_rad):.4g} rad at full command, lag "
+                                           f"{a.tau_s:.3g} s" for k, a in acts))
+    lines += ["", "| loop | gains | design | crossover rad/s | PM deg | GM dB | margins |",
+              "|---|---|---|---|---|---|---|"]
+    for lp in tuning.loops:
+        gains = ", ".join(f"{k.removeprefix('ap/')} {v:.3g}" for k, v in lp.gains.items())
+        m = lp.margins
+        lines.append(f"| {lp.loop} | {gains} | {lp.design} | {_g(m.crossover_radps)} | {_g(m.phase_margin_deg, '.0f')} "
+                     f"| {_g(m.gain_margin_db, '.1f')} | {'met' if lp.ok else 'NOT MET'} |")
+    lines += ["", "| step (closed loop, JSBSim) | size | settle s (5 %) | overshoot | |", "|---|---|---|---|---|"]
+    units = {"heading": "deg", "pitch": "deg", "airspeed": "m/s"}
+    for s in tuning.steps:
+        lines.append(f"| {s.name} | {s.size:g} {units[s.name]} | {_g(s.settle_s, '.2f')} | {s.overshoot:.0%} "
+                     f"| {'ok' if s.ok else 'FAILED'} |")
+    return "\n".join(lines)
+
+
+def settings_block(name: str, settings: Mapping[str, float], kept: Mapping[str, float], airspeed_mps: float,
+                   alt_m: float) -> str:
+    """The ``  settings:`` section of ``autopilot:`` (two-space indented)."""
+    out = ["  settings:",
+           f"    # Written by `{PROG} tune {name}` at {airspeed_mps:g} m/s, {alt_m:g} m "
+           "(harness/backends/inner_tune.py):",
+           "    # the generic autopilot's airframe facts and inner-loop gains from the model's measured responses;",
+           "    # tune again rather than edit (the keys after `kept` were here before and are left as they were)."]
+    out += [f"    {k}: {v:.6g}" for k, v in settings.items()]
+    if kept:
+        out.append("    # kept")
+        out += [f"    {k}: {v:.6g}" for k, v in kept.items()]
+    return "\n".join(out) + "\n"
+
+
+def _error(message: str) -> int:
+    print(f"{PROG}: error: {message}", file=sys.stderr)
+    return EXIT_BAD_INPUT
+
+
+def cmd_tune(args: argparse.Namespace) -> int:
+    from harness.core.aircraft import AircraftError, aircraft_names, load_aircraft, project_root, replace_section
+
+    if args.name not in aircraft_names():
+        return _error(f"NAME: no such aircraft in aircraft/, got {args.name!r} (one of {', '.join(aircraft_names())})")
+    try:
+        spec = load_aircraft(args.name)
+    except AircraftError as err:
+        return _error(str(err))
+    if Path(spec.autopilot.file).name != GENERIC:
+        return _error(f"NAME: {args.name} flies its own autopilot (autopilot.file: {spec.autopilot.file}); "
+                      "tune designs "
+                      f"the generic autopilot's gains (Systems/{GENERIC}, docs/aircraft.md)")
+    envelope = getattr(spec, "envelope", None)
+    airspeed = args.airspeed if args.airspeed is not None else (envelope.cruise_mps if envelope else 15.0)
+    alt = args.altitude if args.altitude is not None else (envelope.altitude_m if envelope else 300.0)
+    if not (math.isfinite(airspeed) and 1.0 <= airspeed <= 100.0):
+        return _error(f"--airspeed: must be within 1-100 m/s, got {airspeed:g}")
+    if not (math.isfinite(alt) and 10.0 <= alt <= 10000.0):
+        return _error(f"--altitude: must be within 10-10000 m, got {alt:g}")
+    propulsion = getattr(spec, "propulsion", None)
+    engines = propulsion.count if propulsion is not None else 1
+    from harness.backends.inner_identify import IdentificationError
+    from harness.backends.inner_tune import tune
+
+    try:
+        t = tune(args.name, project_root(), airspeed, alt, spec.autopilot.design,
+                 has_rudder=spec.surfaces.rudder_pos is not None, engines=engines)
+    except IdentificationError as err:
+        print(f"{PROG}: tune {args.name} failed: {err}", file=sys.stderr)
+        return EXIT_FAILED
+    print(margins_table(args.name, t))
+    if t.problems:
+        for problem in t.problems:
+            print(f"{PROG}: tune {args.name}: {problem}", file=sys.stderr)
+        print(f"{PROG}: tune {args.name}: nothing written", file=sys.stderr)
+        return EXIT_FAILED
+    if args.dry_run:
+        return 0
+    kept = {k: v for k, v in spec.autopilot.settings.items() if k not in t.settings}
+    path = replace_section(args.name, "autopilot.settings",
+                           settings_block(args.name, t.settings, kept, airspeed, alt))
+    print(f"wrote autopilot.settings into {path}")
+    return 0
+
+
+def add_parser(sub) -> None:
+    t = sub.add_parser("tune", help="identify the inner-loop plants on JSBSim, design the generic autopilot's gains, "
+                       "write them into autopilot.settings of aircraft/NAME/aircraft.yaml and print the margins table")
+    t.add_argument("name", metavar="NAME", help="an aircraft folder of aircraft/ flying the generic autopilot")
+    t.add_argument("--airspeed", type=float, default=None,
+                   help="trimmed airspeed of the experiments [m/s] (default: the envelope's cruise, else 15)")
+    t.add_argument("--altitude", type=float, default=None,
+                   help="altitude [m] (default: the envelope's, else 300)")
+    t.add_argument("--dry-run", action="store_true", help="print the table, write nothing")
