@@ -5,11 +5,9 @@ from __future__ import annotations
 
 import math
 
-from harness.backends import inner_identify as ii
-from harness.backends import loop_design as ld
+from harness.backends import inner_identify as ii, loop_design as ld
 from harness.backends.inner_tune import LoopResult, StepCheck, Tuning
-from harness.cli import aircraft as cli
-from harness.cli import aircraft_tune as ct
+from harness.cli import aircraft as cli, aircraft_tune as ct
 
 
 def test_bad_name_and_own_autopilot_are_one_line_errors(capsys):

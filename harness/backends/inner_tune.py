@@ -106,13 +106,13 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
 
     w_roll, roll_pid, m = _search(w0, r.bandwidth_radps is not None, roll, design)
     rate = r.bank_rate_fraction * a2 * 0.5 * abs(p.aileron.full_rad) / max(a1, 1e-6)
-    out.append(LoopResult("roll", {jp.AP_ROLL_KP.name: roll_pid.kp, jp.AP_ROLL_KD.name: roll_pid.kd_s,
-                                   jp.AP_ROLL_KI.name: roll_pid.ki_per_s, GA.ROLL_RATE_LIMIT.name: rate},
+    out.append(LoopResult("roll", {GA.ROLL_KP.name: roll_pid.kp, GA.ROLL_KD.name: roll_pid.kd_s,
+                                   GA.ROLL_KI.name: roll_pid.ki_per_s, GA.ROLL_RATE_LIMIT.name: rate},
                           f"omega_n {w_roll:.3g} rad/s, zeta {r.damping:.2f}", m, _meets(m, design)))
     h = design.heading
     tau = ld.heading_tau_s(w_roll, h.separation)
     mh = ld.margins(ld.heading_loop(tau, ld.roll_closed(a1, a2, roll_pid, p.aileron.tau_s, dt)))
-    out.append(LoopResult("heading", {jp.AP_HEADING_TAU.name: tau},
+    out.append(LoopResult("heading", {GA.HEADING_TAU.name: tau},
                           f"first order, {h.separation:g}x below the roll loop", mh, _meets(mh, design)))
     t1, t2, t3 = p.pitch.a_th1, p.pitch.a_th2, p.pitch.a_th3
     pd = design.pitch
@@ -125,8 +125,8 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
         return pid, ld.margins(ld.pitch_loop(t1, t2, t3, pid, p.elevator.tau_s, dt))
 
     w_pitch, pitch_pid, m = _search(w0, pd.bandwidth_radps is not None, pitch, design, floor)
-    out.append(LoopResult("pitch", {jp.AP_PITCH_KP.name: pitch_pid.kp, jp.AP_PITCH_KD.name: pitch_pid.kd_s,
-                                    jp.AP_PITCH_KI.name: pitch_pid.ki_per_s},
+    out.append(LoopResult("pitch", {GA.PITCH_KP.name: pitch_pid.kp, GA.PITCH_KD.name: pitch_pid.kd_s,
+                                    GA.PITCH_KI.name: pitch_pid.ki_per_s},
                           f"omega_n {w_pitch:.3g} rad/s, zeta {pd.damping:.2f}", m, _meets(m, design)))
     if p.yaw is not None and p.rudder is not None:
         y, yd = p.yaw, design.yaw
@@ -151,7 +151,7 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
             return pid, ld.margins(ld.airspeed_loop(a.a_v, a.b_v, pid, a.engine_tau_s, dt))
 
         w_v, v_pid, m = _search(w0, ad.bandwidth_radps is not None, speed, design)
-        out.append(LoopResult("airspeed", {jp.AP_AIRSPEED_KP.name: v_pid.kp, jp.AP_AIRSPEED_KI.name: v_pid.ki_per_s},
+        out.append(LoopResult("airspeed", {GA.AIRSPEED_KP.name: v_pid.kp, GA.AIRSPEED_KI.name: v_pid.ki_per_s},
                               f"omega_n {w_v:.3g} rad/s, zeta {ad.damping:.2f}", m, _meets(m, design)))
     for loop in out:
         if not loop.ok:
@@ -205,8 +205,8 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     plants = ii.Plants(flight.airspeed_mps, flight.alt_m, qbar, backend.dt_s, ail, elev, rud, roll, pitch, None, None)
     air = airframe_settings(plants, has_rudder)
     _, gains, _ = design_loops(plants, design)
-    hold = {**air, **gains, jp.AP_HEADING_TAU.name: 1e3,  # the heading loop off: a sideslip turns it
-            jp.AP_AIRSPEED_KP.name: 0.0, jp.AP_AIRSPEED_KI.name: 0.0}
+    hold = {**air, **gains, GA.HEADING_TAU.name: 1e3,  # the heading loop off: a sideslip turns it
+            GA.AIRSPEED_KP.name: 0.0, GA.AIRSPEED_KI.name: 0.0}
     yaw = None
     if rud is not None:
         off = {**hold, GA.YAW_DAMPER.name: 0.0, GA.SIDESLIP_KP.name: 0.0, GA.SIDESLIP_KI.name: 0.0}

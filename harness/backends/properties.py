@@ -149,10 +149,10 @@ AP_AIRSPEED_KI = Prop("ap/airspeed-ki", "1/m")
 
 
 class GENERIC_AP:  # noqa: N801 - a namespace of Props, not a type
-    """The generic autopilot's (aircraft/common/generic_autopilot.xml) gain scheduling, bank
-    rate and yaw loop, set by ``aapf-aircraft tune`` (harness/backends/inner_tune.py). A class,
-    not module-level Props: tests/test_aircraft.py looks every module-level Prop up on the Zagi,
-    whose own autopilot has none of them."""
+    """The generic autopilot's (aircraft/common/generic_autopilot.xml) airframe description and
+    the gains ``aapf-aircraft tune`` sets (harness/backends/inner_tune.py). A class, not
+    module-level Props: tests/test_aircraft.py looks every module-level Prop up on the Zagi,
+    whose own autopilot has not all of them."""
 
     AILERON_FULL = Prop("ap/aileron-full-rad", "rad", "deflection at normalised command 1")
     ELEVATOR_FULL = Prop("ap/elevator-full-rad", "rad")
@@ -161,7 +161,16 @@ class GENERIC_AP:  # noqa: N801 - a namespace of Props, not a type
     ELEVATOR_SIGN = Prop("ap/elevator-sign", "+-1", "-1 where + elevator is nose up")
     RUDDER_SIGN = Prop("ap/rudder-sign", "+-1", "-1 where + rudder is nose right")
     HAS_RUDDER = Prop("ap/has-rudder", "0/1")
+    HEADING_TAU = Prop("ap/heading-tau-s", "s", "heading loop time constant, K_psi = Va/(g tau)")
     ROLL_RATE_LIMIT = Prop("ap/roll-cmd-rate-limit-radps", "rad/s", "bank-command rate limit")
+    ROLL_KP = Prop("ap/roll-kp", "rad/rad")
+    ROLL_KD = Prop("ap/roll-kd-s", "s")
+    ROLL_KI = Prop("ap/roll-ki", "1/s")
+    PITCH_KP = Prop("ap/pitch-kp", "rad/rad")
+    PITCH_KD = Prop("ap/pitch-kd-s", "s")
+    PITCH_KI = Prop("ap/pitch-ki", "1/s")
+    AIRSPEED_KP = Prop("ap/airspeed-kp", "1/(m/s)")
+    AIRSPEED_KI = Prop("ap/airspeed-ki", "1/m")
     QBAR_REF = Prop("ap/qbar-ref-pa", "Pa", "dynamic pressure at which the gains hold (scaling 1)")
     YAW_DAMPER = Prop("ap/yaw-damper-gain-s", "s", "rudder per rad/s of washed-out yaw rate")
     YAW_WASHOUT = Prop("ap/yaw-damper-washout-s", "s")
