@@ -108,7 +108,8 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
     rate = r.bank_rate_fraction * a2 * 0.5 * abs(p.aileron.full_rad) / max(a1, 1e-6)
     out.append(LoopResult("roll", {GA.ROLL_KP.name: roll_pid.kp, GA.ROLL_KD.name: roll_pid.kd_s,
                                    GA.ROLL_KI.name: roll_pid.ki_per_s, GA.ROLL_RATE_LIMIT.name: rate},
-                          f"omega_n {w_roll:.3g} rad/s, zeta {r.damping:.2f}", m, _meets(m, design)))
+                          _second_order(w_roll, (a1 + roll_pid.kd_s * a2) / (2.0 * w_roll), r.damping),
+                          m, _meets(m, design)))
     h = design.heading
     tau = ld.heading_tau_s(w_roll, h.separation)
     mh = ld.margins(ld.heading_loop(tau, ld.roll_closed(a1, a2, roll_pid, p.aileron.tau_s, dt)))
@@ -127,7 +128,8 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
     w_pitch, pitch_pid, m = _search(w0, pd.bandwidth_radps is not None, pitch, design, floor)
     out.append(LoopResult("pitch", {GA.PITCH_KP.name: pitch_pid.kp, GA.PITCH_KD.name: pitch_pid.kd_s,
                                     GA.PITCH_KI.name: pitch_pid.ki_per_s},
-                          f"omega_n {w_pitch:.3g} rad/s, zeta {pd.damping:.2f}", m, _meets(m, design)))
+                          _second_order(w_pitch, (t1 + pitch_pid.kd_s * abs(t3)) / (2.0 * w_pitch), pd.damping),
+                          m, _meets(m, design)))
     if p.yaw is not None and p.rudder is not None:
         y, yd = p.yaw, design.yaw
         try:
@@ -160,6 +162,13 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
                             + _what_to_try(loop.loop))
     settings = {k: float(v) for loop in out for k, v in loop.gains.items()}
     return out, settings, problems
+
+
+def _second_order(w: float, zeta: float, asked: float) -> str:
+    """The closed loop's natural frequency and damping (more than asked where the airframe's
+    own damping exceeds it: no negative damping gain)."""
+    more = f" (the airframe's own; {asked:.2f} asked)" if zeta > asked + 5e-3 else ""
+    return f"omega_n {w:.3g} rad/s, zeta {zeta:.2f}{more}"
 
 
 def _what_to_try(loop: str) -> str:
@@ -204,7 +213,9 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     qbar = backend.get_property(jp.QBAR) * PA_PER_PSF
     plants = ii.Plants(flight.airspeed_mps, flight.alt_m, qbar, backend.dt_s, ail, elev, rud, roll, pitch, None, None)
     air = airframe_settings(plants, has_rudder)
-    _, gains, _ = design_loops(plants, design)
+    _, gains, problems = design_loops(plants, design)
+    if problems:  # the attitude loops cannot hold the yaw and airspeed experiments
+        return plants, air
     hold = {**air, **gains, GA.HEADING_TAU.name: 1e3,  # the heading loop off: a sideslip turns it
             GA.AIRSPEED_KP.name: 0.0, GA.AIRSPEED_KI.name: 0.0}
     yaw = None
@@ -276,6 +287,8 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
     plants, air = identify(backend, flight, has_rudder, design, engines)
     loops, gains, problems = design_loops(plants, design)
     settings = {**air, **gains}
+    if problems:
+        return Tuning(plants, tuple(loops), (), settings, tuple(problems))
     bw = {lp.loop: lp.margins.crossover_radps for lp in loops}
     taus = {k: 1.0 / bw[k] if math.isfinite(bw.get(k, math.nan)) and bw[k] > 0 else 5.0
             for k in ("heading", "pitch", "airspeed")}
