@@ -46,3 +46,4 @@ def test_the_settings_block_keeps_what_it_did_not_tune():
     assert "    ap/roll-kp: 0.5" in lines and "    ap/roll-guard-gain: 1.5" in lines
     assert lines.index("    # kept") < lines.index("    ap/roll-guard-gain: 1.5")
     assert all(ln.startswith("    ") for ln in lines[1:])
+
