@@ -1,0 +1,58 @@
+"""``aapf-aircraft tune`` on a real JSBSim model flying the generic autopilot: the Ultra Stick's
+model with aircraft/common/generic_autopilot.xml in a temporary root (about 2 s of JSBSim each)."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from harness.cli import aircraft as cli
+from harness.core import aircraft as A
+
+
+def _generic_ultrastick(root: Path, design: str = "") -> Path:
+    """The Ultra Stick's model flying the generic autopilot, as ``usgen`` in ``root``."""
+    folder = root / "aircraft" / "usgen"
+    shutil.copytree(A.project_root() / "aircraft" / "ultrastick25e", folder, ignore=shutil.ignore_patterns("tools"))
+    model = (folder / "ultrastick25e.xml").read_text(encoding="utf-8")
+    (folder / "ultrastick25e.xml").unlink()
+    (folder / "usgen.xml").write_text(model.replace('<system file="ultrastick25e_autopilot"/>',
+                                                    '<system file="generic_autopilot"/>'), encoding="utf-8")
+    shutil.copy(A.project_root() / "aircraft" / "common" / "generic_autopilot.xml", folder / "Systems")
+    (folder / "aircraft.yaml").write_text(
+        "name: usgen\ntrim: {mode: full}\n"
+        "surfaces: {aileron_pos: fcs/effective-aileron-pos-rad, elevator_pos: fcs/elevator-pos-rad, "
+        "rudder_pos: fcs/rudder-pos-rad}\n"
+        "autopilot:\n  file: Systems/generic_autopilot.xml\n" + design
+        + "  settings: {ap/roll-guard-gain: 1.5}\n# the end\n", encoding="utf-8")
+    return folder / "aircraft.yaml"
+
+
+def test_tune_writes_the_gains_it_designed_and_keeps_the_rest(tmp_path, monkeypatch, capsys):
+    path = _generic_ultrastick(tmp_path)
+    monkeypatch.setenv("AAPF_ROOT", str(tmp_path))
+    assert cli.main(["tune", "usgen"]) == 0
+    out = capsys.readouterr().out
+    assert "| roll | roll-kp " in out and out.count("| met |") == 5 and out.count("| ok |") == 3
+    settings = A.load_aircraft("usgen", tmp_path).autopilot.settings
+    assert settings["ap/roll-guard-gain"] == 1.5  # not tuned: kept
+    assert settings["ap/has-rudder"] == 1.0 and settings["ap/aileron-full-rad"] == pytest.approx(0.4363, rel=1e-4)
+    # the hand design of the Ultra Stick's own autopilot, within a factor of 1.5 (its derivation:
+    # docs/aircraft.md), from the rules alone
+    for key, hand in (("ap/roll-kp", 1.0), ("ap/pitch-kp", 2.0), ("ap/yaw-damper-gain-s", 0.3),
+                      ("ap/sideslip-to-rudder-gain", 0.5), ("ap/heading-tau-s", 0.8)):
+        assert hand / 1.5 < settings[key] < hand * 1.5, key
+    assert path.read_text(encoding="utf-8").endswith("# the end\n")
+
+
+def test_a_declared_bandwidth_the_margins_refuse_names_the_loop_and_writes_nothing(tmp_path, monkeypatch, capsys):
+    # 60 rad/s on a roll loop with a 50 rad/s servo and a 120 Hz frame: the phase margin is gone
+    path = _generic_ultrastick(tmp_path, "  design: {roll: {bandwidth_radps: 60}}\n")
+    before = path.read_text(encoding="utf-8")
+    monkeypatch.setenv("AAPF_ROOT", str(tmp_path))
+    assert cli.main(["tune", "usgen"]) == 1
+    err = capsys.readouterr().err
+    assert "tune usgen: roll: margins not met" in err and "autopilot.design.roll.bandwidth_radps" in err
+    assert "nothing written" in err and path.read_text(encoding="utf-8") == before
