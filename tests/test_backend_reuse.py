@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import pytest
 
+from harness.backends import engines
 from harness.backends.jsbsim import JSBSimBackend
 from harness.config import load_scenario
 from harness.sim.loop import run_scenario
@@ -101,7 +102,7 @@ def test_a_after_b_on_a_reset_model_would_be_byte_identical(fresh):
 
     def reset_instead_of_load(b):  # the reuse that is not enabled: same FGFDMExec, reset, spin-up
         b._fdm.reset_to_initial_conditions(0)
-        b._spin_up_propeller()
+        engines.start_engines(b._model, b.spec, b.dt_s)
         b._fresh = True  # so initialize does not load the model again
 
     for b_name in B_SCENARIOS:

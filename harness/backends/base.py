@@ -45,6 +45,7 @@ class TrimReport:
     throttle: float
     elevator_norm: float
     message: str = ""
+    axis: str = ""  # a failed trim: the axis that would not trim and its control ("udot/throttle"), if named
 
 
 @dataclass(frozen=True, slots=True)

@@ -8,9 +8,10 @@ property nodes cached once per model load (``get_node`` then
 here only.
 
 Initialisation sequence (:meth:`JSBSimBackend.initialize`): load a fresh model (3 ms;
-so no filter, actuator or integrator state survives from a previous run), spin the propeller up
-with the airframe frozen (JSBSim's propeller cannot start from 0 RPM under power
-without a one-step torque spike, and its trim marches the RPM with a 0.5 s step),
+so no filter, actuator or integrator state survives from a previous run), start the engines
+with the airframe frozen as the declaration's ``propulsion.start`` says (JSBSim's propeller
+cannot start from 0 RPM under power without a one-step torque spike, its trim marches the RPM
+with a 0.5 s step, and a piston or turbine engine must first be set running),
 run the initial conditions, trim (the mode the aircraft's declaration names: longitudinal
 for the rudderless Zagi, whose yaw axis JSBSim's full trim cannot zero), cancel the
 propeller torque with the aileron trim where the declaration asks for it, then set the
@@ -30,10 +31,11 @@ from typing import Any
 
 import jsbsim
 
-from harness.backends import properties as jp
+from harness.backends import engines as engine_start, properties as jp
 from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
 from harness.backends.capture import _captured_stdout  # noqa: F401
 from harness.backends.seeds import jsbsim_seed
+from harness.backends.trim_axes import failed_axis, failure_message
 from harness.core.aircraft import AircraftSpec, aircraft_file, load_aircraft, project_root
 from harness.core.geodesy import metres_per_degree
 
@@ -43,8 +45,6 @@ _TRIM_TOL_TRANS_FPS2 = 1e-2
 _TRIM_TOL_ROT_RADPS2 = 1e-3
 
 _TRIM_MODES = {"longitudinal": 0, "full": 1}  # JSBSim do_trim modes
-_SPINUP_S = 3.0  # propeller spin-up time with the airframe frozen
-_SPINUP_THROTTLE = 0.5
 
 
 class JSBSimBackend(BackendBase):
@@ -124,6 +124,15 @@ class JSBSimBackend(BackendBase):
         self._n_q = node(jp.Q)
         self._n_r = node(jp.R)
         self._n_throttle = node(jp.THROTTLE_POS)
+        engines = self.spec.propulsion.engines
+        in_model = fdm.get_propulsion().get_num_engines()
+        if in_model != len(engines):
+            raise ValueError(f"aircraft {self.aircraft!r}: its aircraft.yaml declares {len(engines)} engine(s) "
+                             f"(propulsion.engines), its model has {in_model}")
+        for i in range(len(engines)):
+            node(jp.throttle_cmd(i))  # each engine's throttle, written by the start and the trim
+        self._model = engine_start.Model(self._get, self._set, lambda p: pm.get_node(p.name, False) is not None,
+                                         fdm.run, fdm.run_ic)
         surfaces = self.spec.surfaces
         self._n_aileron = node(jp.Prop(surfaces.aileron_pos, "rad"))
         self._n_elevator = node(jp.Prop(surfaces.elevator_pos, "rad"))
@@ -148,37 +157,13 @@ class JSBSimBackend(BackendBase):
         self._t0_s = 0.0
         for name, value in self.spec.autopilot.settings.items():  # the declaration's gains, before any run
             self._set(jp.Prop(name, ""), value)
-        self._spin_up_propeller()
+        engine_start.start_engines(self._model, self.spec, self.dt_s)
 
     def _set(self, prop: jp.Prop, value: float) -> None:
         self._node(prop).set_double_value(float(value))
 
     def _get(self, prop: jp.Prop) -> float:
         return self._node(prop).get_double_value()
-
-    def _spin_up_propeller(self) -> None:
-        """Bring the propeller to a running RPM with the airframe frozen.
-
-        JSBSim's propeller starts at 0 RPM; powering it from rest gives a one-step
-        torque spike, and the trim's steady-state search needs a running propeller.
-        With the four Propagate integrators set to 0 (none) the airframe state does
-        not move while the engine and propeller models run.
-        """
-        fdm = self._fdm
-        self._set(jp.IC_ALT_SL, 1000.0)
-        self._set(jp.IC_VT, 15.0 * jp.FT_PER_M)
-        fdm.run_ic()
-        saved = [self._get(p) for p in jp.INTEGRATORS]
-        for p in jp.INTEGRATORS:
-            self._set(p, 0.0)
-        self._set(jp.THROTTLE_CMD, _SPINUP_THROTTLE)
-        for _ in range(int(round(_SPINUP_S / self.dt_s))):
-            fdm.run()
-        for p, v in zip(jp.INTEGRATORS, saved, strict=False):
-            self._set(p, v)
-        rpm = self._get(jp.PROPELLER_RPM)
-        if not (math.isfinite(rpm) and rpm > 1000.0):
-            raise RuntimeError(f"propeller spin-up failed: {rpm} rpm")
 
     # ------------------------------------------------------------------ Backend API
     def initialize(self, ic: InitialConditions, limits: Limits) -> TrimReport:
@@ -209,20 +194,22 @@ class JSBSimBackend(BackendBase):
         self._set(jp.IC_VT, ic.airspeed_mps * jp.FT_PER_M)
         for p in (jp.AILERON_CMD, jp.ELEVATOR_CMD, jp.RUDDER_CMD, jp.PITCH_TRIM_CMD):
             self._set(p, 0.0)
-        self._set(jp.THROTTLE_CMD, _SPINUP_THROTTLE)
+        engine_start.set_throttles(self._model, self.spec, self.spec.propulsion.start.throttle)  # the trim's guess
         fdm.run_ic()
 
-        ok, message = True, ""
+        ok, message, axis = True, "", ""
         with _captured_stdout() as captured:
             try:
                 fdm.do_trim(_TRIM_MODES[self.spec.trim.mode])
             except jsbsim.TrimFailureError as exc:
-                ok, message = False, f"JSBSim trim failed: {exc}".strip()
+                ok, message = False, str(exc).strip()
             except RuntimeError as exc:  # older bindings raise a plain RuntimeError
-                ok, message = False, f"JSBSim trim failed: {exc}".strip()
+                ok, message = False, str(exc).strip()
         said = " ".join(line.strip() for line in captured.text.splitlines() if line.strip())
-        if not ok and said:
-            message = f"{message} ({said})"
+        if not ok:
+            axis = failed_axis(said)
+            message = failure_message(axis, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m,
+                                      mode=self.spec.trim.mode, said=" ".join(w for w in (message, said) if w))
 
         residuals = {
             "udot_fps2": self._get(jp.UDOT),
@@ -237,7 +224,9 @@ class JSBSimBackend(BackendBase):
                 or abs(v) > (_TRIM_TOL_ROT_RADPS2 if k.startswith("q") else _TRIM_TOL_TRANS_FPS2)
             ]
             if bad:
-                ok, message = False, "trim residuals out of tolerance: " + ", ".join(bad)
+                ok, axis = False, failed_axis(f"Sorry, {bad[0].split('_')[0]} doesn't appear to be trimmable")
+                message = failure_message(axis, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m, mode=self.spec.trim.mode,
+                                          said="residuals out of tolerance: " + ", ".join(bad))
         if ok:
             message = (
                 "{mode} trim ok (udot {udot_fps2:.1e} ft/s^2, wdot {wdot_fps2:.1e} ft/s^2, "
@@ -266,6 +255,7 @@ class JSBSimBackend(BackendBase):
             throttle=self._get(jp.THROTTLE_CMD),
             elevator_norm=self._get(jp.PITCH_TRIM_CMD),
             message=message,
+            axis=axis,
         )
 
     def _trim_aileron(self) -> None:

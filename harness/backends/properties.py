@@ -7,9 +7,11 @@ JSBSim's suffix convention (``-ft``, ``-fps``, ``-rad``, ``-deg``, ``-norm``).
 
 The ``ap/`` properties are the interface every aircraft's autopilot system file provides
 (e.g. ``aircraft/zagi/Systems/zagi_autopilot.xml``), and the ``fcs/`` command properties the
-interface of its ``<flight_control>`` section. What differs between aircraft (the surface
-position properties, trim constants, tunable autopilot properties) is in each aircraft's
-``aircraft.yaml`` (:mod:`harness.core.aircraft`), not here.
+interface of its ``<flight_control>`` section. Only generic names are here (JSBSim's own, and
+the ``ap/*`` contract of harness/backends/contract.py); what differs between aircraft (which
+properties are its surfaces, its trim constants, its engines and how they start, the gains and
+limits of its autopilot that a scenario may tune) is in each aircraft's ``aircraft.yaml``
+(:mod:`harness.core.aircraft`) or its XML, not here.
 """
 
 from __future__ import annotations
@@ -44,7 +46,7 @@ IC_Q = Prop("ic/q-rad_sec", "rad/s", "pitch rate")
 IC_R = Prop("ic/r-rad_sec", "rad/s", "yaw rate")
 
 # ---------------------------------------------------------------- integrators (Propagate)
-# 0 = none (state frozen); used to spin the propeller up with the airframe frozen.
+# 0 = none (state frozen); used to start the engines with the airframe frozen.
 INTEGRATOR_RATE_ROT = Prop("simulation/integrator/rate/rotational", "enum")
 INTEGRATOR_RATE_TRANS = Prop("simulation/integrator/rate/translational", "enum")
 INTEGRATOR_POS_ROT = Prop("simulation/integrator/position/rotational", "enum")
@@ -92,18 +94,36 @@ WING_AREA = Prop("metrics/Sw-sqft", "ft^2")
 WING_SPAN = Prop("metrics/bw-ft", "ft")
 
 # ---------------------------------------------------------------- flight controls (every aircraft)
-THROTTLE_CMD = Prop("fcs/throttle-cmd-norm", "0..1", "pilot/trim throttle")
-THROTTLE_POS = Prop("fcs/throttle-pos-norm", "0..1", "total throttle (trim + autopilot)")
-PITCH_TRIM_CMD = Prop("fcs/pitch-trim-cmd-norm", "-1..1", "trim elevator (1 = 45 deg nose down)")
+THROTTLE_CMD = Prop("fcs/throttle-cmd-norm", "0..1", "pilot/trim throttle of engine 0 (throttle_cmd(i): engine i)")
+THROTTLE_POS = Prop("fcs/throttle-pos-norm", "0..1", "engine 0's throttle after its FCS (trim + autopilot)")
+PITCH_TRIM_CMD = Prop("fcs/pitch-trim-cmd-norm", "-1..1", "trim elevator (1: the declaration's trim.elevator_full_rad)")
 ELEVATOR_CMD = Prop("fcs/elevator-cmd-norm", "-1..1")
-AILERON_CMD = Prop("fcs/aileron-cmd-norm", "-1..1", "pilot/trim aileron (1 = 30 deg, right wing down)")
+AILERON_CMD = Prop("fcs/aileron-cmd-norm", "-1..1", "pilot/trim aileron (1: trim.aileron_full_rad, right wing down)")
 RUDDER_CMD = Prop("fcs/rudder-cmd-norm", "-1..1")
-ELEVATOR_POS = Prop("fcs/elevator-pos-rad", "rad", "virtual elevator (elevon mean), + trailing edge down")
-AILERON_POS = Prop("fcs/effective-aileron-pos-rad", "rad", "virtual aileron (elevon half difference)")
+# JSBSim's own elevator position; which property is an aircraft's elevator, aileron and rudder is
+# its declaration's (surfaces:), as both shipped models compute this one it is catalogued for tests.
+ELEVATOR_POS = Prop("fcs/elevator-pos-rad", "rad", "elevator position, + trailing edge down")
 
-# ---------------------------------------------------------------- propulsion
+# ---------------------------------------------------------------- propulsion (engine 0; the functions: engine i)
 PROPELLER_RPM = Prop("propulsion/engine/propeller-rpm", "rpm")
 THRUST = Prop("propulsion/engine/thrust-lbs", "lbf")
+SET_RUNNING = Prop("propulsion/set-running", "engine index", "written -1: JSBSim starts every engine (InitRunning)")
+
+
+def throttle_cmd(engine: int) -> Prop:
+    """Engine ``engine``'s pilot/trim throttle (``[0]`` is the node of :data:`THROTTLE_CMD`)."""
+    return Prop(f"fcs/throttle-cmd-norm[{engine}]", "0..1", "pilot/trim throttle")
+
+
+def propeller_rpm(engine: int) -> Prop:
+    """The rpm of engine ``engine``'s propeller (absent where its thruster is no propeller)."""
+    return Prop(f"propulsion/engine[{engine}]/propeller-rpm", "rpm")
+
+
+def engine_running(engine: int) -> Prop:
+    """JSBSim's running flag of engine ``engine`` (1: running)."""
+    return Prop(f"propulsion/engine[{engine}]/set-running", "0/1")
+
 
 # ---------------------------------------------------------------- trim
 DO_SIMPLE_TRIM = Prop("simulation/do_simple_trim", "mode")
@@ -137,15 +157,8 @@ AP_ROLL_CMD = Prop("ap/roll-cmd-rad", "rad", "roll command after the limit")
 AP_PITCH_CMD = Prop("ap/pitch-cmd-rad", "rad", "pitch command after the limit")
 AP_AIRSPEED_CMD = Prop("ap/airspeed-cmd-mps", "m/s", "airspeed command after the limits")
 AP_HEADING_ERROR = Prop("ap/heading-error-rad", "rad", "wrapped to (-pi, pi]")
-AP_HEADING_TAU = Prop("ap/heading-tau-s", "s")
-AP_ROLL_KP = Prop("ap/roll-kp", "rad/rad")
-AP_ROLL_KD = Prop("ap/roll-kd-s", "s")
-AP_ROLL_KI = Prop("ap/roll-ki", "1/s")
-AP_PITCH_KP = Prop("ap/pitch-kp", "rad/rad")
-AP_PITCH_KD = Prop("ap/pitch-kd-s", "s")
-AP_PITCH_KI = Prop("ap/pitch-ki", "1/s")
-AP_AIRSPEED_KP = Prop("ap/airspeed-kp", "1/(m/s)")
-AP_AIRSPEED_KI = Prop("ap/airspeed-ki", "1/m")
+# The shipped autopilots' gains and limits (ap/roll-kp, ap/heading-tau-s, ...) are their own:
+# declared with unit and range in their aircraft.yaml (autopilot.tunable), not catalogued here.
 
 
 class GENERIC_AP:  # noqa: N801 - a namespace of Props, not a type

@@ -3,8 +3,9 @@ model) and ``aircraft.yaml`` (this module's :class:`AircraftSpec`), validated on
 
 The declaration holds everything aircraft-specific that the generic JSBSim adapter needs: how
 to trim, how the propeller torque is trimmed out, which properties are the surfaces, the
-autopilot file and which of its properties a scenario may tune (with units and ranges). A
-new aircraft is a folder with these two files (docs/architecture.md).
+autopilot file and which of its properties a scenario may tune (with units and ranges), its
+engines and how they start, and its level-flight envelope. A new aircraft is a folder with
+these two files (docs/architecture.md).
 """
 
 from __future__ import annotations
@@ -128,6 +129,92 @@ class PointMassModel(ConfigModel):
         return self.model_dump(exclude={"measured_at_mps", "residual"})
 
 
+EngineKind = Literal["electric", "piston", "turbine", "turboprop", "rocket"]  # the engine file's root element
+
+
+class Start(ConfigModel):
+    """How the engines are started before the trim, with the airframe frozen (the Propagate
+    integrators off) at ``airspeed_mps`` of relative wind: ``spin_up`` runs every engine at
+    ``throttle`` for ``duration_s`` (an electric motor needs nothing else); ``set_running``
+    first starts every engine through JSBSim's ``propulsion/set-running`` (a piston's magnetos
+    and mixture, a turbine's spool), then the same run. Then each engine with a propeller must
+    turn at ``min_rpm`` or more (None: 1000 for ``spin_up``; for ``set_running`` JSBSim's
+    running flag is the check). The defaults are the adapter's start before this key existed."""
+
+    method: Literal["spin_up", "set_running"] = "spin_up"
+    throttle: Annotated[float, Number, Field(ge=0.0, le=1.0, allow_inf_nan=False)] = 0.5
+    duration_s: Annotated[float, Number, Field(ge=0.0, le=60.0, allow_inf_nan=False)] = 3.0
+    min_rpm: Annotated[float, Number, Field(ge=0.0, le=1e5, allow_inf_nan=False)] | None = None
+    airspeed_mps: Annotated[float, Number, Field(gt=0.0, le=100.0, allow_inf_nan=False)] = 15.0
+
+    @property
+    def rpm_floor(self) -> float | None:
+        """The rpm every propeller must reach (None: no rpm check)."""
+        if self.min_rpm is not None:
+            return self.min_rpm
+        return SPIN_UP_MIN_RPM if self.method == "spin_up" else None
+
+
+SPIN_UP_MIN_RPM = 1000.0  # a running electric propeller; its trim marches the rpm in 0.5 s steps
+
+
+class Propulsion(ConfigModel):
+    """The model's engines (the kind of each, in the order of its ``<engine>`` elements; the
+    throttle ``fcs/throttle-cmd-norm[i]`` of each is written in the start and the trim) and how
+    they are started. The default is one electric motor spun up (both shipped aircraft)."""
+
+    engines: Annotated[tuple[EngineKind, ...], Field(min_length=1, max_length=16)] = ("electric",)
+    start: Start = Start()
+
+    @model_validator(mode="after")
+    def _startable(self) -> Propulsion:
+        if self.start.method == "spin_up" and set(self.engines) - {"electric"}:
+            kind = next(k for k in self.engines if k != "electric")
+            raise FieldError("start.method", "spin_up",
+                             f"spins up electric motors only; a {kind} engine needs method: set_running")
+        return self
+
+    @property
+    def count(self) -> int:
+        return len(self.engines)
+
+
+_Speed = Annotated[float, Number, Field(gt=0.0, le=100.0, allow_inf_nan=False)]
+
+
+class Envelope(ConfigModel):
+    """The aircraft's level-flight speeds at ``altitude_m`` [m/s]: the lowest and highest true
+    airspeed at which the model trims level within its throttle and elevator ranges, and the
+    cruise (:mod:`harness.backends.envelope`: the midpoint of the two), with how they were found
+    (``found_by``) and the trim axis that ends the range at each side. Scenario speeds outside
+    it are refused, or adapted with ``speeds: adapt`` (docs/limits.md)."""
+
+    min_level_mps: _Speed
+    max_level_mps: _Speed
+    cruise_mps: _Speed
+    altitude_m: Annotated[float, Number, Field(ge=0.0, le=10000.0, allow_inf_nan=False)] = 150.0
+    found_by: str = "declared"
+    min_limited_by: str = ""
+    max_limited_by: str = ""
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Envelope:
+        if not self.min_level_mps < self.max_level_mps:
+            raise FieldError("min_level_mps", self.min_level_mps,
+                             f"must be below max_level_mps ({self.max_level_mps:g})")
+        if not self.min_level_mps <= self.cruise_mps <= self.max_level_mps:
+            raise FieldError("cruise_mps", self.cruise_mps,
+                             f"outside min_level_mps-max_level_mps ({self.min_level_mps:g}-{self.max_level_mps:g})")
+        return self
+
+    def holds(self, speed_mps: float) -> bool:
+        return self.min_level_mps <= speed_mps <= self.max_level_mps
+
+    def describe(self, name: str) -> str:
+        return (f"{self.min_level_mps:g}-{self.max_level_mps:g} m/s at {self.altitude_m:g} m, "
+                f"aircraft/{name}/aircraft.yaml")
+
+
 class AircraftSpec(ConfigModel):
     """The declaration ``aircraft/<name>/aircraft.yaml``."""
 
@@ -137,6 +224,8 @@ class AircraftSpec(ConfigModel):
     trim: Trim = Trim()
     surfaces: Surfaces
     autopilot: Autopilot
+    propulsion: Propulsion = Propulsion()
+    envelope: Envelope | None = None
     point_mass_model: PointMassModel | None = None
 
 

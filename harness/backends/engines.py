@@ -1,0 +1,115 @@
+"""A JSBSim model's engines: what they are (:func:`model_engines`, read from its XML) and
+starting them before the trim as its declaration's ``propulsion`` says
+(:class:`harness.core.aircraft.Propulsion`; :func:`start_engines`): no aircraft fact is in the adapter.
+
+With the four Propagate integrators set to 0 (none) the airframe does not move while the
+engine and propeller models run: JSBSim's propeller starts at 0 RPM, powering it from rest in
+flight gives a one-step torque spike, and the trim's steady-state search needs it running.
+This module drives the model through the adapter's property access (it does not import
+JSBSim; harness/backends/jsbsim.py does).
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from harness.backends import properties as jp
+from harness.core.aircraft import AircraftSpec
+
+KINDS = {"electric_engine": "electric", "piston_engine": "piston", "turbine_engine": "turbine",
+         "turboprop_engine": "turboprop", "rocket_engine": "rocket",
+         "brushless_dc_motor": "electric"}  # the engine file's root element -> kind
+START_ALT_FT = 1000.0  # where the engines start: any altitude, the frozen airframe does not move
+
+
+@dataclass(frozen=True)
+class Model:
+    """The adapter's hands on a loaded model: read, write, test for a property; step; run the ICs."""
+
+    get: Callable[[jp.Prop], float]
+    set: Callable[[jp.Prop, float], None]
+    has: Callable[[jp.Prop], bool]
+    run: Callable[[], object]
+    run_ic: Callable[[], object]
+
+
+def set_throttles(model: Model, spec: AircraftSpec, value: float) -> None:
+    """Every engine's pilot/trim throttle (``fcs/throttle-cmd-norm[i]``)."""
+    for i in range(spec.propulsion.count):
+        model.set(jp.throttle_cmd(i), value)
+
+
+def start_engines(model: Model, spec: AircraftSpec, dt_s: float) -> None:
+    """Start every engine as ``spec.propulsion.start`` declares, with the airframe frozen; raise
+    RuntimeError (one line: the engine, what it reached, what to try) when one is not running."""
+    start = spec.propulsion.start
+    model.set(jp.IC_ALT_SL, START_ALT_FT)
+    model.set(jp.IC_VT, start.airspeed_mps * jp.FT_PER_M)
+    model.run_ic()
+    if start.method == "set_running":
+        model.set(jp.SET_RUNNING, -1.0)  # every engine: a piston's magnetos and mixture, a turbine's spool
+    saved = [model.get(p) for p in jp.INTEGRATORS]
+    for p in jp.INTEGRATORS:
+        model.set(p, 0.0)
+    set_throttles(model, spec, start.throttle)
+    for _ in range(int(round(start.duration_s / dt_s))):
+        model.run()
+    for p, v in zip(jp.INTEGRATORS, saved, strict=False):
+        model.set(p, v)
+    check_started(model, spec)
+
+
+def check_started(model: Model, spec: AircraftSpec) -> None:
+    """Each engine running (``set_running``) and each propeller above the start's rpm floor."""
+    start, engines = spec.propulsion.start, spec.propulsion.engines
+    floor = start.rpm_floor
+    how = f"{start.method} at throttle {start.throttle:g} for {start.duration_s:g} s"
+    where = f"aircraft {spec.name!r}: propulsion.start of aircraft/{spec.name}/aircraft.yaml"
+    for i, kind in enumerate(engines):
+        if start.method == "set_running" and model.get(jp.engine_running(i)) < 0.5:
+            raise RuntimeError(f"engine {i} ({kind}) start failed: not running after {how} ({where}); "
+                               "check its engine file and its fuel tanks")
+        if floor is None:
+            continue
+        if not model.has(jp.propeller_rpm(i)):
+            raise RuntimeError(f"engine {i} ({kind}) has no propeller whose rpm min_rpm {floor:g} could check "
+                               f"({where}); set min_rpm: null")
+        rpm = model.get(jp.propeller_rpm(i))
+        if not (math.isfinite(rpm) and rpm > floor):
+            advice = ("try method: set_running (a piston or turbine engine), a higher throttle or a longer duration_s"
+                      if start.method == "spin_up" else "try a higher throttle, a longer duration_s or a lower min_rpm")
+            raise RuntimeError(f"propeller spin-up failed: engine {i} ({kind}) at {rpm:.0f} rpm after {how}, "
+                               f"below min_rpm {floor:g} ({where}); {advice}")
+
+
+def model_engines(model_xml: Path, root: Path) -> tuple[str, ...]:
+    """The kind of each engine of the JSBSim model ``model_xml`` (its ``<propulsion>``'s
+    ``<engine file=...>`` elements, in order; a ``<propulsion file=...>`` followed), each
+    looked up where JSBSim looks: ``Engines/`` beside the model, then ``<root>/engine/``.
+    Raises ValueError naming the file it cannot find or read."""
+    model_xml = Path(model_xml)
+    prop = ET.parse(model_xml).getroot().find("propulsion")
+    if prop is not None and prop.get("file"):
+        prop = ET.parse(model_xml.parent / _xml_name(prop.get("file", ""))).getroot()
+    kinds = []
+    for engine in ([] if prop is None else prop.findall("engine")):
+        name = _xml_name(engine.get("file", ""))
+        for place in (model_xml.parent / "Engines" / name, Path(root) / "engine" / name):
+            if place.is_file():
+                try:
+                    tag = ET.parse(place).getroot().tag
+                except ET.ParseError as err:
+                    raise ValueError(f"engine file {place.name}: not XML ({err})") from None
+                kinds.append(KINDS.get(tag, tag))
+                break
+        else:
+            raise ValueError(f"{model_xml.name}: engine file {name!r} is in neither Engines/ nor {root}/engine/")
+    return tuple(kinds)
+
+
+def _xml_name(name: str) -> str:
+    return name if name.endswith(".xml") else f"{name}.xml"
