@@ -148,3 +148,27 @@ def test_more_delay_means_less_margin():
     loop = [ld.margins(ld.roll_loop(20.0, 260.0, ld.Pid(0.8, 0.03, 1.0), 0.02, t)) for t in (0.0, 1 / 120, 0.05)]
     assert loop[0].phase_margin_deg > loop[1].phase_margin_deg > loop[2].phase_margin_deg
     assert loop[0].gain_margin_db > loop[1].gain_margin_db > loop[2].gain_margin_db
+
+
+@settings(max_examples=40, deadline=None)
+@given(l_beta=st.floats(-200, 200), l_r=st.floats(-20, 20), n_p=st.floats(-3, 3), n_da=st.floats(-10, 10),
+       a1=st.floats(1, 30), a2=st.floats(-500, 500).filter(lambda x: abs(x) > 1), n_r=st.floats(-3, 0),
+       n_dr=st.floats(-50, 50).filter(lambda x: abs(x) > 0.5), v=st.floats(10, 60), span=st.floats(0.5, 15))
+def test_crossfeeds_cancel_the_moments_they_are_for(l_beta, l_r, n_p, n_da, a1, a2, n_r, n_dr, v, span):
+    from harness.backends import inner_identify as ii
+    from harness.backends.inner_tune import GA, crossfeeds
+
+    act = ii.Actuator(0.3, 0.0)
+    plants = ii.Plants(v, 300.0, 500.0, 1 / 120, act, act, act, ii.RollPlant(a1, a2, 1.0, l_beta, l_r, n_p, n_da),
+                       ii.PitchPlant(3.0, 20.0, -30.0, 1.0), ii.YawPlant(-0.5, 5.0, n_r, n_dr, 1.0), None, span)
+    c = crossfeeds(plants)
+    b2v = span / (2 * v)
+    beta, r, p = 0.1, 0.2, 0.3
+    # the autopilot's aileron (+: roll right, |a2| per rad) cancels L_b beta + L_r r
+    da = c[GA.AILERON_FF_BETA.name] * beta + c[GA.AILERON_FF_R.name] * r * b2v
+    assert abs(a2) * da + l_beta * beta + l_r * r == pytest.approx(0, abs=1e-9)
+    # its rudder (+: yaw left, |N_dr| per rad) cancels the steady roll's yaw (the roll rate's and
+    # that of the aileron holding it, a1/a2 p), the turn's yaw damping and spins the turn rate up
+    dr = c[GA.RUDDER_FF_P.name] * p * b2v + c[GA.RUDDER_FF_R.name] * r * b2v
+    assert -abs(n_dr) * dr + n_p * p + n_da * (a1 / a2) * p + n_r * r == pytest.approx(0, abs=1e-9)
+    assert -abs(n_dr) * c[GA.RUDDER_FF_ACCEL.name] == pytest.approx(1.0)

@@ -35,7 +35,10 @@ def test_tune_writes_the_gains_it_designed_and_keeps_the_rest(tmp_path, monkeypa
     monkeypatch.setenv("AAPF_ROOT", str(tmp_path))
     assert cli.main(["tune", "usgen"]) == 0
     out = capsys.readouterr().out
-    assert "| roll | roll-kp " in out and out.count("| met |") == 5 and out.count("| ok |") == 3
+    assert "| roll | roll-kp " in out and out.count("| met |") == 5 and out.count("| ok |") == 4
+    # the crossfeeds keep the sideslip of the 60 deg turn small (without them: 5.9 deg)
+    beta_60 = float(next(ln for ln in out.splitlines() if ln.startswith("| heading | 60 deg")).split("|")[5])
+    assert beta_60 < 4.5
     settings = A.load_aircraft("usgen", tmp_path).autopilot.settings
     assert settings["ap/roll-guard-gain"] == 1.5  # not tuned: kept
     assert settings["ap/has-rudder"] == 1.0 and settings["ap/aileron-full-rad"] == pytest.approx(0.4363, rel=1e-4)

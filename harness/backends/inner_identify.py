@@ -14,7 +14,8 @@ the Ultra Stick's roll increments so, against 96 % with ``d[k+1]``):
   per unit command ``g = 2 b/(1 - c)`` [rad] (its sign: the sense of the surface) and the lag
   ``tau`` [s];
 - roll (autopilot off): an aileron doublet, ``p' = -a_phi1 p + a_phi2 da + L_b beta + L_r r + c``
-  (Beard & McLain eq. 5.26, the sideslip and yaw-rate moments fitted beside it);
+  (Beard & McLain eq. 5.26, the sideslip and yaw-rate moments fitted beside it), and from the
+  same flight ``r' = N_b beta + N_r r + N_p p + N_da da + c`` (the adverse yaw);
 - pitch (autopilot off): an elevator doublet, ``q' = -a_th1 q - a_th2 (alpha - alpha0) + a_th3 de + c``
   (eq. 5.29, its stiffness on alpha);
 - yaw (where there is a rudder; roll held): a rudder doublet, ``beta' + r = Y_b beta + (g/V) phi + c``,
@@ -56,9 +57,17 @@ class Actuator:
 
 @dataclass(frozen=True)
 class RollPlant:
+    """The roll plant and, from the same aileron doublet, the rolling moments of sideslip and
+    yaw rate (``l_beta`` [1/s^2], ``l_r`` [1/s]) and the yawing ones of the roll rate and the
+    aileron (``n_p`` [1/s], ``n_da`` [1/s^2 per rad]): what the crossfeeds cancel."""
+
     a_phi1: float  # [1/s]
     a_phi2: float  # [1/s^2 per rad of surface]
     r2: float
+    l_beta: float = 0.0
+    l_r: float = 0.0
+    n_p: float = 0.0
+    n_da: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -101,6 +110,7 @@ class Plants:
     pitch: PitchPlant
     yaw: YawPlant | None
     airspeed: AirspeedPlant | None  # identified once the attitude loops hold (second pass)
+    span_m: float = 0.0  # the wing span, for the crossfeeds' b/(2V)
 
 
 @dataclass(frozen=True)
@@ -214,7 +224,10 @@ def fit_roll(rec: Record) -> RollPlant:
         "p": rec["p_radps"][:-1], "da": rec["aileron_rad"][:-1] - rec["aileron_rad"][0],
         "beta": rec["beta_rad"][:-1], "r": rec["r_radps"][:-1], "c": np.ones(n)})
     _check("roll", r2, coef["da"], se["da"], "roll-rate")
-    return RollPlant(-coef["p"], coef["da"], r2)
+    yaw, _, _ = _lstsq(_rates(rec, "r_radps"), {
+        "beta": rec["beta_rad"][:-1], "r": rec["r_radps"][:-1], "p": rec["p_radps"][:-1],
+        "da": rec["aileron_rad"][:-1] - rec["aileron_rad"][0], "c": np.ones(n)})
+    return RollPlant(-coef["p"], coef["da"], r2, coef["beta"], coef["r"], yaw["p"], yaw["da"])
 
 
 def fit_pitch(rec: Record) -> PitchPlant:

@@ -10,9 +10,10 @@ On the aircraft's trimmed JSBSim model (through the adapter :mod:`harness.backen
    until the loop's margins hold), then the heading loop ``separation`` times slower;
 3. identify the dutch roll (a rudder) with the roll hold on, and the airspeed with roll and pitch
    held, and design the yaw damper / sideslip loop and the airspeed PI;
-4. compute every loop's margins (:func:`harness.backends.loop_design.margins`: servo or engine
+4. set the crossfeeds that cancel the identified roll-yaw couplings (:func:`crossfeeds`);
+5. compute every loop's margins (:func:`harness.backends.loop_design.margins`: servo or engine
    lag and one frame of delay, broken at the surface command);
-5. verify with closed-loop step responses of heading, pitch and airspeed through the generic
+6. verify with closed-loop step responses of heading, pitch and airspeed through the generic
    autopilot with the new gains (settling time, overshoot).
 
 The result is a :class:`Tuning`: the plants, each loop's gains, design and margins, the step
@@ -24,7 +25,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from harness.backends import inner_identify as ii, loop_design as ld, properties as jp
@@ -59,6 +60,7 @@ class StepCheck:
     settle_s: float
     overshoot: float
     ok: bool
+    max_beta_deg: float = math.nan
 
 
 @dataclass(frozen=True)
@@ -68,6 +70,7 @@ class Tuning:
     steps: tuple[StepCheck, ...]
     settings: Mapping[str, float]
     problems: tuple[str, ...]
+    crossfeeds: Mapping[str, float] = field(default_factory=dict)
 
 
 def _meets(m: ld.Margins, design: AutopilotDesign) -> bool:
@@ -193,6 +196,27 @@ def airframe_settings(p: ii.Plants, has_rudder: bool) -> dict[str, float]:
     return out
 
 
+def crossfeeds(p: ii.Plants) -> dict[str, float]:
+    """The generic autopilot's crossfeeds at the tuning speed (their ``-lift-gain`` parts left 0):
+    the aileron that cancels the rolling moments of sideslip and yaw rate, ``-L_b/a_phi2`` and
+    ``-(L_r/a_phi2) 2V/b``, and where there is a rudder the rudder that cancels the yawing moments
+    of a steady roll (the roll rate's and the aileron's that holds it, ``da = (a_phi1/a_phi2) p``),
+    of the turn's yaw rate and of its spin-up: ``(N_p'/|N_dr|) 2V/b``, ``(N_r/|N_dr|) 2V/b`` and
+    ``-1/|N_dr|`` (the autopilot's senses: + aileron rolls right, + rudder yaws left)."""
+    r, v = p.roll, p.airspeed_mps
+    if p.span_m <= 0.0:
+        return {}
+    b2v = 2.0 * v / p.span_m
+    a2 = abs(r.a_phi2)
+    out = {GA.AILERON_FF_BETA.name: -r.l_beta / a2, GA.AILERON_FF_R.name: -r.l_r / a2 * b2v}
+    if p.yaw is not None:
+        ndr = abs(p.yaw.n_dr)
+        n_p = r.n_p + r.n_da * r.a_phi1 / r.a_phi2
+        out |= {GA.RUDDER_FF_P.name: n_p / ndr * b2v, GA.RUDDER_FF_R.name: p.yaw.n_r / ndr * b2v,
+                GA.RUDDER_FF_ACCEL.name: -1.0 / ndr}
+    return out
+
+
 def _props(settings: Mapping[str, float]) -> dict[jp.Prop, float]:
     return {jp.Prop(k, "declared"): v for k, v in settings.items()}
 
@@ -211,7 +235,8 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     pitch = ii.fit_pitch(ii._record(backend, flight, jp.ELEVATOR_CMD, ii.doublet(0.1, 0.5), 2.0, engaged=False))
     backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, flight.airspeed_mps), flight.limits())
     qbar = backend.get_property(jp.QBAR) * PA_PER_PSF
-    plants = ii.Plants(flight.airspeed_mps, flight.alt_m, qbar, backend.dt_s, ail, elev, rud, roll, pitch, None, None)
+    plants = ii.Plants(flight.airspeed_mps, flight.alt_m, qbar, backend.dt_s, ail, elev, rud, roll, pitch, None, None,
+                       span_m=backend.get_property(jp.WING_SPAN) * jp.M_PER_FT)
     air = airframe_settings(plants, has_rudder)
     _, gains, problems = design_loops(plants, design)
     if problems:  # the attitude loops cannot hold the yaw and airspeed experiments
@@ -228,7 +253,7 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
         hold = {**hold, **{k: v for k, v in gains.items() if k.startswith(("ap/yaw", "ap/sideslip"))}}
     thr = backend.get_property(jp.THROTTLE_CMD)
     du = 0.1 if thr < 0.85 else -0.1
-    throttles = tuple(jp.Prop(f"{jp.THROTTLE_CMD.name}[{i}]", jp.THROTTLE_CMD.unit) for i in range(engines))
+    throttles = tuple(jp.throttle_cmd(i) for i in range(engines))
     speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), 6.0, engaged=True,
                                        settings=_props(hold)))
     plants = _replace(plants, airspeed=speed)
@@ -247,6 +272,7 @@ def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: Au
     out = []
     v = flight.airspeed_mps
     for name, size, seconds in (("heading", 10.0, 4.0 + 8.0 * taus["heading"]),
+                                ("heading", 60.0, 8.0 + 8.0 * taus["heading"]),
                                 ("pitch", 3.0, 3.0 + 8.0 * taus["pitch"]),
                                 ("airspeed", round(0.1 * v, 1), 5.0 + 8.0 * taus["airspeed"])):
         trim = backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, v), flight.limits())
@@ -260,12 +286,13 @@ def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: Au
         sp[key] += math.radians(size) if name != "airspeed" else size
         backend.set_setpoints(**sp)
         n = int(round(seconds / backend.dt_s))
-        values = []
+        values, beta = [], 0.0
         for _ in range(n):
             backend.step()
             s = backend.state()
             x = getattr(s, key)
             values.append((math.degrees(x) if name != "airspeed" else x) - start)
+            beta = max(beta, abs(s.beta_rad))
         if name == "heading":
             values = [(e + 180.0) % 360.0 - 180.0 for e in values]
         err = [abs(x - size) for x in values]
@@ -273,7 +300,7 @@ def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: Au
         settle = math.nan if outside and outside[-1] == n - 1 else (outside[-1] + 1) * backend.dt_s if outside else 0.0
         over = max(0.0, max(values) - size) / size
         ok = math.isfinite(settle) and over <= design.max_overshoot
-        out.append(StepCheck(name, size, settle, over, ok))
+        out.append(StepCheck(name, size, settle, over, ok, math.degrees(beta)))
     return out
 
 
@@ -286,9 +313,10 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
     flight = ii.Flight(airspeed_mps, alt_m)
     plants, air = identify(backend, flight, has_rudder, design, engines)
     loops, gains, problems = design_loops(plants, design)
-    settings = {**air, **gains}
+    feeds = crossfeeds(plants)
+    settings = {**air, **gains, **feeds}
     if problems:
-        return Tuning(plants, tuple(loops), (), settings, tuple(problems))
+        return Tuning(plants, tuple(loops), (), settings, tuple(problems), feeds)
     bw = {lp.loop: lp.margins.crossover_radps for lp in loops}
     taus = {k: 1.0 / bw[k] if math.isfinite(bw.get(k, math.nan)) and bw[k] > 0 else 5.0
             for k in ("heading", "pitch", "airspeed")}
@@ -299,4 +327,4 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
                 "never settled within 5 %" if not math.isfinite(s.settle_s) else
                 f"overshot by {s.overshoot:.0%} (at most {design.max_overshoot:.0%})")
                 + f": {_what_to_try(s.name)}")
-    return Tuning(plants, tuple(loops), tuple(steps), settings, tuple(problems))
+    return Tuning(plants, tuple(loops), tuple(steps), settings, tuple(problems), feeds)

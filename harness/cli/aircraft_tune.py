@@ -49,11 +49,15 @@ def margins_table(name: str, tuning) -> str:
         m = lp.margins
         lines.append(f"| {lp.loop} | {gains} | {lp.design} | {_g(m.crossover_radps)} | {_g(m.phase_margin_deg, '.0f')} "
                      f"| {_g(m.gain_margin_db, '.1f')} | {'met' if lp.ok else 'NOT MET'} |")
-    lines += ["", "| step (closed loop, JSBSim) | size | settle s (5 %) | overshoot | |", "|---|---|---|---|---|"]
+    if tuning.crossfeeds:
+        feeds = ", ".join(f"{k.removeprefix('ap/')} {v:.3g}" for k, v in tuning.crossfeeds.items())
+        lines += ["", f"crossfeeds (feed-forward, no loop): {feeds}"]
+    lines += ["", "| step (closed loop, JSBSim) | size | settle s (5 %) | overshoot | max sideslip deg | |",
+              "|---|---|---|---|---|---|"]
     units = {"heading": "deg", "pitch": "deg", "airspeed": "m/s"}
     for s in tuning.steps:
         lines.append(f"| {s.name} | {s.size:g} {units[s.name]} | {_g(s.settle_s, '.2f')} | {s.overshoot:.0%} "
-                     f"| {'ok' if s.ok else 'FAILED'} |")
+                     f"| {_g(s.max_beta_deg, '.1f')} | {'ok' if s.ok else 'FAILED'} |")
     return "\n".join(lines)
 
 
