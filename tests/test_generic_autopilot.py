@@ -15,7 +15,7 @@ import yaml
 
 from harness.backends import properties as jp
 from harness.backends.base import InitialConditions, Limits
-from harness.backends.contract import contract_problems
+from harness.backends.contract import HARNESS_WRITES, contract_problems
 from harness.backends.generic_autopilot import (
     SYSTEM_FILE,
     canonical_path,
@@ -259,3 +259,18 @@ def test_the_largest_difference_is_found_and_never_settling_is_infinite():
 def test_the_canonical_file_is_where_the_docs_say():
     assert canonical_path(ROOT) == ROOT / "aircraft" / "common" / "generic_autopilot.xml"
     assert "aircraft/common/generic_autopilot.xml" in (ROOT / "docs" / "aircraft.md").read_text()
+
+
+def test_every_property_of_the_file_is_documented_with_its_default():
+    docs = (ROOT / "docs" / "aircraft.md").read_text()
+    section = docs[docs.index("### The generic autopilot"):docs.index("#### Measured against the shipped autopilots")]
+    rows = [ln for ln in section.splitlines() if ln.startswith("| `ap/")]
+    interface = {p.name for p in HARNESS_WRITES}
+    for name, default in declared_defaults().items():
+        if name in interface:
+            continue  # the interface every autopilot has, documented with the contract
+        row = next((r for r in rows if f"`{name}`" in r.split("|")[1]), None)
+        assert row is not None, name
+        names = [c.strip(" `") for c in row.split("|")[1].split(",")]
+        defaults = [float(c) for c in row.split("|")[3].split(",")]  # one value: the same for all
+        assert defaults[names.index(name) if len(defaults) > 1 else 0] == default, (name, row)

@@ -84,6 +84,7 @@
   <property value="0.3"> ap/roll-ki </property>
   <property value="0.0873"> ap/roll-int-band-rad </property>
   <property value="1.5"> ap/roll-guard-gain </property>
+  <property value="0.01745"> ap/roll-guard-margin-rad </property>
   <!-- aileron feed-forward of the rolling moments: da_ff = (c + c_lift qbar-ratio) beta
        + (c + c_lift qbar-ratio) r b/(2V); c = -Cl_x/Cl_da, the lift part for a
        dihedral effect that grows with CL (CL ~ 1/qbar in level flight) -->
@@ -244,20 +245,20 @@
         </sum>
       </function>
     </fcs_function>
-    <!-- roll-limit guard (envelope protection): beyond 1 deg inside the roll limit, an extra
-         aileron of ap/roll-guard-gain rad per rad of excess opposes further bank -->
+    <!-- roll-limit guard (envelope protection): beyond ap/roll-guard-margin-rad (1 deg) inside the
+         roll limit, an extra aileron of ap/roll-guard-gain rad per rad of excess opposes further bank -->
     <fcs_function name="ap/roll-guard-rad">
       <function>
         <product> <value> -1.0 </value> <property> ap/roll-guard-gain </property> <property> ap/qbar-ratio </property>
           <sum>
             <max> <value> 0.0 </value>
               <difference> <property> attitude/phi-rad </property>
-                <difference> <property> ap/roll-limit-rad </property> <value> 0.01745 </value> </difference>
+                <difference> <property> ap/roll-limit-rad </property> <property> ap/roll-guard-margin-rad </property> </difference>
               </difference>
             </max>
             <min> <value> 0.0 </value>
               <sum> <property> attitude/phi-rad </property>
-                <difference> <property> ap/roll-limit-rad </property> <value> 0.01745 </value> </difference>
+                <difference> <property> ap/roll-limit-rad </property> <property> ap/roll-guard-margin-rad </property> </difference>
               </sum>
             </min>
           </sum>
