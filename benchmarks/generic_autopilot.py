@@ -1,19 +1,23 @@
 """The generic autopilot against the shipped aircraft's own, step by step, on the real JSBSim model.
 
-Run: ``.venv/bin/python benchmarks/generic_autopilot.py [--aircraft zagi ultrastick25e] [--duration 40]``
-(about a minute per aircraft). Each aircraft is flown twice through the cases of
-benchmarks/step_responses.py (trimmed level at 300 m heading north, step after 2 s): with its own
-autopilot, and as a temporary copy whose model includes ``aircraft/common/generic_autopilot.xml``
-instead, with the settings below (the own autopilot's gains where the structure matches). Prints
-one markdown table per aircraft (settle, overshoot, tail oscillation and final error of each, as
-step_responses.py measures them) and the sentence docs/aircraft.md quotes, produced from the
-numbers by :func:`verdict`.
+Run: ``.venv/bin/python benchmarks/generic_autopilot.py [--aircraft zagi ultrastick25e] [--duration 40]
+[--show-tune]``. Each aircraft is flown through the cases of benchmarks/step_responses.py (trimmed
+level at 300 m heading north, step after 2 s) four times: with its own autopilot, and as temporary
+copies whose model includes ``aircraft/common/generic_autopilot.xml`` instead, with the settings
+below (the own autopilot's gains: the structure matches), with the airframe facts alone (the
+generic file's default gains), and with the gains ``aapf-aircraft tune`` designs for the copy.
+Prints one markdown table per aircraft (settle, overshoot, tail oscillation and final error, as
+step_responses.py measures them) and the sentences docs/aircraft.md quotes, produced from the
+numbers by :func:`verdict` and :func:`largest_difference`.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import math
+import os
 import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -23,6 +27,7 @@ from step_responses import CASES, StepResult, run_step
 
 from harness.backends.generic_autopilot import copy_with_generic_autopilot
 from harness.backends.jsbsim import JSBSimBackend
+from harness.cli import aircraft as aircraft_cli
 
 # The Zagi's own gains (aircraft/zagi/Systems/zagi_autopilot.xml), all of its structure: the same
 # loops, the sideslip-to-bank term, the constant aileron feed-forward of Clb beta + Clr r and the
@@ -74,13 +79,15 @@ LIST_AT_MOST = 8  # the verdict names the cases of a group this small
 
 @dataclass(frozen=True)
 class Row:
-    """One case flown by the aircraft's own autopilot, by the generic one with the own gains,
-    and by the generic one with its default gains."""
+    """One case flown by the aircraft's own autopilot, by the generic one with the own gains, by
+    the generic one with its default gains, and by the generic one with the gains
+    ``aapf-aircraft tune`` designed for it (None: tune refused the aircraft)."""
 
     case: str
     own: StepResult
     generic: StepResult
     defaults: StepResult
+    tuned: StepResult | None
 
 
 def generic_backend(aircraft: str, tmp: Path, settings: Mapping[str, float] | None = None) -> JSBSimBackend:
@@ -90,39 +97,68 @@ def generic_backend(aircraft: str, tmp: Path, settings: Mapping[str, float] | No
     return JSBSimBackend(aircraft=aircraft, root_dir=tmp)
 
 
-def compare(aircraft: str, duration_s: float, cases: Sequence[tuple[str, float, float, float]] = CASES) -> list[Row]:
+def tuned_backend(aircraft: str, tmp: Path) -> tuple[JSBSimBackend | None, str]:
+    """A copy of ``aircraft`` in ``tmp`` flying the generic autopilot with the airframe facts
+    (:data:`FACTS`), then ``aapf-aircraft tune`` on it: the backend (None if tune refused) and
+    what tune printed (its margins table, or why it refused)."""
+    copy_with_generic_autopilot(aircraft, tmp, FACTS[aircraft])
+    out, err = io.StringIO(), io.StringIO()
+    before = os.environ.get("AAPF_ROOT")
+    os.environ["AAPF_ROOT"] = str(tmp)
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            status = aircraft_cli.main(["tune", aircraft])
+    finally:
+        if before is None:
+            del os.environ["AAPF_ROOT"]
+        else:
+            os.environ["AAPF_ROOT"] = before
+    if status != 0:
+        return None, "; ".join(ln.strip() for ln in err.getvalue().splitlines() if ln.strip())
+    return JSBSimBackend(aircraft=aircraft, root_dir=tmp), out.getvalue().strip()
+
+
+def compare(aircraft: str, duration_s: float, cases: Sequence[tuple[str, float, float, float]] = CASES
+            ) -> tuple[list[Row], str]:
+    """Every case flown four ways (:class:`Row`), and what tune printed."""
     with tempfile.TemporaryDirectory() as tmp:
+        tuned, said = tuned_backend(aircraft, Path(tmp) / "tuned")
         backends = (JSBSimBackend(aircraft=aircraft), generic_backend(aircraft, Path(tmp) / "own"),
                     generic_backend(aircraft, Path(tmp) / "defaults", FACTS[aircraft]))
         out = []
         for ch, v0, tgt, rl in cases:
             res = [run_step(ch, v0, tgt, roll_limit_deg=rl, duration_s=duration_s, backend=b)[0] for b in backends]
-            out.append(Row(res[0].case, *res))
-    return out
+            t = run_step(ch, v0, tgt, roll_limit_deg=rl, duration_s=duration_s, backend=tuned)[0] if tuned else None
+            out.append(Row(res[0].case, res[0], res[1], res[2], t))
+    return out, said
 
 
 def better(own: StepResult, other: StepResult) -> str:
-    """"own", "generic" or "tie": the one that settles sooner (never settling is worst), and
-    when they settle alike the one with less overshoot."""
+    """"own", "generic", "tie" or "mixed" for one step: settling time first (never settling is
+    the worst), then overshoot; one that settles sooner but overshoots more (beyond the ties
+    :data:`SETTLE_TIE_S`, :data:`OVERSHOOT_TIE`) is "mixed"."""
     def settle(r: StepResult) -> float:
         return math.inf if math.isnan(r.settle_s) else r.settle_s
 
     a, b = settle(own), settle(other)
-    if a == b or abs(a - b) <= SETTLE_TIE_S:
-        d = own.overshoot - other.overshoot
-        return "tie" if abs(d) <= OVERSHOOT_TIE else ("generic" if d > 0 else "own")
-    return "generic" if b < a else "own"
+    by_settle = 0 if (a == b or abs(a - b) <= SETTLE_TIE_S) else (1 if b < a else -1)
+    d = own.overshoot - other.overshoot
+    by_overshoot = 0 if abs(d) <= OVERSHOOT_TIE else (1 if d > 0 else -1)
+    if by_settle * by_overshoot < 0:
+        return "mixed"
+    return {1: "generic", -1: "own", 0: "tie"}[by_settle or by_overshoot]
 
 
 def verdict(aircraft: str, which: str, pairs: Sequence[tuple[str, StepResult, StepResult]]) -> str:
     """The finding docs/aircraft.md quotes, from the numbers: in how many of the (case, own,
     generic) steps each autopilot is better (:func:`better`)."""
-    wins: dict[str, list[str]] = {"own": [], "generic": [], "tie": []}
+    wins: dict[str, list[str]] = {"own": [], "generic": [], "tie": [], "mixed": []}
     for case, own, other in pairs:
         wins[better(own, other)].append(case)
     parts = [f"{aircraft}, the generic autopilot with {which}: of {len(pairs)} steps it does as well as "
              f"the own autopilot in {len(wins['tie'])}"]
-    for who, label in (("generic", "better in"), ("own", "worse in")):
+    for who, label in (("generic", "better in"), ("own", "worse in"),
+                       ("mixed", "faster but overshooting more, or the reverse, in")):
         if wins[who]:
             named = f" ({'; '.join(wins[who])})" if len(wins[who]) <= LIST_AT_MOST else ""
             parts.append(f"{label} {len(wins[who])}{named}")
@@ -148,15 +184,13 @@ def _fmt(x: float) -> str:
 
 
 def table(rows: Sequence[Row]) -> str:
-    lines = ["| case | settle s: own / generic / defaults | overshoot: own / generic / defaults "
-             "| tail_pp: own / generic / defaults | final error: own / generic / defaults |",
-             "|---|---|---|---|---|"]
+    def cells(r: Row, fmt) -> str:
+        return " / ".join(fmt(x) if x is not None else "-" for x in (r.own, r.generic, r.defaults, r.tuned))
+
+    lines = ["| case | settle s | overshoot | tail_pp | final error |", "|---|---|---|---|---|"]
     for r in rows:
-        trio = (r.own, r.generic, r.defaults)
-        lines.append(f"| {r.case} | {' / '.join(_fmt(x.settle_s) for x in trio)} "
-                     f"| {' / '.join(f'{x.overshoot:.2f}' for x in trio)} "
-                     f"| {' / '.join(f'{x.tail_pp:.3f}' for x in trio)} "
-                     f"| {' / '.join(f'{x.final_error:.2f}' for x in trio)} |")
+        lines.append(f"| {r.case} | {cells(r, lambda x: _fmt(x.settle_s))} | {cells(r, lambda x: f'{x.overshoot:.2f}')} "
+                     f"| {cells(r, lambda x: f'{x.tail_pp:.3f}')} | {cells(r, lambda x: f'{x.final_error:.2f}')} |")
     return "\n".join(lines)
 
 
@@ -164,11 +198,14 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--aircraft", nargs="+", default=["zagi", "ultrastick25e"], choices=sorted(SETTINGS))
     ap.add_argument("--duration", type=float, default=40.0, help="seconds after the step")
+    ap.add_argument("--show-tune", action="store_true", help="print what aapf-aircraft tune printed for each copy")
     args = ap.parse_args()
     print(f"JSBSim {JSBSimBackend.jsbsim_version}, 120 Hz; settle = last time outside the band (3 deg, 1 deg, "
           f"0.5 m/s); tail_pp = peak-to-peak over the last 10 s of {args.duration:g} s")
+    print("each cell: own autopilot / generic with the own gains / generic with its default gains / "
+          "generic tuned by aapf-aircraft tune")
     for aircraft in args.aircraft:
-        rows = compare(aircraft, args.duration)
+        rows, said = compare(aircraft, args.duration)
         print(f"\n### {aircraft}\n")
         print(table(rows))
         print()
@@ -178,6 +215,13 @@ def main() -> None:
         print(f"{aircraft}: the largest difference between the own autopilot and the generic one with the own "
               f"gains is {d:.3f} ({figure}, {case}).")
         print(verdict(aircraft, "its default gains", [(r.case, r.own, r.defaults) for r in rows]))
+        if all(r.tuned is not None for r in rows):
+            print(verdict(aircraft, "the gains of aapf-aircraft tune",
+                          [(r.case, r.own, r.tuned) for r in rows if r.tuned is not None]))
+        else:
+            print(f"{aircraft}: aapf-aircraft tune refused it: {said}")
+        if args.show_tune:
+            print(f"\naapf-aircraft tune {aircraft} (on the copy):\n\n{said}")
 
 
 if __name__ == "__main__":

@@ -236,8 +236,11 @@ def _result(settle_s: float, overshoot: float) -> StepResult:
     ((2.0, 0.0), (2.05, 0.0), "tie"),
     ((2.0, 1.0), (2.0, 0.0), "generic"),
     ((2.0, 0.0), (2.0, 1.0), "own"),
-    ((math.nan, 0.0), (9.0, 5.0), "generic"),
-    ((9.0, 5.0), (math.nan, 0.0), "own"),
+    ((math.nan, 0.0), (9.0, 0.0), "generic"),
+    ((9.0, 0.0), (math.nan, 0.0), "own"),
+    ((3.0, 0.0), (2.0, 1.0), "mixed"),
+    ((2.0, 1.0), (3.0, 0.0), "mixed"),
+    ((3.0, 1.0), (2.0, 0.0), "generic"),
 ])
 def test_the_verdict_rule_follows_the_numbers(own, generic, expected):
     a, b = _result(*own), _result(*generic)
@@ -246,6 +249,7 @@ def test_the_verdict_rule_follows_the_numbers(own, generic, expected):
     assert "does as well as the own autopilot in " + ("2" if expected == "tie" else "1") in text
     assert ("worse in 1 (step A)" in text) == (expected == "own")
     assert ("better in 1 (step A)" in text) == (expected == "generic")
+    assert ("the reverse, in 1 (step A)" in text) == (expected == "mixed")
 
 
 def test_the_largest_difference_is_found_and_never_settling_is_infinite():
