@@ -151,6 +151,36 @@ def test_the_generic_autopilot_turns_the_ultra_stick_45_deg_within_the_bank_limi
         assert left == pytest.approx(e + a, abs=1e-12) and right == pytest.approx(e - a, abs=1e-12)
 
 
+def test_the_generic_autopilot_holds_pitch_and_airspeed_steps_on_the_ultra_stick(stick_root):
+    # Pitch +5 deg from the trim: the pitch loop's omega_n of 23 rad/s at zeta 0.7 (its design,
+    # docs/aircraft.md) settles in about 4/(zeta omega_n) = 0.25 s: inside 1 deg by 0.6 s,
+    # overshoot under 1.5 deg. Airspeed 15 -> 18 m/s: the PI's crossover of 2.6 rad/s: inside
+    # 0.5 m/s by 2.5 s, overshoot under 0.3 m/s; the pitch held meanwhile within 1 deg.
+    b = JSBSimBackend(aircraft="ultrastick25e", root_dir=stick_root)
+    rep = b.initialize(IC, LIMITS)
+    target = rep.pitch_rad + math.radians(5.0)
+    b.set_setpoints(heading_rad=0.0, pitch_rad=target, airspeed_mps=15.0)
+    t, err = [], []
+    for _ in range(int(2.0 / b.dt_s)):
+        b.step()
+        s = b.state()
+        t.append(s.time_s)
+        err.append(math.degrees(s.pitch_rad - target))
+    assert [tt for tt, e in zip(t, err, strict=True) if abs(e) > 1.0][-1] <= 0.6
+    assert max(err) < 1.5
+    rep = b.initialize(IC, LIMITS)
+    b.set_setpoints(heading_rad=0.0, pitch_rad=rep.pitch_rad, airspeed_mps=18.0)
+    t, err, pitch = [], [], []
+    for _ in range(int(4.0 / b.dt_s)):
+        b.step()
+        s = b.state()
+        t.append(s.time_s)
+        err.append(s.airspeed_mps - 18.0)
+        pitch.append(math.degrees(s.pitch_rad - rep.pitch_rad))
+    assert [tt for tt, e in zip(t, err, strict=True) if abs(e) > 0.5][-1] <= 2.5
+    assert max(err) < 0.3 and max(abs(x) for x in pitch) < 1.0
+
+
 def test_without_the_rudder_switch_the_rudder_stays_neutral_and_the_sideslip_grows(tmp_path, stick_root):
     copy_with_generic_autopilot("ultrastick25e", tmp_path, {**bench.ULTRASTICK_SETTINGS, "ap/has-rudder": 0.0})
     sideslip = {}
@@ -221,6 +251,13 @@ def test_a_flying_wing_that_does_not_mix_flies_the_elevon_outputs_as_the_mixing_
         b.set_setpoints(heading_rad=math.radians(45.0), pitch_rad=rep.pitch_rad + 0.03, airspeed_mps=15.0)
         flown[label] = _fly(b, 5.0)
     assert flown["unmixed"]["heading_deg"][-1] > 40.0
+    # and the turn itself, within the Zagi's pace: its bank-command rate limit (0.8 rad/s) takes
+    # 0.65 s to the 30 deg limit, where it turns at g tan(30 deg)/V = 21.6 deg/s: inside the 3 deg
+    # band no sooner than 2.3 s after the step, and by 4.0 s (its own autopilot: 3.2 s)
+    h = flown["mixed"]
+    outside = [t for t, hd in zip(h["t"], h["heading_deg"], strict=True) if abs(hd - 45.0) > 3.0]
+    assert 2.3 <= outside[-1] <= 4.0, outside[-1]
+    assert max(abs(r) for r in h["roll_deg"]) < 31.0
     for key in ("heading_deg", "roll_deg", "beta_deg"):
         diff = max(abs(a - b) for a, b in zip(flown["mixed"][key], flown["unmixed"][key], strict=True))
         assert diff < 1e-3, (key, diff)
