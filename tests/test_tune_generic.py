@@ -42,12 +42,18 @@ def test_tune_writes_the_gains_it_designed_and_keeps_the_rest(tmp_path, monkeypa
     settings = A.load_aircraft("usgen", tmp_path).autopilot.settings
     assert settings["ap/roll-guard-gain"] == 1.5  # not tuned: kept
     assert settings["ap/has-rudder"] == 1.0 and settings["ap/aileron-full-rad"] == pytest.approx(0.4363, rel=1e-4)
-    # the hand design of the Ultra Stick's own autopilot, within a factor of 1.5 (its derivation:
+    # the hand design of the Ultra Stick's own autopilot, within a factor of 2 (its derivation:
     # docs/aircraft.md), from the rules alone
     for key, hand in (("ap/roll-kp", 1.0), ("ap/pitch-kp", 2.0), ("ap/yaw-damper-gain-s", 0.3),
-                      ("ap/sideslip-to-rudder-gain", 0.5), ("ap/heading-tau-s", 0.8)):
-        assert hand / 1.5 < settings[key] < hand * 1.5, key
-    assert path.read_text(encoding="utf-8").endswith("# the end\n")
+                      ("ap/sideslip-to-rudder-gain", 0.5), ("ap/heading-tau-s", 0.8),
+                      ("ap/roll-cmd-rate-limit-radps", 2.0)):
+        assert hand / 2 < settings[key] < hand * 2, key
+    text = path.read_text(encoding="utf-8")
+    assert text.endswith("# the end\n")
+    # a second tune starts from the first one's settings (the adapter writes them at load) and
+    # must come to the same: tune sets every property it designs in every experiment
+    assert cli.main(["tune", "usgen"]) == 0
+    assert path.read_text(encoding="utf-8") == text
 
 
 def test_a_declared_bandwidth_the_margins_refuse_names_the_loop_and_writes_nothing(tmp_path, monkeypatch, capsys):

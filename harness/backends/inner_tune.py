@@ -108,16 +108,22 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
         return pid, ld.margins(ld.roll_loop(a1, a2, pid, p.aileron.tau_s, dt))
 
     w_roll, roll_pid, m = _search(w0, r.bandwidth_radps is not None, roll, design)
-    rate = r.bank_rate_fraction * a2 * 0.5 * abs(p.aileron.full_rad) / max(a1, 1e-6)
+    rate = r.bank_rate_fraction * a2 * abs(p.aileron.full_rad) / max(a1, 1e-6)
     out.append(LoopResult("roll", {GA.ROLL_KP.name: roll_pid.kp, GA.ROLL_KD.name: roll_pid.kd_s,
                                    GA.ROLL_KI.name: roll_pid.ki_per_s, GA.ROLL_RATE_LIMIT.name: rate},
                           _second_order(w_roll, (a1 + roll_pid.kd_s * a2) / (2.0 * w_roll), r.damping),
                           m, _meets(m, design)))
     h = design.heading
-    tau = ld.heading_tau_s(w_roll, h.separation)
+    # no faster than the bank command sweeps +-bank_range_deg at its rate limit: a heading loop
+    # faster than that makes the outer loop limit-cycle through the rate limit (measured on the
+    # J3Cub's lateral case with the linear PID: rate x tau of 0.78 and 1.05 rad limit-cycled at
+    # 95 and 24 m RMS, 1.10-1.6 rad tracked at 1.2-1.3 m; 40 deg: 1.40 rad)
+    sweep = 2.0 * math.radians(h.bank_range_deg) / rate
+    tau = max(ld.heading_tau_s(w_roll, h.separation), sweep)
+    why = (f"first order, {h.separation:g}x below the roll loop" if tau > sweep else
+           f"first order, the bank-command rate's sweep of +-{h.bank_range_deg:g} deg")
     mh = ld.margins(ld.heading_loop(tau, ld.roll_closed(a1, a2, roll_pid, p.aileron.tau_s, dt)))
-    out.append(LoopResult("heading", {GA.HEADING_TAU.name: tau},
-                          f"first order, {h.separation:g}x below the roll loop", mh, _meets(mh, design)))
+    out.append(LoopResult("heading", {GA.HEADING_TAU.name: tau}, why, mh, _meets(mh, design)))
     t1, t2, t3 = p.pitch.a_th1, p.pitch.a_th2, p.pitch.a_th3
     pd = design.pitch
     w0 = pd.bandwidth_radps or math.sqrt(max(t2, 0.0) + abs(t3) * abs(p.elevator.full_rad)
@@ -196,6 +202,9 @@ def airframe_settings(p: ii.Plants, has_rudder: bool) -> dict[str, float]:
     return out
 
 
+FEEDS = tuple(p.name for p in (GA.AILERON_FF_BETA, GA.AILERON_FF_R, GA.RUDDER_FF_P, GA.RUDDER_FF_R, GA.RUDDER_FF_ACCEL))
+
+
 def crossfeeds(p: ii.Plants) -> dict[str, float]:
     """The generic autopilot's crossfeeds at the tuning speed (their ``-lift-gain`` parts left 0):
     the aileron that cancels the rolling moments of sideslip and yaw rate, ``-L_b/a_phi2`` and
@@ -241,7 +250,10 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     _, gains, problems = design_loops(plants, design)
     if problems:  # the attitude loops cannot hold the yaw and airspeed experiments
         return plants, air
-    hold = {**air, **gains, GA.HEADING_TAU.name: 1e3,  # the heading loop off: a sideslip turns it
+    # every property tune sets, at the first design's value or off, so that a tune does not depend
+    # on the settings a previous one left in the declaration (the adapter writes them at load)
+    feeds_off = dict.fromkeys(FEEDS, 0.0)
+    hold = {**air, **gains, **feeds_off, GA.HEADING_TAU.name: 1e3,  # the heading loop off: a sideslip turns it
             GA.AIRSPEED_KP.name: 0.0, GA.AIRSPEED_KI.name: 0.0}
     yaw = None
     if rud is not None:

@@ -19,9 +19,9 @@ Separation = PositiveFloat
 class RollDesign(ConfigModel):
     bandwidth_radps: PositiveFloat | None = None  # null: full aileron at saturation_error_deg, capped
     damping: Damping = 0.9
-    saturation_error_deg: PositiveFloat = 30.0  # Beard & McLain's e_max: the bank error of full aileron
-    # the bank-command rate limit as a fraction of the steady roll rate at half aileron
-    bank_rate_fraction: Annotated[float, Field(gt=0.0, le=1.0)] = 0.7
+    saturation_error_deg: PositiveFloat = 15.0  # Beard & McLain's e_max: the bank error of full aileron
+    # the bank-command rate limit as a fraction of the steady roll rate at full aileron
+    bank_rate_fraction: Annotated[float, Field(gt=0.0, le=1.0)] = 0.5
 
 
 class PitchDesign(ConfigModel):
@@ -32,6 +32,7 @@ class PitchDesign(ConfigModel):
 
 class HeadingDesign(ConfigModel):
     separation: Separation = 10.0  # roll loop's bandwidth / heading loop's (Beard & McLain: 5-10)
+    bank_range_deg: PositiveFloat = 40.0  # tau at least the time the bank command takes for +-this
 
 
 class AirspeedDesign(ConfigModel):
