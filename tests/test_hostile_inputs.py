@@ -253,14 +253,18 @@ def test_a_failed_trim_is_never_ok_on_the_point_mass_seam(tmp_path):
 
 
 def test_a_failed_jsbsim_trim_is_never_ok():
-    """4 m/s is below what the Zagi can trim at: JSBSim's trim fails, and the run says so."""
+    """4 m/s is below what the Zagi can trim at: JSBSim's trim fails, and the run says so. The
+    loader refuses 4 m/s (outside the Zagi's envelope, docs/limits.md), so the scenario is
+    changed after validation: the run itself must still never call a failed trim ok."""
     from harness.sim.loop import run_scenario
 
-    s = load_scenario(ROOT / "scenarios" / "lateral.yaml", {"duration_s": 5, "uav.airspeed_mps": 4.0,
-                                                            "limits.airspeed_min_mps": 2.0, "gusts": []})
+    s = load_scenario(ROOT / "scenarios" / "lateral.yaml", {"duration_s": 5, "gusts": []})
+    s = s.model_copy(update={"uav": s.uav.model_copy(update={"airspeed_mps": 4.0}),
+                             "limits": s.limits.model_copy(update={"airspeed_min_mps": 2.0})})
     res = run_scenario(s)
     assert not res.trim.ok and res.status == "diverged"
-    assert res.divergence.time_s == 0.0 and res.divergence.cause.startswith("trim failed: JSBSim trim failed")
+    assert res.divergence.time_s == 0.0 and res.divergence.cause.startswith(
+        "trim failed: JSBSim trim failed: wdot/alpha would not trim at 4 m/s")
 
 
 def test_a_metrics_window_after_the_flight_is_flagged(tmp_path, capsys):

@@ -52,7 +52,15 @@ def test_grid_fit_finds_the_minimum_of_a_bowl():
     assert best["a"] == pytest.approx(0.37, rel=0.01) and best["b"] == pytest.approx(4.2, rel=0.01)
 
 
-@pytest.mark.parametrize("name", A.aircraft_names())
+MEASURED = [n for n in A.aircraft_names() if A.load_aircraft(n).point_mass_model is not None]
+
+
+def test_the_shipped_aircraft_are_measured():
+    # an aircraft added to aircraft/ without a point_mass_model is not re-measured below
+    assert {"zagi", "ultrastick25e"} <= set(MEASURED)
+
+
+@pytest.mark.parametrize("name", MEASURED)
 def test_the_declaration_holds_what_the_model_measures(name):
     # Re-measure on JSBSim (about 4 s): the declaration must be what `aapf-aircraft measure`
     # writes today (4 significant digits there); a changed autopilot or model fails here until

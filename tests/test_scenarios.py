@@ -45,10 +45,17 @@ def test_scenario_on_another_aircraft_meets_its_bounds(path, aircraft):
     assert not s["expect_failures"], f"{path.name} on {aircraft}: {'; '.join(s['expect_failures'])}"
 
 
-def test_the_paper_scenarios_name_bounds_for_every_other_aircraft():
+SHIPPED = ("zagi", "ultrastick25e")  # the aircraft the project ships; another added to aircraft/ needs no bounds
+
+
+def test_the_paper_scenarios_name_bounds_for_every_other_shipped_aircraft():
+    """``expect_for`` for the shipped aircraft only: on an aircraft it does not list, a scenario
+    flies without bounds (harness/config/loading.py drops the document's ``expect``, its own
+    aircraft's), so a new aircraft in aircraft/ passes the suite without any typed by hand."""
     from harness.core.aircraft import aircraft_names
 
-    others = set(aircraft_names()) - {"zagi"}
+    assert set(SHIPPED) <= set(aircraft_names())
+    others = set(SHIPPED) - {"zagi"}
     for stem in ("lateral", "longitudinal", "combined", "high_gain", "turn"):
         scenario = api.load(Path(SCENARIOS[0]).parent / f"{stem}.yaml")
         missing = others - set(scenario.expect_for)

@@ -8,7 +8,10 @@
   ``backend: {type: point_mass, like: NAME}`` flies) and print the table;
 - ``aapf-aircraft tune NAME [--airspeed MPS] [--altitude M] [--dry-run]``: identify the inner-loop
   plants on the JSBSim model, design the generic autopilot's gains for ``autopilot.design``, write
-  them into ``autopilot.settings`` and print the margins table (:mod:`harness.cli.aircraft_tune`).
+  them into ``autopilot.settings`` and print the margins table (:mod:`harness.cli.aircraft_tune`);
+- ``aapf-aircraft envelope NAME [--altitude M] [--dry-run]``: find the level-flight speeds by
+  trimming the model (:mod:`harness.backends.envelope`) and write them as ``envelope:`` into
+  the declaration (what a scenario's speeds are checked against, docs/limits.md).
 
 A subcommand is a function ``_cmd_<name>(args) -> int`` with its parser built in
 :func:`_parser`; adding one is those two places.
@@ -120,11 +123,44 @@ def _cmd_tune(args: argparse.Namespace) -> int:
     return cmd_tune(args)
 
 
-COMMANDS = {"list": _cmd_list, "measure": _cmd_measure, "tune": _cmd_tune}
+def _cmd_envelope(args: argparse.Namespace) -> int:
+    from harness.core.aircraft import AircraftError, aircraft_names, load_aircraft, replace_section
+
+    if args.name not in aircraft_names():
+        print(f"{PROG}: error: NAME: no such aircraft in aircraft/, got {args.name!r} "
+              f"(one of {', '.join(aircraft_names())})", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if not (math.isfinite(args.altitude) and 0.0 <= args.altitude <= 10000.0):
+        print(f"{PROG}: error: --altitude: must be within 0-10000 m, got {args.altitude:g}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        load_aircraft(args.name)
+    except AircraftError as err:
+        print(f"{PROG}: error: {err}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    from harness.backends.envelope import EnvelopeError, declaration_block, find_envelope
+
+    try:
+        env = find_envelope(args.name, altitude_m=args.altitude)
+    except (EnvelopeError, RuntimeError, ValueError) as err:  # no trim, or the model does not start
+        print(f"{PROG}: error: {' '.join(str(err).split())}", file=sys.stderr)
+        return EXIT_FAILED
+    print(f"{args.name}: level flight at {env.altitude_m:g} m from {env.min_level_mps:g} m/s "
+          f"({env.min_limited_by} below) to {env.max_level_mps:g} m/s ({env.max_limited_by} above), "
+          f"cruise {env.cruise_mps:g} m/s")
+    if args.dry_run:
+        return 0
+    path = replace_section(args.name, "envelope", declaration_block(args.name, env))
+    print(f"wrote envelope into {path}")
+    return 0
+
+
+COMMANDS = {"list": _cmd_list, "measure": _cmd_measure, "tune": _cmd_tune, "envelope": _cmd_envelope}
 
 
 def _parser() -> OneLineParser:
-    p = OneLineParser(prog=PROG, description="The aircraft of aircraft/: list them, measure or tune their inner loops.")
+    p = OneLineParser(prog=PROG, description="The aircraft of aircraft/: list them, measure or tune their inner "
+                      "loops, find their envelopes.")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=OneLineParser)
     sub.add_parser("list", help="every aircraft with its one-line summary")
     m = sub.add_parser("measure", help="fly step responses on JSBSim, fit the point mass, write it into "
@@ -132,6 +168,11 @@ def _parser() -> OneLineParser:
     m.add_argument("name", metavar="NAME", help="an aircraft folder of aircraft/")
     m.add_argument("--airspeed", type=float, default=15.0, help="trimmed airspeed of the steps [m/s] (default 15)")
     m.add_argument("--dry-run", action="store_true", help="print the table, write nothing")
+    e = sub.add_parser("envelope", help="find the level-flight speeds by trimming the JSBSim model, write them "
+                       "as envelope: into aircraft/NAME/aircraft.yaml (a few seconds)")
+    e.add_argument("name", metavar="NAME", help="an aircraft folder of aircraft/")
+    e.add_argument("--altitude", type=float, default=150.0, help="altitude of the trims [m] (default 150)")
+    e.add_argument("--dry-run", action="store_true", help="print the envelope, write nothing")
     from harness.cli.aircraft_tune import add_parser
 
     add_parser(sub)

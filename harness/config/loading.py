@@ -11,6 +11,7 @@ import yaml
 from pydantic import ValidationError
 
 from harness.config.scenario import Scenario, ScenarioError
+from harness.config.speeds import adapt_speeds
 from harness.config.yaml_io import MAX_DEPTH, DuplicateKeyError, YamlLimitError, read_bounded, yaml_load
 from harness.core.aircraft import aircraft_exists
 from harness.core.base import FieldError, format_validation_error, short, tagged_config_at
@@ -19,6 +20,7 @@ __all__ = ["DuplicateKeyError", "YamlLimitError", "apply_overrides", "load_scena
            "scenario_from_dict", "yaml_load"]
 
 _SEGMENT_TAGS = frozenset({"straight", "turn", "climb"})  # the leader's segment union
+_DEFAULT_AIRCRAFT = Scenario.model_fields["aircraft"].default
 
 
 def parse_override(text: str) -> tuple[str, Any]:
@@ -46,6 +48,11 @@ def apply_overrides(raw: Mapping[str, Any], overrides: Mapping[str, Any] | Seque
 
     List elements are addressed by index (``gusts.0.amplitude_mps``). A path into a key
     that does not exist is kept, so validation reports it as an unknown key.
+
+    An override that flies another aircraft than the document's, one its ``expect_for`` does
+    not list, drops its ``expect`` (the bounds are the document's aircraft's), with a note. A
+    document asking ``speeds: adapt`` has its speeds adapted to the flown aircraft's envelope
+    after the overrides, those they set left as set (:func:`harness.config.speeds.adapt_speeds`).
 
     ``controller.type=X`` (any registry-dispatched mapping: ``backend``, ``followers.N.controller``)
     that changes the type makes the mapping the new type's: the keys the old type had from
@@ -79,7 +86,29 @@ def apply_overrides(raw: Mapping[str, Any], overrides: Mapping[str, Any] | Seque
             node[last] = value
         else:
             raise ScenarioError(f"{'.'.join(parts[:-1])}: is not a mapping, cannot set {key}")
+    _bounds_for_another_aircraft(data, raw, given, notes)
+    try:
+        adapt_speeds(data, given, notes)  # speeds: adapt, once the document is complete
+    except FieldError as err:
+        raise ScenarioError(str(err)) from None
     return data
+
+
+def _bounds_for_another_aircraft(data: dict, raw: Mapping[str, Any], given: list[tuple[str, ...]],
+                                 notes: list[str] | None) -> None:
+    """``expect`` holds the bounds measured on the aircraft the document names: an override that
+    flies another aircraft, one ``expect_for`` does not list, drops them (a new aircraft needs
+    no bounds for its runs to pass; ``expect_for`` keeps the shipped ones'), with a note.
+    Bounds an override gives are kept: they are asked for."""
+    before, after = raw.get("aircraft") or _DEFAULT_AIRCRAFT, data.get("aircraft") or _DEFAULT_AIRCRAFT
+    expect_for = data.get("expect_for")
+    if (before == after or not data.get("expect") or any(g[:1] == ("expect",) for g in given)
+            or (isinstance(expect_for, Mapping) and after in expect_for)):
+        return
+    del data["expect"]
+    if notes is not None:
+        notes.append(f"aircraft: {before} -> {after}: the expect bounds are {before}'s and expect_for names none "
+                     f"for {after}: no bounds apply")
 
 
 def _copy_tree(value: Any) -> Any:

@@ -26,7 +26,7 @@ from pydantic import (
 from harness.backends import BackendConfig, parse_backend
 from harness.backends.jsbsim_spec import JSBSimConfig
 from harness.backends.seeds import SEED_MAX  # JSBSim's generator has SEED_MAX + 1 distinct seeds
-from harness.config import checks
+from harness.config import checks, speeds
 from harness.config.checks import gust_unit_vector_ned  # noqa: F401  (harness.sim.gusts imports it from here)
 from harness.config.formation import Follower, Formation
 from harness.config.navigation import Navigation
@@ -277,12 +277,18 @@ class Scenario(_Model):
     # An explicit override of the one-hour cap on duration_s (harness/config/checks.py). It
     # does not change the flight, so the canonical form (and the hash) leaves it out when off.
     allow_long_run: bool = False
+    # Speeds outside the flown aircraft's envelope (its declaration's envelope:): refused
+    # (check), or flown at its speeds (adapt) by the rule of harness/config/speeds.py. Left out
+    # of the canonical form (and the hash) while it is check, as the scenarios before it.
+    speeds: Literal["check", "adapt"] = "check"
 
     @model_serializer(mode="wrap")
     def _dump(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
         data = handler(self)
         if not self.allow_long_run:
             data.pop("allow_long_run", None)
+        if self.speeds == "check":
+            data.pop("speeds", None)
         return data
 
     @model_validator(mode="after")
@@ -314,6 +320,7 @@ class Scenario(_Model):
         checks.check_tuning(self)
         checks.check_followers(self)
         self.backend.check_scenario(self)
+        speeds.check_speeds(self)
         for i, f in enumerate(self.followers):
             if not lim.airspeed_min_mps <= f.start.airspeed_mps <= lim.airspeed_max_mps:
                 raise _FieldError(f"followers.{i}.start.airspeed_mps", f.start.airspeed_mps,
