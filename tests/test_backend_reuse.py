@@ -41,14 +41,18 @@ B_SCENARIOS = {
         "turbulence.severity": 5, "seed": 9, "gusts": []}),
     "diverged mid-flight": ("scenarios/lateral.yaml", {  # at 6.2 s
         "divergence.max_error_m": 5.0, "uav.along_track_m": -3.0, "uav.cross_track_m": -1.0}),
-    "untrimmable": ("scenarios/lateral.yaml", {
-        "duration_s": 5, "uav.airspeed_mps": 4.0, "limits.airspeed_min_mps": 2.0, "gusts": []}),
+    # 4 m/s is outside the Zagi's envelope, so refused at load (docs/limits.md): set after validation
+    "untrimmable": ("scenarios/lateral.yaml", {"duration_s": 5, "gusts": []},
+                    {"uav": {"airspeed_mps": 4.0}, "limits": {"airspeed_min_mps": 2.0}}),
 }
 
 
 def _scenario(spec):
-    path, overrides = spec
-    return load_scenario(path, overrides)
+    path, overrides, *after = spec
+    sc = load_scenario(path, overrides)
+    for part, values in (after[0] if after else {}).items():
+        sc = sc.model_copy(update={part: getattr(sc, part).model_copy(update=values)})
+    return sc
 
 
 def _fingerprint(result):

@@ -127,3 +127,35 @@ def test_aapf_run_refuses_with_exit_2_and_no_traceback(fast_root):
                            "--out", str(fast_root / "out")], capture_output=True, text=True, timeout=120)
     assert proc.returncode == 2 and "Traceback" not in proc.stderr
     assert proc.stderr.strip().count("\n") == 0 and "envelope of fast" in proc.stderr
+
+
+def test_adapted_speeds_lie_inside_the_envelope_whatever_the_document_says(fast_root):
+    """Property: for any speeds, ``speeds: adapt`` on ``fast`` gives a scenario whose speeds all
+    lie inside 17.13-46.03 m/s with the limits still ordered around the UAV's, or a one-line
+    refusal (limits that the clamp makes equal, a UAV outside its limits); never a traceback.
+    Opposite data: the same documents with ``speeds: check`` are refused unless already inside."""
+    from hypothesis import given, settings, strategies as st
+
+    speed = st.floats(0.5, 99.0, allow_nan=False)
+
+    @settings(max_examples=60, deadline=None)
+    @given(speed, speed, speed, speed, speed)
+    def check(v0, v1, uav, lo, hi):
+        lo, hi = sorted((lo, hi))
+        raw = {"aircraft": "fast", "leader": {"speed": {"initial_mps": v0, "final_mps": v1, "ramp_s": 2}},
+               "uav": {"airspeed_mps": uav}, "limits": {"airspeed_min_mps": lo, "airspeed_max_mps": hi}}
+        inside = all(17.13 <= v <= 46.03 for v in (v0, v1, uav, lo, hi))
+        for mode in ("adapt", "check"):
+            try:
+                s = scenario_from_dict(apply_overrides({**raw, "speeds": mode}, []))
+            except ScenarioError as err:
+                assert "\n" not in str(err)
+                assert mode == "adapt" or not inside or "limits" in str(err) or "uav" in str(err)
+                continue
+            got = (s.leader.speed.initial_mps, s.leader.speed.final_mps, s.uav.airspeed_mps,
+                   s.limits.airspeed_min_mps, s.limits.airspeed_max_mps)
+            assert all(17.13 <= v <= 46.03 for v in got), got
+            assert s.limits.airspeed_min_mps <= s.uav.airspeed_mps <= s.limits.airspeed_max_mps
+            assert mode == "adapt" or inside
+
+    check()

@@ -102,8 +102,8 @@ def _bounds_for_another_aircraft(data: dict, raw: Mapping[str, Any], given: list
     Bounds an override gives are kept: they are asked for."""
     before, after = raw.get("aircraft") or _DEFAULT_AIRCRAFT, data.get("aircraft") or _DEFAULT_AIRCRAFT
     expect_for = data.get("expect_for")
-    if (before == after or not data.get("expect") or any(g[:1] == ("expect",) for g in given)
-            or (isinstance(expect_for, Mapping) and after in expect_for)):
+    if (not isinstance(after, str) or before == after or not data.get("expect")
+            or any(g[:1] == ("expect",) for g in given) or (isinstance(expect_for, Mapping) and after in expect_for)):
         return
     del data["expect"]
     if notes is not None:

@@ -38,9 +38,11 @@ STALL = (("divergence", "stall_airspeed_mps"), 7.0)
 FOLLOWER_START = 15.0
 
 
-def _envelopes(names: Sequence[str]) -> list[tuple[str, Envelope]]:
+def _envelopes(names: Sequence[Any]) -> list[tuple[str, Envelope]]:
     out = []
     for name in dict.fromkeys(names):
+        if not isinstance(name, str):
+            continue  # validation reports it
         try:
             env = load_aircraft(name).envelope
         except AircraftError:
@@ -50,7 +52,7 @@ def _envelopes(names: Sequence[str]) -> list[tuple[str, Envelope]]:
     return out
 
 
-def _flown(aircraft: str, leader: tuple[str, str | None], followers: Sequence[str]) -> list[str]:
+def _flown(aircraft: Any, leader: tuple[str, Any], followers: Sequence[Any]) -> list[Any]:
     if not followers:
         return [aircraft]
     kind, name = leader
@@ -98,11 +100,21 @@ def _get(data: Mapping[str, Any], path: Sequence[str], default: Any) -> Any:
     return node
 
 
-def _put(data: dict, path: Sequence[str], value: float) -> None:
+def _put(data: dict, path: Sequence[str], value: float) -> bool:
+    """Write ``value`` at ``path`` (mappings made where missing); False, writing nothing, where the
+    document holds something else on the way (validation reports it)."""
     node: Any = data
     for part in path[:-1]:
-        node = node[int(part)] if isinstance(node, list) else node.setdefault(part, {})
+        if isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        elif isinstance(node, dict) and isinstance(node.get(part, {}), (dict, list)):
+            node = node.setdefault(part, {})
+        else:
+            return False
+    if not isinstance(node, dict):
+        return False
     node[path[-1]] = value
+    return True
 
 
 def _number(value: Any) -> float | None:
@@ -115,9 +127,11 @@ def adapt_speeds(data: dict, given: Sequence[tuple[str, ...]], notes: list[str] 
     if data.get("speeds") != "adapt" or not _flies_the_model(data.get("backend")):
         return
     raw_followers = data.get("followers") or []
-    followers = [str(_get(f, ("aircraft",), "zagi")) for f in raw_followers] if isinstance(raw_followers, list) else []
+    followers = [_get(f, ("aircraft",), "zagi") for f in raw_followers] if isinstance(raw_followers, list) else []
     leader: Mapping[str, Any] = data["leader"] if isinstance(data.get("leader"), Mapping) else {}
-    aircraft = str(data.get("aircraft") or "zagi")
+    aircraft = data.get("aircraft") or "zagi"
+    if not isinstance(aircraft, str) or not all(isinstance(n, str) for n in followers):
+        return  # validation reports it
     envs = _envelopes(_flown(aircraft, (str(leader.get("type") or "virtual"), leader.get("aircraft")), followers))
     if not envs:
         return
@@ -145,15 +159,13 @@ def adapt_speeds(data: dict, given: Sequence[tuple[str, ...]], notes: list[str] 
         if v is None or explicit(path):
             continue
         new = round(min(hi, max(lo, v * k)), 3)
-        if new != v:
-            _put(data, path, new)
+        if new != v and _put(data, path, new):
             changed.append(f"{'.'.join(path)} {v:g} -> {new:g}")
     stall_path, stall_default = STALL
     stall = _number(_get(data, stall_path, stall_default))
     if stall is not None and not explicit(stall_path):
         new = round(min(lo, stall * k), 3)
-        if new != stall:
-            _put(data, stall_path, new)
+        if new != stall and _put(data, stall_path, new):
             changed.append(f"{'.'.join(stall_path)} {stall:g} -> {new:g}")
     if notes is not None and changed:
         names = ", ".join(n for n, _ in envs)
