@@ -8,7 +8,8 @@ below (the own autopilot's gains: the structure matches), with the airframe fact
 generic file's default gains), and with the gains ``aapf-aircraft tune`` designs for the copy.
 Prints one markdown table per aircraft (settle, overshoot, tail oscillation and final error, as
 step_responses.py measures them) and the sentences docs/aircraft.md quotes, produced from the
-numbers by :func:`verdict` and :func:`largest_difference`.
+numbers by :func:`verdict` and :func:`largest_difference`, and the cost of a JSBSim step of the
+generic copy relative to the own model (:func:`step_cost_ratio`, CPU time measured in this run).
 """
 
 from __future__ import annotations
@@ -18,13 +19,16 @@ import contextlib
 import io
 import math
 import os
+import platform
 import tempfile
+import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from step_responses import CASES, StepResult, run_step
 
+from harness.backends.base import InitialConditions, Limits
 from harness.backends.generic_autopilot import copy_with_generic_autopilot
 from harness.backends.jsbsim import JSBSimBackend
 from harness.cli import aircraft as aircraft_cli
@@ -133,6 +137,22 @@ def compare(aircraft: str, duration_s: float, cases: Sequence[tuple[str, float, 
     return out, said
 
 
+def step_cost_ratio(aircraft: str, steps: int = 4000, repeats: int = 7) -> float:
+    """Time per JSBSim step of the generic copy over the own model's (level flight at 15 m/s,
+    best of ``repeats`` runs of ``steps`` steps each, both measured in this run)."""
+    limits = Limits(math.radians(30.0), math.radians(15.0), 10.0, 20.0)
+    with tempfile.TemporaryDirectory() as tmp:
+        backends = {"own": JSBSimBackend(aircraft=aircraft), "generic": generic_backend(aircraft, Path(tmp))}
+        best = dict.fromkeys(backends, math.inf)
+        for _ in range(repeats):
+            for key, b in backends.items():
+                b.initialize(InitialConditions(52.0, 21.0, 300.0, 0.0, 15.0), limits)
+                t0 = time.process_time()
+                b.step_many(steps)
+                best[key] = min(best[key], time.process_time() - t0)
+    return best["generic"] / best["own"]
+
+
 def better(own: StepResult, other: StepResult) -> str:
     """"own", "generic", "tie" or "mixed" for one step: settling time first (never settling is
     the worst), then overshoot; one that settles sooner but overshoots more (beyond the ties
@@ -220,6 +240,9 @@ def main() -> None:
                           [(r.case, r.own, r.tuned) for r in rows if r.tuned is not None]))
         else:
             print(f"{aircraft}: aapf-aircraft tune refused it: {said}")
+        print(f"{aircraft}: time per JSBSim step, generic copy / own model: {step_cost_ratio(aircraft):.2f} "
+              f"(CPU time, best of 7 x 4000 steps each, interleaved, one run; {platform.machine()}, {os.cpu_count()} cores, "
+              f"Python {platform.python_version()})")
         if args.show_tune:
             print(f"\naapf-aircraft tune {aircraft} (on the copy):\n\n{said}")
 
