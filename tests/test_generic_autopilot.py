@@ -315,3 +315,14 @@ def test_every_property_of_the_file_is_documented_with_its_default():
         names = [c.strip(" `") for c in row.split("|")[1].split(",")]
         defaults = [float(c) for c in row.split("|")[3].split(",")]  # one value: the same for all
         assert defaults[names.index(name) if len(defaults) > 1 else 0] == default, (name, row)
+
+
+def test_the_catalogs_generic_properties_and_elevon_commands_are_the_files():
+    # the names tune writes (properties.GENERIC_AP) are declared by the file, the elevon
+    # commands the contract accepts are computed by it: one rename breaks this, not a flight
+    defaults = declared_defaults()
+    catalogued = [v for v in vars(jp.GENERIC_AP).values() if isinstance(v, jp.Prop)]
+    assert catalogued and all(p.name in defaults for p in catalogued), [p.name for p in catalogued
+                                                                        if p.name not in defaults]
+    text = canonical_path(ROOT).read_text()
+    assert all(f'name="{p.name}"' in text for p in jp.GENERIC_ELEVONS)
