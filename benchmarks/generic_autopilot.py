@@ -48,9 +48,9 @@ ZAGI_SETTINGS: dict[str, float] = {
 
 # The Ultra Stick's own gains (aircraft/ultrastick25e/Systems/ultrastick25e_autopilot.xml). Its
 # crossfeeds are tables over airspeed; the generic file has c + c_lift qbar-ratio instead, fitted by
-# least squares to the tables' 10-20 m/s rows at 300 m (qbar-ratio = 137.8 Pa / qbar, residuals
-# under 0.04): aileron on beta -0.0096 + 0.2611 r, on r b/2V 0.0384 - 0.5427 r; rudder on p b/2V
-# 0.145 - 0.8938 r, on r_turn b/2V -1.0625 - 0.2323 r. The yaw-acceleration crossfeed
+# least squares to the tables' 10-20 m/s rows at 300 m (s = qbar-ratio = 137.8 Pa / qbar, residuals
+# under 0.04): aileron on beta -0.0096 + 0.2611 s, on r b/2V 0.0384 - 0.5427 s; rudder on p b/2V
+# 0.145 - 0.8938 s, on r_turn b/2V -1.0625 - 0.2323 s. The yaw-acceleration crossfeed
 # 0.30528 / (qbar Cn_dr) with Cn_dr = -0.05283 (15 m/s) is -0.0419 s^2 x qbar-ratio.
 ULTRASTICK_SETTINGS: dict[str, float] = {
     "ap/has-rudder": 1.0,

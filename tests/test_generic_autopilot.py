@@ -8,8 +8,10 @@ from __future__ import annotations
 import math
 import shutil
 import sys
+import xml.etree.ElementTree as ET
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
 
@@ -326,3 +328,34 @@ def test_the_catalogs_generic_properties_and_elevon_commands_are_the_files():
                                                                         if p.name not in defaults]
     text = canonical_path(ROOT).read_text()
     assert all(f'name="{p.name}"' in text for p in jp.GENERIC_ELEVONS)
+
+
+def _tables(xml_text: str, component: str) -> list[list[tuple[float, ...]]]:
+    root = ET.fromstring(xml_text)
+    comp = next(e for e in root.iter("fcs_function") if e.get("name") == component)
+    return [[tuple(map(float, ln.split())) for ln in (t.findtext("tableData") or "").splitlines() if ln.strip()]
+            for t in comp.iter("table")]
+
+
+def test_the_ultra_sticks_crossfeed_settings_are_the_least_squares_fit_of_its_tables():
+    # The generic file's c + c_lift s (s = 137.8 Pa / qbar) in place of the Ultra Stick's tables over
+    # airspeed: fitted to the 10-20 m/s rows at 300 m (ISA density 1.1901 kg/m^3); the settings in
+    # benchmarks/generic_autopilot.py are that fit to 4 decimals, and it misses no row by 0.04.
+    text = (ROOT / "aircraft" / "ultrastick25e" / "Systems" / "ultrastick25e_autopilot.xml").read_text()
+    rho = 1.225 * ((288.15 - 0.0065 * 300.0) / 288.15) ** 4.2559
+    names = {"ap/aileron-ff-rad": ("aileron-ff-beta", "aileron-ff-r"),
+             "ap/rudder-ff-rad": ("rudder-ff-p", "rudder-ff-r")}
+    for component, keys in names.items():
+        for key, table in zip(keys, _tables(text, component), strict=True):
+            v, y = np.array([r for r in table if 10.0 <= r[0] <= 20.0]).T
+            s = 137.8 / (0.5 * rho * v**2)
+            (c, c_lift), *_ = np.linalg.lstsq(np.c_[np.ones_like(s), s], y, rcond=None)
+            assert bench.ULTRASTICK_SETTINGS[f"ap/{key}-gain"] == pytest.approx(c, abs=1e-4), key
+            assert bench.ULTRASTICK_SETTINGS[f"ap/{key}-lift-gain"] == pytest.approx(c_lift, abs=1e-4), key
+            assert max(abs(c + c_lift * s - y)) < 0.04, key
+    # the yaw-acceleration crossfeed 0.30528 / (qbar Cn_dr) is k_acc s with k_acc = 0.30528 /
+    # (137.8 Pa Cn_dr), Cn_dr of its table at 15 m/s
+    (cn_dr,) = _tables(text, "ap/rudder-ff-accel-rad")
+    v, cn = np.array(cn_dr).T
+    k_acc = 0.30528 / (137.8 * float(np.interp(15.0, v, cn)))
+    assert bench.ULTRASTICK_SETTINGS["ap/rudder-ff-accel-s2"] == pytest.approx(k_acc, abs=1e-4)
