@@ -332,6 +332,10 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
     bw = {lp.loop: lp.margins.crossover_radps for lp in loops}
     taus = {k: 1.0 / bw[k] if math.isfinite(bw.get(k, math.nan)) and bw[k] > 0 else 5.0
             for k in ("heading", "pitch", "airspeed")}
+    # the pitch hold's slowest pole is its integrator's (the PD's static gain is below 1)
+    b = abs(plants.pitch.a_th3)
+    taus["pitch"] = max(taus["pitch"], (plants.pitch.a_th2 + gains[GA.PITCH_KP.name] * b)
+                        / max(gains[GA.PITCH_KI.name] * b, 1e-9))
     steps = verify(backend, flight, settings, design, taus)
     for s in steps:
         if not s.ok:
