@@ -105,3 +105,11 @@ def test_replace_section_writes_a_nested_section_in_place(tmp_path):
     replace_section("zagi", "autopilot.settings", block.replace("1.25", "0.5"), tmp_path)
     assert path.read_text(encoding="utf-8") == once.replace("1.25", "0.5")  # replaced in place
     assert load_aircraft("zagi", tmp_path).autopilot.tunable == load_aircraft("zagi").autopilot.tunable
+
+
+def test_a_diverged_experiment_is_reported_not_fitted():
+    n = 60
+    p = np.r_[np.zeros(n - 1), np.nan]
+    rec = _rec(n, u=np.zeros(n), p_radps=p, aileron_rad=np.zeros(n), beta_rad=np.zeros(n), r_radps=np.zeros(n))
+    with pytest.raises(ii.IdentificationError, match="diverged during the experiment"):
+        ii.fit_roll(rec)

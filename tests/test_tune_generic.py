@@ -65,3 +65,20 @@ def test_a_declared_bandwidth_the_margins_refuse_names_the_loop_and_writes_nothi
     err = capsys.readouterr().err
     assert "tune usgen: roll: margins not met" in err and "autopilot.design.roll.bandwidth_radps" in err
     assert "nothing written" in err and path.read_text(encoding="utf-8") == before
+
+
+def test_bad_design_key_speed_and_untrimmable_speed_are_one_line_errors(tmp_path, monkeypatch, capsys):
+    path = _generic_ultrastick(tmp_path, "  design: {roll: {bandwith_radps: 10}}\n")
+    monkeypatch.setenv("AAPF_ROOT", str(tmp_path))
+    assert cli.main(["tune", "usgen"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "autopilot.design.roll.bandwith_radps" in err[0]
+    path.write_text(path.read_text(encoding="utf-8").replace("  design: {roll: {bandwith_radps: 10}}\n", ""),
+                    encoding="utf-8")
+    assert cli.main(["tune", "usgen", "--airspeed", "nan"]) == 2
+    assert "--airspeed" in capsys.readouterr().err
+    before = path.read_text(encoding="utf-8")
+    assert cli.main(["tune", "usgen", "--airspeed", "4"]) == 1  # far below the stall: no trim
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "trim at 4 m/s" in err[0] and "try another --airspeed" in err[0]
+    assert path.read_text(encoding="utf-8") == before

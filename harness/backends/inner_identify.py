@@ -174,6 +174,10 @@ def _lstsq(y: np.ndarray, columns: Mapping[str, np.ndarray]) -> tuple[dict[str, 
     """Coefficients, R^2 and each coefficient's standard error of ``y ~ sum c_i x_i``."""
     names = list(columns)
     x = np.column_stack([columns[n] for n in names])
+    if not (np.all(np.isfinite(x)) and np.all(np.isfinite(y))):
+        bad = next((n for n in names if not np.all(np.isfinite(columns[n]))), "the response")
+        raise IdentificationError(f"the model diverged during the experiment ({bad} not finite): "
+                                  "try another --airspeed")
     coef, *_ = np.linalg.lstsq(x, y, rcond=None)
     resid = y - x @ coef
     ss = float(np.sum((y - np.mean(y)) ** 2))
