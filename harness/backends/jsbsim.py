@@ -395,3 +395,9 @@ def _validate_limits(limits: Limits) -> None:
     for name, value, ok in checks:
         if not (math.isfinite(value) and ok):
             raise ValueError(f"Limits.{name} out of range: {value!r}")
+
+
+def package_root() -> Path:
+    """The JSBSim root folder shipped inside the jsbsim package (its ``aircraft/``, ``engine/``,
+    ``systems/``): where ``aapf-aircraft new NAME --from jsbsim:MODEL`` finds MODEL."""
+    return Path(jsbsim.get_default_root_dir())

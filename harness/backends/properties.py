@@ -209,6 +209,21 @@ AP_THROTTLE_CMD = Prop("ap/throttle-cmd-norm", "-1..1")
 GENERIC_ELEVONS = (Prop("ap/elevon-left-cmd-norm", "-1..1", "elevator + aileron"),
                    Prop("ap/elevon-right-cmd-norm", "-1..1", "elevator - aileron"))
 
+# ---------------------------------------------------------------- wiring of an adopted model
+# `aapf-aircraft new` writes Systems/aapf_wiring.xml into a model it adopts: the sum of each pilot
+# command and the autopilot's increment on it, which the model's files then read in place of the
+# pilot command (harness/backends/wiring.py). Only adopted models have these, so they are names
+# made from the pilot command's, not module-level Props (every one of those exists on the Zagi).
+WIRING_PREFIX = "aapf-wiring/"
+
+
+def wired_name(pilot: str, engine: int | None = None) -> str:
+    """The wiring's sum for pilot command ``pilot`` (``fcs/aileron-cmd-norm`` ->
+    ``aapf-wiring/aileron-cmd-norm``; a throttle gets its engine's index: ``-0``, ``-1``...)."""
+    base = WIRING_PREFIX + pilot.split("/", 1)[-1].split("[", 1)[0]
+    return base if engine is None else f"{base}-{engine}"
+
+
 # ---------------------------------------------------------------- unit conversions
 FT_PER_M = 1.0 / 0.3048
 M_PER_FT = 0.3048

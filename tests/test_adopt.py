@@ -1,0 +1,178 @@
+"""Adopting a JSBSim model (harness/backends/adopt.py, wiring.py, fcs_graph.py; `aapf-aircraft new`):
+the wiring's text transform on hand-made inputs, the J3Cub of the jsbsim package copied and wired
+(the autopilot's command on its surfaces in the same frame, on the real model), and the refusals."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+import pytest
+
+from harness.backends import fcs_graph, wiring
+from harness.backends.adopt import GENERIC_AUTOPILOT, AdoptError, adopt
+
+ROOT = Path(__file__).resolve().parents[1]
+WIRES = [wiring.Wire("fcs/aileron-cmd-norm", "ap/aileron-cmd-norm", "aapf-wiring/aileron-cmd-norm", -1, 1),
+         wiring.Wire("fcs/throttle-cmd-norm", "ap/throttle-cmd-norm", "aapf-wiring/throttle-cmd-norm-0", 0, 1)]
+
+
+def test_redirect_rewrites_the_reads_only():
+    text = """<channel name="x">
+  <!-- fcs/aileron-cmd-norm in a comment stays -->
+  <summer name="fcs/aileron-cmd-norm-filtered">
+    <input> -fcs/aileron-cmd-norm </input>
+    <input>fcs/throttle-cmd-norm[0]</input>
+    <input>fcs/throttle-cmd-norm[1]</input>
+    <output>fcs/aileron-cmd-norm</output>
+  </summer>
+  <switch name="s"><default value="fcs/aileron-cmd-norm"/>
+    <test value="fcs/throttle-cmd-norm"> fcs/aileron-cmd-norm GT 0.5 </test></switch>
+  <fcs_function name="f"><function><property>fcs/aileron-cmd-norm-x</property></function></fcs_function>
+</channel>"""
+    out, n = wiring.redirect(text, WIRES)
+    # read: the negated input, throttle [0], the default, the test's value and its condition (5);
+    # kept: the comment, the component's name, its output, throttle [1] and a longer name
+    assert n == 5
+    assert "<input> -aapf-wiring/aileron-cmd-norm </input>" in out
+    assert "<input>aapf-wiring/throttle-cmd-norm-0</input>" in out
+    assert "<input>fcs/throttle-cmd-norm[1]</input>" in out
+    assert "<output>fcs/aileron-cmd-norm</output>" in out
+    assert '<default value="aapf-wiring/aileron-cmd-norm"/>' in out
+    assert '<test value="aapf-wiring/throttle-cmd-norm-0"> aapf-wiring/aileron-cmd-norm GT 0.5 </test>' in out
+    assert "<!-- fcs/aileron-cmd-norm in a comment stays -->" in out
+    assert 'name="fcs/aileron-cmd-norm-filtered"' in out and "fcs/aileron-cmd-norm-x" in out
+
+
+def test_component_names_become_jsbsims_properties():
+    assert fcs_graph.component_property("Roll Trim Sum") == "fcs/roll-trim-sum"
+    assert fcs_graph.component_property(" ap/x[0] ") == "ap/x"
+
+
+@pytest.fixture(scope="module")
+def cub(tmp_path_factory):
+    """The J3Cub of the jsbsim package adopted as 'cub' into a fresh aircraft/ folder."""
+    from harness.backends.jsbsim import package_root
+
+    base = tmp_path_factory.mktemp("root")
+    (base / "aircraft").mkdir()
+    folder, found = adopt("cub", "jsbsim:J3Cub", base / "aircraft", package_root(), ROOT / GENERIC_AUTOPILOT)
+    return folder, found
+
+
+def test_the_cub_is_copied_and_wired(cub):
+    from harness.backends.jsbsim import package_root
+
+    folder, found = cub
+    source = package_root() / "aircraft" / "J3Cub"
+    names = sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*.xml"))
+    assert names == ["Engines/CM7445 MCCauley.xml", "Engines/Continental A-65-8.xml",
+                     "Systems/Conventional Controls.xml", "Systems/aapf_wiring.xml",
+                     "Systems/generic_autopilot.xml", "cub.xml"]
+    assert (folder / "Systems/generic_autopilot.xml").read_bytes() == (ROOT / GENERIC_AUTOPILOT).read_bytes()
+    # the Cub's FCS reads its three pilot commands once each (its trim summers): those three lines change
+    old = (source / "Systems/Conventional Controls.xml").read_text().splitlines()
+    new = (folder / "Systems/Conventional Controls.xml").read_text().splitlines()
+    changed = [(a.strip(), b.strip()) for a, b in zip(old, new, strict=True) if a != b]
+    assert changed == [(f"<input>fcs/{a}-cmd-norm</input>", f"<input>aapf-wiring/{a}-cmd-norm</input>")
+                       for a in ("elevator", "aileron", "rudder")]
+    assert found.redirected == 3
+    model = fcs_graph.load_model(folder / "cub.xml")
+    assert [w for w, _ in model.sections][:3] == ["Systems/generic_autopilot.xml", "Systems/aapf_wiring.xml",
+                                                  "Systems/Conventional Controls.xml"]
+    comps = model.components()
+    assert "fcs/throttle-pos-norm" in fcs_graph.reached(comps, "ap/throttle-cmd-norm")  # no FCS throttle: the wiring's
+    assert found.surfaces == {"aileron": "fcs/left-aileron-pos-rad", "elevator": "fcs/elevator-pos-rad",
+                              "rudder": "fcs/rudder-pos-rad"}
+    assert found.full_rad == {"aileron": 0.31, "elevator": 0.14, "rudder": 0.52}  # its aerosurface_scale ranges
+    assert found.engines == [("Continental A-65-8", "piston")]
+
+
+def test_the_autopilots_command_reaches_the_cubs_surfaces_in_the_same_frame(cub):
+    """On the real model: after each step, each surface is the Cub's own law (its clip and its
+    aerosurface_scale range) applied to pilot + autopilot, and the throttle is pilot + autopilot."""
+    import jsbsim
+
+    folder, _ = cub
+    fdm = jsbsim.FGFDMExec(str(folder.parent.parent), None)
+    fdm.set_debug_level(0)
+    assert fdm.load_model("cub")
+    fdm["ic/h-sl-ft"], fdm["ic/vt-fps"] = 3000.0, 80.0
+    fdm.run_ic()
+    fdm["propulsion/set-running"] = -1
+    fdm["fcs/aileron-cmd-norm"], fdm["fcs/elevator-cmd-norm"], fdm["fcs/throttle-cmd-norm"] = 0.2, -0.1, 0.6
+    fdm["ap/engage"], fdm["ap/heading-setpoint-deg"], fdm["ap/pitch-setpoint-deg"] = 1.0, 60.0, 5.0
+    fdm["ap/airspeed-setpoint-mps"] = 26.0
+    seen = set()
+    for _ in range(40):
+        fdm.run()
+        ail, elev, thr = fdm["ap/aileron-cmd-norm"], fdm["ap/elevator-cmd-norm"], fdm["ap/throttle-cmd-norm"]
+        seen |= {round(ail, 3) != 0, round(elev, 3) != 0, round(thr, 3) != 0}
+        clip = lambda x, lo=-1.0: max(lo, min(1.0, x))  # noqa: E731
+        assert fdm["fcs/left-aileron-pos-rad"] == pytest.approx(0.31 * clip(0.2 + ail), abs=1e-9)
+        assert fdm["fcs/right-aileron-pos-rad"] == pytest.approx(-0.31 * clip(0.2 + ail), abs=1e-9)
+        assert fdm["fcs/elevator-pos-rad"] == pytest.approx(
+            0.14 * clip(clip(-0.1 + elev) + fdm["fcs/pitch-trim-cmd-norm"]), abs=1e-9)
+        assert fdm["fcs/throttle-pos-norm"] == pytest.approx(clip(0.6 + thr, 0.0), abs=1e-9)
+    assert seen == {True}  # the autopilot did command every axis
+
+
+def test_a_model_by_path_brings_the_packages_shared_files_along(tmp_path):
+    """The c172x by its folder: its engine and two of its systems are in the package's shared
+    engine/ and systems/ folders; they come into Engines/ and Systems/, where JSBSim looks first,
+    and its own autopilot file (c172ap.xml) reads pilot + autopilot like its FCS."""
+    from harness.backends.jsbsim import package_root
+
+    (tmp_path / "aircraft").mkdir()
+    folder, found = adopt("c172", str(package_root() / "aircraft" / "c172x"), tmp_path / "aircraft",
+                          package_root(), ROOT / GENERIC_AUTOPILOT)
+    names = sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*.xml"))
+    assert names == ["Engines/eng_io320.xml", "Engines/prop_75in2f.xml", "Systems/Autopilot.xml",
+                     "Systems/GNCUtilities.xml", "Systems/aapf_wiring.xml", "Systems/generic_autopilot.xml",
+                     "c172.xml", "c172ap.xml"]
+    assert not (package_root() / "aircraft" / "c172x" / "Systems").exists()  # they were shared
+    model = fcs_graph.load_model(folder / "c172.xml")  # no package root: the copy stands alone
+    assert model.missing == [] and found.engines == [("eng_io320", "piston")]
+    comps = [c for c in model.components() if c.where != "Systems/generic_autopilot.xml"]
+    for pilot in ("fcs/aileron-cmd-norm", "fcs/elevator-cmd-norm", "fcs/rudder-cmd-norm"):
+        assert [c.where for c in fcs_graph.readers(comps, pilot)] == ["Systems/aapf_wiring.xml"], pilot
+
+
+@pytest.mark.parametrize("source, needle", [
+    ("jsbsim:J3Cubb", "--from: no model 'J3Cubb' in the jsbsim package (did you mean J3Cub"),
+    ("jsbsim:ball", "cannot wire ball.xml: no component of its flight controls reads fcs/aileron-cmd-norm"),
+    ("jsbsim:SGS", "cannot wire SGS.xml: no <engine> in its <propulsion>"),
+    ("{tmp}/nothing.xml", "--from: no such model file"),
+])
+def test_a_model_that_cannot_be_adopted_is_refused_and_nothing_is_written(tmp_path, source, needle):
+    from harness.backends.jsbsim import package_root
+
+    (tmp_path / "aircraft").mkdir()
+    with pytest.raises(AdoptError) as err:
+        adopt("x", source.format(tmp=tmp_path), tmp_path / "aircraft", package_root(), ROOT / GENERIC_AUTOPILOT)
+    assert needle in str(err.value) and "\n" not in str(err.value)
+    assert list((tmp_path / "aircraft").iterdir()) == []
+def _project_copy(tmp_path: Path) -> Path:
+    root = tmp_path / "root"
+    shutil.copytree(ROOT / "aircraft", root / "aircraft")
+    return root
+
+
+@pytest.mark.parametrize("argv, needle", [
+    (["new", "zagi", "--from", "jsbsim:J3Cub"], "NAME: aircraft/zagi exists already"),
+    (["new", "common", "--from", "jsbsim:J3Cub"], "NAME: a folder name"),
+    (["new", "a/b", "--from", "jsbsim:J3Cub"], "NAME: a folder name"),
+    (["new", "cub", "--from", "jsbsim:NoSuchModel"], "--from: no model 'NoSuchModel'"),
+    (["new", "cub", "--from", "jsbsim:ball"], "cannot wire ball.xml"),
+    (["check", "nosuch"], "NAME: no such aircraft"),
+])
+def test_the_cli_refuses_in_one_line(tmp_path, monkeypatch, capsys, argv, needle):
+    from harness.cli.aircraft import main
+
+    root = _project_copy(tmp_path)
+    monkeypatch.setenv("AAPF_ROOT", str(root))
+    before = sorted(p.name for p in (root / "aircraft").iterdir())
+    assert main(argv) == 2
+    out = capsys.readouterr()
+    assert out.err.startswith("aapf-aircraft: error: ") and needle in out.err and out.err.count("\n") == 1, out.err
+    assert sorted(p.name for p in (root / "aircraft").iterdir()) == before
