@@ -2,6 +2,8 @@
 
 - ``aapf-aircraft list``: every aircraft with its one-line description and whether its
   point mass is measured;
+- ``aapf-aircraft new NAME --from jsbsim:MODEL|PATH`` and ``aapf-aircraft check NAME``: adopt a
+  JSBSim model, and say whether an aircraft is flyable (:mod:`harness.cli.aircraft_adopt`);
 - ``aapf-aircraft measure NAME [--airspeed MPS] [--dry-run]``: fly step responses on the
   aircraft's JSBSim model, fit the point mass to them (:mod:`harness.backends.identify`),
   write the result as ``point_mass_model:`` into ``aircraft/NAME/aircraft.yaml`` (what
@@ -155,7 +157,20 @@ def _cmd_envelope(args: argparse.Namespace) -> int:
     return 0
 
 
-COMMANDS = {"list": _cmd_list, "measure": _cmd_measure, "tune": _cmd_tune, "envelope": _cmd_envelope}
+def _cmd_new(args: argparse.Namespace) -> int:
+    from harness.cli.aircraft_adopt import cmd_new
+
+    return cmd_new(args)
+
+
+def _cmd_check(args: argparse.Namespace) -> int:
+    from harness.cli.aircraft_adopt import cmd_check
+
+    return cmd_check(args)
+
+
+COMMANDS = {"list": _cmd_list, "measure": _cmd_measure, "tune": _cmd_tune, "envelope": _cmd_envelope,
+            "new": _cmd_new, "check": _cmd_check}
 
 
 def _parser() -> OneLineParser:
@@ -176,6 +191,9 @@ def _parser() -> OneLineParser:
     from harness.cli.aircraft_tune import add_parser
 
     add_parser(sub)
+    from harness.cli.aircraft_adopt import add_parsers
+
+    add_parsers(sub)
     return p
 
 

@@ -1,0 +1,119 @@
+"""``aapf-aircraft new`` and ``aapf-aircraft check`` (registered in :mod:`harness.cli.aircraft`):
+adopt a JSBSim model as an aircraft of ``aircraft/``, and say whether an aircraft is flyable.
+
+- ``new NAME --from jsbsim:MODEL | --from PATH``: :func:`harness.backends.adopt.adopt` copies
+  and wires the model, this writes its ``aircraft.yaml`` and finds its envelope by trimming;
+- ``check NAME``: every problem at once (:func:`harness.backends.checkup.problems`), exit 0
+  only when there is none.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+from pathlib import Path
+
+from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED
+
+PROG = "aapf-aircraft"
+NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]{0,63}$")
+
+
+def _error(message: str, code: int = EXIT_BAD_INPUT) -> int:
+    print(f"{PROG}: error: {message}", file=sys.stderr)
+    return code
+
+
+def add_parsers(sub: argparse._SubParsersAction) -> None:
+    n = sub.add_parser("new", help="adopt a JSBSim model: copy it into aircraft/NAME/, wire the generic "
+                       "autopilot into its FCS, write aircraft.yaml with its surfaces, engines and envelope")
+    n.add_argument("name", metavar="NAME", help="the new aircraft's folder name (letters, digits, - and _)")
+    n.add_argument("--from", dest="source", required=True, metavar="jsbsim:MODEL|PATH",
+                   help="a model shipped in the jsbsim package (jsbsim:J3Cub) or a model file or folder")
+    c = sub.add_parser("check", help="list every missing or wrong item of the contract and trim across the "
+                       "envelope; exit 0 only when the aircraft is flyable")
+    c.add_argument("name", metavar="NAME", help="an aircraft folder of aircraft/")
+
+
+def cmd_new(args: argparse.Namespace) -> int:
+    from harness.backends.adopt import COMMON, GENERIC_AUTOPILOT, AdoptError, adopt, declaration_text
+    from harness.core.aircraft import DECLARATION, AircraftError, load_aircraft, project_root
+
+    name = args.name
+    root = project_root()
+    if not NAME_RE.match(name) or name == COMMON:
+        return _error(f"NAME: a folder name of letters, digits, - and _ starting with a letter (not {COMMON!r}), "
+                      f"got {name!r}")
+    if (root / "aircraft" / name).exists():
+        return _error(f"NAME: aircraft/{name} exists already (choose another name or remove it)")
+    autopilot = root / GENERIC_AUTOPILOT
+    if not autopilot.is_file():
+        return _error(f"no generic autopilot at {GENERIC_AUTOPILOT.as_posix()} (the project's copy is missing)",
+                      EXIT_FAILED)
+    from harness.backends.jsbsim import package_root
+
+    try:
+        folder, found = adopt(name, args.source, root / "aircraft", package_root(), autopilot)
+    except AdoptError as err:
+        return _error(str(err))
+    rel = f"Systems/{autopilot.name}"
+    (folder / DECLARATION).write_text(declaration_text(name, args.source, folder, found, rel), encoding="utf-8")
+    try:
+        load_aircraft(name, root)
+    except AircraftError as err:  # a bug of the writer: say so, leave the folder to look at
+        return _error(f"the written declaration does not load: {err}", EXIT_FAILED)
+    print(f"adopted {args.source} as aircraft/{name}/ ({name}.xml, {len(list(folder.rglob('*.xml')))} XML files)")
+    for axis, surface in found.surfaces.items():
+        print(f"  {axis:<8} {surface}   ({found.how[axis]})")
+    engines = ", ".join(f"{f} ({k})" for f, k in found.engines)
+    print(f"  engines  {len(found.engines)}: {engines}")
+    print(f"  wiring   Systems/aapf_wiring.xml: {found.redirected} reads of the pilot commands "
+          "now read pilot + autopilot")
+    code = _write_envelope(name, root, found, rel)
+    print(f"next: {PROG} tune {name}, then {PROG} check {name}")
+    return code
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    from harness.core.aircraft import aircraft_names, project_root
+
+    root = project_root()
+    if not (root / "aircraft" / args.name).is_dir() or "/" in args.name:
+        return _error(f"NAME: no such aircraft in aircraft/, got {args.name!r} (one of {', '.join(aircraft_names())})")
+    from harness.backends.checkup import check
+
+    lines, problems = check(Path(root), args.name)
+    for line in lines:
+        print(line)
+    if problems:
+        print(f"{args.name}: not flyable, {len(problems)} problem{'s' if len(problems) > 1 else ''}:", file=sys.stderr)
+        for p in problems:
+            print(f"  - {p}", file=sys.stderr)
+        return EXIT_FAILED
+    print(f"{args.name}: flyable (the contract holds, the autopilot is the project's, it trims across its envelope)")
+    return 0
+
+
+def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
+    """Find the envelope of the new aircraft by trimming (harness.backends.envelope) and write it,
+    with the gain-scaling reference at its cruise, into its declaration."""
+    from harness.backends.adopt import autopilot_block, qbar_reference
+    from harness.backends.envelope import declaration_block, find_envelope
+    from harness.core.aircraft import replace_section
+
+    try:
+        env = find_envelope(name, root)
+    except (RuntimeError, ValueError) as err:
+        print(f"{PROG}: error: {name}: no envelope found: {err}", file=sys.stderr)
+        print(f"aircraft/{name}/ is written without an envelope; `{PROG} check {name}` lists what is missing "
+              f"(remove the folder to adopt it again)", file=sys.stderr)
+        return EXIT_FAILED
+    block = declaration_block(name, env).replace(f"Written by `{PROG} envelope {name}`",
+                                                 f"Written by `{PROG} new {name}` (as `{PROG} envelope {name}`)")
+    replace_section(name, "envelope", block, root)
+    q, how = qbar_reference(env.cruise_mps, env.altitude_m)
+    replace_section(name, "autopilot", autopilot_block(found, autopilot_rel, q, how), root)
+    print(f"  envelope level flight {env.min_level_mps:.1f}-{env.max_level_mps:.1f} m/s, cruise "
+          f"{env.cruise_mps:.1f} m/s at {env.altitude_m:g} m (found by trimming)")
+    return 0
