@@ -176,3 +176,40 @@ def test_the_cli_refuses_in_one_line(tmp_path, monkeypatch, capsys, argv, needle
     out = capsys.readouterr()
     assert out.err.startswith("aapf-aircraft: error: ") and needle in out.err and out.err.count("\n") == 1, out.err
     assert sorted(p.name for p in (root / "aircraft").iterdir()) == before
+
+
+def test_new_interrupted_while_it_trims_leaves_nothing(tmp_path, monkeypatch, capsys):
+    """`new` builds the aircraft in a staging folder and moves it into aircraft/ last: a Ctrl-C
+    during the envelope's trims (the longest part) leaves aircraft/ as it was."""
+    import harness.backends.envelope as envelope
+    from harness.cli.aircraft import main
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    root = _project_copy(tmp_path)
+    monkeypatch.setenv("AAPF_ROOT", str(root))
+    monkeypatch.setattr(envelope, "find_envelope", interrupted)
+    before = sorted(p.name for p in (root / "aircraft").iterdir())
+    assert main(["new", "cub", "--from", "jsbsim:J3Cub"]) == 130
+    assert "interrupted" in capsys.readouterr().err
+    assert sorted(p.name for p in (root / "aircraft").iterdir()) == before
+
+
+def test_new_without_an_envelope_says_so_and_check_lists_it(tmp_path, monkeypatch, capsys):
+    import harness.backends.envelope as envelope
+    from harness.cli.aircraft import main
+
+    def nowhere(*args, **kwargs):
+        raise envelope.EnvelopeError("cub trims level nowhere at 150 m: wdot/alpha at 1-100 m/s")
+
+    root = _project_copy(tmp_path)
+    monkeypatch.setenv("AAPF_ROOT", str(root))
+    monkeypatch.setattr(envelope, "find_envelope", nowhere)
+    assert main(["new", "cub", "--from", "jsbsim:J3Cub"]) == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "no envelope found, aircraft/cub/ written without one" in err
+    assert "trims level nowhere" in err
+    assert (root / "aircraft" / "cub" / "cub.xml").is_file()
+    assert main(["check", "cub"]) == 1
+    assert "envelope: none declared in aircraft/cub/aircraft.yaml" in capsys.readouterr().err

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import re
+import shutil
 import sys
 from pathlib import Path
 
@@ -53,24 +54,32 @@ def cmd_new(args: argparse.Namespace) -> int:
                       EXIT_FAILED)
     from harness.backends.jsbsim import package_root
 
+    # Built in a staging root beside the others (a JSBSim root of its own, so the envelope's trims
+    # fly it there) and moved into aircraft/ at the end: an interrupted `new` leaves nothing.
+    staging = root / "aircraft" / f".{name}.new"
+    shutil.rmtree(staging, ignore_errors=True)
     try:
-        folder, found = adopt(name, args.source, root / "aircraft", package_root(), autopilot)
-    except AdoptError as err:
-        return _error(str(err))
-    rel = f"Systems/{autopilot.name}"
-    (folder / DECLARATION).write_text(declaration_text(name, args.source, folder, found, rel), encoding="utf-8")
-    try:
-        load_aircraft(name, root)
-    except AircraftError as err:  # a bug of the writer: say so, leave the folder to look at
-        return _error(f"the written declaration does not load: {err}", EXIT_FAILED)
-    print(f"adopted {args.source} as aircraft/{name}/ ({name}.xml, {len(list(folder.rglob('*.xml')))} XML files)")
-    for axis, surface in found.surfaces.items():
-        print(f"  {axis:<8} {surface}   ({found.how[axis]})")
-    engines = ", ".join(f"{f} ({k})" for f, k in found.engines)
-    print(f"  engines  {len(found.engines)}: {engines}")
-    print(f"  wiring   Systems/aapf_wiring.xml: {found.redirected} reads of the pilot commands "
-          "now read pilot + autopilot")
-    code = _write_envelope(name, root, found, rel)
+        try:
+            folder, found = adopt(name, args.source, staging / "aircraft", package_root(), autopilot)
+        except AdoptError as err:
+            return _error(str(err))
+        rel = f"Systems/{autopilot.name}"
+        (folder / DECLARATION).write_text(declaration_text(name, args.source, folder, found, rel), encoding="utf-8")
+        try:
+            load_aircraft(name, staging)
+        except AircraftError as err:  # a bug of the writer
+            return _error(f"the written declaration does not load: {err}", EXIT_FAILED)
+        print(f"adopted {args.source} as aircraft/{name}/ ({name}.xml, {len(list(folder.rglob('*.xml')))} XML files)")
+        for axis, surface in found.surfaces.items():
+            print(f"  {axis:<8} {surface}   ({found.how[axis]})")
+        engines = ", ".join(f"{f} ({k})" for f, k in found.engines)
+        print(f"  engines  {len(found.engines)}: {engines}")
+        print(f"  wiring   Systems/aapf_wiring.xml: {found.redirected} reads of the pilot commands "
+              "now read pilot + autopilot")
+        code = _write_envelope(name, staging, found, rel)
+        folder.rename(root / "aircraft" / name)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
     print(f"next: {PROG} tune {name}, then {PROG} check {name}")
     return code
 
@@ -105,9 +114,9 @@ def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     try:
         env = find_envelope(name, root)
     except (RuntimeError, ValueError) as err:
-        print(f"{PROG}: error: {name}: no envelope found: {err}", file=sys.stderr)
-        print(f"aircraft/{name}/ is written without an envelope; `{PROG} check {name}` lists what is missing "
-              f"(remove the folder to adopt it again)", file=sys.stderr)
+        print(f"{PROG}: error: {name}: no envelope found, aircraft/{name}/ written without one (`{PROG} check "
+              f"{name}` lists what is missing; remove the folder to adopt it again): {' '.join(str(err).split())}",
+              file=sys.stderr)
         return EXIT_FAILED
     block = declaration_block(name, env).replace(f"Written by `{PROG} envelope {name}`",
                                                  f"Written by `{PROG} new {name}` (as `{PROG} envelope {name}`)")
