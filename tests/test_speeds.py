@@ -159,3 +159,22 @@ def test_adapted_speeds_lie_inside_the_envelope_whatever_the_document_says(fast_
             assert mode == "adapt" or inside
 
     check()
+
+
+def test_measure_flies_the_papers_speeds_or_the_same_adapted_to_the_envelope(fast_root, capsys):
+    """``aapf-aircraft measure``'s trim and airspeed range: the paper's 15 m/s in 10-20 m/s on the
+    shipped aircraft (their envelopes hold them), and on ``fast`` the same x 31.58 / 15 (by hand:
+    31.58, 21.053, 42.107 m/s) by speeds: adapt's rule."""
+    from harness.backends.identify import measured_speeds
+    from harness.cli import aircraft as cli
+    from harness.core.aircraft import load_aircraft
+
+    assert measured_speeds(load_aircraft("zagi").envelope) == (15.0, 10.0, 20.0)
+    assert measured_speeds(load_aircraft("ultrastick25e").envelope) == (15.0, 10.0, 20.0)
+    assert measured_speeds(None) == (15.0, 10.0, 20.0)
+    assert measured_speeds(load_aircraft("fast").envelope) == (31.58, 21.053, 42.107)
+    assert cli.main(["measure", "fast", "--airspeed", "15", "--dry-run"]) == 2
+    assert cli.main(["measure", "zagi", "--airspeed", "25", "--dry-run"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["aapf-aircraft: error: --airspeed: must be within fast's adapted 21.053-42.107 m/s, got 15",
+                   "aapf-aircraft: error: --airspeed: must be within the paper's 10-20 m/s, got 25"]

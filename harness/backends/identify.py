@@ -12,12 +12,17 @@
   roll angle and the heading: the roll time constant, the bank-command rate limit and the
   heading time constant;
 - pitch: +-3 deg steps, fitted on the pitch angle;
-- airspeed: steps to the envelope's ends and of +-2 m/s, each back after 8 s, with the pitch
+- airspeed: steps to the airspeed range's ends and of +-2 m/s, each back after 8 s, with the pitch
   setpoint held at the trim, fitted together on the airspeed: its time constant and its rate
   limit (symmetric in the point mass; the aircraft accelerates on thrust and slows on drag,
   and near the bottom of the envelope slowly: at the trim pitch it descends as it slows). The
   fit depends on the steps chosen (the response is not first order): the small steps alone
   give a faster lag, the steps to the ends alone a slower one.
+
+The trim speed and the airspeed range are the paper's, 15 m/s within 10-20 m/s, on an aircraft
+whose envelope holds them (both shipped ones); on another (the J3Cub: 17-46 m/s) they are moved
+by the rule of a scenario's ``speeds: adapt`` (x cruise / 15, clamped into the envelope;
+:func:`measured_speeds`), so that the measurement flies where the aircraft's scenarios do.
 
 The fit is a least-squares grid search in log space, zoomed in three times around the best
 cell. The result is a :class:`Measurement`: the parameters (the keys of ``backend.type:
@@ -38,6 +43,7 @@ from harness.backends.point_mass import G_MPS2
 
 SIM_RATE_HZ = 120.0
 LIMITS_DEG_MPS = (30.0, 15.0, 10.0, 20.0)  # the paper's roll, pitch limits and airspeed range
+PAPER_TRIM_MPS = 15.0
 _NO_LIMIT = 1e9  # a rate limit that never acts, inside the vectorised model
 
 
@@ -55,6 +61,7 @@ class Flight:
     pitch_rad: np.ndarray
     airspeed_mps: np.ndarray
     x0: tuple[float, float, float, float]  # roll, heading, pitch, airspeed
+    limits: tuple[float, float, float, float] = LIMITS_DEG_MPS  # roll, pitch (deg), airspeed range (m/s) flown
 
 
 @dataclass(frozen=True)
@@ -67,11 +74,12 @@ class Measurement:
     airspeed_mps: float
 
 
-def simulate(params: Mapping[str, Any], flight: Flight, dt_s: float, limits=LIMITS_DEG_MPS) -> dict[str, np.ndarray]:
+def simulate(params: Mapping[str, Any], flight: Flight, dt_s: float, limits=None) -> dict[str, np.ndarray]:
     """The point mass's roll, heading, pitch and airspeed (rows: steps; columns: the
     candidates, broadcast from ``params``' arrays) under ``flight``'s setpoints, the update of
     :meth:`FakeBackend.step` as arrays (``heading_tau_s`` set; rate limits in rad/s and m/s^2,
-    inf for none)."""
+    inf for none), within ``limits`` (default: the flight's)."""
+    limits = flight.limits if limits is None else limits
     roll_lim, pitch_lim = math.radians(limits[0]), math.radians(limits[1])
     shape = np.broadcast(*[np.asarray(v, dtype=float) for v in params.values()]).shape
     p = {k: np.broadcast_to(np.asarray(v, dtype=float), shape) for k, v in params.items()}
@@ -124,9 +132,22 @@ def grid_fit(loss: Callable[..., np.ndarray], ranges: Mapping[str, tuple[float, 
     return best
 
 
-def fly(aircraft: str, airspeed_mps: float = 15.0, backend: Any = None) -> dict[str, list[Flight]]:
+def measured_speeds(envelope: Any) -> tuple[float, float, float]:
+    """(trim, low, high) [m/s] of the measurement on an aircraft with ``envelope`` (its
+    declaration's, or None): the paper's 15 m/s in 10-20 m/s where the envelope holds them, else
+    the same by ``speeds: adapt``'s rule (:meth:`harness.core.aircraft.Envelope.adapted`)."""
+    paper = (PAPER_TRIM_MPS, LIMITS_DEG_MPS[2], LIMITS_DEG_MPS[3])
+    if envelope is None:
+        return paper
+    trim, low, high = envelope.adapted(paper, PAPER_TRIM_MPS)
+    return trim, low, high
+
+
+def fly(aircraft: str, airspeed_mps: float = 15.0, backend: Any = None,
+        airspeed_range_mps: tuple[float, float] | None = None) -> dict[str, list[Flight]]:
     """The step responses of :func:`measure` on the aircraft's JSBSim model (or on
-    ``backend``, any backend at :data:`SIM_RATE_HZ`: the tests fly the point mass), by channel."""
+    ``backend``, any backend at :data:`SIM_RATE_HZ`: the tests fly the point mass), by channel,
+    within ``airspeed_range_mps`` (default the paper's 10-20 m/s)."""
     from harness.backends.base import InitialConditions, Limits
 
     if backend is None:
@@ -135,6 +156,9 @@ def fly(aircraft: str, airspeed_mps: float = 15.0, backend: Any = None) -> dict[
         backend = JSBSimBackend(aircraft=aircraft, sim_rate_hz=SIM_RATE_HZ)
     b = backend
     roll_deg, pitch_deg, v_min, v_max = LIMITS_DEG_MPS
+    if airspeed_range_mps is not None:
+        v_min, v_max = airspeed_range_mps
+    limits = (roll_deg, pitch_deg, v_min, v_max)
     lim = Limits(math.radians(roll_deg), math.radians(pitch_deg), v_min, v_max)
 
     def one(name: str, schedule: Sequence[tuple[float, Mapping[str, float]]], seconds: float) -> Flight:
@@ -164,10 +188,10 @@ def fly(aircraft: str, airspeed_mps: float = 15.0, backend: Any = None) -> dict[
                          s.roll_rad, s.heading_rad, s.pitch_rad, s.airspeed_mps))
         c = np.asarray(rows).T
         return Flight(name, c[0], c[1], c[2], c[3], c[4], c[5], c[6],
-                      x0=(s0.roll_rad, s0.heading_rad, s0.pitch_rad, s0.airspeed_mps))
+                      x0=(s0.roll_rad, s0.heading_rad, s0.pitch_rad, s0.airspeed_mps), limits=limits)
 
     r = math.radians
-    v_lo, v_hi = LIMITS_DEG_MPS[2] - airspeed_mps, LIMITS_DEG_MPS[3] - airspeed_mps
+    v_lo, v_hi = v_min - airspeed_mps, v_max - airspeed_mps
     return {
         "lateral": [one("heading +10 deg", [(0.0, {"heading_rad": r(10.0)})], 5.0),
                     one("heading +90 deg", [(0.0, {"heading_rad": r(90.0)})], 7.0),
@@ -231,6 +255,11 @@ def fit(flights: Mapping[str, Sequence[Flight]], airspeed_mps: float, dt_s: floa
     return Measurement(params=params, residual=residual, airspeed_mps=airspeed_mps)
 
 
-def measure(aircraft: str, airspeed_mps: float = 15.0) -> Measurement:
-    """Fly :func:`fly` on the aircraft's JSBSim model and :func:`fit` the point mass to it."""
-    return fit(fly(aircraft, airspeed_mps), airspeed_mps)
+def measure(aircraft: str, airspeed_mps: float | None = None) -> Measurement:
+    """Fly :func:`fly` on the aircraft's JSBSim model and :func:`fit` the point mass to it, at
+    ``airspeed_mps`` (default: :func:`measured_speeds`' trim) within :func:`measured_speeds`' range."""
+    from harness.core.aircraft import load_aircraft
+
+    trim, low, high = measured_speeds(load_aircraft(aircraft).envelope)
+    v = trim if airspeed_mps is None else airspeed_mps
+    return fit(fly(aircraft, v, airspeed_range_mps=(low, high)), v)

@@ -94,17 +94,21 @@ def _cmd_measure(args: argparse.Namespace) -> int:
         print(f"{PROG}: error: NAME: no such aircraft in aircraft/, got {args.name!r} "
               f"(one of {', '.join(aircraft_names())})", file=sys.stderr)
         return EXIT_BAD_INPUT
-    if not 10.0 <= args.airspeed <= 20.0:
-        print(f"{PROG}: error: --airspeed: must be within the paper's envelope 10-20 m/s, got {args.airspeed:g}",
-              file=sys.stderr)
-        return EXIT_BAD_INPUT
     try:
-        load_aircraft(args.name)
+        spec = load_aircraft(args.name)
     except AircraftError as err:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    from harness.backends.identify import measure
+    from harness.backends.identify import measure, measured_speeds
 
+    trim, low, high = measured_speeds(spec.envelope)  # the paper's 15 in 10-20 m/s, or adapted to the envelope
+    airspeed = trim if args.airspeed is None else args.airspeed
+    if not (math.isfinite(airspeed) and low <= airspeed <= high):
+        where = ("the paper's 10-20 m/s" if (low, high) == (10.0, 20.0)
+                 else f"{args.name}'s adapted {low:g}-{high:g} m/s")
+        print(f"{PROG}: error: --airspeed: must be within {where}, got {airspeed:g}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    args.airspeed = airspeed
     try:
         m = measure(args.name, args.airspeed)
     except RuntimeError as err:  # a trim that fails: the model cannot fly there
@@ -181,7 +185,8 @@ def _parser() -> OneLineParser:
     m = sub.add_parser("measure", help="fly step responses on JSBSim, fit the point mass, write it into "
                        "aircraft/NAME/aircraft.yaml and print the table (about 15 s)")
     m.add_argument("name", metavar="NAME", help="an aircraft folder of aircraft/")
-    m.add_argument("--airspeed", type=float, default=15.0, help="trimmed airspeed of the steps [m/s] (default 15)")
+    m.add_argument("--airspeed", type=float, default=None, help="trimmed airspeed of the steps [m/s] (default 15, "
+                   "or on an aircraft whose envelope does not hold 10-20 m/s the same adapted to it)")
     m.add_argument("--dry-run", action="store_true", help="print the table, write nothing")
     e = sub.add_parser("envelope", help="find the level-flight speeds by trimming the JSBSim model, write them "
                        "as envelope: into aircraft/NAME/aircraft.yaml (a few seconds)")

@@ -25,7 +25,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from harness.core.aircraft import AircraftError, Envelope, load_aircraft
+from harness.core.aircraft import AircraftError, Envelope, adapt_speed, load_aircraft
 from harness.core.base import FieldError
 
 Scenario = Any  # harness.config.scenario.Scenario, which imports this module
@@ -158,7 +158,7 @@ def adapt_speeds(data: dict, given: Sequence[tuple[str, ...]], notes: list[str] 
     for path, v in values:
         if v is None or explicit(path):
             continue
-        new = round(min(hi, max(lo, v * k)), 3)
+        new = adapt_speed(v, k, lo, hi)
         if new != v and _put(data, path, new):
             changed.append(f"{'.'.join(path)} {v:g} -> {new:g}")
     stall_path, stall_default = STALL

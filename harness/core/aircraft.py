@@ -182,6 +182,11 @@ class Propulsion(ConfigModel):
 _Speed = Annotated[float, Number, Field(gt=0.0, le=100.0, allow_inf_nan=False)]
 
 
+def adapt_speed(speed_mps: float, factor: float, low_mps: float, high_mps: float) -> float:
+    """One speed of ``speeds: adapt``: ``speed_mps x factor`` clamped into ``low_mps..high_mps``, to 1 mm/s."""
+    return round(min(high_mps, max(low_mps, speed_mps * factor)), 3)
+
+
 class Envelope(ConfigModel):
     """The aircraft's level-flight speeds at ``altitude_m`` [m/s]: the lowest and highest true
     airspeed at which the model trims level within its throttle and elevator ranges, and the
@@ -209,6 +214,14 @@ class Envelope(ConfigModel):
 
     def holds(self, speed_mps: float) -> bool:
         return self.min_level_mps <= speed_mps <= self.max_level_mps
+
+    def adapted(self, speeds_mps: tuple[float, ...], reference_mps: float) -> tuple[float, ...]:
+        """``speeds: adapt``'s rule (harness/config/speeds.py) on this envelope alone: the speeds
+        as they are when all lie inside, else each x ``cruise_mps / reference_mps``, clamped in."""
+        if all(self.holds(v) for v in speeds_mps):
+            return speeds_mps
+        k = self.cruise_mps / reference_mps
+        return tuple(adapt_speed(v, k, self.min_level_mps, self.max_level_mps) for v in speeds_mps)
 
     def describe(self, name: str) -> str:
         return (f"{self.min_level_mps:g}-{self.max_level_mps:g} m/s at {self.altitude_m:g} m, "
