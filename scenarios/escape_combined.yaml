@@ -3,11 +3,16 @@
 # 50 s, both reversing at 70 s) on both JSBSim airframes as shipped (--set aircraft=... only).
 # The escapes (docs/equations.md section 10): the airspeed setpoint from the along-track
 # channel alone, the x integral restarted when the UAV crosses the point, the heading offset
-# bounded at 60 deg. The gains: the Zagi's hand-tuned printed set (scenarios/tuned_combined.yaml)
-# with delta_iy raised to 0.1 (the lateral integral then absorbs the crosswind on both
-# aircraft); gamma = 1 with delta_dy = 5 flew Figure 11 a little better on the Ultra Stick but
-# put the Zagi into a lateral relay in the held-out turbulence (16.5 m RMS 3-D against 1.2 m).
-# docs/reproduction/ablation.md says how close this set comes to the goal, and what limits it.
+# bounded (here at 32.4 deg, searched). The gains: trial 59 of aapf-tune
+# tunes/escape_combined.yaml (Figure 11 and one turbulence seed, each on both aircraft),
+# started from the previous set (the Zagi's hand-tuned printed gains with delta_iy 0.1 and a
+# 60 deg bound: Figure 11 RMS 3-D / maximum 2.56 / 6.00 m on the Zagi, 2.76 / 3.98 m on the
+# Ultra Stick). This set: 2.43 / 4.23 m and 2.18 / 3.42 m, and a lower held-out mean RMS 3-D
+# than the previous set in every family on both aircraft (the Zagi's own-position noise equal).
+# The trials that flew Figure 11 better (1.94 / 4.05 m and 1.53 / 2.85 m) doubled the Zagi's
+# held-out gust error. The Zagi's figures move with the gains' fifth digit (the page flies
+# them scaled by 0.99-1.01). docs/reproduction/ablation.md says how close this set comes to
+# the goal, and what limits it.
 name: escape_combined
 description: Figure 11's gusts, the AAPF-PID with the combined escapes and one gain set for both aircraft
 aircraft: zagi
@@ -28,19 +33,19 @@ controller:
   x_form: printed
   airspeed_command: x_channel
   x_integral_reset: zone_change
-  heading_offset_limit_deg: 60
-  alpha: 2.592
-  beta: 3.2
-  gamma: 0.3617
-  epsilon: 0.01954
-  delta_ix1: 0.009692
-  delta_ix2: 0.01307
-  delta_iy: 0.1
-  delta_iz: 0.6179
-  delta_dx1: 3.294
-  delta_dx2: 61.47
-  delta_dy: 2.341
-  delta_dz: 5.253
+  heading_offset_limit_deg: 32.44202
+  alpha: 1.48813
+  beta: 1.45678
+  gamma: 0.52672
+  epsilon: 0.00482
+  delta_ix1: 0.03504
+  delta_ix2: 0.03999
+  delta_iy: 0.12775
+  delta_iz: 1.05457
+  delta_dx1: 5.65589
+  delta_dx2: 79.21562
+  delta_dy: 2.69158
+  delta_dz: 5.66862
 limits: {roll_deg: 30, pitch_deg: 15, airspeed_min_mps: 10, airspeed_max_mps: 20}
 gusts:
   - direction: lateral_from_left
@@ -61,15 +66,15 @@ metrics:
 # as it is, on each aircraft, plus 30 %. The goal's own bounds (RMS 3-D under 1 m, maximum
 # under 3 m) are judged in docs/reproduction/ablation.md, from the runs.
 expect:
-  rms_error_x_m: {max: 1.7}
-  rms_error_y_m: {max: 2.8}
-  rms_error_z_m: {max: 0.58}
-  rms_error_3d_m: {max: 3.3}
-  max_error_3d_m: {max: 7.8}
+  rms_error_x_m: {max: 1.14}
+  rms_error_y_m: {max: 2.92}
+  rms_error_z_m: {max: 0.35}
+  rms_error_3d_m: {max: 3.15}
+  max_error_3d_m: {max: 5.51}
 expect_for:
   ultrastick25e:
-    rms_error_x_m: {max: 0.94}
-    rms_error_y_m: {max: 3.35}
-    rms_error_z_m: {max: 0.9}
-    rms_error_3d_m: {max: 3.6}
-    max_error_3d_m: {max: 5.2}
+    rms_error_x_m: {max: 0.65}
+    rms_error_y_m: {max: 2.66}
+    rms_error_z_m: {max: 0.72}
+    rms_error_3d_m: {max: 2.83}
+    max_error_3d_m: {max: 4.45}

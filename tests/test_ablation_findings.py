@@ -101,3 +101,75 @@ def test_closest_is_the_lowest_worst_aircraft_rms():
     rows["b"]["u"] = 3.0
     assert F.closest(rows)[0] == "a"
     assert F.closest({"a": {"zagi": math.nan}})[0] == ""
+
+
+def test_cross_fidelity_within_or_what_the_point_mass_lacks():
+    from harness.report.fidelity import ALPHA_STD_DEG, GOAL_FACTOR, SIDESLIP_RMS_DEG
+
+    ok = F.cross_fidelity("x on zagi", {"Figure 11": (1.5, 1, 1, 1.5), "Table 2": (0.9, 9, 9, 1.8)})
+    assert "predicts JSBSim within a factor of 2 in every run" in ok and "not within" not in ok
+    calm = {"at_max_fraction": 0.4, "offset_beyond_fraction": 0.0, "rms_beta_deg": 0.5 * SIDESLIP_RMS_DEG,
+            "std_alpha_deg": 0.5 * ALPHA_STD_DEG, "throttle_saturated_fraction": 0.0}
+    slipping = {**calm, "rms_beta_deg": 2 * SIDESLIP_RMS_DEG}
+    under = F.cross_fidelity("x on u", {"Figure 11": (0.2, 0, 1, 0.2), "Table 2": (1.1, 9, 9, 1.9)}, slipping, calm)
+    assert "not within a factor of 2 of JSBSim" in under
+    assert "Figure 11: 0 of 1 within, median ratio 0.2, furthest 0.2 (under-predicts)" in under
+    assert "Table 2" not in under and "sideslip (RMS" in under
+    # one row of nine outside, the median inside: the furthest run says which way
+    over = F.cross_fidelity("x on u", {"Table 3": (1.1, 8, 9, GOAL_FACTOR * 1.5)}, calm, calm)
+    assert "8 of 9 within, median ratio 1.1, furthest 3 (over-predicts)" in over
+    assert "none of what the point mass lacks" in over and "sideslip (RMS" not in over
+    trapped = F.cross_fidelity("x on u", {"Figure 11": (0.2, 0, 1, 0.2)}, {**calm, "at_max_fraction": 0.95}, calm)
+    assert "JSBSim sits at the airspeed maximum much longer" in trapped
+    failed = F.cross_fidelity("x on u", {"Table 2": (1.0, 8, 9, math.nan)})
+    assert "a run failed" in failed
+
+
+def test_any_row_meets_names_the_rows_inside_both_bounds_or_the_lowest():
+    rows = {"tuned | linear PID": (1.35, 4.76), "shipped | escape_combined": (2.56, 6.0)}
+    none = F.any_row_meets("zagi", rows)
+    assert "none of the 2 Figure 11 rows" in none and "lowest RMS 3-D is tuned | linear PID's (1.35 m" in none
+    rows["tuned | linear PID"] = (0.71, 2.97)
+    one = F.any_row_meets("zagi", rows)
+    assert "1 of 2 Figure 11 rows are inside both bounds" in one and "tuned | linear PID" in one
+    assert "none" not in one
+    rows["tuned | linear PID"] = (0.71, F.GOAL_MAX_M)  # the maximum bound is strict
+    assert "none of the 2" in F.any_row_meets("zagi", rows)
+
+
+def test_the_page_gives_the_cross_fidelity_ratios_when_the_point_mass_rows_are_there(tmp_path):
+    from harness.report.ablation_render import write
+
+    tuned = {a: {c: {"controller": {}} for c in ("paper", "x_channel", "linear PID")} for a in ("zagi", "u")}
+    budget = {"trials": 6, "turbulence_seeds": 4, "workers": 2, "wall_s": 60.0, "phases_s": {"all": 60.0},
+              "heading_limit_deg": 60.0, "lateral_limit_mps": 5.0}
+    sets = {"paper": {}, "x_channel": {"airspeed_command": "x_channel"}}
+    goal = {"type": "aapf_pid", "x_form": "printed", "alpha": 10.0}
+
+    def page(factor: float, name: str) -> str:
+        df = _frame(1.6)
+        pm = df[df["section"].isin(["fig11", "table2", "table3"])].copy()
+        pm["section"] = pm["section"] + "_pm"
+        pm["rms_error_3d_m"] = pm["rms_error_3d_m"] * factor
+        return write(pd.concat([df, pm], ignore_index=True), tuned, budget, tmp_path / name, sets, goal).read_text()
+
+    close, far = page(1.2, "close"), page(10.0, "far")
+    assert "## Cross-fidelity" in close and "| paper | 1.2 | 1.2 (2/2) | 1.2 (2/2) |" in close
+    assert "x_channel on zagi: the point mass predicts JSBSim within a factor of 2" in close
+    assert "x_channel on zagi: the point mass is not within a factor of 2 of JSBSim" in far
+    assert "| paper | 10 | 10 (0/2) | 10 (0/2) |" in far
+
+
+def test_sensitivity_gives_the_spread_and_calls_a_wide_maximum_sensitive():
+    steady = F.sensitivity("u", {0.99: (2.1, 3.3), 1.0: (2.2, 3.4), 1.01: (2.15, 3.35)})
+    assert "RMS 3-D 2.1 to 2.2 m, maximum 3.3 to 3.4 m" in steady and "hold in 0 of 3" in steady
+    assert "steady" in steady and "moves by more than" not in steady
+    wide = F.sensitivity("zagi", {0.99: (0.9, 2.0), 1.0: (2.4, 8.7), 1.01: (2.2, 3.4)})
+    assert "hold in 1 of 3" in wide and "moves by more than 20% for gain changes of at most 1%" in wide
+
+
+def test_seeds_alike_only_when_every_controllers_runs_are_the_same_flight():
+    same = F.seeds_alike("u (point mass)", "turbulence", {"linear PID": 0.0, "paper": 1e-12})
+    assert same is not None and "the seeds change nothing on this plant" in same
+    assert F.seeds_alike("u (JSBSim)", "turbulence", {"linear PID": 0.0, "paper": 0.05}) is None
+    assert F.seeds_alike("u", "turbulence", {"paper": math.nan}) is None

@@ -42,9 +42,16 @@ def test_the_plan_flies_every_set_on_figure_11_and_both_tables_and_every_tuned_r
     for table in ("table2", "table3"):
         labels = [c["label"] for c in plan[table]["cases"]]
         assert len(labels) == 9 * len(sets) and {lab.split(" | ")[1] for lab in labels} == set(sets)
+        pm = plan[f"{table}_pm"]  # the same rows on the point mass like the aircraft (cross-fidelity)
+        assert [c["label"] for c in pm["cases"]] == labels
+        assert pm["set"]["backend"] == {"type": "point_mass", "like": "ultrastick25e"}
     held = plan["heldout"]["cases"]
     assert {c["label"].rsplit(" | ", 1)[1] for c in held} == {*A.controllers(), "escape_combined"}
     assert max(int(c["label"].split(" | ")[2]) for c in held) == 1  # turbulence cut to 2 seeds
+    for key in ("heldout", "heldout_nav"):  # the same held-out rows on the point mass like the aircraft
+        pm = plan[f"{key}_pm"]
+        assert [c["label"] for c in pm["cases"]] == [c["label"] for c in plan[key]["cases"]]
+        assert pm["section"] == "heldout_pm" and pm["set"]["backend"] == {"type": "point_mass", "like": "ultrastick25e"}
     # every case is a valid scenario on the aircraft, with its escapes (a bad path would fail the
     # report only after the tunes)
     from harness.sweep import expand, sweep_from_dict
@@ -72,3 +79,17 @@ def test_the_own_position_noise_family_is_every_held_out_row_with_distinct_noise
     navs = {(r.scenario.navigation.position_noise_m, r.scenario.navigation.seed) for r in runs}
     assert navs == {(A.NAV_NOISE_M, 1), (A.NAV_NOISE_M, 2)}  # the noise is on, two distinct streams
     assert len({r.run_id for r in runs}) == len(runs) == 2 * len({*A.controllers(), "escape_combined"})
+
+
+def test_the_goal_tune_scores_one_gain_set_on_every_aircraft_and_the_shipped_set_is_in_its_space():
+    from harness.core.aircraft import aircraft_names
+    from harness.tune.spec import load_tune
+
+    tune = load_tune(project_root() / "tunes" / "escape_combined.yaml")
+    flown = [tune.scenario_for(c, tune.start_params()).aircraft for c in tune.cases]
+    assert sorted(set(flown)) == sorted(aircraft_names()) and len(flown) == 2 * len(set(flown))
+    goal = A.goal_controller()
+    for k, v in tune.spec.controller.items():  # the escapes and the form are fixed as shipped
+        assert goal[k] == v
+    for path, p in tune.spec.space.items():  # the shipped gains are a point of the search
+        assert p.min <= goal[path.split(".", 1)[1]] <= p.max

@@ -22,6 +22,7 @@ harness/report/ablation_render.py writes the page and its data (``ablation.csv``
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import sys
 import time
@@ -32,6 +33,7 @@ from typing import Any
 import pandas as pd
 
 from harness.core.aircraft import project_root
+from harness.outputs.owned import write_text
 
 TRIALS = 3  # the aapf-tune budget of every controller, per aircraft (trials after the start)
 TURBULENCE_SEEDS = 3  # of the held-out turbulence family (the evaluation file has 20)
@@ -40,6 +42,9 @@ NAV_FAMILY = "own-position noise 1 m"
 HEADING_LIMIT_DEG = 60.0  # the heading bound flown alone (docs/equations.md section 10)
 LATERAL_LIMIT_MPS = 5.0  # the V_y bound flown alone
 ESCAPE_KEYS = ("airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg")
+GAIN_SCALES = (0.99, 0.997, 0.999, 1.0, 1.001, 1.003, 1.01)  # the shipped gains flown scaled (sensitivity)
+GAIN_KEYS = ("alpha", "beta", "gamma", "epsilon", "delta_ix1", "delta_ix2", "delta_iy", "delta_iz", "delta_dx1",
+             "delta_dx2", "delta_dy", "delta_dz")
 SEP = " | "
 GOAL_SCENARIO = "escape_combined"
 LINEAR = "linear PID"
@@ -84,7 +89,9 @@ def make_tune(aircraft: str, label: str, trials: int) -> Any:
     folder = project_root() / "tunes" / aircraft
     data = read_yaml(folder / f"{law}.yaml")
     best = read_yaml(project_root() / "tunes" / "results" / aircraft / law / "best.yaml")["controller"]
-    data["name"] = f"ablation_{aircraft}_{_slug(label)}"
+    # the fixed escapes in the study's name: a changed escape set starts a new study, never resumes the old one
+    digest = hashlib.sha256(json.dumps(escape_sets().get(label, {}), sort_keys=True).encode()).hexdigest()[:6]
+    data["name"] = f"ablation_{aircraft}_{_slug(label)}_{digest}"
     data["controller"] = {**data["controller"], **escape_sets().get(label, {})}
     data["start"] = {k: best[k.split(".", 1)[1]] for k in data["space"]}
     data["trials"] = 1 + trials
@@ -150,6 +157,13 @@ def plan(aircraft: str, tuned: Mapping[str, Mapping[str, Any]], seeds: int) -> d
                  for row, s in _table_cases(table) for lab, esc in sets.items()]
         out[table] = {"name": f"ablation_{aircraft}_{table}", "base": str(scen / f"{stem}.yaml"), "set": fixed,
                       "cases": cases}
+        if like is not None:  # and on the point mass like the aircraft (the cross-fidelity ratios)
+            out[f"{table}_pm"] = {**out[table], "name": f"ablation_{aircraft}_{table}_pm", "set": {**fixed, **like}}
+    goal = goal_controller()  # the shipped set with every gain scaled: how sensitive its Figure 11 is
+    out["fig11_sens"] = {"name": f"ablation_{aircraft}_fig11_sens", "base": str(scen / "combined.yaml"), "set": fixed,
+                         "cases": [{"label": SEP.join(("gains scaled", f"{f:g}")),
+                                    "set": {"controller": {**goal, **{k: goal[k] * f for k in GAIN_KEYS if k in goal}}}}
+                                   for f in GAIN_SCALES]}
     held_base, common, held = _heldout_cases(aircraft, seeds)
     rows = {**{lab: dict(t["controller"]) for lab, t in tuned.items()}, GOAL_SCENARIO: goal_controller()}
     common_set: dict[str, Any] = {**common, **fixed}
@@ -162,7 +176,49 @@ def plan(aircraft: str, tuned: Mapping[str, Mapping[str, Any]], seeds: int) -> d
                           "section": "heldout",
                           "cases": [{"label": SEP.join((lab, c)), "set": {**s, "controller": ctrl}}
                                     for lab, s in nav_cases(seeds) for c, ctrl in rows.items()]}
+    if like is not None:  # every tuned row's held-out families on the point mass like the aircraft too
+        for key in ("heldout", "heldout_nav"):
+            out[f"{key}_pm"] = {**out[key], "name": f"ablation_{aircraft}_{key}_pm", "section": "heldout_pm",
+                                "set": {**common_set, **like}}
     return out
+
+
+def indicator_runs(aircraft: str, sweeps: Mapping[str, Mapping[str, Any]], work: Path) -> pd.DataFrame:
+    """Figure 11 with the paper's gains and each escape set, and the shipped escape set, on JSBSim
+    and on the point mass like the aircraft (the ``fig11`` and ``fig11_pm`` sweeps' rows): what
+    each time series shows of the trap and of what the point mass lacks
+    (:func:`harness.report.fidelity.indicators`). Kept in ``work`` by run id, so a resumed
+    report flies only the rows that changed."""
+    import math
+
+    from harness import api
+    from harness.report.fidelity import indicators
+    from harness.sweep import expand, sweep_from_dict
+
+    csv = work / f"ablation_{aircraft}_indicators.csv"
+    old = pd.read_csv(csv) if csv.exists() else pd.DataFrame(columns=["run_id"])
+    rows = []
+    for section in ("fig11", "fig11_pm"):
+        if section not in sweeps:
+            continue
+        data = dict(sweeps[section])
+        data["cases"] = [c for c in data["cases"] if not str(c["label"]).startswith("tuned" + SEP)]
+        for r in expand(sweep_from_dict(data, name=str(data["name"]))):
+            hit = old[old["run_id"] == r.run_id]
+            if not hit.empty:
+                rows.append(hit.iloc[0].to_dict())
+                continue
+            sc = r.scenario
+            res = api.run(sc)
+            ts = {c: res.column(c) for c in ("time_s", "airspeed_setpoint_mps", "heading_offset_deg", "beta_deg",
+                                             "alpha_deg", "throttle")}
+            end = sc.metrics.window_end_s if sc.metrics.window_end_s is not None else math.inf
+            rows.append({"run_id": r.run_id, "section": section, "label": r.label,
+                         **indicators(ts, (sc.metrics.window_start_s, end), sc.limits.airspeed_max_mps)})
+    df = pd.DataFrame(rows)
+    write_text(csv, df.to_csv(index=False))
+    df.insert(0, "aircraft", aircraft)
+    return df
 
 
 def nav_cases(seeds: int) -> list[tuple[str, dict[str, Any]]]:
@@ -231,6 +287,7 @@ def build(out: Path, work: Path, workers: int, trials: int, seeds: int) -> Path:
     work.mkdir(parents=True, exist_ok=True)
     tuned: dict[str, dict[str, dict[str, Any]]] = {}
     frames = []
+    indicator_frames = []
     # wall time per phase, summed over the invocations that flew something in it (a resumed
     # report adds the time of what it flew, a re-render nothing: the page states what the runs cost)
     timing_file = work / "timing.json"
@@ -246,13 +303,16 @@ def build(out: Path, work: Path, workers: int, trials: int, seeds: int) -> Path:
         tuned[aircraft], ran = tune_all(aircraft, work, trials, workers)
         record(f"{aircraft} tunes", t, ran)
         t = time.perf_counter()
-        df, ran = fly(aircraft, plan(aircraft, tuned[aircraft], seeds), work, workers)
+        sweeps = plan(aircraft, tuned[aircraft], seeds)
+        df, ran = fly(aircraft, sweeps, work, workers)
         frames.append(df)
         record(f"{aircraft} runs", t, ran)
+        indicator_frames.append(indicator_runs(aircraft, sweeps, work))
     budget = {"trials": trials, "turbulence_seeds": seeds, "workers": workers, "wall_s": sum(timing.values()),
               "phases_s": timing, "heading_limit_deg": HEADING_LIMIT_DEG, "lateral_limit_mps": LATERAL_LIMIT_MPS}
     df = pd.concat(frames, ignore_index=True)
     df.attrs["leader_speed_mps"] = _leader_speed()
+    df.attrs["indicators"] = pd.concat(indicator_frames, ignore_index=True)
     return write(df, tuned, budget, out, escape_sets(), goal_controller())
 
 

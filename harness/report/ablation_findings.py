@@ -115,3 +115,90 @@ def closest(rows: Mapping[str, Mapping[str, float]]) -> tuple[str, str]:
     each = ", ".join(f"{a} {_m(x)} m" for a, x in rows[best].items())
     return best, (f"The AAPF-PID row closest to the goal on Figure 11 is {best}: worst RMS 3-D over the aircraft "
                   f"{_m(worst[best])} m ({each}).")
+
+
+def cross_fidelity(what: str, ratios: Mapping[str, tuple[float, int, int, float]],
+                   js: Mapping[str, float] | None = None, pm: Mapping[str, float] | None = None) -> str:
+    """Whether the point mass like an aircraft predicts its JSBSim runs for one row of the
+    ablation: ``ratios`` family -> (median ratio of RMS 3-D, point mass / JSBSim; runs within
+    the factor of harness/report/fidelity.py; runs; the ratio furthest from 1). Where a family
+    is not, what the JSBSim Figure 11 run (indicators ``js``, the point mass's ``pm``) shows
+    that the point mass lacks."""
+    from harness.report.fidelity import GOAL_FACTOR, lacks, trap_sentence
+
+    outside = {f: r for f, r in ratios.items() if r[1] < r[2]}
+    if not outside:
+        return (f"{what}: the point mass predicts JSBSim within a factor of {GOAL_FACTOR:g} in every run ("
+                + ", ".join(f"{f}: ratio {r[0]:.2g}" for f, r in ratios.items()) + ").")
+    parts = []
+    for f, (median, k, n, far) in outside.items():
+        word = "a run failed" if not math.isfinite(far) else ("under-predicts" if far < 1.0 else "over-predicts")
+        parts.append(f"{f}: {k} of {n} within, median ratio {median:.2g}, furthest {far:.2g} ({word})")
+    text = (f"{what}: the point mass is not within a factor of {GOAL_FACTOR:g} of JSBSim in every run ("
+            + "; ".join(parts) + ").")
+    if js is not None and pm is not None:
+        text += f" On Figure 11 {trap_sentence(js, pm)}."
+        missing = lacks(js)
+        if missing:
+            text += " What the JSBSim run shows and the point mass lacks: " + "; ".join(missing) + "."
+        else:
+            text += (" The JSBSim run shows none of what the point mass lacks beyond its thresholds (sideslip, "
+                     "angle of attack, throttle): the difference is in the lags and limits it has.")
+    return text
+
+
+def any_row_meets(aircraft: str, rows: Mapping[str, tuple[float, float]]) -> str:
+    """Whether any Figure 11 row of the ablation on ``aircraft`` (``rows``: label -> (RMS 3-D,
+    maximum 3-D) [m]; every controller, the tuned linear PID included) is inside both of the
+    goal's bounds; if none is, the lowest RMS and the lowest maximum and whose they are: a bound
+    no controller measured here reaches is a limit of the airframe as flown, not of one law."""
+    finite = {k: v for k, v in rows.items() if all(math.isfinite(x) for x in v)}
+    if not finite:
+        return f"On {aircraft} no row flew Figure 11."
+    ok = [k for k, (rms, mx) in finite.items() if rms < GOAL_RMS_M and mx < GOAL_MAX_M]
+    if ok:
+        return (f"On {aircraft}, {len(ok)} of {len(finite)} Figure 11 rows are inside both bounds "
+                f"(RMS 3-D < {GOAL_RMS_M:g} m, maximum < {GOAL_MAX_M:g} m): " + ", ".join(ok) + ".")
+    best_rms = min(finite, key=lambda k: finite[k][0])
+    best_max = min(finite, key=lambda k: finite[k][1])
+    return (f"On {aircraft} none of the {len(finite)} Figure 11 rows, the tuned linear PID included, is inside both "
+            f"bounds: the lowest RMS 3-D is {best_rms}'s ({_m(finite[best_rms][0])} m, maximum "
+            f"{_m(finite[best_rms][1])} m), the lowest maximum {best_max}'s ({_m(finite[best_max][1])} m).")
+
+
+def sensitivity(aircraft: str, scales: Mapping[float, tuple[float, float]]) -> str:
+    """Figure 11 with the shipped gains all scaled by each factor (``scales``: factor -> (RMS 3-D,
+    maximum 3-D) [m]): the spread of both, and in how many runs both goal bounds hold. A spread
+    that straddles a bound, or that is wide against the nominal, says that the set's figure is
+    one draw of a sensitive flight, not a margin."""
+    ok = {f: v for f, v in scales.items() if all(math.isfinite(x) for x in v)}
+    if not ok:
+        return f"On {aircraft} no scaled-gain run flew Figure 11."
+    rms = [v[0] for v in ok.values()]
+    mx = [v[1] for v in ok.values()]
+    inside = sum(r < GOAL_RMS_M and m < GOAL_MAX_M for r, m in ok.values())
+    lo, hi = min(ok), max(ok)
+    wide = (max(mx) - min(mx)) > SPREAD_SHARE * min(mx)
+    return (f"On {aircraft}, Figure 11 with the shipped gains all scaled by {lo:g} to {hi:g} ({len(ok)} runs): "
+            f"RMS 3-D {_m(min(rms))} to {_m(max(rms))} m, maximum {_m(min(mx))} to {_m(max(mx))} m; both goal bounds "
+            f"hold in {inside} of {len(ok)}" + (f"; the maximum moves by more than {SPREAD_SHARE:.0%} for gain "
+                                                 f"changes of at most {max(abs(hi - 1), abs(1 - lo)):.0%}."
+                                                 if wide else "; the maximum is steady."))
+
+
+SPREAD_SHARE = 0.2  # a maximum that moves by more than 20 % of its lowest value is "sensitive"
+
+
+def seeds_alike(where: str, family: str, spreads: Mapping[str, float]) -> str | None:
+    """A held-out family whose seeds fly alike: ``spreads`` controller -> the largest minus the
+    smallest RMS 3-D over the family's runs [m]. If every controller's runs are identical
+    (within :data:`SAME_M`), the seeds change nothing on this plant (no turbulence model), and
+    the family's ratios compare nothing; None when the runs differ."""
+    finite = [v for v in spreads.values() if math.isfinite(v)]
+    if not finite or max(finite) > SAME_M:
+        return None
+    return (f"On {where}, {family}: every run of every controller flies alike whatever its seed (spread at most "
+            f"{max(finite):.2g} m): the seeds change nothing on this plant, so this family's ratios compare nothing.")
+
+
+SAME_M = 1e-9  # runs whose RMS 3-D differ by no more than this [m] are the same flight

@@ -110,16 +110,72 @@ def _tables_section(df: pd.DataFrame, aircraft: Sequence[str], sets: Sequence[st
     return lines + [""]
 
 
-def _tuned_section(df: pd.DataFrame, aircraft: Sequence[str], rows_order: Sequence[str]) -> tuple[list[str], dict]:
-    lines = ["## Tuned: Figure 11 and the held-out families", "",
+def _ratio(js: pd.DataFrame, pm: pd.DataFrame, labels: Sequence[str]) -> tuple[float, int, int, float]:
+    """Over ``labels`` (rows flown on both plants): the median ratio of RMS 3-D (point mass /
+    JSBSim), how many within the factor (a run not ``ok`` on either plant counts as outside),
+    how many runs, and the ratio furthest from 1 (NaN if a run failed)."""
+    from harness.report.fidelity import within
+
+    ratios = [_value(pm, lab) / _value(js, lab) if _value(js, lab) > 0 else math.nan for lab in labels]
+    finite = [r for r in ratios if math.isfinite(r) and r > 0]
+    median = float(pd.Series(finite).median()) if finite else math.nan
+    far = max(finite, key=lambda r: abs(math.log(r))) if finite and len(finite) == len(ratios) else math.nan
+    return median, sum(within(r) for r in ratios), len(labels), far
+
+
+def _fidelity_section(df: pd.DataFrame, aircraft: Sequence[str], sets: Sequence[str], goal: str) -> list[str]:
+    from harness.report.fidelity import GOAL_FACTOR
+
+    lines = ["## Cross-fidelity: the point mass like each aircraft against JSBSim", "",
+             f"Per escape set, the ratio of RMS 3-D errors, point mass like the aircraft over its JSBSim model as "
+             f"shipped, on the runs above: Figure 11 (one run), Tables 2 and 3 (the median over the nine rows, and "
+             f"how many rows lie within a factor of {GOAL_FACTOR:g}). `{goal}` is the shipped escape set on "
+             "Figure 11.", ""]
+    ind = df.attrs.get("indicators")
+    head = ["escapes", *(f"{a}: {f}" for a in aircraft for f in ("Figure 11", "Table 2", "Table 3"))]
+    rows, found = [], []
+    for s in [*sets, goal]:
+        cells = [s]
+        for a in aircraft:
+            here = df[df["aircraft"] == a]
+            lab = SEP.join(("shipped", goal)) if s == goal else SEP.join(("paper gains", s))
+            fams = {"Figure 11": _ratio(here[here["section"] == "fig11"], here[here["section"] == "fig11_pm"], [lab])}
+            if s != goal:
+                for table, name in (("table2", "Table 2"), ("table3", "Table 3")):
+                    js = here[here["section"] == table]
+                    fams[name] = _ratio(js, here[here["section"] == f"{table}_pm"],
+                                        [x for x in js["label"] if x.endswith(SEP + s)])
+            for name in ("Figure 11", "Table 2", "Table 3"):
+                r = fams.get(name)
+                cells.append("" if r is None else (f"{_m(r[0])}" if r[2] == 1 else f"{_m(r[0])} ({r[1]}/{r[2]})"))
+            sides: list[dict[str, float] | None] = [None, None]
+            if ind is not None and not ind.empty:
+                for i, section in enumerate(("fig11", "fig11_pm")):
+                    hit = ind[(ind["aircraft"] == a) & (ind["section"] == section) & (ind["label"] == lab)]
+                    if not hit.empty:
+                        sides[i] = {k: float(v) for k, v in hit.iloc[0].items() if k in _INDICATORS}
+            found.append("- " + F.cross_fidelity(f"{s} on {a}", fams, sides[0], sides[1]))
+        rows.append(cells)
+    return lines + _table(head, rows) + ["", *found, ""]
+
+
+_INDICATORS = ("at_max_fraction", "offset_beyond_fraction", "rms_beta_deg", "std_alpha_deg",
+               "throttle_saturated_fraction")
+
+
+def _tuned_section(df: pd.DataFrame, aircraft: Sequence[str], rows_order: Sequence[str],
+                   suffix: str = "", plant: str = "JSBSim") -> tuple[list[str], dict]:
+    """The tuned rows' Figure 11 and held-out table per aircraft, on JSBSim or (``suffix``
+    ``"_pm"``) on the point mass like it; the held-out ratios to the tuned linear PID."""
+    lines = [f"## Tuned: Figure 11 and the held-out families ({plant})", "",
              "Every row tuned by aapf-tune with the same budget (above); `escape_combined` is "
              "`scenarios/escape_combined.yaml` as shipped (one gain set for both aircraft, not tuned by this "
              "command). Per family: the mean ± the 95 % CI of the mean (worst run) of RMS 3-D, m; in "
              "brackets the mean over the tuned linear PID's.", ""]
     ratios: dict[tuple[str, str, str], float] = {}
     for a in aircraft:
-        fig = df[(df["aircraft"] == a) & (df["section"] == "fig11")]
-        held = df[(df["aircraft"] == a) & (df["section"] == "heldout")].copy()
+        fig = df[(df["aircraft"] == a) & (df["section"] == "fig11" + suffix)]
+        held = df[(df["aircraft"] == a) & (df["section"] == "heldout" + suffix)].copy()
         parts = held["label"].str.split(SEP, regex=False)
         held["family"], held["controller"] = parts.str[0], parts.str[3]
         families = list(dict.fromkeys(held["family"]))
@@ -140,9 +196,17 @@ def _tuned_section(df: pd.DataFrame, aircraft: Sequence[str], rows_order: Sequen
                 cells.append(f"{_stat_cell(ok)} [{_m(ratio)}x{note}]")
             rows.append(cells)
         lines += [f"### {a}", "", *_table(head, rows), ""]
+        for f in families:  # a family whose seeds change nothing on this plant (the point mass's turbulence)
+            fam = held[(held["family"] == f) & (held["status"] == "ok")]
+            if fam["label"].str.split(SEP, regex=False).str[2].nunique() > 1:
+                spread = {c: float(g["rms_error_3d_m"].max() - g["rms_error_3d_m"].min())
+                          for c, g in fam.groupby("controller")}
+                same = F.seeds_alike(f"{a} ({plant})", f, spread)
+                if same:
+                    lines += ["- " + same]
         means = {c: float(held[(held["controller"] == c) & (held["status"] == "ok")]["rms_error_3d_m"].mean())
                  for c in rows_order}
-        lines += ["- " + F.best_of(means, f"held-out mean RMS 3-D on {a} (all families)"), ""]
+        lines += ["- " + F.best_of(means, f"held-out mean RMS 3-D on {a} ({plant}, all families)"), ""]
     return lines, ratios
 
 
@@ -186,6 +250,15 @@ def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tup
             if best and rows_rms[best].get(a, 0.0) >= F.GOAL_RMS_M:
                 axes = {ax: _value(fig, best, f"rms_error_{ax}_m") for ax in F.AXES}
                 lines.append(f"- On {a}, {best}: " + F.dominant_axis(axes) + ".")
+        for a in aircraft:  # how much of the shipped figure is margin, how much one draw
+            sens = df[(df["aircraft"] == a) & (df["section"] == "fig11_sens")]
+            if not sens.empty:
+                lines.append("- " + F.sensitivity(a, {float(lab.rsplit(SEP, 1)[1]): (
+                    _value(sens, lab), _value(sens, lab, "max_error_3d_m")) for lab in sens["label"]}))
+        for a in aircraft:  # does any controller of the ablation reach the bounds on this airframe?
+            fig = df[(df["aircraft"] == a) & (df["section"] == "fig11")]
+            lines.append("- " + F.any_row_meets(a, {lab: (_value(fig, lab), _value(fig, lab, "max_error_3d_m"))
+                                                    for lab in fig["label"]}))
     lines.append("")
     lines += _table(["aircraft", "Figure 11 RMS 3-D", "max 3-D", "RMS E_x", "RMS E_y", "RMS E_z"], rows)
     return lines + [""]
@@ -241,8 +314,12 @@ def write(df: pd.DataFrame, tuned: Mapping[str, Mapping[str, Mapping[str, Any]]]
     if has_pm:
         lines += _fig11_section(df, aircraft, sets, "fig11_pm", "the point mass like each aircraft")
     lines += _tables_section(df, aircraft, sets)
+    if has_pm and (df["section"] == "table2_pm").any():
+        lines += _fidelity_section(df, aircraft, sets, goal)
     tuned_lines, _ = _tuned_section(df, aircraft, [*controllers, goal])
     lines += tuned_lines
+    if (df["section"] == "heldout_pm").any():
+        lines += _tuned_section(df, aircraft, [*controllers, goal], "_pm", "the point mass like each aircraft")[0]
     md = out / "ablation.md"
     write_text(md, "\n".join(lines).rstrip() + "\n")
     return md
