@@ -138,6 +138,34 @@ def test_a_model_by_path_brings_the_packages_shared_files_along(tmp_path):
         assert [c.where for c in fcs_graph.readers(comps, pilot)] == ["Systems/aapf_wiring.xml"], pilot
 
 
+def test_every_engines_throttle_is_pilot_plus_autopilot(tmp_path):
+    """The twin-piston c310: one sum per engine, each writing its engine's throttle position (its
+    FCS writes none); on the real model each is its own pilot throttle plus the autopilot's."""
+    import jsbsim
+
+    from harness.backends.jsbsim import package_root
+
+    (tmp_path / "aircraft").mkdir()
+    folder, found = adopt("twin", "jsbsim:c310", tmp_path / "aircraft", package_root(), ROOT / GENERIC_AUTOPILOT)
+    assert [k for _, k in found.engines] == ["piston", "piston"]
+    comps = fcs_graph.load_model(folder / "twin.xml").components()
+    assert {"fcs/throttle-pos-norm", "fcs/throttle-pos-norm[1]"} <= fcs_graph.reached(comps, "ap/throttle-cmd-norm")
+    fdm = jsbsim.FGFDMExec(str(tmp_path), None)
+    fdm.set_debug_level(0)
+    assert fdm.load_model("twin")
+    fdm["ic/h-sl-ft"], fdm["ic/vt-fps"] = 5000.0, 150.0
+    fdm.run_ic()
+    fdm["fcs/throttle-cmd-norm[0]"], fdm["fcs/throttle-cmd-norm[1]"] = 0.3, 0.4
+    fdm["ap/engage"], fdm["ap/airspeed-min-mps"], fdm["ap/airspeed-max-mps"] = 1.0, 1.0, 100.0
+    fdm["ap/airspeed-setpoint-mps"] = 47.0  # above the 45.7 m/s it flies: the autopilot adds throttle
+    for _ in range(10):
+        fdm.run()
+        ap = fdm["ap/throttle-cmd-norm"]
+        assert fdm["fcs/throttle-pos-norm[0]"] == pytest.approx(min(1.0, max(0.0, 0.3 + ap)), abs=1e-9)
+        assert fdm["fcs/throttle-pos-norm[1]"] == pytest.approx(min(1.0, max(0.0, 0.4 + ap)), abs=1e-9)
+    assert ap > 0.1
+
+
 @pytest.mark.parametrize("source, needle", [
     ("jsbsim:J3Cubb", "--from: no model 'J3Cubb' in the jsbsim package (did you mean J3Cub"),
     ("jsbsim:ball", "cannot wire ball.xml: no component of its flight controls reads fcs/aileron-cmd-norm"),
