@@ -18,30 +18,50 @@ WIRES = [wiring.Wire("fcs/aileron-cmd-norm", "ap/aileron-cmd-norm", "aapf-wiring
 
 
 def test_redirect_rewrites_the_reads_only():
-    text = """<channel name="x">
+    text = """<system name="x"><channel name="x">
   <!-- fcs/aileron-cmd-norm in a comment stays -->
   <summer name="fcs/aileron-cmd-norm-filtered">
     <input> -fcs/aileron-cmd-norm </input>
     <input>fcs/throttle-cmd-norm[0]</input>
     <input>fcs/throttle-cmd-norm[1]</input>
-    <output>fcs/aileron-cmd-norm</output>
+    <output>fcs/other</output>
   </summer>
   <switch name="s"><default value="fcs/aileron-cmd-norm"/>
     <test value="fcs/throttle-cmd-norm"> fcs/aileron-cmd-norm GT 0.5 </test></switch>
   <fcs_function name="f"><function><property>fcs/aileron-cmd-norm-x</property></function></fcs_function>
-</channel>"""
+  <pure_gain name="fcs/aileron-cmd-norm"><input>fcs/x</input></pure_gain>
+</channel></system>"""
     out, n = wiring.redirect(text, WIRES)
     # read: the negated input, throttle [0], the default, the test's value and its condition (5);
-    # kept: the comment, the component's name, its output, throttle [1] and a longer name
+    # kept: the comment, a component's name, throttle [1] and a longer name
     assert n == 5
     assert "<input> -aapf-wiring/aileron-cmd-norm </input>" in out
     assert "<input>aapf-wiring/throttle-cmd-norm-0</input>" in out
     assert "<input>fcs/throttle-cmd-norm[1]</input>" in out
-    assert "<output>fcs/aileron-cmd-norm</output>" in out
     assert '<default value="aapf-wiring/aileron-cmd-norm"/>' in out
     assert '<test value="aapf-wiring/throttle-cmd-norm-0"> aapf-wiring/aileron-cmd-norm GT 0.5 </test>' in out
     assert "<!-- fcs/aileron-cmd-norm in a comment stays -->" in out
     assert 'name="fcs/aileron-cmd-norm-filtered"' in out and "fcs/aileron-cmd-norm-x" in out
+    assert '<pure_gain name="fcs/aileron-cmd-norm">' in out
+
+
+def test_a_component_that_passes_the_pilot_command_through_keeps_reading_it():
+    """A model's own autopilot that writes the pilot throttle (Short_S23's auto-boost: the pilot's
+    value while disengaged) must read the pilot's, not the sum, or each frame would add the
+    autopilot's increment to the pilot command again; its other reads are redirected."""
+    text = """<system name="x"><channel name="x">
+  <switch name="auto-boost/throttle-cmd-norm[0]">
+   <default value="fcs/throttle-cmd-norm[0]"/>
+   <test value="auto-boost/throttle-cmd[0]"> fcs/aileron-cmd-norm GT 0.0 </test>
+   <output>fcs/throttle-cmd-norm[0]</output>
+  </switch>
+  <summer name="other"><input>fcs/throttle-cmd-norm[0]</input></summer>
+</channel></system>"""
+    out, n = wiring.redirect(text, WIRES)
+    assert n == 2
+    assert '<default value="fcs/throttle-cmd-norm[0]"/>' in out and "<output>fcs/throttle-cmd-norm[0]</output>" in out
+    assert "aapf-wiring/aileron-cmd-norm GT 0.0" in out
+    assert '<summer name="other"><input>aapf-wiring/throttle-cmd-norm-0</input></summer>' in out
 
 
 def test_component_names_become_jsbsims_properties():
@@ -241,3 +261,31 @@ def test_new_without_an_envelope_says_so_and_check_lists_it(tmp_path, monkeypatc
     assert (root / "aircraft" / "cub" / "cub.xml").is_file()
     assert main(["check", "cub"]) == 1
     assert "envelope: none declared in aircraft/cub/aircraft.yaml" in capsys.readouterr().err
+
+
+def test_a_models_own_pass_through_of_the_pilot_throttle_does_not_integrate_the_autopilot(tmp_path):
+    """On the real Short_S23 (its take-off autopilot's switches write each pilot throttle, passing
+    it through while disengaged): with the generic autopilot adding throttle, the pilot commands
+    stay where they were set and each engine gets pilot + autopilot."""
+    import jsbsim
+
+    from harness.backends.jsbsim import package_root
+
+    (tmp_path / "aircraft").mkdir()
+    adopt("s23", "jsbsim:Short_S23", tmp_path / "aircraft", package_root(), ROOT / GENERIC_AUTOPILOT)
+    fdm = jsbsim.FGFDMExec(str(tmp_path), None)
+    fdm.set_debug_level(0)
+    assert fdm.load_model("s23")
+    fdm["ic/h-sl-ft"], fdm["ic/vt-fps"] = 5000.0, 150.0
+    fdm.run_ic()
+    for i in range(4):
+        fdm[f"fcs/throttle-cmd-norm[{i}]"] = 0.3
+    fdm["ap/engage"], fdm["ap/airspeed-min-mps"], fdm["ap/airspeed-max-mps"] = 1.0, 1.0, 100.0
+    fdm["ap/airspeed-setpoint-mps"] = 46.0  # just above its 45.7 m/s: a small, unsaturated increment
+    for _ in range(60):
+        fdm.run()
+        ap = fdm["ap/throttle-cmd-norm"]
+        for i in range(4):
+            assert fdm[f"fcs/throttle-cmd-norm[{i}]"] == pytest.approx(0.3, abs=1e-12)
+            assert fdm[f"fcs/throttle-pos-norm[{i}]"] == pytest.approx(min(1.0, max(0.0, 0.3 + ap)), abs=1e-9)
+    assert 0.0 < ap < 0.7

@@ -225,7 +225,8 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
         if surface_problems:
             raise AdoptError(f"cannot wire {model_path.name}: {'; '.join(surface_problems)}")
         own = [c for c in wired.components() if c.where != f"Systems/{autopilot.name}"]
-        leftover = [w.pilot for w in wires for c in own if canonical(w.pilot) in c.reads and w.summed not in c.writes]
+        leftover = [w.pilot for w in wires for c in own if canonical(w.pilot) in c.reads
+                    and not {w.summed, canonical(w.pilot)} & c.writes]  # a pass-through keeps the pilot's
         if leftover:
             raise AdoptError(f"cannot wire {model_path.name}: still read unsummed: {', '.join(sorted(set(leftover)))}")
         if dest.exists():

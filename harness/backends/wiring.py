@@ -16,10 +16,11 @@ it from the wiring's sum.
 from __future__ import annotations
 
 import re
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 
 from harness.backends import properties as P
-from harness.backends.fcs_graph import Component, canonical, readers, writers
+from harness.backends.fcs_graph import Component, canonical, components, readers, writers
 from harness.backends.generic_autopilot import STEM
 
 WIRING_FILE = "aapf_wiring"
@@ -103,26 +104,53 @@ def _token(prop: str) -> re.Pattern[str]:
     return re.compile(r"(?<![\w/\[])(?<![\w/]-)(?:" + "|".join(names) + r")(?![\w\-\[/])")
 
 
+def _pass_throughs(text: str, wires: list[Wire]) -> dict[tuple[str, str], set[str]]:
+    """The components of ``text`` that write a wired pilot command (a model's own autopilot that
+    passes the pilot's through while disengaged: Short_S23's auto-boost switches), by (tag,
+    name), with the pilot commands each writes: their reads of those stay the pilot's, or the
+    autopilot's increment would be added to the pilot command again every frame."""
+    try:
+        root = ET.fromstring(text)
+    except ET.ParseError:
+        return {}
+    pilots = {canonical(w.pilot) for w in wires}
+    found: dict[tuple[str, str], set[str]] = {}
+    for section in [root] if root.tag in ("system", "autopilot", "flight_control") else root:
+        for comp in components(section, ""):
+            if comp.element is not None and comp.writes & pilots:
+                found[(comp.element.tag, comp.element.get("name", ""))] = comp.writes & pilots
+    return found
+
+
 def redirect(text: str, wires: list[Wire]) -> tuple[str, int]:
     """``text`` (a model or system file) with every read of a wired pilot command replaced by
     its sum, and the count of replacements. What the text writes (``<output>``, a component's
-    ``name``) and its comments are left as they are."""
-    patterns = [(_token(w.pilot), w.summed) for w in wires]
+    ``name``), its comments, and the reads of a component that writes that pilot command itself
+    are left as they are."""
+    keep = _pass_throughs(text, wires)
     parts = _TAG_RE.split(text)
     count = 0
     in_output = False
+    inside: list[tuple[str, set[str]]] = []  # the open pass-through component: its tag, its pilots
 
     def sub(s: str) -> str:
         nonlocal count
-        for pattern, summed in patterns:
-            s, n = pattern.subn(summed, s)
-            count += n
+        skip = inside[-1][1] if inside else set()
+        for w in wires:
+            if canonical(w.pilot) not in skip:
+                s, n = _token(w.pilot).subn(w.summed, s)
+                count += n
         return s
 
     for i, part in enumerate(parts):
         if i % 2:  # a tag or a comment
             if part.startswith("<!--"):
                 continue
+            opened = re.match(r'<([\w-]+)\b[^>]*?\bname="([^"]*)"', part)
+            if opened and (opened.group(1), opened.group(2)) in keep and not part.endswith("/>"):
+                inside.append((opened.group(1), keep[(opened.group(1), opened.group(2))]))
+            elif inside and part.startswith(f"</{inside[-1][0]}"):
+                inside.pop()
             if re.match(r"<output\b", part) and not part.endswith("/>"):
                 in_output = True
             elif part.startswith("</output"):
