@@ -96,6 +96,7 @@ def test_a_failed_trim_names_the_axis_the_speed_the_configuration_and_a_remedy(z
     assert not rep.ok and rep.axis == axis
     assert f"{axis} would not trim at {v_mps:g} m/s, 150 m, longitudinal trim" in rep.message
     assert what_to_try(axis) in rep.message and "\n" not in rep.message
+    assert "its envelope: 9.22-24.03 m/s at 150 m, aircraft/zagi/aircraft.yaml" in rep.message
 
 
 def test_failed_axis_reads_jsbsims_words():

@@ -208,8 +208,8 @@ class JSBSimBackend(BackendBase):
         said = " ".join(line.strip() for line in captured.text.splitlines() if line.strip())
         if not ok:
             axis = failed_axis(said)
-            message = failure_message(axis, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m,
-                                      mode=self.spec.trim.mode, said=" ".join(w for w in (message, said) if w))
+            message = failure_message(axis, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m, mode=self.spec.trim.mode,
+                                      said=" ".join(w for w in (message, said) if w), envelope=self._envelope_text())
 
         residuals = {
             "udot_fps2": self._get(jp.UDOT),
@@ -226,7 +226,8 @@ class JSBSimBackend(BackendBase):
             if bad:
                 ok, axis = False, failed_axis(f"Sorry, {bad[0].split('_')[0]} doesn't appear to be trimmable")
                 message = failure_message(axis, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m, mode=self.spec.trim.mode,
-                                          said="residuals out of tolerance: " + ", ".join(bad))
+                                          said="residuals out of tolerance: " + ", ".join(bad),
+                                          envelope=self._envelope_text())
         if ok:
             message = (
                 "{mode} trim ok (udot {udot_fps2:.1e} ft/s^2, wdot {wdot_fps2:.1e} ft/s^2, "
@@ -257,6 +258,10 @@ class JSBSimBackend(BackendBase):
             message=message,
             axis=axis,
         )
+
+    def _envelope_text(self) -> str:
+        env = self.spec.envelope
+        return "" if env is None else env.describe(self.aircraft)
 
     def _trim_aileron(self) -> None:
         """Aileron that cancels the propeller's roll moment: da = -L_prop / (Clda qbar S b)."""

@@ -47,9 +47,12 @@ def what_to_try(axis: str) -> str:
     return entry[1] if entry else _NO_AXIS
 
 
-def failure_message(axis: str, *, airspeed_mps: float, alt_m: float, mode: str, said: str) -> str:
-    """One line: the axis, the speed and configuration, what to try, and JSBSim's own words."""
+def failure_message(axis: str, *, airspeed_mps: float, alt_m: float, mode: str, said: str,
+                    envelope: str = "") -> str:
+    """One line: the axis, the speed and configuration, what to try (with the aircraft's declared
+    ``envelope``, as text, where it has one), and JSBSim's own words."""
     where = f"at {airspeed_mps:.3g} m/s, {alt_m:.4g} m, {mode} trim"
     head = f"{axis} would not trim {where}" if axis else f"did not converge {where}"
+    known = f"; its envelope: {envelope}" if envelope else ""
     words = f" (JSBSim: {said})" if said else ""
-    return f"JSBSim trim failed: {head}; {what_to_try(axis)}{words}"
+    return f"JSBSim trim failed: {head}; {what_to_try(axis)}{known}{words}"
