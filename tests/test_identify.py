@@ -124,6 +124,8 @@ def test_cli_list_and_bad_input(capsys):
     out = capsys.readouterr().out.splitlines()
     assert [ln.split()[0] for ln in out] == list(A.aircraft_names())
     assert all("point mass: roll" in ln for ln in out)
+    zagi = next(ln for ln in out if ln.startswith("zagi "))
+    assert zagi.endswith("; envelope 9.22-24.03 m/s, cruise 16.62]")  # its declaration's
     assert cli.main(["measure", "nosuch"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "NAME: no such aircraft" in err[0]

@@ -1,7 +1,7 @@
 """``aapf-aircraft``: the aircraft of ``aircraft/``, one subcommand per task.
 
-- ``aapf-aircraft list``: every aircraft with its one-line description and whether its
-  point mass is measured;
+- ``aapf-aircraft list``: every aircraft with its one-line description, whether its
+  point mass is measured, and its envelope;
 - ``aapf-aircraft new NAME --from jsbsim:MODEL|PATH`` and ``aapf-aircraft check NAME``: adopt a
   JSBSim model, and say whether an aircraft is flyable (:mod:`harness.cli.aircraft_adopt`);
 - ``aapf-aircraft measure NAME [--airspeed MPS] [--dry-run]``: fly step responses on the
@@ -80,9 +80,11 @@ def _cmd_list(args: argparse.Namespace) -> int:
         except AircraftError as err:
             print(f"{n:<{width}}  (bad declaration: {err})")
             continue
-        m = spec.point_mass_model
+        m, env = spec.point_mass_model, spec.envelope
         note = ("point mass not measured" if m is None else
                 f"point mass: roll {m.roll_tau_s:.3g} s, bank rate {_number(m.roll_rate_limit_deg_s, '.3g')} deg/s")
+        note += ("; no envelope" if env is None else
+                 f"; envelope {env.min_level_mps:g}-{env.max_level_mps:g} m/s, cruise {env.cruise_mps:g}")
         print(f"{n:<{width}}  {spec.description}  [{note}]")
     return 0
 
