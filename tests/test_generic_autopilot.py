@@ -102,6 +102,7 @@ def test_a_setting_the_autopilot_does_not_declare_is_a_contract_problem(tmp_path
         f"autopilot {SYSTEM_FILE}: does not declare ap/roll-kpp (autopilot.settings of aircraft.yaml)"]
     with pytest.raises(ValueError, match="ap/roll-kpp"):
         copy_with_generic_autopilot("zagi", tmp_path / "b", {"ap/roll-kpp": 1.0})
+    assert not (tmp_path / "b").exists()  # refused before anything is written
 
 
 def test_settings_are_in_force_from_the_trim_on(tmp_path):

@@ -62,6 +62,10 @@ def copy_with_generic_autopilot(name: str, dest_root: Path, settings: Mapping[st
     Returns the copy's folder."""
     src_root = project_root() if src_root is None else Path(src_root)
     spec = load_aircraft(name, src_root)
+    known = declared_defaults(canonical_path(src_root))
+    unknown = sorted(set(settings) - set(known))
+    if unknown:  # refused before anything is written
+        raise ValueError(f"settings: the generic autopilot declares no {unknown[0]!r}")
     src, dest = src_root / "aircraft" / name, Path(dest_root) / "aircraft" / name
     shutil.copytree(src, dest, dirs_exist_ok=True)
     common = Path(dest_root) / "aircraft" / "common"
@@ -71,10 +75,6 @@ def copy_with_generic_autopilot(name: str, dest_root: Path, settings: Mapping[st
     model = dest / f"{name}.xml"
     model.write_text(_swap_include(model.read_text(encoding="utf-8"), Path(spec.autopilot.file).stem),
                      encoding="utf-8")
-    known = declared_defaults(canonical_path(src_root))
-    unknown = sorted(set(settings) - set(known))
-    if unknown:
-        raise ValueError(f"settings: the generic autopilot declares no {unknown[0]!r}")
     tunable = {k: v.model_dump() for k, v in spec.autopilot.tunable.items() if k in known}
     section = {"autopilot": {"file": SYSTEM_FILE, "tunable": tunable,
                              "settings": {k: float(v) for k, v in settings.items()}}}
