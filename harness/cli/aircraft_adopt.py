@@ -100,7 +100,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         for p in problems:
             print(f"  - {p}", file=sys.stderr)
         return EXIT_FAILED
-    print(f"{args.name}: flyable (the contract holds, the autopilot is the project's, it trims across its envelope)")
+    print(f"{args.name}: flyable (every check above passed)")
     return 0
 
 
