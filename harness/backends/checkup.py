@@ -116,6 +116,7 @@ def check(root: Path, name: str) -> tuple[list[str], list[str]]:
             signs = sign_problems(name, root, spec, speed, envelope.altitude_m)
             problems += signs
             if not signs:
+                rudder = ", + rudder yaws nose left" if spec.surfaces.rudder_pos else ""
                 lines.append("signs: each surface turns the aircraft the way its ap/*-sign declares (+ aileron "
-                             "rolls right, + elevator pitches nose down, + rudder yaws nose left at sign 1)")
+                             f"rolls right, + elevator pitches nose down{rudder} at sign 1)")
     return lines, problems
