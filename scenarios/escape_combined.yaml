@@ -3,16 +3,17 @@
 # 50 s, both reversing at 70 s) on both JSBSim airframes as shipped (--set aircraft=... only).
 # The escapes (docs/equations.md section 10): the airspeed setpoint from the along-track
 # channel alone, the x integral restarted when the UAV crosses the point, the heading offset
-# bounded (here at 32.4 deg, searched). The gains: trial 59 of aapf-tune
+# bounded (here at 28.9 deg, searched). The gains: trial 117 of 220 of aapf-tune
 # tunes/escape_combined.yaml (Figure 11 and one turbulence seed, each on both aircraft),
 # started from the previous set (the Zagi's hand-tuned printed gains with delta_iy 0.1 and a
 # 60 deg bound: Figure 11 RMS 3-D / maximum 2.56 / 6.00 m on the Zagi, 2.76 / 3.98 m on the
-# Ultra Stick). This set: 2.43 / 4.23 m and 2.18 / 3.42 m, and a lower held-out mean RMS 3-D
-# than the previous set in every family on both aircraft (the Zagi's own-position noise equal).
-# The trials that flew Figure 11 better (1.94 / 4.05 m and 1.53 / 2.85 m) doubled the Zagi's
-# held-out gust error. The Zagi's figures move with the gains' fifth digit (the page flies
-# them scaled by 0.99-1.01). docs/reproduction/ablation.md says how close this set comes to
-# the goal, and what limits it.
+# Ultra Stick). This set: 1.96 / 3.44 m and 1.75 / 2.99 m, and with every gain scaled by
+# 0.99-1.01 it stays within 1.93-2.04 / 3.30-3.63 m and 1.72-1.80 / 2.86-3.01 m. Held out, its
+# mean RMS 3-D is lower than the previous set's in every family on both aircraft but the Ultra
+# Stick's own-position noise (2.18x the tuned linear PID against 1.94x) and turbulence (3.65x
+# against 3.62x). Trials that flew Figure 11 as well or better (trial 134: 2.01 / 2.96 m and
+# 1.79 / 2.71 m) tripled the held-out gust error. docs/reproduction/ablation.md says how close
+# this set comes to the goal, and what limits it.
 name: escape_combined
 description: Figure 11's gusts, the AAPF-PID with the combined escapes and one gain set for both aircraft
 aircraft: zagi
@@ -33,19 +34,19 @@ controller:
   x_form: printed
   airspeed_command: x_channel
   x_integral_reset: zone_change
-  heading_offset_limit_deg: 32.44202
-  alpha: 1.48813
-  beta: 1.45678
-  gamma: 0.52672
-  epsilon: 0.00482
-  delta_ix1: 0.03504
-  delta_ix2: 0.03999
-  delta_iy: 0.12775
-  delta_iz: 1.05457
-  delta_dx1: 5.65589
-  delta_dx2: 79.21562
-  delta_dy: 2.69158
-  delta_dz: 5.66862
+  heading_offset_limit_deg: 28.89487
+  alpha: 1.60328
+  beta: 0.42601
+  gamma: 0.67826
+  epsilon: 0.00878
+  delta_ix1: 0.03212
+  delta_ix2: 0.03933
+  delta_iy: 0.15366
+  delta_iz: 1.29589
+  delta_dx1: 7.85067
+  delta_dx2: 54.92969
+  delta_dy: 1.6543
+  delta_dz: 3.62282
 limits: {roll_deg: 30, pitch_deg: 15, airspeed_min_mps: 10, airspeed_max_mps: 20}
 gusts:
   - direction: lateral_from_left
@@ -66,15 +67,15 @@ metrics:
 # as it is, on each aircraft, plus 30 %. The goal's own bounds (RMS 3-D under 1 m, maximum
 # under 3 m) are judged in docs/reproduction/ablation.md, from the runs.
 expect:
-  rms_error_x_m: {max: 1.14}
-  rms_error_y_m: {max: 2.92}
-  rms_error_z_m: {max: 0.35}
-  rms_error_3d_m: {max: 3.15}
-  max_error_3d_m: {max: 5.51}
+  rms_error_x_m: {max: 0.62}
+  rms_error_y_m: {max: 2.47}
+  rms_error_z_m: {max: 0.21}
+  rms_error_3d_m: {max: 2.55}
+  max_error_3d_m: {max: 4.47}
 expect_for:
   ultrastick25e:
-    rms_error_x_m: {max: 0.65}
-    rms_error_y_m: {max: 2.66}
-    rms_error_z_m: {max: 0.72}
-    rms_error_3d_m: {max: 2.83}
-    max_error_3d_m: {max: 4.45}
+    rms_error_x_m: {max: 0.5}
+    rms_error_y_m: {max: 2.18}
+    rms_error_z_m: {max: 0.44}
+    rms_error_3d_m: {max: 2.28}
+    max_error_3d_m: {max: 3.88}

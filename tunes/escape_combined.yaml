@@ -3,7 +3,7 @@
 # each aircraft (escape_combined_training.yaml), so one trial scores the set on both; the
 # objective and sampler are every tune's. The escapes stay fixed; the heading bound is searched.
 # Started from the previous shipped set (the Zagi's hand-tuned printed gains, delta_iy 0.1,
-# heading bound 60 deg); its trial 59 of 100 is the shipped set (scenarios/escape_combined.yaml).
+# heading bound 60 deg); its trial 117 of 220 is the shipped set (scenarios/escape_combined.yaml).
 name: escape_combined
 description: 'the combined escapes'' gains, one set for both aircraft, on the common training cases'
 controller: {type: aapf_pid, x_form: printed, airspeed_command: x_channel, x_integral_reset: zone_change}
@@ -34,4 +34,4 @@ objective:
   failure_value: 100
 sampler: {type: tpe, seed: 0, startup_trials: 8}
 pruner: {type: median, startup_trials: 5, warmup_cases: 2}
-trials: 100
+trials: 220
