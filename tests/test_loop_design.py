@@ -172,3 +172,37 @@ def test_crossfeeds_cancel_the_moments_they_are_for(l_beta, l_r, n_p, n_da, a1, 
     dr = c[GA.RUDDER_FF_P.name] * p * b2v + c[GA.RUDDER_FF_R.name] * r * b2v
     assert -abs(n_dr) * dr + n_p * p + n_da * (a1 / a2) * p + n_r * r == pytest.approx(0, abs=1e-9)
     assert -abs(n_dr) * c[GA.RUDDER_FF_ACCEL.name] == pytest.approx(1.0)
+
+
+def _lateral(**over: float) -> ld.Lateral:
+    # the Zagi's generic copy as tune identifies it at 16.6 m/s (docs/aircraft.md)
+    base = dict(y_beta=-0.47, p_beta=0.05, n_beta=14.2, n_r=-0.34, n_p=-0.26, n_da=-0.39, a_phi1=7.36,
+                a_phi2=90.1, l_beta=-15.1, l_r=0.70, airspeed_mps=16.6)
+    return ld.Lateral(**{**base, **over})
+
+
+ROLL = ld.Pid(1.58, 0.156, 1.88)
+
+
+def test_lateral_model_holds_the_two_state_dutch_roll_where_it_decouples():
+    # with no side force (Y_b = P_b = 0) and no yawing moment of roll or aileron (N_p = N_da = 0)
+    # the sideslip and yaw rate are driven by the bank only: beta' = -r + (g/V) phi,
+    # r' = N_b beta + N_r r, so among the modes is s^2 - N_r s + N_b: omega = sqrt(14.2) = 3.768,
+    # zeta = 0.34 / (2 * 3.768) = 0.04511 (the roll and heading modes are far better damped)
+    p = _lateral(y_beta=0.0, p_beta=0.0, n_p=0.0, n_da=0.0)
+    a, _, _ = ld.lateral_matrices(p, ROLL, 0.0333, 0.84)
+    assert ld.least_damping(a) == pytest.approx(0.04511, abs=1e-4)
+
+
+def test_sideslip_to_roll_raises_the_dutch_roll_damping_of_a_rudderless_airframe():
+    p = _lateral()
+    a, b, c = ld.lateral_matrices(p, ROLL, 0.0333, 0.84)
+    open_zeta = ld.least_damping(a)
+    k, z = ld.design_sideslip_to_roll(p, ROLL, 0.0333, 0.84, 0.7)
+    assert open_zeta < 0.15 and k > 0.0 and z > 2.0 * open_zeta
+    assert z == pytest.approx(ld.least_damping(a - k * np.outer(b, c)))
+    # the smallest gain on the grid that reaches an easier target
+    k2, z2 = ld.design_sideslip_to_roll(p, ROLL, 0.0333, 0.84, 0.2)
+    assert z2 >= 0.2 and k2 < k and ld.least_damping(a - (k2 - 4.0 / 160) * np.outer(b, c)) < 0.2
+    m = ld.margins(ld.sideslip_roll_loop(p, ROLL, k, 0.0333, 0.84, 1.0 / 120.0), n=1500)
+    assert m.phase_margin_deg > 45.0 and m.gain_margin_db > 6.0

@@ -82,3 +82,22 @@ def test_bad_design_key_speed_and_untrimmable_speed_are_one_line_errors(tmp_path
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "trim at 4 m/s" in err[0] and "try another --airspeed" in err[0]
     assert path.read_text(encoding="utf-8") == before
+
+
+def test_tune_designs_the_dutch_roll_damping_of_a_rudderless_flying_wing(tmp_path, monkeypatch, capsys):
+    # The Zagi's model flying the generic autopilot with its surface deflections only (as
+    # benchmarks/generic_autopilot.py makes it): its dutch roll (about 3.8 rad/s, damping under
+    # 0.1) has no rudder to damp it, so without a sideslip-to-roll gain tune's own 10 deg heading
+    # step overshoots about 33 % and tune refuses it (measured before the gain was designed).
+    from harness.backends.generic_autopilot import copy_with_generic_autopilot
+
+    copy_with_generic_autopilot("zagi", tmp_path, {"ap/aileron-full-rad": 0.5236, "ap/elevator-full-rad": 0.7854})
+    monkeypatch.setenv("AAPF_ROOT", str(tmp_path))
+    assert cli.main(["tune", "zagi"]) == 0, capsys.readouterr().err
+    out = capsys.readouterr().out
+    row = next(ln for ln in out.splitlines() if ln.startswith("| sideslip |"))
+    assert "no rudder: dutch roll" in row and row.endswith("| met |")
+    gain = A.load_aircraft("zagi").autopilot.settings["ap/sideslip-to-roll-gain"]
+    assert gain > 0.5
+    heading = [ln for ln in out.splitlines() if ln.startswith("| heading | 10 deg")]
+    assert heading and heading[0].endswith("| ok |")

@@ -20,6 +20,9 @@ the Ultra Stick's roll increments so, against 96 % with ``d[k+1]``):
   (eq. 5.29, its stiffness on alpha);
 - yaw (where there is a rudder; roll held): a rudder doublet, ``beta' + r = Y_b beta + (g/V) phi + c``,
   ``r' = N_b beta + N_r r + N_p p + N_dr dr + c``;
+- dutch roll (no rudder; roll held, heading loop off): an aileron doublet, ``beta' + r - (g/V) phi =
+  Y_b beta + P_b p + c``, ``r' = N_b beta + N_r r + N_p p + N_da da + c`` (what the sideslip-to-roll
+  gain is designed on);
 - airspeed (roll and pitch held): a throttle step, ``V' = -a_v (V - V0) + b_v x + c`` with ``x`` the
   throttle through a first-order engine lag, the lag found by a search over it (eq. 6.32).
 
@@ -88,6 +91,20 @@ class YawPlant:
 
 
 @dataclass(frozen=True)
+class DutchRoll:
+    """A rudderless airframe's dutch roll, from an aileron doublet with the roll hold on:
+    ``beta' + r = Y_b beta + P_b p + (g/V) phi``, ``r' = N_b beta + N_r r + N_p p + N_da da``."""
+
+    y_beta: float  # [1/s]
+    p_beta: float  # [-], the roll rate's sideslip (alpha of the body axes)
+    n_beta: float  # [1/s^2]
+    n_r: float  # [1/s]
+    n_p: float  # [1/s]
+    n_da: float  # [1/s^2 per rad of aileron]
+    r2: float
+
+
+@dataclass(frozen=True)
 class AirspeedPlant:
     a_v: float  # [1/s]
     b_v: float  # [m/s^2 per unit throttle]
@@ -111,6 +128,7 @@ class Plants:
     yaw: YawPlant | None
     airspeed: AirspeedPlant | None  # identified once the attitude loops hold (second pass)
     span_m: float = 0.0  # the wing span, for the crossfeeds' b/(2V)
+    dutch_roll: DutchRoll | None = None  # rudderless: identified with the roll hold on
 
 
 @dataclass(frozen=True)
@@ -253,6 +271,20 @@ def fit_yaw(rec: Record, airspeed_mps: float) -> YawPlant:
         "dr": rec["rudder_rad"][:-1] - rec["rudder_rad"][0], "c": np.ones(n)})
     _check("yaw", r2, coef["dr"], se["dr"], "yaw-rate")
     return YawPlant(side["beta"], coef["beta"], coef["r"], coef["dr"], min(r2, r2_side))
+
+
+def fit_dutch_roll(rec: Record, airspeed_mps: float) -> DutchRoll:
+    """The dutch roll of a rudderless airframe (:class:`DutchRoll`); the yaw-rate fit must
+    explain :data:`MIN_R2` of its increments with the sideslip's stiffness clearly non-zero."""
+    n = len(rec["u"]) - 1
+    beta, r, p = rec["beta_rad"], rec["r_radps"], rec["p_radps"]
+    side, _, _ = _lstsq(_rates(rec, "beta_rad") + r[:-1] - rec["roll_rad"][:-1] * G_MPS2 / airspeed_mps,
+                        {"beta": beta[:-1], "p": p[:-1], "c": np.ones(n)})
+    coef, r2, se = _lstsq(_rates(rec, "r_radps"), {
+        "beta": beta[:-1], "r": r[:-1], "p": p[:-1], "da": rec["aileron_rad"][:-1] - rec["aileron_rad"][0],
+        "c": np.ones(n)})
+    _check("dutch roll", r2, coef["beta"], se["beta"], "yaw-rate")
+    return DutchRoll(side["beta"], side["p"], coef["beta"], coef["r"], coef["p"], coef["da"], r2)
 
 
 def fit_airspeed(rec: Record, taus_s: np.ndarray | None = None) -> AirspeedPlant:

@@ -152,6 +152,8 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
                                           GA.SIDESLIP_KI.name: g.sideslip_ki_per_s},
                                   f"dutch roll {math.sqrt(max(y.n_beta + y.y_beta * y.n_r, 0)):.3g} -> "
                                   f"{g.omega_radps:.3g} rad/s, zeta {g.zeta:.2f}", my, _meets(my, design)))
+    if p.dutch_roll is not None and p.rudder is None:
+        out.append(_sideslip_to_roll(p, p.dutch_roll, roll_pid, tau, design))
     if p.airspeed is not None:
         a = p.airspeed
         ad = design.airspeed
@@ -173,6 +175,22 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
     return out, settings, problems
 
 
+def _sideslip_to_roll(p: ii.Plants, d: ii.DutchRoll, roll_pid: ld.Pid, heading_tau_s: float,
+                      design: AutopilotDesign) -> LoopResult:
+    """A rudderless airframe's dutch-roll damping: the bank command against the sideslip
+    (:func:`harness.backends.loop_design.design_sideslip_to_roll`) for ``design.yaw.damping``."""
+    r = p.roll
+    lat = ld.Lateral(d.y_beta, d.p_beta, d.n_beta, d.n_r, d.n_p, d.n_da, r.a_phi1, r.a_phi2, r.l_beta, r.l_r,
+                     p.airspeed_mps)
+    a, _, _ = ld.lateral_matrices(lat, roll_pid, p.aileron.tau_s, heading_tau_s)
+    k, z = ld.design_sideslip_to_roll(lat, roll_pid, p.aileron.tau_s, heading_tau_s, design.yaw.damping)
+    m = ld.margins(ld.sideslip_roll_loop(lat, roll_pid, k, p.aileron.tau_s, heading_tau_s, p.dt_s), n=1500)
+    w0 = math.sqrt(max(d.n_beta + d.y_beta * d.n_r, 0.0))
+    return LoopResult("sideslip", {GA.SIDESLIP_TO_ROLL.name: k},
+                      f"no rudder: dutch roll {w0:.3g} rad/s, least damping {ld.least_damping(a):.2f} -> {z:.2f} "
+                      f"({design.yaw.damping:.2f} asked)", m, _meets(m, design) if k > 0 else True)
+
+
 def _second_order(w: float, zeta: float, asked: float) -> str:
     """The closed loop's natural frequency and damping (more than asked where the airframe's
     own damping exceeds it: no negative damping gain)."""
@@ -185,7 +203,8 @@ def _what_to_try(loop: str) -> str:
             "pitch": "declare a lower autopilot.design.pitch.bandwidth_radps or more damping",
             "heading": "declare a larger autopilot.design.heading.separation",
             "airspeed": "declare a lower autopilot.design.airspeed.bandwidth_radps",
-            "yaw": "declare less autopilot.design.yaw.stiffening or damping"}[loop]
+            "yaw": "declare less autopilot.design.yaw.stiffening or damping",
+            "sideslip": "declare less autopilot.design.yaw.damping"}[loop]
 
 
 def airframe_settings(p: ii.Plants, has_rudder: bool) -> dict[str, float]:
@@ -263,6 +282,13 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
         plants = _replace(plants, yaw=yaw)
         _, gains, _ = design_loops(plants, design)
         hold = {**hold, **{k: v for k, v in gains.items() if k.startswith(("ap/yaw", "ap/sideslip"))}}
+    else:  # rudderless: the dutch roll from an aileron doublet with the roll hold on
+        hold[GA.SIDESLIP_TO_ROLL.name] = 0.0
+        dutch = ii.fit_dutch_roll(ii._record(backend, flight, jp.AILERON_CMD, ii.doublet(0.1, 0.5), 4.0,
+                                             engaged=True, settings=_props(hold)), flight.airspeed_mps)
+        plants = _replace(plants, dutch_roll=dutch)
+        _, gains, _ = design_loops(plants, design)
+        hold[GA.SIDESLIP_TO_ROLL.name] = gains.get(GA.SIDESLIP_TO_ROLL.name, 0.0)
     thr = backend.get_property(jp.THROTTLE_CMD)
     du = 0.1 if thr < 0.85 else -0.1
     throttles = tuple(jp.throttle_cmd(i) for i in range(engines))

@@ -275,3 +275,97 @@ def _positive(**values: float) -> None:
     for name, v in values.items():
         if not (math.isfinite(v) and v > 0.0):
             raise ValueError(f"{name} must be positive and finite, got {v!r}")
+
+
+# ---------------------------------------------------------------- rudderless dutch roll
+
+
+@dataclass(frozen=True)
+class Lateral:
+    """The lateral plant of a rudderless airframe with its roll hold (identified with the roll
+    hold on): ``beta' = Y_b beta + P_b p - r + (g/V) phi``, ``r' = N_b beta + N_r r + N_p p +
+    N_da da`` (``da`` the whole aileron, the crossfeed's included), ``p' = -a_phi1 p + a_phi2 da
+    + L_b beta + L_r r``; the crossfeed ``-(L_b beta + L_r r)/a_phi2`` cancels the last two."""
+
+    y_beta: float
+    p_beta: float
+    n_beta: float
+    n_r: float
+    n_p: float
+    n_da: float
+    a_phi1: float
+    a_phi2: float
+    l_beta: float
+    l_r: float
+    airspeed_mps: float
+
+
+def lateral_matrices(p: Lateral, roll: Pid, servo_tau_s: float, heading_tau_s: float
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``x' = A x + B phi_extra`` and ``beta = C x`` of the heading and roll holds on the
+    lateral plant, states ``beta, r, p, phi, da, int(e_phi), chi`` (``chi = psi + beta``, the
+    air course the heading loop steers; ``phi_c = V/(g tau) (chi_c - chi) + phi_extra``):
+    the sideslip-to-roll loop ``phi_extra = -k_beta beta`` is broken at ``phi_extra``."""
+    g_v = G_MPS2 / p.airspeed_mps
+    k_psi = 1.0 / (g_v * heading_tau_s)
+    tau = max(servo_tau_s, 1e-3)
+    ff_b, ff_r = -p.l_beta / p.a_phi2, -p.l_r / p.a_phi2  # the crossfeed's aileron per beta, per r
+    a = np.zeros((7, 7))
+    b = np.zeros(7)
+    # beta, r, p, phi, da, i, chi
+    a[0, [0, 1, 2, 3]] = [p.y_beta, -1.0, p.p_beta, g_v]
+    a[1, [0, 1, 2, 4]] = [p.n_beta + p.n_da * ff_b, p.n_r + p.n_da * ff_r, p.n_p, p.n_da]
+    a[2, [2, 4]] = [-p.a_phi1, p.a_phi2]
+    a[3, 2] = 1.0
+    # da' = (kp (phi_c - phi) + ki i - kd p - da) / tau, phi_c = -k_psi chi + phi_extra
+    a[4, [2, 3, 4, 5, 6]] = [-roll.kd_s / tau, -roll.kp / tau, -1.0 / tau, roll.ki_per_s / tau, -roll.kp * k_psi / tau]
+    b[4] = roll.kp / tau
+    a[5, [3, 6]] = [-1.0, -k_psi]
+    b[5] = 1.0
+    a[6, [0, 3]] = [p.y_beta, g_v]
+    c = np.zeros(7)
+    c[0] = 1.0
+    return a, b, c
+
+
+def least_damping(a: np.ndarray) -> float:
+    """The smallest damping ratio of the oscillatory modes of ``x' = A x`` (-inf if unstable,
+    1 where none oscillates)."""
+    lam = np.linalg.eigvals(a)
+    if np.any(lam.real >= 0.0):
+        return -math.inf
+    osc = lam[np.abs(lam.imag) > 1e-6]
+    return float(np.min(-osc.real / np.abs(osc))) if len(osc) else 1.0
+
+
+def design_sideslip_to_roll(p: Lateral, roll: Pid, servo_tau_s: float, heading_tau_s: float, zeta: float,
+                            k_max: float = 4.0, steps: int = 160) -> tuple[float, float]:
+    """The sideslip-to-roll gain ``k_beta`` [rad of bank per rad of sideslip] of a rudderless
+    airframe: the smallest on a grid to ``k_max`` whose closed loop's least-damped mode (the
+    dutch roll) has damping ``zeta``, else the one with the most; returns ``(k_beta, damping)``.
+    Banking against the sideslip turns the velocity toward the nose (``chi' = Y_b beta +
+    (g/V) phi``): the rudderless airframe's only handle on its dutch roll."""
+    a, b, c = lateral_matrices(p, roll, servo_tau_s, heading_tau_s)
+    best = (0.0, least_damping(a))
+    for k in np.linspace(0.0, k_max, steps + 1):
+        z = least_damping(a - float(k) * np.outer(b, c))
+        if z >= zeta:
+            return float(k), z
+        if z > best[1] + 1e-9:
+            best = (float(k), z)
+    return best
+
+
+def sideslip_roll_loop(p: Lateral, roll: Pid, k_beta: float, servo_tau_s: float, heading_tau_s: float,
+                       delay_s: float) -> Loop:
+    """The sideslip-to-roll loop broken at the bank command: ``k_beta C (sI - A)^-1 B`` with one
+    frame of delay."""
+    a, b, c = lateral_matrices(p, roll, servo_tau_s, heading_tau_s)
+    dly = delay(delay_s)
+    eye = np.eye(len(b))
+
+    def ell(s: np.ndarray) -> np.ndarray:
+        flat = np.atleast_1d(s)
+        out = np.array([k_beta * c @ np.linalg.solve(x * eye - a, b) for x in flat.ravel()])
+        return out.reshape(flat.shape) * dly(flat)
+    return ell

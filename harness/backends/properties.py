@@ -194,6 +194,7 @@ class GENERIC_AP:  # noqa: N801 - a namespace of Props, not a type
     YAW_WASHOUT = Prop("ap/yaw-damper-washout-s", "s")
     SIDESLIP_KP = Prop("ap/sideslip-to-rudder-gain", "rad/rad")
     SIDESLIP_KI = Prop("ap/sideslip-to-rudder-ki", "1/s")
+    SIDESLIP_TO_ROLL = Prop("ap/sideslip-to-roll-gain", "rad/rad", "bank command per rad of sideslip (rudderless)")
 
 
 # The autopilot's outputs the airframe's <flight_control> sums into its surfaces and throttle

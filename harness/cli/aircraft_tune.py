@@ -35,6 +35,10 @@ def margins_table(name: str, tuning) -> str:
     if p.yaw is not None:
         lines.append(f"        yaw Y_beta {p.yaw.y_beta:.3g} 1/s, N_beta {p.yaw.n_beta:.3g} 1/s^2, N_r {p.yaw.n_r:.3g} "
                      f"1/s, N_dr {p.yaw.n_dr:.3g} 1/s^2 (R^2 {p.yaw.r2:.4f})")
+    if p.dutch_roll is not None:
+        d = p.dutch_roll
+        lines.append(f"        dutch roll (no rudder, roll held) Y_beta {d.y_beta:.3g} 1/s, N_beta {d.n_beta:.3g} 1/s^2, "
+                     f"N_r {d.n_r:.3g} 1/s, N_p {d.n_p:.3g} 1/s, N_da {d.n_da:.3g} 1/s^2 (R^2 {d.r2:.4f})")
     if p.airspeed is not None:
         a = p.airspeed
         lines.append(f"        airspeed a_v {a.a_v:.3g} 1/s, b_v {a.b_v:.3g} m/s^2, engine lag {a.engine_tau_s:.3g} s "
