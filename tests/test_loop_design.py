@@ -206,3 +206,19 @@ def test_sideslip_to_roll_raises_the_dutch_roll_damping_of_a_rudderless_airframe
     assert z2 >= 0.2 and k2 < k and ld.least_damping(a - (k2 - 4.0 / 160) * np.outer(b, c)) < 0.2
     m = ld.margins(ld.sideslip_roll_loop(p, ROLL, k, 0.0333, 0.84, 1.0 / 120.0), n=1500)
     assert m.phase_margin_deg > 45.0 and m.gain_margin_db > 6.0
+
+
+def test_pitch_plant_with_no_lift_lag_is_beards_and_the_flight_path_pole_is_the_pd_loops_slowest():
+    s = np.array([0.3j, 2.0j, 11.0j])
+    beard = 83.7 / (s * s + 3.45 * s + 148.0)
+    assert np.allclose(ld.pitch_plant(3.45, 148.0, -83.7)(s), beard)
+    # the Zagi's pitch with its lift lag z = 5.65 1/s and the PD part kp 0.72, kd 0.2: without a
+    # servo the loop closes s ((s + a1)(s + z) + a2) + b (kp + kd s)(s + z) = 0
+    a1, a2, b, z, kp, kd = 3.45, 148.0, 83.7, 5.65, 0.72, 0.2
+    poly = np.polyadd(np.polymul([1.0, 0.0], np.polyadd(np.polymul([1.0, a1], [1.0, z]), [a2])),
+                      b * np.polymul([kd, kp], [1.0, z]))
+    slowest = float(np.min(np.abs(np.roots(poly))))
+    assert 0.5 < slowest < 3.0  # the flight path, far below the pitch loop's 14 rad/s
+    pole = ld.flight_path_pole(a1, a2, -b, z, ld.Pid(kp, kd, 1.0), 1e-3)
+    assert pole == pytest.approx(slowest, rel=0.02)
+    assert ld.flight_path_pole(a1, a2, -b, 0.0, ld.Pid(kp, kd, 1.0), 0.03) == math.inf

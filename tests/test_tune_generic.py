@@ -88,7 +88,8 @@ def test_tune_designs_the_dutch_roll_damping_of_a_rudderless_flying_wing(tmp_pat
     # The Zagi's model flying the generic autopilot with its surface deflections only (as
     # benchmarks/generic_autopilot.py makes it): its dutch roll (about 3.8 rad/s, damping under
     # 0.1) has no rudder to damp it, so without a sideslip-to-roll gain tune's own 10 deg heading
-    # step overshoots about 33 % and tune refuses it (measured before the gain was designed).
+    # step overshoots about 33 % and tune refuses it (measured before the gain was designed);
+    # about 2 s of JSBSim.
     from harness.backends.generic_autopilot import copy_with_generic_autopilot
 
     copy_with_generic_autopilot("zagi", tmp_path, {"ap/aileron-full-rad": 0.5236, "ap/elevator-full-rad": 0.7854})
@@ -101,3 +102,7 @@ def test_tune_designs_the_dutch_roll_damping_of_a_rudderless_flying_wing(tmp_pat
     assert gain > 0.5
     heading = [ln for ln in out.splitlines() if ln.startswith("| heading | 10 deg")]
     assert heading and heading[0].endswith("| ok |")
+    # the pitch hold designed on Beard's model (alpha = theta) put its integrator above the flight
+    # path's pole (1.2 rad/s): the 3 deg step overshot 24-26 %; below it, 9 % (measured)
+    pitch = next(ln for ln in out.splitlines() if ln.startswith("| pitch | 3 deg"))
+    assert float(pitch.split("|")[4].strip().rstrip("%")) < 15.0

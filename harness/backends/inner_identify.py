@@ -17,7 +17,8 @@ the Ultra Stick's roll increments so, against 96 % with ``d[k+1]``):
   (Beard & McLain eq. 5.26, the sideslip and yaw-rate moments fitted beside it), and from the
   same flight ``r' = N_b beta + N_r r + N_p p + N_da da + c`` (the adverse yaw);
 - pitch (autopilot off): an elevator doublet, ``q' = -a_th1 q - a_th2 (alpha - alpha0) + a_th3 de + c``
-  (eq. 5.29, its stiffness on alpha);
+  (eq. 5.29, its stiffness on alpha), and from the same flight the lift's lag of the flight path,
+  ``alpha' = q - z_alpha (alpha - alpha0) + z_de de + c``;
 - yaw (where there is a rudder; roll held): a rudder doublet, ``beta' + r = Y_b beta + (g/V) phi + c``,
   ``r' = N_b beta + N_r r + N_p p + N_dr dr + c``;
 - dutch roll (no rudder; roll held, heading loop off): an aileron doublet, ``beta' + r - (g/V) phi =
@@ -79,6 +80,9 @@ class PitchPlant:
     a_th2: float  # [1/s^2]
     a_th3: float  # [1/s^2 per rad of surface], negative: + elevator is nose down
     r2: float
+    # the lift's lag of the flight path behind the pitch, alpha' = q - z_alpha alpha (L_alpha/(m V),
+    # [1/s]; 0: Beard & McLain's alpha = theta)
+    z_alpha: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -258,7 +262,12 @@ def fit_pitch(rec: Record) -> PitchPlant:
         "q": rec["q_radps"][:-1], "alpha": rec["alpha_rad"][:-1] - rec["alpha_rad"][0],
         "de": rec["elevator_rad"][:-1] - rec["elevator_rad"][0], "c": np.ones(n)})
     _check("pitch", r2, coef["de"], se["de"], "pitch-rate")
-    return PitchPlant(-coef["q"], -coef["alpha"], coef["de"], r2)
+    lift, r2_lift, _ = _lstsq(_rates(rec, "alpha_rad") - rec["q_radps"][:-1], {
+        "alpha": rec["alpha_rad"][:-1] - rec["alpha_rad"][0],
+        "de": rec["elevator_rad"][:-1] - rec["elevator_rad"][0], "c": np.ones(n)})
+    # a lift fit that does not explain the flight path leaves Beard's model (no lag)
+    z = -lift["alpha"] if r2_lift >= MIN_R2 and math.isfinite(lift["alpha"]) and lift["alpha"] < 0.0 else 0.0
+    return PitchPlant(-coef["q"], -coef["alpha"], coef["de"], r2, z)
 
 
 def fit_yaw(rec: Record, airspeed_mps: float) -> YawPlant:

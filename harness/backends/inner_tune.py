@@ -28,6 +28,8 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from harness.backends import inner_identify as ii, loop_design as ld, properties as jp
 from harness.backends.base import InitialConditions
 from harness.core.autopilot_design import AutopilotDesign
@@ -130,15 +132,23 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
                                          / math.radians(pd.saturation_error_deg))
     floor = 1.05 * math.sqrt(max(t2, 0.0))
 
+    z_a = p.pitch.z_alpha
+
     def pitch(w: float) -> tuple[ld.Pid, ld.Margins]:
         pid = ld.design_pitch(t1, t2, t3, max(w, floor), pd.damping, ratio)
-        return pid, ld.margins(ld.pitch_loop(t1, t2, t3, pid, p.elevator.tau_s, dt))
+        # the integrator a decade below the flight path's pole where that is slower than the loop
+        fp = ld.flight_path_pole(t1, t2, t3, z_a, pid, p.elevator.tau_s)
+        if fp < max(w, floor):
+            pid = ld.Pid(pid.kp, pid.kd_s, pid.kp * fp / ratio)
+        return pid, ld.margins(ld.pitch_loop(t1, t2, t3, pid, p.elevator.tau_s, dt, z_a))
 
     w_pitch, pitch_pid, m = _search(w0, pd.bandwidth_radps is not None, pitch, design, floor)
+    fp = ld.flight_path_pole(t1, t2, t3, z_a, pitch_pid, p.elevator.tau_s)
+    lagged = f"; lift lag {z_a:.3g} 1/s, flight path {fp:.3g} rad/s, integrator below it" if fp < w_pitch else ""
     out.append(LoopResult("pitch", {GA.PITCH_KP.name: pitch_pid.kp, GA.PITCH_KD.name: pitch_pid.kd_s,
                                     GA.PITCH_KI.name: pitch_pid.ki_per_s},
-                          _second_order(w_pitch, (t1 + pitch_pid.kd_s * abs(t3)) / (2.0 * w_pitch), pd.damping),
-                          m, _meets(m, design)))
+                          _second_order(w_pitch, (t1 + pitch_pid.kd_s * abs(t3)) / (2.0 * w_pitch), pd.damping)
+                          + lagged, m, _meets(m, design)))
     if p.yaw is not None and p.rudder is not None:
         y, yd = p.yaw, design.yaw
         try:
@@ -359,9 +369,13 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
     taus = {k: 1.0 / bw[k] if math.isfinite(bw.get(k, math.nan)) and bw[k] > 0 else 5.0
             for k in ("heading", "pitch", "airspeed")}
     # the pitch hold's slowest pole is its integrator's (the PD's static gain is below 1)
-    b = abs(plants.pitch.a_th3)
-    taus["pitch"] = max(taus["pitch"], (plants.pitch.a_th2 + gains[GA.PITCH_KP.name] * b)
+    b, pp = abs(plants.pitch.a_th3), plants.pitch
+    taus["pitch"] = max(taus["pitch"], (pp.a_th2 + gains[GA.PITCH_KP.name] * b)
                         / max(gains[GA.PITCH_KI.name] * b, 1e-9))
+    if pp.z_alpha > 0.0:  # with the lift lag: the slowest pole of the whole hold
+        pid = ld.Pid(gains[GA.PITCH_KP.name], gains[GA.PITCH_KD.name], gains[GA.PITCH_KI.name])
+        lam = np.linalg.eigvals(ld.pitch_matrix(pp.a_th1, pp.a_th2, pp.a_th3, pp.z_alpha, pid, plants.elevator.tau_s))
+        taus["pitch"] = 1.0 / max(float(np.min(-lam.real)), 1e-3)
     steps = verify(backend, flight, settings, design, taus)
     for s in steps:
         if not s.ok:

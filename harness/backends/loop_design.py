@@ -162,10 +162,43 @@ def roll_loop(a_phi1: float, a_phi2: float, pid: Pid, servo_tau_s: float, delay_
     return lambda s: (pid.kp + pid.ki_per_s / s + pid.kd_s * s) * a_phi2 / (s * (s + a_phi1)) * act(s) * dly(s)
 
 
-def pitch_loop(a_th1: float, a_th2: float, a_th3: float, pid: Pid, servo_tau_s: float, delay_s: float) -> Loop:
-    act, dly = lag(servo_tau_s), delay(delay_s)
+def pitch_plant(a_th1: float, a_th2: float, a_th3: float, z_alpha: float = 0.0) -> Loop:
+    """``theta / de`` (sign folded): ``q' = -a_th1 q - a_th2 alpha + |a_th3| de``, ``alpha' = q -
+    z_alpha alpha`` give ``|a_th3| (s + z) / (s ((s + a_th1)(s + z) + a_th2))``; with ``z_alpha``
+    0 (alpha = theta) Beard & McLain's ``|a_th3| / (s^2 + a_th1 s + a_th2)``."""
     b = abs(a_th3)
-    return lambda s: (pid.kp + pid.ki_per_s / s + pid.kd_s * s) * b / (s * s + a_th1 * s + a_th2) * act(s) * dly(s)
+    return lambda s: b * (s + z_alpha) / (s * ((s + a_th1) * (s + z_alpha) + a_th2))
+
+
+def pitch_loop(a_th1: float, a_th2: float, a_th3: float, pid: Pid, servo_tau_s: float, delay_s: float,
+               z_alpha: float = 0.0) -> Loop:
+    act, dly, g = lag(servo_tau_s), delay(delay_s), pitch_plant(a_th1, a_th2, a_th3, z_alpha)
+    return lambda s: (pid.kp + pid.ki_per_s / s + pid.kd_s * s) * g(s) * act(s) * dly(s)
+
+
+def pitch_matrix(a_th1: float, a_th2: float, a_th3: float, z_alpha: float, pid: Pid, servo_tau_s: float) -> np.ndarray:
+    """``x' = A x`` of the pitch hold on the plant of :func:`pitch_plant`, states ``theta, q,
+    alpha, de, int(e)`` (the derivative on the pitch rate, as the generic autopilot)."""
+    b, tau = abs(a_th3), max(servo_tau_s, 1e-3)
+    a = np.zeros((5, 5))
+    a[0, 1] = 1.0
+    a[1, [1, 2, 3]] = [-a_th1, -a_th2, b]
+    a[2, [1, 2]] = [1.0, -z_alpha]
+    a[3, [0, 1, 3, 4]] = [-pid.kp / tau, -pid.kd_s / tau, -1.0 / tau, pid.ki_per_s / tau]
+    a[4, 0] = -1.0
+    return a
+
+
+def flight_path_pole(a_th1: float, a_th2: float, a_th3: float, z_alpha: float, pid: Pid,
+                     servo_tau_s: float) -> float:
+    """The slowest pole [rad/s] of the pitch hold's PD part on the lagged plant: the flight path
+    catching up with the pitch (inf with no lag). An integrator faster than it keeps pushing
+    after the flight path has brought the pitch home, so the pitch overshoots."""
+    if z_alpha <= 0.0:
+        return math.inf
+    lam = np.linalg.eigvals(pitch_matrix(a_th1, a_th2, a_th3, z_alpha, Pid(pid.kp, pid.kd_s, 0.0), servo_tau_s))
+    moving = np.abs(lam)[np.abs(lam) > 1e-9]  # the integrator's state stands still with ki 0
+    return float(np.min(moving)) if len(moving) else math.inf
 
 
 def airspeed_loop(a_v: float, b_v: float, pid: Pid, engine_tau_s: float, delay_s: float) -> Loop:

@@ -31,13 +31,14 @@ def margins_table(name: str, tuning) -> str:
              f"plants: roll a_phi1 {p.roll.a_phi1:.3g} 1/s, a_phi2 {p.roll.a_phi2:.3g} 1/s^2 "
              f"(fit R^2 {p.roll.r2:.4f}); "
              f"pitch a_th1 {p.pitch.a_th1:.3g} 1/s, a_th2 {p.pitch.a_th2:.3g} 1/s^2, a_th3 {p.pitch.a_th3:.3g} 1/s^2 "
-             f"(R^2 {p.pitch.r2:.4f})"]
+             f"(R^2 {p.pitch.r2:.4f}), lift lag z_alpha {p.pitch.z_alpha:.3g} 1/s"]
     if p.yaw is not None:
         lines.append(f"        yaw Y_beta {p.yaw.y_beta:.3g} 1/s, N_beta {p.yaw.n_beta:.3g} 1/s^2, N_r {p.yaw.n_r:.3g} "
                      f"1/s, N_dr {p.yaw.n_dr:.3g} 1/s^2 (R^2 {p.yaw.r2:.4f})")
     if p.dutch_roll is not None:
         d = p.dutch_roll
-        lines.append(f"        dutch roll (no rudder, roll held) Y_beta {d.y_beta:.3g} 1/s, N_beta {d.n_beta:.3g} 1/s^2, "
+        lines.append(f"        dutch roll (no rudder, roll held) Y_beta {d.y_beta:.3g} 1/s, "
+                     f"N_beta {d.n_beta:.3g} 1/s^2, "
                      f"N_r {d.n_r:.3g} 1/s, N_p {d.n_p:.3g} 1/s, N_da {d.n_da:.3g} 1/s^2 (R^2 {d.r2:.4f})")
     if p.airspeed is not None:
         a = p.airspeed
