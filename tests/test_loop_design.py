@@ -174,6 +174,29 @@ def test_crossfeeds_cancel_the_moments_they_are_for(l_beta, l_r, n_p, n_da, a1, 
     assert -abs(n_dr) * c[GA.RUDDER_FF_ACCEL.name] == pytest.approx(1.0)
 
 
+@settings(max_examples=40, deadline=None)
+@given(per_cl=st.floats(-2, 2).filter(lambda x: abs(x) > 1e-3), full=st.sampled_from([0.4, -0.4]),
+       a3=st.sampled_from([-30.0, 30.0]), a1=st.floats(0.5, 30), v=st.floats(10, 60), chord=st.floats(0.1, 3))
+def test_lift_feedforward_holds_the_trim_of_the_lift_and_the_turn_pitch_rate(per_cl, full, a3, a1, v, chord):
+    from harness.backends import inner_identify as ii
+    from harness.backends.inner_tune import GA, crossfeeds
+
+    act, elev = ii.Actuator(0.3, 0.0), ii.Actuator(full, 0.0)
+    plants = ii.Plants(v, 300.0, 500.0, 1 / 120, act, elev, None, ii.RollPlant(5.0, 50.0, 1.0),
+                       ii.PitchPlant(a1, 20.0, a3, 1.0), None, None, 1.0, elevator_per_cl_rad=per_cl, chord_m=chord)
+    c = crossfeeds(plants)
+    # the autopilot's elevator command e [rad, + nose down] moves the surface by e sign(full) x its
+    # elevator sign (+1 where + surface a3 < 0 pitches down): the surface the trims asked for
+    sign = 1.0 if a3 * full < 0 else -1.0
+    assert c[GA.ELEVATOR_FF_DCL.name] * sign * math.copysign(1.0, full) == pytest.approx(per_cl)
+    # and the q feed-forward cancels the pitch damping of a steady q: |a3| e_up = a1 q
+    q = 0.1
+    assert -c[GA.ELEVATOR_FF_Q.name] * q * chord / (2 * v) * abs(a3) == pytest.approx(a1 * q)
+    assert GA.ELEVATOR_FF_DCL.name not in crossfeeds(ii.Plants(v, 300.0, 500.0, 1 / 120, act, elev, None,
+                                                               ii.RollPlant(5.0, 50.0, 1.0),
+                                                               ii.PitchPlant(a1, 20.0, a3, 1.0), None, None, 1.0))
+
+
 def _lateral(**over: float) -> ld.Lateral:
     # the Zagi's generic copy as tune identifies it at 16.6 m/s (docs/aircraft.md)
     base = dict(y_beta=-0.47, p_beta=0.05, n_beta=14.2, n_r=-0.34, n_p=-0.26, n_da=-0.39, a_phi1=7.36,

@@ -106,3 +106,7 @@ def test_tune_designs_the_dutch_roll_damping_of_a_rudderless_flying_wing(tmp_pat
     # path's pole (1.2 rad/s): the 3 deg step overshot 24-26 %; below it, 9 % (measured)
     pitch = next(ln for ln in out.splitlines() if ln.startswith("| pitch | 3 deg"))
     assert float(pitch.split("|")[4].strip().rstrip("%")) < 15.0
+    # the lift feed-forward from two trims (0.9 and 1.1 of the cruise): the Zagi's own autopilot
+    # derived -0.57624 rad per unit CL from its aerodynamic tables (zagi_autopilot.xml), measured -0.546
+    settings = A.load_aircraft("zagi").autopilot.settings
+    assert settings["ap/elevator-ff-dcl-gain"] == pytest.approx(-0.57624, rel=0.1)

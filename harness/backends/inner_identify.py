@@ -133,6 +133,10 @@ class Plants:
     airspeed: AirspeedPlant | None  # identified once the attitude loops hold (second pass)
     span_m: float = 0.0  # the wing span, for the crossfeeds' b/(2V)
     dutch_roll: DutchRoll | None = None  # rudderless: identified with the roll hold on
+    # the trimmed elevator's change with the lift coefficient W/(qbar S) [rad of surface per unit]
+    # between trims at 0.9 and 1.1 of the speed (0: not measured), and the mean chord [m]
+    elevator_per_cl_rad: float = 0.0
+    chord_m: float = 0.0
 
 
 @dataclass(frozen=True)

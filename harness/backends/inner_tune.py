@@ -231,7 +231,8 @@ def airframe_settings(p: ii.Plants, has_rudder: bool) -> dict[str, float]:
     return out
 
 
-FEEDS = tuple(p.name for p in (GA.AILERON_FF_BETA, GA.AILERON_FF_R, GA.RUDDER_FF_P, GA.RUDDER_FF_R, GA.RUDDER_FF_ACCEL))
+FEEDS = tuple(p.name for p in (GA.AILERON_FF_BETA, GA.AILERON_FF_R, GA.RUDDER_FF_P, GA.RUDDER_FF_R, GA.RUDDER_FF_ACCEL,
+                                GA.ELEVATOR_FF_DCL, GA.ELEVATOR_FF_Q))
 
 
 def crossfeeds(p: ii.Plants) -> dict[str, float]:
@@ -247,6 +248,11 @@ def crossfeeds(p: ii.Plants) -> dict[str, float]:
     b2v = 2.0 * v / p.span_m
     a2 = abs(r.a_phi2)
     out = {GA.AILERON_FF_BETA.name: -r.l_beta / a2, GA.AILERON_FF_R.name: -r.l_r / a2 * b2v}
+    if p.elevator_per_cl_rad != 0.0 and p.chord_m > 0.0:
+        # the autopilot's elevator sense (+ nose down): the surface's times its sign and the command's
+        sense = airframe_settings(p, False)[GA.ELEVATOR_SIGN.name] * math.copysign(1.0, p.elevator.full_rad)
+        out |= {GA.ELEVATOR_FF_DCL.name: sense * p.elevator_per_cl_rad,
+                GA.ELEVATOR_FF_Q.name: -p.pitch.a_th1 / abs(p.pitch.a_th3) * 2.0 * v / p.chord_m}
     if p.yaw is not None:
         ndr = abs(p.yaw.n_dr)
         n_p = r.n_p + r.n_da * r.a_phi1 / r.a_phi2
@@ -274,7 +280,9 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, flight.airspeed_mps), flight.limits())
     qbar = backend.get_property(jp.QBAR) * PA_PER_PSF
     plants = ii.Plants(flight.airspeed_mps, flight.alt_m, qbar, backend.dt_s, ail, elev, rud, roll, pitch, None, None,
-                       span_m=backend.get_property(jp.WING_SPAN) * jp.M_PER_FT)
+                       span_m=backend.get_property(jp.WING_SPAN) * jp.M_PER_FT,
+                       elevator_per_cl_rad=_elevator_per_cl(backend, flight),
+                       chord_m=backend.get_property(jp.WING_CHORD) * jp.M_PER_FT)
     air = airframe_settings(plants, has_rudder)
     _, gains, problems = design_loops(plants, design)
     if problems:  # the attitude loops cannot hold the yaw and airspeed experiments
@@ -306,6 +314,20 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
                                        settings=_props(hold)))
     plants = _replace(plants, airspeed=speed)
     return plants, airframe_settings(plants, has_rudder)
+
+
+def _elevator_per_cl(backend, flight: ii.Flight) -> float:
+    """``d(elevator)/d(CL)`` of level trims at 0.9 and 1.1 of the speed, ``CL = W/(qbar S)``
+    [rad of surface]; 0 where either does not trim (the lift feed-forward is then left off)."""
+    points = []
+    for v in (0.9 * flight.airspeed_mps, 1.1 * flight.airspeed_mps):
+        f = ii.Flight(v, flight.alt_m)
+        if not backend.initialize(InitialConditions(52.0, 21.0, f.alt_m, 0.0, v), f.limits()).ok:
+            return 0.0
+        cl = backend.get_property(jp.WEIGHT) / (backend.get_property(jp.QBAR) * backend.get_property(jp.WING_AREA))
+        points.append((cl, backend.state().elevator_rad))
+    (c0, d0), (c1, d1) = points
+    return (d1 - d0) / (c1 - c0) if abs(c1 - c0) > 1e-9 else 0.0
 
 
 def _replace(p: ii.Plants, **changes: object) -> ii.Plants:

@@ -92,6 +92,8 @@ ROLL_MOMENT_PROP = Prop("moments/l-prop-lbsft", "lbf*ft", "propeller torque and 
 QBAR = Prop("aero/qbar-psf", "lbf/ft^2")
 WING_AREA = Prop("metrics/Sw-sqft", "ft^2")
 WING_SPAN = Prop("metrics/bw-ft", "ft")
+WING_CHORD = Prop("metrics/cbarw-ft", "ft")
+WEIGHT = Prop("inertia/weight-lbs", "lbf")
 
 # ---------------------------------------------------------------- flight controls (every aircraft)
 THROTTLE_CMD = Prop("fcs/throttle-cmd-norm", "0..1", "pilot/trim throttle of engine 0 (throttle_cmd(i): engine i)")
@@ -194,6 +196,8 @@ class GENERIC_AP:  # noqa: N801 - a namespace of Props, not a type
     YAW_WASHOUT = Prop("ap/yaw-damper-washout-s", "s")
     SIDESLIP_KP = Prop("ap/sideslip-to-rudder-gain", "rad/rad")
     SIDESLIP_KI = Prop("ap/sideslip-to-rudder-ki", "1/s")
+    ELEVATOR_FF_DCL = Prop("ap/elevator-ff-dcl-gain", "rad", "elevator per unit of lift coefficient needed")
+    ELEVATOR_FF_Q = Prop("ap/elevator-ff-q-gain", "rad", "elevator per unit q_turn c/(2V)")
     SIDESLIP_TO_ROLL = Prop("ap/sideslip-to-roll-gain", "rad/rad", "bank command per rad of sideslip (rudderless)")
 
 
