@@ -124,7 +124,7 @@ def cross_fidelity(what: str, ratios: Mapping[str, tuple[float, int, int, float]
     the factor of harness/report/fidelity.py; runs; the ratio furthest from 1). Where a family
     is not, what the JSBSim Figure 11 run (indicators ``js``, the point mass's ``pm``) shows
     that the point mass lacks."""
-    from harness.report.fidelity import GOAL_FACTOR, lacks, trap_sentence
+    from harness.report.fidelity import GOAL_FACTOR, figure11_difference
 
     outside = {f: r for f, r in ratios.items() if r[1] < r[2]}
     if not outside:
@@ -136,15 +136,7 @@ def cross_fidelity(what: str, ratios: Mapping[str, tuple[float, int, int, float]
         parts.append(f"{f}: {k} of {n} within, median ratio {median:.2g}, furthest {far:.2g} ({word})")
     text = (f"{what}: the point mass is not within a factor of {GOAL_FACTOR:g} of JSBSim in every run ("
             + "; ".join(parts) + ").")
-    if js is not None and pm is not None:
-        text += f" On Figure 11 {trap_sentence(js, pm)}."
-        missing = lacks(js)
-        if missing:
-            text += " What the JSBSim run shows and the point mass lacks: " + "; ".join(missing) + "."
-        else:
-            text += (" The JSBSim run shows none of what the point mass lacks beyond its thresholds (sideslip, "
-                     "angle of attack, throttle): the difference is in the lags and limits it has.")
-    return text
+    return text + figure11_difference(js, pm)
 
 
 def any_row_meets(aircraft: str, rows: Mapping[str, tuple[float, float]]) -> str:

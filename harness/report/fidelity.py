@@ -143,15 +143,20 @@ def verdict(name: str, family_rows: Sequence[Mapping[str, Any]], js: Mapping[str
         + "; ".join(parts) + "."
     if regimes is not None:
         text += f" Regimes: JSBSim {regime_counts(regimes[0])}; the point mass {regime_counts(regimes[1])}."
-    if js is not None and pm is not None:
-        text += f" On Figure 11 {trap_sentence(js, pm)}."
-        missing = lacks(js)
-        if missing:
-            text += " What the JSBSim run shows and the point mass lacks: " + "; ".join(missing) + "."
-        else:
-            text += (" The JSBSim run shows none of what the point mass lacks beyond its thresholds (sideslip, "
-                     "angle of attack, throttle): the difference is in the lags and limits it has.")
-    return text
+    return text + figure11_difference(js, pm)
+
+
+def figure11_difference(js: Mapping[str, float] | None, pm: Mapping[str, float] | None) -> str:
+    """The sentences on Figure 11's indicators of the JSBSim run ``js`` and the point mass's ``pm``:
+    the trap on each and what the JSBSim run shows that the point mass lacks ("" without both)."""
+    if js is None or pm is None:
+        return ""
+    text = f" On Figure 11 {trap_sentence(js, pm)}."
+    missing = lacks(js)
+    if missing:
+        return text + " What the JSBSim run shows and the point mass lacks: " + "; ".join(missing) + "."
+    return text + (" The JSBSim run shows none of what the point mass lacks beyond its thresholds (sideslip, "
+                   "angle of attack, throttle): the difference is in the lags and limits it has.")
 
 
 def mean_indicators(rows: Sequence[Mapping[str, float]]) -> dict[str, float]:
