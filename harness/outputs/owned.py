@@ -106,36 +106,34 @@ def savefig(fig, path: Path, **kwargs) -> Path:
     return path
 
 
+def read_head(path: Path, n: int) -> bytes | None:
+    """The first ``n`` bytes of ``path``, or None where it cannot be read (the marks below)."""
+    try:
+        with open(path, "rb") as f:
+            return f.read(n)
+    except OSError:
+        return None
+
+
 def is_matplotlib_png(path: Path) -> bool:
     """A regular PNG file that matplotlib wrote (its ``Software`` text chunk says so): the mark
     the tools' figures carry, so ``--force`` replaces a figure, never a user's picture."""
-    try:
-        with open(path, "rb") as f:
-            head = f.read(4096)
-    except OSError:
-        return False
-    return head.startswith(b"\x89PNG\r\n\x1a\n") and b"Software\x00Matplotlib" in head
+    head = read_head(path, 4096)
+    return head is not None and head.startswith(b"\x89PNG\r\n\x1a\n") and b"Software\x00Matplotlib" in head
 
 
 def starts_with(prefix: bytes) -> Callable[[Path], bool]:
     """The mark of a text output whose first bytes the tool always writes (a title, a header)."""
     def ours(path: Path) -> bool:
-        try:
-            with open(path, "rb") as f:
-                return f.read(len(prefix)) == prefix
-        except OSError:
-            return False
+        return read_head(path, len(prefix)) == prefix
     return ours
 
 
 def is_acmi(path: Path) -> bool:
     """A Tacview recording (text, or zipped): what ``aapf-export --force`` may replace."""
-    try:
-        with open(path, "rb") as f:
-            head = f.read(64)
-    except OSError:
-        return False
-    return head.lstrip(b"\xef\xbb\xbf").startswith(b"FileType=text/acmi/tacview") or head.startswith(b"PK\x03\x04")
+    head = read_head(path, 64)
+    return head is not None and (head.lstrip(b"\xef\xbb\xbf").startswith(b"FileType=text/acmi/tacview")
+                                 or head.startswith(b"PK\x03\x04"))
 
 
 # --- locks -------------------------------------------------------------------------------------
