@@ -35,7 +35,7 @@ from harness.backends import engines as engine_start, properties as jp
 from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
 from harness.backends.capture import _captured_stdout  # noqa: F401
 from harness.backends.seeds import jsbsim_seed
-from harness.backends.trim_axes import failed_axis, failure_message
+from harness.backends.trim_axes import axis_with_control, failed_axis, failure_message
 from harness.core.aircraft import AircraftSpec, aircraft_file, load_aircraft, project_root
 from harness.core.geodesy import metres_per_degree
 
@@ -224,7 +224,7 @@ class JSBSimBackend(BackendBase):
                 or abs(v) > (_TRIM_TOL_ROT_RADPS2 if k.startswith("q") else _TRIM_TOL_TRANS_FPS2)
             ]
             if bad:
-                ok, axis = False, failed_axis(f"Sorry, {bad[0].split('_')[0]} doesn't appear to be trimmable")
+                ok, axis = False, axis_with_control(bad[0].split('_')[0])
                 message = failure_message(axis, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m, mode=self.spec.trim.mode,
                                           said="residuals out of tolerance: " + ", ".join(bad),
                                           envelope=self._envelope_text())

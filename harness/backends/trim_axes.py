@@ -34,11 +34,12 @@ _SORRY = re.compile(r"Sorry,\s+(\w+)\s+doesn't appear to be trimmable")
 def failed_axis(said: str) -> str:
     """``"udot/throttle"`` from JSBSim's captured words, or ``""`` when it named no axis."""
     m = _SORRY.search(said)
-    if m is None:
-        return ""
-    axis = m.group(1)
-    control = AXES.get(axis, ("?", ""))[0]
-    return f"{axis}/{control}"
+    return "" if m is None else axis_with_control(m.group(1))
+
+
+def axis_with_control(axis: str) -> str:
+    """``"udot"`` -> ``"udot/throttle"``: the axis and the control JSBSim's trim moves for it."""
+    return f"{axis}/{AXES.get(axis, ('?', ''))[0]}"
 
 
 def what_to_try(axis: str) -> str:
