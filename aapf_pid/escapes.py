@@ -16,6 +16,15 @@ trap" (docs/tuning.md, docs/reproduction/ablation.md):
   ``V_y`` clipped to ``[-L, L]``.
 - ``heading_offset_limit_rad``: ``None`` (the paper) or ``H`` in ``(0, pi]``: the eq. 16
   offset clipped to ``[-H, H]``.
+- ``wind_correction``: ``"none"`` (the paper: eq. 16 is the heading, eq. 18 the airspeed),
+  ``"triangle"``: eq. 16 is read as the ground track wanted and the airspeed command as the
+  ground speed wanted along it; the wind, estimated from what the UAV measures (its ground
+  velocity, true airspeed and heading: :class:`WindEstimator`, a first-order filter of
+  ``wind_filter_s`` [s]), turns them into the heading and airspeed that fly them
+  (:func:`wind_triangle`); ``"crab"``: the triangle's heading, the law's airspeed. The
+  paper's heading loop has no crab angle: in a steady 5 m/s crosswind at 15 m/s it can only
+  hold the track with a standing lateral error that makes ``atan2(V_y, V_x)`` about 19 deg,
+  which is what the measurements found (docs/equations.md section 10).
 
 The logged ``velocity_mps`` stays the field's ``V``; only the setpoints (eq. 16-18) and the x
 accumulator change.
@@ -35,18 +44,32 @@ __all__ = [
     "X_INTEGRAL_RESETS",
     "Escapes",
     "EscapedPID",
+    "WIND_CORRECTIONS",
+    "WindEstimator",
     "escaped_setpoints",
     "make_pid",
+    "wind_triangle",
 ]
 
 AIRSPEED_COMMANDS = ("paper", "x_channel")
 """``paper``: eq. 18, ``|V|``; ``x_channel``: ``PID_x`` alone."""
 X_INTEGRAL_RESETS = ("never", "zone_change")
 """``never``: the paper; ``zone_change``: ``A_x = 0`` when ``r`` changes sign."""
+WIND_CORRECTIONS = ("none", "triangle", "crab")
+"""``none``: the paper (eq. 16-18 are heading and airspeed); ``triangle``: ground track and
+speed, through the wind triangle with the estimated wind; ``crab``: the track through the
+triangle (the crab angle), the airspeed as the law commands it."""
+WIND_FILTER_S = 0.5
+"""The default time constant of the wind estimate [s]: the raw estimate carries the
+sideslip of every roll (about 1 m/s RMS on the Zagi), which fed back unfiltered drives a
+lateral limit cycle (docs/equations.md section 10)."""
 
 _PI = math.pi
 _atan2 = math.atan2
 _hypot = math.hypot
+_asin = math.asin
+_cos = math.cos
+_sin = math.sin
 
 
 def _positive_or_none(name: str, value: Any, upper: float = math.inf) -> float | None:
@@ -68,6 +91,8 @@ class Escapes:
     x_integral_reset: str = "never"
     lateral_speed_limit_mps: float | None = None
     heading_offset_limit_rad: float | None = None
+    wind_correction: str = "none"
+    wind_filter_s: float = WIND_FILTER_S  # read only with wind_correction "triangle"
 
     def __post_init__(self) -> None:
         if self.airspeed_command not in AIRSPEED_COMMANDS:
@@ -80,16 +105,109 @@ class Escapes:
                            _positive_or_none("lateral_speed_limit_mps", self.lateral_speed_limit_mps))
         object.__setattr__(self, "heading_offset_limit_rad",
                            _positive_or_none("heading_offset_limit_rad", self.heading_offset_limit_rad, _PI))
+        if self.wind_correction not in WIND_CORRECTIONS:
+            raise ValueError(f"Escapes.wind_correction must be one of {WIND_CORRECTIONS}, "
+                             f"got {self.wind_correction!r}")
+        filter_s = self.wind_filter_s
+        if isinstance(filter_s, bool) or not isinstance(filter_s, (int, float)) or not (
+                0.0 <= float(filter_s) < math.inf):
+            raise ValueError(f"Escapes.wind_filter_s must be a finite number >= 0 [s], got {filter_s!r}")
+        object.__setattr__(self, "wind_filter_s", float(filter_s))
 
     @property
     def is_paper(self) -> bool:
-        """Every field at its default: the law is eq. 1-18 as the project reads them."""
-        return self == Escapes()
+        """Nothing departs from the paper: the law is eq. 1-18 as the project reads them."""
+        return not self.active()
 
     def active(self) -> tuple[str, ...]:
-        """The names of the fields that depart from the paper, in declaration order."""
+        """The names of the fields that depart from the paper, in declaration order (the wind
+        filter only with the wind correction on: without it nothing reads it)."""
         paper = Escapes()
-        return tuple(f.name for f in fields(self) if getattr(self, f.name) != getattr(paper, f.name))
+        return tuple(f.name for f in fields(self) if getattr(self, f.name) != getattr(paper, f.name)
+                     and not (f.name == "wind_filter_s" and self.wind_correction == "none"))
+
+
+class WindEstimator:
+    """The horizontal wind in the tracked point's axes [m/s], from what the UAV measures.
+
+    The raw estimate is the ground velocity minus the air velocity, the air velocity taken as
+    the true airspeed along the heading (no sideslip, level flight):
+    ``w = v_ground - V_a (cos psi_rel, sin psi_rel)``, ``psi_rel`` the heading relative to the
+    point's course. It is filtered to first order with time constant ``filter_s`` [s]
+    (0: the raw estimate), in the point's axes, the previous estimate first rotated by the
+    point's turn over the step (the wind is fixed in the earth's axes, the point's axes turn).
+    The first update after :meth:`reset` takes the raw estimate.
+    """
+
+    __slots__ = ("_filter_s", "_w")
+
+    def __init__(self, filter_s: float = WIND_FILTER_S) -> None:
+        if not 0.0 <= filter_s < math.inf:
+            raise ValueError(f"filter_s must be finite and >= 0, got {filter_s!r}")
+        self._filter_s = float(filter_s)
+        self._w: tuple[float, float] | None = None
+
+    @property
+    def wind_mps(self) -> tuple[float, float] | None:
+        """The last estimate ``(w_x, w_y)`` [m/s] (along the point's course, to its right), or None."""
+        return self._w
+
+    def reset(self) -> None:
+        self._w = None
+
+    def update(self, ground_velocity_mps: tuple[float, ...], airspeed_mps: float, heading_rel_rad: float,
+               course_rate_radps: float, dt_s: float) -> tuple[float, float]:
+        """One step of ``dt_s`` [s]; returns the filtered ``(w_x, w_y)`` [m/s].
+
+        ``ground_velocity_mps``: the UAV's ground velocity in the point's axes (x, y first);
+        ``airspeed_mps``: true airspeed; ``heading_rel_rad``: the UAV's heading minus the
+        point's course; ``course_rate_radps``: the point's course rate (positive right).
+        """
+        raw_x = ground_velocity_mps[0] - airspeed_mps * _cos(heading_rel_rad)
+        raw_y = ground_velocity_mps[1] - airspeed_mps * _sin(heading_rel_rad)
+        w = self._w
+        if w is None or self._filter_s == 0.0:
+            new = (raw_x, raw_y)
+        else:
+            px, py = w
+            turn = course_rate_radps * dt_s
+            if turn != 0.0:  # the point's axes turned right by `turn`: the fixed wind turns left in them
+                c, s = _cos(turn), _sin(turn)
+                px, py = px * c + py * s, -px * s + py * c
+            a = dt_s / (self._filter_s + dt_s)
+            new = (px + a * (raw_x - px), py + a * (raw_y - py))
+        if not math.isfinite(new[0] + new[1]):
+            raise ValueError(f"non-finite wind estimate from ground velocity {tuple(ground_velocity_mps)!r}, "
+                             f"airspeed {airspeed_mps!r}, heading {heading_rel_rad!r}")
+        self._w = new
+        return new
+
+
+def wind_triangle(track_rad: float, ground_speed_mps: float, wind_x_mps: float, wind_y_mps: float,
+                  airspeed_mps: float) -> tuple[float, float]:
+    """The heading and airspeed that fly a ground track and speed in a wind (the wind triangle).
+
+    ``track_rad``: the ground track wanted, relative to the point's course (eq. 16 read as a
+    track); ``ground_speed_mps``: the ground speed wanted along it (the law's airspeed command
+    read as a ground speed); ``wind_*``: the wind in the point's axes; ``airspeed_mps``: the
+    true airspeed flown, which the crab is computed for (the command may be out of the
+    autopilot's limits; the crab has to be right for the speed the UAV has).
+
+    Returns ``(heading_rad, airspeed_mps)``, the heading relative to the point's course:
+    ``heading = track - asin(w_perp / V_a)`` (clipped to +-90 deg when the wind across the
+    track is faster than the UAV) and ``airspeed = hypot(max(S - w_along, 0), w_perp)``,
+    ``w_along`` and ``w_perp`` the wind along and to the right of the track. In calm air
+    both are the inputs unchanged.
+    """
+    c, s = _cos(track_rad), _sin(track_rad)
+    w_along = wind_x_mps * c + wind_y_mps * s
+    w_perp = -wind_x_mps * s + wind_y_mps * c
+    q = w_perp / airspeed_mps if airspeed_mps > 0.0 else (0.0 if w_perp == 0.0 else math.copysign(1.0, w_perp))
+    q = -1.0 if q < -1.0 else (1.0 if q > 1.0 else q)
+    air_along = ground_speed_mps - w_along
+    if air_along < 0.0:  # the wind along the track is faster than wanted: no tailward airspeed
+        air_along = 0.0
+    return track_rad - _asin(q), _hypot(air_along, w_perp)
 
 
 def escaped_setpoints(
@@ -121,15 +239,27 @@ class EscapedPID(NonlinearPID):
     ``PID_x`` by :func:`escaped_setpoints`.
     """
 
-    __slots__ = ("_escapes", "_reset_on_cross")
+    __slots__ = ("_escapes", "_reset_on_cross", "_wind", "_crab_only")
 
     def __init__(self, gains: Gains, x_form: str = "printed", escapes: Escapes | None = None) -> None:
-        super().__init__(gains, x_form)
         esc = Escapes() if escapes is None else escapes
         if not isinstance(esc, Escapes):
             raise TypeError(f"escapes must be an Escapes, got {type(esc).__name__}")
         self._escapes = esc
         self._reset_on_cross = esc.x_integral_reset == "zone_change"
+        self._wind = WindEstimator(esc.wind_filter_s) if esc.wind_correction != "none" else None
+        self._crab_only = esc.wind_correction == "crab"
+        super().__init__(gains, x_form)  # its reset() resets the wind estimate too
+
+    def reset(self) -> None:
+        super().reset()
+        if self._wind is not None:
+            self._wind.reset()
+
+    @property
+    def wind_mps(self) -> tuple[float, float] | None:
+        """The last wind estimate in the point's axes [m/s] (with a ``wind_correction``), or None."""
+        return None if self._wind is None else self._wind.wind_mps
 
     @property
     def escapes(self) -> Escapes:
@@ -146,8 +276,25 @@ class EscapedPID(NonlinearPID):
         leader_speed_mps: float,
         leader_course_rate_radps: float = 0.0,
         dt_s: float,
+        ground_velocity_mps: tuple[float, ...] | None = None,
+        airspeed_mps: float | None = None,
+        heading_rel_rad: float | None = None,
     ) -> ControllerOutput:
-        """:meth:`NonlinearPID.update` with the escapes (module docstring)."""
+        """:meth:`NonlinearPID.update` with the escapes (module docstring).
+
+        With a ``wind_correction`` the UAV's own measurements are required: its ground
+        velocity in the point's axes [m/s], true airspeed [m/s] and heading relative to the
+        point's course [rad] (:class:`WindEstimator`); the output's heading offset (and, with
+        ``triangle``, its airspeed) is then that of :func:`wind_triangle`.
+        """
+        wind = self._wind
+        if wind is not None and (ground_velocity_mps is None or airspeed_mps is None or heading_rel_rad is None):
+            raise ValueError(f"wind_correction {self._escapes.wind_correction!r} needs ground_velocity_mps, "
+                             "airspeed_mps and heading_rel_rad")
+        if wind is not None and not math.isfinite(
+                ground_velocity_mps[0] + ground_velocity_mps[1] + airspeed_mps + heading_rel_rad):  # type: ignore[index,operator]
+            raise ValueError(f"the UAV's measurements must be finite: ground velocity {tuple(ground_velocity_mps)!r}, "  # type: ignore[arg-type]
+                             f"airspeed {airspeed_mps!r}, heading {heading_rel_rad!r}")
         prev = self._prev
         saved = self._acc_x
         # r = -e_x; a zone change is (r >= 0) flipping between the last update and this one
@@ -161,6 +308,15 @@ class EscapedPID(NonlinearPID):
             raise
         v_x, v_y, v_z = out[0]
         heading, pitch, airspeed = escaped_setpoints(v_x, v_y, v_z, out.pid_x, self._escapes)
+        if wind is not None:
+            w_x, w_y = wind.update(ground_velocity_mps, airspeed_mps, heading_rel_rad,  # type: ignore[arg-type]
+                                   leader_course_rate_radps, dt_s)
+            heading, air = wind_triangle(heading, airspeed, w_x, w_y, airspeed_mps)  # type: ignore[arg-type]
+            if not self._crab_only:
+                airspeed = air
+            heading = math.remainder(heading, 2.0 * _PI)  # keep (-pi, pi], as the paper's setpoints do
+            if heading == -_PI:
+                heading = _PI
         return out._replace(heading_offset_rad=heading, pitch_rad=pitch, airspeed_mps=airspeed)
 
 

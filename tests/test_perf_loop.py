@@ -99,7 +99,8 @@ def _reference_run(scenario, backend):
         err3d = math.sqrt(ex * ex + ey * ey + ez * ez)
         cause, slow_since = _check_state(st, err3d, scenario, slow_since, t)
         if cause is None:
-            cmd = controller.update(TrackingInput((ex, ey, ez), de, speed, rate, u_vel, st.airspeed_mps, dt_c))
+            cmd = controller.update(TrackingInput((ex, ey, ez), de, speed, rate, u_vel, st.airspeed_mps, dt_c,
+                                                  st.heading_rad - course))
             heading_sp = (course + cmd.heading_offset_rad) % TWO_PI
             pitch_sp = cmd.pitch_rad + pitch_offset
             if not all(math.isfinite(v) for v in (heading_sp, pitch_sp, cmd.airspeed_mps)):

@@ -22,7 +22,8 @@ from harness.core.base import NonNegFloat, PositiveFloat
 
 _G = Gains()
 _E = Escapes()
-_ESCAPE_KEYS = ("airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg")
+_ESCAPE_KEYS = ("airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg",
+                "wind_correction", "wind_filter_s")
 _HeadingLimitDeg = Annotated[PositiveFloat, Field(le=180)]
 
 
@@ -49,6 +50,8 @@ class AapfPidConfig(ControllerConfig):
     x_integral_reset: Literal["never", "zone_change"] = "never"
     lateral_speed_limit_mps: PositiveFloat | None = None
     heading_offset_limit_deg: _HeadingLimitDeg | None = None
+    wind_correction: Literal["none", "triangle", "crab"] = "none"
+    wind_filter_s: NonNegFloat = _E.wind_filter_s
 
     @field_validator("x_form")
     @classmethod
@@ -77,11 +80,14 @@ class AapfPidConfig(ControllerConfig):
             x_integral_reset=self.x_integral_reset,
             lateral_speed_limit_mps=self.lateral_speed_limit_mps,
             heading_offset_limit_rad=None if limit_deg is None else math.radians(limit_deg),
+            wind_correction=self.wind_correction,
+            wind_filter_s=self.wind_filter_s,
         )
 
 
 assert set(AapfPidConfig.model_fields) == {"type", "x_form", "error_rate", *Gains.field_names(), *_ESCAPE_KEYS}
-assert all(getattr(_E, k, None) == AapfPidConfig.model_fields[k].default for k in _ESCAPE_KEYS[:3])
+assert all(getattr(_E, k, None) == AapfPidConfig.model_fields[k].default
+           for k in (*_ESCAPE_KEYS[:3], *_ESCAPE_KEYS[4:]))
 
 
 class AapfPidLoop:
@@ -95,12 +101,25 @@ class AapfPidLoop:
         # the paper's NonlinearPID itself unless an escape is set (aapf_pid.make_pid)
         self._pid = make_pid(Gains(**config.gains_dict()), config.x_form, config.escapes())
         self._use_rate = config.error_rate == "velocity"
+        self._wind = config.wind_correction != "none"
         self.term_names = TERM_NAMES
 
     def reset(self) -> None:
         self._pid.reset()
 
     def update(self, inp: TrackingInput) -> Command:
+        if self._wind:  # the UAV's own measurements for the wind estimate (aapf_pid.escapes)
+            out = self._pid.update(
+                error_m=inp.error_m,
+                error_rate_mps=inp.error_rate_mps if self._use_rate else None,
+                leader_speed_mps=inp.leader_speed_mps,
+                leader_course_rate_radps=inp.leader_course_rate_radps,
+                dt_s=inp.dt_s,
+                ground_velocity_mps=inp.uav_velocity_mps,  # type: ignore[call-arg]
+                airspeed_mps=inp.airspeed_mps,
+                heading_rel_rad=inp.uav_heading_rel_rad,
+            )
+            return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + out[1:])
         out = self._pid.update(
             error_m=inp.error_m,
             error_rate_mps=inp.error_rate_mps if self._use_rate else None,

@@ -33,8 +33,9 @@ class TrackingInput(NamedTuple):
     leader_speed_mps: float
     leader_course_rate_radps: float
     uav_velocity_mps: tuple[float, float, float]  # ground velocity of the UAV, point axes
-    airspeed_mps: float
+    airspeed_mps: float  # true airspeed
     dt_s: float
+    uav_heading_rel_rad: float  # the UAV's heading minus the point's course (not wrapped)
 
 
 class Command(NamedTuple):

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import Field
+from pydantic import Field, SerializationInfo, SerializerFunctionWrapHandler, model_serializer
 
+from aapf_pid.escapes import WIND_FILTER_S, WindEstimator, wind_triangle
 from baselines import LINEAR_PID_TERM_NAMES, LinearPID, LinearPidGains
 from harness.controllers.base import BaselineLoop, Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, RegimeTerms, Tuning, register_controller
@@ -34,10 +35,26 @@ class LinearPidConfig(ControllerConfig):
     i_max_z_mps: PositiveFloat = _LP.i_max_z_mps
     heading_offset_max_deg: AngleDeg = round(math.degrees(_LP.heading_offset_max_rad), 9)
     error_rate: Literal["velocity", "difference"] = "velocity"
+    # the AAPF-PID's wind correction (aapf_pid.escapes, docs/equations.md section 10) on this
+    # law's output, so that the two laws can be compared with the same wind information
+    wind_correction: Literal["none", "triangle", "crab"] = "none"
+    wind_filter_s: NonNegFloat = WIND_FILTER_S
+
+    @model_serializer(mode="wrap")
+    def _stated_keys_only(self, handler: SerializerFunctionWrapHandler, info: SerializationInfo) -> dict[str, Any]:
+        # at its default the wind correction is not written: earlier scenarios keep their dump and hash
+        data = handler(self)
+        for key in _WIND_KEYS:
+            if key in data and data[key] == LinearPidConfig.model_fields[key].default:
+                del data[key]
+        return data
 
     def gains(self) -> LinearPidGains:
-        d = self.model_dump(exclude={"type", "error_rate", "heading_offset_max_deg"})
+        d = self.model_dump(exclude={"type", "error_rate", "heading_offset_max_deg", *_WIND_KEYS})
         return LinearPidGains(**d, heading_offset_max_rad=math.radians(self.heading_offset_max_deg))
+
+
+_WIND_KEYS = ("wind_correction", "wind_filter_s")
 
 
 class LinearPidLoop(BaselineLoop):
@@ -49,10 +66,26 @@ class LinearPidLoop(BaselineLoop):
     def __init__(self, config: LinearPidConfig, limits: object = None) -> None:
         super().__init__(config, limits)  # type: ignore[arg-type]
         self._use_rate = config.error_rate == "velocity"
+        self._wind = WindEstimator(config.wind_filter_s) if config.wind_correction != "none" else None
+        self._crab_only = config.wind_correction == "crab"
+
+    def reset(self) -> None:
+        super().reset()
+        if self._wind is not None:
+            self._wind.reset()
 
     def update(self, inp: TrackingInput) -> Command:
-        return self._command(self._law.update(inp.error_m, inp.error_rate_mps if self._use_rate else None,
-                                              leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s))
+        out = self._law.update(inp.error_m, inp.error_rate_mps if self._use_rate else None,
+                               leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s)
+        if self._wind is None:
+            return self._command(out)
+        # the heading offset as a track, the airspeed as a ground speed (aapf_pid.wind_triangle)
+        w_x, w_y = self._wind.update(inp.uav_velocity_mps, inp.airspeed_mps, inp.uav_heading_rel_rad,
+                                     inp.leader_course_rate_radps, inp.dt_s)
+        heading, airspeed = wind_triangle(out[0], out[2], w_x, w_y, inp.airspeed_mps)
+        if self._crab_only:
+            airspeed = out[2]
+        return Command(heading, out[1], airspeed, tuple(float(v) for v in out[3:]))
 
 
 # aapf-tune's search (tools/make_tunes.py): the nine gains on a log scale from the stated defaults.

@@ -250,7 +250,8 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
         cause = diverged(t, north, east, alt, agl, airspeed, roll, pitch, heading, sqrt(tx * tx + ty * ty + tz * tz))
         # error -> outer loop -> setpoints
         if cause is None:
-            cmd = update(new_input(TrackingInput, ((ex, ey, ez), de, speed, rate, u_vel, airspeed, dt_c)))
+            cmd = update(new_input(TrackingInput, ((ex, ey, ez), de, speed, rate, u_vel, airspeed, dt_c,
+                                                      heading - course)))
             heading_sp = (course + cmd.heading_offset_rad) % TWO_PI
             pitch_sp, airspeed_sp = cmd.pitch_rad + pitch_offset, cmd.airspeed_mps
             if not isfinite(heading_sp + pitch_sp + airspeed_sp) and not all(
