@@ -7,8 +7,9 @@ Sections 2-5 as read in ``docs/equations.md`` (see ``docs/controller.md``).
 - :class:`NonlinearPID`, :class:`ControllerOutput`, :data:`TERM_NAMES` and the pure pieces of
   one update (:mod:`aapf_pid.controller`);
 - the potential, its gradient and the velocity field on grids (:mod:`aapf_pid.field`);
-- the opt-in departures from the paper, :class:`Escapes`, :class:`EscapedPID`, :func:`make_pid`
-  (:mod:`aapf_pid.escapes`; the defaults are the paper's law).
+- the opt-in departures from the paper, :class:`Escapes`, :class:`EscapedPID`, :func:`make_pid`,
+  and the air-data pieces two of them use, :class:`WindEstimator`, :func:`wind_triangle`,
+  :class:`AlphaEstimator` (:mod:`aapf_pid.escapes`; the defaults are the paper's law).
 """
 
 from .controller import (
@@ -23,7 +24,19 @@ from .controller import (
     wrap_angle_rad,
     wrap_heading_rad,
 )
-from .escapes import AIRSPEED_COMMANDS, X_INTEGRAL_RESETS, EscapedPID, Escapes, escaped_setpoints, make_pid
+from .escapes import (
+    AIRSPEED_COMMANDS,
+    PITCH_REFERENCES,
+    WIND_CORRECTIONS,
+    X_INTEGRAL_RESETS,
+    AlphaEstimator,
+    EscapedPID,
+    Escapes,
+    WindEstimator,
+    escaped_setpoints,
+    make_pid,
+    wind_triangle,
+)
 from .field import equilibrium_error_x_m, potential, potential_gradient, velocity_field, x_numerator_mps
 from .gains import X_FORMS, Gains, check_x_form
 
@@ -52,4 +65,9 @@ __all__ = [
     "EscapedPID",
     "escaped_setpoints",
     "make_pid",
+    "WIND_CORRECTIONS",
+    "PITCH_REFERENCES",
+    "WindEstimator",
+    "AlphaEstimator",
+    "wind_triangle",
 ]

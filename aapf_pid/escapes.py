@@ -25,6 +25,14 @@ trap" (docs/tuning.md, docs/reproduction/ablation.md):
   paper's heading loop has no crab angle: in a steady 5 m/s crosswind at 15 m/s it can only
   hold the track with a standing lateral error that makes ``atan2(V_y, V_x)`` about 19 deg,
   which is what the measurements found (docs/equations.md section 10).
+- ``pitch_reference``: ``"attitude"`` (the paper: eq. 17 is a pitch attitude, to which the
+  harness adds the trimmed pitch) or ``"flight_path"``: eq. 17 is the flight path angle
+  wanted, and the pitch setpoint is that angle plus the estimated angle of attack
+  (:class:`AlphaEstimator`: the pitch attitude less the air-relative flight path from the
+  climb rate and true airspeed, filtered over ``flight_path_filter_s`` [s]). The trimmed
+  pitch holds level flight at the trim speed only: once the airspeed command moves the UAV to
+  13 or 19 m/s the angle of attack moves by 2-3 deg, and eq. 17 can only supply it from a
+  standing height error. The setpoint is then absolute (:attr:`EscapedPID.absolute_pitch`).
 
 The logged ``velocity_mps`` stays the field's ``V``; only the setpoints (eq. 16-18) and the x
 accumulator change.
@@ -44,6 +52,8 @@ __all__ = [
     "X_INTEGRAL_RESETS",
     "Escapes",
     "EscapedPID",
+    "AlphaEstimator",
+    "PITCH_REFERENCES",
     "WIND_CORRECTIONS",
     "WindEstimator",
     "escaped_setpoints",
@@ -59,6 +69,11 @@ WIND_CORRECTIONS = ("none", "triangle", "crab")
 """``none``: the paper (eq. 16-18 are heading and airspeed); ``triangle``: ground track and
 speed, through the wind triangle with the estimated wind; ``crab``: the track through the
 triangle (the crab angle), the airspeed as the law commands it."""
+PITCH_REFERENCES = ("attitude", "flight_path")
+"""``attitude``: eq. 17 is a pitch attitude (the paper); ``flight_path``: a flight path angle,
+the estimated angle of attack added."""
+FLIGHT_PATH_FILTER_S = 0.3
+"""The default time constant of the angle-of-attack estimate [s]."""
 WIND_FILTER_S = 0.5
 """The default time constant of the wind estimate [s]: the raw estimate carries the
 sideslip of every roll (about 1 m/s RMS on the Zagi), which fed back unfiltered drives a
@@ -92,7 +107,9 @@ class Escapes:
     lateral_speed_limit_mps: float | None = None
     heading_offset_limit_rad: float | None = None
     wind_correction: str = "none"
-    wind_filter_s: float = WIND_FILTER_S  # read only with wind_correction "triangle"
+    wind_filter_s: float = WIND_FILTER_S  # read only with a wind correction
+    pitch_reference: str = "attitude"
+    flight_path_filter_s: float = FLIGHT_PATH_FILTER_S  # read only with pitch_reference "flight_path"
 
     def __post_init__(self) -> None:
         if self.airspeed_command not in AIRSPEED_COMMANDS:
@@ -108,11 +125,15 @@ class Escapes:
         if self.wind_correction not in WIND_CORRECTIONS:
             raise ValueError(f"Escapes.wind_correction must be one of {WIND_CORRECTIONS}, "
                              f"got {self.wind_correction!r}")
-        filter_s = self.wind_filter_s
-        if isinstance(filter_s, bool) or not isinstance(filter_s, (int, float)) or not (
-                0.0 <= float(filter_s) < math.inf):
-            raise ValueError(f"Escapes.wind_filter_s must be a finite number >= 0 [s], got {filter_s!r}")
-        object.__setattr__(self, "wind_filter_s", float(filter_s))
+        if self.pitch_reference not in PITCH_REFERENCES:
+            raise ValueError(f"Escapes.pitch_reference must be one of {PITCH_REFERENCES}, "
+                             f"got {self.pitch_reference!r}")
+        for name in ("wind_filter_s", "flight_path_filter_s"):
+            filter_s = getattr(self, name)
+            if isinstance(filter_s, bool) or not isinstance(filter_s, (int, float)) or not (
+                    0.0 <= float(filter_s) < math.inf):
+                raise ValueError(f"Escapes.{name} must be a finite number >= 0 [s], got {filter_s!r}")
+            object.__setattr__(self, name, float(filter_s))
 
     @property
     def is_paper(self) -> bool:
@@ -120,11 +141,16 @@ class Escapes:
         return not self.active()
 
     def active(self) -> tuple[str, ...]:
-        """The names of the fields that depart from the paper, in declaration order (the wind
-        filter only with the wind correction on: without it nothing reads it)."""
+        """The names of the fields that depart from the paper, in declaration order (a filter
+        only with its estimate in use: without it nothing reads it)."""
         paper = Escapes()
+        unread = set()
+        if self.wind_correction == "none":
+            unread.add("wind_filter_s")
+        if self.pitch_reference == "attitude":
+            unread.add("flight_path_filter_s")
         return tuple(f.name for f in fields(self) if getattr(self, f.name) != getattr(paper, f.name)
-                     and not (f.name == "wind_filter_s" and self.wind_correction == "none"))
+                     and f.name not in unread)
 
 
 class WindEstimator:
@@ -180,6 +206,41 @@ class WindEstimator:
             raise ValueError(f"non-finite wind estimate from ground velocity {tuple(ground_velocity_mps)!r}, "
                              f"airspeed {airspeed_mps!r}, heading {heading_rel_rad!r}")
         self._w = new
+        return new
+
+
+class AlphaEstimator:
+    """The angle of attack [rad] from what the UAV measures: its pitch attitude less the
+    air-relative flight path angle ``asin(climb rate / V_a)`` (wings level, no vertical wind,
+    the climb rate from its navigation), filtered to first order over ``filter_s`` [s] from
+    the first raw value after :meth:`reset`."""
+
+    __slots__ = ("_filter_s", "_alpha")
+
+    def __init__(self, filter_s: float = FLIGHT_PATH_FILTER_S) -> None:
+        if not 0.0 <= filter_s < math.inf:
+            raise ValueError(f"filter_s must be finite and >= 0, got {filter_s!r}")
+        self._filter_s = float(filter_s)
+        self._alpha: float | None = None
+
+    @property
+    def alpha_rad(self) -> float | None:
+        return self._alpha
+
+    def reset(self) -> None:
+        self._alpha = None
+
+    def update(self, pitch_rad: float, climb_rate_mps: float, airspeed_mps: float, dt_s: float) -> float:
+        """One step of ``dt_s`` [s]: pitch attitude [rad], climb rate (up) [m/s], true airspeed
+        [m/s] in; the filtered estimate [rad] out."""
+        q = climb_rate_mps / airspeed_mps if airspeed_mps > 0.0 else 0.0
+        raw = pitch_rad - _asin(-1.0 if q < -1.0 else (1.0 if q > 1.0 else q))
+        old = self._alpha
+        new = raw if old is None or self._filter_s == 0.0 else old + dt_s / (self._filter_s + dt_s) * (raw - old)
+        if not math.isfinite(new):
+            raise ValueError(f"non-finite angle-of-attack estimate from pitch {pitch_rad!r}, "
+                             f"climb rate {climb_rate_mps!r}, airspeed {airspeed_mps!r}")
+        self._alpha = new
         return new
 
 
@@ -239,7 +300,7 @@ class EscapedPID(NonlinearPID):
     ``PID_x`` by :func:`escaped_setpoints`.
     """
 
-    __slots__ = ("_escapes", "_reset_on_cross", "_wind", "_crab_only")
+    __slots__ = ("_escapes", "_reset_on_cross", "_wind", "_crab_only", "_alpha")
 
     def __init__(self, gains: Gains, x_form: str = "printed", escapes: Escapes | None = None) -> None:
         esc = Escapes() if escapes is None else escapes
@@ -249,12 +310,21 @@ class EscapedPID(NonlinearPID):
         self._reset_on_cross = esc.x_integral_reset == "zone_change"
         self._wind = WindEstimator(esc.wind_filter_s) if esc.wind_correction != "none" else None
         self._crab_only = esc.wind_correction == "crab"
-        super().__init__(gains, x_form)  # its reset() resets the wind estimate too
+        self._alpha = AlphaEstimator(esc.flight_path_filter_s) if esc.pitch_reference == "flight_path" else None
+        super().__init__(gains, x_form)  # its reset() resets the estimates too
 
     def reset(self) -> None:
         super().reset()
         if self._wind is not None:
             self._wind.reset()
+        if self._alpha is not None:
+            self._alpha.reset()
+
+    @property
+    def absolute_pitch(self) -> bool:
+        """True when the pitch setpoint is the attitude itself (``pitch_reference:
+        flight_path``): the harness must not add the trimmed pitch to it."""
+        return self._alpha is not None
 
     @property
     def wind_mps(self) -> tuple[float, float] | None:
@@ -279,22 +349,31 @@ class EscapedPID(NonlinearPID):
         ground_velocity_mps: tuple[float, ...] | None = None,
         airspeed_mps: float | None = None,
         heading_rel_rad: float | None = None,
+        pitch_attitude_rad: float | None = None,
     ) -> ControllerOutput:
         """:meth:`NonlinearPID.update` with the escapes (module docstring).
 
         With a ``wind_correction`` the UAV's own measurements are required: its ground
         velocity in the point's axes [m/s], true airspeed [m/s] and heading relative to the
         point's course [rad] (:class:`WindEstimator`); the output's heading offset (and, with
-        ``triangle``, its airspeed) is then that of :func:`wind_triangle`.
+        ``triangle``, its airspeed) is then that of :func:`wind_triangle`. With ``pitch_reference:
+        flight_path`` its ground velocity (the climb rate, third), true airspeed and pitch
+        attitude [rad] are (:class:`AlphaEstimator`); the output's pitch is then eq. 17 plus the
+        estimated angle of attack, an attitude.
         """
-        wind = self._wind
-        if wind is not None and (ground_velocity_mps is None or airspeed_mps is None or heading_rel_rad is None):
-            raise ValueError(f"wind_correction {self._escapes.wind_correction!r} needs ground_velocity_mps, "
-                             "airspeed_mps and heading_rel_rad")
-        if wind is not None and not math.isfinite(
-                ground_velocity_mps[0] + ground_velocity_mps[1] + airspeed_mps + heading_rel_rad):  # type: ignore[index,operator]
-            raise ValueError(f"the UAV's measurements must be finite: ground velocity {tuple(ground_velocity_mps)!r}, "  # type: ignore[arg-type]
-                             f"airspeed {airspeed_mps!r}, heading {heading_rel_rad!r}")
+        wind, alpha = self._wind, self._alpha
+        if wind is not None or alpha is not None:
+            needed = {"ground_velocity_mps": ground_velocity_mps, "airspeed_mps": airspeed_mps}
+            if wind is not None:
+                needed["heading_rel_rad"] = heading_rel_rad
+            if alpha is not None:
+                needed["pitch_attitude_rad"] = pitch_attitude_rad
+            missing = [k for k, v in needed.items() if v is None]
+            if missing:
+                raise ValueError(f"the escapes {self._escapes.active()} need the UAV's {', '.join(missing)}")
+            values = [*ground_velocity_mps, *(v for k, v in needed.items() if k != "ground_velocity_mps")]  # type: ignore[misc]
+            if not math.isfinite(sum(values)):
+                raise ValueError(f"the UAV's measurements must be finite, got {needed!r}")
         prev = self._prev
         saved = self._acc_x
         # r = -e_x; a zone change is (r >= 0) flipping between the last update and this one
@@ -317,6 +396,8 @@ class EscapedPID(NonlinearPID):
             heading = math.remainder(heading, 2.0 * _PI)  # keep (-pi, pi], as the paper's setpoints do
             if heading == -_PI:
                 heading = _PI
+        if alpha is not None:
+            pitch += alpha.update(pitch_attitude_rad, ground_velocity_mps[2], airspeed_mps, dt_s)  # type: ignore[arg-type,index]
         return out._replace(heading_offset_rad=heading, pitch_rad=pitch, airspeed_mps=airspeed)
 
 

@@ -106,7 +106,7 @@ def controller_us(scenario, result, repeat: int) -> tuple[float, float, float]:
     dt = 1.0 / scenario.controller_rate_hz
     rows = list(zip(df.error_x_m, df.error_y_m, df.error_z_m, df.error_rate_x_mps, df.error_rate_y_mps,
                     df.error_rate_z_mps, df.leader_speed_mps, df.airspeed_mps, strict=False))
-    inputs = [TrackingInput((ex, ey, ez), (dx, dy, dz), v, 0.0, (v, 0.0, 0.0), va, dt, 0.0)
+    inputs = [TrackingInput((ex, ey, ez), (dx, dy, dz), v, 0.0, (v, 0.0, 0.0), va, dt, 0.0, 0.0)
               for ex, ey, ez, dx, dy, dz, v, va in rows]
     ctrl = build_controller(scenario.controller)
     update = ctrl.update
@@ -127,7 +127,7 @@ def controller_us(scenario, result, repeat: int) -> tuple[float, float, float]:
 
     def with_input():
         for ex, ey, ez, dx, dy, dz, v, va in rows:
-            update(TrackingInput((ex, ey, ez), (dx, dy, dz), v, 0.0, (v, 0.0, 0.0), va, dt, 0.0))
+            update(TrackingInput((ex, ey, ez), (dx, dy, dz), v, 0.0, (v, 0.0, 0.0), va, dt, 0.0, 0.0))
 
     alone = float("nan")
     if law is not None:

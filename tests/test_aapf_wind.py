@@ -213,7 +213,7 @@ def test_the_linear_pid_takes_the_same_correction_and_keeps_its_dump_without_it(
                                                      "wind_filter_s": 0.0}})
     loops = [build_controller(s.controller) for s in (plain, tri)]
     # the UAV heads along the course and drifts right at 5 m/s
-    inp = TrackingInput((0.0, 0.5, 0.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 5.0, 0.0), 15.0, 0.025, 0.0)
+    inp = TrackingInput((0.0, 0.5, 0.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 5.0, 0.0), 15.0, 0.025, 0.0, 0.0)
     for loop in loops:
         loop.reset()
     p, t = (loop.update(inp) for loop in loops)
@@ -228,3 +228,56 @@ def test_the_linear_pid_takes_the_same_correction_and_keeps_its_dump_without_it(
                                                                        "wind_correction": "triangle"}})).summary
     assert on["rms_error_y_m"] < 0.7 * off["rms_error_y_m"]
     assert on["max_abs_error_y_m"] < off["max_abs_error_y_m"]
+
+
+# --- the flight-path pitch ---------------------------------------------------------------------
+
+
+def test_alpha_estimate_golden_value_and_filter():
+    from aapf_pid import AlphaEstimator
+
+    est = AlphaEstimator(0.0)
+    # pitch 8 deg climbing at 1 m/s at 15 m/s: alpha = 8 deg - asin(1/15) = 8 - 3.8226 deg
+    assert math.degrees(est.update(math.radians(8.0), 1.0, 15.0, 0.025)) == pytest.approx(4.1774, abs=1e-4)
+    slow = AlphaEstimator(0.3)
+    assert slow.update(0.1, 0.0, 15.0, 0.025) == 0.1  # from the first raw value
+    assert slow.update(0.2, 0.0, 15.0, 0.025) == pytest.approx(0.1 + 0.1 * 0.025 / 0.325)
+    slow.reset()
+    assert slow.alpha_rad is None
+    with pytest.raises(ValueError, match="pitch_reference"):
+        Escapes(pitch_reference="gamma")
+    with pytest.raises(ValueError, match="flight_path_filter_s"):
+        Escapes(flight_path_filter_s=-0.1)
+
+
+def test_flight_path_pitch_is_eq_17_plus_the_estimated_alpha_and_absolute():
+    g = Gains(gamma=0.5, delta_dz=2.0)
+    plain = EscapedPID(g, escapes=Escapes(airspeed_command="x_channel"))
+    fp = EscapedPID(g, escapes=Escapes(airspeed_command="x_channel", pitch_reference="flight_path",
+                                       flight_path_filter_s=0.0))
+    assert fp.absolute_pitch and not plain.absolute_pitch
+    assert Escapes(flight_path_filter_s=1.0).is_paper  # unread with the attitude reference
+    kw = dict(leader_speed_mps=15.0, dt_s=0.025)
+    p = plain.update((0.0, 0.0, 1.5), (0.0, 0.0, 0.3), **kw)
+    with pytest.raises(ValueError, match="pitch_attitude_rad"):
+        fp.update((0.0, 0.0, 1.5), (0.0, 0.0, 0.3), **kw, ground_velocity_mps=(15.0, 0.0, 0.5), airspeed_mps=15.0)
+    f = fp.update((0.0, 0.0, 1.5), (0.0, 0.0, 0.3), **kw, ground_velocity_mps=(15.0, 0.0, 0.5), airspeed_mps=15.0,
+                  pitch_attitude_rad=0.12)
+    assert f.pitch_rad == pytest.approx(p.pitch_rad + 0.12 - math.asin(0.5 / 15.0))
+    assert (f.heading_offset_rad, f.airspeed_mps) == (p.heading_offset_rad, p.airspeed_mps)
+
+
+def test_on_jsbsim_the_flight_path_pitch_removes_the_height_error_of_the_airspeed_changes():
+    """Figure 11 on the Zagi with the shipped escape set: the tail- and headwind halves move the
+    airspeed to about 13 and 19 m/s, the angle of attack by 2-3 deg, which the trimmed pitch does
+    not follow; the flight-path pitch does. (Were the trimmed pitch still added to the absolute
+    setpoint, the UAV would climb away: this holds that too.)"""
+    from harness.config import load_scenario
+    from harness.core.aircraft import project_root
+
+    shipped = load_scenario(project_root() / "scenarios" / "escape_combined.yaml")
+    runs = {ref: api.run(shipped, {"aircraft": "zagi", "controller.pitch_reference": ref, "expect": {},
+                                   "expect_for": {}}).summary
+            for ref in ("attitude", "flight_path")}
+    assert runs["flight_path"]["rms_error_z_m"] < 0.3 * runs["attitude"]["rms_error_z_m"]
+    assert runs["flight_path"]["rms_error_z_m"] < 0.2

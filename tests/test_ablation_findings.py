@@ -33,6 +33,27 @@ def test_goal_on_heldout_is_the_ratio_against_one_and_a_half():
     assert "not comparable" in F.goal_on_heldout("zagi", "gusts", math.nan)
 
 
+def test_against_same_air_data_says_whether_the_law_or_the_wind_information_meets_the_ratio():
+    both = F.against_same_air_data("zagi", "gusts", 0.5, 1.2)
+    assert "with the same air data too (1.20x)" in both and "only through" not in both
+    only_wind = F.against_same_air_data("zagi", "gusts", 1.2, 2.0)
+    assert "only through the air data" in only_wind and "2.00x better" in only_wind
+    neither = F.against_same_air_data("zagi", "gusts", 2.5, 4.0)
+    assert "4.00x the linear PID with the same air data" in neither and "only through" not in neither
+    assert "within" not in neither
+    assert "not comparable" in F.against_same_air_data("zagi", "gusts", 1.0, math.nan)
+
+
+def test_owes_most_names_the_escape_whose_removal_costs_most_and_the_idle_ones():
+    s = F.owes_most("zagi", 0.6, {"wind_correction": 6.0, "pitch_reference": 0.62, "x_integral_reset": 0.9})
+    assert "owes most to wind_correction (without it 0.6 -> 6 m RMS 3-D, 10x)" in s
+    assert "without pitch_reference about the same" in s and "x_integral_reset about" not in s
+    flipped = F.owes_most("zagi", 0.6, {"wind_correction": 0.61, "pitch_reference": 3.0})
+    assert "owes most to pitch_reference" in flipped and "without wind_correction about the same" in flipped
+    assert "the run fails" in F.owes_most("zagi", 0.6, {"wind_correction": math.nan, "pitch_reference": 1.0})
+    assert "not measurable" in F.owes_most("zagi", math.nan, {"wind_correction": 1.0})
+
+
 def test_dominant_axis_follows_the_largest_rms():
     assert "lateral (E_y)" in F.dominant_axis({"x": 0.5, "y": 2.0, "z": 0.1})
     assert "along track (E_x)" in F.dominant_axis({"x": 2.0, "y": 0.5, "z": 0.1})

@@ -99,7 +99,7 @@ def test_aapf_pid_canonical_form_unchanged():
     d = _s({"alpha": 10}).canonical_dict()["controller"]
     # the escapes (docs/equations.md section 10) at their defaults are left out of the dump
     escapes = {"airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg",
-               "wind_correction", "wind_filter_s"}
+               "wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s"}
     assert d["type"] == "aapf_pid" and set(d) == set(AapfPidConfig.model_fields) - escapes
 
 
@@ -107,7 +107,8 @@ def test_aapf_pid_canonical_form_unchanged():
 def test_built_controller_logs_the_terms_it_names(ctype):
     loop = build_controller(_s({"type": ctype}).controller)
     loop.reset()
-    cmd = loop.update(TrackingInput((5.0, 2.0, -1.0), (0.5, -0.2, 0.0), 15.0, 0.0, (14.0, 1.0, 0.0), 15.0, 0.025, 0.0))
+    cmd = loop.update(TrackingInput((5.0, 2.0, -1.0), (0.5, -0.2, 0.0), 15.0, 0.0, (14.0, 1.0, 0.0), 15.0, 0.025,
+                                    0.0, 0.0))
     # numbers the log packs as doubles: floats, or bools for the AAPF's two zone flags (1.0/0.0)
     assert len(cmd.terms) == len(loop.term_names) and all(isinstance(v, (float, bool)) for v in cmd.terms)
     assert all(isinstance(v, float) for v, n in zip(cmd.terms, loop.term_names, strict=True)
@@ -122,8 +123,11 @@ def test_baselines_clamp_to_the_limits_they_are_given(ctype):
     lim = Limits(roll_limit_rad=math.radians(20), pitch_limit_rad=math.radians(8), airspeed_min_mps=12.0,
                  airspeed_max_mps=17.0)
     loop = build_controller(_s({"type": ctype}).controller, lim)
-    up = loop.update(TrackingInput((60.0, 0.0, 60.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025, 0.0))
-    slow = loop.update(TrackingInput((-8.0, 0.0, 0.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025, 0.0))
-    down = loop.update(TrackingInput((0.0, 0.0, -60.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025, 0.0))
+    up = loop.update(TrackingInput((60.0, 0.0, 60.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025,
+                                     0.0, 0.0))
+    slow = loop.update(TrackingInput((-8.0, 0.0, 0.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025,
+                                       0.0, 0.0))
+    down = loop.update(TrackingInput((0.0, 0.0, -60.0), (0.0, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025,
+                                       0.0, 0.0))
     assert up.airspeed_mps == 17.0 and up.pitch_rad == pytest.approx(math.radians(8))
     assert slow.airspeed_mps == 12.0 and down.pitch_rad == pytest.approx(-math.radians(8))

@@ -108,7 +108,7 @@ def test_aapf_adapter_terms_are_the_libraries_terms_in_order():
     ref = NonlinearPID(Gains(**sc.controller.gains_dict()), x_form=sc.controller.x_form)
     assert loop.term_names == TERM_NAMES
     for err in ((3.0, -2.0, 1.0), (-4.0, 0.5, -0.2), (0.0, 0.0, 0.0)):
-        cmd = loop.update(TrackingInput(err, (0.3, -0.1, 0.05), 15.0, 0.02, (15.0, 0.0, 0.0), 15.0, 0.025, 0.0))
+        cmd = loop.update(TrackingInput(err, (0.3, -0.1, 0.05), 15.0, 0.02, (15.0, 0.0, 0.0), 15.0, 0.025, 0.0, 0.0))
         out = ref.update(error_m=err, error_rate_mps=(0.3, -0.1, 0.05), leader_speed_mps=15.0,
                          leader_course_rate_radps=0.02, dt_s=0.025)
         assert [float(v) for v in cmd.terms] == list(out.terms().values())

@@ -70,6 +70,8 @@ def _reference_run(scenario, backend):
     log = np.full((n, len(columns)), np.nan)
     trim = backend.initialize(initial_conditions(scenario, traj), backend_limits(scenario))
     pitch_offset = trim.pitch_rad if scenario.autopilot.pitch_offset == "trim" else 0.0
+    if getattr(controller, "absolute_pitch", False):
+        pitch_offset = 0.0
     tb = scenario.turbulence
     if tb.kind != "none":
         backend.set_turbulence(kind=tb.kind, windspeed_20ft_mps=tb.windspeed_20ft_mps,
@@ -100,7 +102,7 @@ def _reference_run(scenario, backend):
         cause, slow_since = _check_state(st, err3d, scenario, slow_since, t)
         if cause is None:
             cmd = controller.update(TrackingInput((ex, ey, ez), de, speed, rate, u_vel, st.airspeed_mps, dt_c,
-                                                  st.heading_rad - course))
+                                                  st.heading_rad - course, st.pitch_rad))
             heading_sp = (course + cmd.heading_offset_rad) % TWO_PI
             pitch_sp = cmd.pitch_rad + pitch_offset
             if not all(math.isfinite(v) for v in (heading_sp, pitch_sp, cmd.airspeed_mps)):

@@ -66,7 +66,7 @@ def test_every_controller_conforms(ctype):
     assert isinstance(loop.term_names, tuple) and all(isinstance(n, str) for n in loop.term_names)
     assert len(set(loop.term_names)) == len(loop.term_names)
     loop.reset()
-    inp = TrackingInput((2.0, -1.0, 0.5), (0.1, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025, 0.0)
+    inp = TrackingInput((2.0, -1.0, 0.5), (0.1, 0.0, 0.0), 15.0, 0.0, (15.0, 0.0, 0.0), 15.0, 0.025, 0.0, 0.0)
     out = loop.update(inp)
     assert isinstance(out, Command) and len(out.terms) == len(loop.term_names)
     assert all(math.isfinite(v) for v in (out.heading_offset_rad, out.pitch_rad, out.airspeed_mps))

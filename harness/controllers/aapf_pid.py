@@ -23,7 +23,7 @@ from harness.core.base import NonNegFloat, PositiveFloat
 _G = Gains()
 _E = Escapes()
 _ESCAPE_KEYS = ("airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg",
-                "wind_correction", "wind_filter_s")
+                "wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s")
 _HeadingLimitDeg = Annotated[PositiveFloat, Field(le=180)]
 
 
@@ -52,6 +52,8 @@ class AapfPidConfig(ControllerConfig):
     heading_offset_limit_deg: _HeadingLimitDeg | None = None
     wind_correction: Literal["none", "triangle", "crab"] = "none"
     wind_filter_s: NonNegFloat = _E.wind_filter_s
+    pitch_reference: Literal["attitude", "flight_path"] = "attitude"
+    flight_path_filter_s: NonNegFloat = _E.flight_path_filter_s
 
     @field_validator("x_form")
     @classmethod
@@ -82,6 +84,8 @@ class AapfPidConfig(ControllerConfig):
             heading_offset_limit_rad=None if limit_deg is None else math.radians(limit_deg),
             wind_correction=self.wind_correction,
             wind_filter_s=self.wind_filter_s,
+            pitch_reference=self.pitch_reference,
+            flight_path_filter_s=self.flight_path_filter_s,
         )
 
 
@@ -101,14 +105,15 @@ class AapfPidLoop:
         # the paper's NonlinearPID itself unless an escape is set (aapf_pid.make_pid)
         self._pid = make_pid(Gains(**config.gains_dict()), config.x_form, config.escapes())
         self._use_rate = config.error_rate == "velocity"
-        self._wind = config.wind_correction != "none"
+        self._own = config.wind_correction != "none" or config.pitch_reference != "attitude"
+        self.absolute_pitch = bool(getattr(self._pid, "absolute_pitch", False))
         self.term_names = TERM_NAMES
 
     def reset(self) -> None:
         self._pid.reset()
 
     def update(self, inp: TrackingInput) -> Command:
-        if self._wind:  # the UAV's own measurements for the wind estimate (aapf_pid.escapes)
+        if self._own:  # the UAV's own measurements for the wind and angle-of-attack estimates (aapf_pid.escapes)
             out = self._pid.update(
                 error_m=inp.error_m,
                 error_rate_mps=inp.error_rate_mps if self._use_rate else None,
@@ -118,6 +123,7 @@ class AapfPidLoop:
                 ground_velocity_mps=inp.uav_velocity_mps,  # type: ignore[call-arg]
                 airspeed_mps=inp.airspeed_mps,
                 heading_rel_rad=inp.uav_heading_rel_rad,
+                pitch_attitude_rad=inp.uav_pitch_rad,
             )
             return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + out[1:])
         out = self._pid.update(

@@ -36,6 +36,7 @@ class TrackingInput(NamedTuple):
     airspeed_mps: float  # true airspeed
     dt_s: float
     uav_heading_rel_rad: float  # the UAV's heading minus the point's course (not wrapped)
+    uav_pitch_rad: float  # the UAV's pitch attitude
 
 
 class Command(NamedTuple):
@@ -48,6 +49,10 @@ class Command(NamedTuple):
 
 
 class OuterLoop(Protocol):
+    """``term_names``: the logged terms; an outer loop whose pitch setpoint is the attitude
+    itself (not eq. 17's angle, to which the harness adds the trimmed pitch) has a true
+    ``absolute_pitch`` attribute (read once, when its loop is built)."""
+
     term_names: tuple[str, ...]
 
     def reset(self) -> None: ...

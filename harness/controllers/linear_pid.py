@@ -7,7 +7,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field, SerializationInfo, SerializerFunctionWrapHandler, model_serializer
 
-from aapf_pid.escapes import WIND_FILTER_S, WindEstimator, wind_triangle
+from aapf_pid.escapes import FLIGHT_PATH_FILTER_S, WIND_FILTER_S, AlphaEstimator, WindEstimator, wind_triangle
 from baselines import LINEAR_PID_TERM_NAMES, LinearPID, LinearPidGains
 from harness.controllers.base import BaselineLoop, Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, RegimeTerms, Tuning, register_controller
@@ -35,10 +35,12 @@ class LinearPidConfig(ControllerConfig):
     i_max_z_mps: PositiveFloat = _LP.i_max_z_mps
     heading_offset_max_deg: AngleDeg = round(math.degrees(_LP.heading_offset_max_rad), 9)
     error_rate: Literal["velocity", "difference"] = "velocity"
-    # the AAPF-PID's wind correction (aapf_pid.escapes, docs/equations.md section 10) on this
-    # law's output, so that the two laws can be compared with the same wind information
+    # the AAPF-PID's wind correction and flight-path pitch (aapf_pid.escapes, docs/equations.md
+    # section 10) on this law's output, so that the two laws can be compared with the same air data
     wind_correction: Literal["none", "triangle", "crab"] = "none"
     wind_filter_s: NonNegFloat = WIND_FILTER_S
+    pitch_reference: Literal["attitude", "flight_path"] = "attitude"
+    flight_path_filter_s: NonNegFloat = FLIGHT_PATH_FILTER_S
 
     @model_serializer(mode="wrap")
     def _stated_keys_only(self, handler: SerializerFunctionWrapHandler, info: SerializationInfo) -> dict[str, Any]:
@@ -54,7 +56,7 @@ class LinearPidConfig(ControllerConfig):
         return LinearPidGains(**d, heading_offset_max_rad=math.radians(self.heading_offset_max_deg))
 
 
-_WIND_KEYS = ("wind_correction", "wind_filter_s")
+_WIND_KEYS = ("wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s")
 
 
 class LinearPidLoop(BaselineLoop):
@@ -68,24 +70,31 @@ class LinearPidLoop(BaselineLoop):
         self._use_rate = config.error_rate == "velocity"
         self._wind = WindEstimator(config.wind_filter_s) if config.wind_correction != "none" else None
         self._crab_only = config.wind_correction == "crab"
+        self._alpha = AlphaEstimator(config.flight_path_filter_s) if config.pitch_reference == "flight_path" else None
+        self.absolute_pitch = self._alpha is not None  # the pitch setpoint is then the attitude itself
 
     def reset(self) -> None:
         super().reset()
         if self._wind is not None:
             self._wind.reset()
+        if self._alpha is not None:
+            self._alpha.reset()
 
     def update(self, inp: TrackingInput) -> Command:
         out = self._law.update(inp.error_m, inp.error_rate_mps if self._use_rate else None,
                                leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s)
-        if self._wind is None:
+        if self._wind is None and self._alpha is None:
             return self._command(out)
-        # the heading offset as a track, the airspeed as a ground speed (aapf_pid.wind_triangle)
-        w_x, w_y = self._wind.update(inp.uav_velocity_mps, inp.airspeed_mps, inp.uav_heading_rel_rad,
-                                     inp.leader_course_rate_radps, inp.dt_s)
-        heading, airspeed = wind_triangle(out[0], out[2], w_x, w_y, inp.airspeed_mps)
-        if self._crab_only:
-            airspeed = out[2]
-        return Command(heading, out[1], airspeed, tuple(float(v) for v in out[3:]))
+        heading, pitch, airspeed = out[0], out[1], out[2]
+        if self._wind is not None:  # the heading offset as a track, the airspeed as a ground speed
+            w_x, w_y = self._wind.update(inp.uav_velocity_mps, inp.airspeed_mps, inp.uav_heading_rel_rad,
+                                         inp.leader_course_rate_radps, inp.dt_s)
+            heading, air = wind_triangle(heading, airspeed, w_x, w_y, inp.airspeed_mps)
+            if not self._crab_only:
+                airspeed = air
+        if self._alpha is not None:  # the pitch as a flight path angle, the angle of attack added
+            pitch += self._alpha.update(inp.uav_pitch_rad, inp.uav_velocity_mps[2], inp.airspeed_mps, inp.dt_s)
+        return Command(heading, pitch, airspeed, tuple(float(v) for v in out[3:]))
 
 
 # aapf-tune's search (tools/make_tunes.py): the nine gains on a log scale from the stated defaults.

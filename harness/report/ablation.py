@@ -5,9 +5,10 @@
 
 1. the tunes: every controller of :func:`controllers` (the paper's law, each escape of
    :mod:`aapf_pid.escapes` alone, the escapes of ``scenarios/escape_combined.yaml`` together,
-   and the linear PID baseline) tuned by aapf-tune with the same budget, ``--trials`` more
-   trials each, on the common training set (``tunes/training.yaml``), each started from the
-   committed 40-trial tune of its law (``tunes/results/<aircraft>/...``);
+   and the linear PID baseline, plain and with the same air data) tuned by aapf-tune
+   with the same budget, ``--trials`` more trials each, on the common training set
+   (``tunes/training.yaml``), each started from the committed 40-trial tune of its law
+   (``tunes/results/<aircraft>/...``);
 2. Figure 11 (``scenarios/combined.yaml``) and Tables 2-3 (``sweeps/table2.yaml``,
    ``table3.yaml``) with the paper's gains and each escape set;
 3. Figure 11 and the held-out families of ``tunes/<aircraft>/heldout.yaml`` (turbulence cut
@@ -34,6 +35,7 @@ import pandas as pd
 
 from harness.core.aircraft import project_root
 from harness.outputs.owned import write_text
+from harness.report.ablation_render import LINEAR_WIND  # the baseline given the same wind information
 
 TRIALS = 3  # the aapf-tune budget of every controller, per aircraft (trials after the start)
 TURBULENCE_SEEDS = 3  # of the held-out turbulence family (the evaluation file has 20)
@@ -41,7 +43,8 @@ NAV_NOISE_M = 1.0  # the own-position noise family: GNSS-like white noise per ho
 NAV_FAMILY = "own-position noise 1 m"
 HEADING_LIMIT_DEG = 60.0  # the heading bound flown alone (docs/equations.md section 10)
 LATERAL_LIMIT_MPS = 5.0  # the V_y bound flown alone
-ESCAPE_KEYS = ("airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg")
+ESCAPE_KEYS = ("airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg",
+               "wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s")
 GAIN_SCALES = (0.99, 0.997, 0.999, 1.0, 1.001, 1.003, 1.01)  # the shipped gains flown scaled (sensitivity)
 GAIN_KEYS = ("alpha", "beta", "gamma", "epsilon", "delta_ix1", "delta_ix2", "delta_iy", "delta_iz", "delta_dx1",
              "delta_dx2", "delta_dy", "delta_dz")
@@ -66,13 +69,38 @@ def escape_sets() -> dict[str, dict[str, Any]]:
         "zone_change": {"x_integral_reset": "zone_change"},
         f"heading bound {HEADING_LIMIT_DEG:g} deg": {"heading_offset_limit_deg": HEADING_LIMIT_DEG},
         f"V_y bound {LATERAL_LIMIT_MPS:g} m/s": {"lateral_speed_limit_mps": LATERAL_LIMIT_MPS},
+        "wind triangle": {"wind_correction": "triangle"},
+        "flight-path pitch": {"pitch_reference": "flight_path"},
         "combined": combined,
     }
 
 
+def fixed_keys(label: str) -> dict[str, Any]:
+    """The controller keys a tuned row fixes: its escapes, or the linear PID's wind correction."""
+    if label == LINEAR_WIND:
+        return {"wind_correction": "triangle", "pitch_reference": "flight_path"}
+    return dict(escape_sets().get(label, {}))
+
+
+FILTER_KEYS = ("wind_filter_s", "flight_path_filter_s")  # parameters of two escapes, not escapes
+
+
+def one_off(controller: Mapping[str, Any]) -> dict[str, dict[str, Any]]:
+    """The controller with each of its escapes (not the filters) set back to the paper's value
+    in turn: escape key -> that controller mapping."""
+    from harness.controllers.aapf_pid import AapfPidConfig
+
+    out = {}
+    for k in ESCAPE_KEYS:
+        paper = AapfPidConfig.model_fields[k].default
+        if k not in FILTER_KEYS and k in controller and controller[k] != paper:
+            out[k] = {**controller, k: paper}
+    return out
+
+
 def controllers() -> list[str]:
-    """Every tuned row: the AAPF-PID escape sets, then the linear PID."""
-    return [*escape_sets(), LINEAR]
+    """Every tuned row: the AAPF-PID escape sets, then the linear PID, plain and with the wind triangle."""
+    return [*escape_sets(), LINEAR, LINEAR_WIND]
 
 
 def _slug(label: str) -> str:
@@ -85,14 +113,14 @@ def make_tune(aircraft: str, label: str, trials: int) -> Any:
     from harness.config import read_yaml
     from harness.tune.spec import tune_from_dict
 
-    law = "linear_pid" if label == LINEAR else "aapf_pid_printed"
+    law = "linear_pid" if label in (LINEAR, LINEAR_WIND) else "aapf_pid_printed"
     folder = project_root() / "tunes" / aircraft
     data = read_yaml(folder / f"{law}.yaml")
     best = read_yaml(project_root() / "tunes" / "results" / aircraft / law / "best.yaml")["controller"]
     # the fixed escapes in the study's name: a changed escape set starts a new study, never resumes the old one
-    digest = hashlib.sha256(json.dumps(escape_sets().get(label, {}), sort_keys=True).encode()).hexdigest()[:6]
+    digest = hashlib.sha256(json.dumps(fixed_keys(label), sort_keys=True).encode()).hexdigest()[:6]
     data["name"] = f"ablation_{aircraft}_{_slug(label)}_{digest}"
-    data["controller"] = {**data["controller"], **escape_sets().get(label, {})}
+    data["controller"] = {**data["controller"], **fixed_keys(label)}
     data["start"] = {k: best[k.split(".", 1)[1]] for k in data["space"]}
     data["trials"] = 1 + trials
     return tune_from_dict(data, root=folder, name=data["name"])
@@ -164,6 +192,10 @@ def plan(aircraft: str, tuned: Mapping[str, Mapping[str, Any]], seeds: int) -> d
                          "cases": [{"label": SEP.join(("gains scaled", f"{f:g}")),
                                     "set": {"controller": {**goal, **{k: goal[k] * f for k in GAIN_KEYS if k in goal}}}}
                                    for f in GAIN_SCALES]}
+    # the shipped set with one of its escapes off at a time (its gains held): what it owes to each
+    out["fig11_loo"] = {"name": f"ablation_{aircraft}_fig11_loo", "base": str(scen / "combined.yaml"), "set": fixed,
+                        "cases": [{"label": SEP.join(("without", k)), "set": {"controller": off}}
+                                  for k, off in one_off(goal).items()]}
     held_base, common, held = _heldout_cases(aircraft, seeds)
     rows = {**{lab: dict(t["controller"]) for lab, t in tuned.items()}, GOAL_SCENARIO: goal_controller()}
     common_set: dict[str, Any] = {**common, **fixed}

@@ -58,6 +58,42 @@ def goal_on_heldout(aircraft: str, family: str, ratio: float) -> str:
     return f"On {aircraft}, {family}: {ratio:.2f}x the tuned linear PID, beyond the goal's {GOAL_RATIO:g}x."
 
 
+def against_same_air_data(aircraft: str, family: str, ratio_plain: float, ratio_air: float) -> str:
+    """The goal's held-out ratio read beside the same ratio against the linear PID given the
+    same air data (``ratio_air``: the wind triangle and flight-path pitch of the escapes):
+    whether the law or the air data meets it."""
+    if not (math.isfinite(ratio_plain) and math.isfinite(ratio_air)):
+        return (f"On {aircraft}, {family}: against the linear PID with the same air data not comparable "
+                "(a run failed).")
+    if ratio_air <= GOAL_RATIO:
+        return (f"On {aircraft}, {family}: within {GOAL_RATIO:g}x of the linear PID with the same air data "
+                f"too ({ratio_air:.2f}x).")
+    if ratio_plain <= GOAL_RATIO:
+        return (f"On {aircraft}, {family}: within {GOAL_RATIO:g}x of the plain linear PID only through the air "
+                f"data: the linear PID given the same air data is {ratio_air:.2f}x better.")
+    return f"On {aircraft}, {family}: {ratio_air:.2f}x the linear PID with the same air data."
+
+
+def owes_most(aircraft: str, all_on_m: float, without_m: Mapping[str, float]) -> str:
+    """Which of the set's escapes its Figure 11 RMS 3-D owes most to (the largest rise when it
+    alone is off), and which change it by less than the "about the same" band."""
+    finite = {k: v for k, v in without_m.items() if math.isfinite(v)}
+    failed = sorted(set(without_m) - set(finite))
+    if not math.isfinite(all_on_m) or all_on_m <= 0 or not (finite or failed):
+        return f"On {aircraft}, what the set owes to each escape is not measurable (a run failed)."
+    parts = []
+    if failed:
+        parts.append(f"without {', '.join(failed)} the run fails")
+    if finite:
+        key = max(finite, key=finite.__getitem__)
+        parts.append(f"it owes most to {key} (without it {_m(all_on_m)} -> {_m(finite[key])} m RMS 3-D, "
+                     f"{finite[key] / all_on_m:.2g}x)")
+        idle = [k for k, v in finite.items() if LOWER_RATIO <= v / all_on_m <= HIGHER_RATIO]
+        if idle:
+            parts.append(f"without {', '.join(idle)} about the same ({LOWER_RATIO:g}-{HIGHER_RATIO:g}x)")
+    return f"On {aircraft}, Figure 11: " + "; ".join(parts) + "."
+
+
 def dominant_axis(rms_m: Mapping[str, float]) -> str:
     """Which axis carries most of a run's error (``{"x": .., "y": .., "z": ..}`` RMS [m])."""
     axis = max(AXES, key=lambda a: rms_m.get(a, -math.inf) if math.isfinite(rms_m.get(a, math.nan)) else -math.inf)

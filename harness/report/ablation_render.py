@@ -17,6 +17,7 @@ from harness.report import ablation_findings as F
 from harness.report.compare import stats
 
 SEP = " | "
+LINEAR_WIND = "linear PID + air data"  # the linear PID given the escapes' wind triangle and flight-path pitch
 COLUMNS = ("aircraft", "section", "label", "status", "rms_error_3d_m", "max_error_3d_m", "rms_error_x_m",
            "rms_error_y_m", "rms_error_z_m", "max_abs_error_x_m", "max_abs_error_y_m", "message")
 REGIME = ("regime", "airspeed_setpoint_at_max_fraction", "airspeed_setpoint_at_min_fraction")
@@ -164,7 +165,7 @@ _INDICATORS = ("at_max_fraction", "offset_beyond_fraction", "rms_beta_deg", "std
 
 
 def _tuned_section(df: pd.DataFrame, aircraft: Sequence[str], rows_order: Sequence[str],
-                   suffix: str = "", plant: str = "JSBSim") -> tuple[list[str], dict]:
+                   suffix: str = "", plant: str = "JSBSim", baseline: str = "linear PID") -> tuple[list[str], dict]:
     """The tuned rows' Figure 11 and held-out table per aircraft, on JSBSim or (``suffix``
     ``"_pm"``) on the point mass like it; the held-out ratios to the tuned linear PID."""
     lines = [f"## Tuned: Figure 11 and the held-out families ({plant})", "",
@@ -181,7 +182,7 @@ def _tuned_section(df: pd.DataFrame, aircraft: Sequence[str], rows_order: Sequen
         families = list(dict.fromkeys(held["family"]))
         head = ["controller", "Figure 11 RMS 3-D / max", *families]
         rows = []
-        base = {f: held[(held["family"] == f) & (held["controller"] == "linear PID") & (held["status"] == "ok")]
+        base = {f: held[(held["family"] == f) & (held["controller"] == baseline) & (held["status"] == "ok")]
                 ["rms_error_3d_m"].mean() for f in families}
         for c in rows_order:
             lab = SEP.join(("shipped" if c == "escape_combined" else "tuned", c))
@@ -211,7 +212,8 @@ def _tuned_section(df: pd.DataFrame, aircraft: Sequence[str], rows_order: Sequen
 
 
 def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tuple[str, str, str], float],
-                  goal: str, goal_controller: Mapping[str, Any]) -> list[str]:
+                  goal: str, goal_controller: Mapping[str, Any],
+                  wind_ratios: Mapping[tuple[str, str, str], float] | None = None) -> list[str]:
     lines = ["## The goal: `scenarios/escape_combined.yaml`", ""]
     rows, fig_ok = [], {}
     for a in aircraft:
@@ -235,13 +237,23 @@ def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tup
         if c == goal:
             held_ok[f"{a}: {f}"] = math.isfinite(r) and r <= F.GOAL_RATIO
             lines.append("- " + F.goal_on_heldout(a, f, r))
+    if wind_ratios:  # the same comparison against the linear PID given the same wind information
+        lines.append("")
+        for (a, c, f), r in ratios.items():
+            if c == goal and (a, c, f) in wind_ratios:
+                lines.append("- " + F.against_same_air_data(a, f, r, wind_ratios[(a, c, f)]))
     lines += ["", "- " + F.goal_overall(fig_ok, held_ok)]
+    for a in aircraft:  # how much of the shipped figure is margin, how much one draw
+        sens = df[(df["aircraft"] == a) & (df["section"] == "fig11_sens")]
+        if not sens.empty:
+            lines.append("- " + F.sensitivity(a, {float(lab.rsplit(SEP, 1)[1]): (
+                _value(sens, lab), _value(sens, lab, "max_error_3d_m")) for lab in sens["label"]}))
     if not all(fig_ok.values()):  # the closest row of the whole ablation, and what limits it
         rows_rms: dict[str, dict[str, float]] = {}
         for a in aircraft:
             fig = df[(df["aircraft"] == a) & (df["section"] == "fig11")]
             for lab in fig["label"]:
-                if not lab.endswith(SEP + "linear PID"):
+                if not lab.endswith((SEP + "linear PID", SEP + LINEAR_WIND)):
                     rows_rms.setdefault(lab, {})[a] = _value(fig, lab)
         best, sentence = F.closest(rows_rms)
         lines.append("- " + sentence)
@@ -250,17 +262,31 @@ def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tup
             if best and rows_rms[best].get(a, 0.0) >= F.GOAL_RMS_M:
                 axes = {ax: _value(fig, best, f"rms_error_{ax}_m") for ax in F.AXES}
                 lines.append(f"- On {a}, {best}: " + F.dominant_axis(axes) + ".")
-        for a in aircraft:  # how much of the shipped figure is margin, how much one draw
-            sens = df[(df["aircraft"] == a) & (df["section"] == "fig11_sens")]
-            if not sens.empty:
-                lines.append("- " + F.sensitivity(a, {float(lab.rsplit(SEP, 1)[1]): (
-                    _value(sens, lab), _value(sens, lab, "max_error_3d_m")) for lab in sens["label"]}))
         for a in aircraft:  # does any controller of the ablation reach the bounds on this airframe?
             fig = df[(df["aircraft"] == a) & (df["section"] == "fig11")]
             lines.append("- " + F.any_row_meets(a, {lab: (_value(fig, lab), _value(fig, lab, "max_error_3d_m"))
                                                     for lab in fig["label"]}))
     lines.append("")
     lines += _table(["aircraft", "Figure 11 RMS 3-D", "max 3-D", "RMS E_x", "RMS E_y", "RMS E_z"], rows)
+    loo = df[df["section"] == "fig11_loo"]
+    if not loo.empty:  # the shipped set with one escape off at a time
+        offs = list(dict.fromkeys(loo["label"]))
+        lines += ["", f"Figure 11 with one of `{goal}`'s escapes set back to the paper's at a time, its gains held: "
+                  "RMS 3-D / maximum 3-D, m.", ""]
+        table_rows = []
+        for a in aircraft:
+            fig = df[(df["aircraft"] == a) & (df["section"] == "fig11")]
+            mine = loo[loo["aircraft"] == a]
+            lab = SEP.join(("shipped", goal))
+            table_rows.append([a, f"{_m(_value(fig, lab))} / {_m(_value(fig, lab, 'max_error_3d_m'))}",
+                               *(f"{_m(_value(mine, o))} / {_m(_value(mine, o, 'max_error_3d_m'))}" for o in offs)])
+        lines += _table(["aircraft", "all on", *(o.replace(SEP, " ") for o in offs)], table_rows)
+        lines.append("")
+        for a in aircraft:
+            fig = df[(df["aircraft"] == a) & (df["section"] == "fig11")]
+            mine = loo[loo["aircraft"] == a]
+            lines.append("- " + F.owes_most(a, _value(fig, SEP.join(("shipped", goal))),
+                                            {o.split(SEP, 1)[1]: _value(mine, o) for o in offs}))
     return lines + [""]
 
 
@@ -293,7 +319,8 @@ def write(df: pd.DataFrame, tuned: Mapping[str, Mapping[str, Mapping[str, Any]]]
         "docs/equations.md section 10; the data are `ablation.csv` (every run) and `ablation.json` (the budget "
         "and every tuned gain set) beside this page.", "",
         "## Budget", "",
-        f"Every controller (each escape set of the AAPF-PID, printed form, and the linear PID) is tuned on each "
+        f"Every controller (each escape set of the AAPF-PID, printed form, and the linear PID, plain and with "
+        f"the escapes' wind triangle and flight-path pitch) is tuned on each "
         f"aircraft by aapf-tune with the same budget: its law's committed 40-trial tune (`tunes/results/`) as "
         f"the start, then {budget['trials']} more trials (TPE, the training set and objective of "
         f"`tunes/training.yaml`). The held-out turbulence family is cut to {budget['turbulence_seeds']} seeds. "
@@ -309,7 +336,10 @@ def write(df: pd.DataFrame, tuned: Mapping[str, Mapping[str, Mapping[str, Any]]]
     if missing:
         lines += ["Not flown by this command yet: " + "; ".join(missing) + ".", ""]
     _, ratios = _tuned_section(df, aircraft, [*controllers, goal])
-    lines += _goal_section(df, aircraft, ratios, goal, goal_controller)
+    wind_ratios = None
+    if LINEAR_WIND in controllers:
+        _, wind_ratios = _tuned_section(df, aircraft, [*controllers, goal], baseline=LINEAR_WIND)
+    lines += _goal_section(df, aircraft, ratios, goal, goal_controller, wind_ratios)
     lines += _fig11_section(df, aircraft, sets)
     if has_pm:
         lines += _fig11_section(df, aircraft, sets, "fig11_pm", "the point mass like each aircraft")

@@ -161,6 +161,8 @@ class UavLoop:
                  open_log: Callable[[int, int], Any] | None = None, own_state: OwnState | None = None) -> None:
         self.backend, self.controller = backend, controller
         self.trim, pitch_offset, advance = prepare_aircraft(scenario, backend, ic, limits, course_at_s)
+        if getattr(controller, "absolute_pitch", False):  # its pitch is the attitude: no trimmed pitch added
+            pitch_offset = 0.0
         controller.reset()
         self.columns = BASE_COLUMNS + tuple(controller.term_names)
         n = self._n = scenario.n_updates
@@ -251,7 +253,7 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
         # error -> outer loop -> setpoints
         if cause is None:
             cmd = update(new_input(TrackingInput, ((ex, ey, ez), de, speed, rate, u_vel, airspeed, dt_c,
-                                                      heading - course)))
+                                                      heading - course, pitch)))
             heading_sp = (course + cmd.heading_offset_rad) % TWO_PI
             pitch_sp, airspeed_sp = cmd.pitch_rad + pitch_offset, cmd.airspeed_mps
             if not isfinite(heading_sp + pitch_sp + airspeed_sp) and not all(
