@@ -33,6 +33,10 @@ trap" (docs/tuning.md, docs/reproduction/ablation.md):
   pitch holds level flight at the trim speed only: once the airspeed command moves the UAV to
   13 or 19 m/s the angle of attack moves by 2-3 deg, and eq. 17 can only supply it from a
   standing height error. The setpoint is then absolute (:attr:`EscapedPID.absolute_pitch`).
+- ``climb_feed_forward``: ``False`` (the paper) or ``True``: the point's climb rate [m/s] is
+  added to ``V_z`` before eq. 17-18, as ``n = alpha V_L`` (eq. 2) gives the x axis the point's
+  speed: the field of eq. 1-15 is relative to the point, and only its x axis carries the
+  point's own velocity, so a climbing point is followed only through a standing height error.
 
 The logged ``velocity_mps`` stays the field's ``V``; only the setpoints (eq. 16-18) and the x
 accumulator change.
@@ -110,6 +114,7 @@ class Escapes:
     wind_filter_s: float = WIND_FILTER_S  # read only with a wind correction
     pitch_reference: str = "attitude"
     flight_path_filter_s: float = FLIGHT_PATH_FILTER_S  # read only with pitch_reference "flight_path"
+    climb_feed_forward: bool = False
 
     def __post_init__(self) -> None:
         if self.airspeed_command not in AIRSPEED_COMMANDS:
@@ -128,6 +133,8 @@ class Escapes:
         if self.pitch_reference not in PITCH_REFERENCES:
             raise ValueError(f"Escapes.pitch_reference must be one of {PITCH_REFERENCES}, "
                              f"got {self.pitch_reference!r}")
+        if not isinstance(self.climb_feed_forward, bool):
+            raise ValueError(f"Escapes.climb_feed_forward must be true or false, got {self.climb_feed_forward!r}")
         for name in ("wind_filter_s", "flight_path_filter_s"):
             filter_s = getattr(self, name)
             if isinstance(filter_s, bool) or not isinstance(filter_s, (int, float)) or not (
@@ -350,6 +357,7 @@ class EscapedPID(NonlinearPID):
         airspeed_mps: float | None = None,
         heading_rel_rad: float | None = None,
         pitch_attitude_rad: float | None = None,
+        leader_climb_rate_mps: float = 0.0,
     ) -> ControllerOutput:
         """:meth:`NonlinearPID.update` with the escapes (module docstring).
 
@@ -359,7 +367,8 @@ class EscapedPID(NonlinearPID):
         ``triangle``, its airspeed) is then that of :func:`wind_triangle`. With ``pitch_reference:
         flight_path`` its ground velocity (the climb rate, third), true airspeed and pitch
         attitude [rad] are (:class:`AlphaEstimator`); the output's pitch is then eq. 17 plus the
-        estimated angle of attack, an attitude.
+        estimated angle of attack, an attitude. With ``climb_feed_forward`` the point's
+        ``leader_climb_rate_mps`` (up) is added to ``V_z`` before eq. 17-18.
         """
         wind, alpha = self._wind, self._alpha
         if wind is not None or alpha is not None:
@@ -386,6 +395,8 @@ class EscapedPID(NonlinearPID):
             self._acc_x = saved  # bad input changes no state
             raise
         v_x, v_y, v_z = out[0]
+        if self._escapes.climb_feed_forward:
+            v_z += leader_climb_rate_mps
         heading, pitch, airspeed = escaped_setpoints(v_x, v_y, v_z, out.pid_x, self._escapes)
         if wind is not None:
             w_x, w_y = wind.update(ground_velocity_mps, airspeed_mps, heading_rel_rad,  # type: ignore[arg-type]

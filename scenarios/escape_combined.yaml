@@ -2,18 +2,18 @@
 # (scenarios/combined.yaml: the lateral 5 m/s and longitudinal 3 m/s gusts at once, both from
 # 50 s, both reversing at 70 s) on both JSBSim airframes as shipped (--set aircraft=... only).
 # The escapes (docs/equations.md section 10): the airspeed setpoint from the along-track
-# channel alone, the x integral restarted when the UAV crosses the point, the heading offset
-# bounded (here at 28.9 deg, searched). The gains: trial 117 of 220 of aapf-tune
-# tunes/escape_combined.yaml (Figure 11 and one turbulence seed, each on both aircraft),
-# started from the previous set (the Zagi's hand-tuned printed gains with delta_iy 0.1 and a
-# 60 deg bound: Figure 11 RMS 3-D / maximum 2.56 / 6.00 m on the Zagi, 2.76 / 3.98 m on the
-# Ultra Stick). This set: 1.96 / 3.44 m and 1.75 / 2.99 m, and with every gain scaled by
-# 0.99-1.01 it stays within 1.93-2.04 / 3.30-3.63 m and 1.72-1.80 / 2.86-3.01 m. Held out, its
-# mean RMS 3-D is lower than the previous set's in every family on both aircraft but the Ultra
-# Stick's own-position noise (2.18x the tuned linear PID against 1.94x) and turbulence (3.65x
-# against 3.62x). Trials that flew Figure 11 as well or better (trial 134: 2.01 / 2.96 m and
-# 1.79 / 2.71 m) tripled the held-out gust error. docs/reproduction/ablation.md says how close
-# this set comes to the goal, and what limits it.
+# channel alone; the x integral restarted when the UAV crosses the point; eq. 16 read as the
+# ground track, bounded at 16.3 deg, and the heading and airspeed through the wind triangle
+# with a wind estimated from ground velocity, true airspeed and heading (0.30 s filter); eq. 17
+# read as a flight path angle, the pitch the estimated angle of attack added (0.50 s filter);
+# the point's climb rate added to V_z. The gains: trial 24 of aapf-tune
+# tunes/escape_combined.yaml (fourteen training cases, seven on each aircraft, none of the
+# held-out ones), rounded to six digits. Measured with aapf-run on this file: Figure 11 RMS
+# 3-D / maximum 0.502 / 2.47 m on the Zagi, 0.358 / 1.96 m on the Ultra Stick (unrounded, the
+# Zagi's were 0.577 / 2.68 m: docs/reproduction/ablation.md flies every gain scaled by
+# 0.99-1.01 to show the spread). How it compares on the held-out families, with the tuned
+# linear PID plain and given the same air data, and what it owes to each escape:
+# docs/reproduction/ablation.md ("The goal").
 name: escape_combined
 description: Figure 11's gusts, the AAPF-PID with the combined escapes and one gain set for both aircraft
 aircraft: zagi
@@ -34,19 +34,24 @@ controller:
   x_form: printed
   airspeed_command: x_channel
   x_integral_reset: zone_change
-  heading_offset_limit_deg: 28.89487
-  alpha: 1.60328
-  beta: 0.42601
-  gamma: 0.67826
-  epsilon: 0.00878
-  delta_ix1: 0.03212
-  delta_ix2: 0.03933
-  delta_iy: 0.15366
-  delta_iz: 1.29589
-  delta_dx1: 7.85067
-  delta_dx2: 54.92969
-  delta_dy: 1.6543
-  delta_dz: 3.62282
+  pitch_reference: flight_path
+  climb_feed_forward: true
+  heading_offset_limit_deg: 16.276
+  wind_correction: triangle
+  wind_filter_s: 0.302429
+  flight_path_filter_s: 0.49789
+  alpha: 0.998761
+  beta: 7.08071
+  gamma: 0.894337
+  epsilon: 0.567545
+  delta_ix1: 0.0265866
+  delta_ix2: 0.0760671
+  delta_iy: 0.0114262
+  delta_iz: 0.0719957
+  delta_dx1: 5.44713
+  delta_dx2: 13.3504
+  delta_dy: 0.75818
+  delta_dz: 0.664864
 limits: {roll_deg: 30, pitch_deg: 15, airspeed_min_mps: 10, airspeed_max_mps: 20}
 gusts:
   - direction: lateral_from_left
@@ -67,15 +72,15 @@ metrics:
 # as it is, on each aircraft, plus 30 %. The goal's own bounds (RMS 3-D under 1 m, maximum
 # under 3 m) are judged in docs/reproduction/ablation.md, from the runs.
 expect:
-  rms_error_x_m: {max: 0.62}
-  rms_error_y_m: {max: 2.47}
-  rms_error_z_m: {max: 0.21}
-  rms_error_3d_m: {max: 2.55}
-  max_error_3d_m: {max: 4.47}
+  rms_error_x_m: {max: 0.4}
+  rms_error_y_m: {max: 0.5}
+  rms_error_z_m: {max: 0.14}
+  rms_error_3d_m: {max: 0.65}
+  max_error_3d_m: {max: 3.21}
 expect_for:
   ultrastick25e:
-    rms_error_x_m: {max: 0.5}
-    rms_error_y_m: {max: 2.18}
-    rms_error_z_m: {max: 0.44}
-    rms_error_3d_m: {max: 2.28}
-    max_error_3d_m: {max: 3.88}
+    rms_error_x_m: {max: 0.23}
+    rms_error_y_m: {max: 0.39}
+    rms_error_z_m: {max: 0.12}
+    rms_error_3d_m: {max: 0.47}
+    max_error_3d_m: {max: 2.55}

@@ -281,3 +281,35 @@ def test_on_jsbsim_the_flight_path_pitch_removes_the_height_error_of_the_airspee
             for ref in ("attitude", "flight_path")}
     assert runs["flight_path"]["rms_error_z_m"] < 0.3 * runs["attitude"]["rms_error_z_m"]
     assert runs["flight_path"]["rms_error_z_m"] < 0.2
+
+
+# --- the climb feed-forward ----------------------------------------------------------------------
+
+
+def test_climb_feed_forward_adds_the_points_climb_rate_to_v_z_before_eq_17():
+    g = Gains(gamma=0.5, delta_dz=2.0)
+    plain = EscapedPID(g, escapes=Escapes(airspeed_command="x_channel"))
+    ff = EscapedPID(g, escapes=Escapes(airspeed_command="x_channel", climb_feed_forward=True))
+    kw = dict(leader_speed_mps=15.0, dt_s=0.025)
+    p = plain.update((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), **kw, leader_climb_rate_mps=1.5)
+    f = ff.update((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), **kw, leader_climb_rate_mps=1.5)
+    assert p.pitch_rad == 0.0  # on the point, the paper's field asks for no climb
+    assert f.pitch_rad == pytest.approx(math.atan2(1.5, f.velocity_mps[0]))  # and this one for the point's
+    assert f.velocity_mps == p.velocity_mps  # the logged field is the paper's
+    assert Escapes(climb_feed_forward=True).active() == ("climb_feed_forward",)
+    with pytest.raises(ValueError, match="climb_feed_forward"):
+        Escapes(climb_feed_forward=1)
+
+
+def test_the_loop_feeds_the_points_climb_rate_from_the_error_rate_and_the_uavs_own():
+    from harness.controllers import TrackingInput, build_controller
+
+    sc = _crosswind(climb_feed_forward=True, gamma=0.0, delta_dy=0.0)
+    loop = build_controller(sc.controller)
+    loop.reset()
+    # the point climbs at 2 m/s, the UAV at 0.5 m/s: de_z/dt = 1.5, the UAV's own 0.5 (up)
+    cmd = loop.update(TrackingInput((0.0, 0.0, 0.0), (0.0, 0.0, 1.5), 15.0, 0.0, (15.0, 0.0, 0.5), 15.0, 0.025,
+                                    0.0, 0.0))
+    v_x = cmd.terms[0]
+    v_z = 1.5 * sc.controller.delta_dz  # the D term on the error rate (eq. 15), then the point's 2 m/s
+    assert cmd.pitch_rad == pytest.approx(math.atan2(v_z + 2.0, v_x))

@@ -4,6 +4,7 @@ scenario's escapes as the combined row."""
 
 from harness.config import read_yaml
 from harness.core.aircraft import project_root
+from harness.controllers.aapf_pid import AapfPidConfig
 from harness.report import ablation as A
 
 
@@ -11,7 +12,8 @@ def test_every_escape_alone_and_the_goal_scenarios_set_combined():
     sets = A.escape_sets()
     assert sets["paper"] == {}
     alone = [v for k, v in sets.items() if k not in ("paper", "combined")]
-    assert sorted(k for v in alone for k in v) == sorted(A.ESCAPE_KEYS)  # each escape once, alone
+    # each escape once, alone (the filters are parameters of two of them, at their defaults there)
+    assert sorted(k for v in alone for k in v) == sorted(set(A.ESCAPE_KEYS) - {"wind_filter_s", "flight_path_filter_s"})
     assert all(len(v) == 1 for v in alone)
     goal = read_yaml(project_root() / "scenarios" / "escape_combined.yaml")["controller"]
     assert sets["combined"] == {k: goal[k] for k in A.ESCAPE_KEYS if k in goal}
@@ -23,16 +25,18 @@ def test_every_tune_has_the_same_budget_and_starts_from_its_laws_committed_tune(
     for label in A.controllers():
         tune = A.make_tune("zagi", label, trials=3)
         budgets.add((tune.spec.trials, len(tune.cases), tune.spec.objective.metric, tune.spec.sampler.seed))
-        law = "linear_pid" if label == A.LINEAR else "aapf_pid_printed"
+        law = "linear_pid" if label in (A.LINEAR, A.LINEAR_WIND) else "aapf_pid_printed"
         best = read_yaml(project_root() / "tunes" / "results" / "zagi" / law / "best.yaml")["controller"]
         assert tune.start_params() == {k: best[k.split(".", 1)[1]] for k in tune.spec.space}
-        for k, v in A.escape_sets().get(label, {}).items():
+        for k, v in A.fixed_keys(label).items():
             assert tune.spec.controller[k] == v
+    assert A.fixed_keys(A.LINEAR_WIND) == {"wind_correction": "triangle", "pitch_reference": "flight_path"}
+    assert A.fixed_keys(A.LINEAR) == {}
     assert budgets == {(4, 4, "rms_error_3d_m", 0)}
 
 
 def test_the_plan_flies_every_set_on_figure_11_and_both_tables_and_every_tuned_row_held_out():
-    tuned = {c: {"controller": {"type": "linear_pid"} if c == A.LINEAR else {"type": "aapf_pid"}}
+    tuned = {c: {"controller": {"type": "linear_pid"} if c in (A.LINEAR, A.LINEAR_WIND) else {"type": "aapf_pid"}}
              for c in A.controllers()}
     plan = A.plan("ultrastick25e", tuned, seeds=2)
     sets = list(A.escape_sets())
@@ -59,15 +63,17 @@ def test_the_plan_flies_every_set_on_figure_11_and_both_tables_and_every_tuned_r
     runs = expand(sweep_from_dict(plan["table3"], name="t"))
     assert len(runs) == 9 * len(sets) and {r.scenario.aircraft for r in runs} == {"ultrastick25e"}
     for r in runs:
+        named = A.escape_sets()[r.label.split(" | ")[1]]
+        # the escapes the row names, less any it names at the paper's value (a filter at its default)
         assert r.scenario.controller.escapes().active() == tuple(
             k.replace("heading_offset_limit_deg", "heading_offset_limit_rad")
-            for k in A.ESCAPE_KEYS if k in A.escape_sets()[r.label.split(" | ")[1]])
+            for k in A.ESCAPE_KEYS if k in named and named[k] != AapfPidConfig.model_fields[k].default)
 
 
 def test_the_own_position_noise_family_is_every_held_out_row_with_distinct_noise_seeds():
     from harness.sweep import expand, sweep_from_dict
 
-    tuned = {c: {"controller": {"type": "linear_pid"} if c == A.LINEAR else {"type": "aapf_pid"}}
+    tuned = {c: {"controller": {"type": "linear_pid"} if c in (A.LINEAR, A.LINEAR_WIND) else {"type": "aapf_pid"}}
              for c in A.controllers()}
     plan = A.plan("zagi", tuned, seeds=2)
     nav = plan["heldout_nav"]
@@ -87,7 +93,8 @@ def test_the_goal_tune_scores_one_gain_set_on_every_aircraft_and_the_shipped_set
 
     tune = load_tune(project_root() / "tunes" / "escape_combined.yaml")
     flown = [tune.scenario_for(c, tune.start_params()).aircraft for c in tune.cases]
-    assert sorted(set(flown)) == sorted(aircraft_names()) and len(flown) == 2 * len(set(flown))
+    assert sorted(set(flown)) == sorted(aircraft_names())
+    assert len({flown.count(a) for a in set(flown)}) == 1  # as many cases on each aircraft
     goal = A.goal_controller()
     for k, v in tune.spec.controller.items():  # the escapes and the form are fixed as shipped
         assert goal[k] == v

@@ -99,7 +99,8 @@ def test_aapf_pid_canonical_form_unchanged():
     d = _s({"alpha": 10}).canonical_dict()["controller"]
     # the escapes (docs/equations.md section 10) at their defaults are left out of the dump
     escapes = {"airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg",
-               "wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s"}
+               "wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s",
+               "climb_feed_forward"}
     assert d["type"] == "aapf_pid" and set(d) == set(AapfPidConfig.model_fields) - escapes
 
 

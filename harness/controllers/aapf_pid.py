@@ -23,7 +23,7 @@ from harness.core.base import NonNegFloat, PositiveFloat
 _G = Gains()
 _E = Escapes()
 _ESCAPE_KEYS = ("airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg",
-                "wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s")
+                "wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s", "climb_feed_forward")
 _HeadingLimitDeg = Annotated[PositiveFloat, Field(le=180)]
 
 
@@ -54,6 +54,7 @@ class AapfPidConfig(ControllerConfig):
     wind_filter_s: NonNegFloat = _E.wind_filter_s
     pitch_reference: Literal["attitude", "flight_path"] = "attitude"
     flight_path_filter_s: NonNegFloat = _E.flight_path_filter_s
+    climb_feed_forward: bool = False
 
     @field_validator("x_form")
     @classmethod
@@ -86,6 +87,7 @@ class AapfPidConfig(ControllerConfig):
             wind_filter_s=self.wind_filter_s,
             pitch_reference=self.pitch_reference,
             flight_path_filter_s=self.flight_path_filter_s,
+            climb_feed_forward=self.climb_feed_forward,
         )
 
 
@@ -105,7 +107,8 @@ class AapfPidLoop:
         # the paper's NonlinearPID itself unless an escape is set (aapf_pid.make_pid)
         self._pid = make_pid(Gains(**config.gains_dict()), config.x_form, config.escapes())
         self._use_rate = config.error_rate == "velocity"
-        self._own = config.wind_correction != "none" or config.pitch_reference != "attitude"
+        self._own = (config.wind_correction != "none" or config.pitch_reference != "attitude"
+                     or config.climb_feed_forward)
         self.absolute_pitch = bool(getattr(self._pid, "absolute_pitch", False))
         self.term_names = TERM_NAMES
 
@@ -124,6 +127,8 @@ class AapfPidLoop:
                 airspeed_mps=inp.airspeed_mps,
                 heading_rel_rad=inp.uav_heading_rel_rad,
                 pitch_attitude_rad=inp.uav_pitch_rad,
+                # the point's climb rate: the error's rate plus the UAV's own (both up)
+                leader_climb_rate_mps=inp.error_rate_mps[2] + inp.uav_velocity_mps[2] if inp.error_rate_mps else 0.0,
             )
             return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + out[1:])
         out = self._pid.update(

@@ -44,7 +44,7 @@ NAV_FAMILY = "own-position noise 1 m"
 HEADING_LIMIT_DEG = 60.0  # the heading bound flown alone (docs/equations.md section 10)
 LATERAL_LIMIT_MPS = 5.0  # the V_y bound flown alone
 ESCAPE_KEYS = ("airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg",
-               "wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s")
+               "wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s", "climb_feed_forward")
 GAIN_SCALES = (0.99, 0.997, 0.999, 1.0, 1.001, 1.003, 1.01)  # the shipped gains flown scaled (sensitivity)
 GAIN_KEYS = ("alpha", "beta", "gamma", "epsilon", "delta_ix1", "delta_ix2", "delta_iy", "delta_iz", "delta_dx1",
              "delta_dx2", "delta_dy", "delta_dz")
@@ -71,6 +71,7 @@ def escape_sets() -> dict[str, dict[str, Any]]:
         f"V_y bound {LATERAL_LIMIT_MPS:g} m/s": {"lateral_speed_limit_mps": LATERAL_LIMIT_MPS},
         "wind triangle": {"wind_correction": "triangle"},
         "flight-path pitch": {"pitch_reference": "flight_path"},
+        "climb feed-forward": {"climb_feed_forward": True},
         "combined": combined,
     }
 
