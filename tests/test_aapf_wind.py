@@ -56,7 +56,7 @@ def test_the_returned_air_vector_plus_the_wind_flies_the_track(track, ground, wx
     w_along, w_perp = wx * c + wy * s, -wx * s + wy * c
     gx, gy = airspeed * math.cos(heading) + wx, airspeed * math.sin(heading) + wy
     along, across = gx * c + gy * s, -gx * s + gy * c
-    if ground > w_along and airspeed > 1e-9:
+    if ground > w_along:
         # asin near +-1 (a crab near 90 deg) loses digits: the tolerance is of the speeds' scale
         assert across == pytest.approx(0.0, abs=1e-6)
         assert along == pytest.approx(ground, rel=1e-9, abs=1e-6)

@@ -3,8 +3,8 @@ case, every controller tuned with the same budget from its law's committed tune,
 scenario's escapes as the combined row."""
 
 from harness.config import read_yaml
-from harness.core.aircraft import project_root
 from harness.controllers.aapf_pid import AapfPidConfig
+from harness.core.aircraft import project_root
 from harness.report import ablation as A
 
 
@@ -99,4 +99,5 @@ def test_the_goal_tune_scores_one_gain_set_on_every_aircraft_and_the_shipped_set
     for k, v in tune.spec.controller.items():  # the escapes and the form are fixed as shipped
         assert goal[k] == v
     for path, p in tune.spec.space.items():  # the shipped gains are a point of the search
-        assert p.min <= goal[path.split(".", 1)[1]] <= p.max
+        value = goal[path.split(".", 1)[1]]
+        assert value in p.choices if p.choices is not None else p.min <= value <= p.max
