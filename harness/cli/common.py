@@ -12,7 +12,9 @@ import argparse
 import os
 import sys
 from collections.abc import Callable
-from typing import Any, NoReturn
+from typing import NoReturn
+
+from harness.core.interrupts import reraise_swallowed_interrupt
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, what a shell reports for a command stopped by Ctrl-C
@@ -124,26 +126,6 @@ def _silence_stdout() -> None:
         pass
 
 
-def _reraise_swallowed_interrupt(previous: Callable[[Any], object]) -> Callable[[Any], None]:
-    """An ``sys.unraisablehook`` for a Ctrl-C or SIGTERM that landed in a weakref callback or a
-    ``__del__`` (where Python prints "Exception ignored in" and carries on, so the command would
-    never stop): the signal is raised again in the main thread, where it can stop the command."""
-    import _thread
-    import signal
-    import threading
-
-    def hook(unraisable: Any) -> None:
-        exc = unraisable.exc_value
-        if isinstance(exc, KeyboardInterrupt):
-            signum = signal.Signals(exc.signum) if isinstance(exc, Terminated) else signal.SIGINT
-            # from another thread, a moment later: raised inside this hook it would be swallowed too
-            threading.Timer(0.01, _thread.interrupt_main, (signum,)).start()
-            return
-        previous(unraisable)
-
-    return hook
-
-
 def interruptible(prog: str, main: Callable[[], int],
                   note: str = "nothing half-written was left behind") -> int:
     """Run ``main`` as every ``aapf-*`` command runs: Ctrl-C is one line on stderr and exit
@@ -170,7 +152,7 @@ def interruptible(prog: str, main: Callable[[], int],
         for sig in (signal.SIGTERM, getattr(signal, "SIGHUP", None)):
             if sig is not None:
                 previous[sig] = signal.signal(sig, _terminate)
-        sys.unraisablehook = _reraise_swallowed_interrupt(previous_hook)
+        sys.unraisablehook = reraise_swallowed_interrupt(previous_hook)
     try:
         try:
             code = main()

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from harness.core.interrupts import reraise_swallowed_interrupt
 from harness.sweep.executors import MAX_WORKERS
 from harness.sweep.worker import BackendSpec, _worker_init, resolve_backend
 from harness.tune.objective import evaluate_params
@@ -197,6 +198,8 @@ def _process_main(tune: Tune, url: str, name: str, total: int, worker: int, back
                   parent_pid: int | None = None) -> None:
     _worker_init(parent_pid)  # dies with this command (SIGTERM), as a sweep's workers
     signal.signal(signal.SIGTERM, _stop)  # stopped by the command: the trial in flight is marked failed
+    # a SIGTERM landing in a weakref callback would print a traceback and be swallowed: raise it again
+    sys.unraisablehook = reraise_swallowed_interrupt(sys.unraisablehook)
     try:
         optimize_worker(tune, url, name, total, worker, backend)
     except KeyboardInterrupt:
