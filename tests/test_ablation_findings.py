@@ -44,6 +44,15 @@ def test_against_same_air_data_says_whether_the_law_or_the_wind_information_meet
     assert "not comparable" in F.against_same_air_data("zagi", "gusts", 1.0, math.nan)
 
 
+def test_goal_under_noise_says_whether_the_bounds_survive_the_noise():
+    bad = F.goal_under_noise("zagi", 1.0, 3.13, 9.65, 1.99)
+    assert "do not hold: they are met with the exact own state only" in bad and "1.57x the tuned linear PID" in bad
+    good = F.goal_under_noise("zagi", 1.0, 0.68, 1.96, 1.49)
+    assert "still hold" in good and "do not hold" not in good
+    assert "do not hold" in F.goal_under_noise("zagi", 1.0, 0.9, 3.2, 1.0)  # the maximum alone
+    assert "not measurable" in F.goal_under_noise("zagi", 1.0, math.nan, 1.0, 1.0)
+
+
 def test_owes_most_names_the_escape_whose_removal_costs_most_and_the_idle_ones():
     s = F.owes_most("zagi", 0.6, {"wind_correction": 6.0, "pitch_reference": 0.62, "x_integral_reset": 0.9})
     assert "owes most to wind_correction (without it 0.6 -> 6 m RMS 3-D, 10x)" in s

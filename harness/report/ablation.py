@@ -35,11 +35,11 @@ import pandas as pd
 
 from harness.core.aircraft import project_root
 from harness.outputs.owned import write_text
+from harness.report.ablation_findings import NAV_NOISE_M  # the own-position noise family's level, m
 from harness.report.ablation_render import LINEAR_WIND  # the baseline given the same wind information
 
 TRIALS = 3  # the aapf-tune budget of every controller, per aircraft (trials after the start)
 TURBULENCE_SEEDS = 3  # of the held-out turbulence family (the evaluation file has 20)
-NAV_NOISE_M = 1.0  # the own-position noise family: GNSS-like white noise per horizontal axis, m
 NAV_FAMILY = "own-position noise 1 m"
 HEADING_LIMIT_DEG = 60.0  # the heading bound flown alone (docs/equations.md section 10)
 LATERAL_LIMIT_MPS = 5.0  # the V_y bound flown alone
@@ -197,6 +197,12 @@ def plan(aircraft: str, tuned: Mapping[str, Mapping[str, Any]], seeds: int) -> d
     out["fig11_loo"] = {"name": f"ablation_{aircraft}_fig11_loo", "base": str(scen / "combined.yaml"), "set": fixed,
                         "cases": [{"label": SEP.join(("without", k)), "set": {"controller": off}}
                                   for k, off in one_off(goal).items()]}
+    # Figure 11 as the UAV would fly it with GNSS-grade position (the held-out noise family's level)
+    out["fig11_nav"] = {"name": f"ablation_{aircraft}_fig11_nav", "base": str(scen / "combined.yaml"),
+                        "set": {**fixed, "navigation": {"position_noise_m": NAV_NOISE_M, "seed": 1}},
+                        "cases": [{"label": SEP.join(("own-position noise", c)), "set": {"controller": ctrl}}
+                                  for c, ctrl in ((GOAL_SCENARIO, goal), *((lab, dict(t["controller"]))
+                                                  for lab, t in tuned.items() if lab in (LINEAR, LINEAR_WIND)))]}
     held_base, common, held = _heldout_cases(aircraft, seeds)
     rows = {**{lab: dict(t["controller"]) for lab, t in tuned.items()}, GOAL_SCENARIO: goal_controller()}
     common_set: dict[str, Any] = {**common, **fixed}

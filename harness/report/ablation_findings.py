@@ -14,6 +14,7 @@ HIGHER_RATIO = 1.25  # and "raises" it above 1.25x; in between the two are "abou
 GOAL_RMS_M = 1.0  # the goal (issue 21): Figure 11 RMS 3-D error under 1 m ...
 GOAL_MAX_M = 3.0  # ... and maximum 3-D error under 3 m on every aircraft ...
 GOAL_RATIO = 1.5  # ... and held-out mean RMS 3-D within 1.5x of the tuned linear PID
+NAV_NOISE_M = 1.0  # the own-position noise of the held-out family (harness/report/ablation.py), m
 AXES = ("x", "y", "z")
 AXIS_WORDS = {"x": "along track (E_x)", "y": "lateral (E_y)", "z": "vertical (E_z)"}
 
@@ -124,6 +125,20 @@ def goal_overall(figure11_met: Mapping[str, bool], heldout_met: Mapping[str, boo
     if held:
         parts.append(f"{len(held)} of {len(heldout_met)} held-out family comparisons")
     return "The escape set does not meet the goal: it misses " + " and ".join(parts) + "."
+
+
+def goal_under_noise(aircraft: str, noise_m: float, rms_m: float, max_m: float, base_rms_m: float) -> str:
+    """Figure 11 flown with ``noise_m`` of own-position noise: whether the goal's bounds still hold,
+    and the RMS against the tuned linear PID's on the same noisy case (``base_rms_m``)."""
+    if not (math.isfinite(rms_m) and math.isfinite(max_m)):
+        return f"On {aircraft}, Figure 11 with {noise_m:g} m of own-position noise: not measurable (a run failed)."
+    ratio = rms_m / base_rms_m if math.isfinite(base_rms_m) and base_rms_m > 0 else math.nan
+    against = f"; {ratio:.2f}x the tuned linear PID's {_m(base_rms_m)} m" if math.isfinite(ratio) else ""
+    held = rms_m < GOAL_RMS_M and max_m < GOAL_MAX_M
+    verdict = ("the goal's bounds still hold" if held else
+               "the goal's bounds do not hold: they are met with the exact own state only")
+    return (f"On {aircraft}, Figure 11 with {noise_m:g} m of own-position noise: RMS 3-D {_m(rms_m)} m, maximum "
+            f"{_m(max_m)} m, {verdict}{against}.")
 
 
 OFFSET_SHARE = 0.5  # a built-in offset of half the goal's RMS bound or more "takes up" the budget

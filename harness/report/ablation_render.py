@@ -243,6 +243,14 @@ def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tup
             if c == goal and (a, c, f) in wind_ratios:
                 lines.append("- " + F.against_same_air_data(a, f, r, wind_ratios[(a, c, f)]))
     lines += ["", "- " + F.goal_overall(fig_ok, held_ok)]
+    nav = df[df["section"] == "fig11_nav"]
+    for a in aircraft:  # the same Figure 11 with the held-out family's own-position noise
+        mine = nav[nav["aircraft"] == a]
+        if not mine.empty:
+            lab = SEP.join(("own-position noise", goal))
+            lines.append("- " + F.goal_under_noise(
+                a, F.NAV_NOISE_M, _value(mine, lab), _value(mine, lab, "max_error_3d_m"),
+                _value(mine, SEP.join(("own-position noise", "linear PID")))))
     for a in aircraft:  # how much of the shipped figure is margin, how much one draw
         sens = df[(df["aircraft"] == a) & (df["section"] == "fig11_sens")]
         if not sens.empty:
