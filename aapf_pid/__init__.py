@@ -9,9 +9,11 @@ Sections 2-5 as read in ``docs/equations.md`` (see ``docs/controller.md``).
 - the potential, its gradient and the velocity field on grids (:mod:`aapf_pid.field`);
 - the opt-in departures from the paper, :class:`Escapes`, :class:`EscapedPID`, :func:`make_pid`,
   and the air-data pieces two of them use, :class:`WindEstimator`, :func:`wind_triangle`,
-  :class:`AlphaEstimator` (:mod:`aapf_pid.escapes`; the defaults are the paper's law).
+  :class:`AlphaEstimator`, and :class:`AirData`, which applies both to any law's setpoints
+  (:mod:`aapf_pid.escapes`, :mod:`aapf_pid.air_data`; the defaults are the paper's law).
 """
 
+from .air_data import PITCH_REFERENCES, WIND_CORRECTIONS, AirData, AlphaEstimator, WindEstimator, wind_triangle
 from .controller import (
     TERM_NAMES,
     ControllerOutput,
@@ -24,19 +26,7 @@ from .controller import (
     wrap_angle_rad,
     wrap_heading_rad,
 )
-from .escapes import (
-    AIRSPEED_COMMANDS,
-    PITCH_REFERENCES,
-    WIND_CORRECTIONS,
-    X_INTEGRAL_RESETS,
-    AlphaEstimator,
-    EscapedPID,
-    Escapes,
-    WindEstimator,
-    escaped_setpoints,
-    make_pid,
-    wind_triangle,
-)
+from .escapes import AIRSPEED_COMMANDS, X_INTEGRAL_RESETS, EscapedPID, Escapes, escaped_setpoints, make_pid
 from .field import equilibrium_error_x_m, potential, potential_gradient, velocity_field, x_numerator_mps
 from .gains import X_FORMS, Gains, check_x_form
 
@@ -69,5 +59,6 @@ __all__ = [
     "PITCH_REFERENCES",
     "WindEstimator",
     "AlphaEstimator",
+    "AirData",
     "wind_triangle",
 ]

@@ -1,4 +1,4 @@
-"""The wind correction escape (aapf_pid/escapes.py: WindEstimator, wind_triangle;
+"""The air-data escapes (aapf_pid/air_data.py: WindEstimator, wind_triangle, AlphaEstimator;
 docs/equations.md section 10): hand-derived values, the triangle's identities over a wide input
 space, the estimator's filter and turn, the paper's law untouched when it is off, and the
 closed loop on the point mass, whose kinematics the estimate describes exactly."""
@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from aapf_pid import EscapedPID, Escapes, Gains, NonlinearPID, make_pid
-from aapf_pid.escapes import WindEstimator, wind_triangle
+from aapf_pid.air_data import WindEstimator, wind_triangle
 from harness import api
 from harness.config import ScenarioError, scenario_from_dict
 

@@ -21,13 +21,13 @@ model as it was before these keys existed, so old results stay byte-identical.
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
-from pydantic import Field, SerializerFunctionWrapHandler, model_serializer, model_validator
+from pydantic import Field, model_validator
 
 from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
 from harness.backends.registry import BackendConfig, BackendSpec, register_backend
-from harness.core.base import FieldError, Number
+from harness.core.base import FieldError, Number, OmitAtDefault
 
 G_MPS2 = 9.80665
 
@@ -124,7 +124,7 @@ _Tau = Annotated[float, Number, Field(ge=0.01, le=30.0, allow_inf_nan=False)]  #
 _Rate = Annotated[float, Number, Field(gt=0.0, allow_inf_nan=False)] | None
 
 
-class PointMassConfig(BackendConfig):
+class PointMassConfig(OmitAtDefault, BackendConfig):
     """``backend.type: point_mass`` (alias ``fake``): the kinematic point mass above.
 
     Seconds, deg/s and m/s^2. ``heading_tau_s`` None keeps the fixed heading gain of 2 rad
@@ -165,13 +165,8 @@ class PointMassConfig(BackendConfig):
                              f"(aapf-aircraft measure {like} writes it)")
         return {**model.backend_keys(), **data}
 
-    @model_serializer(mode="wrap")
-    def _like_only_when_set(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
-        # unset, ``like`` is not written: the point-mass scenarios keep their dump and hash
-        data = handler(self)
-        if data.get("like", "") is None:
-            del data["like"]
-        return data
+    # unset, ``like`` is not written: the point-mass scenarios keep their dump and hash
+    omit_at_default: ClassVar[tuple[str, ...]] = ("like",)
 
     def check_scenario(self, scenario: Any) -> None:
         # Explicit Euler on x' = (x_cmd - x) / tau overshoots for dt > tau and grows without

@@ -11,15 +11,13 @@ from __future__ import annotations
 import hashlib
 import json
 import math
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, ClassVar, Literal
 
 from pydantic import (
     BeforeValidator,
     Field,
     SerializeAsAny,
-    SerializerFunctionWrapHandler,
     field_validator,
-    model_serializer,
     model_validator,
 )
 
@@ -37,6 +35,7 @@ from harness.core.base import (
     FieldError,
     FiniteFloat,
     Number,
+    OmitAtDefault,
 )
 from harness.core.paths import PathName
 from harness.metrics.names import summary_keys
@@ -244,7 +243,7 @@ class Origin(_Model):
     lon_deg: Annotated[float, Number, Field(ge=-180, le=180)] = 21.0
 
 
-class Scenario(_Model):
+class Scenario(OmitAtDefault, _Model):
     name: PathName = "scenario"  # runs/<name>: one file name (harness/core/paths.py)
     description: str = ""
     aircraft: str = "zagi"
@@ -282,14 +281,7 @@ class Scenario(_Model):
     # of the canonical form (and the hash) while it is check, as the scenarios before it.
     speeds: Literal["check", "adapt"] = "check"
 
-    @model_serializer(mode="wrap")
-    def _dump(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
-        data = handler(self)
-        if not self.allow_long_run:
-            data.pop("allow_long_run", None)
-        if self.speeds == "check":
-            data.pop("speeds", None)
-        return data
+    omit_at_default: ClassVar[tuple[str, ...]] = ("allow_long_run", "speeds")
 
     @model_validator(mode="after")
     def _consistent(self) -> Scenario:

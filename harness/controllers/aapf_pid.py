@@ -11,14 +11,14 @@ scenario that does not name them writes the same summary.json as before they exi
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any, Literal
+from typing import Annotated, ClassVar, Literal
 
-from pydantic import Field, SerializationInfo, SerializerFunctionWrapHandler, field_validator, model_serializer
+from pydantic import Field, field_validator
 
 from aapf_pid import TERM_NAMES, X_FORMS, Escapes, Gains, make_pid
 from harness.controllers.base import Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, RegimeTerms, Tuning, register_controller
-from harness.core.base import NonNegFloat, PositiveFloat
+from harness.core.base import NonNegFloat, OmitAtDefault, PositiveFloat
 
 _G = Gains()
 _E = Escapes()
@@ -27,8 +27,11 @@ _ESCAPE_KEYS = ("airspeed_command", "x_integral_reset", "lateral_speed_limit_mps
 _HeadingLimitDeg = Annotated[PositiveFloat, Field(le=180)]
 
 
-class AapfPidConfig(ControllerConfig):
+class AapfPidConfig(OmitAtDefault, ControllerConfig):
     """The paper's controller; gain names are those of :class:`aapf_pid.Gains`."""
+
+    # an escape at its default is not written: the paper's scenarios keep their dump and hash
+    omit_at_default: ClassVar[tuple[str, ...]] = _ESCAPE_KEYS
 
     type: Literal["aapf_pid"] = "aapf_pid"
     x_form: str = "printed"
@@ -62,15 +65,6 @@ class AapfPidConfig(ControllerConfig):
         if v not in X_FORMS:
             raise ValueError(f"must be one of {', '.join(X_FORMS)}")
         return v
-
-    @model_serializer(mode="wrap")
-    def _paper_keys_only(self, handler: SerializerFunctionWrapHandler, info: SerializationInfo) -> dict[str, Any]:
-        # an escape at its default is not written: the paper's scenarios keep their dump and hash
-        data = handler(self)
-        for key in _ESCAPE_KEYS:
-            if key in data and data[key] == AapfPidConfig.model_fields[key].default:
-                del data[key]
-        return data
 
     def gains_dict(self) -> dict[str, float]:
         return {name: getattr(self, name) for name in Gains.field_names()}
@@ -107,8 +101,7 @@ class AapfPidLoop:
         # the paper's NonlinearPID itself unless an escape is set (aapf_pid.make_pid)
         self._pid = make_pid(Gains(**config.gains_dict()), config.x_form, config.escapes())
         self._use_rate = config.error_rate == "velocity"
-        self._own = (config.wind_correction != "none" or config.pitch_reference != "attitude"
-                     or config.climb_feed_forward)
+        self._own = bool(getattr(self._pid, "reads_own_state", False))
         self.absolute_pitch = bool(getattr(self._pid, "absolute_pitch", False))
         self.term_names = TERM_NAMES
 

@@ -3,21 +3,21 @@
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any, Literal
+from typing import Annotated, ClassVar, Literal
 
-from pydantic import Field, SerializationInfo, SerializerFunctionWrapHandler, model_serializer
+from pydantic import Field
 
-from aapf_pid.escapes import FLIGHT_PATH_FILTER_S, WIND_FILTER_S, AlphaEstimator, WindEstimator, wind_triangle
+from aapf_pid.air_data import FLIGHT_PATH_FILTER_S, WIND_FILTER_S, AirData
 from baselines import LINEAR_PID_TERM_NAMES, LinearPID, LinearPidGains
 from harness.controllers.base import BaselineLoop, Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, RegimeTerms, Tuning, register_controller
-from harness.core.base import NonNegFloat, Number, PositiveFloat
+from harness.core.base import NonNegFloat, Number, OmitAtDefault, PositiveFloat
 
 AngleDeg = Annotated[float, Number, Field(ge=1e-6, le=90, allow_inf_nan=False)]  # in radians still > 0
 _LP = LinearPidGains()
 
 
-class LinearPidConfig(ControllerConfig):
+class LinearPidConfig(OmitAtDefault, ControllerConfig):
     """Keys as :class:`baselines.LinearPidGains` (its defaults), the heading limit in degrees."""
 
     type: Literal["linear_pid"]
@@ -41,22 +41,14 @@ class LinearPidConfig(ControllerConfig):
     wind_filter_s: NonNegFloat = WIND_FILTER_S
     pitch_reference: Literal["attitude", "flight_path"] = "attitude"
     flight_path_filter_s: NonNegFloat = FLIGHT_PATH_FILTER_S
-
-    @model_serializer(mode="wrap")
-    def _stated_keys_only(self, handler: SerializerFunctionWrapHandler, info: SerializationInfo) -> dict[str, Any]:
-        # at its default the wind correction is not written: earlier scenarios keep their dump and hash
-        data = handler(self)
-        for key in _WIND_KEYS:
-            if key in data and data[key] == LinearPidConfig.model_fields[key].default:
-                del data[key]
-        return data
+    # at their defaults the air-data keys are not written: earlier scenarios keep their dump and hash
+    omit_at_default: ClassVar[tuple[str, ...]] = ("wind_correction", "wind_filter_s", "pitch_reference",
+                                                  "flight_path_filter_s")
 
     def gains(self) -> LinearPidGains:
-        d = self.model_dump(exclude={"type", "error_rate", "heading_offset_max_deg", *_WIND_KEYS})
+        d = self.model_dump(exclude={"type", "error_rate", "heading_offset_max_deg", *self.omit_at_default})
         return LinearPidGains(**d, heading_offset_max_rad=math.radians(self.heading_offset_max_deg))
 
-
-_WIND_KEYS = ("wind_correction", "wind_filter_s", "pitch_reference", "flight_path_filter_s")
 
 
 class LinearPidLoop(BaselineLoop):
@@ -68,32 +60,22 @@ class LinearPidLoop(BaselineLoop):
     def __init__(self, config: LinearPidConfig, limits: object = None) -> None:
         super().__init__(config, limits)  # type: ignore[arg-type]
         self._use_rate = config.error_rate == "velocity"
-        self._wind = WindEstimator(config.wind_filter_s) if config.wind_correction != "none" else None
-        self._crab_only = config.wind_correction == "crab"
-        self._alpha = AlphaEstimator(config.flight_path_filter_s) if config.pitch_reference == "flight_path" else None
-        self.absolute_pitch = self._alpha is not None  # the pitch setpoint is then the attitude itself
+        self._air = AirData(config.wind_correction, config.wind_filter_s, config.pitch_reference,
+                            config.flight_path_filter_s)
+        self.absolute_pitch = self._air.absolute_pitch  # the pitch setpoint is then the attitude itself
 
     def reset(self) -> None:
         super().reset()
-        if self._wind is not None:
-            self._wind.reset()
-        if self._alpha is not None:
-            self._alpha.reset()
+        self._air.reset()
 
     def update(self, inp: TrackingInput) -> Command:
         out = self._law.update(inp.error_m, inp.error_rate_mps if self._use_rate else None,
                                leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s)
-        if self._wind is None and self._alpha is None:
+        if not self._air.active:
             return self._command(out)
-        heading, pitch, airspeed = out[0], out[1], out[2]
-        if self._wind is not None:  # the heading offset as a track, the airspeed as a ground speed
-            w_x, w_y = self._wind.update(inp.uav_velocity_mps, inp.airspeed_mps, inp.uav_heading_rel_rad,
-                                         inp.leader_course_rate_radps, inp.dt_s)
-            heading, air = wind_triangle(heading, airspeed, w_x, w_y, inp.airspeed_mps)
-            if not self._crab_only:
-                airspeed = air
-        if self._alpha is not None:  # the pitch as a flight path angle, the angle of attack added
-            pitch += self._alpha.update(inp.uav_pitch_rad, inp.uav_velocity_mps[2], inp.airspeed_mps, inp.dt_s)
+        heading, pitch, airspeed = self._air.apply(out[0], out[1], out[2], inp.uav_velocity_mps, inp.airspeed_mps,
+                                                   inp.uav_heading_rel_rad, inp.uav_pitch_rad,
+                                                   inp.leader_course_rate_radps, inp.dt_s)
         return Command(heading, pitch, airspeed, tuple(float(v) for v in out[3:]))
 
 

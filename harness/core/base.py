@@ -12,13 +12,38 @@ import difflib
 import reprlib
 import types
 import typing
-from typing import Annotated, Any
+from typing import Annotated, Any, ClassVar
 
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationError
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    SerializerFunctionWrapHandler,
+    ValidationError,
+    model_serializer,
+)
 
 
 class ConfigModel(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True, strict=False)
+
+
+class OmitAtDefault(ConfigModel):
+    """A configuration whose keys named in ``omit_at_default`` are left out of its dump (and so
+    of a scenario's canonical form and hash) while they hold their default: a key added later
+    leaves every earlier file's dump and hash as they were. Put it first among the bases."""
+
+    omit_at_default: ClassVar[tuple[str, ...]] = ()
+
+    @model_serializer(mode="wrap")
+    def _omit_at_default(self, handler: SerializerFunctionWrapHandler) -> dict[str, Any]:
+        data = handler(self)
+        fields = type(self).model_fields
+        for key in self.omit_at_default:
+            if key in data and data[key] == fields[key].default:
+                del data[key]
+        return data
 
 
 class TaggedConfig(ConfigModel):
