@@ -99,14 +99,20 @@ def _frame(goal_rms: float) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-def test_the_page_follows_the_numbers(tmp_path):
-    from harness.report.ablation_render import write
-
+def _page_inputs():
+    """The tuned rows, budget, escape sets and goal controller the synthetic pages are written with."""
     tuned = {a: {c: {"controller": {}} for c in ("paper", "x_channel", "linear PID")} for a in ("zagi", "u")}
     budget = {"trials": 6, "turbulence_seeds": 4, "workers": 2, "wall_s": 60.0, "phases_s": {"all": 60.0},
               "heading_limit_deg": 60.0, "lateral_limit_mps": 5.0}
     sets = {"paper": {}, "x_channel": {"airspeed_command": "x_channel"}}
     goal = {"type": "aapf_pid", "x_form": "printed", "alpha": 10.0}
+    return tuned, budget, sets, goal
+
+
+def test_the_page_follows_the_numbers(tmp_path):
+    from harness.report.ablation_render import write
+
+    tuned, budget, sets, goal = _page_inputs()
     good = write(_frame(0.8), tuned, budget, tmp_path / "good", sets, goal).read_text()
     bad = write(_frame(1.6), tuned, budget, tmp_path / "bad", sets, goal).read_text()
     assert "meets the whole goal" in good and "does not meet" not in good
@@ -170,11 +176,7 @@ def test_any_row_meets_names_the_rows_inside_both_bounds_or_the_lowest():
 def test_the_page_gives_the_cross_fidelity_ratios_when_the_point_mass_rows_are_there(tmp_path):
     from harness.report.ablation_render import write
 
-    tuned = {a: {c: {"controller": {}} for c in ("paper", "x_channel", "linear PID")} for a in ("zagi", "u")}
-    budget = {"trials": 6, "turbulence_seeds": 4, "workers": 2, "wall_s": 60.0, "phases_s": {"all": 60.0},
-              "heading_limit_deg": 60.0, "lateral_limit_mps": 5.0}
-    sets = {"paper": {}, "x_channel": {"airspeed_command": "x_channel"}}
-    goal = {"type": "aapf_pid", "x_form": "printed", "alpha": 10.0}
+    tuned, budget, sets, goal = _page_inputs()
 
     def page(factor: float, name: str) -> str:
         df = _frame(1.6)
