@@ -10,7 +10,16 @@ import numpy as np
 import pytest
 
 from harness.controllers.registry import RegimeTerms, build_controller, controller_spec, controller_types
-from harness.metrics.regime import ACROSS_KEY, REGIMES, THRESHOLDS, RegimeThresholds, classify, regime_figures, worst
+from harness.metrics.regime import (
+    ACROSS_KEY,
+    REGIMES,
+    THRESHOLDS,
+    RegimeThresholds,
+    capture_time_s,
+    classify,
+    regime_figures,
+    worst,
+)
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -21,7 +30,8 @@ def _cols(n: int = 400, **over):
     cols = {"time_s": t, "airspeed_setpoint_mps": np.full(n, 15.0), "heading_offset_deg": np.zeros(n),
             "leader_course_deg": np.zeros(n), "leader_speed_mps": np.full(n, 15.0), "uav_north_m": 15.0 * t,
             "uav_east_m": np.zeros(n), "term_vx": np.full(n, 15.0), "term_vy": np.zeros(n),
-            "term_ax": np.linspace(0.0, 7.0, n)}
+            "term_ax": np.linspace(0.0, 7.0, n), "error_x_m": np.zeros(n), "error_y_m": np.zeros(n),
+            "error_z_m": np.zeros(n)}
     cols.update(over)
     return cols
 
@@ -147,3 +157,37 @@ def test_the_ultra_stick_with_the_paper_gains_is_trapped_ahead():
     assert s[ACROSS_KEY] > 0.9 and s["vy_exceeds_vx_fraction"] > 0.9
     assert s["x_integral_end_m_s"] > 10_000.0
     assert s["along_track_speed_excess_mps"] > 2.0  # ahead and outrunning the point
+
+
+def test_capture_time_is_the_first_sample_after_the_last_one_outside_the_band():
+    t = np.arange(10.0)
+    e = np.array([200.0, 80.0, 30.0, 6.0, 4.0, 5.5, 3.0, 1.0, 0.5, 0.2])
+    assert capture_time_s(t, e, 5.0) == 6.0  # 5.5 m at 5 s was the last excursion
+    assert capture_time_s(t, np.ones(10), 5.0) == 0.0  # inside from the start
+    assert math.isnan(capture_time_s(t, np.r_[np.ones(9), 6.0], 5.0))  # out at the end: never captured
+    assert math.isnan(capture_time_s(t[:0], e[:0], 5.0))
+
+
+def _capture_run(settle_s: float, oscillate: bool = False, n: int = 6000):
+    """150 s at 40 Hz: a 200 m start closing to 0 at ``settle_s``, then 0 (or a 40 m weave)."""
+    t = np.arange(n) / 40.0
+    e = np.where(t < settle_s, 200.0 * (1.0 - t / settle_s), 0.0)
+    if oscillate:
+        e = e + 40.0 * (np.sin(0.3 * t) > 0.0)
+    return _cols(n, error_x_m=e)
+
+
+@pytest.mark.parametrize("settle_s, oscillate, regime", [
+    (40.0, False, "tracking"),  # a capture that settles with most of the window left
+    (140.0, False, "limit_cycle"),  # inside the band only in the last tenth: not shown to hold
+    (40.0, True, "limit_cycle"),  # the same start with a sustained 40 m weave after it
+])
+def test_a_capture_that_settles_is_not_a_limit_cycle(settle_s, oscillate, regime):
+    cols = _capture_run(settle_s, oscillate)
+    f = _figs(cols, terms=None)
+    e3 = np.abs(cols["error_x_m"])
+    f.update(max_error_3d_m=float(e3.max()), window_start_s=0.0, window_end_s=float(cols["time_s"][-1]))
+    assert f["max_error_3d_m"] > THRESHOLDS.limit_cycle_error_m
+    assert classify("ok", f) == regime
+    if regime == "tracking":
+        assert f["capture_time_s"] == pytest.approx(settle_s - 5.0 / 200.0 * settle_s, abs=0.05)

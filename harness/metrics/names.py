@@ -63,6 +63,7 @@ FIGURES: tuple[Figure, ...] = (
     Figure("vy_exceeds_vx_fraction", "0..1", "|V_y| above |V_x|", console=True),
     Figure("x_integral_end_m_s", "m s", "x integral at the end", console=True),
     Figure("along_track_speed_excess_mps", "m/s", "mean along-track speed minus the point's", console=True),
+    Figure("capture_time_s", "s", "capture time (3-D error inside 5 m for good)", console=True),
     # The validity figures (harness/metrics/validity.py): absent where the model has no table
     # over the quantity (a point mass has none); "extrapolated" is their flag, not a figure.
     Figure("alpha_outside_tables_fraction", "0..1", "alpha outside the aero tables", console=True),

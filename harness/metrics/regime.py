@@ -30,7 +30,9 @@ class RegimeThresholds:
     across_course_deg: float = 80.0  # |heading offset| beyond this: the command points across the course
     trapped_across_fraction: float = 0.25  # of the window across the course, and ...
     trapped_at_limit_fraction: float = 0.5  # ... of the window with the airspeed command at a limit: trapped
-    limit_cycle_error_m: float = 25.0  # not trapped, max 3-D error over the window beyond this: limit cycle
+    limit_cycle_error_m: float = 25.0  # not trapped, max 3-D error over the window beyond this: limit cycle ...
+    capture_band_m: float = 5.0  # ... unless the 3-D error came inside this band for good (a capture) ...
+    capture_hold_fraction: float = 1.0 / 3.0  # ... at least this fraction of the window before its end
 
 
 THRESHOLDS = RegimeThresholds()
@@ -69,6 +71,7 @@ def regime_figures(col: Callable[[str], np.ndarray], window: np.ndarray, airspee
         "vy_exceeds_vx_fraction": math.nan,
         "x_integral_end_m_s": math.nan,
         "along_track_speed_excess_mps": _along_track_excess(col, window),
+        "capture_time_s": capture_time_s(col("time_s")[window], _error_3d(col, window), thresholds.capture_band_m),
     }
     if terms is not None and terms.velocity_x and terms.velocity_y:
         vx, vy = col(terms.velocity_x)[window], col(terms.velocity_y)[window]
@@ -77,6 +80,34 @@ def regime_figures(col: Callable[[str], np.ndarray], window: np.ndarray, airspee
         acc = col(terms.x_integral)
         out["x_integral_end_m_s"] = float(acc[-1]) if len(acc) else math.nan
     return out
+
+
+def _error_3d(col: Callable[[str], np.ndarray], window: np.ndarray) -> np.ndarray:
+    ex, ey, ez = (col(f"error_{a}_m")[window] for a in "xyz")
+    return np.sqrt(ex * ex + ey * ey + ez * ez)
+
+
+def capture_time_s(t: np.ndarray, error_3d_m: np.ndarray, band_m: float) -> float:
+    """The time [s] from which the 3-D error stays inside ``band_m`` to the last sample: the
+    first sample after the last one outside the band (the first sample when none is); NaN
+    when the last sample is outside (never captured) or there is none."""
+    if len(t) == 0:
+        return math.nan
+    outside = np.flatnonzero(error_3d_m > band_m)
+    if len(outside) == 0:
+        return float(t[0])
+    last = int(outside[-1])
+    return float(t[last + 1]) if last + 1 < len(t) else math.nan
+
+
+def captured(figures: dict[str, float], thresholds: RegimeThresholds = THRESHOLDS) -> bool:
+    """Whether the run came inside the capture band for good with at least
+    ``capture_hold_fraction`` of the window left: a transient that settles, not a cycle."""
+    t_c = figures.get("capture_time_s", math.nan)
+    t0, t1 = figures.get("window_start_s", math.nan), figures.get("window_end_s", math.nan)
+    if not (math.isfinite(t_c) and math.isfinite(t0) and math.isfinite(t1)) or t1 <= t0:
+        return False
+    return t1 - t_c >= thresholds.capture_hold_fraction * (t1 - t0) - 1e-9
 
 
 def _along_track_excess(col: Callable[[str], np.ndarray], window: np.ndarray) -> float:
@@ -100,8 +131,10 @@ def classify(status: str, figures: dict[str, float], thresholds: RegimeThreshold
     ``diverged``: the run was stopped. ``trapped``: the heading command points across the
     course for at least ``trapped_across_fraction`` of the window *and* the airspeed command
     sits at a limit for at least ``trapped_at_limit_fraction`` of it (the ahead trap of eq.
-    16-18: V_x near 0, |V| ~ |V_y|). ``limit_cycle``: not trapped,
-    but the 3-D error exceeds ``limit_cycle_error_m`` in the window. ``tracking``: anything else.
+    16-18: V_x near 0, |V| ~ |V_y|). ``limit_cycle``: not trapped, the 3-D error exceeds
+    ``limit_cycle_error_m`` in the window, and the run was not :func:`captured` (a large start
+    that settles inside ``capture_band_m`` with a third of the window left is a capture, and
+    tracks). ``tracking``: anything else.
     """
     if status != "ok":
         return "diverged"
@@ -111,7 +144,7 @@ def classify(status: str, figures: dict[str, float], thresholds: RegimeThreshold
                 + figures.get("airspeed_setpoint_at_min_fraction", math.nan))
     if across >= T.trapped_across_fraction and at_limit >= T.trapped_at_limit_fraction:
         return "trapped"
-    if figures.get("max_error_3d_m", math.nan) > T.limit_cycle_error_m:
+    if figures.get("max_error_3d_m", math.nan) > T.limit_cycle_error_m and not captured(figures, T):
         return "limit_cycle"
     return "tracking"
 
