@@ -76,8 +76,11 @@ controllers:
   controller: {type: symmetric_apf}
 - label: pursuit, stated defaults
   controller: {type: pursuit}
+- label: vector_field, stated defaults
+  controller: {type: vector_field}
 - {label: AAPF-PID printed, scenario: ../results/ultrastick25e/aapf_pid_printed/best.yaml, tuned: true}
 - {label: AAPF-PID normalized, scenario: ../results/ultrastick25e/aapf_pid_normalized/best.yaml, tuned: true}
 - {label: linear_pid, scenario: ../results/ultrastick25e/linear_pid/best.yaml, tuned: true}
 - {label: symmetric_apf, scenario: ../results/ultrastick25e/symmetric_apf/best.yaml, tuned: true}
 - {label: pursuit, scenario: ../results/ultrastick25e/pursuit/best.yaml, tuned: true}
+- {label: vector_field, scenario: ../results/ultrastick25e/vector_field/best.yaml, tuned: true}

@@ -78,8 +78,11 @@ controllers:
   controller: {type: symmetric_apf}
 - label: pursuit, stated defaults
   controller: {type: pursuit}
+- label: vector_field, stated defaults
+  controller: {type: vector_field}
 - {label: AAPF-PID printed, scenario: ../results/zagi/aapf_pid_printed/best.yaml, tuned: true}
 - {label: AAPF-PID normalized, scenario: ../results/zagi/aapf_pid_normalized/best.yaml, tuned: true}
 - {label: linear_pid, scenario: ../results/zagi/linear_pid/best.yaml, tuned: true}
 - {label: symmetric_apf, scenario: ../results/zagi/symmetric_apf/best.yaml, tuned: true}
 - {label: pursuit, scenario: ../results/zagi/pursuit/best.yaml, tuned: true}
+- {label: vector_field, scenario: ../results/zagi/vector_field/best.yaml, tuned: true}
