@@ -177,23 +177,33 @@ class AirData:
     and the linear PID alike: the wind triangle (``wind_correction``, with its
     :class:`WindEstimator`) and the flight-path pitch (``pitch_reference``, with its
     :class:`AlphaEstimator`). At ``"none"`` and ``"attitude"`` it holds no estimator and
-    :meth:`apply` is not to be called (:attr:`active` is False)."""
+    :meth:`apply` is not to be called (:attr:`active` is False).
 
-    __slots__ = ("wind", "alpha", "_crab_only")
+    ``pitch_max_rad`` (> 0, or None: unbounded) bounds the flight-path pitch setpoint (eq. 17
+    plus the angle of attack, an attitude) to ``+-pitch_max_rad``; :attr:`pitch_saturation` is
+    then +1 or -1 after an :meth:`apply` that clamped it up or down, else 0, so that the law
+    can stop its vertical integral from winding up against the bound."""
+
+    __slots__ = ("wind", "alpha", "_crab_only", "pitch_max_rad", "pitch_saturation")
 
     def __init__(self, wind_correction: str = "none", wind_filter_s: float = WIND_FILTER_S,
-                 pitch_reference: str = "attitude", flight_path_filter_s: float = FLIGHT_PATH_FILTER_S) -> None:
+                 pitch_reference: str = "attitude", flight_path_filter_s: float = FLIGHT_PATH_FILTER_S,
+                 pitch_max_rad: float | None = None) -> None:
         check_choice("wind_correction", wind_correction, WIND_CORRECTIONS)
         check_choice("pitch_reference", pitch_reference, PITCH_REFERENCES)
+        if pitch_max_rad is not None and not 0.0 < pitch_max_rad < 0.5 * math.pi:
+            raise ValueError(f"pitch_max_rad must be in (0, pi/2) or None, got {pitch_max_rad!r}")
         self.wind = WindEstimator(wind_filter_s) if wind_correction != "none" else None
         self.alpha = AlphaEstimator(flight_path_filter_s) if pitch_reference == "flight_path" else None
         self._crab_only = wind_correction == "crab"
+        self.pitch_max_rad = pitch_max_rad
+        self.pitch_saturation = 0
 
     @classmethod
-    def of(cls, escapes: Any) -> AirData:
+    def of(cls, escapes: Any, pitch_max_rad: float | None = None) -> AirData:
         """From an :class:`aapf_pid.Escapes` (or any object with the four fields)."""
         return cls(escapes.wind_correction, escapes.wind_filter_s, escapes.pitch_reference,
-                   escapes.flight_path_filter_s)
+                   escapes.flight_path_filter_s, pitch_max_rad)
 
     @property
     def active(self) -> bool:
@@ -210,6 +220,7 @@ class AirData:
             self.wind.reset()
         if self.alpha is not None:
             self.alpha.reset()
+        self.pitch_saturation = 0
 
     def apply(self, heading_rad: float, pitch_rad: float, airspeed_mps: float,
               ground_velocity_mps: tuple[float, ...], true_airspeed_mps: float, heading_rel_rad: float,
@@ -217,7 +228,8 @@ class AirData:
         """A law's ``(heading offset, pitch, airspeed)`` setpoints through the active escapes:
         the heading offset read as a track and the airspeed as a ground speed (the wind
         triangle; with ``crab`` the airspeed kept), the pitch as a flight path angle with the
-        estimated angle of attack added. The UAV's measurements as :class:`WindEstimator` and
+        estimated angle of attack added and bounded by ``pitch_max_rad``
+        (:attr:`pitch_saturation`). The UAV's measurements as :class:`WindEstimator` and
         :class:`AlphaEstimator` take them; one step of ``dt_s`` [s] of each estimate."""
         if self.wind is not None:
             w_x, w_y = self.wind.update(ground_velocity_mps, true_airspeed_mps, heading_rel_rad,
@@ -227,4 +239,11 @@ class AirData:
                 airspeed_mps = air
         if self.alpha is not None:
             pitch_rad += self.alpha.update(pitch_attitude_rad, ground_velocity_mps[2], true_airspeed_mps, dt_s)
+            bound = self.pitch_max_rad
+            self.pitch_saturation = 0
+            if bound is not None:
+                if pitch_rad > bound:
+                    pitch_rad, self.pitch_saturation = bound, 1
+                elif pitch_rad < -bound:
+                    pitch_rad, self.pitch_saturation = -bound, -1
         return heading_rad, pitch_rad, airspeed_mps

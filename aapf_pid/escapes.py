@@ -170,13 +170,14 @@ class EscapedPID(NonlinearPID):
 
     __slots__ = ("_escapes", "_reset_on_cross", "_air")
 
-    def __init__(self, gains: Gains, x_form: str = "printed", escapes: Escapes | None = None) -> None:
+    def __init__(self, gains: Gains, x_form: str = "printed", escapes: Escapes | None = None,
+                 pitch_max_rad: float | None = None) -> None:
         esc = Escapes() if escapes is None else escapes
         if not isinstance(esc, Escapes):
             raise TypeError(f"escapes must be an Escapes, got {type(esc).__name__}")
         self._escapes = esc
         self._reset_on_cross = esc.x_integral_reset == "zone_change"
-        self._air = AirData.of(esc)
+        self._air = AirData.of(esc, pitch_max_rad)
         super().__init__(gains, x_form)  # its reset() resets the estimates too
 
     def reset(self) -> None:
@@ -229,7 +230,9 @@ class EscapedPID(NonlinearPID):
         ``triangle``, its airspeed) is then that of :func:`aapf_pid.air_data.wind_triangle`. With ``pitch_reference:
         flight_path`` its ground velocity (the climb rate, third), true airspeed and pitch
         attitude [rad] are (:class:`aapf_pid.air_data.AlphaEstimator`); the output's pitch is then eq. 17 plus the
-        estimated angle of attack, an attitude. With ``climb_feed_forward`` the point's
+        estimated angle of attack, an attitude, bounded by ``pitch_max_rad`` [rad]; in a step where
+        the bound clips it and ``e_z`` pushes further into it the z accumulator keeps its
+        previous value (conditional integration). With ``climb_feed_forward`` the point's
         ``leader_climb_rate_mps`` (up) is added to ``V_z`` before eq. 17-18.
         """
         air = self._air
@@ -247,6 +250,7 @@ class EscapedPID(NonlinearPID):
                 raise ValueError(f"the UAV's measurements must be finite, got {needed!r}")
         prev = self._prev
         saved = self._acc_x
+        saved_z = self._acc_z
         # r = -e_x; a zone change is (r >= 0) flipping between the last update and this one
         if self._reset_on_cross and prev is not None and (prev[0] <= 0.0) != (error_m[0] <= 0.0):
             self._acc_x = 0.0
@@ -264,6 +268,10 @@ class EscapedPID(NonlinearPID):
             heading, pitch, airspeed = air.apply(heading, pitch, airspeed, ground_velocity_mps,  # type: ignore[arg-type]
                                                  airspeed_mps, heading_rel_rad, pitch_attitude_rad,  # type: ignore[arg-type]
                                                  leader_course_rate_radps, dt_s)
+            sat = air.pitch_saturation
+            if sat and (sat > 0) == (error_m[2] > 0.0) and error_m[2] != 0.0:
+                self._acc_z = saved_z  # the bound holds the setpoint: no wind-up against it
+                out = out._replace(acc_z=saved_z)
             if air.wind is not None:
                 heading = math.remainder(heading, 2.0 * _PI)  # keep (-pi, pi], as the paper's setpoints do
                 if heading == -_PI:
@@ -271,9 +279,11 @@ class EscapedPID(NonlinearPID):
         return out._replace(heading_offset_rad=heading, pitch_rad=pitch, airspeed_mps=airspeed)
 
 
-def make_pid(gains: Gains, x_form: str = "printed", escapes: Escapes | None = None) -> NonlinearPID:
+def make_pid(gains: Gains, x_form: str = "printed", escapes: Escapes | None = None,
+             pitch_max_rad: float | None = None) -> NonlinearPID:
     """The paper's :class:`NonlinearPID` when ``escapes`` is ``None`` or the paper's, else
-    an :class:`EscapedPID`: the default is the paper's code path itself, not a copy of it."""
+    an :class:`EscapedPID` (``pitch_max_rad``: the flight-path pitch's bound): the default is
+    the paper's code path itself, not a copy of it."""
     if escapes is None or escapes.is_paper:
         return NonlinearPID(gains, x_form)
-    return EscapedPID(gains, x_form, escapes)
+    return EscapedPID(gains, x_form, escapes, pitch_max_rad)

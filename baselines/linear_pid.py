@@ -148,6 +148,11 @@ class LinearPID:
     def accumulators_ms(self) -> tuple[float, float, float]:
         return tuple(self._acc)  # type: ignore[return-value]
 
+    def keep_accumulator_z(self, acc_z_ms: float) -> None:
+        """Set the z accumulator [m s] back to ``acc_z_ms``: a caller that bounds the pitch
+        setpoint further (the flight-path pitch) freezes the integral against its bound."""
+        self._acc[2] = float(acc_z_ms)
+
     def update(self, error_m, error_rate_mps=None, *, leader_speed_mps: float, dt_s: float) -> LinearPidOutput:
         """One step: ``error_m`` (e_x, e_y, e_z) [m], ``error_rate_mps`` or ``None`` (finite
         difference of errors, zero on the first call), ``leader_speed_mps`` V_L, ``dt_s``."""

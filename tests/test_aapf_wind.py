@@ -313,3 +313,67 @@ def test_the_loop_feeds_the_points_climb_rate_from_the_error_rate_and_the_uavs_o
     v_x = cmd.terms[0]
     v_z = 1.5 * sc.controller.delta_dz  # the D term on the error rate (eq. 15), then the point's 2 m/s
     assert cmd.pitch_rad == pytest.approx(math.atan2(v_z + 2.0, v_x))
+
+
+# --- the flight-path pitch bounded by the pitch limit, with conditional integration ----------------
+
+_LIMIT_RAD = math.radians(15.0)
+# a 3 m/s downdraft: the UAV sinks at 3 m/s with its nose 15 deg up at 15 m/s, so the estimated
+# angle of attack is 15 deg + asin(3/15) = 26.5 deg, and the point is 20 m above it
+_DOWNDRAFT = dict(ground_velocity_mps=(15.0, 0.0, -3.0), airspeed_mps=15.0, pitch_attitude_rad=_LIMIT_RAD)
+_GENTLE = dict(ground_velocity_mps=(15.0, 0.0, 0.2), airspeed_mps=15.0, pitch_attitude_rad=0.08)
+
+
+def _aapf_fp(bound):
+    return EscapedPID(Gains(gamma=0.5, delta_dz=2.0), escapes=Escapes(airspeed_command="x_channel",
+                      pitch_reference="flight_path", flight_path_filter_s=0.0), pitch_max_rad=bound)
+
+
+def _linear_fp(bound_deg):
+    from harness.backends.base import Limits
+    from harness.controllers.linear_pid import LinearPidConfig, LinearPidLoop
+
+    limits = Limits(roll_limit_rad=math.radians(30.0), pitch_limit_rad=math.radians(bound_deg),
+                    airspeed_min_mps=10.0, airspeed_max_mps=20.0)
+    return LinearPidLoop(LinearPidConfig(type="linear_pid", pitch_reference="flight_path",
+                                         flight_path_filter_s=0.0), limits)
+
+
+def _linear_input(error_m, own):
+    from harness.controllers.base import TrackingInput
+
+    return TrackingInput(error_m, (0.0, 0.0, 0.0), 15.0, 0.0, own["ground_velocity_mps"], own["airspeed_mps"], 0.025,
+                         0.0, own["pitch_attitude_rad"])
+
+
+def test_flight_path_pitch_is_held_at_the_limit_and_its_z_integral_frozen_aapf():
+    pid = _aapf_fp(_LIMIT_RAD)
+    accs = []
+    for _ in range(200):
+        out = pid.update((0.0, 0.0, 20.0), (0.0, 0.0, 0.0), leader_speed_mps=15.0, dt_s=0.025, **_DOWNDRAFT)
+        assert out.pitch_rad == _LIMIT_RAD
+        accs.append(pid.accumulators_ms[2])
+    assert accs[-1] == accs[0] == 0.0  # never advanced while the bound held the setpoint
+    free = _aapf_fp(None)
+    f = free.update((0.0, 0.0, 20.0), (0.0, 0.0, 0.0), leader_speed_mps=15.0, dt_s=0.025, **_DOWNDRAFT)
+    assert f.pitch_rad > _LIMIT_RAD and free.accumulators_ms[2] == pytest.approx(20.0 * 0.025)
+
+
+def test_flight_path_pitch_is_held_at_the_limit_and_its_z_integral_frozen_linear_pid():
+    loop = _linear_fp(15.0)
+    for _ in range(200):
+        cmd = loop.update(_linear_input((0.0, 0.0, 20.0), _DOWNDRAFT))
+        assert cmd.pitch_rad == pytest.approx(_LIMIT_RAD, abs=1e-15)
+    assert loop._law.accumulators_ms[2] == 0.0
+
+
+def test_below_the_limit_the_bound_changes_nothing_for_either_law():
+    bounded, free = _aapf_fp(_LIMIT_RAD), _aapf_fp(None)
+    lin_b, lin_free = _linear_fp(15.0), _linear_fp(89.0)
+    for k in range(100):
+        e = (0.5, -0.3, 0.8 * math.sin(0.1 * k))
+        kw = dict(leader_speed_mps=15.0, dt_s=0.025, **_GENTLE)
+        assert bounded.update(e, (0.0, 0.0, 0.1), **kw) == free.update(e, (0.0, 0.0, 0.1), **kw)
+        a, b = lin_b.update(_linear_input(e, _GENTLE)), lin_free.update(_linear_input(e, _GENTLE))
+        assert abs(a.pitch_rad) < _LIMIT_RAD and a == b
+    assert bounded.accumulators_ms == free.accumulators_ms

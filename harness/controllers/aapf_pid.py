@@ -16,7 +16,7 @@ from typing import Annotated, ClassVar, Literal
 from pydantic import Field, field_validator
 
 from aapf_pid import TERM_NAMES, X_FORMS, Escapes, Gains, make_pid
-from harness.controllers.base import Command, TrackingInput
+from harness.controllers.base import Command, TrackingInput, output_limits
 from harness.controllers.registry import ControllerConfig, ControllerSpec, RegimeTerms, Tuning, register_controller
 from harness.core.base import NonNegFloat, OmitAtDefault, PositiveFloat
 
@@ -93,13 +93,16 @@ assert all(getattr(_E, k, None) == AapfPidConfig.model_fields[k].default
 class AapfPidLoop:
     """The paper's nonlinear PID (eq. 1-18) as an outer loop.
 
-    The limits are not used: the paper feeds eq. 16-18 to the inner loops unclamped, and the
-    AAPF's integrals are gated, not clamped (docs/equations.md); the autopilot clips them.
+    The limits are not used by the paper's law: it feeds eq. 16-18 to the inner loops unclamped,
+    and the AAPF's integrals are gated, not clamped (docs/equations.md); the autopilot clips
+    them. Only the flight-path pitch escape is bounded by the pitch limit (an attitude it would
+    otherwise ask beyond any aircraft's reach).
     """
 
     def __init__(self, config: AapfPidConfig, limits: object = None) -> None:
         # the paper's NonlinearPID itself unless an escape is set (aapf_pid.make_pid)
-        self._pid = make_pid(Gains(**config.gains_dict()), config.x_form, config.escapes())
+        self._pid = make_pid(Gains(**config.gains_dict()), config.x_form, config.escapes(),
+                             output_limits(limits).pitch_max_rad)  # type: ignore[arg-type]
         self._use_rate = config.error_rate == "velocity"
         self._own = bool(getattr(self._pid, "reads_own_state", False))
         self.absolute_pitch = bool(getattr(self._pid, "absolute_pitch", False))

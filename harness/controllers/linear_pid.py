@@ -61,7 +61,7 @@ class LinearPidLoop(BaselineLoop):
         super().__init__(config, limits)  # type: ignore[arg-type]
         self._use_rate = config.error_rate == "velocity"
         self._air = AirData(config.wind_correction, config.wind_filter_s, config.pitch_reference,
-                            config.flight_path_filter_s)
+                            config.flight_path_filter_s, self._law.limits.pitch_max_rad)
         self.absolute_pitch = self._air.absolute_pitch  # the pitch setpoint is then the attitude itself
 
     def reset(self) -> None:
@@ -69,13 +69,18 @@ class LinearPidLoop(BaselineLoop):
         self._air.reset()
 
     def update(self, inp: TrackingInput) -> Command:
+        air = self._air
+        saved_z = self._law.accumulators_ms[2] if air.alpha is not None else 0.0
         out = self._law.update(inp.error_m, inp.error_rate_mps if self._use_rate else None,
                                leader_speed_mps=inp.leader_speed_mps, dt_s=inp.dt_s)
-        if not self._air.active:
+        if not air.active:
             return self._command(out)
-        heading, pitch, airspeed = self._air.apply(out[0], out[1], out[2], inp.uav_velocity_mps, inp.airspeed_mps,
-                                                   inp.uav_heading_rel_rad, inp.uav_pitch_rad,
-                                                   inp.leader_course_rate_radps, inp.dt_s)
+        heading, pitch, airspeed = air.apply(out[0], out[1], out[2], inp.uav_velocity_mps, inp.airspeed_mps,
+                                             inp.uav_heading_rel_rad, inp.uav_pitch_rad,
+                                             inp.leader_course_rate_radps, inp.dt_s)
+        ez = inp.error_m[2]
+        if air.pitch_saturation and (air.pitch_saturation > 0) == (ez > 0.0) and ez != 0.0:
+            self._law.keep_accumulator_z(saved_z)  # the bound holds the setpoint: no wind-up against it
         return Command(heading, pitch, airspeed, tuple(float(v) for v in out[3:]))
 
 
