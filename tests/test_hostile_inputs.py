@@ -395,3 +395,25 @@ def test_every_numeric_scenario_field_has_its_range_in_docs_limits():
     assert {"duration_s", "sim_rate_hz", "seed", "gusts.amplitude_mps", "formation.datalink.latency_s"} <= leaves
     missing = sorted(k for k in leaves if f"| `{k}` |" not in doc)
     assert not missing, f"docs/limits.md lacks the range of {missing}"
+
+
+def test_a_vertical_wind_beyond_the_pitch_limit_is_refused_naming_the_gust():
+    """Holding height against a vertical wind w needs a climb (or descent) of asin(|w| / V_max)
+    relative to the air: 6 m/s at 20 m/s is 17.5 deg, beyond the 15 deg limit; 5 m/s is 14.5 deg."""
+    gust = {"amplitude_mps": 6, "start_s": 10}
+    with pytest.raises(ScenarioError, match=(r"^gusts.0.amplitude_mps: 6 m/s down at 10 s needs a 17.5 deg climb "
+                                             r"at 20 m/s, beyond limits.pitch_deg 15, got 6")):
+        scenario_from_dict({"gusts": [{"direction": "downdraft", **gust}]})
+    with pytest.raises(ScenarioError, match=r"gusts.1.amplitude_mps: 6 m/s up at 10 s needs a 17.5 deg descent"):
+        scenario_from_dict({"gusts": [{"direction": "headwind", "amplitude_mps": 1, "start_s": 5},
+                                      {"direction_ned": [0, 0, -1], **gust}]})
+    # the wind as it blows, not each gust alone: 4 m/s down, reversed to 4 m/s up at 20 s, then
+    # 6 m/s more down at 30 s is 2 m/s down in all (6 m/s alone would be refused)
+    ok = {"gusts": [{"direction": "downdraft", "amplitude_mps": 4, "start_s": 10, "reverse_s": 20},
+                    {"direction": "downdraft", "amplitude_mps": 6, "start_s": 30}]}
+    assert len(scenario_from_dict(ok).gusts) == 2
+    assert scenario_from_dict({"gusts": [{"direction": "downdraft", **gust, "amplitude_mps": 5}]}).gusts
+    assert scenario_from_dict({"gusts": [{"direction": "updraft", **gust}], "limits": {"pitch_deg": 20}}).gusts
+    # a slanted gust counts by its vertical component: 8 m/s at 45 deg down is 5.66 m/s down
+    with pytest.raises(ScenarioError, match=r"5.66 m/s down at 10 s needs a 16.4 deg climb"):
+        scenario_from_dict({"gusts": [{"direction_ned": [1, 0, 1], **gust, "amplitude_mps": 8}]})

@@ -76,14 +76,15 @@ def check_followers(s: Scenario) -> None:
 
 
 def check_gusts_flyable(s: Scenario) -> None:
-    """Refuse gusts that the airspeed range cannot fly against.
+    """Refuse gusts that the airspeed range or the pitch limit cannot fly against.
 
     A gust, once started, blows at ``+Vm`` until its reversal and at ``-Vm`` after it: the
     wind the scenario can hold is the sum of the gusts started by then, each at its current
     sign, fully risen. After each start and reversal (in time order) the airspeed needed to
     hold the point's final ground velocity, ``|v_L - w|``, must stay inside the airspeed
     limits. The wind is updated by each event's change, so this is one sort and one pass
-    (the 2^n subsets of gusts checked before grew past any wait at 30 gusts).
+    (the 2^n subsets of gusts checked before grew past any wait at 30 gusts). The wind's
+    vertical component is checked at the same events (:func:`_check_vertical_wind`).
     """
     if not s.gusts:
         return
@@ -117,6 +118,28 @@ def check_gusts_flyable(s: Scenario) -> None:
                 f"needs an airspeed of {need:.1f} m/s at {t:g} s to hold the point's {v_final:g} m/s, outside "
                 f"{lim.airspeed_min_mps:g}-{lim.airspeed_max_mps:g} m/s",
             )
+        _check_vertical_wind(s, w[2], changed, vectors, t)
+
+
+def _check_vertical_wind(s: Scenario, w_down_mps: float, changed: list[int], vectors: list[tuple[float, ...]],
+                         t_s: float) -> None:
+    """Refuse a vertical wind ``w`` [m/s] that the pitch limit cannot hold height against: the
+    climb angle relative to the air needed to keep the ground track level, at the scenario's
+    highest airspeed, ``asin(|w| / airspeed_max)``, beyond ``limits.pitch_deg``."""
+    lim = s.limits
+    if w_down_mps == 0.0:
+        return
+    ratio = abs(w_down_mps) / lim.airspeed_max_mps
+    need_deg = 90.0 if ratio >= 1.0 else math.degrees(math.asin(ratio))
+    if need_deg <= lim.pitch_deg:
+        return
+    idx = max(changed, key=lambda i: abs(vectors[i][2]))
+    side, act = ("down", "climb") if w_down_mps > 0.0 else ("up", "descent")
+    raise FieldError(
+        f"gusts.{idx}.amplitude_mps", s.gusts[idx].amplitude_mps,
+        f"{abs(w_down_mps):.3g} m/s {side} at {t_s:g} s needs a {need_deg:.1f} deg {act} at "
+        f"{lim.airspeed_max_mps:g} m/s, beyond limits.pitch_deg {lim.pitch_deg:g}",
+    )
 
 
 def check_tuning(s: Scenario) -> None:
