@@ -93,6 +93,14 @@ entries:
     information: none
     controller: {type: pursuit}
     tuning: pursuit
+  # Nelson et al. 2007 as published: the field commands a course. Its crab_correction (the UAV's
+  # heading less its ground course added) reads the wind's crab, so it is off here, where the
+  # information is none; the cross-track integral (ki_y, searched) holds a crosswind instead.
+  - name: vector_field
+    label: vector field
+    information: none
+    controller: {type: vector_field, crab_correction: false}
+    tuning: vector_field
 
 # One budget for every tuned entry (the suite has no per-entry budget key).
 budget:

@@ -83,8 +83,9 @@ def entry_tune(suite: Suite, entry: Entry, trials: int | None = None) -> Tune:
 
 def check_information(suite: Suite) -> None:
     """Each entry's declared ``information`` is what its controller is given: the wind
-    estimate where its ``wind_correction`` is (or may be searched to) anything but ``none``,
-    the flight-path pitch where its ``pitch_reference`` is ``flight_path``."""
+    estimate where its ``wind_correction`` is (or may be searched to) anything but ``none``
+    or it reads the wind's crab (``crab_correction``), the flight-path pitch where its
+    ``pitch_reference`` is ``flight_path``."""
     for e in suite.entries:
         fixed, space, _ = entry_search(e) if e.untuned is None else (dict(e.controller), {}, {})
         try:
@@ -92,6 +93,8 @@ def check_information(suite: Suite) -> None:
         except ScenarioError as err:
             raise SuiteError(f"entries ({e.name}): {err}") from None
         wind = {getattr(config, "wind_correction", "none")}
+        if getattr(config, "crab_correction", False) is True:  # the UAV's heading less its course: the wind's crab
+            wind = {"crab"}
         if CONTROLLER + "wind_correction" in space:
             wind = set(space[CONTROLLER + "wind_correction"].get("choices", ()))
         pitch = {getattr(config, "pitch_reference", "attitude")}
