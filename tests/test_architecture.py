@@ -21,7 +21,9 @@ MAX_LINES = 420  # "no module over about 400 lines"
 # the pure tables.
 ALLOWED = {
     "cli": {"*"},
-    "report": {"api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
+    "report": {"bench", "api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends",
+               "core"},
+    "bench": {"api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
     "tune": {"api", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
     "sweep": {"api", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
     "api": {"sim", "outputs", "metrics", "config", "controllers", "backends", "core"},

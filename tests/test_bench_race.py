@@ -101,3 +101,28 @@ def test_an_out_holding_foreign_files_is_refused(tmp_path):
     with pytest.raises(SuiteError, match="holds 'notes.txt', which aapf-bench did not write"):
         run_race(_tiny(tmp_path), tmp_path, workers=0, backend="point_mass", resume=True)
     assert (tmp_path / "notes.txt").read_text() == "mine"
+
+
+def test_the_reproduction_report_opens_with_the_committed_leaderboards_answer():
+    from harness.report.leaderboard import CLOSE, OPEN, answer_lines, section
+
+    folder = ROOT / "docs" / "reproduction"
+    board = (folder / "leaderboard" / "leaderboard.md").read_text()
+    report = (folder / "README.md").read_text()
+    lines = answer_lines(board)
+    assert lines and lines[0].startswith("**")  # the rule's verdict opens the answer
+    assert section(folder).rstrip("\n") in report  # quoted as it is: make leaderboard keeps it so
+    assert report.index(OPEN) < report.index("## Claims, as measured") and CLOSE in report
+
+
+def test_the_report_block_is_spliced_once_and_replaced_in_place(tmp_path):
+    from harness.report.leaderboard import OPEN, section, splice
+
+    report = "# Title\n\nintro\n\n## Claims, as measured\n\ntext\n"
+    once = splice(report, section(tmp_path))  # no leaderboard here: the block says how to make one
+    assert "make leaderboard" in once and once.index(OPEN) < once.index("## Claims")
+    (tmp_path / "leaderboard").mkdir()
+    (tmp_path / "leaderboard" / "leaderboard.md").write_text("x\n<!-- answer -->\n**No.** because.\n<!-- /answer -->\n")
+    twice = splice(once, section(tmp_path))
+    assert twice.count(OPEN) == 1 and "**No.** because." in twice and "make leaderboard" not in twice
+    assert twice.endswith("## Claims, as measured\n\ntext\n")

@@ -20,6 +20,8 @@ from harness.bench import findings as F
 from harness.bench.plan import BenchRun, penalised
 from harness.bench.suite import Suite
 
+ANSWER_OPEN, ANSWER_CLOSE = "<!-- answer -->", "<!-- /answer -->"  # what docs/reproduction/README.md quotes
+
 CSV_COLUMNS = ("entry", "controller", "information", "aircraft", "case", "family", "seed", "split", "condition",
                "rms_error_3d_m", "max_error_3d_m", "capture_time_s", "regime", "meets_bounds", "status",
                "score_m", "tune_trials", "tune_objective", "run_id")
@@ -106,7 +108,9 @@ def markdown(suite: Suite, rows: Sequence[F.LeaderRow], controllers: Mapping[str
            "information (the ratio of their geometric-mean RMS 3-D errors, with its paired bootstrap 95 % "
            "interval wholly below 1)?", ""]
     comps = F.question(rows, resamples=rs, seed=seed)
-    out += F.answer(comps, titles) + [""]
+    out += [ANSWER_OPEN] + F.answer(comps, titles) + [""]
+    out += [F.ranking_sentence(ac, F.ranking(rows, ac, resamples=rs, seed=seed), titles) for ac in spec.aircraft]
+    out += [ANSWER_CLOSE, ""]
     out += ["| aircraft | family | AAPF entry | best rival, same information | ratio | 95 % interval | verdict |",
             "|---|---|---|---|---|---|---|"]
     for c in comps:

@@ -148,6 +148,9 @@ def build(out: Path, workers: int, progress: bool = False) -> Path:
     bar.close()
     text = _render(tables, extra, sections, steps, baselines_md)
     text += "\n## AAPF-PID gains tuned for this aircraft\n\n" + tuned_md + "\n"
+    from harness.report import leaderboard
+
+    text = leaderboard.splice(text, leaderboard.section(out))  # the fair race's answer first
     (out / "README.md").write_text(text)
     return out / "README.md"
 
