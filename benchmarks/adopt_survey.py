@@ -1,7 +1,7 @@
 """Which models of the jsbsim package ``aapf-aircraft new`` adopts, and whether each runs wired.
 
 Run: ``.venv/bin/python benchmarks/adopt_survey.py [--markdown]`` (a few seconds). For every
-model folder of the package's ``aircraft/`` it runs :func:`harness.backends.adopt.adopt` (the
+model folder of the package's ``aircraft/`` it runs :func:`harness.airframes.adopt.adopt` (the
 copy and the wiring of ``new``, without the envelope's trims) into a temporary folder, then
 loads the adopted copy in JSBSim and runs it 1 s with the generic autopilot engaged (no trim:
 that it loads and runs, not that it flies well); a copy that fails there is run as shipped
@@ -18,7 +18,7 @@ from pathlib import Path
 
 import jsbsim
 
-from harness.backends.adopt import GENERIC_AUTOPILOT, AdoptError, adopt
+from harness.airframes.adopt import GENERIC_AUTOPILOT, AdoptError, adopt
 from harness.backends.capture import _captured_stdout
 from harness.backends.jsbsim import package_root
 

@@ -28,8 +28,8 @@ from pathlib import Path
 
 from step_responses import CASES, StepResult, run_step
 
+from harness.airframes.generic_autopilot import copy_with_generic_autopilot
 from harness.backends.base import InitialConditions, Limits
-from harness.backends.generic_autopilot import copy_with_generic_autopilot
 from harness.backends.jsbsim import JSBSimBackend
 from harness.cli import aircraft as aircraft_cli
 

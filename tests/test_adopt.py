@@ -1,4 +1,4 @@
-"""Adopting a JSBSim model (harness/backends/adopt.py, wiring.py, fcs_graph.py; `aapf-aircraft new`):
+"""Adopting a JSBSim model (harness/airframes/adopt.py, wiring.py, fcs_graph.py; `aapf-aircraft new`):
 the wiring's text transform on hand-made inputs, the J3Cub of the jsbsim package copied and wired
 (the autopilot's command on its surfaces in the same frame, on the real model), and the refusals."""
 
@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from harness.backends import fcs_graph, wiring
-from harness.backends.adopt import GENERIC_AUTOPILOT, AdoptError, adopt
+from harness.airframes import fcs_graph, wiring
+from harness.airframes.adopt import GENERIC_AUTOPILOT, AdoptError, adopt
 
 ROOT = Path(__file__).resolve().parents[1]
 WIRES = [wiring.Wire("fcs/aileron-cmd-norm", "ap/aileron-cmd-norm", "aapf-wiring/aileron-cmd-norm", -1, 1),
@@ -229,7 +229,7 @@ def test_the_cli_refuses_in_one_line(tmp_path, monkeypatch, capsys, argv, needle
 def test_new_interrupted_while_it_trims_leaves_nothing(tmp_path, monkeypatch, capsys):
     """`new` builds the aircraft in a staging folder and moves it into aircraft/ last: a Ctrl-C
     during the envelope's trims (the longest part) leaves aircraft/ as it was."""
-    import harness.backends.envelope as envelope
+    import harness.airframes.envelope as envelope
     from harness.cli.aircraft import main
 
     def interrupted(*args, **kwargs):
@@ -245,7 +245,7 @@ def test_new_interrupted_while_it_trims_leaves_nothing(tmp_path, monkeypatch, ca
 
 
 def test_new_without_an_envelope_says_so_and_check_lists_it(tmp_path, monkeypatch, capsys):
-    import harness.backends.envelope as envelope
+    import harness.airframes.envelope as envelope
     from harness.cli.aircraft import main
 
     def nowhere(*args, **kwargs):

@@ -1,4 +1,4 @@
-"""`aapf-aircraft check NAME` (harness/backends/checkup.py): every problem of an aircraft at once,
+"""`aapf-aircraft check NAME` (harness/airframes/checkup.py): every problem of an aircraft at once,
 exit 0 only when it is flyable; the shipped aircraft are, and a broken adopted J3Cub names each
 of its problems, a trim beyond its envelope the axis that would not trim."""
 
@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 
-from harness.backends.adopt import GENERIC_AUTOPILOT, adopt, declaration_text
+from harness.airframes.adopt import GENERIC_AUTOPILOT, adopt, declaration_text
 from harness.cli.aircraft import main
 
 ROOT = Path(__file__).resolve().parents[1]

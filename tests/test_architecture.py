@@ -18,9 +18,12 @@ MAX_LINES = 420  # "no module over about 400 lines"
 # A harness subpackage may import only the ones listed (and itself). The order is the one of
 # docs/architecture.md: edges (cli) over the report and the batch tools, over the API, over
 # outputs and the simulation, over the blocks (controllers, backends), over configuration and
-# the pure tables.
+# the pure tables. The airframe workshop and the loop design sit beside the studies: built on
+# the flight models, used by aapf-aircraft only (tests/test_run_imports.py: a run never imports them).
 ALLOWED = {
     "cli": {"*"},
+    "airframes": {"backends", "core"},
+    "autopilot": {"backends", "core"},
     "report": {"api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
     "tune": {"api", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
     "sweep": {"api", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},

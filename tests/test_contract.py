@@ -1,4 +1,4 @@
-"""The ap/* contract (harness/backends/contract.py): the shipped aircraft meet it, and a broken
+"""The ap/* contract (harness/airframes/contract.py): the shipped aircraft meet it, and a broken
 copy lists every missing item at once."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from harness.backends.contract import contract_problems
+from harness.airframes.contract import contract_problems
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -62,7 +62,7 @@ def test_the_model_side_is_checked_too_and_a_bad_declaration_is_one_line(tmp_pat
 
 
 def test_a_command_consumed_but_cut_off_from_its_surface_or_throttle_is_named(tmp_path):
-    """The FCS graph (harness/backends/fcs_graph.py): consuming ap/* is not enough, it must reach
+    """The FCS graph (harness/airframes/fcs_graph.py): consuming ap/* is not enough, it must reach
     the declared surface position and every engine's throttle, through any chain of components."""
     folder = tmp_path / "aircraft" / "ultrastick25e"
     shutil.copytree(ROOT / "aircraft" / "ultrastick25e", folder)

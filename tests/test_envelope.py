@@ -1,4 +1,4 @@
-"""The level-flight envelope found by trimming (harness/backends/envelope.py): the search on
+"""The level-flight envelope found by trimming (harness/airframes/envelope.py): the search on
 synthetic trims whose edges are known (and the opposite: nothing trims), the Zagi's measured
 envelope against its declaration and against a hand check of its top speed, and the CLI."""
 
@@ -6,8 +6,8 @@ from __future__ import annotations
 
 import pytest
 
+from harness.airframes.envelope import EnvelopeError, _Trim, declaration_block, find_envelope, search
 from harness.backends.base import InitialConditions
-from harness.backends.envelope import EnvelopeError, _Trim, declaration_block, find_envelope, search
 from harness.cli import aircraft as cli
 from harness.core.aircraft import load_aircraft
 

@@ -15,16 +15,16 @@ import numpy as np
 import pytest
 import yaml
 
-from harness.backends import properties as jp
-from harness.backends.base import InitialConditions, Limits
-from harness.backends.contract import HARNESS_WRITES, contract_problems
-from harness.backends.generic_autopilot import (
+from harness.airframes.contract import HARNESS_WRITES, contract_problems
+from harness.airframes.generic_autopilot import (
     SYSTEM_FILE,
     canonical_path,
     copy_is_current,
     copy_with_generic_autopilot,
     declared_defaults,
 )
+from harness.backends import properties as jp
+from harness.backends.base import InitialConditions, Limits
 from harness.backends.jsbsim import JSBSimBackend
 from harness.core.aircraft import AircraftError, load_aircraft
 

@@ -1,4 +1,4 @@
-"""The point mass fitted to an aircraft (harness/backends/identify.py), the declaration's
+"""The point mass fitted to an aircraft (harness/autopilot/identify.py), the declaration's
 ``point_mass_model`` that holds it, ``backend.like`` that flies it, and ``aapf-aircraft``."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import shutil
 import numpy as np
 import pytest
 
-from harness.backends import identify as I
+from harness.autopilot import identify as I
 from harness.backends.point_mass import FakeBackend, PointMassConfig
 from harness.cli import aircraft as cli
 from harness.core import aircraft as A

@@ -1,4 +1,4 @@
-"""Identification of the inner-loop plants (harness/backends/inner_identify.py): the fits on
+"""Identification of the inner-loop plants (harness/autopilot/inner_identify.py): the fits on
 synthetic responses of known parameters, and one real identification on the Ultra Stick's JSBSim
 model against the numbers derived from its source data."""
 
@@ -10,7 +10,8 @@ import shutil
 import numpy as np
 import pytest
 
-from harness.backends import inner_identify as ii, properties as jp
+from harness.autopilot import inner_identify as ii
+from harness.backends import properties as jp
 from harness.core.aircraft import load_aircraft, project_root, replace_section
 
 DT = 1.0 / 120.0

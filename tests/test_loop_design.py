@@ -1,4 +1,4 @@
-"""The inner-loop design formulas and the margins computation of harness/backends/loop_design.py:
+"""The inner-loop design formulas and the margins computation of harness/autopilot/loop_design.py:
 analytic identities, hand-derived golden values, and the Ultra Stick's documented margins."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from hypothesis import assume, given, settings, strategies as st
 
-from harness.backends import loop_design as ld
+from harness.autopilot import loop_design as ld
 
 
 def _poles_damping(poly: list[float]) -> tuple[float, float]:
@@ -155,8 +155,8 @@ def test_more_delay_means_less_margin():
        a1=st.floats(1, 30), a2=st.floats(-500, 500).filter(lambda x: abs(x) > 1), n_r=st.floats(-3, 0),
        n_dr=st.floats(-50, 50).filter(lambda x: abs(x) > 0.5), v=st.floats(10, 60), span=st.floats(0.5, 15))
 def test_crossfeeds_cancel_the_moments_they_are_for(l_beta, l_r, n_p, n_da, a1, a2, n_r, n_dr, v, span):
-    from harness.backends import inner_identify as ii
-    from harness.backends.inner_tune import GA, crossfeeds
+    from harness.autopilot import inner_identify as ii
+    from harness.autopilot.inner_tune import GA, crossfeeds
 
     act = ii.Actuator(0.3, 0.0)
     plants = ii.Plants(v, 300.0, 500.0, 1 / 120, act, act, act, ii.RollPlant(a1, a2, 1.0, l_beta, l_r, n_p, n_da),
@@ -178,8 +178,8 @@ def test_crossfeeds_cancel_the_moments_they_are_for(l_beta, l_r, n_p, n_da, a1, 
 @given(per_cl=st.floats(-2, 2).filter(lambda x: abs(x) > 1e-3), full=st.sampled_from([0.4, -0.4]),
        a3=st.sampled_from([-30.0, 30.0]), a1=st.floats(0.5, 30), v=st.floats(10, 60), chord=st.floats(0.1, 3))
 def test_lift_feedforward_holds_the_trim_of_the_lift_and_the_turn_pitch_rate(per_cl, full, a3, a1, v, chord):
-    from harness.backends import inner_identify as ii
-    from harness.backends.inner_tune import GA, crossfeeds
+    from harness.autopilot import inner_identify as ii
+    from harness.autopilot.inner_tune import GA, crossfeeds
 
     act, elev = ii.Actuator(0.3, 0.0), ii.Actuator(full, 0.0)
     plants = ii.Plants(v, 300.0, 500.0, 1 / 120, act, elev, None, ii.RollPlant(5.0, 50.0, 1.0),

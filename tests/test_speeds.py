@@ -165,7 +165,7 @@ def test_measure_flies_the_papers_speeds_or_the_same_adapted_to_the_envelope(fas
     """``aapf-aircraft measure``'s trim and airspeed range: the paper's 15 m/s in 10-20 m/s on the
     shipped aircraft (their envelopes hold them), and on ``fast`` the same x 31.58 / 15 (by hand:
     31.58, 21.053, 42.107 m/s) by speeds: adapt's rule."""
-    from harness.backends.identify import measured_speeds
+    from harness.autopilot.identify import measured_speeds
     from harness.cli import aircraft as cli
     from harness.core.aircraft import load_aircraft
 

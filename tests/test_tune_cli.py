@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import math
 
-from harness.backends import inner_identify as ii, loop_design as ld
-from harness.backends.inner_tune import LoopResult, StepCheck, Tuning
+from harness.autopilot import inner_identify as ii, loop_design as ld
+from harness.autopilot.inner_tune import LoopResult, StepCheck, Tuning
 from harness.cli import aircraft as cli, aircraft_tune as ct
 
 

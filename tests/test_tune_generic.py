@@ -90,7 +90,7 @@ def test_tune_designs_the_dutch_roll_damping_of_a_rudderless_flying_wing(tmp_pat
     # 0.1) has no rudder to damp it, so without a sideslip-to-roll gain tune's own 10 deg heading
     # step overshoots about 33 % and tune refuses it (measured before the gain was designed);
     # about 2 s of JSBSim.
-    from harness.backends.generic_autopilot import copy_with_generic_autopilot
+    from harness.airframes.generic_autopilot import copy_with_generic_autopilot
 
     copy_with_generic_autopilot("zagi", tmp_path, {"ap/aileron-full-rad": 0.5236, "ap/elevator-full-rad": 0.7854})
     monkeypatch.setenv("AAPF_ROOT", str(tmp_path))

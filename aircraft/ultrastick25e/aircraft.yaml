@@ -39,17 +39,17 @@ autopilot:
     ap/sideslip-to-rudder-ki: {unit: 1/s, min: 0.0, max: 2.0, doc: "sideslip integrator (frozen while the rudder is saturated)"}
 envelope:
   # Written by `aapf-aircraft envelope ultrastick25e`: the speeds at which this model trims level
-  # (harness/backends/envelope.py). Scenario speeds outside them are refused, or adapted with
+  # (harness/airframes/envelope.py). Scenario speeds outside them are refused, or adapted with
   # speeds: adapt (docs/limits.md). Measure again rather than edit: tests/test_envelope.py compares.
   min_level_mps: 9.47
   max_level_mps: 23.53
   cruise_mps: 16.5   # the middle of the two
   altitude_m: 150
-  found_by: "find_envelope: level trims at 150 m from 1 m/s up, ends bisected to 0.05 m/s (harness/backends/envelope.py)"
+  found_by: "find_envelope: level trims at 150 m from 1 m/s up, ends bisected to 0.05 m/s (harness/airframes/envelope.py)"
   min_limited_by: "qdot/elevator at 9.44 m/s (extrapolated: JSBSim named no axis)"
   max_limited_by: "udot/throttle at 23.56 m/s"
 point_mass_model:
-  # Written by `aapf-aircraft measure ultrastick25e` (harness/backends/identify.py): the point mass fitted to
+  # Written by `aapf-aircraft measure ultrastick25e` (harness/autopilot/identify.py): the point mass fitted to
   # this model's step responses; `backend: {type: point_mass, like: ultrastick25e}` flies it.
   # Measure again rather than edit: tests/test_identify.py re-measures and compares.
   measured_at_mps: 15

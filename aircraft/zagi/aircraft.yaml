@@ -30,17 +30,17 @@ autopilot:
     ap/airspeed-ki: {unit: 1/m, min: 0.0, max: 1.0, doc: "airspeed integrator (frozen while the throttle is saturated)"}
 envelope:
   # Written by `aapf-aircraft envelope zagi`: the speeds at which this model trims level
-  # (harness/backends/envelope.py). Scenario speeds outside them are refused, or adapted with
+  # (harness/airframes/envelope.py). Scenario speeds outside them are refused, or adapted with
   # speeds: adapt (docs/limits.md). Measure again rather than edit: tests/test_envelope.py compares.
   min_level_mps: 9.22
   max_level_mps: 24.03
   cruise_mps: 16.62   # the middle of the two
   altitude_m: 150
-  found_by: "find_envelope: level trims at 150 m from 1 m/s up, ends bisected to 0.05 m/s (harness/backends/envelope.py)"
+  found_by: "find_envelope: level trims at 150 m from 1 m/s up, ends bisected to 0.05 m/s (harness/airframes/envelope.py)"
   min_limited_by: "wdot/alpha at 9.19 m/s"
   max_limited_by: "udot/throttle at 24.06 m/s"
 point_mass_model:
-  # Written by `aapf-aircraft measure zagi` (harness/backends/identify.py): the point mass fitted to
+  # Written by `aapf-aircraft measure zagi` (harness/autopilot/identify.py): the point mass fitted to
   # this model's step responses; `backend: {type: point_mass, like: zagi}` flies it.
   # Measure again rather than edit: tests/test_identify.py re-measures and compares.
   measured_at_mps: 15

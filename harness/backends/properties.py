@@ -8,7 +8,7 @@ JSBSim's suffix convention (``-ft``, ``-fps``, ``-rad``, ``-deg``, ``-norm``).
 The ``ap/`` properties are the interface every aircraft's autopilot system file provides
 (e.g. ``aircraft/zagi/Systems/zagi_autopilot.xml``), and the ``fcs/`` command properties the
 interface of its ``<flight_control>`` section. Only generic names are here (JSBSim's own, and
-the ``ap/*`` contract of harness/backends/contract.py); what differs between aircraft (which
+the ``ap/*`` contract of harness/airframes/contract.py); what differs between aircraft (which
 properties are its surfaces, its trim constants, its engines and how they start, the gains and
 limits of its autopilot that a scenario may tune) is in each aircraft's ``aircraft.yaml``
 (:mod:`harness.core.aircraft`) or its XML, not here.
@@ -165,7 +165,7 @@ AP_HEADING_ERROR = Prop("ap/heading-error-rad", "rad", "wrapped to (-pi, pi]")
 
 class GENERIC_AP:  # noqa: N801 - a namespace of Props, not a type
     """The generic autopilot's (aircraft/common/generic_autopilot.xml) airframe description and
-    the gains ``aapf-aircraft tune`` sets (harness/backends/inner_tune.py). A class, not
+    the gains ``aapf-aircraft tune`` sets (harness/autopilot/inner_tune.py). A class, not
     module-level Props: tests/test_aircraft.py looks every module-level Prop up on the Zagi,
     whose own autopilot has not all of them."""
 
@@ -202,7 +202,7 @@ class GENERIC_AP:  # noqa: N801 - a namespace of Props, not a type
 
 
 # The autopilot's outputs the airframe's <flight_control> sums into its surfaces and throttle
-# (the contract: harness/backends/contract.py); increments on the trimmed pilot commands.
+# (the contract: harness/airframes/contract.py); increments on the trimmed pilot commands.
 AP_AILERON_CMD = Prop("ap/aileron-cmd-norm", "-1..1")
 AP_ELEVATOR_CMD = Prop("ap/elevator-cmd-norm", "-1..1")
 # Only where the airframe has a rudder, so in a tuple: not every model has it (tests/test_aircraft.py
@@ -217,7 +217,7 @@ GENERIC_ELEVONS = (Prop("ap/elevon-left-cmd-norm", "-1..1", "elevator + aileron"
 # ---------------------------------------------------------------- wiring of an adopted model
 # `aapf-aircraft new` writes Systems/aapf_wiring.xml into a model it adopts: the sum of each pilot
 # command and the autopilot's increment on it, which the model's files then read in place of the
-# pilot command (harness/backends/wiring.py). Only adopted models have these, so they are names
+# pilot command (harness/airframes/wiring.py). Only adopted models have these, so they are names
 # made from the pilot command's, not module-level Props (every one of those exists on the Zagi).
 WIRING_PREFIX = "aapf-wiring/"
 

@@ -17,6 +17,7 @@ from typing import TYPE_CHECKING, Annotated, Any, ClassVar
 from pydantic import Field
 
 from harness.core.base import FieldError, Number, TaggedConfig, validate_nested
+from harness.core.discovery import Discovery
 
 if TYPE_CHECKING:
     from harness.backends.base import Backend
@@ -73,6 +74,12 @@ class BackendSpec:
 
 _REGISTRY: dict[str, BackendSpec] = {}
 _ALIASES: dict[str, str] = {}
+_discover = Discovery("harness.backends", group="aapf_harness.backends",
+                      skip={"base", "registry", "properties", "jsbsim", "capture", "delay", "flightgear", "realtime",
+                            "engines", "model_ranges", "seeds", "trim_axes"})
+"""The package's other modules (the ones skipped declare no backend) and the plugins: imported
+when a lookup misses or all are listed (the built-ins are imported by name in
+``harness/backends/__init__.py``)."""
 
 
 def register_backend(spec: BackendSpec) -> BackendSpec:
@@ -104,11 +111,14 @@ def registered_backend(spec: BackendSpec) -> Iterator[BackendSpec]:
 
 
 def backend_types() -> tuple[str, ...]:
+    _discover()
     return tuple(_REGISTRY)
 
 
 def canonical_backend(name: str) -> str | None:
     """The registered type for ``name`` or one of its aliases; None if unknown."""
+    if name not in _REGISTRY and name not in _ALIASES:
+        _discover()
     if name in _REGISTRY:
         return name
     return _ALIASES.get(name)

@@ -5,14 +5,14 @@
 - ``aapf-aircraft new NAME --from jsbsim:MODEL|PATH`` and ``aapf-aircraft check NAME``: adopt a
   JSBSim model, and say whether an aircraft is flyable (:mod:`harness.cli.aircraft_adopt`);
 - ``aapf-aircraft measure NAME [--airspeed MPS] [--dry-run]``: fly step responses on the
-  aircraft's JSBSim model, fit the point mass to them (:mod:`harness.backends.identify`),
+  aircraft's JSBSim model, fit the point mass to them (:mod:`harness.autopilot.identify`),
   write the result as ``point_mass_model:`` into ``aircraft/NAME/aircraft.yaml`` (what
   ``backend: {type: point_mass, like: NAME}`` flies) and print the table;
 - ``aapf-aircraft tune NAME [--airspeed MPS] [--altitude M] [--dry-run]``: identify the inner-loop
   plants on the JSBSim model, design the generic autopilot's gains for ``autopilot.design``, write
   them into ``autopilot.settings`` and print the margins table (:mod:`harness.cli.aircraft_tune`);
 - ``aapf-aircraft envelope NAME [--altitude M] [--dry-run]``: find the level-flight speeds by
-  trimming the model (:mod:`harness.backends.envelope`) and write them as ``envelope:`` into
+  trimming the model (:mod:`harness.airframes.envelope`) and write them as ``envelope:`` into
   the declaration (what a scenario's speeds are checked against, docs/limits.md).
 
 A subcommand is a function ``_cmd_<name>(args) -> int`` with its parser built in
@@ -49,7 +49,7 @@ def declaration_block(name: str, params: Mapping[str, float | None], residual: M
                       airspeed_mps: float) -> str:
     """The ``point_mass_model:`` section of ``aircraft/<name>/aircraft.yaml``."""
     lines = ["point_mass_model:",
-             f"  # Written by `{PROG} measure {name}` (harness/backends/identify.py): the point mass fitted to",
+             f"  # Written by `{PROG} measure {name}` (harness/autopilot/identify.py): the point mass fitted to",
              f"  # this model's step responses; `backend: {{type: point_mass, like: {name}}}` flies it.",
              "  # Measure again rather than edit: tests/test_identify.py re-measures and compares.",
              f"  measured_at_mps: {airspeed_mps:g}"]
@@ -101,7 +101,7 @@ def _cmd_measure(args: argparse.Namespace) -> int:
     except AircraftError as err:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    from harness.backends.identify import measure, measured_speeds
+    from harness.autopilot.identify import measure, measured_speeds
 
     trim, low, high = measured_speeds(spec.envelope)  # the paper's 15 in 10-20 m/s, or adapted to the envelope
     airspeed = trim if args.airspeed is None else args.airspeed
@@ -146,7 +146,7 @@ def _cmd_envelope(args: argparse.Namespace) -> int:
     except AircraftError as err:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    from harness.backends.envelope import EnvelopeError, declaration_block, find_envelope
+    from harness.airframes.envelope import EnvelopeError, declaration_block, find_envelope
 
     try:
         env = find_envelope(args.name, altitude_m=args.altitude)

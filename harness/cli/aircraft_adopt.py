@@ -1,9 +1,9 @@
 """``aapf-aircraft new`` and ``aapf-aircraft check`` (registered in :mod:`harness.cli.aircraft`):
 adopt a JSBSim model as an aircraft of ``aircraft/``, and say whether an aircraft is flyable.
 
-- ``new NAME --from jsbsim:MODEL | --from PATH``: :func:`harness.backends.adopt.adopt` copies
+- ``new NAME --from jsbsim:MODEL | --from PATH``: :func:`harness.airframes.adopt.adopt` copies
   and wires the model, this writes its ``aircraft.yaml`` and finds its envelope by trimming;
-- ``check NAME``: every problem at once (:func:`harness.backends.checkup.problems`), exit 0
+- ``check NAME``: every problem at once (:func:`harness.airframes.checkup.problems`), exit 0
   only when there is none.
 """
 
@@ -38,7 +38,7 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
 
 
 def cmd_new(args: argparse.Namespace) -> int:
-    from harness.backends.adopt import COMMON, GENERIC_AUTOPILOT, AdoptError, adopt, declaration_text
+    from harness.airframes.adopt import COMMON, GENERIC_AUTOPILOT, AdoptError, adopt, declaration_text
     from harness.core.aircraft import DECLARATION, AircraftError, load_aircraft, project_root
 
     name = args.name
@@ -90,7 +90,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     root = project_root()
     if not (root / "aircraft" / args.name).is_dir() or "/" in args.name:
         return _error(f"NAME: no such aircraft in aircraft/, got {args.name!r} (one of {', '.join(aircraft_names())})")
-    from harness.backends.checkup import check
+    from harness.airframes.checkup import check
 
     lines, problems = check(Path(root), args.name)
     for line in lines:
@@ -105,10 +105,10 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 
 def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
-    """Find the envelope of the new aircraft by trimming (harness.backends.envelope) and write it,
+    """Find the envelope of the new aircraft by trimming (harness.airframes.envelope) and write it,
     with the gain-scaling reference at its cruise, into its declaration."""
-    from harness.backends.adopt import autopilot_block, qbar_reference
-    from harness.backends.envelope import declaration_block, find_envelope
+    from harness.airframes.adopt import autopilot_block, qbar_reference
+    from harness.airframes.envelope import declaration_block, find_envelope
     from harness.core.aircraft import replace_section
 
     try:

@@ -1,6 +1,6 @@
 """``aapf-aircraft tune NAME [--airspeed MPS] [--altitude M] [--dry-run]``: the generic
 autopilot's inner-loop gains from responses measured on the aircraft's JSBSim model
-(:mod:`harness.backends.inner_tune`), written into ``autopilot.settings:`` of
+(:mod:`harness.autopilot.inner_tune`), written into ``autopilot.settings:`` of
 ``aircraft/NAME/aircraft.yaml`` with the margins table printed. A loop that cannot be identified,
 or whose margins or step response fail, is named with what to try; nothing is written then and
 the exit status is 1."""
@@ -71,7 +71,7 @@ def settings_block(name: str, settings: Mapping[str, float], kept: Mapping[str, 
     """The ``  settings:`` section of ``autopilot:`` (two-space indented)."""
     out = ["  settings:",
            f"    # Written by `{PROG} tune {name}` at {airspeed_mps:g} m/s, {alt_m:g} m "
-           "(harness/backends/inner_tune.py):",
+           "(harness/autopilot/inner_tune.py):",
            "    # the generic autopilot's airframe facts and inner-loop gains from the model's measured responses;",
            "    # tune again rather than edit (the keys after `kept` were here before and are left as they were)."]
     out += [f"    {k}: {v:.6g}" for k, v in settings.items()]
@@ -108,8 +108,8 @@ def cmd_tune(args: argparse.Namespace) -> int:
         return _error(f"--altitude: must be within 10-10000 m, got {alt:g}")
     propulsion = getattr(spec, "propulsion", None)
     engines = propulsion.count if propulsion is not None else 1
-    from harness.backends.inner_identify import IdentificationError
-    from harness.backends.inner_tune import tune
+    from harness.autopilot.inner_identify import IdentificationError
+    from harness.autopilot.inner_tune import tune
 
     try:
         t = tune(args.name, project_root(), airspeed, alt, spec.autopilot.design,

@@ -2,8 +2,9 @@
 
 ``from harness.controllers import build_controller, controller_types`` is all the loop and
 the CLIs need. Importing this package registers the built-in controllers (the AAPF-PID and
-the three baselines of docs/baselines.md) in the order of the listings, then any other module
-of this package and any installed plugin (entry-point group ``aapf_harness.controllers``):
+the three baselines of docs/baselines.md) in the order of the listings; any other module of
+this package and any installed plugin (entry-point group ``aapf_harness.controllers``) is
+imported the first time a lookup misses or every type is listed (:mod:`harness.core.discovery`):
 a new controller is one module that calls :func:`register_controller` (docs/architecture.md).
 """
 # ruff: noqa: I001  (the import order is the registration order)
@@ -28,10 +29,6 @@ from harness.controllers.aapf_pid import AapfPidConfig, AapfPidLoop
 from harness.controllers.linear_pid import LinearPidConfig, LinearPidLoop
 from harness.controllers.pursuit import PursuitConfig, PursuitLoop
 from harness.controllers.symmetric_apf import SymmetricApfConfig, SymmetricApfLoop
-
-from harness.core.discovery import discover  # noqa: E402
-
-discover(__name__, __path__, skip={"base", "registry"}, group="aapf_harness.controllers")
 
 __all__ = [
     "DEFAULT_CONTROLLER", "AapfPidConfig", "AapfPidLoop", "BaselineLoop", "Command", "ControllerConfig",

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
 from harness.core.base import FieldError, TaggedConfig, validate_nested
+from harness.core.discovery import Discovery
 
 if TYPE_CHECKING:
     from harness.backends.base import Limits
@@ -81,6 +82,9 @@ class ControllerSpec:
 
 
 _REGISTRY: dict[str, ControllerSpec] = {}
+_discover = Discovery("harness.controllers", skip={"base", "registry"}, group="aapf_harness.controllers")
+"""The package's other modules and the plugins: imported when a lookup misses or all are listed
+(the built-ins are imported by name in ``harness/controllers/__init__.py``)."""
 
 
 TERM_PREFIX = "term_"
@@ -141,10 +145,13 @@ def registered_controller(spec: ControllerSpec) -> Iterator[ControllerSpec]:
 
 def controller_types() -> tuple[str, ...]:
     """The registered ``controller.type`` values, in registration order."""
+    _discover()
     return tuple(_REGISTRY)
 
 
 def controller_spec(name: str) -> ControllerSpec:
+    if name not in _REGISTRY:
+        _discover()
     try:
         return _REGISTRY[name]
     except KeyError:
@@ -171,6 +178,8 @@ def parse_controller(value: Any) -> Any:
     if not isinstance(value, Mapping):
         raise FieldError("", value, "must be a mapping")  # shown as 'controller: must be ...'
     tag = value.get("type", DEFAULT_CONTROLLER)
+    if not isinstance(tag, str) or tag not in _REGISTRY:
+        _discover()
     if not isinstance(tag, str) or tag not in _REGISTRY:
         raise FieldError("type", tag, f"must be one of {', '.join(_REGISTRY)}")
     return validate_nested(_REGISTRY[tag].config, dict(value))

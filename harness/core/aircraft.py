@@ -111,7 +111,7 @@ RateLimit = Annotated[float, Number, Field(gt=0, allow_inf_nan=False)] | None
 
 class PointMassModel(ConfigModel):
     """The point mass fitted to the aircraft's JSBSim model (``aapf-aircraft measure``,
-    :mod:`harness.backends.identify`): the keys of ``backend.type: point_mass`` that
+    :mod:`harness.autopilot.identify`): the keys of ``backend.type: point_mass`` that
     ``backend.like: <name>`` takes (s, deg/s, m/s^2; a rate limit null is none), the trimmed
     airspeed they were measured at [m/s], and the RMS residual of each fitted signal (deg, m/s)."""
 
@@ -190,7 +190,7 @@ def adapt_speed(speed_mps: float, factor: float, low_mps: float, high_mps: float
 class Envelope(ConfigModel):
     """The aircraft's level-flight speeds at ``altitude_m`` [m/s]: the lowest and highest true
     airspeed at which the model trims level within its throttle and elevator ranges, and the
-    cruise (:mod:`harness.backends.envelope`: the midpoint of the two), with how they were found
+    cruise (:mod:`harness.airframes.envelope`: the midpoint of the two), with how they were found
     (``found_by``) and the trim axis that ends the range at each side. Scenario speeds outside
     it are refused, or adapted with ``speeds: adapt`` (docs/limits.md)."""
 

@@ -2,7 +2,7 @@
 
 Pure computation (numpy), no JSBSim: the plants are the transfer functions of Beard & McLain,
 *Small Unmanned Aircraft* (2012), ch. 5-6, identified on the model by
-:mod:`harness.backends.inner_identify`; every gain is in surface radians (or throttle fraction)
+:mod:`harness.autopilot.inner_identify`; every gain is in surface radians (or throttle fraction)
 per unit of error, positive, and the autopilot supplies the signs.
 
 - roll: ``phi'' = -a_phi1 phi' + a_phi2 da``; the law ``da = kp (phi_c - phi) - kd phi' + ki

@@ -1,5 +1,5 @@
 """``aapf-aircraft check NAME``: is the aircraft flyable? Every problem at once (docs/aircraft.md,
-"Checking an aircraft"): the contract (:func:`harness.backends.contract.contract_problems`), the
+"Checking an aircraft"): the contract (:func:`harness.airframes.contract.contract_problems`), the
 generic autopilot's copy against the project's, the declared envelope, and a trim at its lowest,
 cruise and highest speed on the JSBSim model (the adapter's trim, whose failure says which axis
 would not trim, at what speed and configuration, and what to try), and at the cruise each
@@ -11,10 +11,11 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from harness.backends import generic_autopilot, properties as P
-from harness.backends.adopt import GENERIC_AUTOPILOT
+from harness.airframes import generic_autopilot
+from harness.airframes.adopt import GENERIC_AUTOPILOT
+from harness.airframes.contract import contract_problems
+from harness.backends import properties as P
 from harness.backends.base import InitialConditions, Limits, TrimReport
-from harness.backends.contract import contract_problems
 from harness.core.aircraft import AircraftError, AircraftSpec, load_aircraft
 
 PITCH_LIMIT_RAD = math.radians(15.0)
@@ -84,7 +85,7 @@ def check(root: Path, name: str) -> tuple[list[str], list[str]]:
     lines: list[str] = []
     problems = contract_problems(folder)
     lines.append(f"contract: {'holds' if not problems else f'{len(problems)} missing or wrong'} "
-                 "(harness/backends/contract.py)")
+                 "(harness/airframes/contract.py)")
     try:
         spec = load_aircraft(name, root)
     except AircraftError:

@@ -11,10 +11,10 @@ Both directions:
 - the autopilot produces the normalised surface and throttle commands (``ap/*-cmd-norm``; the
   rudder's only where the declaration has a rudder): the file must compute them, and the
   model's flight controls (its ``<flight_control>`` and the ``<system>`` files it includes,
-  :mod:`harness.backends.fcs_graph`) must consume each (an ``<input>`` or a function's
+  :mod:`harness.airframes.fcs_graph`) must consume each (an ``<input>`` or a function's
   ``<property>``) and carry it to its surface's position, the throttle's to every engine's
   ``fcs/throttle-pos-norm[i]`` (directly or through other components, e.g. the wiring of an
-  adopted model, :mod:`harness.backends.wiring`; a flying wing may consume the generic
+  adopted model, :mod:`harness.airframes.wiring`; a flying wing may consume the generic
   autopilot's two elevon commands instead of the aileron and elevator ones);
 - the model includes the autopilot file (``<system file=...>``) and computes the surface
   positions its declaration names.
@@ -25,7 +25,8 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from harness.backends import fcs_graph, properties as P
+from harness.airframes import fcs_graph
+from harness.backends import properties as P
 from harness.core.aircraft import DECLARATION, AircraftError, load_aircraft
 
 HARNESS_WRITES = (P.AP_ENGAGE, P.AP_HEADING_SETPOINT, P.AP_PITCH_SETPOINT, P.AP_AIRSPEED_SETPOINT,

@@ -1,7 +1,7 @@
 """A JSBSim model's flight controls as a graph of properties, read from its XML (no JSBSim):
 which files it includes, which property each component reads and writes, and which outputs a
-command reaches. :mod:`harness.backends.contract` checks with it that the autopilot's commands
-reach the surfaces and every engine's throttle; :mod:`harness.backends.adopt` finds the
+command reaches. :mod:`harness.airframes.contract` checks with it that the autopilot's commands
+reach the surfaces and every engine's throttle; :mod:`harness.airframes.adopt` finds the
 surfaces of a model it adopts with it.
 
 File look-up follows JSBSim's own order: a ``<system>``, ``<autopilot>`` or ``<flight_control>``

@@ -1,8 +1,8 @@
 """Adopting a JSBSim model as an aircraft of the harness (``aapf-aircraft new``; docs/aircraft.md,
 "Adopting a JSBSim model"): the model and every file it needs copied into ``aircraft/NAME/``,
-the generic autopilot copied in and wired (:mod:`harness.backends.wiring`), and what the
+the generic autopilot copied in and wired (:mod:`harness.airframes.wiring`), and what the
 declaration needs found in the model: the surfaces' position properties (the FCS outputs the
-autopilot's commands reach, :mod:`harness.backends.fcs_graph`), their full deflections, the
+autopilot's commands reach, :mod:`harness.airframes.fcs_graph`), their full deflections, the
 engines (count and kind, from the engine files) and the trim mode. No JSBSim here: the XML is
 read as text and with :mod:`xml.etree`; the envelope (which flies the model) is found after.
 
@@ -18,9 +18,10 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from harness.backends import generic_autopilot, properties as P, wiring
+from harness.airframes import generic_autopilot, wiring
+from harness.airframes.fcs_graph import canonical, find_file, load_model, reached, writers, xml_name
+from harness.backends import properties as P
 from harness.backends.engines import KINDS
-from harness.backends.fcs_graph import canonical, find_file, load_model, reached, writers, xml_name
 
 COMMON = "common"  # aircraft/common/: the canonical generic autopilot, not an aircraft
 GENERIC_AUTOPILOT = Path("aircraft") / COMMON / f"{generic_autopilot.STEM}.xml"  # canonical_path(), relative
@@ -262,7 +263,7 @@ def declaration_text(name: str, source: str, folder: Path, found: Found, autopil
     desc, sources = _header(folder / f"{name}.xml")
     rudder = "rudder" in found.surfaces
     lines = [
-        f"# Written by `aapf-aircraft new {name} --from {source}` (harness/backends/adopt.py); schema:",
+        f"# Written by `aapf-aircraft new {name} --from {source}` (harness/airframes/adopt.py); schema:",
         "# docs/aircraft.md, \"aircraft.yaml\". Each value says how it was found in the model.",
         f"name: {name}",
         f"description: {_q((desc.rstrip('.') or name) + f'; adopted from {source}')}",

@@ -3,7 +3,7 @@
 On the aircraft's trimmed JSBSim model (through the adapter :mod:`harness.backends.jsbsim`):
 
 1. identify the actuators, then roll and pitch with the autopilot off
-   (:mod:`harness.backends.inner_identify`);
+   (:mod:`harness.autopilot.inner_identify`);
 2. design the roll and pitch holds for the declared bandwidth and damping (``autopilot.design``,
    :mod:`harness.core.autopilot_design`; a bandwidth left null starts from Beard & McLain's
    saturation rule, full surface at ``saturation_error_deg``, and is lowered in steps of 15 %
@@ -11,7 +11,7 @@ On the aircraft's trimmed JSBSim model (through the adapter :mod:`harness.backen
 3. identify the dutch roll (a rudder) with the roll hold on, and the airspeed with roll and pitch
    held, and design the yaw damper / sideslip loop and the airspeed PI;
 4. set the crossfeeds that cancel the identified roll-yaw couplings (:func:`crossfeeds`);
-5. compute every loop's margins (:func:`harness.backends.loop_design.margins`: servo or engine
+5. compute every loop's margins (:func:`harness.autopilot.loop_design.margins`: servo or engine
    lag and one frame of delay, broken at the surface command);
 6. verify with closed-loop step responses of heading, pitch and airspeed through the generic
    autopilot with the new gains (settling time, overshoot).
@@ -30,7 +30,8 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.backends import inner_identify as ii, loop_design as ld, properties as jp
+from harness.autopilot import inner_identify as ii, loop_design as ld
+from harness.backends import properties as jp
 from harness.backends.base import InitialConditions
 from harness.core.autopilot_design import AutopilotDesign
 
@@ -188,7 +189,7 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
 def _sideslip_to_roll(p: ii.Plants, d: ii.DutchRoll, roll_pid: ld.Pid, heading_tau_s: float,
                       design: AutopilotDesign) -> LoopResult:
     """A rudderless airframe's dutch-roll damping: the bank command against the sideslip
-    (:func:`harness.backends.loop_design.design_sideslip_to_roll`) for ``design.yaw.damping``."""
+    (:func:`harness.autopilot.loop_design.design_sideslip_to_roll`) for ``design.yaw.damping``."""
     r = p.roll
     lat = ld.Lateral(d.y_beta, d.p_beta, d.n_beta, d.n_r, d.n_p, d.n_da, r.a_phi1, r.a_phi2, r.l_beta, r.l_r,
                      p.airspeed_mps)

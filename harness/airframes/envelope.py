@@ -104,7 +104,7 @@ def search(trim: Callable[[float], _Trim], *, name: str, altitude_m: float, reso
     return Envelope(
         min_level_mps=lo, max_level_mps=hi, cruise_mps=round((lo + hi) / 2.0, 2), altitude_m=altitude_m,
         found_by=f"find_envelope: level trims at {altitude_m:g} m from {first:g} m/s up, ends bisected to "
-                 f"{resolution_mps:g} m/s (harness/backends/envelope.py)",
+                 f"{resolution_mps:g} m/s (harness/airframes/envelope.py)",
         min_limited_by=_limit(low, inner_low, below, f"{first:g} m/s, the lowest tried, trims"),
         max_limited_by=_limit(high, inner_high, above, f"{last:g} m/s, the highest tried, trims"))
 
@@ -164,7 +164,7 @@ def declaration_block(name: str, env: Envelope) -> str:
     return "\n".join([
         "envelope:",
         f"  # Written by `aapf-aircraft envelope {name}`: the speeds at which this model trims level",
-        "  # (harness/backends/envelope.py). Scenario speeds outside them are refused, or adapted with",
+        "  # (harness/airframes/envelope.py). Scenario speeds outside them are refused, or adapted with",
         "  # speeds: adapt (docs/limits.md). Measure again rather than edit: tests/test_envelope.py compares.",
         f"  min_level_mps: {env.min_level_mps:g}",
         f"  max_level_mps: {env.max_level_mps:g}",

@@ -39,9 +39,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from harness.autopilot.loop_design import G_MPS2
 from harness.backends import properties as jp
 from harness.backends.base import InitialConditions, Limits
-from harness.backends.loop_design import G_MPS2
 
 SIM_RATE_HZ = 120.0
 MIN_R2 = 0.9
