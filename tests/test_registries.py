@@ -233,3 +233,27 @@ def test_a_second_declaration_under_a_taken_tag_is_refused():
     clash = ControllerSpec(type="aapf_pid", config=ToyPConfig, build=ToyPLoop)
     with pytest.raises(ValueError, match="registered already"):
         register_controller(clash)
+
+
+def test_discovery_imports_the_folder_once_and_only_when_asked(tmp_path, monkeypatch):
+    import sys
+
+    from harness.core.discovery import Discovery
+
+    pkg = tmp_path / "toy_plugins"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("FOUND = []\n")
+    (pkg / "helper.py").write_text("raise AssertionError('a skipped module was imported')\n")
+    (pkg / "newcomer.py").write_text("from toy_plugins import FOUND\nFOUND.append('newcomer')\n")
+    monkeypatch.syspath_prepend(str(tmp_path))
+    found = Discovery("toy_plugins", skip={"helper"}, group="aapf_harness.no_such_group")
+    try:
+        import toy_plugins
+
+        assert "toy_plugins.newcomer" not in sys.modules  # nothing before the first lookup
+        found()
+        found()
+        assert toy_plugins.FOUND == ["newcomer"]  # a new module found with nothing listing it, once
+    finally:
+        for name in [m for m in sys.modules if m == "toy_plugins" or m.startswith("toy_plugins.")]:
+            del sys.modules[name]
