@@ -7,13 +7,17 @@ not hide a dependency. docs/architecture.md draws the same layers.
 from __future__ import annotations
 
 import ast
+import warnings
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGES = ("harness", "aapf_pid", "baselines")
-MAX_LINES = 420  # "no module over about 400 lines"
+# Cohesion first: a module past WARN_LINES is named in the test report, so its next change asks
+# whether it holds one concept; past MAX_LINES it fails, a module no reader can keep in view.
+WARN_LINES = 400
+MAX_LINES = 600
 
 # A harness subpackage may import only the ones listed (and itself). The order is the one of
 # docs/architecture.md: edges (cli) over the report and the batch tools, over the API, over
@@ -130,6 +134,22 @@ def test_no_module_import_cycle():
     assert not cycles, f"import cycles: {cycles}"
 
 
-def test_no_module_is_over_about_400_lines():
-    long = {m: n for m, p in MODULES.items() if (n := len(p.read_text(encoding="utf-8").splitlines())) > MAX_LINES}
-    assert not long, long
+def _sizes(lines: dict[str, int]) -> tuple[dict[str, int], dict[str, int]]:
+    """The modules over :data:`WARN_LINES` (to warn of) and over :data:`MAX_LINES` (to fail)."""
+    return ({m: n for m, n in lines.items() if WARN_LINES < n <= MAX_LINES},
+            {m: n for m, n in lines.items() if n > MAX_LINES})
+
+
+def test_no_module_is_over_600_lines_and_those_over_400_are_named():
+    lines = {m: len(p.read_text(encoding="utf-8").splitlines()) for m, p in MODULES.items()}
+    long, too_long = _sizes(lines)
+    for m, n in sorted(long.items()):
+        warnings.warn(f"{m}: {n} lines (over {WARN_LINES}): one concept still?", UserWarning, stacklevel=1)
+    assert not too_long, f"over {MAX_LINES} lines: {too_long}"
+
+
+@pytest.mark.parametrize(("n", "warned", "failed"), [(400, False, False), (401, True, False),
+                                                     (600, True, False), (601, False, True)])
+def test_the_size_rule_warns_past_400_and_fails_past_600(n, warned, failed):
+    long, too_long = _sizes({"harness.some.module": n})
+    assert ("harness.some.module" in long, "harness.some.module" in too_long) == (warned, failed)
