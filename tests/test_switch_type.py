@@ -30,11 +30,14 @@ def test_every_controller_type_flies_from_its_own_defaults_on_every_scenario(pat
             assert s.controller == own and notes == []  # the same type: nothing dropped
         else:
             assert s.controller == parse_controller({"type": ctype})
-            assert len(notes) <= 1
-            keys = set(read_yaml(path).get("controller") or {}) - {"type"}
-            assert bool(notes) == bool(keys)
+            raw = read_yaml(path)
+            keys = set(raw.get("controller") or {}) - {"type"}
+            key_notes = [n for n in notes if "keys" in n]
+            assert len(key_notes) == bool(keys)
             for k in keys:  # the note names every key it dropped
-                assert k in notes[0]
+                assert k in key_notes[0]
+            assert s.expect == {} and s.expect_for == {}  # the bounds were the file's controller's
+            assert len(notes) == len(key_notes) + bool(raw.get("expect") or raw.get("expect_for"))
     for btype in backend_types():
         s = load_scenario(path, [("backend.type", btype)])
         assert s.backend == parse_backend({"type": btype})
@@ -47,8 +50,39 @@ def test_keys_given_with_the_switch_apply_to_the_new_type_whatever_their_order()
     assert a.controller == b.controller == parse_controller({"type": "linear_pid", "kp_y": 1.5})
     notes: list[str] = []
     load_scenario(path, [("controller.type", "pursuit")], notes)
-    assert notes == ["controller.type: aapf_pid -> pursuit: dropped aapf_pid's keys x_form, alpha, beta, gamma, "
+    assert notes[:1] == ["controller.type: aapf_pid -> pursuit: dropped aapf_pid's keys x_form, alpha, beta, gamma, "
                      "epsilon, delta_iy, delta_iz, delta_dy, delta_dz (pursuit starts from its own defaults)"]
+
+
+def test_a_controller_switch_drops_the_bounds_measured_with_the_old_controller():
+    """The bounds of lateral.yaml are the AAPF-PID's: another controller's run would fail them
+    (exit 1) for flying another law, not for flying worse. As an aircraft switch drops
+    ``expect``, a controller switch drops ``expect`` and ``expect_for`` (the other aircraft's
+    bounds are the AAPF-PID's too)."""
+    path = ROOT / "scenarios" / "lateral.yaml"
+    own = load_scenario(path)
+    assert own.expect and own.expect_for  # the file has both
+    notes: list[str] = []
+    s = load_scenario(path, [("controller.type", "pursuit")], notes)
+    assert s.expect == {} and s.expect_for == {} and s.expectations == {}
+    assert notes[-1] == ("controller.type: aapf_pid -> pursuit: the bounds of expect and expect_for are "
+                         "aapf_pid's: no bounds apply")
+    # bounds an override gives are asked for: kept, and so is the other kind left unnamed
+    s = load_scenario(path, [("controller.type", "pursuit"), ("expect.rms_error_y_m", {"max": 3})])
+    assert set(s.expect) == set(own.expect) and s.expect["rms_error_y_m"].max == 3 and s.expect_for == {}
+    s = load_scenario(path, [("expect_for", {"zagi": {"rms_error_y_m": {"max": 4}}}), ("controller.type", "pursuit")])
+    assert s.expect == {} and list(s.expect_for) == ["zagi"]
+    # the same type, or a switch there and back, flies the file's controller: its bounds stay
+    for overrides in ([("controller.type", "aapf_pid")],
+                      [("controller.type", "pursuit"), ("controller.type", "aapf_pid")]):
+        s = load_scenario(path, overrides)
+        assert (s.expect, s.expect_for) == (own.expect, own.expect_for)
+    # a whole controller mapping is not a switch of the type: it names its own gains
+    s = load_scenario(path, [("controller", {"type": "linear_pid"})])
+    assert s.expect == own.expect
+    # and the switch to another aircraft drops expect only, as before
+    s = load_scenario(path, [("aircraft", "ultrastick25e")])
+    assert s.expect == own.expect and s.expectations == own.expect_for["ultrastick25e"]
 
 
 def test_an_alias_of_the_same_backend_drops_nothing():
@@ -101,7 +135,9 @@ def test_a_sweep_grid_over_every_registered_controller_type(tmp_path):
     assert [r.scenario.controller.type for r in runs] == list(controller_types())
     assert [r.params for r in runs] == [{"controller.type": c} for c in controller_types()]
     notes = run_notes(runs)
-    assert len(notes) == len(controller_types()) - 1 and all("dropped aapf_pid's keys" in n for n in notes)
+    assert len(notes) == 2 * (len(controller_types()) - 1)  # per other type: its keys, then the bounds
+    assert sum("dropped aapf_pid's keys" in n for n in notes) == len(controller_types()) - 1
+    assert [r.scenario.expect != {} for r in runs] == [c == "aapf_pid" for c in controller_types()]
     # A list works the same; a key given in `set` applies to every type that has it.
     sw = sweep_from_dict({"base": str(base), "set": {"controller.error_rate": "difference"},
                           "grid": {"controller.type": ["aapf_pid", "linear_pid"]}})
@@ -165,7 +201,8 @@ def test_aapf_run_flies_the_switched_type_and_says_once_what_it_dropped(tmp_path
     cap = capsys.readouterr()
     assert code == 0, cap.err
     notes = [ln for ln in cap.err.splitlines() if "note:" in ln]
-    assert len(notes) == 1 and notes[0].startswith("aapf-run: note: controller.type: aapf_pid -> linear_pid: dropped")
+    assert len(notes) == 2 and notes[0].startswith("aapf-run: note: controller.type: aapf_pid -> linear_pid: dropped")
+    assert notes[1].endswith("the bounds of expect and expect_for are aapf_pid's: no bounds apply")
     assert "paper's gains" not in cap.out
     controller = json.loads((out / "summary.json").read_text())["scenario"]["controller"]
     assert controller["type"] == "linear_pid" and controller["kp_y"] == 1.5

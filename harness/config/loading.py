@@ -50,7 +50,9 @@ def apply_overrides(raw: Mapping[str, Any], overrides: Mapping[str, Any] | Seque
     that does not exist is kept, so validation reports it as an unknown key.
 
     An override that flies another aircraft than the document's, one its ``expect_for`` does
-    not list, drops its ``expect`` (the bounds are the document's aircraft's), with a note. A
+    not list, drops its ``expect`` (the bounds are the document's aircraft's), with a note; a
+    ``controller.type`` override that flies another controller than the document's drops both
+    ``expect`` and ``expect_for`` (every bound is the document's controller's), with a note. A
     document asking ``speeds: adapt`` has its speeds adapted to the flown aircraft's envelope
     after the overrides, those they set left as set (:func:`harness.config.speeds.adapt_speeds`).
 
@@ -86,6 +88,7 @@ def apply_overrides(raw: Mapping[str, Any], overrides: Mapping[str, Any] | Seque
             node[last] = value
         else:
             raise ScenarioError(f"{'.'.join(parts[:-1])}: is not a mapping, cannot set {key}")
+    _bounds_for_another_controller(data, raw, given, notes)
     _bounds_for_another_aircraft(data, raw, given, notes)
     try:
         adapt_speeds(data, given, notes)  # speeds: adapt, once the document is complete
@@ -109,6 +112,30 @@ def _bounds_for_another_aircraft(data: dict, raw: Mapping[str, Any], given: list
     if notes is not None:
         notes.append(f"aircraft: {before} -> {after}: the expect bounds are {before}'s and expect_for names none "
                      f"for {after}: no bounds apply")
+
+
+def _bounds_for_another_controller(data: dict, raw: Mapping[str, Any], given: list[tuple[str, ...]],
+                                   notes: list[str] | None) -> None:
+    """``expect`` and ``expect_for`` hold bounds measured with the document's controller: a
+    ``controller.type`` override that flies another type drops them (the new type's runs would
+    fail the old one's bounds), with a note. Bounds an override gives are kept: they are asked
+    for. A whole ``controller`` mapping given by an override is not a switch: it names its gains."""
+    if ("controller", "type") not in given:
+        return
+    kind = tagged_config_at(Scenario, ("controller",))
+    before_node, after_node = raw.get("controller"), data.get("controller")
+    if kind is None or not isinstance(after_node, Mapping):
+        return
+    before = before_node.get("type", kind.default_type()) if isinstance(before_node, Mapping) else kind.default_type()
+    after = after_node.get("type", kind.default_type())
+    if kind.canonical_type(before) == kind.canonical_type(after):
+        return
+    dropped = [k for k in ("expect", "expect_for") if data.get(k) and not any(g[:1] == (k,) for g in given)]
+    for k in dropped:
+        del data[k]
+    if dropped and notes is not None:
+        notes.append(f"controller.type: {before} -> {after}: the bounds of {' and '.join(dropped)} are {before}'s: "
+                     f"no bounds apply")
 
 
 def _copy_tree(value: Any) -> Any:
