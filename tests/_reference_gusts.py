@@ -6,7 +6,7 @@ against it bit for bit, and tests/test_perf_loop.py's reference loop flies it.
 
 from __future__ import annotations
 
-from harness.sim.gusts import gust_unit_vector_ned, one_minus_cosine, reversal
+from harness.wind.one_minus_cosine import gust_unit_vector_ned, one_minus_cosine, reversal
 
 
 class ReferenceGusts:

@@ -21,22 +21,24 @@ MAX_LINES = 600
 
 # A harness subpackage may import only the ones listed (and itself). The order is the one of
 # docs/architecture.md: edges (cli) over the report and the batch tools, over the API, over
-# outputs and the simulation, over the blocks (controllers, backends), over configuration and
+# outputs and the simulation, over the blocks (controllers, backends, wind), over configuration and
 # the pure tables. The airframe workshop and the loop design sit beside the studies: built on
 # the flight models, used by aapf-aircraft only (tests/test_run_imports.py: a run never imports them).
 ALLOWED = {
     "cli": {"*"},
     "airframes": {"backends", "core"},
     "autopilot": {"backends", "core"},
-    "report": {"api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
-    "tune": {"api", "sweep", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
-    "sweep": {"api", "sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
-    "api": {"sim", "outputs", "metrics", "config", "controllers", "backends", "core"},
-    "outputs": {"sim", "metrics", "config", "controllers", "backends", "core"},
-    "sim": {"metrics", "config", "controllers", "backends", "core"},
-    "config": {"controllers", "backends", "metrics", "core"},
+    "report": {"api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "wind", "backends",
+               "core"},
+    "tune": {"api", "sweep", "sim", "outputs", "metrics", "config", "controllers", "wind", "backends", "core"},
+    "sweep": {"api", "sim", "outputs", "metrics", "config", "controllers", "wind", "backends", "core"},
+    "api": {"sim", "outputs", "metrics", "config", "controllers", "wind", "backends", "core"},
+    "outputs": {"sim", "metrics", "config", "controllers", "wind", "backends", "core"},
+    "sim": {"metrics", "config", "controllers", "wind", "backends", "core"},
+    "config": {"controllers", "wind", "backends", "metrics", "core"},
     "controllers": {"backends", "core"},  # backends.base: the Limits message type
     "backends": {"core"},
+    "wind": {"core"},
     "metrics": {"backends", "core"},  # backends.base: the TrimReport type a summary holds
     "core": set(),
 }

@@ -6,7 +6,10 @@ import pytest
 from hypothesis import given, strategies as st
 
 from harness.config.scenario import Gust
-from harness.sim.gusts import GustField, gust_unit_vector_ned, one_minus_cosine, reversal
+from harness.wind import WindState
+from harness.wind.one_minus_cosine import GustField, gust_unit_vector_ned, one_minus_cosine, reversal
+
+ORIGIN = (0.0, 0.0, -150.0)  # a gust does not read the position
 
 
 @given(d=st.floats(0, 100), vm=st.floats(0, 20), dm=st.floats(1, 200))
@@ -55,7 +58,7 @@ def test_gust_field_follows_the_distance_flown_and_reverses():
     samples = {}
     for k in range(700):
         t = k * dt
-        samples[round(t, 6)] = field.advance(t, dt, v)
+        samples[round(t, 6)] = field.advance(WindState(t, dt, ORIGIN, v))
     assert samples[0.5] == (0.0, 0.0, 0.0)
     # 1 s after the start the aircraft has flown 15 m into it: half of Vm.
     assert samples[2.0][1] == pytest.approx(2.5, abs=1e-9)
@@ -70,7 +73,7 @@ def test_gust_direction_is_frozen_at_its_start():
     g = Gust(direction="tailwind", amplitude_mps=3.0, length_m=1.0, start_s=0.0)
     field = GustField([g], lambda t: math.radians(90.0) if t >= 0 else 0.0)
     for k in range(100):
-        w = field.advance(k * 0.01, 0.01, 15.0)
+        w = field.advance(WindState(k * 0.01, 0.01, ORIGIN, 15.0))
     assert w == pytest.approx((0.0, 3.0, 0.0), abs=1e-12)
 
 
@@ -79,5 +82,5 @@ def test_several_gusts_add_up():
           Gust(direction="lateral_from_left", amplitude_mps=5.0, length_m=1.0, start_s=0.0)]
     field = GustField(gs, lambda t: 0.0)
     for k in range(10):
-        w = field.advance(k * 0.1, 0.1, 15.0)
+        w = field.advance(WindState(k * 0.1, 0.1, ORIGIN, 15.0))
     assert w == pytest.approx((3.0, 5.0, 0.0))

@@ -216,13 +216,16 @@ def test_workers_beyond_the_limit_are_refused(tmp_path, capsys):
 
 
 def test_a_gust_direction_of_1e308_blows_like_its_unit_vector():
-    from harness.sim.gusts import GustField
+    from harness.wind import WindState
+    from harness.wind.one_minus_cosine import GustField
+
+    ORIGIN = (0.0, 0.0, -150.0)
 
     def wind(direction):
         s = scenario_from_dict({"gusts": [{"direction_ned": direction, "amplitude_mps": 3, "start_s": 1}]})
         field = GustField(s.gusts, lambda t: 0.0)
         for k in range(400):
-            out = field.advance(k * 0.01, 0.01, 15.0)
+            out = field.advance(WindState(k * 0.01, 0.01, ORIGIN, 15.0))
         return out
 
     assert wind([1e308, 1e308, 0]) == wind([1, 1, 0]) and wind([1, 1, 0])[0] > 2.0

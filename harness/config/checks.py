@@ -9,10 +9,10 @@ and reversals). The ranges of single fields are in the models (``harness/config/
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from typing import Any
 
 from harness.core.base import FieldError
+from harness.wind.one_minus_cosine import gust_unit_vector_ned
 
 Scenario = Any  # harness.config.scenario.Scenario, which imports this module
 
@@ -142,39 +142,3 @@ def check_tuning(s: Scenario) -> None:
         if not spec.min <= value <= spec.max:
             raise FieldError(f"autopilot.tuning.{key}", value,
                              f"outside {spec.min:g}-{spec.max:g} {spec.unit} (aircraft/{s.aircraft}/aircraft.yaml)")
-
-
-def gust_unit_vector_ned(
-    direction: str | None, direction_ned: Sequence[float] | None, course_rad: float
-) -> tuple[float, float, float]:
-    """Unit vector of the air-mass motion in NED for a gust named relative to a course.
-
-    ``lateral_from_left`` blows from the left of the path towards its right; ``tailwind``
-    blows along the course; ``updraft`` moves the air up (negative down component).
-    """
-    if direction_ned is not None:
-        n, e, d = direction_ned
-        squares = n * n + e * e + d * d
-        if not 1e-300 < squares < math.inf:  # the squares overflow or underflow: scale first
-            big = max(abs(n), abs(e), abs(d))
-            if not 0.0 < big < math.inf:
-                return (0.0, 0.0, 0.0)  # no direction (refused by Gust's validator)
-            n, e, d = n / big, e / big, d / big
-            squares = n * n + e * e + d * d
-        norm = math.sqrt(squares)
-        return (n / norm, e / norm, d / norm)
-    c, s = math.cos(course_rad), math.sin(course_rad)
-    right = (-s, c, 0.0)
-    along = (c, s, 0.0)
-    table = {
-        "lateral_from_left": right,
-        "lateral_from_right": (-right[0], -right[1], 0.0),
-        "tailwind": along,
-        "headwind": (-along[0], -along[1], 0.0),
-        "updraft": (0.0, 0.0, -1.0),
-        "downdraft": (0.0, 0.0, 1.0),
-    }
-    try:
-        return table[direction]  # type: ignore[index]
-    except KeyError:
-        raise ValueError(f"unknown gust direction {direction!r}") from None

@@ -25,7 +25,6 @@ from harness.backends import BackendConfig, parse_backend
 from harness.backends.jsbsim_spec import JSBSimConfig
 from harness.backends.seeds import SEED_MAX  # JSBSim's generator has SEED_MAX + 1 distinct seeds
 from harness.config import checks, speeds
-from harness.config.checks import gust_unit_vector_ned  # noqa: F401  (harness.sim.gusts imports it from here)
 from harness.config.formation import Follower, Formation
 from harness.config.navigation import Navigation
 from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
@@ -39,6 +38,8 @@ from harness.core.base import (
 )
 from harness.core.paths import PathName
 from harness.metrics.names import summary_keys
+from harness.wind import WindConfig, parse_wind
+from harness.wind.one_minus_cosine import GUST_DIRECTIONS, check_gust
 
 _FieldError = FieldError  # the validators below raise it under its short name
 
@@ -139,16 +140,6 @@ class Uav(_Model):
 
 # --- environment ----------------------------------------------------------------------
 
-GUST_DIRECTIONS = (
-    "lateral_from_left",
-    "lateral_from_right",
-    "tailwind",
-    "headwind",
-    "updraft",
-    "downdraft",
-)
-
-
 class Gust(_Model):
     """A MIL-F-8785C discrete gust, 1-cosine shape, over ``length_m`` flown into it.
 
@@ -166,12 +157,7 @@ class Gust(_Model):
 
     @model_validator(mode="after")
     def _check(self) -> Gust:
-        if (self.direction is None) == (self.direction_ned is None):
-            raise _FieldError("direction_ned", self.direction_ned, "give exactly one of direction, direction_ned")
-        if self.direction_ned is not None and not any(gust_unit_vector_ned(None, self.direction_ned, 0.0)):
-            raise _FieldError("direction_ned", list(self.direction_ned), "must not be zero")
-        if self.reverse_s is not None and self.reverse_s <= self.start_s:
-            raise _FieldError("reverse_s", self.reverse_s, f"must come after start_s ({self.start_s:g})")
+        check_gust(self)
         return self
 
 
@@ -260,6 +246,10 @@ class Scenario(OmitAtDefault, _Model):
     limits: Limits = Limits()
     autopilot: Autopilot = Autopilot()
     gusts: Annotated[tuple[Gust, ...], Field(max_length=1000)] = ()
+    # further wind models (harness/wind/: steady, step, shear, one_minus_cosine, ...), blowing
+    # with the gusts; left out of the canonical form (and the hash) while empty
+    wind: Annotated[tuple[Annotated[SerializeAsAny[WindConfig], BeforeValidator(parse_wind)], ...],
+                    Field(max_length=100)] = ()
     turbulence: Turbulence = Turbulence()
     metrics: Metrics = Metrics()
     divergence: Divergence = Divergence()
@@ -281,7 +271,7 @@ class Scenario(OmitAtDefault, _Model):
     # of the canonical form (and the hash) while it is check, as the scenarios before it.
     speeds: Literal["check", "adapt"] = "check"
 
-    omit_at_default: ClassVar[tuple[str, ...]] = ("allow_long_run", "speeds")
+    omit_at_default: ClassVar[tuple[str, ...]] = ("allow_long_run", "speeds", "wind")
 
     @model_validator(mode="after")
     def _consistent(self) -> Scenario:
@@ -305,6 +295,10 @@ class Scenario(OmitAtDefault, _Model):
                 t = getattr(gust, t_name)
                 if t is not None and t >= self.duration_s:
                     raise _FieldError(f"gusts.{i}.{t_name}", t, f"beyond duration_s ({self.duration_s:g})")
+        for i, w in enumerate(self.wind):
+            late = [t for t in w.event_times_s() if t >= self.duration_s]
+            if late:
+                raise _FieldError(f"wind.{i}", late[0], f"changes the wind beyond duration_s ({self.duration_s:g})")
         checks.check_duration(self)
         checks.check_window(self)
         checks.check_expect(self)
@@ -353,10 +347,13 @@ class Scenario(OmitAtDefault, _Model):
         return hashlib.sha256(text.encode()).hexdigest()
 
     def gust_event_times_s(self) -> list[float]:
-        """Times at which the wind starts to change: gust starts and reversals, sorted."""
+        """Times at which the wind starts to change: gust starts and reversals, and the events
+        of the ``wind`` models, sorted."""
         times = set()
         for g in self.gusts:
             times.add(g.start_s)
             if g.reverse_s is not None:
                 times.add(g.reverse_s)
+        for w in self.wind:
+            times.update(w.event_times_s())
         return sorted(times)

@@ -41,7 +41,9 @@ class OmitAtDefault(ConfigModel):
         data = handler(self)
         fields = type(self).model_fields
         for key in self.omit_at_default:
-            if key in data and data[key] == fields[key].default:
+            default = fields[key].default
+            # a tuple default is dumped as a list in JSON mode
+            if key in data and (data[key] == default or (isinstance(default, tuple) and data[key] == list(default))):
                 del data[key]
         return data
 

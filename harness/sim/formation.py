@@ -150,7 +150,7 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
                 # (independent flight models, stepped in the same order as before: leader first)
                 if k < n - 1:
                     try:
-                        leader_step(t, lair)
+                        leader_step(t, lair, (ln, le, -la))
                     except Exception as exc:  # the flight model gave up: a divergence, not a crash
                         divergence = Divergence(time_s=t, cause=f"leader: flight model error: {exc}")
         else:

@@ -33,8 +33,9 @@ from harness.backends import STATE_FIELDS, Backend, InitialConditions, Limits, T
 from harness.config.scenario import Scenario
 from harness.controllers import OuterLoop, TrackingInput
 from harness.sim.divergence import Divergence, DivergenceCheck, trim_check
-from harness.sim.gusts import GustField
 from harness.sim.leader import LeaderTrajectory
+from harness.wind import WindModel, WindState, build_wind, combined
+from harness.wind.one_minus_cosine import GustField
 
 _DEG = 180.0 / math.pi
 TWO_PI = 2.0 * math.pi
@@ -69,7 +70,7 @@ velocity; the airframe (attitude, airspeed, height above ground: the autopilot's
 and the divergence rules stay on the true state, and the logged error is the true one."""
 
 Gust = tuple[float, float, float]
-Stepper = Callable[[float, float], Gust]
+Stepper = Callable[[float, float, tuple[float, float, float]], Gust]
 Update = Callable[[int, float, float, float, float, float, float, float, float,
                    "tuple[float, ...] | None"], "str | None"]
 
@@ -84,22 +85,23 @@ def set_turbulence(backend: Backend, scenario: Scenario) -> None:
         backend.set_turbulence(kind="none", windspeed_20ft_mps=0.0, severity=0, seed=0)
 
 
-def make_stepper(backend: Backend, gusts: GustField, steps: int) -> Stepper:
-    """``advance(t_s, airspeed_mps) -> gust``: one controller period of ``steps`` sub-steps
-    from ``t_s``; the gust (NED, m/s) is written into the model only when it changes, and
-    while none changes during the period the sub-steps are one ``step_many`` call."""
-    step_many, step, set_gust, gust_at = backend.step_many, backend.step, backend.set_gust_ned_mps, gusts.advance
+def make_stepper(backend: Backend, wind: WindModel, steps: int) -> Stepper:
+    """``advance(t_s, airspeed_mps, pos_ned_m) -> gust``: one controller period of ``steps``
+    sub-steps from ``t_s``; the wind (NED, m/s) is asked per sub-step with the state read at the
+    update and written into the model only when it changes, and while the wind promises no
+    change during the period the sub-steps are one ``step_many`` call."""
+    step_many, step, set_gust, gust_at = backend.step_many, backend.step, backend.set_gust_ned_mps, wind.advance
     dt_sim = backend.dt_s
     last_sub_s = (steps - 1) * dt_sim
     gust: Gust = CALM
 
-    def advance(t: float, airspeed: float) -> Gust:
+    def advance(t: float, airspeed: float, pos_ned_m: tuple[float, float, float]) -> Gust:
         nonlocal gust
-        if t + last_sub_s + 1e-12 < gusts.steady_until_s:
+        if t + last_sub_s + 1e-12 < wind.steady_until_s:
             step_many(steps)  # no gust changes during these sub-steps
             return gust
         for j in range(steps):
-            g = gust_at(t + j * dt_sim, dt_sim, airspeed)
+            g = gust_at(WindState(t + j * dt_sim, dt_sim, pos_ned_m, airspeed))
             if g != gust:  # written only when it changes: most of a run it is constant
                 gust = g
                 set_gust(*g)
@@ -107,6 +109,13 @@ def make_stepper(backend: Backend, gusts: GustField, steps: int) -> Stepper:
         return gust
 
     return advance
+
+
+def scenario_wind(scenario: Scenario, course_at_s: Callable[[float], float]) -> WindModel:
+    """The scenario's ``gusts:`` (one field, as they have always been flown) and its ``wind:``
+    models, as the one model the stepper asks."""
+    models: list[WindModel] = [GustField(scenario.gusts, course_at_s)] if scenario.gusts else []
+    return combined(models + build_wind(scenario.wind, course_at_s))
 
 
 def prepare_aircraft(scenario: Scenario, backend: Backend, ic: InitialConditions, limits: Limits,
@@ -120,7 +129,7 @@ def prepare_aircraft(scenario: Scenario, backend: Backend, ic: InitialConditions
     # Scenario choice autopilot.pitch_offset: eq. 17 plus the trimmed attitude, or as printed.
     pitch_offset = trim.pitch_rad if scenario.autopilot.pitch_offset == "trim" else 0.0
     set_turbulence(backend, scenario)
-    advance = make_stepper(backend, GustField(scenario.gusts, course_at_s), scenario.steps_per_update)
+    advance = make_stepper(backend, scenario_wind(scenario, course_at_s), scenario.steps_per_update)
     backend.set_gust_ned_mps(*CALM)
     return trim, pitch_offset, advance
 
@@ -271,7 +280,7 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
         if k == last:
             return None
         try:
-            gust = advance(t, airspeed)
+            gust = advance(t, airspeed, (north, east, -alt))
         except Exception as exc:  # the flight model gave up: a divergence, not a crash
             cause = f"flight model error: {exc}"
             reading.divergence = Divergence(time_s=t, cause=cause)
