@@ -16,7 +16,7 @@ import math
 import shutil
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 
 from harness.backends import generic_autopilot, properties as P, wiring
 from harness.backends.engines import KINDS
@@ -68,6 +68,8 @@ def source_model(source: str, package_root: Path) -> tuple[Path, Path]:
     path = Path(source)
     if path.is_dir():
         path = path / f"{path.name}.xml"
+    if path.is_symlink():  # a model's files are copied, never followed
+        raise AdoptError(f"--from: {str(path)!r} is a link; give the model file itself")
     if not path.is_file():
         raise AdoptError(f"--from: no such model file, got {source!r} (a model .xml, its folder, or jsbsim:MODEL)")
     root = path.parent.parent.parent  # <root>/aircraft/<model>/<model>.xml has its own engine/ systems/
@@ -78,8 +80,47 @@ def source_model(source: str, package_root: Path) -> tuple[Path, Path]:
 
 def _destination(found: Path, src: Path, sub: str) -> Path:
     """Where a file the model needs goes in the new folder: the same place if it was in the
-    model's folder, else the ``Systems/`` or ``Engines/`` where JSBSim looks first."""
+    model's folder, else the ``Systems/`` or ``Engines/`` where JSBSim looks first. Both paths
+    are resolved (:func:`check_references` has refused links and climbs)."""
+    found, src = found.resolve(), src.resolve()
     return found.relative_to(src) if found.is_relative_to(src) else Path(sub) / found.name
+
+
+def parse_model(path: Path) -> ET.Element:
+    """The root of the model file at ``path``; anything that is not a readable XML file (a
+    billion-laughs DTD, an external entity, binary data, a folder) is an :class:`AdoptError`."""
+    try:
+        return ET.parse(path).getroot()
+    except ET.ParseError as err:
+        raise AdoptError(f"--from: {path.name} is not a JSBSim model: not XML ({err})") from None
+    except OSError as err:
+        raise AdoptError(f"--from: cannot read {str(path)!r} ({err.strerror or err})") from None
+
+
+def check_references(model_path: Path, root: ET.Element) -> None:
+    """Refuse every ``file=`` of the model that could reach outside its folder once copied: an
+    absolute path, a drive, or one through ``..`` (the copy keeps the reference, and each file
+    goes to the same relative place)."""
+    for el in root.iter():
+        file = el.get("file")
+        if file is None:
+            continue
+        parts = PurePosixPath(file.replace("\\", "/")).parts
+        if file.startswith(("/", "\\")) or ".." in parts or (parts and ":" in parts[0]):
+            raise AdoptError(f'cannot adopt {model_path.name}: <{el.tag} file="{file[:80]}">: a path out of the '
+                             "model's folder; its files must lie in its folder, its Systems/ or Engines/, or the "
+                             "jsbsim package's")
+
+
+def _no_link(found: Path, file: str, tag: str, model_path: Path) -> Path:
+    """``found`` unless it, or a folder on its way from the model's folder, is a link."""
+    base, step = model_path.parent, found
+    while step.is_relative_to(base) and step != base:
+        if step.is_symlink():
+            raise AdoptError(f'cannot adopt {model_path.name}: <{tag} file="{file[:80]}">: {str(step)!r} is a '
+                             "link; a model's files are copied, never followed")
+        step = step.parent
+    return found
 
 
 def _needed_files(model_path: Path, root: ET.Element, package_root: Path) -> tuple[dict[Path, Path], list[str]]:
@@ -96,7 +137,7 @@ def _needed_files(model_path: Path, root: ET.Element, package_root: Path) -> tup
         if found is None:
             missing.append(f'<{el.tag} file="{file}">')
         else:
-            files[found] = _destination(found, src, "Systems")
+            files[_no_link(found, file, el.tag, model_path)] = _destination(found, src, "Systems")
     propulsion = root.find("propulsion")
     for el in (propulsion.iter() if propulsion is not None else ()):
         if el.tag in ("engine", "thruster") and el.get("file"):
@@ -104,7 +145,7 @@ def _needed_files(model_path: Path, root: ET.Element, package_root: Path) -> tup
             if found is None:
                 missing.append(f'<{el.tag} file="{el.get("file")}">')
             else:
-                files[found] = _destination(found, src, "Engines")
+                files[_no_link(found, el.get("file", ""), el.tag, model_path)] = _destination(found, src, "Engines")
     return files, missing
 
 
@@ -173,6 +214,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
     Returns the folder and what was found; raises :class:`AdoptError` (nothing written)."""
     dest = aircraft_dir / name
     model_path, lookup_root = source_model(source, package_root)
+    check_references(model_path, parse_model(model_path))
     model = load_model(model_path, lookup_root)
     if model.missing:
         raise AdoptError(f"cannot adopt {model_path.name}: {'; '.join(model.missing)}")
@@ -209,7 +251,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
         fcs_files = {find_file(s.get("file", ""), model_path.parent, "system", lookup_root)
                      for s in model.root if s.tag in wiring_sections() and s.get("file")}
         for src, rel in files.items():
-            out = tmp / rel
+            out = _inside(tmp, rel)
             out.parent.mkdir(parents=True, exist_ok=True)
             if src in fcs_files:
                 sub, n = wiring.redirect(src.read_text(encoding="utf-8"), wires)
@@ -232,9 +274,21 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
         if dest.exists():
             raise AdoptError(f"NAME: aircraft/{name} exists already (choose another name or remove it)")
         tmp.rename(dest)
+    except UnicodeDecodeError as err:
+        raise AdoptError(f"cannot adopt {model_path.name}: a file it includes is not UTF-8 ({err.reason})") from None
+    except OSError as err:
+        raise AdoptError(f"cannot write {str(err.filename or tmp)!r} ({err.strerror or err})") from None
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return dest, found
+
+
+def _inside(folder: Path, rel: Path) -> Path:
+    """``folder / rel``, asserted inside ``folder`` once resolved (every write of an adoption)."""
+    out = folder / rel
+    if not out.resolve().is_relative_to(folder.resolve()):
+        raise AdoptError(f"cannot adopt: {rel.as_posix()!r} would be written outside the new aircraft's folder")
+    return out
 
 
 def _header(model: Path) -> tuple[str, list[str]]:

@@ -90,11 +90,11 @@ def _cmd_list(args: argparse.Namespace) -> int:
 
 
 def _cmd_measure(args: argparse.Namespace) -> int:
-    from harness.core.aircraft import AircraftError, aircraft_names, load_aircraft, replace_section
+    from harness.cli.aircraft_adopt import unknown_name
+    from harness.core.aircraft import AircraftError, load_aircraft
 
-    if args.name not in aircraft_names():
-        print(f"{PROG}: error: NAME: no such aircraft in aircraft/, got {args.name!r} "
-              f"(one of {', '.join(aircraft_names())})", file=sys.stderr)
+    if (problem := unknown_name(args.name)) is not None:
+        print(f"{PROG}: error: {problem}", file=sys.stderr)
         return EXIT_BAD_INPUT
     try:
         spec = load_aircraft(args.name)
@@ -120,8 +120,19 @@ def _cmd_measure(args: argparse.Namespace) -> int:
     if args.dry_run:
         return 0
     block = declaration_block(args.name, m.params, m.residual, args.airspeed)
-    path = replace_section(args.name, "point_mass_model", block)
-    print(f"wrote point_mass_model into {path}")
+    return _write_section(args.name, "point_mass_model", block)
+
+
+def _write_section(name: str, key: str, block: str) -> int:
+    """``block`` into the declaration (whole or not at all); a failed write is one line, exit 1."""
+    from harness.core.aircraft import AircraftError, replace_section
+
+    try:
+        path = replace_section(name, key, block)
+    except AircraftError as err:
+        print(f"{PROG}: error: {err}", file=sys.stderr)
+        return EXIT_FAILED
+    print(f"wrote {key} into {path}")
     return 0
 
 
@@ -132,11 +143,11 @@ def _cmd_tune(args: argparse.Namespace) -> int:
 
 
 def _cmd_envelope(args: argparse.Namespace) -> int:
-    from harness.core.aircraft import AircraftError, aircraft_names, load_aircraft, replace_section
+    from harness.cli.aircraft_adopt import unknown_name
+    from harness.core.aircraft import AircraftError, load_aircraft
 
-    if args.name not in aircraft_names():
-        print(f"{PROG}: error: NAME: no such aircraft in aircraft/, got {args.name!r} "
-              f"(one of {', '.join(aircraft_names())})", file=sys.stderr)
+    if (problem := unknown_name(args.name)) is not None:
+        print(f"{PROG}: error: {problem}", file=sys.stderr)
         return EXIT_BAD_INPUT
     if not (math.isfinite(args.altitude) and 0.0 <= args.altitude <= 10000.0):
         print(f"{PROG}: error: --altitude: must be within 0-10000 m, got {args.altitude:g}", file=sys.stderr)
@@ -158,9 +169,7 @@ def _cmd_envelope(args: argparse.Namespace) -> int:
           f"cruise {env.cruise_mps:g} m/s")
     if args.dry_run:
         return 0
-    path = replace_section(args.name, "envelope", declaration_block(args.name, env))
-    print(f"wrote envelope into {path}")
-    return 0
+    return _write_section(args.name, "envelope", declaration_block(args.name, env))
 
 
 def _cmd_new(args: argparse.Namespace) -> int:

@@ -10,6 +10,7 @@ adopt a JSBSim model as an aircraft of ``aircraft/``, and say whether an aircraf
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import shutil
 import sys
@@ -18,7 +19,17 @@ from pathlib import Path
 from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED
 
 PROG = "aapf-aircraft"
-NAME_RE = re.compile(r"^[A-Za-z][A-Za-z0-9_\-]{0,63}$")
+NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_\-]{0,63}")  # fullmatch: "$" would let a trailing newline through
+
+
+def unknown_name(name: str) -> str | None:
+    """The name check of every subcommand that reads an aircraft: None, or its one-line error."""
+    from harness.core.aircraft import aircraft_names
+
+    names = aircraft_names()
+    if NAME_RE.fullmatch(name) and name in names:
+        return None
+    return f"NAME: no such aircraft in aircraft/, got {name!r} (one of {', '.join(names)})"
 
 
 def _error(message: str, code: int = EXIT_BAD_INPUT) -> int:
@@ -38,12 +49,12 @@ def add_parsers(sub: argparse._SubParsersAction) -> None:
 
 
 def cmd_new(args: argparse.Namespace) -> int:
-    from harness.backends.adopt import COMMON, GENERIC_AUTOPILOT, AdoptError, adopt, declaration_text
-    from harness.core.aircraft import DECLARATION, AircraftError, load_aircraft, project_root
+    from harness.backends.adopt import COMMON, GENERIC_AUTOPILOT, AdoptError
+    from harness.core.aircraft import AircraftError, project_root
 
     name = args.name
     root = project_root()
-    if not NAME_RE.match(name) or name == COMMON:
+    if not NAME_RE.fullmatch(name) or name == COMMON:
         return _error(f"NAME: a folder name of letters, digits, - and _ starting with a letter (not {COMMON!r}), "
                       f"got {name!r}")
     if (root / "aircraft" / name).exists():
@@ -53,43 +64,71 @@ def cmd_new(args: argparse.Namespace) -> int:
         return _error(f"no generic autopilot at {GENERIC_AUTOPILOT.as_posix()} (the project's copy is missing)",
                       EXIT_FAILED)
     from harness.backends.jsbsim import package_root
+    from harness.outputs.owned import OutputRefused, clean_stale, kind, output_lock
 
-    # Built in a staging root beside the others (a JSBSim root of its own, so the envelope's trims
-    # fly it there) and moved into aircraft/ at the end: an interrupted `new` leaves nothing.
-    staging = root / "aircraft" / f".{name}.new"
-    shutil.rmtree(staging, ignore_errors=True)
+    final = root / "aircraft" / name
     try:
-        try:
-            folder, found = adopt(name, args.source, staging / "aircraft", package_root(), autopilot)
-        except AdoptError as err:
-            return _error(str(err))
-        rel = f"Systems/{autopilot.name}"
-        (folder / DECLARATION).write_text(declaration_text(name, args.source, folder, found, rel), encoding="utf-8")
-        try:
-            load_aircraft(name, staging)
-        except AircraftError as err:  # a bug of the writer
-            return _error(f"the written declaration does not load: {err}", EXIT_FAILED)
-        print(f"adopted {args.source} as aircraft/{name}/ ({name}.xml, {len(list(folder.rglob('*.xml')))} XML files)")
-        for axis, surface in found.surfaces.items():
-            print(f"  {axis:<8} {surface}   ({found.how[axis]})")
-        engines = ", ".join(f"{f} ({k})" for f, k in found.engines)
-        print(f"  engines  {len(found.engines)}: {engines}")
-        print(f"  wiring   Systems/aapf_wiring.xml: {found.redirected} reads of the pilot commands "
-              "now read pilot + autopilot")
-        code = _write_envelope(name, staging, found, rel)
-        folder.rename(root / "aircraft" / name)
-    finally:
-        shutil.rmtree(staging, ignore_errors=True)
+        with output_lock(final, "NAME", f"{PROG} new"):
+            clean_stale(final)
+            if kind(final) != "missing":
+                return _error(f"NAME: aircraft/{name} exists already (choose another name or remove it)")
+            # Built in a staging root of this process beside the others (a JSBSim root of its own,
+            # so the envelope's trims fly it there) and moved into aircraft/ at the end: an
+            # interrupted `new` leaves nothing. mkdir, not exist_ok: a link in its place is refused.
+            staging = root / "aircraft" / f".{name}.partial-{os.getpid()}"
+            if kind(staging) == "dir":
+                shutil.rmtree(staging)
+            try:
+                staging.mkdir()
+            except OSError as err:
+                return _error(f"NAME: cannot create {str(staging)!r} ({err.strerror})")
+            try:
+                return _build(args, name, root, final, staging, autopilot, package_root())
+            finally:
+                shutil.rmtree(staging, ignore_errors=True)
+    except (OutputRefused, AdoptError) as err:
+        return _error(str(err))
+    except AircraftError as err:  # the staged declaration could not be written
+        return _error(str(err), EXIT_FAILED)
+    except OSError as err:  # a full disk, a folder that went away
+        return _error(f"cannot write {str(err.filename or final)!r} ({err.strerror or err})", EXIT_FAILED)
+
+
+def _build(args: argparse.Namespace, name: str, root: Path, final: Path, staging: Path, autopilot: Path,
+           package: Path) -> int:
+    from harness.backends.adopt import AdoptError, adopt, declaration_text
+    from harness.core.aircraft import DECLARATION, AircraftError, load_aircraft
+    from harness.core.atomic import write_text
+
+    try:
+        folder, found = adopt(name, args.source, staging / "aircraft", package, autopilot)
+    except AdoptError as err:
+        return _error(str(err))
+    rel = f"Systems/{autopilot.name}"
+    write_text(folder / DECLARATION, declaration_text(name, args.source, folder, found, rel))
+    try:
+        load_aircraft(name, staging)
+    except AircraftError as err:  # a bug of the writer
+        return _error(f"the written declaration does not load: {err}", EXIT_FAILED)
+    print(f"adopted {args.source} as aircraft/{name}/ ({name}.xml, {len(list(folder.rglob('*.xml')))} XML files)")
+    for axis, surface in found.surfaces.items():
+        print(f"  {axis:<8} {surface}   ({found.how[axis]})")
+    engines = ", ".join(f"{f} ({k})" for f, k in found.engines)
+    print(f"  engines  {len(found.engines)}: {engines}")
+    print(f"  wiring   Systems/aapf_wiring.xml: {found.redirected} reads of the pilot commands "
+          "now read pilot + autopilot")
+    code = _write_envelope(name, staging, found, rel)
+    os.rename(folder, final)  # under the lock, into a name checked missing at its start
     print(f"next: {PROG} tune {name}, then {PROG} check {name}")
     return code
 
 
 def cmd_check(args: argparse.Namespace) -> int:
-    from harness.core.aircraft import aircraft_names, project_root
+    from harness.core.aircraft import project_root
 
     root = project_root()
-    if not (root / "aircraft" / args.name).is_dir() or "/" in args.name:
-        return _error(f"NAME: no such aircraft in aircraft/, got {args.name!r} (one of {', '.join(aircraft_names())})")
+    if (problem := unknown_name(args.name)) is not None:
+        return _error(problem)
     from harness.backends.checkup import check
 
     lines, problems = check(Path(root), args.name)

@@ -87,10 +87,11 @@ def _error(message: str) -> int:
 
 
 def cmd_tune(args: argparse.Namespace) -> int:
-    from harness.core.aircraft import AircraftError, aircraft_names, load_aircraft, project_root, replace_section
+    from harness.cli.aircraft_adopt import unknown_name
+    from harness.core.aircraft import AircraftError, load_aircraft, project_root, replace_section
 
-    if args.name not in aircraft_names():
-        return _error(f"NAME: no such aircraft in aircraft/, got {args.name!r} (one of {', '.join(aircraft_names())})")
+    if (problem := unknown_name(args.name)) is not None:
+        return _error(problem)
     try:
         spec = load_aircraft(args.name)
     except AircraftError as err:
@@ -126,8 +127,12 @@ def cmd_tune(args: argparse.Namespace) -> int:
     if args.dry_run:
         return 0
     kept = {k: v for k, v in spec.autopilot.settings.items() if k not in t.settings}
-    path = replace_section(args.name, "autopilot.settings",
-                           settings_block(args.name, t.settings, kept, airspeed, alt))
+    try:
+        path = replace_section(args.name, "autopilot.settings",
+                               settings_block(args.name, t.settings, kept, airspeed, alt))
+    except AircraftError as err:  # a full disk: the declaration is left as it was
+        print(f"{PROG}: error: {err}", file=sys.stderr)
+        return EXIT_FAILED
     print(f"wrote autopilot.settings into {path}")
     return 0
 

@@ -19,6 +19,7 @@ from typing import Annotated, Literal
 import yaml
 from pydantic import Field, ValidationError, model_validator
 
+from harness.core.atomic import write_text
 from harness.core.autopilot_design import AutopilotDesign
 from harness.core.base import (
     ConfigError,
@@ -297,12 +298,15 @@ def replace_section(name: str, key: str, block: str, root: Path | None = None) -
     if lo is None:
         lo = hi = len(lines)
     text = "".join(lines[:lo]) + block.rstrip("\n") + "\n" + "".join(lines[hi:])
-    path.write_text(text, encoding="utf-8")
+    try:
+        write_text(path, text)  # whole or not at all: a full disk leaves the old declaration
+    except OSError as err:
+        raise AircraftError(f"{path}: cannot write ({err.strerror or err}); the declaration is as it was") from None
     _load.cache_clear()
     try:
         load_aircraft(name, root)
     except AircraftError:
-        path.write_text(old, encoding="utf-8")
+        write_text(path, old)
         _load.cache_clear()
         raise
     return path

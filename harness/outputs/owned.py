@@ -1,10 +1,10 @@
 """Outputs the tools own: written whole under a temporary name, claimed before the work, and
 replaced only when the tool itself wrote what is there.
 
-- :func:`atomic_path` / :func:`write_text` / :func:`write_bytes`: a file is written to a
-  temporary sibling (``.<stem>.tmp-<pid><suffix>``, the suffix kept so matplotlib and pyarrow
-  still see the format) and renamed over its name, so a reader, a Ctrl-C or a full disk never
-  leaves a truncated file under the real name.
+- :func:`atomic_path` / :func:`write_text` / :func:`write_bytes` (from :mod:`harness.core.atomic`,
+  which the aircraft declarations share): a file is written to a temporary sibling
+  (``.<stem>.tmp-<pid><suffix>``) and renamed over its name, so a reader, a Ctrl-C or a full
+  disk never leaves a truncated file under the real name.
 - :func:`output_lock`: an exclusive ``flock`` on ``.<name>.lock`` beside an output, held for
   the whole command, so a second command into the same output is refused at the start instead
   of one result being lost at the end. The kernel drops the lock when its holder dies (even by
@@ -27,6 +27,8 @@ import stat
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
+from harness.core.atomic import atomic_path, write_bytes, write_text  # noqa: F401  (re-exported: the one path)
+
 
 class OutputRefused(ValueError):
     """An output that must not be written or replaced; ``str()`` is one line (bad input, exit 2)."""
@@ -35,10 +37,6 @@ class OutputRefused(ValueError):
 def shown(path: Path | str) -> str:
     """A path for a one-line message (repr: quotes, and any undecodable byte escaped)."""
     return repr(str(path))
-
-
-def _tmp_name(path: Path) -> Path:
-    return path.with_name(f".{path.stem}.tmp-{os.getpid()}{path.suffix}")
 
 
 def kind(path: Path) -> str:
@@ -71,32 +69,6 @@ def refuse_to_replace(path: Path, flag: str, ours: Callable[[Path], bool] | None
     if ours is not None and not ours(path):
         raise OutputRefused(f"{flag}: {shown(path)} was not written by {prog}; it is not replaced "
                             "(move it away or choose another name)")
-
-
-@contextlib.contextmanager
-def atomic_path(path: Path) -> Iterator[Path]:
-    """Yield a temporary sibling of ``path`` to write; renamed over ``path`` when the block
-    ends, removed on any exception (Ctrl-C and a full disk included)."""
-    path = Path(path)
-    tmp = _tmp_name(path)
-    try:
-        yield tmp
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise
-
-
-def write_bytes(path: Path, data: bytes) -> Path:
-    with atomic_path(path) as tmp:
-        with open(tmp, "wb") as f:
-            f.write(data)
-    return path
-
-
-def write_text(path: Path, text: str) -> Path:
-    return write_bytes(path, text.encode("utf-8"))
 
 
 def savefig(fig, path: Path, **kwargs) -> Path:
