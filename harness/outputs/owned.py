@@ -111,7 +111,7 @@ def is_acmi(path: Path) -> bool:
 # --- locks -------------------------------------------------------------------------------------
 
 
-def _pid_alive(pid: int) -> bool:
+def pid_alive(pid: int) -> bool:
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
@@ -210,7 +210,7 @@ def clean_stale(final: Path) -> None:
         return
     for entry in entries:
         m = pattern.fullmatch(entry)
-        if m and int(m.group(1)) != os.getpid() and not _pid_alive(int(m.group(1))) \
+        if m and int(m.group(1)) != os.getpid() and not pid_alive(int(m.group(1))) \
                 and kind(final.parent / entry) == "dir":
             shutil.rmtree(final.parent / entry, ignore_errors=True)
 

@@ -18,6 +18,7 @@ from harness.outputs.owned import (
     write_text,
 )
 from harness.tune.spec import Tune
+from harness.tune.storage import WORKER_ATTR
 
 BEST_HEAD = "# Written by aapf-tune from "
 OUTPUTS = {"best": "best.yaml", "trials": "trials.csv", "history": "history.png", "importances": "importances.png"}
@@ -62,6 +63,7 @@ def write_outputs(tune: Tune, study: Any, out: Path, plots: bool = True) -> dict
     paths = {"best": out / OUTPUTS["best"], "trials": out / OUTPUTS["trials"]}
     write_text(paths["best"], best_scenario_text(tune, dict(best.params), float(best.value), best.number))
     df = study.trials_dataframe()
+    df = df.drop(columns=[c for c in df.columns if c.endswith(WORKER_ATTR)])  # a pid: differs run to run
     with atomic_path(paths["trials"]) as tmp:
         df.to_csv(tmp, index=False)
     if not plots:

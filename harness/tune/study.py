@@ -14,7 +14,6 @@ import contextlib
 import datetime
 import math
 import os
-import re
 import signal
 import sys
 import time
@@ -28,43 +27,16 @@ from harness.sweep.executors import MAX_WORKERS
 from harness.sweep.worker import BackendSpec, _worker_init, resolve_backend
 from harness.tune.objective import evaluate_params
 from harness.tune.spec import Tune, TuneError
+from harness.tune.storage import (  # noqa: F401  (mask_password, storage_url: the study's API)
+    WORKER_ATTR,
+    fail_dead_trials,
+    make_storage,
+    mask_password,
+    storage_url,
+)
 
-SQLITE_TIMEOUT_S = 60.0  # a worker waits this long for another's write lock
 POLL_S = 1.0  # how often the progress bar reads the storage
 QUEUE_WAIT_S = 120.0  # longest a worker > 0 waits for worker 0 to take the enqueued start trial
-
-
-def storage_url(out: Path, storage: str | None) -> str:
-    if storage:
-        return storage
-    return f"sqlite:///{(out / 'study.db').resolve()}"
-
-
-_PASSWORD = re.compile(r"(?P<head>[A-Za-z][A-Za-z0-9+.-]*://[^/@:\s]*:)(?P<password>[^@\s]*)@")
-
-
-def mask_password(text: str, url: str | None = None) -> str:
-    """``text`` with the password of every ``scheme://user:password@host`` in it (and of
-    ``url``, wherever it is repeated, e.g. quoted by the database driver) shown as ``***``."""
-    secrets = {m.group("password") for m in _PASSWORD.finditer(url or "") if m.group("password")}
-    text = _PASSWORD.sub(lambda m: f"{m.group('head')}***@", text)
-    for secret in secrets:
-        text = text.replace(secret, "***")
-    return text
-
-
-def make_storage(url: str) -> Any:
-    import optuna
-
-    kwargs: dict[str, Any] = {}
-    if url.startswith("sqlite"):
-        # Workers share one file: wait for the lock instead of failing with "database is locked".
-        kwargs["engine_kwargs"] = {"connect_args": {"timeout": SQLITE_TIMEOUT_S}}
-    try:
-        return optuna.storages.RDBStorage(url, **kwargs)
-    except Exception as err:  # noqa: BLE001  a bad URL or an unreachable server is bad input
-        reason = " ".join(str(err).split())[:160]
-        raise TuneError(mask_password(f"--storage: cannot open {url!r} ({reason})", url)) from None
 
 
 def make_sampler(tune: Tune, worker: int = 0) -> Any:
@@ -108,6 +80,11 @@ def make_objective(tune: Tune, backend: BackendSpec) -> Callable[[Any], float]:
     import optuna
 
     def objective(trial: Any) -> float:
+        import socket
+
+        # who runs it: a --resume by another tune on the same storage fails it only once this pid is gone
+        worker = f"{socket.gethostname()}:{os.getpid()}"
+        trial.study._storage.set_trial_system_attr(trial._trial_id, WORKER_ATTR, worker)
         params = suggest(trial, tune)
 
         def report(step: int, value: float) -> None:
@@ -223,7 +200,8 @@ class TuneResult:
 
 def open_study(tune: Tune, url: str, resume: bool) -> tuple[Any, int]:
     """Create the study (the start point enqueued as its first trial) or, with ``resume``,
-    load it; trials left RUNNING by a killed tune are marked FAIL (so they are run again)."""
+    load it; trials left RUNNING by a killed tune are marked FAIL (so they are run again), those
+    of a live one are not (:func:`fail_dead_trials`)."""
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
@@ -241,8 +219,7 @@ def open_study(tune: Tune, url: str, resume: bool) -> tuple[Any, int]:
         study.set_user_attr("tune_file", str(tune.path) if tune.path else "")
         study.enqueue_trial(tune.start_params())
     else:
-        for t in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
-            storage.set_trial_state_values(t._trial_id, optuna.trial.TrialState.FAIL)
+        fail_dead_trials(study)
     return study, _count(study, running=False)
 
 
@@ -335,7 +312,7 @@ def _run(tune: Tune, out: Path, url: str, study: Any, resumed: int, t0: float, t
 
     study = optuna.load_study(study_name=tune.name, storage=make_storage(url))
     if interrupted and client is None:
-        _fail_our_running(study, started)
+        fail_dead_trials(study, started)  # ours: our workers have stopped; another tune's stay
     finished = _count(study, running=False)
     try:
         best = study.best_trial
@@ -352,18 +329,6 @@ def _run(tune: Tune, out: Path, url: str, study: Any, resumed: int, t0: float, t
 
         result.paths = write_outputs(tune, study, out, plots=plots)
     return result
-
-
-def _fail_our_running(study: Any, started: datetime.datetime) -> None:
-    """Mark FAIL the trials this call left RUNNING: a stop that came between Optuna making a
-    trial and calling the objective (outside the part where Optuna marks it failed itself).
-    Its workers have stopped, and the ``--out`` lock keeps other tunes of this folder out, so a
-    trial it started and still RUNNING is one of its own."""
-    import optuna
-
-    for t in study.get_trials(deepcopy=False, states=(optuna.trial.TrialState.RUNNING,)):
-        if t.datetime_start is not None and t.datetime_start >= started:
-            study._storage.set_trial_state_values(t._trial_id, optuna.trial.TrialState.FAIL)
 
 
 def _run_processes(tune: Tune, url: str, total: int, workers: int, backend: BackendSpec,

@@ -1,0 +1,113 @@
+"""Where a tune's Optuna study is stored, and which of its running trials are dead.
+
+An RDB storage (SQLite at ``OUT/study.db`` by default, any SQLAlchemy URL with ``--storage``)
+with Optuna's heartbeat on, so that two tunes may share one storage: ``--resume`` fails a
+trial left RUNNING only once its process is gone (:func:`fail_dead_trials`), and two first
+runs racing to create the tables retry instead of one failing with the raw SQL error.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import datetime
+import re
+import time
+import warnings
+from pathlib import Path
+from typing import Any
+
+from harness.tune.spec import TuneError
+
+SQLITE_TIMEOUT_S = 60.0  # a worker waits this long for another's write lock
+# Optuna's heartbeat: a running trial's process writes the time every HEARTBEAT_S; a trial silent
+# for GRACE_S is failed by the next trial start of any process (generous: SQLite writers queue).
+HEARTBEAT_S = 5
+GRACE_S = 60
+WORKER_ATTR = "aapf_worker"  # "host:pid" of the process running the trial (a system attr, not in trials.csv)
+STORAGE_TRIES = 5  # two first runs on a new storage race to create its tables: the loser tries again
+
+
+def storage_url(out: Path, storage: str | None) -> str:
+    if storage:
+        return storage
+    return f"sqlite:///{(out / 'study.db').resolve()}"
+
+
+_PASSWORD = re.compile(r"(?P<head>[A-Za-z][A-Za-z0-9+.-]*://[^/@:\s]*:)(?P<password>[^@\s]*)@")
+
+
+def mask_password(text: str, url: str | None = None) -> str:
+    """``text`` with the password of every ``scheme://user:password@host`` in it (and of
+    ``url``, wherever it is repeated, e.g. quoted by the database driver) shown as ``***``."""
+    secrets = {m.group("password") for m in _PASSWORD.finditer(url or "") if m.group("password")}
+    text = _PASSWORD.sub(lambda m: f"{m.group('head')}***@", text)
+    for secret in secrets:
+        text = text.replace(secret, "***")
+    return text
+
+
+def make_storage(url: str) -> Any:
+    import optuna
+    import sqlalchemy.exc
+
+    kwargs: dict[str, Any] = {"heartbeat_interval": HEARTBEAT_S, "grace_period": GRACE_S}
+    if url.startswith("sqlite"):
+        # Workers share one file: wait for the lock instead of failing with "database is locked".
+        kwargs["engine_kwargs"] = {"connect_args": {"timeout": SQLITE_TIMEOUT_S}}
+    for attempt in range(STORAGE_TRIES):
+        try:
+            with warnings.catch_warnings():  # the heartbeat arguments are "experimental" since Optuna 2
+                warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+                return optuna.storages.RDBStorage(url, **kwargs)
+        except (sqlalchemy.exc.IntegrityError, sqlalchemy.exc.OperationalError) as err:
+            if attempt + 1 < STORAGE_TRIES and _creation_race(err):
+                time.sleep(0.1 * (attempt + 1))  # the other creator has finished the tables by then
+                continue
+            raise TuneError(mask_password(f"--storage: cannot open {url!r} ({_reason(err)})", url)) from None
+        except Exception as err:  # noqa: BLE001  a bad URL or an unreachable server is bad input
+            raise TuneError(mask_password(f"--storage: cannot open {url!r} ({_reason(err)})", url)) from None
+    raise AssertionError("unreachable")
+
+
+def _reason(err: BaseException) -> str:
+    orig = getattr(err, "orig", None)  # the driver's message, without SQLAlchemy's [SQL: ...] tail
+    return " ".join(str(orig if orig is not None else err).split())[:160]
+
+
+def _creation_race(err: BaseException) -> bool:
+    text = str(getattr(err, "orig", err)).lower()
+    return any(k in text for k in ("unique constraint", "already exists", "database is locked"))
+
+
+def fail_dead_trials(study: Any, started: datetime.datetime | None = None) -> int:
+    """Mark FAIL the RUNNING trials whose process is gone, so they are run again; a trial another
+    live process is running is left alone (two tunes may share a ``--storage``). Gone: its
+    heartbeat is older than ``GRACE_S`` (Optuna's ``fail_stale_trials``), or its recorded worker
+    is on this host and that pid is dead, or it never got as far as recording one (``started``
+    given: since then, by this call; else ``GRACE_S`` ago). Returns how many were failed."""
+    import socket
+
+    import optuna
+
+    from harness.outputs.owned import pid_alive
+
+    running = optuna.trial.TrialState.RUNNING
+    before = len(study.get_trials(deepcopy=False, states=(running,)))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
+        optuna.storages.fail_stale_trials(study)
+    host, now = socket.gethostname(), datetime.datetime.now()
+    for t in study.get_trials(deepcopy=False, states=(running,)):
+        if started is not None and (t.datetime_start is None or t.datetime_start < started):
+            continue
+        worker = str(t.system_attrs.get(WORKER_ATTR, ""))
+        if worker:
+            where, _, pid = worker.rpartition(":")
+            dead = where == host and pid.isdigit() and not pid_alive(int(pid))
+        else:
+            dead = (started is not None or t.datetime_start is None
+                    or (now - t.datetime_start).total_seconds() > GRACE_S)
+        if dead:
+            with contextlib.suppress(optuna.exceptions.UpdateFinishedTrialError):
+                study._storage.set_trial_state_values(t._trial_id, optuna.trial.TrialState.FAIL)
+    return before - len(study.get_trials(deepcopy=False, states=(running,)))
