@@ -138,3 +138,112 @@ def test_first_runs_racing_on_a_new_storage_all_open_it(tmp_path):
              for _ in range(3)]
     results = [(p.wait(timeout=60), p.stderr.read()) for p in procs]
     assert all(rc == 0 for rc, _ in results), results
+
+
+# --- cause 6: --realtime ----------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("factor", ["1e-300", "1e-9", "0.009", "1001", "1e308", "nan", "inf", "\u0661"])
+def test_a_realtime_factor_outside_its_range_is_refused_before_the_flight(tmp_path, capsys, factor):
+    """On main 1e-300 overflowed the sleep and was recorded as a diverged flight, and 1e-9 made a
+    3 s flight take 95 years; the Arabic-Indic one was read as 1."""
+    from harness.cli.run import main as run_main
+
+    with pytest.raises(SystemExit) as exc:
+        run_main(["scenarios/lateral.yaml", "--out", str(tmp_path / "x"), "--realtime", factor])
+    assert exc.value.code == 2
+    _one_line(capsys, f"argument --realtime: expected a factor within 0.01..1000, got {factor!r}", "aapf-run")
+    assert not (tmp_path / "x").exists()
+
+
+@pytest.mark.parametrize("factor, value", [("0.01", 0.01), ("1000", 1000.0), (" 2 ", 2.0)])
+def test_the_realtime_range_holds_its_ends(factor, value):
+    from harness.cli.replay import _factor
+
+    assert _factor(factor) == value
+
+
+# --- cause 7: the log's size, known before the flight ----------------------------------------------
+
+
+def test_a_day_at_a_thousand_hertz_is_refused_before_anything_is_allocated(tmp_path, capsys):
+    """On main 86400 s at 1000 Hz (allow_long_run) was accepted: about 50 GB of log, and the
+    memory refusal never came (Linux does not refuse the allocation)."""
+    from harness.cli.run import main as run_main
+
+    (tmp_path / "day.yaml").write_text(PM)
+    code = run_main([str(tmp_path / "day.yaml"), "--out", str(tmp_path / "o"), "--set", "duration_s=86400",
+                     "--set", "sim_rate_hz=1000", "--set", "controller_rate_hz=1000", "--no-plots", "--quiet"])
+    assert code == 2
+    _one_line(capsys, "duration_s: the log of duration_s x controller_rate_hz (1000 Hz) = 86400001 rows x 38+ "
+              "values is 24.5 GiB, over the bound of 4 GiB (docs/limits.md)", "aapf-run")
+    assert not (tmp_path / "o").exists()
+
+
+def test_the_log_bound_counts_the_columns_the_loop_logs():
+    from harness.config import checks, scenario_from_dict
+    from harness.sim.pipeline import LOOP_FIELDS, STATE_FIELDS
+
+    assert checks.LOG_COLUMNS == len(STATE_FIELDS) + len(LOOP_FIELDS)
+    rows = checks.MAX_LOG_BYTES // (checks.LOG_COLUMNS * 8)  # the most a single aircraft may log
+    base = {"name": "x", "allow_long_run": True, "backend": {"type": "point_mass"}, "sim_rate_hz": 200,
+            "controller_rate_hz": 200}
+    scenario_from_dict({**base, "duration_s": (rows - 2) / 200})  # just inside
+    with pytest.raises(ValueError, match="over the bound of 4 GiB"):
+        scenario_from_dict({**base, "duration_s": (rows + 1) / 200})
+
+
+# --- cause 11: the notebook finds the project from its package --------------------------------------
+
+
+def test_the_notebook_finds_the_project_from_any_working_directory(tmp_path):
+    import json
+
+    nb = json.loads((ROOT / "examples" / "quickstart.ipynb").read_text(encoding="utf-8"))
+    first = "".join(next(c["source"] for c in nb["cells"] if c["cell_type"] == "code"
+                         and any("ROOT =" in line for line in c["source"])))
+    code = "\n".join(line for line in first.splitlines() if not line.startswith("%"))
+    code += "\nassert (ROOT / 'scenarios' / 'tuned_lateral.yaml').is_file(), ROOT\n"
+    env = {k: v for k, v in _env().items() if k != "AAPF_ROOT"}
+    done = subprocess.run([PY, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+
+
+# --- cause 12: values without a bound ---------------------------------------------------------------
+
+
+@pytest.mark.parametrize("change, needle", [
+    ({"navigation": {"latency_s": 3}}, "navigation.latency_s: no fix would arrive during the flight (duration_s 3)"),
+    ({"navigation": {"latency_s": 10}}, "navigation.latency_s: no fix would arrive"),
+    ({"controller": {"type": "aapf_pid", "wind_filter_s": 1e308}}, "controller.wind_filter_s"),
+    ({"controller": {"type": "aapf_pid", "flight_path_filter_s": 3601}}, "controller.flight_path_filter_s"),
+    ({"controller": {"type": "linear_pid", "wind_filter_s": 1e308}}, "controller.wind_filter_s"),
+])
+def test_the_remaining_values_have_their_bound(change, needle):
+    """On main these were accepted: a latency longer than the flight (the datalink refuses the
+    same) and a wind filter whose estimate never moves."""
+    from harness.config import ScenarioError, scenario_from_dict
+
+    base = {"name": "x", "duration_s": 3, "backend": {"type": "point_mass"}, "metrics": {"window_start_s": 0}}
+    with pytest.raises(ScenarioError) as err:
+        scenario_from_dict({**base, **change})
+    assert needle in str(err.value) and "\n" not in str(err.value)
+
+
+def test_a_filter_of_an_hour_and_a_latency_inside_the_flight_are_kept():
+    from harness.config import scenario_from_dict
+
+    base = {"name": "x", "duration_s": 3, "backend": {"type": "point_mass"}, "metrics": {"window_start_s": 0}}
+    s = scenario_from_dict({**base, "navigation": {"latency_s": 2.9},
+                            "controller": {"type": "aapf_pid", "wind_filter_s": 3600}})
+    assert s.navigation.latency_s == 2.9 and s.controller.wind_filter_s == 3600
+
+
+def test_a_models_long_description_is_cut_to_one_line(tmp_path):
+    from harness.backends.adopt import DESCRIPTION_CHARS, _header
+
+    model = tmp_path / "m.xml"
+    model.write_text("<fdm_config><fileheader><description>" + "word " * 400_000
+                     + "</description></fileheader></fdm_config>")
+    desc, _ = _header(model)
+    assert len(desc) == DESCRIPTION_CHARS and desc.endswith("...")

@@ -33,6 +33,9 @@ PREFERRED = {
 }
 
 
+DESCRIPTION_CHARS = 200  # a model's <description> in the declaration, at most (docs/limits.md)
+
+
 class AdoptError(ValueError):
     """A model that cannot be adopted; one line saying why (and what was looked for)."""
 
@@ -300,7 +303,9 @@ def _header(model: Path) -> tuple[str, list[str]]:
     head = root.find("fileheader")
     if head is None:
         return "", []
-    desc = " ".join((head.findtext("description") or "").split())
+    desc = " ".join((head.findtext("description") or "")[:100_000].split())
+    if len(desc) > DESCRIPTION_CHARS:  # one line of `aapf-aircraft list`, not the model's manual
+        desc = desc[:DESCRIPTION_CHARS - 3].rstrip() + "..."
     sources = [", ".join(r.get(k, "") for k in ("author", "title", "date") if r.get(k))
                for r in head.findall("reference")]
     author = " ".join((head.findtext("author") or "").split())

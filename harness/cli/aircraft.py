@@ -85,7 +85,8 @@ def _cmd_list(args: argparse.Namespace) -> int:
                 f"point mass: roll {m.roll_tau_s:.3g} s, bank rate {_number(m.roll_rate_limit_deg_s, '.3g')} deg/s")
         note += ("; no envelope" if env is None else
                  f"; envelope {env.min_level_mps:g}-{env.max_level_mps:g} m/s, cruise {env.cruise_mps:g}")
-        print(f"{n:<{width}}  {spec.description}  [{note}]")
+        desc = spec.description if len(spec.description) <= 200 else spec.description[:197] + "..."
+        print(f"{n:<{width}}  {' '.join(desc.split())}  [{note}]")
     return 0
 
 

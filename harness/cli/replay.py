@@ -8,18 +8,25 @@ backend is not wrapped (the whole-command benchmark, benchmarks/bench_command.py
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 ACMI_FORMATS = ("text", "zip")
 
 
-def _positive(text: str) -> float:
+REALTIME_RANGE = (0.01, 1000.0)  # 100 s of flight per second of watching .. a thousandth of it
+
+
+def _factor(text: str) -> float:
+    """``--realtime``'s FACTOR: outside the range the sleeps overflow (1e-300) or a 3 s flight
+    takes years (1e-9); past 1000x no one watches, and full speed is the default anyway."""
+    lo, hi = REALTIME_RANGE
     try:
-        value = float(text)
+        value = float(text.strip()) if text.strip().isascii() else math.nan
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}") from None
-    if not (value > 0.0 and value != float("inf")):
-        raise argparse.ArgumentTypeError(f"expected a positive number, got {text!r}")
+        value = math.nan
+    if not lo <= value <= hi:
+        raise argparse.ArgumentTypeError(f"expected a factor within {lo:g}..{hi:g}, got {text!r}")
     return value
 
 
@@ -28,8 +35,9 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="also write the flight for Tacview: flight.acmi (text), or flight.zip.acmi with 'zip'")
     p.add_argument("--flightgear", metavar="HOST:PORT", default=None,
                    help="stream the flight live to FlightGear (its --native-fdm=socket,in,60,,PORT,udp), JSBSim only")
-    p.add_argument("--realtime", nargs="?", const=1.0, default=None, type=_positive, metavar="FACTOR",
-                   help="pace the flight at FACTOR x real time (default 1) so that it can be watched; off: full speed")
+    p.add_argument("--realtime", nargs="?", const=1.0, default=None, type=_factor, metavar="FACTOR",
+                   help="pace the flight at FACTOR x real time (0.01..1000, default 1) so that it can be watched; "
+                   "off: full speed")
 
 
 def acmi_name(fmt: str) -> str:

@@ -20,11 +20,24 @@ MAX_DURATION_S = 3600.0  # one hour of flight; ``allow_long_run: true`` lifts it
 LONG_DURATION_S = 86400.0
 
 
+LOG_COLUMNS = 38  # a log row's values before the controller's terms (harness/sim/pipeline.py; a test compares)
+MAX_LOG_BYTES = 4 * 2**30  # the raw log is held in memory for the whole flight, 8 bytes a value
+
+
 def check_duration(s: Scenario) -> None:
     if s.duration_s > MAX_DURATION_S and not s.allow_long_run:
         raise FieldError("duration_s", s.duration_s,
                          f"more than {MAX_DURATION_S:g} s (one hour); set allow_long_run: true to fly up to "
                          f"{LONG_DURATION_S:g} s")
+    # Known before the flight: Linux does not refuse the allocation, it runs out of memory later.
+    logs = 1 + len(s.followers)
+    nbytes = s.n_updates * LOG_COLUMNS * 8 * logs
+    if nbytes > MAX_LOG_BYTES:
+        raise FieldError("duration_s", s.duration_s,
+                         f"the log of duration_s x controller_rate_hz ({s.controller_rate_hz:g} Hz) = "
+                         f"{s.n_updates} rows x {LOG_COLUMNS}+ values{f' x {logs} aircraft' if logs > 1 else ''} "
+                         f"is {nbytes / 2**30:.1f} GiB, over the bound of {MAX_LOG_BYTES // 2**30} GiB "
+                         "(docs/limits.md); lower duration_s or controller_rate_hz")
 
 
 def check_window(s: Scenario) -> None:
@@ -65,6 +78,9 @@ def check_followers(s: Scenario) -> None:
         if name in seen:
             raise FieldError(f"followers.{i}.name", name, f"the name of followers.{seen[name]} too; give each its own")
         seen[name] = i
+    if s.navigation.latency_s >= s.duration_s:
+        raise FieldError("navigation.latency_s", s.navigation.latency_s,
+                         f"no fix would arrive during the flight (duration_s {s.duration_s:g})")
     links = [("formation.datalink", s.formation.datalink)]
     links += [(f"followers.{i}.datalink", f.datalink) for i, f in enumerate(s.followers) if f.datalink is not None]
     if not s.followers:

@@ -18,7 +18,7 @@ from pydantic import Field, field_validator
 from aapf_pid import TERM_NAMES, X_FORMS, Escapes, Gains, make_pid
 from harness.controllers.base import Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, RegimeTerms, Tuning, register_controller
-from harness.core.base import NonNegFloat, OmitAtDefault, PositiveFloat
+from harness.core.base import FilterTime, NonNegFloat, OmitAtDefault, PositiveFloat
 
 _G = Gains()
 _E = Escapes()
@@ -54,9 +54,9 @@ class AapfPidConfig(OmitAtDefault, ControllerConfig):
     lateral_speed_limit_mps: PositiveFloat | None = None
     heading_offset_limit_deg: _HeadingLimitDeg | None = None
     wind_correction: Literal["none", "triangle", "crab"] = "none"
-    wind_filter_s: NonNegFloat = _E.wind_filter_s
+    wind_filter_s: FilterTime = _E.wind_filter_s
     pitch_reference: Literal["attitude", "flight_path"] = "attitude"
-    flight_path_filter_s: NonNegFloat = _E.flight_path_filter_s
+    flight_path_filter_s: FilterTime = _E.flight_path_filter_s
     climb_feed_forward: bool = False
 
     @field_validator("x_form")

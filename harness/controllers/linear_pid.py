@@ -11,7 +11,7 @@ from aapf_pid.air_data import FLIGHT_PATH_FILTER_S, WIND_FILTER_S, AirData
 from baselines import LINEAR_PID_TERM_NAMES, LinearPID, LinearPidGains
 from harness.controllers.base import BaselineLoop, Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, RegimeTerms, Tuning, register_controller
-from harness.core.base import NonNegFloat, Number, OmitAtDefault, PositiveFloat
+from harness.core.base import FilterTime, NonNegFloat, Number, OmitAtDefault, PositiveFloat
 
 AngleDeg = Annotated[float, Number, Field(ge=1e-6, le=90, allow_inf_nan=False)]  # in radians still > 0
 _LP = LinearPidGains()
@@ -38,9 +38,9 @@ class LinearPidConfig(OmitAtDefault, ControllerConfig):
     # the AAPF-PID's wind correction and flight-path pitch (aapf_pid.escapes, docs/equations.md
     # section 10) on this law's output, so that the two laws can be compared with the same air data
     wind_correction: Literal["none", "triangle", "crab"] = "none"
-    wind_filter_s: NonNegFloat = WIND_FILTER_S
+    wind_filter_s: FilterTime = WIND_FILTER_S
     pitch_reference: Literal["attitude", "flight_path"] = "attitude"
-    flight_path_filter_s: NonNegFloat = FLIGHT_PATH_FILTER_S
+    flight_path_filter_s: FilterTime = FLIGHT_PATH_FILTER_S
     # at their defaults the air-data keys are not written: earlier scenarios keep their dump and hash
     omit_at_default: ClassVar[tuple[str, ...]] = ("wind_correction", "wind_filter_s", "pitch_reference",
                                                   "flight_path_filter_s")

@@ -107,6 +107,8 @@ StrictInt = Annotated[int, Number]
 PositiveFloat = Annotated[float, Number, Field(gt=0, allow_inf_nan=False)]
 NonNegFloat = Annotated[float, Number, Field(ge=0, allow_inf_nan=False)]
 FiniteFloat = Annotated[float, Number, Field(allow_inf_nan=False)]
+MAX_FILTER_S = 3600.0  # a filter's time constant: past an hour its estimate never moves in any flight
+FilterTime = Annotated[float, Number, Field(ge=0, le=MAX_FILTER_S, allow_inf_nan=False)]
 
 
 class ConfigError(ValueError):
