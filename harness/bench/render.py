@@ -35,7 +35,10 @@ def _float(row: Mapping[str, str], key: str) -> float:
 
 
 def bounds_for(suite: Suite, family: str) -> dict[str, float]:
-    return {**suite.spec.bounds, **suite.spec.test.bounds.get(family, {})}
+    """The bounds a run of ``family`` must meet: the family's own where it has them (they
+    replace the suite's: a join-up from 150 m is judged by its capture time, not by 3 m), else the suite's."""
+    own = suite.spec.test.bounds.get(family)
+    return dict(own) if own is not None else dict(suite.spec.bounds)
 
 
 def meets(values: Mapping[str, float], status: str, bounds: Mapping[str, float]) -> bool:
