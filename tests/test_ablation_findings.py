@@ -205,3 +205,111 @@ def test_seeds_alike_only_when_every_controllers_runs_are_the_same_flight():
     assert same is not None and "the seeds change nothing on this plant" in same
     assert F.seeds_alike("u (JSBSim)", "turbulence", {"linear PID": 0.0, "paper": 0.05}) is None
     assert F.seeds_alike("u", "turbulence", {"paper": math.nan}) is None
+
+
+def test_in_sample_qualifies_a_figure_only_when_its_flight_is_a_training_case():
+    exact = F.in_sample(True, True)
+    assert "in-sample" in exact and "one of escape_combined's own training cases" in exact and "near" not in exact
+    near = F.in_sample(False, True)
+    assert "near in-sample" in near and "this variant of it is not" in near and "no held-out case" in near
+    assert F.in_sample(False, False) == ""
+    for note, said in ((exact, True), ("", False)):
+        lines = (F.goal_on_figure11("zagi", 0.5, 2.0, note), F.goal_on_figure11("zagi", 1.5, 2.0, note),
+                 F.goal_under_noise("zagi", 1.0, 3.1, 9.6, 2.0, note),
+                 F.sensitivity("zagi", {0.99: (0.5, 2.4), 1.01: (0.6, 2.8)}, note))
+        for line in lines:
+            assert ("in-sample" in line) is said and ("training case" in line) is said
+    assert "meets the Figure 11 goal (in-sample" in F.goal_on_figure11("zagi", 0.5, 2.0, exact)
+    assert "noise (near in-sample" in F.goal_under_noise("zagi", 1.0, 3.1, 9.6, 2.0, near)
+
+
+def test_goal_overall_met_in_sample_or_on_a_larger_budget_is_not_a_held_out_conclusion():
+    met = {"zagi": True, "u": True}
+    inside = F.goal_overall(met, {"f": True}, figure11_in_sample=True)
+    assert "meets the whole goal" not in inside and "not a held-out conclusion" in inside
+    assert "in-sample" in inside and "smaller tuning budget" not in inside
+    richer = F.goal_overall(met, {"f": True}, equal_budget=False)
+    assert "not a held-out conclusion" in richer and "smaller tuning budget" in richer and "in-sample" not in richer
+    both = F.goal_overall(met, {"f": True}, True, False)
+    assert "in-sample" in both and "smaller tuning budget" in both
+    fair = F.goal_overall(met, {"f": True}, False, True)
+    assert "meets the whole goal" in fair and "held-out conclusion" not in fair
+    miss = F.goal_overall({"zagi": False}, {"f": True}, figure11_in_sample=True)
+    assert "does not meet" in miss and "in-sample" in miss
+
+
+def test_budgets_say_whether_every_row_had_the_same_and_point_to_the_fair_race():
+    same = {c: (44, 2, "tunes/training.yaml", 4) for c in ("paper", "x_channel", "linear PID")}
+    equal = F.budgets(same)
+    assert "Every row had the same tuning budget: 44 trials over 2 searches on the 4 cases" in equal
+    assert "not of equal budgets" not in equal and F.FAIR_RACE not in equal
+    rows = {**same, "zone_change": (44, 2, "tunes/training.yaml", 4),
+            "escape_combined": (1339, 6, "tunes/escape_combined_training.yaml", 14)}
+    unequal = F.budgets(rows)
+    assert "did not have the same tuning budget" in unequal and "not of equal budgets" in unequal
+    assert ("`escape_combined` had 1339 trials over 6 searches on the 14 cases of "
+            "`tunes/escape_combined_training.yaml`") in unequal
+    assert "the other 4 rows had 44 trials over 2 searches" in unequal and "(30x between" in unequal
+    assert f"[`{F.FAIR_RACE}`]({F.FAIR_RACE})" in unequal
+    # the same trials on another training set is not the same budget either
+    other = F.budgets({"a": (44, 2, "tunes/training.yaml", 4), "b": (44, 2, "tunes/other.yaml", 4)})
+    assert "did not have the same" in other and "`a` had 44 trials" in other and "`b` had 44 trials" in other
+    assert "No row's tuning budget" in F.budgets({})
+
+
+def test_tuned_with_keys_says_which_rows_kept_the_start_found_without_their_keys():
+    air = ("pitch_reference", "wind_correction")
+    kept = F.tuned_with_keys({"linear PID": ((), {"zagi": 0, "u": 0}, 4),
+                              "linear PID + air data": (air, {"zagi": 0, "u": 0}, 4)})
+    assert "`linear PID + air data` kept the start on every aircraft (best trial 0 of the 4 trials" in kept
+    assert "not gains tuned with them" in kept and "`linear PID`," not in kept and "found better" not in kept
+    assert "with its keys" in kept
+    two = F.tuned_with_keys({"a": (air, {"zagi": 0}, 4), "b": (air, {"zagi": 0}, 4)})
+    assert "`a`, `b` kept the start" in two and "with their keys" in two
+    moved = F.tuned_with_keys({"linear PID + air data": (air, {"zagi": 0, "u": 3}, 4)})
+    assert "kept the start" not in moved and "`linear PID + air data` (best trial 0 on zagi, 3 on u) found better" \
+        in moved
+    assert "No tuned row fixes keys" in F.tuned_with_keys({"linear PID": ((), {"zagi": 0}, 4)})
+
+
+def test_tuned_intro_follows_the_budgets_and_the_training_set():
+    fair = F.tuned_intro("escape_combined", True, False)
+    assert "with the same budget" in fair and "in-sample" not in fair
+    unfair = F.tuned_intro("escape_combined", False, True)
+    assert "same budget" not in unfair and "not equal" in unfair
+    assert "its Figure 11 column is in-sample" in unfair
+
+
+def _budgeted(in_sample: bool):
+    """_page_inputs with each tuned row's budget and the goal set's, Figure 11 among its training
+    cases or not."""
+    tuned, budget, sets, goal = _page_inputs()
+    for rows in tuned.values():
+        for c, row in rows.items():
+            row.update({"committed_trials": 40, "finished": 4, "best_trial": 0, "training": "tunes/training.yaml",
+                        "cases": 4, "keys": ["airspeed_command"] if c == "x_channel" else []})
+    flags = {"fig11": in_sample, "fig11_sens": in_sample, "fig11_loo": in_sample, "fig11_nav": False}
+    budget = {**budget, "goal": {"trials": [240, 300, 300, 129, 250, 120], "cases": 14, "source": "its header",
+                                 "training": "tunes/escape_combined_training.yaml",
+                                 "in_sample": {a: dict(flags) for a in ("zagi", "u")}}}
+    return tuned, budget, sets, goal
+
+
+def test_the_page_states_each_rows_budget_and_says_when_figure_11_is_in_sample(tmp_path):
+    from harness.report.ablation_render import write
+
+    def page(in_sample: bool, name: str) -> str:
+        tuned, budget, sets, goal = _budgeted(in_sample)
+        return write(_frame(0.8), tuned, budget, tmp_path / name, sets, goal).read_text()
+
+    inside, outside = page(True, "in"), page(False, "out")
+    for page in (inside, outside):
+        assert "same budget" not in page and "did not have the same tuning budget" in page
+        assert "| escape_combined | its escapes | 240 + 300 + 300 + 129 + 250 + 120 = 1339 |" in page
+        assert "| x_channel | airspeed_command | 40 + 4 | `tunes/training.yaml` (4 cases) | 0 (the start) |" in page
+        assert "`x_channel` kept the start on every aircraft" in page
+        assert "14-case training set (`tunes/escape_combined_training.yaml`" in page
+        assert "meets the whole goal" not in page and "smaller tuning budget" in page
+    assert "the escape set meets the Figure 11 goal (in-sample: Figure 11 is one of escape_combined's own" in inside
+    assert "which holds Figure 11" in inside and "its Figure 11 column is in-sample" in inside
+    assert "in-sample" not in outside and "own training case" not in outside and "which holds Figure 11" not in outside

@@ -101,3 +101,55 @@ def test_the_goal_tune_scores_one_gain_set_on_every_aircraft_and_the_shipped_set
     for path, p in tune.spec.space.items():  # the shipped gains are a point of the search
         value = goal[path.split(".", 1)[1]]
         assert value in p.choices if p.choices is not None else p.min <= value <= p.max
+
+
+def _tuned_stub():
+    return {c: {"controller": {"type": "linear_pid"} if c in (A.LINEAR, A.LINEAR_WIND) else {"type": "aapf_pid"}}
+            for c in A.controllers()}
+
+
+def test_figure_11_is_in_sample_for_the_escape_set_only_if_its_training_set_flies_it(tmp_path):
+    import yaml
+
+    plan = A.plan("zagi", _tuned_stub(), seeds=1)
+    shipped = A.in_sample(plan, A.training_flights())
+    # Figure 11, its scaled gains and its one-escape-off runs fly a training flight; 1 m of noise is not one
+    assert shipped == {"fig11": True, "fig11_sens": True, "fig11_loo": True, "fig11_nav": False}
+    # the same tune with Figure 11 taken out of its training set: nothing the page quotes is in-sample
+    tunes = project_root() / "tunes"
+    training = read_yaml(tunes / "escape_combined_training.yaml")
+    training["base"] = str(tunes / training["base"])
+    training["cases"] = [c for c in training["cases"] if not c["label"].startswith("Figure 11,")]
+    (tmp_path / "training.yaml").write_text(yaml.safe_dump(training))
+    tune = read_yaml(tunes / "escape_combined.yaml")
+    tune["training"] = "training.yaml"
+    (tmp_path / "tune.yaml").write_text(yaml.safe_dump(tune))
+    without = A.in_sample(plan, A.training_flights(tmp_path / "tune.yaml"))
+    assert without == {k: False for k in shipped}
+
+
+def test_the_flight_key_leaves_out_the_seed_only_where_nothing_draws_from_it():
+    base = read_yaml(project_root() / "scenarios" / "combined.yaml")
+    assert A.flight_key({**base, "seed": 0}) == A.flight_key({**base, "seed": 7})
+    assert A.flight_key(base) == A.flight_key({**base, "controller": {"type": "linear_pid"}, "name": "other"})
+    turb = {**base, "turbulence": {"kind": "milspec", "windspeed_20ft_mps": 5, "severity": 3}}
+    assert A.flight_key({**turb, "seed": 0}) != A.flight_key({**turb, "seed": 7})
+    noisy = {**base, "navigation": {"position_noise_m": 1.0}}  # its noise seeded from the scenario's seed
+    assert A.flight_key({**noisy, "seed": 0}) != A.flight_key({**noisy, "seed": 7})
+    assert A.flight_key(base) != A.flight_key({**base, "gusts": []})
+
+
+def test_the_budgets_are_counted_from_the_tune_files_and_their_trials():
+    import re
+
+    goal = A.goal_budget()
+    header = (project_root() / "tunes" / "escape_combined.yaml").read_text().split("\nname:", 1)[0]
+    # every earlier search the header names, in order, and the file's own trials
+    assert list(A.GOAL_EARLIER_TRIALS) == [int(n) for n in re.findall(r"\b(\d+) (?:trials )?with\b", header)]
+    assert goal["trials"] == [*A.GOAL_EARLIER_TRIALS, read_yaml(project_root() / "tunes" / "escape_combined.yaml")
+                              ["trials"]]
+    assert goal["training"] == "tunes/escape_combined_training.yaml" and goal["cases"] == 14
+    row = A.row_budget("zagi", A.LINEAR_WIND, A.make_tune("zagi", A.LINEAR_WIND, trials=3))
+    assert row == {"committed_trials": 40, "training": "tunes/training.yaml", "cases": 4,
+                   "keys": ["pitch_reference", "wind_correction"]}
+    assert A.row_budget("zagi", A.LINEAR, A.make_tune("zagi", A.LINEAR, trials=3))["keys"] == []

@@ -5,10 +5,11 @@
 
 1. the tunes: every controller of :func:`controllers` (the paper's law, each escape of
    :mod:`aapf_pid.escapes` alone, the escapes of ``scenarios/escape_combined.yaml`` together,
-   and the linear PID baseline, plain and with the same air data) tuned by aapf-tune
-   with the same budget, ``--trials`` more trials each, on the common training set
-   (``tunes/training.yaml``), each started from the committed 40-trial tune of its law
-   (``tunes/results/<aircraft>/...``);
+   and the linear PID baseline, plain and with the same air data) tuned by aapf-tune,
+   ``--trials`` more trials each, on the common training set (``tunes/training.yaml``), each
+   started from the committed tune of its law (``tunes/results/<aircraft>/...``, found without
+   the row's escapes or air data); the shipped escape set is not tuned here, and the page
+   states every row's budget as it was (:func:`row_budget`, :func:`goal_budget`);
 2. Figure 11 (``scenarios/combined.yaml``) and Tables 2-3 (``sweeps/table2.yaml``,
    ``table3.yaml``) with the paper's gains and each escape set;
 3. Figure 11 and the held-out families of ``tunes/<aircraft>/heldout.yaml`` (turbulence cut
@@ -51,6 +52,10 @@ GAIN_KEYS = ("alpha", "beta", "gamma", "epsilon", "delta_ix1", "delta_ix2", "del
 SEP = " | "
 GOAL_SCENARIO = "escape_combined"
 LINEAR = "linear PID"
+# The trials of the searches that led to the start of tunes/escape_combined.yaml, in order, as
+# the header of that file states them (their trial files are not committed); the trials of its
+# own search are read from the file (``trials:``).
+GOAL_EARLIER_TRIALS = (240, 300, 300, 129, 250)
 
 
 def goal_controller() -> dict[str, Any]:
@@ -108,13 +113,90 @@ def _slug(label: str) -> str:
     return "".join(ch if ch.isalnum() else "_" for ch in label).strip("_").lower()
 
 
+def _law(label: str) -> str:
+    return "linear_pid" if label in (LINEAR, LINEAR_WIND) else "aapf_pid_printed"
+
+
+def _relative(path: Path) -> str:
+    try:
+        return path.resolve().relative_to(project_root()).as_posix()
+    except ValueError:
+        return str(path)
+
+
+def row_budget(aircraft: str, label: str, tune: Any) -> dict[str, Any]:
+    """What went into a tuned row's gains before this command: its law's committed tune
+    (``tunes/results/<aircraft>/<law>/trials.csv``, every trial counted), the training set and
+    how many cases it has, and the keys the row fixes on top of that tune."""
+    committed = pd.read_csv(project_root() / "tunes" / "results" / aircraft / _law(label) / "trials.csv",
+                            usecols=["number"])
+    training = tune.spec.training if isinstance(tune.spec.training, str) else None
+    where = _relative((tune.path.parent if tune.path is not None else project_root() / "tunes" / aircraft)
+                      / training) if training else "its inline training set"
+    return {"committed_trials": len(committed), "training": where, "cases": len(tune.cases),
+            "keys": sorted(fixed_keys(label))}
+
+
+def goal_budget(path: Path | None = None) -> dict[str, Any]:
+    """What went into the shipped escape set's gains: the trials of every search that led to
+    them (:data:`GOAL_EARLIER_TRIALS`, then the tune file's own ``trials``), and the training set
+    of ``tunes/escape_combined.yaml`` and its cases."""
+    from harness.tune.spec import load_tune
+
+    tune = load_tune(path or project_root() / "tunes" / f"{GOAL_SCENARIO}.yaml")
+    training = tune.spec.training
+    where = _relative(tune.path.parent / training) if isinstance(training, str) and tune.path else "inline"
+    return {"trials": [*GOAL_EARLIER_TRIALS, tune.spec.trials], "training": where, "cases": len(tune.cases),
+            "source": "the earlier searches: the header of tunes/escape_combined.yaml; the last: its trials key"}
+
+
+def flight_key(raw: Mapping[str, Any]) -> str:
+    """The flight hash of a scenario (harness.bench.suite.flight_hash: controller, names, metrics
+    and bounds left out), its seed left out too where nothing in the flight draws from it (no
+    turbulence, no followers, no own-position noise seeded from the scenario's seed): the same
+    gusts flown with another seed are the same flight."""
+    from harness.bench.suite import flight_hash
+    from harness.config import scenario_from_dict
+    from harness.config.navigation import Navigation
+
+    sc = scenario_from_dict({**raw, "controller": {"type": "aapf_pid"}, "expect": {}, "expect_for": {}})
+    nav = sc.navigation
+    drawn = sc.turbulence.kind != "none" or bool(sc.followers) or (nav != Navigation() and nav.seed is None)
+    return flight_hash(raw if drawn else {**raw, "seed": 0})
+
+
+def training_flights(path: Path | None = None) -> set[str]:
+    """The flight keys of the training cases of a tune file (default: the shipped escape set's)."""
+    from harness.tune.spec import load_tune
+
+    tune = load_tune(path or project_root() / "tunes" / f"{GOAL_SCENARIO}.yaml")
+    return {flight_key(tune.raw_for(c, {})) for c in tune.cases}
+
+
+IN_SAMPLE_SECTIONS = ("fig11", "fig11_sens", "fig11_loo", "fig11_nav")  # the escape set's Figure 11 runs
+
+
+def in_sample(sweeps: Mapping[str, Mapping[str, Any]], training: set[str]) -> dict[str, bool]:
+    """Per section of :data:`IN_SAMPLE_SECTIONS` that the plan holds: whether every run of it
+    flies one of the ``training`` flights (:func:`training_flights`)."""
+    from harness.sweep import expand, sweep_from_dict
+
+    out = {}
+    for section in IN_SAMPLE_SECTIONS:
+        if section in sweeps:
+            data = {k: v for k, v in sweeps[section].items() if k != "section"}
+            runs = expand(sweep_from_dict(data, name=str(data["name"])))
+            out[section] = bool(runs) and all(flight_key(r.scenario.canonical_dict()) in training for r in runs)
+    return out
+
+
 def make_tune(aircraft: str, label: str, trials: int) -> Any:
     """The aapf-tune of one row on one aircraft: the shipped tune file of its law with the
     row's escapes fixed, started from that law's committed 40-trial best, ``1 + trials`` trials."""
     from harness.config import read_yaml
     from harness.tune.spec import tune_from_dict
 
-    law = "linear_pid" if label in (LINEAR, LINEAR_WIND) else "aapf_pid_printed"
+    law = _law(label)
     folder = project_root() / "tunes" / aircraft
     data = read_yaml(folder / f"{law}.yaml")
     best = read_yaml(project_root() / "tunes" / "results" / aircraft / law / "best.yaml")["controller"]
@@ -140,7 +222,7 @@ def tune_all(aircraft: str, work: Path, trials: int, workers: int) -> tuple[dict
         ran += res.finished - res.resumed
         params = {k.split(".", 1)[1]: v for k, v in res.best_params.items()}
         out[label] = {"controller": {**tune.spec.controller, **params}, "objective": res.best_value,
-                      "best_trial": res.best_trial, "finished": res.finished}
+                      "best_trial": res.best_trial, "finished": res.finished, **row_budget(aircraft, label, tune)}
     return out, ran
 
 
@@ -337,18 +419,23 @@ def build(out: Path, work: Path, workers: int, trials: int, seeds: int) -> Path:
             timing[phase] = timing.get(phase, 0.0) + time.perf_counter() - t
             timing_file.write_text(json.dumps(timing, indent=1) + "\n")
 
+    goal = goal_budget()
+    goal["in_sample"] = {}
+    training = training_flights()
     for aircraft in aircraft_names():
         t = time.perf_counter()
         tuned[aircraft], ran = tune_all(aircraft, work, trials, workers)
         record(f"{aircraft} tunes", t, ran)
         t = time.perf_counter()
         sweeps = plan(aircraft, tuned[aircraft], seeds)
+        goal["in_sample"][aircraft] = in_sample(sweeps, training)
         df, ran = fly(aircraft, sweeps, work, workers)
         frames.append(df)
         record(f"{aircraft} runs", t, ran)
         indicator_frames.append(indicator_runs(aircraft, sweeps, work))
     budget = {"trials": trials, "turbulence_seeds": seeds, "workers": workers, "wall_s": sum(timing.values()),
-              "phases_s": timing, "heading_limit_deg": HEADING_LIMIT_DEG, "lateral_limit_mps": LATERAL_LIMIT_MPS}
+              "phases_s": timing, "heading_limit_deg": HEADING_LIMIT_DEG, "lateral_limit_mps": LATERAL_LIMIT_MPS,
+              "goal": goal}
     df = pd.concat(frames, ignore_index=True)
     df.attrs["leader_speed_mps"] = _leader_speed()
     df.attrs["indicators"] = pd.concat(indicator_frames, ignore_index=True)

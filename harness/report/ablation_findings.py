@@ -37,17 +37,34 @@ def effect(what: str, paper: float, escaped: float) -> str:
     return f"{what}: {verb} the RMS 3-D error from {_m(paper)} m to {_m(escaped)} m ({ratio:.2g}x the paper's law)."
 
 
-def goal_on_figure11(aircraft: str, rms_m: float, max_m: float) -> str:
-    """The goal's Figure 11 part on one aircraft: met or, if not, which bound is missed."""
+def in_sample(flight: bool, figure: bool, goal: str = "escape_combined") -> str:
+    """What a figure the goal set flies is worth as evidence: ``flight``, the flight is one of
+    the set's own training cases; ``figure``, Figure 11 is (the flight is a variant of it, e.g.
+    with other own-position noise). Empty when neither: a case the set was not tuned on."""
+    if flight:
+        return f"in-sample: Figure 11 is one of {goal}'s own training cases, so this is not a held-out result"
+    if figure:
+        return (f"near in-sample: Figure 11 is one of {goal}'s own training cases; this variant of it is not, but "
+                "it is no held-out case either")
+    return ""
+
+
+def _note(sample: str) -> str:
+    return f" ({sample})" if sample else ""
+
+
+def goal_on_figure11(aircraft: str, rms_m: float, max_m: float, sample: str = "") -> str:
+    """The goal's Figure 11 part on one aircraft: met or, if not, which bound is missed;
+    ``sample`` (:func:`in_sample`) says whether Figure 11 was one of the set's training cases."""
     missed = []
     if not rms_m < GOAL_RMS_M:
         missed.append(f"RMS 3-D {_m(rms_m)} m is not under {GOAL_RMS_M:g} m")
     if not max_m < GOAL_MAX_M:
         missed.append(f"maximum {_m(max_m)} m is not under {GOAL_MAX_M:g} m")
     if not missed:
-        return (f"On {aircraft} the escape set meets the Figure 11 goal: RMS 3-D {_m(rms_m)} m "
+        return (f"On {aircraft} the escape set meets the Figure 11 goal{_note(sample)}: RMS 3-D {_m(rms_m)} m "
                 f"(< {GOAL_RMS_M:g}), maximum {_m(max_m)} m (< {GOAL_MAX_M:g}).")
-    return f"On {aircraft} the escape set misses the Figure 11 goal: " + "; ".join(missed) + "."
+    return f"On {aircraft} the escape set misses the Figure 11 goal{_note(sample)}: " + "; ".join(missed) + "."
 
 
 def goal_on_heldout(aircraft: str, family: str, ratio: float) -> str:
@@ -113,32 +130,48 @@ def best_of(values: Mapping[str, float], what: str) -> str:
     return f"The lowest {what} is {best}'s ({_m(finite[best])} m)."
 
 
-def goal_overall(figure11_met: Mapping[str, bool], heldout_met: Mapping[str, bool]) -> str:
-    """The whole goal: Figure 11 on every aircraft and every held-out family."""
+def goal_overall(figure11_met: Mapping[str, bool], heldout_met: Mapping[str, bool], figure11_in_sample: bool = False,
+                 equal_budget: bool = True) -> str:
+    """The whole goal: Figure 11 on every aircraft and every held-out family. Met with Figure 11
+    one of the set's training cases (``figure11_in_sample``) or with a larger tuning budget than
+    the rows it is held against (not ``equal_budget``), the goal as stated is met but says
+    nothing held-out of the law: the sentence says which of the two it rests on."""
     fails = [a for a, ok in figure11_met.items() if not ok]
     held = [k for k, ok in heldout_met.items() if not ok]
+    caveats = []
+    if figure11_in_sample:
+        caveats.append("its Figure 11 part is in-sample (Figure 11 is one of the set's own training cases)")
+    if not equal_budget:
+        caveats.append("its held-out part compares it with rows that had a smaller tuning budget and other "
+                       "training cases (Budget, above)")
     if not fails and not held:
-        return "The escape set meets the whole goal: Figure 11 on every aircraft and every held-out family."
+        if not caveats:
+            return "The escape set meets the whole goal: Figure 11 on every aircraft and every held-out family."
+        return ("The escape set meets the goal's bounds as the goal states them (Figure 11 on every aircraft, every "
+                "held-out family), but this is not a held-out conclusion: " + "; ".join(caveats) + ".")
     parts = []
     if fails:
         parts.append("Figure 11 on " + ", ".join(fails))
     if held:
         parts.append(f"{len(held)} of {len(heldout_met)} held-out family comparisons")
-    return "The escape set does not meet the goal: it misses " + " and ".join(parts) + "."
+    return ("The escape set does not meet the goal: it misses " + " and ".join(parts)
+            + (f" ({'; '.join(caveats)})" if caveats else "") + ".")
 
 
-def goal_under_noise(aircraft: str, noise_m: float, rms_m: float, max_m: float, base_rms_m: float) -> str:
+def goal_under_noise(aircraft: str, noise_m: float, rms_m: float, max_m: float, base_rms_m: float,
+                     sample: str = "") -> str:
     """Figure 11 flown with ``noise_m`` of own-position noise: whether the goal's bounds still hold,
-    and the RMS against the tuned linear PID's on the same noisy case (``base_rms_m``)."""
+    and the RMS against the tuned linear PID's on the same noisy case (``base_rms_m``);
+    ``sample`` as :func:`goal_on_figure11`'s."""
+    where = f"On {aircraft}, Figure 11 with {noise_m:g} m of own-position noise{_note(sample)}"
     if not (math.isfinite(rms_m) and math.isfinite(max_m)):
-        return f"On {aircraft}, Figure 11 with {noise_m:g} m of own-position noise: not measurable (a run failed)."
+        return f"{where}: not measurable (a run failed)."
     ratio = rms_m / base_rms_m if math.isfinite(base_rms_m) and base_rms_m > 0 else math.nan
     against = f"; {ratio:.2f}x the tuned linear PID's {_m(base_rms_m)} m" if math.isfinite(ratio) else ""
     held = rms_m < GOAL_RMS_M and max_m < GOAL_MAX_M
     verdict = ("the goal's bounds still hold" if held else
                "the goal's bounds do not hold: they are met with the exact own state only")
-    return (f"On {aircraft}, Figure 11 with {noise_m:g} m of own-position noise: RMS 3-D {_m(rms_m)} m, maximum "
-            f"{_m(max_m)} m, {verdict}{against}.")
+    return f"{where}: RMS 3-D {_m(rms_m)} m, maximum {_m(max_m)} m, {verdict}{against}."
 
 
 OFFSET_SHARE = 0.5  # a built-in offset of half the goal's RMS bound or more "takes up" the budget
@@ -209,11 +242,11 @@ def any_row_meets(aircraft: str, rows: Mapping[str, tuple[float, float]]) -> str
             f"{_m(finite[best_rms][1])} m), the lowest maximum {best_max}'s ({_m(finite[best_max][1])} m).")
 
 
-def sensitivity(aircraft: str, scales: Mapping[float, tuple[float, float]]) -> str:
+def sensitivity(aircraft: str, scales: Mapping[float, tuple[float, float]], sample: str = "") -> str:
     """Figure 11 with the shipped gains all scaled by each factor (``scales``: factor -> (RMS 3-D,
     maximum 3-D) [m]): the spread of both, and in how many runs both goal bounds hold. A spread
     that straddles a bound, or that is wide against the nominal, says that the set's figure is
-    one draw of a sensitive flight, not a margin."""
+    one draw of a sensitive flight, not a margin. ``sample`` as :func:`goal_on_figure11`'s."""
     ok = {f: v for f, v in scales.items() if all(math.isfinite(x) for x in v)}
     if not ok:
         return f"On {aircraft} no scaled-gain run flew Figure 11."
@@ -222,7 +255,8 @@ def sensitivity(aircraft: str, scales: Mapping[float, tuple[float, float]]) -> s
     inside = sum(r < GOAL_RMS_M and m < GOAL_MAX_M for r, m in ok.values())
     lo, hi = min(ok), max(ok)
     wide = (max(mx) - min(mx)) > SPREAD_SHARE * min(mx)
-    return (f"On {aircraft}, Figure 11 with the shipped gains all scaled by {lo:g} to {hi:g} ({len(ok)} runs): "
+    return (f"On {aircraft}, Figure 11 with the shipped gains all scaled by {lo:g} to {hi:g} ({len(ok)} runs"
+            f"{'; ' + sample if sample else ''}): "
             f"RMS 3-D {_m(min(rms))} to {_m(max(rms))} m, maximum {_m(min(mx))} to {_m(max(mx))} m; both goal bounds "
             f"hold in {inside} of {len(ok)}" + (f"; the maximum moves by more than {SPREAD_SHARE:.0%} for gain "
                                                  f"changes of at most {max(abs(hi - 1), abs(1 - lo)):.0%}."
@@ -245,3 +279,72 @@ def seeds_alike(where: str, family: str, spreads: Mapping[str, float]) -> str | 
 
 
 SAME_M = 1e-9  # runs whose RMS 3-D differ by no more than this [m] are the same flight
+
+
+FAIR_RACE = "leaderboard/leaderboard.md"  # the fair race (aapf-bench suites/gusttrack.yaml), beside the page
+
+
+def budgets(rows: Mapping[str, tuple[int, int, str, int]]) -> str:
+    """Whether every row had the same tuning budget: ``rows`` label -> (trials that went into
+    its gains, how many searches they came from, its training set, that set's cases). Rows of
+    one budget are named together; where budgets differ the sentence says the comparison is not
+    one of equal budgets and points to the fair race (:data:`FAIR_RACE`)."""
+    if not rows:
+        return "No row's tuning budget is known."
+    groups: dict[tuple[int, int, str, int], list[str]] = {}
+    for label, b in rows.items():
+        groups.setdefault(tuple(b), []).append(label)  # type: ignore[arg-type]
+
+    def what(b: tuple[int, int, str, int]) -> str:
+        trials, searches, training, cases = b
+        return (f"{trials} trials over {searches} search{'es' if searches != 1 else ''} on the {cases} cases of "
+                f"`{training}`")
+
+    if len(groups) == 1:
+        ((b, _),) = groups.items()
+        return f"Every row had the same tuning budget: {what(b)}."
+    order = sorted(groups.items(), key=lambda kv: (len(kv[1]), -kv[0][0]))
+    parts = []
+    for i, (b, labels) in enumerate(order):
+        last = i == len(order) - 1
+        who = f"the other {len(labels)} rows" if last and len(labels) > 3 else ", ".join(f"`{x}`" for x in labels)
+        parts.append(f"{who} had {what(b)}")
+    trials = [b[0] for b in groups]
+    return ("The rows did not have the same tuning budget: " + "; ".join(parts)
+            + f" ({max(trials) / min(trials):.0f}x between the largest and the smallest trial count). The comparisons "
+            "between these rows are therefore not of equal budgets; the fair race, one budget and one training "
+            f"set for every entry, is [`{FAIR_RACE}`]({FAIR_RACE}).")
+
+
+def tuned_with_keys(rows: Mapping[str, tuple[tuple[str, ...], Mapping[str, int], int]]) -> str:
+    """Whether the rows that fix keys on top of their law's tune (escapes, air data) were tuned
+    with them: ``rows`` label -> (the keys, aircraft -> the best trial, trials flown with the
+    keys on each aircraft). A best trial 0 is the start, the law's gains found without the keys."""
+    keyed = {k: v for k, v in rows.items() if v[0]}
+    if not keyed:
+        return "No tuned row fixes keys of its own on top of its law's tune."
+    kept = [k for k, (_, best, _) in keyed.items() if all(b == 0 for b in best.values())]
+    moved = {k: best for k, (_, best, _) in keyed.items() if k not in kept}
+    parts = []
+    if kept:
+        n = sorted({v[2] for k, v in keyed.items() if k in kept})
+        runs = f"{n[0]}" if len(n) == 1 else f"{n[0]}-{n[-1]}"
+        its = "its" if len(kept) == 1 else "their"
+        parts.append(", ".join(f"`{k}`" for k in kept) + f" kept the start on every aircraft (best trial 0 of the "
+                     f"{runs} trials flown with {its} keys): the gains flown are {its} law's committed tune, found "
+                     "without those keys, with the keys switched on, not gains tuned with them")
+    if moved:
+        parts.append(", ".join(f"`{k}` (best trial " + ", ".join(f"{b} on {a}" for a, b in best.items()) + ")"
+                               for k, best in moved.items()) + " found better gains with its keys than the start")
+    return "Of the tuned rows that fix keys of their own: " + "; ".join(parts) + "."
+
+
+def tuned_intro(goal: str, equal_budget: bool, figure11_in_sample: bool) -> str:
+    """The opening of the tuned rows' section: how the rows were tuned, and what the goal set's
+    Figure 11 column is worth (:func:`in_sample`)."""
+    how = ("Every row tuned by aapf-tune with the same budget (above)" if equal_budget else
+           f"Every row but `{goal}` tuned by this command, with the budgets above (not equal ones)")
+    sample = (", and its Figure 11 column is in-sample: Figure 11 is one of its own training cases"
+              if figure11_in_sample else "")
+    return (f"{how}; `{goal}` is `scenarios/{goal}.yaml` as shipped (one gain set for both aircraft, not tuned by "
+            f"this command{sample}).")

@@ -165,14 +165,14 @@ _INDICATORS = ("at_max_fraction", "offset_beyond_fraction", "rms_beta_deg", "std
 
 
 def _tuned_section(df: pd.DataFrame, aircraft: Sequence[str], rows_order: Sequence[str],
-                   suffix: str = "", plant: str = "JSBSim", baseline: str = "linear PID") -> tuple[list[str], dict]:
+                   suffix: str = "", plant: str = "JSBSim", baseline: str = "linear PID",
+                   equal_budget: bool = True, figure11_in_sample: bool = False,
+                   goal: str = "escape_combined") -> tuple[list[str], dict]:
     """The tuned rows' Figure 11 and held-out table per aircraft, on JSBSim or (``suffix``
     ``"_pm"``) on the point mass like it; the held-out ratios to the tuned linear PID."""
     lines = [f"## Tuned: Figure 11 and the held-out families ({plant})", "",
-             "Every row tuned by aapf-tune with the same budget (above); `escape_combined` is "
-             "`scenarios/escape_combined.yaml` as shipped (one gain set for both aircraft, not tuned by this "
-             "command). Per family: the mean ± the 95 % CI of the mean (worst run) of RMS 3-D, m; in "
-             "brackets the mean over the tuned linear PID's.", ""]
+             F.tuned_intro(goal, equal_budget, figure11_in_sample) + " Per family: the mean ± the 95 % CI of the "
+             "mean (worst run) of RMS 3-D, m; in brackets the mean over the tuned linear PID's.", ""]
     ratios: dict[tuple[str, str, str], float] = {}
     for a in aircraft:
         fig = df[(df["aircraft"] == a) & (df["section"] == "fig11" + suffix)]
@@ -211,10 +211,28 @@ def _tuned_section(df: pd.DataFrame, aircraft: Sequence[str], rows_order: Sequen
     return lines, ratios
 
 
+def _sample(in_sample: Mapping[str, Mapping[str, bool]], a: str, section: str, goal: str) -> str:
+    """The in-sample note of the goal set's ``section`` runs on aircraft ``a`` (F.in_sample)."""
+    mine = in_sample.get(a, {})
+    return F.in_sample(bool(mine.get(section)), bool(mine.get("fig11")), goal)
+
+
+def _sample_all(in_sample: Mapping[str, Mapping[str, bool]], aircraft: Sequence[str], section: str, goal: str) -> str:
+    """The same note for a table of every aircraft: the aircraft named where it is not all of them."""
+    notes = {a: _sample(in_sample, a, section, goal) for a in aircraft}
+    said = [a for a in aircraft if notes[a]]
+    if not said:
+        return ""
+    where = "" if len(said) == len(aircraft) else f" (on {', '.join(said)})"
+    return notes[said[0]] + where
+
+
 def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tuple[str, str, str], float],
                   goal: str, goal_controller: Mapping[str, Any],
-                  wind_ratios: Mapping[tuple[str, str, str], float] | None = None) -> list[str]:
+                  wind_ratios: Mapping[tuple[str, str, str], float] | None = None,
+                  in_sample: Mapping[str, Mapping[str, bool]] | None = None, equal_budget: bool = True) -> list[str]:
     lines = ["## The goal: `scenarios/escape_combined.yaml`", ""]
+    in_sample = in_sample or {}
     rows, fig_ok = [], {}
     for a in aircraft:
         fig = df[(df["aircraft"] == a) & (df["section"] == "fig11")]
@@ -223,8 +241,8 @@ def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tup
         fig_ok[a] = rms < F.GOAL_RMS_M and mx < F.GOAL_MAX_M
         axes = {ax: _value(fig, lab, f"rms_error_{ax}_m") for ax in F.AXES}
         rows.append([a, _m(rms), _m(mx), *(_m(axes[ax]) for ax in F.AXES)])
-        lines.append("- " + F.goal_on_figure11(a, rms, mx) + ("" if fig_ok[a] else " On it, " + F.dominant_axis(axes)
-                                                              + "."))
+        lines.append("- " + F.goal_on_figure11(a, rms, mx, _sample(in_sample, a, "fig11", goal))
+                     + ("" if fig_ok[a] else " On it, " + F.dominant_axis(axes) + "."))
     from aapf_pid import Gains, equilibrium_error_x_m
 
     ctrl = goal_controller
@@ -242,7 +260,8 @@ def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tup
         for (a, c, f), r in ratios.items():
             if c == goal and (a, c, f) in wind_ratios:
                 lines.append("- " + F.against_same_air_data(a, f, r, wind_ratios[(a, c, f)]))
-    lines += ["", "- " + F.goal_overall(fig_ok, held_ok)]
+    fig_in = bool(aircraft) and all(in_sample.get(a, {}).get("fig11", False) for a in aircraft)
+    lines += ["", "- " + F.goal_overall(fig_ok, held_ok, fig_in, equal_budget)]
     nav = df[df["section"] == "fig11_nav"]
     for a in aircraft:  # the same Figure 11 with the held-out family's own-position noise
         mine = nav[nav["aircraft"] == a]
@@ -250,12 +269,14 @@ def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tup
             lab = SEP.join(("own-position noise", goal))
             lines.append("- " + F.goal_under_noise(
                 a, F.NAV_NOISE_M, _value(mine, lab), _value(mine, lab, "max_error_3d_m"),
-                _value(mine, SEP.join(("own-position noise", "linear PID")))))
+                _value(mine, SEP.join(("own-position noise", "linear PID"))),
+                _sample(in_sample, a, "fig11_nav", goal)))
     for a in aircraft:  # how much of the shipped figure is margin, how much one draw
         sens = df[(df["aircraft"] == a) & (df["section"] == "fig11_sens")]
         if not sens.empty:
             lines.append("- " + F.sensitivity(a, {float(lab.rsplit(SEP, 1)[1]): (
-                _value(sens, lab), _value(sens, lab, "max_error_3d_m")) for lab in sens["label"]}))
+                _value(sens, lab), _value(sens, lab, "max_error_3d_m")) for lab in sens["label"]},
+                _sample(in_sample, a, "fig11_sens", goal)))
     if not all(fig_ok.values()):  # the closest row of the whole ablation, and what limits it
         rows_rms: dict[str, dict[str, float]] = {}
         for a in aircraft:
@@ -274,13 +295,16 @@ def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tup
             fig = df[(df["aircraft"] == a) & (df["section"] == "fig11")]
             lines.append("- " + F.any_row_meets(a, {lab: (_value(fig, lab), _value(fig, lab, "max_error_3d_m"))
                                                     for lab in fig["label"]}))
-    lines.append("")
+    note = _sample_all(in_sample, aircraft, "fig11", goal)
+    lines += ["", f"Figure 11 (`scenarios/combined.yaml`) flown by `{goal}`{f' ({note})' if note else ''}: RMS 3-D, "
+              "maximum 3-D and RMS per axis, m.", ""]
     lines += _table(["aircraft", "Figure 11 RMS 3-D", "max 3-D", "RMS E_x", "RMS E_y", "RMS E_z"], rows)
     loo = df[df["section"] == "fig11_loo"]
     if not loo.empty:  # the shipped set with one escape off at a time
         offs = list(dict.fromkeys(loo["label"]))
-        lines += ["", f"Figure 11 with one of `{goal}`'s escapes set back to the paper's at a time, its gains held: "
-                  "RMS 3-D / maximum 3-D, m.", ""]
+        note = _sample_all(in_sample, aircraft, "fig11_loo", goal)
+        lines += ["", f"Figure 11 with one of `{goal}`'s escapes set back to the paper's at a time, its gains held"
+                  f"{f' ({note})' if note else ''}: RMS 3-D / maximum 3-D, m.", ""]
         table_rows = []
         for a in aircraft:
             fig = df[(df["aircraft"] == a) & (df["section"] == "fig11")]
@@ -296,6 +320,82 @@ def _goal_section(df: pd.DataFrame, aircraft: Sequence[str], ratios: Mapping[tup
             lines.append("- " + F.owes_most(a, _value(fig, SEP.join(("shipped", goal))),
                                             {o.split(SEP, 1)[1]: _value(mine, o) for o in offs}))
     return lines + [""]
+
+
+def _row_budgets(tuned: Mapping[str, Mapping[str, Mapping[str, Any]]], controllers: Sequence[str],
+                 goal_info: Mapping[str, Any], goal: str) -> dict[str, tuple[int, int, str, int]]:
+    """Row label -> (trials that went into its gains, searches, training set, its cases), for
+    F.budgets: a tuned row's committed tune and this command's trials (one label per aircraft
+    where the aircraft differ), the goal set's searches. Empty where the data do not say."""
+    out: dict[str, tuple[int, int, str, int]] = {}
+    for c in controllers:
+        each = {}
+        for a, rows in tuned.items():
+            t = rows.get(c, {})
+            if "committed_trials" not in t or "finished" not in t:
+                return {}
+            committed = int(t["committed_trials"])
+            each[a] = (committed + int(t["finished"]), 2 if committed else 1, str(t["training"]), int(t["cases"]))
+        if len(set(each.values())) == 1:
+            out[c] = next(iter(each.values()))
+        else:
+            out.update({f"{c} on {a}": b for a, b in each.items()})
+    if goal_info.get("trials"):
+        trials = [int(x) for x in goal_info["trials"]]
+        out[goal] = (sum(trials), len(trials), str(goal_info["training"]), int(goal_info["cases"]))
+    return out
+
+
+def _budget_lines(tuned: Mapping[str, Mapping[str, Mapping[str, Any]]], controllers: Sequence[str],
+                  goal_info: Mapping[str, Any], goal: str, trials: int,
+                  row_budgets: Mapping[str, tuple[int, int, str, int]]) -> list[str]:
+    """The budget paragraph: how the rows were tuned, each row's budget as it was, and the rules
+    on them (F.budgets, F.tuned_with_keys)."""
+    aircraft = list(tuned)
+    committed = sorted({int(t["committed_trials"]) for rows in tuned.values() for t in rows.values()
+                        if "committed_trials" in t})
+    of = (f"{committed[0]}-trial " if len(committed) == 1 else
+          f"{committed[0]}-{committed[-1]}-trial " if committed else "")
+    text = (f"Every tuned row (each escape set of the AAPF-PID, printed form, and the linear PID, plain and with the "
+            f"escapes' wind triangle and flight-path pitch) is tuned on each aircraft by this command with aapf-tune: "
+            f"its law's committed {of}tune (`tunes/results/`, found without the row's escapes or air data) as the "
+            f"start, then {trials} more trials with the row's keys (TPE, the training set and objective of "
+            f"`tunes/training.yaml`).")
+    if goal_info.get("trials"):
+        g = [int(x) for x in goal_info["trials"]]
+        held = (", which holds Figure 11" if aircraft and all(
+            (goal_info.get("in_sample") or {}).get(a, {}).get("fig11", False) for a in aircraft) else "")
+        text += (f" `{goal}` (`scenarios/{goal}.yaml`) is not tuned by this command: its gains, one set for every "
+                 f"aircraft, come from {sum(g)} trials over {len(g)} searches of `tunes/{goal}.yaml` on its own "
+                 f"{goal_info['cases']}-case training set (`{goal_info['training']}`{held}).")
+    lines = [text, ""]
+    if not row_budgets:
+        return lines
+    head = ["row", "keys on its law's tune", "trials", "training set", *(f"{a}: best trial" for a in aircraft)]
+    rows = []
+    for c in controllers:
+        first = tuned[aircraft[0]][c]
+        counts = {f"{int(t[c]['committed_trials'])} + {int(t[c]['finished'])}" for t in tuned.values()}
+        best = []
+        for a in aircraft:
+            b = tuned[a][c].get("best_trial")
+            best.append("n/a" if b is None else ("0 (the start)" if int(b) == 0 else str(int(b))))
+        rows.append([c, ", ".join(first.get("keys") or []) or "none", " / ".join(sorted(counts)),
+                     f"`{first['training']}` ({int(first['cases'])} cases)", *best])
+    if goal_info.get("trials"):
+        g = [int(x) for x in goal_info["trials"]]
+        rows.append([goal, "its escapes", " + ".join(map(str, g)) + f" = {sum(g)}",
+                     f"`{goal_info['training']}` ({int(goal_info['cases'])} cases)", *("n/a" for _ in aircraft)])
+    lines += _table(head, rows)
+    of_goal = (f"; for `{goal}`, each search's ({goal_info['source']})" if goal_info.get("trials") and
+               goal_info.get("source") else "")
+    lines += ["", f"Trials: the committed tune's + this command's (its start included){of_goal}.", ""]
+    lines.append("- " + F.budgets(row_budgets))
+    keyed = {c: (tuple(tuned[aircraft[0]][c].get("keys") or ()),
+                 {a: int(tuned[a][c].get("best_trial", -1)) for a in aircraft},
+                 int(tuned[aircraft[0]][c]["finished"])) for c in controllers}
+    lines += ["- " + F.tuned_with_keys(keyed), ""]
+    return lines
 
 
 def write(df: pd.DataFrame, tuned: Mapping[str, Mapping[str, Mapping[str, Any]]], budget: Mapping[str, Any],
@@ -319,6 +419,10 @@ def write(df: pd.DataFrame, tuned: Mapping[str, Mapping[str, Mapping[str, Any]]]
             "tuned": {a: {c: dict(v) for c, v in t.items()} for a, t in tuned.items()}}
     write_text(out / "ablation.json", json.dumps(data, indent=1, sort_keys=True, default=str) + "\n")
     phases = ", ".join(f"{k} {v / 60:.1f} min" for k, v in budget["phases_s"].items())
+    goal_info = budget.get("goal") or {}
+    in_sample: Mapping[str, Mapping[str, bool]] = goal_info.get("in_sample") or {}
+    row_budgets = _row_budgets(tuned, controllers, goal_info, goal)
+    equal_budget = len(set(row_budgets.values())) <= 1
     lines = [
         "# The escapes: an ablation", "",
         "Generated by `make ablation-report` (`python -m harness.report.ablation --out docs/reproduction "
@@ -327,12 +431,10 @@ def write(df: pd.DataFrame, tuned: Mapping[str, Mapping[str, Mapping[str, Any]]]
         "docs/equations.md section 10; the data are `ablation.csv` (every run) and `ablation.json` (the budget "
         "and every tuned gain set) beside this page.", "",
         "## Budget", "",
-        f"Every controller (each escape set of the AAPF-PID, printed form, and the linear PID, plain and with "
-        f"the escapes' wind triangle and flight-path pitch) is tuned on each "
-        f"aircraft by aapf-tune with the same budget: its law's committed 40-trial tune (`tunes/results/`) as "
-        f"the start, then {budget['trials']} more trials (TPE, the training set and objective of "
-        f"`tunes/training.yaml`). The held-out turbulence family is cut to {budget['turbulence_seeds']} seeds. "
-        f"{budget['workers']} worker processes; this run took {budget['wall_s'] / 60:.1f} min of wall time "
+        *_budget_lines(tuned, controllers, goal_info, goal, budget["trials"], row_budgets),
+        f"The held-out turbulence family is cut to {budget['turbulence_seeds']} seeds. "
+        f"{budget['workers']} worker process{'es' if budget['workers'] != 1 else ''}; "
+        f"this run took {budget['wall_s'] / 60:.1f} min of wall time "
         f"({phases}). The heading bound flown alone is {budget['heading_limit_deg']:g} deg, the V_y bound "
         f"{budget['lateral_limit_mps']:g} m/s.", "",
     ]
@@ -347,17 +449,20 @@ def write(df: pd.DataFrame, tuned: Mapping[str, Mapping[str, Mapping[str, Any]]]
     wind_ratios = None
     if LINEAR_WIND in controllers:
         _, wind_ratios = _tuned_section(df, aircraft, [*controllers, goal], baseline=LINEAR_WIND)
-    lines += _goal_section(df, aircraft, ratios, goal, goal_controller, wind_ratios)
+    lines += _goal_section(df, aircraft, ratios, goal, goal_controller, wind_ratios, in_sample, equal_budget)
     lines += _fig11_section(df, aircraft, sets)
     if has_pm:
         lines += _fig11_section(df, aircraft, sets, "fig11_pm", "the point mass like each aircraft")
     lines += _tables_section(df, aircraft, sets)
     if has_pm and (df["section"] == "table2_pm").any():
         lines += _fidelity_section(df, aircraft, sets, goal)
-    tuned_lines, _ = _tuned_section(df, aircraft, [*controllers, goal])
+    fig_in = bool(aircraft) and all(in_sample.get(a, {}).get("fig11", False) for a in aircraft)
+    tuned_lines, _ = _tuned_section(df, aircraft, [*controllers, goal], equal_budget=equal_budget,
+                                    figure11_in_sample=fig_in, goal=goal)
     lines += tuned_lines
-    if (df["section"] == "heldout_pm").any():
-        lines += _tuned_section(df, aircraft, [*controllers, goal], "_pm", "the point mass like each aircraft")[0]
+    if (df["section"] == "heldout_pm").any():  # the point mass's Figure 11 is not a training flight
+        lines += _tuned_section(df, aircraft, [*controllers, goal], "_pm", "the point mass like each aircraft",
+                                equal_budget=equal_budget, goal=goal)[0]
     md = out / "ablation.md"
     write_text(md, "\n".join(lines).rstrip() + "\n")
     return md
