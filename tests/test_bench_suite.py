@@ -53,8 +53,13 @@ def test_a_test_case_that_is_a_training_case_is_refused_naming_both():
     with pytest.raises(SuiteError, match=r"gust_amplitude \(sneaked in, seed 7, zagi\) is the training case "
                                          r"'Figure 11'"):
         _suite(data)
-    data["test"]["families"]["gust_amplitude"]["seeds"] = [0]  # another turbulence/noise seed: another flight
-    _suite(data)
+    data["test"]["families"]["gust_amplitude"]["seeds"] = [0]  # a calm flight's seed draws nothing: the same flight
+    with pytest.raises(SuiteError, match=r"\(sneaked in, seed 0, zagi\) is the training case 'Figure 11'"):
+        _suite(data)
+    fam = data["test"]["families"]["gust_amplitude"]
+    fam["cases"][-1]["set"] = {**fam["cases"][-1]["set"], "turbulence": {"kind": "milspec", "windspeed_20ft_mps": 5,
+                                                                          "severity": 3}}
+    _suite(data)  # with turbulence the seed is drawn from: seed 0 is another flight than seed 7
 
 
 def test_an_entry_cannot_bring_its_own_budget_or_gains():

@@ -221,14 +221,26 @@ class Suite:
 FLIGHT_EXCLUDE = ("name", "description", "controller", "metrics", "expect", "expect_for")
 
 
+def seed_is_drawn(scenario: Any) -> bool:
+    """Whether anything in the flight draws from the scenario's ``seed``: its turbulence, its
+    followers, or own-position noise without a seed of its own."""
+    from harness.config.navigation import Navigation
+
+    nav = scenario.navigation
+    return scenario.turbulence.kind != "none" or bool(scenario.followers) or (nav != Navigation() and nav.seed is None)
+
+
 def flight_hash(raw: Mapping[str, Any]) -> str:
     """sha256 of the validated scenario with what does not change the flight's air, path and
-    start taken out (names, controller, metrics window, bounds): two cases with one flight
-    hash are the same case, whatever controller flies them."""
+    start taken out (names, controller, metrics window, bounds, and the seed where nothing
+    draws from it): two cases with one flight hash are the same case, whatever controller
+    flies them and whatever seed a calm flight carries."""
     scenario = scenario_from_dict({**raw, "controller": {"type": "aapf_pid"}, "expect": {}, "expect_for": {}})
     d = scenario.canonical_dict()
     for k in FLIGHT_EXCLUDE:
         d.pop(k, None)
+    if not seed_is_drawn(scenario):
+        d.pop("seed", None)
     return hashlib.sha256(json.dumps(d, sort_keys=True, separators=(",", ":")).encode()).hexdigest()
 
 

@@ -151,18 +151,11 @@ def goal_budget(path: Path | None = None) -> dict[str, Any]:
 
 
 def flight_key(raw: Mapping[str, Any]) -> str:
-    """The flight hash of a scenario (harness.bench.suite.flight_hash: controller, names, metrics
-    and bounds left out), its seed left out too where nothing in the flight draws from it (no
-    turbulence, no followers, no own-position noise seeded from the scenario's seed): the same
-    gusts flown with another seed are the same flight."""
+    """The flight hash of a scenario (:func:`harness.bench.suite.flight_hash`: controller, names,
+    metrics and bounds left out, and the seed where nothing in the flight draws from it)."""
     from harness.bench.suite import flight_hash
-    from harness.config import scenario_from_dict
-    from harness.config.navigation import Navigation
 
-    sc = scenario_from_dict({**raw, "controller": {"type": "aapf_pid"}, "expect": {}, "expect_for": {}})
-    nav = sc.navigation
-    drawn = sc.turbulence.kind != "none" or bool(sc.followers) or (nav != Navigation() and nav.seed is None)
-    return flight_hash(raw if drawn else {**raw, "seed": 0})
+    return flight_hash(raw)
 
 
 def training_flights(path: Path | None = None) -> set[str]:
