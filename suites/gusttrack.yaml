@@ -27,6 +27,9 @@ entries:
   - name: aapf_escapes
     label: AAPF-PID + escapes
     information: none
+    start_note: &head_start >-
+      the gains of scenarios/escape_combined.yaml, the end of about 1,340 earlier trials on a training set
+      holding Figure 11 (a head start over every other entry)
     controller: &escapes {type: aapf_pid, x_form: printed, airspeed_command: x_channel,
                           x_integral_reset: zone_change, climb_feed_forward: true}
     space: &escape_space
@@ -60,6 +63,7 @@ entries:
   - name: aapf_escapes_air
     label: AAPF-PID + escapes + air data
     information: wind_triangle+flight_path
+    start_note: *head_start
     controller: {<<: *escapes, wind_correction: triangle, pitch_reference: flight_path}
     space:
       <<: *escape_space

@@ -201,7 +201,9 @@ def markdown(suite: Suite, rows: Sequence[F.LeaderRow], controllers: Mapping[str
             out.append(f"| {e.title} | {e.controller['type']} | {e.information} | 0 (untuned: {e.untuned}) | | "
                        f"{e.training_note or 'its own gains'} |")
         else:
-            start = f"tuning `{e.tuning}`" if e.tuning else "the suite's start"
+            start = e.start_note or (f"tuning `{e.tuning}`" if e.tuning else "the suite's start")
+            if t["best_trial"] == 0:
+                start += "; kept: no trial beat it"
             out.append(f"| {e.title} | {e.controller['type']} | {e.information} | {t['finished']} | "
                        f"{t['objective']:.4g} (trial {t['best_trial']}) | {start} |")
     out += ["", "The training objective is a training figure, shown for the budget's sake; no figure of the "

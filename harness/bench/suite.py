@@ -56,6 +56,7 @@ class Entry(_Model):
     start: dict[str, Any] = Field(default_factory=dict)
     untuned: Literal[UNTUNED] | None = None  # type: ignore[valid-type]
     training_note: str = ""
+    start_note: str = ""  # where a tuned entry's start comes from, when that is a head start to state
 
     @field_validator("name")
     @classmethod
