@@ -126,3 +126,18 @@ def test_the_report_block_is_spliced_once_and_replaced_in_place(tmp_path):
     twice = splice(once, section(tmp_path))
     assert twice.count(OPEN) == 1 and "**No.** because." in twice and "make leaderboard" not in twice
     assert twice.endswith("## Claims, as measured\n\ntext\n")
+
+
+def test_cost_json_adds_each_call_of_a_resumed_race(tmp_path):
+    import json
+
+    from harness.bench.render import cost_text
+
+    path = tmp_path / "cost.json"
+    path.write_text(cost_text(path, 100.0, 180.0, 2, 10, 5))
+    path.write_text(cost_text(path, 10.0, 9.0, 1, 10, 5))
+    cost = json.loads(path.read_text())
+    assert (cost["total_wall_s"], cost["total_cpu_s"]) == (110.0, 189.0)
+    assert [c["workers"] for c in cost["calls"]] == [2, 1]
+    path.write_text("[1, 2]")  # not ours, or broken: this call alone
+    assert json.loads(cost_text(path, 1.0, 1.0, 1, 1, 1))["total_wall_s"] == 1.0

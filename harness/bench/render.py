@@ -11,6 +11,7 @@ import csv
 import io
 import json
 import math
+import os
 import platform
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -93,7 +94,7 @@ def _fmt(v: float, digits: int = 3) -> str:
 
 
 def markdown(suite: Suite, rows: Sequence[F.LeaderRow], controllers: Mapping[str, Mapping[str, Any]],
-             tuned: Mapping[str, Mapping[str, Any]], workers: int) -> str:
+             tuned: Mapping[str, Mapping[str, Any]]) -> str:
     """The page: every sentence from a rule of :mod:`harness.bench.findings`."""
     spec = suite.spec
     titles = {e.name: e.title for e in suite.entries}
@@ -208,8 +209,8 @@ def markdown(suite: Suite, rows: Sequence[F.LeaderRow], controllers: Mapping[str
                        f"{t['objective']:.4g} (trial {t['best_trial']}) | {start} |")
     out += ["", "The training objective is a training figure, shown for the budget's sake; no figure of the "
             "`train` rows of `leaderboard.csv` is a result.", "",
-            f"The race ran with `--workers {workers}`; its wall and CPU time are in `cost.json` (the one output "
-            f"that differs between two runs), machine {platform.machine()}.", ""]
+            "The race's wall and CPU time, its workers and the machine are in `cost.json`, the one output that "
+            "differs between two runs of the race.", ""]
     return "\n".join(out)
 
 
@@ -269,14 +270,42 @@ def write_outputs(suite: Suite, out: Path, runs: Sequence[BenchRun], rows: Mappi
     lrows = leader_rows(suite, runs, rows, tuned)
     paths = {"csv": out / "leaderboard.csv", "md": out / "leaderboard.md", "cost": out / "cost.json"}
     write_text(paths["csv"], csv_text(lrows))
-    write_text(paths["md"], markdown(suite, lrows, controllers, tuned, workers))
+    write_text(paths["md"], markdown(suite, lrows, controllers, tuned))
     (out / "entries").mkdir(exist_ok=True)
     for e in suite.entries:
         p = out / "entries" / f"{e.name}.yaml"
         write_text(p, entry_yaml(suite, e.name, controllers[e.name], tuned.get(e.name)))
         paths[f"entry {e.name}"] = p
-    cost = {"wall_s": round(wall_s, 1), "cpu_s": round(cpu_s, 1), "workers": workers, "runs": len(runs),
-            "tune_trials": sum(int(t["finished"]) for t in tuned.values()), "machine": platform.machine(),
-            "processor": platform.processor() or platform.machine(), "python": platform.python_version()}
-    write_text(paths["cost"], json.dumps(cost, indent=2) + "\n")
+    write_text(paths["cost"], cost_text(paths["cost"], wall_s, cpu_s, workers, len(runs),
+                                        sum(int(t["finished"]) for t in tuned.values())))
     return paths
+
+
+def cost_text(path: Path, wall_s: float, cpu_s: float, workers: int, runs: int, trials: int) -> str:
+    """``cost.json``: this call appended to the earlier calls of the same race (a resumed race
+    costs the sum of its calls; the first call of a race from an empty folder is its whole
+    cost), with the machine."""
+    calls: list[dict[str, Any]] = []
+    try:
+        old = json.loads(path.read_text(encoding="utf-8"))
+        if isinstance(old, dict) and isinstance(old.get("calls"), list):
+            calls = [c for c in old["calls"] if isinstance(c, dict)]
+    except (OSError, ValueError):
+        pass
+    calls.append({"wall_s": round(wall_s, 1), "cpu_s": round(cpu_s, 1), "workers": workers})
+    cost = {"total_wall_s": round(sum(float(c.get("wall_s", 0)) for c in calls), 1),
+            "total_cpu_s": round(sum(float(c.get("cpu_s", 0)) for c in calls), 1),
+            "runs": runs, "tune_trials": trials, "calls": calls, "cpus": os.cpu_count(),
+            "machine": platform.machine(), "processor": _processor(), "python": platform.python_version()}
+    return json.dumps(cost, indent=2) + "\n"
+
+
+def _processor() -> str:
+    """The CPU's model name (Linux), else what platform knows."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
