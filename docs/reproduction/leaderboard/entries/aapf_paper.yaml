@@ -1,0 +1,23 @@
+# Written by aapf-bench: gusttrack.yaml, entry 'aapf_paper' (untuned: paper).
+# Its controller block is what the race flew on every aircraft; the scenario is the first test case
+# (gust_amplitude/lateral 2 m/s) on zagi. Run it: aapf-run THIS_FILE [--set aircraft=...]
+name: gusttrack_aapf_paper
+description: 'AAPF-PID, paper gains: what it flew in the race gusttrack'
+aircraft: zagi
+duration_s: 100
+sim_rate_hz: 120
+controller_rate_hz: 40
+seed: 0
+leader:
+  alt_m: 150
+  course_deg: 0
+  speed: {initial_mps: 10, final_mps: 15, ramp_s: 2}
+uav: {along_track_m: -20, cross_track_m: -10, airspeed_mps: 15}
+controller: {type: aapf_pid, x_form: printed, alpha: 10, beta: 10, gamma: 10, epsilon: 0.3, delta_ix1: 1, delta_ix2: 1,
+  delta_iy: 1, delta_iz: 1, delta_dx1: 10, delta_dx2: 10, delta_dy: 10, delta_dz: 10}
+limits: {roll_deg: 30, pitch_deg: 15, airspeed_min_mps: 10, airspeed_max_mps: 20}
+gusts:
+- {direction: lateral_from_left, amplitude_mps: 2, length_m: 30, start_s: 50, reverse_s: 70}
+metrics: {window_start_s: 40, settling_band_m: 0.5, steady_window_s: 5}
+expect: {}
+expect_for: {}

@@ -1,0 +1,24 @@
+# Written by aapf-bench: gusttrack.yaml, entry 'vector_field' (tuned: 60 trials, best trial 43, training objective 4.54134).
+# Its controller block is what the race flew on every aircraft; the scenario is the first test case
+# (gust_amplitude/lateral 2 m/s) on zagi. Run it: aapf-run THIS_FILE [--set aircraft=...]
+name: gusttrack_vector_field
+description: 'vector field: what it flew in the race gusttrack'
+aircraft: zagi
+duration_s: 100
+sim_rate_hz: 120
+controller_rate_hz: 40
+seed: 0
+leader:
+  alt_m: 150
+  course_deg: 0
+  speed: {initial_mps: 10, final_mps: 15, ramp_s: 2}
+uav: {along_track_m: -20, cross_track_m: -10, airspeed_mps: 15}
+controller: {type: vector_field, crab_correction: false, chi_inf_deg: 68.83902809883888, k_path_per_m: 0.14044975115269648,
+  ki_y_radpms: 0.0024844764888634695, turn_lead_s: 0.20092064008551172, kp_x: 1.1218546829641476, ki_x: 0.05983707750086855,
+  kp_z: 0.24310456615456688, ki_z: 0.0019725315695343997}
+limits: {roll_deg: 30, pitch_deg: 15, airspeed_min_mps: 10, airspeed_max_mps: 20}
+gusts:
+- {direction: lateral_from_left, amplitude_mps: 2, length_m: 30, start_s: 50, reverse_s: 70}
+metrics: {window_start_s: 40, settling_band_m: 0.5, steady_window_s: 5}
+expect: {}
+expect_for: {}
