@@ -141,3 +141,21 @@ def test_cost_json_adds_each_call_of_a_resumed_race(tmp_path):
     assert [c["workers"] for c in cost["calls"]] == [2, 1]
     path.write_text("[1, 2]")  # not ours, or broken: this call alone
     assert json.loads(cost_text(path, 1.0, 1.0, 1, 1, 1))["total_wall_s"] == 1.0
+
+
+@pytest.mark.parametrize("entry", ["linear_pid_air", "aapf_escapes_air", "aapf_paper"])
+def test_a_committed_entry_flies_its_leaderboard_row_again(entry):
+    """The committed leaderboard is what the race flew: an entry's scenario file (its controller
+    on the first test case, first aircraft) gives that row's figures to the CSV's 6 digits."""
+    from harness import api
+
+    board = ROOT / "docs" / "reproduction" / "leaderboard"
+    rows = list(csv.DictReader((board / "leaderboard.csv").open()))
+    suite = load_suite(SHIPPED)
+    first = suite.test[0]
+    row = next(r for r in rows if r["entry"] == entry and r["aircraft"] == first.aircraft and r["split"] == "test"
+               and r["case"] == first.label and r["condition"] == "nominal" and int(r["seed"]) == first.seed)
+    summary = api.run(board / "entries" / f"{entry}.yaml").summary
+    for key in ("rms_error_3d_m", "max_error_3d_m"):
+        assert f"{summary[key]:.6g}" == row[key], key
+    assert summary["regime"] == row["regime"]
