@@ -37,6 +37,7 @@ class TrackingInput(NamedTuple):
     dt_s: float
     uav_heading_rel_rad: float  # the UAV's heading minus the point's course (not wrapped)
     uav_pitch_rad: float  # the UAV's pitch attitude
+    uav_roll_rad: float = 0.0  # the UAV's bank angle (positive right wing down)
 
 
 class Command(NamedTuple):

@@ -31,7 +31,7 @@ import numpy as np
 
 from harness.backends import STATE_FIELDS, Backend, InitialConditions, Limits, TrimReport
 from harness.config.scenario import Scenario
-from harness.controllers import OuterLoop, TrackingInput
+from harness.controllers import Command, OuterLoop, TrackingInput
 from harness.sim.divergence import Divergence, DivergenceCheck, trim_check
 from harness.sim.leader import LeaderTrajectory
 from harness.wind import WindModel, WindState, build_wind, combined
@@ -73,6 +73,9 @@ Gust = tuple[float, float, float]
 Stepper = Callable[[float, float, tuple[float, float, float]], Gust]
 Update = Callable[[int, float, float, float, float, float, float, float, float,
                    "tuple[float, ...] | None"], "str | None"]
+Sense = Callable[[int, float, float, float, float, float, float, float, float,
+                  "tuple[float, ...] | None"], "TrackingInput | None"]
+Act = Callable[[int, Command], "str | None"]
 
 
 def set_turbulence(backend: Backend, scenario: Scenario) -> None:
@@ -145,6 +148,10 @@ class _Reading:
         self.known_error: tuple[float, float, float] = (math.nan, math.nan, math.nan)
         self.divergence: Divergence | None = None
 
+    @property
+    def cause(self) -> str | None:
+        return None if self.divergence is None else self.divergence.cause
+
 
 class UavLoop:
     """One UAV under its outer loop, set up as every run sets up a UAV: initial conditions
@@ -159,11 +166,19 @@ class UavLoop:
     unless ``k`` is the last update or the run diverged, advances the aircraft to the next
     update; it returns None, or the cause of the divergence (then in :attr:`divergence`).
 
+    The update is two halves, :attr:`sense` and :attr:`act`, for a driver that asks for the
+    command elsewhere (harness/gym: a policy between two calls): ``sense(k, ...)``, with the
+    same arguments, reads the state and returns the controller's :class:`TrackingInput`, or
+    None on a divergence (its row logged); ``act(k, command)`` writes the setpoints of
+    ``command``, logs row ``k`` and advances; :attr:`update` is
+    ``act(k, controller.update(sense(k, ...)))``.
+
     ``open_log(nbytes, width)`` gives the raw log's buffer (default a bytearray);
     ``own_state`` is the navigation seam (:data:`OwnState`; None: the exact state, no call).
     """
 
-    __slots__ = ("backend", "controller", "trim", "columns", "width", "update", "_buf", "_n", "_reading")
+    __slots__ = ("backend", "controller", "trim", "columns", "width", "sense", "act", "update", "_buf", "_n",
+                 "_reading")
 
     def __init__(self, scenario: Scenario, backend: Backend, controller: OuterLoop, ic: InitialConditions,
                  limits: Limits, course_at_s: Callable[[float], float], *,
@@ -180,7 +195,7 @@ class UavLoop:
         row_format = struct.Struct(f"{width}d")
         buf = self._buf = bytearray(row_format.size * n) if open_log is None else open_log(row_format.size * n, width)
         reading = self._reading = _Reading()
-        self.update: Update = _pipeline(
+        self.sense, self.act, self.update = _pipeline(
             reading, buf, row_format, n_terms, backend, controller, trim_check(scenario.divergence, self.trim), advance,
             1.0 / scenario.controller_rate_hz, pitch_offset, n - 1, own_state)
 
@@ -205,8 +220,9 @@ class UavLoop:
 
 def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: int, backend: Backend,
               controller: OuterLoop, check: DivergenceCheck, advance: Stepper,
-              dt_c: float, pitch_offset: float, last: int, own_state: OwnState | None) -> Update:
-    """The update of :class:`UavLoop` (see there), its locals bound once."""
+              dt_c: float, pitch_offset: float, last: int, own_state: OwnState | None) -> tuple[Sense, Act, Update]:
+    """The halves of the update of :class:`UavLoop` (see there) and the update itself, their
+    locals bound once."""
     pack_into, row_bytes = row_format.pack_into, row_format.size
     nan_terms = (math.nan,) * n_terms
     read_state = backend.state_values
@@ -218,10 +234,19 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
     nan = math.nan
     exact_state = own_state is None
     gust = CALM
+    # what sense leaves for act: the state, the time, the point's course, the logged error and its rate
+    held: tuple[Any, ...] = ()
 
-    def pipeline(k: int, t: float, pn: float, pe: float, pa: float, course: float, speed: float, rate: float,
-                 vz: float, truth: tuple[float, ...] | None) -> str | None:
-        nonlocal gust
+    def lost(k: int, t: float, cause: str, st: tuple[float, ...], tx: float, ty: float, tz: float,
+             tde: tuple[float, float, float]) -> str:
+        reading.divergence = Divergence(time_s=t, cause=cause)
+        pack_into(buf, k * row_bytes, *st, tx, ty, tz, tde[0], tde[1], tde[2],
+                  nan, nan, nan, nan, gust[0], gust[1], gust[2], *nan_terms)
+        return cause
+
+    def sense(k: int, t: float, pn: float, pe: float, pa: float, course: float, speed: float, rate: float,
+              vz: float, truth: tuple[float, ...] | None) -> TrackingInput | None:
+        nonlocal held
         st = read_state()
         reading.state = st
         (_, north, east, alt, agl, vn, ve, vd, airspeed, _, roll, pitch, heading,
@@ -259,20 +284,22 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
             tde = (tc * dvn + ts * dve + trate * ty, -ts * dvn + tc * dve - trate * tx, tvz + vd)
             reading.known_error = (ex, ey, ez)
         cause = diverged(t, north, east, alt, agl, airspeed, roll, pitch, heading, sqrt(tx * tx + ty * ty + tz * tz))
-        # error -> outer loop -> setpoints
-        if cause is None:
-            cmd = update(new_input(TrackingInput, ((ex, ey, ez), de, speed, rate, u_vel, airspeed, dt_c,
-                                                      heading - course, pitch)))
-            heading_sp = (course + cmd.heading_offset_rad) % TWO_PI
-            pitch_sp, airspeed_sp = cmd.pitch_rad + pitch_offset, cmd.airspeed_mps
-            if not isfinite(heading_sp + pitch_sp + airspeed_sp) and not all(
-                    isfinite(v) for v in (heading_sp, pitch_sp, airspeed_sp)):
-                cause = "non-finite setpoint from the controller"
         if cause is not None:
-            reading.divergence = Divergence(time_s=t, cause=cause)
-            pack_into(buf, k * row_bytes, *st, tx, ty, tz, tde[0], tde[1], tde[2],
-                      nan, nan, nan, nan, gust[0], gust[1], gust[2], *nan_terms)
-            return cause
+            lost(k, t, cause, st, tx, ty, tz, tde)
+            return None
+        held = (st, t, course, tx, ty, tz, tde)
+        return new_input(TrackingInput, ((ex, ey, ez), de, speed, rate, u_vel, airspeed, dt_c,
+                                         heading - course, pitch, roll))
+
+    def act(k: int, cmd: Command) -> str | None:
+        nonlocal gust
+        st, t, course, tx, ty, tz, tde = held
+        # the outer loop's command -> setpoints
+        heading_sp = (course + cmd.heading_offset_rad) % TWO_PI
+        pitch_sp, airspeed_sp = cmd.pitch_rad + pitch_offset, cmd.airspeed_mps
+        if not isfinite(heading_sp + pitch_sp + airspeed_sp) and not all(
+                isfinite(v) for v in (heading_sp, pitch_sp, airspeed_sp)):
+            return lost(k, t, "non-finite setpoint from the controller", st, tx, ty, tz, tde)
         # setpoints -> autopilot channels -> aircraft
         set_setpoints(heading_rad=heading_sp, pitch_rad=pitch_sp, airspeed_mps=airspeed_sp)
         pack_into(buf, k * row_bytes, *st, tx, ty, tz, tde[0], tde[1], tde[2],
@@ -280,14 +307,22 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
         if k == last:
             return None
         try:
-            gust = advance(t, airspeed, (north, east, -alt))
+            gust = advance(t, st[8], (st[1], st[2], -st[3]))
         except Exception as exc:  # the flight model gave up: a divergence, not a crash
             cause = f"flight model error: {exc}"
             reading.divergence = Divergence(time_s=t, cause=cause)
             return cause
         return None
 
-    return pipeline
+    def pipeline(k: int, t: float, pn: float, pe: float, pa: float, course: float, speed: float, rate: float,
+                 vz: float, truth: tuple[float, ...] | None) -> str | None:
+        inp = sense(k, t, pn, pe, pa, course, speed, rate, vz, truth)
+        if inp is None:  # diverged: the row is logged
+            return reading.cause
+        # error -> outer loop -> setpoints
+        return act(k, update(inp))
+
+    return sense, act, pipeline
 
 
 def timeseries_array(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: float,
