@@ -132,13 +132,15 @@ def _count_finished(db: Path) -> int:
         return 0
 
 
-def _tune_job(args: tuple[Any, Path, bool, int, str | None]) -> dict[str, Any]:
-    """One entry's tune in this process (a pool worker): its study, one trial at a time."""
+def _tune_job(args: tuple[Any, Path, bool, int, str | None], pool_worker: bool = True) -> dict[str, Any]:
+    """One entry's tune in this process (a pool worker, or the command itself with
+    ``pool_worker=False``): its study, one trial at a time."""
     from harness.sweep.worker import _worker_init
     from harness.tune.study import run_tune
 
     tune, out, resume, parent, backend = args
-    _worker_init(parent)
+    if pool_worker:  # the command itself is not its own child: it would end itself at once
+        _worker_init(parent)
     res = run_tune(tune, out, workers=1, resume=resume or (out / "study.db").exists(), backend=backend,
                    plots=False)
     return {"finished": res.finished, "objective": res.best_value, "best_trial": res.best_trial,
@@ -176,7 +178,7 @@ def _tune_all(jobs: list[tuple[str, Any, Path]], workers: int, resume: bool, bac
                 client.close()
         elif workers <= 1:
             for name, a in args.items():
-                results[name] = _tune_job(a)
+                results[name] = _tune_job(a, pool_worker=False)
                 show()
         else:
             import multiprocessing
