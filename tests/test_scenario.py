@@ -63,7 +63,7 @@ def test_bad_input_names_field_and_value(data, field, value):
     ({"gusts": [{"direction_ned": [0, 0, 0], "amplitude_mps": 1, "start_s": 10}]},
      "gusts.0.direction_ned: must not be zero, got [0.0, 0.0, 0.0]"),
     ({"controller": {"type": "pid"}},
-     f"controller.type: must be one of {', '.join(controller_types())}, got 'pid'"),
+     f"controller.type: must be one of {', '.join(controller_types(adapters=True))}, got 'pid'"),
 ])
 def test_a_nested_validator_names_the_dotted_field_and_its_value_once(data, message):
     assert _err(data) == message

@@ -162,8 +162,9 @@ def test_backend_type_all_in_a_grid():
 
 def test_list_prints_every_registered_name_with_its_summary():
     lines = listing("controllers").splitlines()
-    assert [ln.split()[0] for ln in lines] == list(controller_types())
-    for ln, name in zip(lines, controller_types(), strict=True):
+    assert [ln.split()[0] for ln in lines] == list(controller_types(adapters=True))
+    assert controller_types(adapters=True)[-1] == "policy" and "policy" not in controller_types()
+    for ln, name in zip(lines, controller_types(adapters=True), strict=True):
         assert ln.endswith(controller_spec(name).summary)
     lines = listing("backends").splitlines()
     assert [ln.split()[0] for ln in lines] == list(backend_types())

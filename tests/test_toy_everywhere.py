@@ -63,7 +63,9 @@ def _module(path: Path, name: str):
 
 def test_listed_and_in_a_controller_type_grid():
     with registered_controller(TOY):
-        assert listing("controllers").splitlines()[-1].split() == ["toy_everywhere", "a", "toy", "cross-track", "law"]
+        lines = listing("controllers").splitlines()  # the laws in registration order, then the adapters (policy)
+        assert lines[len(controller_types()) - 1].split() == ["toy_everywhere", "a", "toy", "cross-track", "law"]
+        assert [ln.split()[0] for ln in lines[len(controller_types()):]] == ["policy"]
         base = str(ROOT / "scenarios" / "lateral.yaml")
         for grid in ("all", ["aapf_pid", "toy_everywhere"]):
             runs = expand(sweep_from_dict({"base": base, "grid": {"controller.type": grid}}))

@@ -85,13 +85,20 @@ def check_information(suite: Suite) -> None:
     """Each entry's declared ``information`` is what its controller is given: the wind
     estimate where its ``wind_correction`` is (or may be searched to) anything but ``none``
     or it reads the wind's crab (``crab_correction``), the flight-path pitch where its
-    ``pitch_reference`` is ``flight_path``."""
+    ``pitch_reference`` is ``flight_path``; a policy's is its ``information`` (the estimates in its
+    observation: harness/controllers/policy.py)."""
     for e in suite.entries:
         fixed, space, _ = entry_search(e) if e.untuned is None else (dict(e.controller), {}, {})
         try:
             config = scenario_from_dict({**suite.train[0].raw, "controller": fixed}).controller
         except ScenarioError as err:
             raise SuiteError(f"entries ({e.name}): {err}") from None
+        declared = getattr(config, "information", None)  # a policy: the estimates its observation holds
+        if isinstance(declared, str):
+            if declared != e.information:
+                raise SuiteError(f"entries ({e.name}): information: its policy's observation holds {declared!r} "
+                                 f"(wind_estimate, alpha_estimate), got {e.information!r}")
+            continue
         wind = {getattr(config, "wind_correction", "none")}
         if getattr(config, "crab_correction", False) is True:  # the UAV's heading less its course: the wind's crab
             wind = {"crab"}

@@ -63,7 +63,7 @@ def listing(what: str) -> str:
     elif what == "controllers":
         from harness.controllers import controller_spec, controller_types
 
-        rows = [(name, controller_spec(name).summary) for name in controller_types()]
+        rows = [(name, controller_spec(name).summary) for name in controller_types(adapters=True)]
     else:
         from harness.backends import backend_spec, backend_types
 
@@ -181,6 +181,10 @@ class _TooLong(Exception):
     """The run's arrays do not fit in memory (bad input: duration_s)."""
 
 
+class _BadPolicy(Exception):
+    """The run's policy module gave what cannot be flown (bad input: controller.module)."""
+
+
 def _err(message: str) -> None:
     print(f"{PROG}: error: {message}", file=sys.stderr)
 
@@ -225,6 +229,7 @@ def _fly(args: argparse.Namespace, t0: float, plotter, scenario, claim) -> int:
     from tqdm import tqdm
 
     from harness import api
+    from harness.controllers.policy import PolicyError
     from harness.outputs.owned import shown
 
     out_dir, tmp = claim.final, claim.tmp
@@ -253,6 +258,8 @@ def _fly(args: argparse.Namespace, t0: float, plotter, scenario, claim) -> int:
                 result = api.run(scenario, backend=backend, progress=progress, log_sink=stream)
             except MemoryError:  # the log and the point's samples are allocated up front, for every update
                 raise _TooLong from None
+            except PolicyError as err:  # a policy module that cannot fly (controller.type: policy): bad input
+                raise _BadPolicy(str(err)) from None
             finally:
                 bar.close()
             if stream is None:
@@ -276,6 +283,9 @@ def _fly(args: argparse.Namespace, t0: float, plotter, scenario, claim) -> int:
         if args.acmi is not None:
             paths.update(replay.write_recording(result, tmp, args.acmi))
         claim.commit()  # a whole run under out_dir, or none
+    except _BadPolicy as err:
+        _err(str(err))
+        return EXIT_BAD_INPUT
     except _TooLong:
         _err(f"duration_s: {scenario.n_updates} updates at {scenario.controller_rate_hz:g} Hz "
              f"need more memory than there is, got {scenario.duration_s!r}")

@@ -71,7 +71,12 @@ class ControllerSpec:
     """One controller: ``type`` (the tag in scenario files), ``config`` (its pydantic model,
     whose ``type`` field is ``Literal[type]``), ``build(config, limits) -> OuterLoop``, a
     one-line ``summary`` for listings, ``tunings`` (how aapf-tune searches it; none declared:
-    :func:`controller_tunings` derives one from the config's defaults) and its ``regime_terms``."""
+    :func:`controller_tunings` derives one from the config's defaults) and its ``regime_terms``.
+
+    ``adapter``: not a law but a way to fly one given elsewhere (``policy``: a policy module), so
+    flown only where a scenario names it: :func:`controller_types` (``all``, the tunes, the
+    baseline comparison) leaves it out, ``--list controllers`` shows it; ``example``: the keys
+    beyond its defaults that a valid config needs (the registration builds the loop from them)."""
 
     type: str
     config: builtins.type[ControllerConfig]
@@ -79,6 +84,8 @@ class ControllerSpec:
     summary: str = ""
     tunings: tuple[Tuning, ...] = ()
     regime_terms: RegimeTerms = RegimeTerms()
+    adapter: bool = False
+    example: Mapping[str, Any] = dataclasses.field(default_factory=dict)
 
 
 _REGISTRY: dict[str, ControllerSpec] = {}
@@ -118,7 +125,7 @@ def register_controller(spec: ControllerSpec) -> ControllerSpec:
         raise ValueError(f"controller type {spec.type!r} is registered already")
     if "type" not in spec.config.model_fields:
         raise ValueError(f"{spec.config.__name__} has no 'type' field")
-    loop = spec.build(spec.config.model_validate({"type": spec.type}), None)
+    loop = spec.build(spec.config.model_validate({"type": spec.type, **spec.example}), None)
     check_term_names(spec.type, getattr(loop, "term_names", None))
     rt = spec.regime_terms
     missing = [t for t in (rt.velocity_x, rt.velocity_y, rt.x_integral) if t is not None and t not in loop.term_names]
@@ -143,10 +150,12 @@ def registered_controller(spec: ControllerSpec) -> Iterator[ControllerSpec]:
         unregister_controller(spec.type)
 
 
-def controller_types() -> tuple[str, ...]:
-    """The registered ``controller.type`` values, in registration order."""
+def controller_types(adapters: bool = False) -> tuple[str, ...]:
+    """The registered ``controller.type`` values of the laws, in registration order; with
+    ``adapters``, the adapters after them (:attr:`ControllerSpec.adapter`)."""
     _discover()
-    return tuple(_REGISTRY)
+    laws = tuple(name for name, spec in _REGISTRY.items() if not spec.adapter)
+    return laws + tuple(name for name, spec in _REGISTRY.items() if spec.adapter) if adapters else laws
 
 
 def controller_spec(name: str) -> ControllerSpec:
@@ -164,7 +173,7 @@ def controller_tunings(name: str) -> tuple[Tuning, ...]:
     spec = controller_spec(name)
     if spec.tunings:
         return spec.tunings
-    defaults = spec.config.model_validate({"type": name}).model_dump()
+    defaults = spec.config.model_validate({"type": name, **spec.example}).model_dump()
     numbers = {k: v for k, v in defaults.items()
                if isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0}
     return (Tuning(name=name, ranges={k: (v / 10.0, v * 10.0, "log") for k, v in numbers.items()}, start=numbers),)
@@ -181,7 +190,7 @@ def parse_controller(value: Any) -> Any:
     if not isinstance(tag, str) or tag not in _REGISTRY:
         _discover()
     if not isinstance(tag, str) or tag not in _REGISTRY:
-        raise FieldError("type", tag, f"must be one of {', '.join(_REGISTRY)}")
+        raise FieldError("type", tag, f"must be one of {', '.join(controller_types(adapters=True))}")
     return validate_nested(_REGISTRY[tag].config, dict(value))
 
 
