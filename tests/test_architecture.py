@@ -30,6 +30,8 @@ ALLOWED = {
     "autopilot": {"backends", "core"},
     "report": {"bench", "api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "wind",
                "backends", "core"},
+    # the scenarios as Gymnasium environments: the plain run's pipeline with its outer loop outside
+    "gym": {"api", "sim", "outputs", "metrics", "config", "controllers", "wind", "backends", "core"},
     "bench": {"api", "tune", "sweep", "sim", "outputs", "metrics", "config", "controllers", "wind", "backends",
               "core"},
     "tune": {"api", "sweep", "sim", "outputs", "metrics", "config", "controllers", "wind", "backends", "core"},

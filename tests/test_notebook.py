@@ -1,5 +1,6 @@
-"""examples/quickstart.ipynb: kept in git without outputs, and executed here as a user would run
-it (nbclient, a Jupyter kernel of this Python, from the examples/ folder), so that it cannot rot."""
+"""examples/quickstart.ipynb and examples/gym.ipynb: kept in git without outputs, and executed here
+as a user would run them (nbclient, a Jupyter kernel of this Python, from the examples/ folder), so
+that they cannot rot."""
 
 from __future__ import annotations
 
@@ -11,10 +12,12 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 NOTEBOOK = ROOT / "examples" / "quickstart.ipynb"
+GYM_NOTEBOOK = ROOT / "examples" / "gym.ipynb"
 
 
-def test_the_notebook_is_stored_without_outputs() -> None:
-    nb = json.loads(NOTEBOOK.read_text(encoding="utf-8"))
+@pytest.mark.parametrize("notebook", [NOTEBOOK, GYM_NOTEBOOK], ids=lambda p: p.name)
+def test_the_notebook_is_stored_without_outputs(notebook: Path) -> None:
+    nb = json.loads(notebook.read_text(encoding="utf-8"))
     code = [c for c in nb["cells"] if c["cell_type"] == "code"]
     assert code
     assert [(c["outputs"], c["execution_count"]) for c in code] == [([], None)] * len(code)
@@ -38,3 +41,19 @@ def test_the_notebook_runs_top_to_bottom() -> None:
     assert "aapf_pid  linear_pid" in text  # the comparison table
     assert sum(1 for o in outputs if "image/png" in o.get("data", {})) == 3  # errors, sweep, comparison
     print(f"quickstart.ipynb executed in {wall:.1f} s")
+
+
+def test_the_gym_notebook_runs_top_to_bottom() -> None:
+    pytest.importorskip("gymnasium")
+    nbformat = pytest.importorskip("nbformat")
+    nbclient = pytest.importorskip("nbclient")
+    nb = nbformat.read(GYM_NOTEBOOK, as_version=4)
+    nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
+                            resources={"metadata": {"path": str(GYM_NOTEBOOK.parent)}}).execute()
+    outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs]
+    assert not [o for o in outputs if o.output_type == "error"]
+    text = "".join(o.get("text", "") for o in outputs if o.output_type == "stream")
+    assert text.startswith("(15,) observation: error_x_m, error_y_m, error_z_m")
+    assert "4001 steps, return " in text and "truncated True" in text  # the whole 100 s episode
+    assert "bit for bit: True" in text
+    assert sum(1 for o in outputs if "image/png" in o.get("data", {})) == 1  # the episode's error

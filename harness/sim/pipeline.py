@@ -141,10 +141,11 @@ class _Reading:
     """What an update leaves for its driver (kept apart from :class:`UavLoop` so that the
     update's closure holds no reference back to it: the flight model is freed with it)."""
 
-    __slots__ = ("state", "known_error", "divergence")
+    __slots__ = ("state", "known_error", "error_3d_m", "divergence")
 
     def __init__(self) -> None:
         self.state: tuple[float, ...] = ()
+        self.error_3d_m = math.nan
         self.known_error: tuple[float, float, float] = (math.nan, math.nan, math.nan)
         self.divergence: Divergence | None = None
 
@@ -210,8 +211,18 @@ class UavLoop:
         return self._reading.known_error
 
     @property
+    def error_3d_m(self) -> float:
+        """The logged (true) 3-D error at the last update [m]."""
+        return self._reading.error_3d_m
+
+    @property
     def divergence(self) -> Divergence | None:
         return self._reading.divergence
+
+    @property
+    def cause(self) -> str | None:
+        """The divergence's cause, or None."""
+        return self._reading.cause
 
     def log(self, rows: int) -> np.ndarray:
         """The first ``rows`` rows of the raw log (a view)."""
@@ -283,7 +294,8 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
             dvn, dve = tvn - vn, tve - ve
             tde = (tc * dvn + ts * dve + trate * ty, -ts * dvn + tc * dve - trate * tx, tvz + vd)
             reading.known_error = (ex, ey, ez)
-        cause = diverged(t, north, east, alt, agl, airspeed, roll, pitch, heading, sqrt(tx * tx + ty * ty + tz * tz))
+        reading.error_3d_m = e3 = sqrt(tx * tx + ty * ty + tz * tz)
+        cause = diverged(t, north, east, alt, agl, airspeed, roll, pitch, heading, e3)
         if cause is not None:
             lost(k, t, cause, st, tx, ty, tz, tde)
             return None
