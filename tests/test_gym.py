@@ -29,7 +29,7 @@ from harness.controllers.policy import (  # noqa: E402
     controller_policy,
     observation_names,
 )
-from harness.gym import GustTrackEnv  # noqa: E402
+from harness.gym import ENV_ID, GustTrackEnv  # noqa: E402  (registers aapf/GustTrack-v0)
 from harness.sim.pipeline import BASE_COLUMNS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -207,3 +207,10 @@ def test_gymnasium_is_imported_by_harness_gym_only():
         if any(name.split(".")[0] == "gymnasium" for name in names) and "gym" not in path.relative_to(ROOT).parts:
             offenders.append(str(path.relative_to(ROOT)))
     assert offenders == []
+
+
+def test_made_by_id_with_the_module_prefix_and_the_default_scenario():
+    env = gymnasium.make("harness.gym:aapf/GustTrack-v0")
+    assert env.unwrapped.scenario.name == "lateral" and env.spec.id == ENV_ID
+    assert env.unwrapped.observation_names == observation_names()
+    env.close()

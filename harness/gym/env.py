@@ -159,7 +159,7 @@ class GustTrackEnv(gym.Env[np.ndarray, np.ndarray]):
             raise RuntimeError(f"scenario: the episode is lost at its start: {uav.cause}")
         self._done = False
         self._obs = self._observer(inp)
-        return self._obs.copy(), self._info(uav.error_3d_m, None)
+        return self._obs, self._info(uav.error_3d_m, None)
 
     def step(self, action: Any) -> tuple[np.ndarray, float, bool, bool, dict[str, Any]]:
         """Fly ``action`` (clipped into the action space) for one controller period."""
@@ -176,8 +176,8 @@ class GustTrackEnv(gym.Env[np.ndarray, np.ndarray]):
             self._k = k = k + 1
             inp = self._sense(uav, k)
             if inp is not None:
-                self._obs = self._observer(inp)
-                return self._obs.copy(), -uav.error_3d_m, False, False, self._info(uav.error_3d_m, None)
+                self._obs = obs = self._observer(inp)  # a new array every step: never changed after
+                return obs, -uav.error_3d_m, False, False, self._info(uav.error_3d_m, None)
             self._rows = k + 1  # the lost update's row is logged
             cause = uav.cause
         self._done = True
