@@ -55,9 +55,9 @@ def _reference_sample(path: LeaderPath, times: np.ndarray) -> dict[str, np.ndarr
         if t <= prev:
             continue
         h = t - prev
-        _, _, rate, vz = path.piece_at(prev + 0.5 * h)
+        _, _, rate, vz, curvature = path.piece_at(prev + 0.5 * h)
         dist = 0.5 * (path.speed_mps(prev) + path.speed_mps(t)) * h
-        turn = rate * h
+        turn = rate * h if curvature == 0.0 else curvature * dist
         chord = dist * (math.sin(0.5 * turn) / (0.5 * turn) if turn != 0.0 else 1.0)
         mid = path.course_rad(prev) + 0.5 * turn
         n += chord * math.cos(mid)
@@ -72,7 +72,8 @@ def _reference_sample(path: LeaderPath, times: np.ndarray) -> dict[str, np.ndarr
         "alt_m": np.array([pos[t][2] for t in times]),
         "course_rad": np.array([path.course_rad(t) for t in times]),
         "speed_mps": np.array([path.speed_mps(t) for t in times]),
-        "course_rate_radps": np.array([p[2] for p in pieces]),
+        "course_rate_radps": np.array([p[2] if p[4] == 0.0 else p[4] * path.speed_mps(t)
+                                       for p, t in zip(pieces, times)]),
         "vertical_speed_mps": np.array([p[3] for p in pieces]),
     }
 

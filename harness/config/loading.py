@@ -11,6 +11,7 @@ import yaml
 from pydantic import ValidationError
 
 from harness.config.scenario import Scenario, ScenarioError
+from harness.config.segments import SEGMENT_TYPES
 from harness.config.speeds import adapt_speeds
 from harness.config.yaml_io import MAX_DEPTH, DuplicateKeyError, YamlLimitError, read_bounded, yaml_load
 from harness.core.aircraft import aircraft_exists
@@ -19,7 +20,6 @@ from harness.core.base import FieldError, format_validation_error, short, tagged
 __all__ = ["DuplicateKeyError", "YamlLimitError", "apply_overrides", "load_scenario", "parse_override", "read_yaml",
            "scenario_from_dict", "yaml_load"]
 
-_SEGMENT_TAGS = frozenset({"straight", "turn", "climb"})  # the leader's segment union
 _DEFAULT_AIRCRAFT = Scenario.model_fields["aircraft"].default
 
 
@@ -183,7 +183,7 @@ def scenario_from_dict(data: Mapping[str, Any]) -> Scenario:
     try:
         scenario = Scenario.model_validate(dict(data))
     except ValidationError as err:
-        raise ScenarioError(format_validation_error(err, _SEGMENT_TAGS, Scenario)) from None
+        raise ScenarioError(format_validation_error(err, SEGMENT_TYPES, Scenario)) from None
     except FieldError as err:  # raised inside a model validator not wrapped by pydantic
         raise ScenarioError(str(err)) from None
     if not aircraft_exists(scenario.aircraft):

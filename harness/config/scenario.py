@@ -17,7 +17,6 @@ from pydantic import (
     BeforeValidator,
     Field,
     SerializeAsAny,
-    field_validator,
     model_validator,
 )
 
@@ -27,6 +26,14 @@ from harness.backends.seeds import SEED_MAX  # JSBSim's generator has SEED_MAX +
 from harness.config import checks, speeds
 from harness.config.formation import Follower, Formation
 from harness.config.navigation import Navigation
+from harness.config.segments import (  # noqa: F401  (the segment models, by their old address too)
+    ClimbSegment,
+    OrbitSegment,
+    Segment,
+    StraightSegment,
+    TurnSegment,
+    check_path,
+)
 from harness.controllers import AapfPidConfig, ControllerConfig, parse_controller
 from harness.core.base import (
     ConfigError,
@@ -71,46 +78,6 @@ class SpeedProfile(_Model):
     ramp_s: _Time = 0.0
 
 
-class StraightSegment(_Model):
-    type: Literal["straight"]
-    duration_s: _Duration
-
-
-class TurnSegment(_Model):
-    """Constant course rate; positive turns right (heading increasing)."""
-
-    type: Literal["turn"]
-    duration_s: _Duration
-    course_rate_deg_s: FiniteFloat
-
-    @field_validator("course_rate_deg_s")
-    @classmethod
-    def _nonzero(cls, v: float) -> float:
-        if v == 0.0:
-            raise ValueError("a turn needs a non-zero course rate")
-        if abs(v) > 30.0:
-            raise ValueError("must be within +-30 deg/s")
-        return v
-
-
-class ClimbSegment(_Model):
-    """Constant vertical speed (positive up), straight course."""
-
-    type: Literal["climb"]
-    duration_s: _Duration
-    vertical_speed_mps: FiniteFloat
-
-    @field_validator("vertical_speed_mps")
-    @classmethod
-    def _bounded(cls, v: float) -> float:
-        if abs(v) > 10.0:
-            raise ValueError("must be within +-10 m/s")
-        return v
-
-
-Segment = Annotated[StraightSegment | TurnSegment | ClimbSegment, Field(discriminator="type")]
-
-
 class Leader(_Model):
     # virtual: the point flies the route exactly; aircraft: a JSBSim aircraft flies it with its
     # own autopilot (a formation's leader, harness/sim/formation.py). None: the scenario's aircraft.
@@ -121,8 +88,14 @@ class Leader(_Model):
     alt_m: Annotated[float, Number, Field(gt=0, le=10000)] = 150.0
     course_deg: _Angle = 0.0
     speed: SpeedProfile = SpeedProfile()
+    # straight, turn (by course rate or radius), climb, orbit (harness/config/segments.py);
     # after the last segment the point flies straight
     segments: Annotated[tuple[Segment, ...], Field(max_length=1000)] = ()
+
+    @model_validator(mode="after")
+    def _path(self) -> Leader:
+        check_path(self)
+        return self
 
 
 # --- the follower ---------------------------------------------------------------------
