@@ -84,6 +84,9 @@ _segments = st.lists(st.one_of(
               st.floats(0.1, 40), st.floats(0.5, 30) | st.floats(-30, -0.5)),
     st.builds(lambda d, v: {"type": "climb", "duration_s": d, "vertical_speed_mps": v},
               st.floats(0.1, 40), st.floats(-10, 10)),
+    st.builds(lambda d, r: {"type": "turn", "duration_s": d, "radius_m": r},
+              st.floats(0.1, 40), st.floats(60, 3000) | st.floats(-3000, -60)),
+    st.builds(lambda n, r: {"type": "orbit", "radius_m": r, "turns": n}, st.floats(0.05, 1), st.floats(60, 300)),
 ), max_size=4)
 
 
@@ -98,3 +101,200 @@ def test_the_fast_sampling_is_the_plain_integration_bit_for_bit(segments, course
     got = path.sample(times)
     for name, want in _reference_sample(path, times).items():
         assert getattr(got, name).tobytes() == want.tobytes(), name
+
+
+# --- turns by radius and orbits: the course grows with the arc length ------------------------
+
+
+def _circle_error_m(traj, centre_n_m: float, centre_e_m: float, radius_m: float, mask=slice(None)) -> float:
+    dist = np.hypot(traj.north_m[mask] - centre_n_m, traj.east_m[mask] - centre_e_m)
+    return float(np.max(np.abs(dist - radius_m)))
+
+
+def test_a_turn_by_radius_at_constant_speed_traces_its_circle():
+    radius_m, speed_mps = 150.0, 15.0
+    turn = {"type": "turn", "duration_s": 60, "radius_m": radius_m}
+    leader = Leader(alt_m=100, course_deg=0, segments=[turn])
+    traj = LeaderPath(leader).sample(np.arange(0, 60.01, 0.025))
+    # From north at the origin, turning right: the centre is one radius due east.
+    assert _circle_error_m(traj, 0.0, radius_m, radius_m) < 1e-6
+    assert traj.course_rate_radps[10] == pytest.approx(speed_mps / radius_m, rel=1e-12)
+    # 60 s at 15 m/s is 900 m of arc, 6 rad of course.
+    assert traj.course_rad[-1] == pytest.approx(900.0 / radius_m, rel=1e-12)
+
+
+def test_a_turn_by_radius_holds_its_radius_through_the_speed_ramp():
+    """The same circle at 5 m/s as at 25 m/s: the rate is speed / radius at every instant."""
+    radius_m = 150.0
+    leader = Leader(alt_m=100, course_deg=90, speed={"initial_mps": 5, "final_mps": 25, "ramp_s": 40},
+                    segments=[{"type": "turn", "duration_s": 80, "radius_m": radius_m, "direction": "left"}])
+    traj = LeaderPath(leader).sample(np.arange(0, 80.01, 0.025))
+    # Flying east, turning left: the centre is one radius due north.
+    assert _circle_error_m(traj, radius_m, 0.0, radius_m) < 1e-6
+    # the rate at 80 s is the straight flight's after the turn
+    assert np.allclose(traj.course_rate_radps[:-1], -traj.speed_mps[:-1] / radius_m, rtol=1e-12, atol=0)
+    # The ramp's distance, 0.5 (5 + 25) 40 = 600 m, then 25 m/s for 40 s.
+    assert traj.course_rad[-1] == pytest.approx(math.pi / 2 - (600.0 + 1000.0) / radius_m, rel=1e-12)
+    # The rate sugar at the same nominal 15 m/s rate does not hold it: the radius moves with the speed.
+    rate = {"type": "turn", "duration_s": 80, "course_rate_deg_s": -math.degrees(15.0 / radius_m)}
+    by_rate = LeaderPath(leader.model_copy(update={"segments": (type(leader.segments[0])(**rate),)})).sample(
+        np.arange(0, 80.01, 0.025))
+    assert _circle_error_m(by_rate, radius_m, 0.0, radius_m) > 10.0
+
+
+def test_the_side_by_direction_or_by_sign_is_the_same_turn():
+    times = np.arange(0, 30.01, 0.1)
+    signed = LeaderPath(Leader(segments=[{"type": "turn", "duration_s": 30, "radius_m": -80}])).sample(times)
+    named = LeaderPath(Leader(segments=[{"type": "turn", "duration_s": 30, "radius_m": 80,
+                                         "direction": "left"}])).sample(times)
+    assert signed.east_m.tobytes() == named.east_m.tobytes() and signed.north_m.tobytes() == named.north_m.tobytes()
+    assert signed.east_m[-1] < 0.0  # turning left from north: west
+
+
+def test_an_orbit_closes_after_one_turn_and_then_flies_straight_on():
+    radius_m, speed_mps = 150.0, 15.0
+    leader = Leader(north_m=100, east_m=-50, course_deg=30, speed={"initial_mps": speed_mps, "final_mps": speed_mps},
+                    segments=[{"type": "straight", "duration_s": 10},
+                              {"type": "orbit", "radius_m": radius_m, "direction": "left", "turns": 1}])
+    path = LeaderPath(leader)
+    t_end_s = 10.0 + 2.0 * math.pi * radius_m / speed_mps
+    assert path.breakpoints(1e9) == [10.0, pytest.approx(t_end_s, rel=1e-14)]
+    times = np.array([10.0, 10.0 + 0.25 * (t_end_s - 10.0), t_end_s, t_end_s + 10.0])
+    traj = path.sample(np.concatenate([np.arange(0, 10, 0.025), times]))
+    n0, e0, n1, e1 = traj.north_m[-4], traj.east_m[-4], traj.north_m[-2], traj.east_m[-2]
+    assert math.hypot(n1 - n0, e1 - e0) < 1e-6
+    assert traj.course_rad[-2] - traj.course_rad[-4] == pytest.approx(-2.0 * math.pi, abs=1e-12)
+    # A quarter of the way: a quarter turn left of 30 deg about the centre on the left.
+    course0 = math.radians(30.0)
+    centre_n, centre_e = n0 + radius_m * math.sin(course0), e0 - radius_m * math.cos(course0)
+    assert _circle_error_m(traj, centre_n, centre_e, radius_m, slice(-4, -1)) < 1e-6
+    assert traj.course_rad[-3] == pytest.approx(course0 - math.pi / 2, abs=1e-12)
+    # After it, straight on at the entry course, 150 m further along it.
+    assert traj.course_rate_radps[-1] == 0.0
+    assert traj.north_m[-1] - n1 == pytest.approx(150.0 * math.cos(course0), abs=1e-6)
+
+
+def test_an_orbit_by_turns_closes_through_the_speed_ramp_too():
+    """Two turns flown while the speed ramps 8 -> 20 m/s: the end time solves the ramp's
+    distance, 2 x 2 pi 100 m, and the point is back where it entered."""
+    leader = Leader(speed={"initial_mps": 8, "final_mps": 20, "ramp_s": 50},
+                    segments=[{"type": "orbit", "radius_m": 100, "turns": 2}])
+    path = LeaderPath(leader)
+    (t_end_s,) = path.breakpoints(1e9)[-1:]
+    # 0.5 (8 + 20) 50 = 700 m in the ramp; the rest, 400 pi - 700 m, at 20 m/s.
+    assert t_end_s == pytest.approx(50.0 + (400.0 * math.pi - 700.0) / 20.0, rel=1e-13)
+    traj = path.sample(np.append(np.arange(0, t_end_s, 0.025), t_end_s))
+    assert math.hypot(traj.north_m[-1], traj.east_m[-1]) < 1e-6
+    assert _circle_error_m(traj, 0.0, 100.0, 100.0) < 1e-6
+    assert traj.course_rad[-1] == pytest.approx(4.0 * math.pi, rel=1e-12)
+
+
+def test_an_orbit_for_a_duration_and_a_given_centre():
+    leader = Leader(speed={"initial_mps": 12, "final_mps": 12},
+                    segments=[{"type": "straight", "duration_s": 5},
+                              {"type": "orbit", "radius_m": 60, "duration_s": 20,
+                               "centre_north_m": 60.4, "centre_east_m": 60}])
+    traj = LeaderPath(leader).sample(np.arange(0, 30.01, 0.05))
+    inside = (traj.time_s >= 5) & (traj.time_s <= 25)
+    assert _circle_error_m(traj, 60.0, 60.0, 60.0, inside) < 1e-6  # the implied centre, 0.4 m off the given one
+    assert traj.course_rad[-1] == pytest.approx(20.0 * 12.0 / 60.0, rel=1e-12)
+
+
+# The time-parametrised turn as it flew before turns by radius existed: the sha256 of the
+# sampled arrays' bytes and a few values, printed by the code of that time.
+_GOLDEN_RATE_ROUTES = {
+    "turn_yaml": (
+        {"alt_m": 150, "course_deg": 0, "speed": {"initial_mps": 10, "final_mps": 15, "ramp_s": 2},
+         "segments": [{"type": "straight", "duration_s": 30},
+                      {"type": "turn", "duration_s": 60, "course_rate_deg_s": 6}]},
+        "3b2e33c471f686e88adee2243b86aa039c74a8a4924fcfe7963a01601060301b",
+        {2000: (569.0490014699118, 214.8591731740587, 150.0, 2.0943951023931957),
+         4000: (595.0000000000175, 1.7021104672548414e-13, 150.0, 6.283185307179587)}),
+    "mixed": (
+        {"alt_m": 120, "course_deg": 37.5, "north_m": 12.5, "east_m": -3.0,
+         "speed": {"initial_mps": 8, "final_mps": 21, "ramp_s": 13.7},
+         "segments": [{"type": "turn", "duration_s": 7.3, "course_rate_deg_s": -8},
+                      {"type": "climb", "duration_s": 5.1, "vertical_speed_mps": 1.7},
+                      {"type": "turn", "duration_s": 11.9, "course_rate_deg_s": 3.3},
+                      {"type": "straight", "duration_s": 4}]},
+        "63be32057043a8450fca330b1af2ea991e131fdb641edcaf622fe72cbce3937f",
+        {400: (133.25517970088293, -11.188128740686718, 124.59000000000043, -0.36477381366681494),
+         2000: (931.4394517655983, 137.80858101995176, 128.67000000000058, 0.32061698359135815)}),
+}
+
+
+@pytest.mark.parametrize("name", sorted(_GOLDEN_RATE_ROUTES))
+def test_a_turn_by_course_rate_flies_as_it_always_did(name):
+    import hashlib
+
+    route, digest, values = _GOLDEN_RATE_ROUTES[name]
+    traj = LeaderPath(Leader(**route)).sample(np.arange(0, 4001) / 40.0)
+    h = hashlib.sha256()
+    for f in ("time_s", "north_m", "east_m", "alt_m", "course_rad", "speed_mps", "course_rate_radps",
+              "vertical_speed_mps"):
+        h.update(getattr(traj, f).tobytes())
+    for i, (n, e, alt, course) in values.items():
+        assert (traj.north_m[i], traj.east_m[i], traj.alt_m[i], traj.course_rad[i]) == (n, e, alt, course)
+    assert h.hexdigest() == digest
+
+
+@settings(max_examples=60, deadline=None)
+@given(v0=st.floats(5, 30), v1=st.floats(5, 30), ramp=st.floats(0, 60), radius=st.floats(60, 3000),
+       left=st.booleans(), course=st.floats(-360, 360), duration=st.floats(1, 120))
+def test_a_turn_by_radius_stays_on_its_circle_at_any_speed(v0, v1, ramp, radius, left, course, duration):
+    """Over speeds, ramps and radii: every sample on the circle tangent to the entry course,
+    and the course the entry's plus the arc flown over the radius."""
+    leader = Leader(course_deg=course, speed={"initial_mps": v0, "final_mps": v1, "ramp_s": ramp},
+                    segments=[{"type": "turn", "duration_s": duration, "radius_m": radius,
+                               "direction": "left" if left else "right"}])
+    times = np.append(np.arange(0, duration, 0.05), duration)
+    traj = LeaderPath(leader).sample(times)
+    signed = -radius if left else radius
+    c0 = math.radians(course)
+    centre_n, centre_e = -signed * math.sin(c0), signed * math.cos(c0)
+    assert _circle_error_m(traj, centre_n, centre_e, radius) < 1e-6 * max(1.0, radius / 100.0)
+    a = (v1 - v0) / ramp if ramp > 0 else 0.0
+    t_ramp = np.minimum(times, ramp)
+    arc = v0 * t_ramp + 0.5 * a * t_ramp**2 + v1 * (times - t_ramp) if ramp > 0 else v1 * times
+    assert np.allclose(traj.course_rad, c0 + arc / signed, rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("segments, message", [
+    ([{"type": "turn", "duration_s": 5, "radius_m": 0}],
+     "leader.segments.0.radius_m: must be within 1-100000 m either way (the sign gives the side), got 0"),
+    ([{"type": "turn", "duration_s": 5, "radius_m": 20}],
+     "leader.segments.0.radius_m: turns at 43 deg/s at the point's fastest speed 15 m/s, beyond 30 deg/s, got 20.0"),
+    ([{"type": "turn", "duration_s": 5, "radius_m": -150, "direction": "left"}],
+     "leader.segments.0.radius_m: negative with direction: left; give the side once, got -150.0"),
+    ([{"type": "turn", "duration_s": 5}],
+     "leader.segments.0.radius_m: a turn takes one of course_rate_deg_s and radius_m, got None"),
+    ([{"type": "turn", "duration_s": 5, "radius_m": 150, "course_rate_deg_s": 3}],
+     "leader.segments.0.radius_m: a turn takes one of course_rate_deg_s and radius_m, got 150.0"),
+    ([{"type": "orbit", "radius_m": 150}],
+     "leader.segments.0.turns: an orbit takes one of duration_s and turns, got None"),
+    ([{"type": "orbit", "radius_m": 150, "turns": 0}],
+     "leader.segments.0.turns: Input should be greater than 0, got 0"),
+    ([{"type": "orbit", "radius_m": 150, "turns": 1, "centre_north_m": 3}],
+     "leader.segments.0.centre_east_m: give centre_north_m and centre_east_m together, got None"),
+    ([{"type": "straight", "duration_s": 10}, {"type": "orbit", "radius_m": 150, "turns": 1,
+                                               "centre_north_m": 145, "centre_east_m": 150}],
+     "leader.segments.1.centre_north_m: 5 m from the centre the route gives the orbit (north 150.0, east 150.0 m), "
+     "beyond 1 m, got (145.0, 150.0)"),
+    ([{"type": "orbit", "radius_m": 150, "direction": "up", "turns": 1}], "leader.segments.0.direction"),
+])
+def test_a_bad_turn_or_orbit_is_refused_in_one_line_naming_the_field(segments, message):
+    from harness.config import ScenarioError, scenario_from_dict
+
+    with pytest.raises(ScenarioError) as err:
+        scenario_from_dict({"leader": {"speed": {"initial_mps": 15, "final_mps": 15}, "segments": segments}})
+    assert str(err.value).startswith(message) and "\n" not in str(err.value)
+
+
+def test_an_orbit_by_turns_that_never_ends_is_refused():
+    from harness.config import ScenarioError, scenario_from_dict
+
+    with pytest.raises(ScenarioError, match=r"^leader.segments.1.turns: never completes"):
+        scenario_from_dict({"leader": {"speed": {"initial_mps": 15, "final_mps": 0, "ramp_s": 10},
+                                       "segments": [{"type": "straight", "duration_s": 1},
+                                                    {"type": "orbit", "radius_m": 150, "turns": 1}]},
+                            "speeds": "adapt"})
