@@ -37,6 +37,8 @@ GOLDEN = {
     "high_gain": "2a40b75027d18ee045ccbbff39cd9a1f1bccaeeaeff236e81b189b941d615408",
     "lateral": "065a16d25b579fcc318f71785f55d3613a9c244bcea22a51f4b279512c45318f",
     "longitudinal": "9cf3b471c4d3624ab8178460a04d4330e49b3ef871ca7ad1b2c1ff7a2acba24c",
+    "orbit": "f72667a7b5cf7554d552d9e7cecc8ce3d980bd8153ad33b63fc22c4e7147f9b0",
+    "shear": "9bbf38b858a3b415d349cea8ac355f2f61285c13458c0dab209d9812dc5cbb72",
     "tuned_combined": "0a9d3e100cae1a902a4605296621a00cb596448222e933234e746a97b406727b",
     "tuned_combined_normalized": "40b036f9f2341153ed2f93442ef2be72e2c684ae2c92179fbb2d996895d366e8",
     "tuned_lateral": "b8e33dec388ac7bb62b4c8f3a53e89c53029139f3d3785d190cd1670ba1e1a74",

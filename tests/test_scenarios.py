@@ -60,3 +60,34 @@ def test_the_paper_scenarios_name_bounds_for_every_other_shipped_aircraft():
         scenario = api.load(Path(SCENARIOS[0]).parent / f"{stem}.yaml")
         missing = others - set(scenario.expect_for)
         assert not missing, f"{stem}.yaml has no expect_for for {missing}"
+
+
+def test_the_orbit_scenario_loiters_on_its_circle_and_the_uav_with_it():
+    """scenarios/orbit.yaml: the point on the 150 m circle (its centre 150 m right of where the
+    orbit begins, 145 m north: 2 s of ramp 10 -> 15 m/s and 8 s at 15 m/s) for the two turns,
+    and the UAV within a few metres of it, in the wind."""
+    import numpy as np
+
+    result = api.run(api.load(SCENARIOS[0].parent / "orbit.yaml"))
+    ts = result.timeseries
+    orbit = ts[(ts.time_s >= 10.0) & (ts.time_s <= 10.0 + 4 * np.pi * 150.0 / 15.0)]
+    point_r = np.hypot(orbit.leader_north_m - 145.0, orbit.leader_east_m - 150.0)
+    uav_r = np.hypot(orbit.uav_north_m - 145.0, orbit.uav_east_m - 150.0)
+    assert np.max(np.abs(point_r - 150.0)) < 1e-6
+    assert np.max(np.abs(uav_r - 150.0)) < 6.0
+    assert result.status == "ok"
+
+
+def test_the_shear_scenario_blows_by_the_power_law_at_the_uav_height():
+    """scenarios/shear.yaml: the crosswind the UAV meets is 6 (h / 150)^(1/7) m/s from the west,
+    falling from 6.25 m/s at 200 m to 4.97 m/s at 40 m as it follows the point down."""
+    import numpy as np
+
+    result = api.run(api.load(SCENARIOS[0].parent / "shear.yaml"))
+    ts = result.timeseries[result.timeseries.time_s >= 1.0]
+    want = 6.0 * (ts.uav_alt_m / 150.0) ** (1.0 / 7.0)
+    # the wind of a step is the one read at its controller update: within one update's climb
+    assert np.max(np.abs(ts.wind_east_mps - want)) < 0.01
+    assert np.max(np.abs(ts.wind_north_mps)) < 1e-9
+    assert ts.wind_east_mps.iloc[-1] == pytest.approx(6.0 * (40.0 / 150.0) ** (1.0 / 7.0), abs=0.01)
+    assert ts.wind_east_mps.max() > 6.2
