@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 
+import control as ct
 import numpy as np
 import pytest
 from hypothesis import assume, given, settings, strategies as st
@@ -113,21 +114,32 @@ def test_heading_tau_is_the_separation_over_the_roll_bandwidth():
 def test_margins_of_hand_cases():
     # sqrt(2)/(s (s + 1)): |L| = 1 where w^2 (w^2 + 1) = 2, w = 1; phase -90 - 45 = -135: PM 45 deg;
     # the phase never reaches -180: no gain margin
-    m = ld.margins(lambda s: math.sqrt(2.0) / (s * (s + 1.0)))
+    m = ld.margins(ct.tf([math.sqrt(2.0)], [1.0, 1.0, 0.0]))
     assert (m.crossover_radps, m.phase_margin_deg) == pytest.approx((1.0, 45.0), abs=1e-6)
     assert m.gain_margin_db == math.inf
     # 2/(s + 1)^3: phase -180 at w = sqrt(3) (3 x 60 deg), |L| = 2/8: GM 20 log10(4) = 12.04 dB;
     # |L| = 1 at (1 + w^2)^1.5 = 2, w = sqrt(2^(2/3) - 1) = 0.76642, PM = 180 - 3 atan(0.76642) = 67.598 deg
-    m = ld.margins(lambda s: 2.0 / (s + 1.0) ** 3)
+    m = ld.margins(ct.tf([2.0], [1.0, 3.0, 3.0, 1.0]))
     assert m.crossover_radps == pytest.approx(math.sqrt(2 ** (2 / 3) - 1), abs=1e-6)
     assert m.phase_margin_deg == pytest.approx(67.598, abs=1e-3)
     assert m.gain_margin_db == pytest.approx(20 * math.log10(4), abs=1e-6)
     assert m.phase_crossover_radps == pytest.approx(math.sqrt(3), abs=1e-6)
     # the delay alone: e^{-0.1 s}/s crosses at w = 1, PM = 90 - 0.1 rad = 84.27 deg; phase -180 at
     # w = pi/0.2 = 15.708 where |L| = 0.2/pi: GM 20 log10(pi/0.2) = 23.92 dB
-    m = ld.margins(lambda s: np.exp(-0.1 * s) / s)
+    m = ld.margins(ld.delay(0.1) * ct.tf([1.0], [1.0, 0.0]))
     assert m.phase_margin_deg == pytest.approx(90 - math.degrees(0.1), abs=1e-6)
     assert m.gain_margin_db == pytest.approx(20 * math.log10(math.pi / 0.2), abs=1e-6)
+
+
+def test_the_frame_delay_is_exact_to_the_frame_rates_nyquist_frequency():
+    # the Pade approximant the margins use in place of e^{-s T}: all-pass, and its phase that of
+    # the delay up to w T = pi, where a loop sampled every frame stops (1 / 120 s: 377 rad/s)
+    for t in (1 / 120, 0.1):
+        w = np.linspace(0.01, math.pi / t, 400)
+        d = ld.delay(t)(1j * w)
+        assert np.max(np.abs(np.abs(d) - 1.0)) < 1e-12
+        assert np.max(np.abs(np.degrees(np.angle(d * np.exp(1j * w * t))))) < 1e-8
+    assert ld.delay(0.0)(1j * 5.0) == 1.0
 
 
 def test_margins_reproduce_the_ultrasticks_documented_table():
@@ -227,7 +239,7 @@ def test_sideslip_to_roll_raises_the_dutch_roll_damping_of_a_rudderless_airframe
     # the smallest gain on the grid that reaches an easier target
     k2, z2 = ld.design_sideslip_to_roll(p, ROLL, 0.0333, 0.84, 0.2)
     assert z2 >= 0.2 and k2 < k and ld.least_damping(a - (k2 - 4.0 / 160) * np.outer(b, c)) < 0.2
-    m = ld.margins(ld.sideslip_roll_loop(p, ROLL, k, 0.0333, 0.84, 1.0 / 120.0), n=1500)
+    m = ld.margins(ld.sideslip_roll_loop(p, ROLL, k, 0.0333, 0.84, 1.0 / 120.0))
     assert m.phase_margin_deg > 45.0 and m.gain_margin_db > 6.0
 
 

@@ -1,6 +1,7 @@
 """``aapf-run`` imports the flight models, never the airframe workshop or the loop design
-(:mod:`harness.airframes`, :mod:`harness.autopilot`): those are ``aapf-aircraft``'s, and a
-run should not pay for them at start-up.
+(:mod:`harness.airframes`, :mod:`harness.autopilot`) nor the numerics only they use
+(python-control, SciPy): those are ``aapf-aircraft``'s, and a run should not pay for them at
+start-up.
 
 Probed in a fresh interpreter, after what a run does: the command's module, the scenario read,
 every backend and controller listed (the registries' discovery run), a flight flown.
@@ -12,7 +13,7 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-WORKSHOP = ("harness.airframes", "harness.autopilot")
+WORKSHOP = ("harness.airframes", "harness.autopilot", "control", "scipy")
 
 
 def _modules_after(code: str) -> list[str]:
@@ -53,3 +54,4 @@ def test_the_probe_sees_a_workshop_import():
     modules = _modules_after("import harness.airframes.contract\nimport harness.autopilot.loop_design\n")
     assert "harness.airframes.contract" in _workshop(modules)
     assert "harness.autopilot.loop_design" in _workshop(modules)
+    assert "control" in _workshop(modules)  # the loop design's transfer functions

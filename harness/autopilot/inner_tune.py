@@ -195,7 +195,7 @@ def _sideslip_to_roll(p: ii.Plants, d: ii.DutchRoll, roll_pid: ld.Pid, heading_t
                      p.airspeed_mps)
     a, _, _ = ld.lateral_matrices(lat, roll_pid, p.aileron.tau_s, heading_tau_s)
     k, z = ld.design_sideslip_to_roll(lat, roll_pid, p.aileron.tau_s, heading_tau_s, design.yaw.damping)
-    m = ld.margins(ld.sideslip_roll_loop(lat, roll_pid, k, p.aileron.tau_s, heading_tau_s, p.dt_s), n=1500)
+    m = ld.margins(ld.sideslip_roll_loop(lat, roll_pid, k, p.aileron.tau_s, heading_tau_s, p.dt_s))
     w0 = math.sqrt(max(d.n_beta + d.y_beta * d.n_r, 0.0))
     return LoopResult("sideslip", {GA.SIDESLIP_TO_ROLL.name: k},
                       f"no rudder: dutch roll {w0:.3g} rad/s, least damping {ld.least_damping(a):.2f} -> {z:.2f} "

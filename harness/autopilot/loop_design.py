@@ -1,7 +1,7 @@
 """The inner loops of the generic autopilot as linear loops: gain design and margins.
 
-Pure computation (numpy), no JSBSim: the plants are the transfer functions of Beard & McLain,
-*Small Unmanned Aircraft* (2012), ch. 5-6, identified on the model by
+Pure computation (numpy, python-control), no JSBSim: the plants are the transfer functions of
+Beard & McLain, *Small Unmanned Aircraft* (2012), ch. 5-6, identified on the model by
 :mod:`harness.autopilot.inner_identify`; every gain is in surface radians (or throttle fraction)
 per unit of error, positive, and the autopilot supplies the signs.
 
@@ -26,22 +26,24 @@ Each integrator is placed a decade (``integrator_ratio``) below its loop's frequ
 ``ki = kp w / ratio`` (its zero at ``w / ratio``), except the airspeed PI whose integral is
 part of the second-order design.
 
-Margins (:func:`margins`): the loop broken at the surface (throttle) command, with the
-actuator's first-order lag and one frame of delay ``e^{-s T}``, from its frequency response on
-a log grid, each crossing refined by bisection.
+The loops are python-control transfer functions (:func:`control.tf`, :func:`control.feedback`),
+each broken at the surface (throttle) command with the actuator's first-order lag and one frame
+of delay ``e^{-s T}`` (its Pade approximant, :func:`control.pade`); :func:`margins` reads the
+crossings that :func:`control.stability_margins` finds on them.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TypeAlias
 
+import control as ct
 import numpy as np
 
 G_MPS2 = 9.80665
 
-Loop = Callable[[np.ndarray], np.ndarray]  # complex s -> complex loop gain
+Loop: TypeAlias = ct.TransferFunction  # a loop gain, evaluated at complex s by calling it
 
 
 @dataclass(frozen=True)
@@ -145,35 +147,46 @@ def heading_tau_s(roll_omega_radps: float, separation: float) -> float:
 
 # ---------------------------------------------------------------- linear loops
 
+# the frame delay's Pade approximant: its phase within 1e-8 deg of e^{-j w T} up to w T = pi (the
+# frame rate's Nyquist frequency), within 1e-12 deg up to pi/2
+PADE_ORDER = 8
+
 
 def lag(tau_s: float) -> Loop:
     """A first-order lag ``1/(tau s + 1)`` (1 for ``tau_s`` 0)."""
-    return lambda s: 1.0 / (tau_s * s + 1.0)
+    return ct.tf([1.0], [tau_s, 1.0]) if tau_s > 0.0 else ct.tf([1.0], [1.0])
 
 
 def delay(t_s: float) -> Loop:
-    return lambda s: np.exp(-s * t_s)
+    """``e^{-s T}`` as its Pade approximant of order :data:`PADE_ORDER` (1 for ``t_s`` 0)."""
+    if t_s <= 0.0:
+        return ct.tf([1.0], [1.0])
+    num, den = ct.pade(t_s, PADE_ORDER)
+    return ct.tf(num, den)
 
 
-def roll_loop(a_phi1: float, a_phi2: float, pid: Pid, servo_tau_s: float, delay_s: float) -> Loop:
+def pid(gains: Pid) -> Loop:
+    """``kp + ki/s + kd s``."""
+    return ct.tf([gains.kd_s, gains.kp, gains.ki_per_s], [1.0, 0.0])
+
+
+def roll_loop(a_phi1: float, a_phi2: float, gains: Pid, servo_tau_s: float, delay_s: float) -> Loop:
     """Roll loop broken at the aileron command: ``(kp + ki/s + kd s) a_phi2 / (s (s + a_phi1))``
     times the servo and the delay."""
-    act, dly = lag(servo_tau_s), delay(delay_s)
-    return lambda s: (pid.kp + pid.ki_per_s / s + pid.kd_s * s) * a_phi2 / (s * (s + a_phi1)) * act(s) * dly(s)
+    return pid(gains) * ct.tf([a_phi2], [1.0, a_phi1, 0.0]) * lag(servo_tau_s) * delay(delay_s)
 
 
 def pitch_plant(a_th1: float, a_th2: float, a_th3: float, z_alpha: float = 0.0) -> Loop:
     """``theta / de`` (sign folded): ``q' = -a_th1 q - a_th2 alpha + |a_th3| de``, ``alpha' = q -
     z_alpha alpha`` give ``|a_th3| (s + z) / (s ((s + a_th1)(s + z) + a_th2))``; with ``z_alpha``
     0 (alpha = theta) Beard & McLain's ``|a_th3| / (s^2 + a_th1 s + a_th2)``."""
-    b = abs(a_th3)
-    return lambda s: b * (s + z_alpha) / (s * ((s + a_th1) * (s + z_alpha) + a_th2))
+    den = np.polymul([1.0, 0.0], np.polyadd(np.polymul([1.0, a_th1], [1.0, z_alpha]), [a_th2]))
+    return ct.minreal(ct.tf(abs(a_th3) * np.array([1.0, z_alpha]), den), verbose=False)
 
 
-def pitch_loop(a_th1: float, a_th2: float, a_th3: float, pid: Pid, servo_tau_s: float, delay_s: float,
+def pitch_loop(a_th1: float, a_th2: float, a_th3: float, gains: Pid, servo_tau_s: float, delay_s: float,
                z_alpha: float = 0.0) -> Loop:
-    act, dly, g = lag(servo_tau_s), delay(delay_s), pitch_plant(a_th1, a_th2, a_th3, z_alpha)
-    return lambda s: (pid.kp + pid.ki_per_s / s + pid.kd_s * s) * g(s) * act(s) * dly(s)
+    return pid(gains) * pitch_plant(a_th1, a_th2, a_th3, z_alpha) * lag(servo_tau_s) * delay(delay_s)
 
 
 def pitch_matrix(a_th1: float, a_th2: float, a_th3: float, z_alpha: float, pid: Pid, servo_tau_s: float) -> np.ndarray:
@@ -201,25 +214,21 @@ def flight_path_pole(a_th1: float, a_th2: float, a_th3: float, z_alpha: float, p
     return float(np.min(moving)) if len(moving) else math.inf
 
 
-def airspeed_loop(a_v: float, b_v: float, pid: Pid, engine_tau_s: float, delay_s: float) -> Loop:
-    act, dly = lag(engine_tau_s), delay(delay_s)
-    return lambda s: (pid.kp + pid.ki_per_s / s) * b_v / (s + a_v) * act(s) * dly(s)
+def airspeed_loop(a_v: float, b_v: float, gains: Pid, engine_tau_s: float, delay_s: float) -> Loop:
+    return pid(gains) * ct.tf([b_v], [1.0, a_v]) * lag(engine_tau_s) * delay(delay_s)
 
 
-def roll_closed(a_phi1: float, a_phi2: float, pid: Pid, servo_tau_s: float, delay_s: float) -> Loop:
+def roll_closed(a_phi1: float, a_phi2: float, gains: Pid, servo_tau_s: float, delay_s: float) -> Loop:
     """``phi / phi_c`` of the roll hold (the proportional and integral terms act on the error,
-    the derivative on the roll rate)."""
-    act, dly = lag(servo_tau_s), delay(delay_s)
-
-    def t(s: np.ndarray) -> np.ndarray:
-        g = a_phi2 / (s * (s + a_phi1)) * act(s) * dly(s)
-        return g * (pid.kp + pid.ki_per_s / s) / (1.0 + g * (pid.kp + pid.ki_per_s / s + pid.kd_s * s))
-    return t
+    the derivative on the roll rate): ``(kp + ki/s) G / (1 + G (kp + ki/s + kd s))``."""
+    g = ct.tf([a_phi2], [1.0, a_phi1, 0.0]) * lag(servo_tau_s) * delay(delay_s)
+    pi = ct.tf([gains.kp, gains.ki_per_s], [1.0, 0.0])
+    return ct.minreal(pi * ct.feedback(g, pid(gains)), verbose=False)
 
 
 def heading_loop(tau_s: float, roll_closed_loop: Loop) -> Loop:
     """Heading loop broken at the bank command: ``T_phi(s) / (tau s)``."""
-    return lambda s: roll_closed_loop(s) / (tau_s * s)
+    return roll_closed_loop * ct.tf([1.0], [tau_s, 0.0])
 
 
 def yaw_loop(y_beta: float, n_beta: float, n_r: float, n_dr: float, gains: YawGains, washout_s: float,
@@ -227,81 +236,42 @@ def yaw_loop(y_beta: float, n_beta: float, n_r: float, n_dr: float, gains: YawGa
     """Yaw loop broken at the rudder command: the rudder's path through the two-state dutch
     roll to the sideslip (PI) and the washed-out yaw rate: ``-K(s) (sI - A)^-1 B``."""
     b = abs(n_dr)
-    act, dly = lag(servo_tau_s), delay(delay_s)
-
-    def ell(s: np.ndarray) -> np.ndarray:
-        # (sI - A)^-1 B for A = [[Y_b, -1], [N_b, N_r]], B = [0, -b] (the rudder's sense
-        # folded into the feedback's sign): beta = b/det, r = -b (s - Y_b)/det
-        det = (s - y_beta) * (s - n_r) + n_beta
-        beta = b / det
-        r = -b * (s - y_beta) / det
-        washout = washout_s * s / (washout_s * s + 1.0)
-        # the controller's output for a unit rudder, sign flipped (negative feedback):
-        # 1 + L = (det + b (k_b + k_bi/s) + b k_r (s - Y_b)) / det, the design's polynomial
-        return ((gains.sideslip_gain + gains.sideslip_ki_per_s / s) * beta
-                - gains.yaw_damper_s * washout * r) * act(s) * dly(s)
-    return ell
+    # (sI - A)^-1 B for A = [[Y_b, -1], [N_b, N_r]], B = [0, -b] (the rudder's sense folded into
+    # the feedback's sign): beta = b/det, r = -b (s - Y_b)/det; the controller's output for a unit
+    # rudder, sign flipped (negative feedback): 1 + L = (det + b (k_b + k_bi/s) + b k_r (s - Y_b)) / det,
+    # the design's polynomial
+    det = np.polyadd(np.polymul([1.0, -y_beta], [1.0, -n_r]), [n_beta])
+    beta = ct.tf([b], det)
+    r = ct.tf([-b, b * y_beta], det)
+    washout = ct.tf([washout_s, 0.0], [washout_s, 1.0])
+    sideslip_pi = ct.tf([gains.sideslip_gain, gains.sideslip_ki_per_s], [1.0, 0.0])
+    return (sideslip_pi * beta - gains.yaw_damper_s * washout * r) * lag(servo_tau_s) * delay(delay_s)
 
 
 # ---------------------------------------------------------------- margins
 
 
-def margins(loop: Loop, w_lo: float = 1e-3, w_hi: float = 2e3, n: int = 6000) -> Margins:
-    """Crossover, phase margin and gain margin of the loop gain ``loop(s)`` (broken loop).
+def margins(loop: Loop) -> Margins:
+    """Crossover, phase margin and gain margin of the loop gain ``loop`` (broken loop), from
+    every crossing that :func:`control.stability_margins` finds.
 
-    The gain crossover is the highest frequency where ``|L|`` falls through 1 (for the loops
-    here it is unique); the gain margin is the factor by which the gain may rise before the
-    phase crossover (phase -180 deg + k 360 deg) with ``|L| < 1`` nearest above it reaches 1
-    (the crossings where ``|L| > 1``, at low frequency with an integrator, bound how far the
-    gain may fall instead and are not reported)."""
-    w = np.geomspace(w_lo, w_hi, n)
-    mag = np.abs(loop(1j * w))
-    phase = np.unwrap(np.angle(loop(1j * w)))
-
-    def mag_at(x: float) -> float:
-        return float(np.abs(loop(np.array([1j * x])))[0])
-
-    def phase_at(x: float, near: float) -> float:
-        p = float(np.angle(loop(np.array([1j * x])))[0])
-        return p + 2.0 * math.pi * round((near - p) / (2.0 * math.pi))
-
-    def bisect(f: Callable[[float], float], a: float, b: float) -> float:
-        fa = f(a)
-        for _ in range(60):
-            m = math.sqrt(a * b)
-            fm = f(m)
-            if (fm > 0) == (fa > 0):
-                a, fa = m, fm
-            else:
-                b = m
-        return math.sqrt(a * b)
-
-    down = np.nonzero((mag[:-1] >= 1.0) & (mag[1:] < 1.0))[0]
-    if len(down) == 0:
-        wc, pm = math.nan, math.nan
+    The gain crossover is the highest frequency where ``|L|`` is 1 (for the loops here it is
+    unique); the gain margin is the factor by which the gain may rise before the phase
+    crossover (phase -180 deg + k 360 deg) with ``|L| < 1`` nearest above it reaches 1 (the
+    crossings where ``|L| > 1``, at low frequency with an integrator, bound how far the gain may
+    fall instead and are not reported)."""
+    gm, pm, _, w180, wc, _ = ct.stability_margins(loop, returnall=True)
+    if len(wc) == 0:
+        w_c, phase_margin = math.nan, math.nan
     else:
-        i = int(down[-1])
-        wc = bisect(lambda x: mag_at(x) - 1.0, float(w[i]), float(w[i + 1]))
-        ph = phase_at(wc, float(phase[i]))
-        pm = math.degrees(ph) + 180.0
-        pm -= 360.0 * round(pm / 360.0)
-    # phase crossings of -180 + k 360
-    turns = (phase + math.pi) / (2.0 * math.pi)
-    cross = np.nonzero(np.floor(turns[:-1]) != np.floor(turns[1:]))[0]
-    gm, wp = math.inf, math.nan
-    for j in cross:
-        i = int(j)
-        target = -math.pi + 2.0 * math.pi * math.floor(max(turns[i], turns[i + 1]))
-        near = float(phase[i])
-
-        def off(y: float, t: float = target, nr: float = near) -> float:
-            return phase_at(y, nr) - t
-
-        x = bisect(off, float(w[i]), float(w[i + 1]))
-        m = mag_at(x)
-        if m < 1.0 and (math.isnan(wc) or x > wc * 0.999) and -20.0 * math.log10(m) < gm:
-            gm, wp = -20.0 * math.log10(m), x
-    return Margins(wc, pm, gm, wp)
+        i = int(np.argmax(wc))
+        w_c, phase_margin = float(wc[i]), float(pm[i])
+    above = [(float(g), float(w)) for g, w in zip(gm, w180)
+             if g > 1.0 and (math.isnan(w_c) or w > w_c * 0.999)]
+    if not above:
+        return Margins(w_c, phase_margin, math.inf, math.nan)
+    g, w = min(above)
+    return Margins(w_c, phase_margin, 20.0 * math.log10(g), w)
 
 
 def _positive(**values: float) -> None:
@@ -394,11 +364,4 @@ def sideslip_roll_loop(p: Lateral, roll: Pid, k_beta: float, servo_tau_s: float,
     """The sideslip-to-roll loop broken at the bank command: ``k_beta C (sI - A)^-1 B`` with one
     frame of delay."""
     a, b, c = lateral_matrices(p, roll, servo_tau_s, heading_tau_s)
-    dly = delay(delay_s)
-    eye = np.eye(len(b))
-
-    def ell(s: np.ndarray) -> np.ndarray:
-        flat = np.atleast_1d(s)
-        out = np.array([k_beta * c @ np.linalg.solve(x * eye - a, b) for x in flat.ravel()])
-        return out.reshape(flat.shape) * dly(flat)
-    return ell
+    return k_beta * ct.ss2tf(a, b.reshape(-1, 1), c.reshape(1, -1), 0.0) * delay(delay_s)
