@@ -25,7 +25,8 @@ the Ultra Stick's roll increments so, against 96 % with ``d[k+1]``):
   Y_b beta + P_b p + c``, ``r' = N_b beta + N_r r + N_p p + N_da da + c`` (what the sideslip-to-roll
   gain is designed on);
 - airspeed (roll and pitch held): a throttle step, ``V' = -a_v (V - V0) + b_v x + c`` with ``x`` the
-  throttle through a first-order engine lag, the lag found by a search over it (eq. 6.32).
+  throttle through a first-order engine lag (:func:`scipy.signal.lfilter`), the lag the one that
+  minimises the fit's residual (:func:`scipy.optimize.least_squares`; eq. 6.32).
 
 A fit that explains less than :data:`MIN_R2` of the increments, or whose control derivative is
 not clearly non-zero, raises :class:`IdentificationError` naming the axis and what to try.
@@ -38,6 +39,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import optimize, signal
 
 from harness.autopilot.loop_design import G_MPS2
 from harness.backends import properties as jp
@@ -300,23 +302,34 @@ def fit_dutch_roll(rec: Record, airspeed_mps: float) -> DutchRoll:
     return DutchRoll(side["beta"], side["p"], coef["beta"], coef["r"], coef["p"], coef["da"], r2)
 
 
-def fit_airspeed(rec: Record, taus_s: np.ndarray | None = None) -> AirspeedPlant:
-    """The airspeed's first-order response to the throttle through the engine lag that fits best."""
-    taus = np.geomspace(0.01, 5.0, 60) if taus_s is None else taus_s
+def engine_lagged(u: np.ndarray, tau_s: float, dt_s: float) -> np.ndarray:
+    """The throttle ``u`` through the first-order engine lag ``x[k] = x[k-1] + (1 - e^{-dt/tau})
+    (u[k] - x[k-1])`` from ``x[0] = 0``."""
+    a = 1.0 - math.exp(-dt_s / tau_s)
+    return signal.lfilter([a], [1.0, a - 1.0], np.r_[0.0, u[1:]])
+
+
+def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, 5.0)) -> AirspeedPlant:
+    """The airspeed's first-order response to the throttle through the engine lag that fits best:
+    the linear fit's residual minimised over the lag (:func:`scipy.optimize.least_squares` on its
+    logarithm, from the best of a coarse grid within ``tau_range_s``: the residual has a second,
+    shallower minimum at a few seconds)."""
     dt = rec_dt(rec)
     v, u = rec["airspeed_mps"], rec["u"]
     y = np.diff(v) / dt
-    best: tuple[float, float, dict[str, float], dict[str, float]] | None = None
-    for tau in taus:
-        a = 1.0 - math.exp(-dt / tau)
-        x = np.empty_like(u)
-        x[0] = 0.0
-        for k in range(1, len(u)):
-            x[k] = x[k - 1] + a * (u[k] - x[k - 1])
-        coef, r2, se = _lstsq(y, {"v": v[:-1] - v[0], "x": x[1:], "c": np.ones(len(y))})
-        if best is None or r2 > best[1]:
-            best = (float(tau), r2, coef, se)
-    assert best is not None
-    tau, r2, coef, se = best
+
+    def columns(log_tau: float) -> dict[str, np.ndarray]:
+        return {"v": v[:-1] - v[0], "x": engine_lagged(u, math.exp(log_tau), dt)[1:], "c": np.ones(len(y))}
+
+    def residual(log_tau: np.ndarray) -> np.ndarray:
+        cols = columns(float(log_tau[0]))
+        coef, _, _ = _lstsq(y, cols)
+        return y - sum(coef[k] * cols[k] for k in cols)
+
+    lo, hi = math.log(tau_range_s[0]), math.log(tau_range_s[1])
+    start = max(np.linspace(lo, hi, 12), key=lambda lt: _lstsq(y, columns(float(lt)))[1])
+    log_tau = float(optimize.least_squares(residual, [start], bounds=([lo], [hi]), xtol=1e-12, ftol=1e-12,
+                                           gtol=1e-12).x[0])
+    coef, r2, se = _lstsq(y, columns(log_tau))
     _check("airspeed", r2, coef["x"], se["x"], "acceleration")
-    return AirspeedPlant(-coef["v"], coef["x"], tau, r2)
+    return AirspeedPlant(-coef["v"], coef["x"], math.exp(log_tau), r2)
