@@ -26,6 +26,7 @@ def _s(controller):
 
 
 CONTROLLER_TYPES = controller_types()
+EVERY_TYPE = controller_types(adapters=True)  # the laws, then the adapters (policy)
 
 
 def test_the_paper_s_controller_comes_first_and_every_controller_module_is_registered():
@@ -35,7 +36,8 @@ def test_the_paper_s_controller_comes_first_and_every_controller_module_is_regis
 
     assert CONTROLLER_TYPES[0] == DEFAULT_CONTROLLER == AapfPidConfig().type
     modules = {p.stem for p in Path(pkg.__file__).parent.glob("*.py")} - {"__init__", "base", "registry"}
-    assert modules <= set(CONTROLLER_TYPES)  # each built-in module registers the type of its name
+    assert modules <= set(EVERY_TYPE)  # each built-in module registers the type of its name
+    assert set(EVERY_TYPE) - set(CONTROLLER_TYPES) == {"policy"}  # an adapter: not in controller.type: all
 
 
 def test_no_type_means_aapf_pid_and_old_mappings_keep_working():
@@ -66,8 +68,8 @@ def test_degrees_in_config_radians_in_the_law():
 
 
 @pytest.mark.parametrize("controller, message", [
-    ({"type": "pid"}, f"controller.type: must be one of {', '.join(CONTROLLER_TYPES)}, got 'pid'"),
-    ({"type": None}, f"controller.type: must be one of {', '.join(CONTROLLER_TYPES)}, got None"),
+    ({"type": "pid"}, f"controller.type: must be one of {', '.join(EVERY_TYPE)}, got 'pid'"),
+    ({"type": None}, f"controller.type: must be one of {', '.join(EVERY_TYPE)}, got None"),
     ({"type": "linear_pid", "alpha": 1}, "controller.alpha: unknown key"),
     ({"type": "pursuit", "kp_x": -1}, "controller.kp_x: Input should be greater than or equal to 0, got -1"),
     ({"type": "symmetric_apf", "k": 0}, "controller.k: Input should be greater than 0, got 0"),

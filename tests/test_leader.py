@@ -58,7 +58,7 @@ def _reference_sample(path: LeaderPath, times: np.ndarray) -> dict[str, np.ndarr
         _, _, rate, vz, curvature = path.piece_at(prev + 0.5 * h)
         dist = 0.5 * (path.speed_mps(prev) + path.speed_mps(t)) * h
         turn = rate * h if curvature == 0.0 else curvature * dist
-        chord = dist * (math.sin(0.5 * turn) / (0.5 * turn) if turn != 0.0 else 1.0)
+        chord = dist * (math.sin(0.5 * turn) / (0.5 * turn) if 0.5 * turn != 0.0 else 1.0)
         mid = path.course_rad(prev) + 0.5 * turn
         n += chord * math.cos(mid)
         e += chord * math.sin(mid)

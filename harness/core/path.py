@@ -121,7 +121,7 @@ def integrate(pieces: Sequence[Piece], ramp: SpeedRamp, course0_rad: float, alt0
         dist = 0.5 * (v0 + v1) * h  # the speed is linear within a piece
         c0 = course_of[prev]
         turn = rate * h if curvature == 0.0 else curvature * dist
-        chord = dist * (sin(0.5 * turn) / (0.5 * turn) if turn != 0.0 else 1.0)
+        chord = dist * (sin(0.5 * turn) / (0.5 * turn) if 0.5 * turn != 0.0 else 1.0)  # a subnormal turn: straight
         mid = c0 + 0.5 * turn
         n += chord * cos(mid)
         e += chord * sin(mid)

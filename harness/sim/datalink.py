@@ -179,6 +179,6 @@ def _dead_reckon(north: float, east: float, course: float, speed: float, rate: f
     """Position after ``age`` s on a circular arc (constant speed and course rate): the chord."""
     turn = rate * age
     dist = speed * age
-    chord = dist * (math.sin(0.5 * turn) / (0.5 * turn) if turn != 0.0 else 1.0)
+    chord = dist * (math.sin(0.5 * turn) / (0.5 * turn) if 0.5 * turn != 0.0 else 1.0)
     mid = course + 0.5 * turn
     return north + chord * math.cos(mid), east + chord * math.sin(mid)
