@@ -10,7 +10,7 @@ setpoints the AAPF-PID gives (eq. 16-18 of the paper, with linear terms):
     heading offset = clamp(atan2(v_y, V_x), +-heading_offset_max)
     pitch          = clamp(atan2(v_z, V_x), +-pitch_max)
 
-The lateral and vertical PIDs command a *velocity* (the choice offered by the issue: "via
+The lateral and vertical PIDs command a *velocity* (the choice a textbook offers: "via
 atan of a lateral velocity command"), so their gains have the units of the along-track ones
 and a 1 m error means the same thing on every axis. The derivative is the error rate from
 the simulated velocities (as for the AAPF-PID), or the finite difference of errors.

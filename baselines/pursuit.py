@@ -19,7 +19,7 @@ what the roll limit can give, ``g tan(roll_max)``.
 
 The harness's inner loops take a *heading* setpoint, not a lateral acceleration; the
 acceleration is turned into a turn rate ``omega = a / V_g`` and integrated into the heading
-setpoint (the issue's "turn rate -> heading setpoint"). Integrating, rather than adding
+setpoint ("turn rate -> heading setpoint"). Integrating, rather than adding
 ``tau omega`` to the current course, lets the setpoint settle at the crab angle a steady
 crosswind needs; the setpoint sent leads the integrated one by ``turn_lead_s * omega``
 (a feed-forward through the heading hold's lag). Anti-windup: the setpoint is kept within ``heading_lead_max`` of the

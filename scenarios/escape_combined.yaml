@@ -1,4 +1,4 @@
-# Issue 21's goal: one named escape set with its gains, flying the paper's Figure 11 case
+# The ablation's goal: one named escape set with its gains, flying the paper's Figure 11 case
 # (scenarios/combined.yaml: the lateral 5 m/s and longitudinal 3 m/s gusts at once, both from
 # 50 s, both reversing at 70 s) on both JSBSim airframes as shipped (--set aircraft=... only).
 # The escapes (docs/equations.md section 10): the airspeed setpoint from the along-track

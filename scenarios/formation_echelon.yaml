@@ -1,4 +1,4 @@
-# Issue 16: a leader aircraft and three followers in an echelon right (each 15 m behind and
+# A leader aircraft and three followers in an echelon right (each 15 m behind and
 # 15 m right of the one ahead). The leader is a JSBSim Zagi flown along the route by its own route follower
 # (harness/config/formation.py, RouteAutopilot); the followers fly the AAPF-PID with the gains
 # tuned for the Zagi (scenarios/tuned_turn.yaml) and know the leader through a 10 Hz datalink

@@ -1,4 +1,4 @@
-# Issue 16: a leader aircraft and three followers line abreast (25 m apart, abeam the leader;
+# A leader aircraft and three followers line abreast (25 m apart, abeam the leader;
 # the outer one flies the linear PID baseline). The leader is a JSBSim Zagi flown along the route by its own route follower
 # (harness/config/formation.py, RouteAutopilot); the followers fly the AAPF-PID with the gains
 # tuned for the Zagi (scenarios/tuned_turn.yaml) and know the leader through a 10 Hz datalink

@@ -1,4 +1,4 @@
-# Issue 16, the datalink study's formation (sweeps/formation_datalink.yaml varies its link):
+# The datalink study's formation (sweeps/formation_datalink.yaml varies its link):
 # four followers of the virtual point, one per controller (the AAPF-PID with the gains tuned
 # for the Zagi, and the three baselines with their defaults), each in the same horizontal slot
 # 20 m behind the point and 25 m above the one before, so that every controller meets the same

@@ -1,4 +1,4 @@
-# Issue 16: a leader aircraft and four followers in a V (slots 20 m and 40 m behind and to
+# A leader aircraft and four followers in a V (slots 20 m and 40 m behind and to
 # either side). The leader is a JSBSim Zagi flown along the route by its own route follower
 # (harness/config/formation.py, RouteAutopilot); the followers fly the AAPF-PID with the gains
 # tuned for the Zagi (scenarios/tuned_turn.yaml) and know the leader through a 10 Hz datalink

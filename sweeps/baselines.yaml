@@ -1,4 +1,4 @@
-# Issue 8: the AAPF-PID beside the controllers people would pick instead, on the same
+# The AAPF-PID beside the controllers people would pick instead, on the same
 # aircraft, gusts, seeds and figures of merit (docs/baselines.md).
 #
 # 4 scenarios x every registered controller (`controller.type: all`: the AAPF-PID and the

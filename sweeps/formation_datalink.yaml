@@ -1,4 +1,4 @@
-# Issue 16: the datalink study. The formation of scenarios/formation_study.yaml (one follower
+# The datalink study. The formation of scenarios/formation_study.yaml (one follower
 # per controller, the same slot at four heights, the same messages for all four) flown over
 # links of message rate x latency (the grid) for six kinds of link (the cases): no noise,
 # GNSS-like noise (1 m horizontal, 1.5 m vertical, 0.1 m/s, 1-sigma per axis), three times

@@ -1,4 +1,4 @@
-# A boundary of the Figure 11 result (issue 12, docs/reproduction/plant.md): the combined gusts
+# A boundary of the Figure 11 result (docs/reproduction/plant.md): the combined gusts
 # with the paper's gains on the near-ideal point mass, one inner-loop property varied:
 # the setpoint transport delay. Four cases: both x_form readings, both starts (as the file: 20 m behind and
 # 10 m left of a point ramping 10 -> 15 m/s; on the point, both at 15 m/s).

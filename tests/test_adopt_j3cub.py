@@ -1,4 +1,4 @@
-"""The proof of issue 23: the J3Cub that ships inside the jsbsim package, adopted with no file
+"""The proof that an aircraft adopts with no hand edit: the J3Cub that ships inside the jsbsim package, adopted with no file
 edited by hand, in a temporary copy of the project root (``AAPF_ROOT``): ``aapf-aircraft new``
 (copy, wiring, surfaces, engines, the envelope found by trimming), ``aapf-aircraft tune`` (the
 generic autopilot's inner-loop gains from the model's measured responses), ``aapf-aircraft

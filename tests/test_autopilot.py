@@ -1,6 +1,6 @@
 """The Zagi autopilot channels (aircraft/zagi/Systems/zagi_autopilot.xml) on JSBSim.
 
-Requirements (issue 2): a 90 deg heading change settles within 3 deg with the roll
+Requirements: a 90 deg heading change settles within 3 deg with the roll
 never past the limit (also with a 20 deg limit); pitch and airspeed steps across the
 envelope settle without sustained oscillation; a setpoint beyond a limit gives the
 limit; heading setpoints wrap (350 -> 10 turns the short way).

@@ -114,8 +114,8 @@ def test_a_bound_on_one_run_is_judged_in_any_regime_and_names_it():
 
 
 def test_the_ultra_sticks_runaway_is_not_comparable(tmp_path):
-    """Issue 21's audit: on the Ultra Stick 25e with the paper's gains, Table 3's PI rows run
-    away trapped ahead (E_x 316 -> 302 -> 285 m), which used to read as claim 2 "holding"."""
+    """On the Ultra Stick 25e with the paper's gains, Table 3's PI rows run
+    away trapped ahead (E_x 316 -> 302 -> 285 m), which must not read as claim 2 "holding"."""
     path = ROOT / "sweeps" / "table3.yaml"
     data = read_yaml(path)
     data["set"] = {**(data.get("set") or {}), "aircraft": "ultrastick25e"}

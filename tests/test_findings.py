@@ -102,7 +102,7 @@ def test_what_moves_a_figure():
 
 
 def test_boundaries_report_the_tested_range_the_crossing_and_non_monotonic_data():
-    # the case: the bank-command rate limit, where 573 deg/s passed and 1146 did not
+    # a measured case: the bank-command rate limit, where 573 deg/s passed and 1146 did not
     values = [23, 46, 92, 183, 367, 573, 1146]
     passes = [False, False, False, False, False, True, False]
     assert F.boundary_cell(values, passes, larger_is_better=True) == \

@@ -1,4 +1,4 @@
-"""Formation flight (issue 16): the datalink model, the formation loop, its outputs.
+"""Formation flight: the datalink model, the formation loop, its outputs.
 
 The datalink tests are pure (no flight model); the loop tests fly the point mass where the
 aircraft does not matter (separation, determinism) and the JSBSim Zagi where it does (the

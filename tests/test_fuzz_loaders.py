@@ -1,4 +1,4 @@
-"""Property-based fuzz of every loader (issue 22): generated YAML documents and ``--set`` values
+"""Property-based fuzz of every loader: generated YAML documents and ``--set`` values
 through the scenario, sweep and tune loaders, by the real command-line entry functions where
 they can run in this process. Whatever the input: no traceback, one line, exit 0, 1 or 2.
 

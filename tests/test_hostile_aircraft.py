@@ -75,7 +75,7 @@ def _one_line(capsys, needle: str) -> str:
 
 
 def _climb(model: Path, project: Path) -> str:
-    """A reference from the model's folder up to aircraft/zagi/zagi (the issue's first case)."""
+    """A reference from the model's folder up to aircraft/zagi/zagi (the simplest escape from the folder)."""
     return os.path.relpath(project / "aircraft" / "zagi" / "zagi", model.parent)
 
 
@@ -284,8 +284,8 @@ def _stub_envelope(monkeypatch, project):
 
 @pytest.mark.parametrize("command", ["measure", "envelope"])
 def test_a_full_disk_leaves_the_declaration_whole(project, monkeypatch, capsys, command):
-    """On main the declaration was rewritten in place: a full disk left it cut at 2048 bytes and
-    the aircraft no longer loaded. It is now written to a temporary sibling and renamed."""
+    """Written in place, a full disk would leave the declaration cut at 2048 bytes and the aircraft
+    unloadable; it is written to a temporary sibling and renamed."""
     from harness.core.aircraft import load_aircraft
 
     (_stub_measure if command == "measure" else lambda mp: _stub_envelope(mp, project))(monkeypatch)

@@ -1,5 +1,5 @@
-"""Issue 22, files and faults: every command against hostile paths, concurrent runs, signals,
-a closed stdout and a full disk. Each test is one cause; each says what the tool now answers.
+"""Hostile files and faults: every command against hostile paths, concurrent runs, signals,
+a closed stdout and a full disk. Each test is one cause; each says what the tool answers.
 
 Runs fly the point mass (a few seconds of flight, well under a second of work) wherever the
 behaviour does not depend on the flight model.

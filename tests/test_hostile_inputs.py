@@ -1,8 +1,8 @@
-"""Hostile input (issue 22, its input half): a test per cause, each one line and a bounded amount of work.
+"""Hostile input (the files and faults are tests/test_hostile_files.py): a test per cause, each one line and a bounded amount of work.
 
 Each test names the cause it holds: the loader's limits (file size, nesting, alias expansion,
 long numbers), gust validation linear in the gusts, the documented ranges (rates, duration,
-seeds, grid size), the nonsense that used to fly (a gust direction of 1e308, a point mass
+seeds, grid size), nonsense that must not fly (a gust direction of 1e308, a point mass
 stepped past its time constant, a failed trim, an empty metrics window, ``expect`` with
 min > max, a datalink slower than the flight, duplicate follower names) and seeds that gave
 the same turbulence. The property-based fuzz of the same loaders is tests/test_fuzz_loaders.py.
@@ -137,7 +137,7 @@ def test_a_huge_set_value_is_one_line(short_yaml, capsys):
 
 
 def test_forty_gusts_validate_at_once():
-    """The check used to walk the 2^n subsets of gusts (20: 13 s, 40: never); now one pass."""
+    """One pass over the gusts, not the 2^n subsets (which took 13 s for 20 and never ended for 40)."""
     gusts = [{"direction": "lateral_from_left" if i % 2 else "lateral_from_right", "amplitude_mps": 1,
               "start_s": 1 + i, "reverse_s": 50 + i} for i in range(40)]
     proc = subprocess.run([sys.executable, "-c", "import json,sys\nfrom harness.config import scenario_from_dict\n"

@@ -1,4 +1,4 @@
-"""The plant as a scenario key (issue 12): the point mass's inner-loop keys, the setpoint delay,
+"""The plant as a scenario key: the point mass's inner-loop keys, the setpoint delay,
 the autopilot tuning written into JSBSim, and the refusals of bad backend / tuning input."""
 
 import subprocess

@@ -145,7 +145,7 @@ def test_summary_carries_the_regime_and_its_figures_on_the_point_mass():
 
 
 def test_the_ultra_stick_with_the_paper_gains_is_trapped_ahead():
-    """The ahead trap on the real model (issue 21's audit): Table 3's PID 3c gains, i.e.
+    """The ahead trap on the real model: Table 3's PID 3c gains, i.e.
     scenarios/longitudinal.yaml, on the Ultra Stick 25e. Measured (2026-12-17): airspeed
     setpoint at its maximum 98.7 % of the window, heading offset beyond 80 deg 100 %, the x
     accumulator 18,601 m s at the end, the UAV 3.35 m/s faster along track than the point."""

@@ -1,6 +1,6 @@
 """A controller added to the registry appears everywhere with no other edit: ``aapf-run --list``,
 a sweep grid over ``controller.type``, the baseline comparison of the report and of the
-benchmark, the tune files and the held-out evaluation (issue 24).
+benchmark, the tune files and the held-out evaluation.
 
 The toy is declared here through the public registration only, inside a ``with`` block, as a
 contributor's module would declare it; nothing else in the repository names it.

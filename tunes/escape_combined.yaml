@@ -1,5 +1,5 @@
 # aapf-tune tunes/escape_combined.yaml --workers 2: the gains of scenarios/escape_combined.yaml
-# (issue 21's goal; the escapes of docs/equations.md section 10), one set for both JSBSim
+# (the ablation's goal; the escapes of docs/equations.md section 10), one set for both JSBSim
 # aircraft: every training case is flown on each aircraft (escape_combined_training.yaml). The
 # objective and sampler are every tune's. The airspeed command, the x integral reset, the
 # flight-path pitch and the climb feed-forward are fixed; the wind correction (the triangle or

@@ -4,8 +4,8 @@ The outer loop's heading, pitch and airspeed setpoints reach the wrapped model's
 ``delay_s`` later, rounded to whole simulation steps: a setpoint written at step k is applied
 just before step k + round(delay_s / dt_s). Until the first delayed setpoint arrives the model
 holds the setpoints it had after the trim. It models the latency of a real link (telemetry,
-companion computer to autopilot) that the paper's loop does not have; the issue's measurements
-put the Figure 11 gains' margin at a few tenths of a second of it.
+companion computer to autopilot) that the paper's loop does not have; the plant study
+(docs/reproduction/plant.md) puts the Figure 11 gains' margin at a few tenths of a second of it.
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The escapes' ablation (issue 21): ``make ablation-report`` -> docs/reproduction/ablation.md.
+"""The escapes' ablation: ``make ablation-report`` -> docs/reproduction/ablation.md.
 
 ``python -m harness.report.ablation [--out docs/reproduction] [--work runs/ablation]
 [--workers 2] [--trials N] [--seeds N]`` flies, on every JSBSim aircraft as shipped:

@@ -24,13 +24,13 @@ import pandas as pd
 
 from harness.report.findings import PREDICTS_FACTOR, regime_counts
 
-GOAL_FACTOR = PREDICTS_FACTOR  # issue 21: the point mass should predict the JSBSim RMS 3-D within a factor of 2
+GOAL_FACTOR = PREDICTS_FACTOR  # the point mass is a useful stand-in if it predicts the JSBSim RMS 3-D within a factor of 2
 # What the point mass lacks, measured on the JSBSim run; named when the run shows more than:
 SIDESLIP_RMS_DEG = 1.0  # the point mass flies with no sideslip
 ALPHA_STD_DEG = 1.0  # its flight path is its pitch: no angle of attack that changes with the flight
 THROTTLE_SATURATED = 0.10  # fraction of the window: it has no thrust limit (only a symmetric rate limit)
 TRAP_GAP = 0.25  # the airspeed setpoint at its maximum this much more of the window on one plant than the other
-OFFSET_TRAP_DEG = 80.0  # a heading offset (eq. 16) beyond this is the weave of the trap (issue 21)
+OFFSET_TRAP_DEG = 80.0  # a heading offset (eq. 16) beyond this is the weave of the trap
 
 FAMILIES = ("Figure 11", "Table 2", "Table 3")
 

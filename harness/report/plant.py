@@ -1,4 +1,4 @@
-"""Where the paper's claims hold: the plant as an experimental variable (issue 12).
+"""Where the paper's claims hold: the plant as an experimental variable.
 
 ``python -m harness.report.plant [--out docs/reproduction] [--workers 2]`` flies
 
@@ -36,7 +36,7 @@ from harness.report import fidelity as F
 from harness.report.fidelity import fidelity_md
 from harness.report.plant_render import BOUNDARIES, STARTS, X_FORMS, _plot, _render, boundary_value  # noqa: F401
 
-_BASE = {"plant_delay_zagi": "point mass with the Zagi's time constants (issue 12's values) otherwise"}
+_BASE = {"plant_delay_zagi": "point mass with the Zagi's time constants (roll 0.12 s, airspeed 1.6 s, heading 1.2 s) otherwise"}
 SEP = " | "
 FIG11_COLUMNS = ("plant", "x_form", "start", "rms_error_x_m", "rms_error_y_m", "rms_error_z_m", "rms_error_3d_m",
                  "max_error_3d_m", "mean_error_x_m", "airspeed_setpoint_at_max_fraction",

@@ -244,7 +244,7 @@ def _render(claims, bounds, measured, fig11, wall_s: float, fidelity: str = "") 
         f"{n_runs} runs in the five boundary sweeps with the one below). "
         f"Near-ideal, no delay: {ref_txt}. "
         "The setpoint delay once more on the point mass with the Zagi's time constants "
-        f"(issue 12's values: {_taus('plant_delay_zagi')}; `sweeps/plant_delay_zagi.yaml`).",
+        f"(the values measured on the JSBSim Zagi: {_taus('plant_delay_zagi')}; `sweeps/plant_delay_zagi.yaml`).",
         "",
         f"Each cell: whether Figure 11's RMS 3-D error stays under {C.PAPER_FIG11_M:g} m (passes) at the "
         "values tested, from the best plant to the worst, and where that line was crossed; a line crossed "
