@@ -1,12 +1,12 @@
 """The ablation's findings are rules over numbers: each fed data on both sides of its threshold
-(harness/report/ablation_findings.py), and the page written from a synthetic table says what
+(harness/report/ablation/findings.py), and the page written from a synthetic table says what
 the numbers say, not a fixed text."""
 
 import math
 
 import pandas as pd
 
-from harness.report import ablation_findings as F
+from harness.report.ablation import findings as F
 
 
 def test_effect_says_lowers_raises_or_about_the_same_from_the_ratio():
@@ -110,7 +110,7 @@ def _page_inputs():
 
 
 def test_the_page_follows_the_numbers(tmp_path):
-    from harness.report.ablation_render import write
+    from harness.report.ablation.render import write
 
     tuned, budget, sets, goal = _page_inputs()
     good = write(_frame(0.8), tuned, budget, tmp_path / "good", sets, goal).read_text()
@@ -140,7 +140,7 @@ def test_closest_is_the_lowest_worst_aircraft_rms():
 
 
 def test_cross_fidelity_within_or_what_the_point_mass_lacks():
-    from harness.report.fidelity import ALPHA_STD_DEG, GOAL_FACTOR, SIDESLIP_RMS_DEG
+    from harness.report.plant.fidelity import ALPHA_STD_DEG, GOAL_FACTOR, SIDESLIP_RMS_DEG
 
     ok = F.cross_fidelity("x on zagi", {"Figure 11": (1.5, 1, 1, 1.5), "Table 2": (0.9, 9, 9, 1.8)})
     assert "predicts JSBSim within a factor of 2 in every run" in ok and "not within" not in ok
@@ -174,7 +174,7 @@ def test_any_row_meets_names_the_rows_inside_both_bounds_or_the_lowest():
 
 
 def test_the_page_gives_the_cross_fidelity_ratios_when_the_point_mass_rows_are_there(tmp_path):
-    from harness.report.ablation_render import write
+    from harness.report.ablation.render import write
 
     tuned, budget, sets, goal = _page_inputs()
 
@@ -296,7 +296,7 @@ def _budgeted(in_sample: bool):
 
 
 def test_the_page_states_each_rows_budget_and_says_when_figure_11_is_in_sample(tmp_path):
-    from harness.report.ablation_render import write
+    from harness.report.ablation.render import write
 
     def page(in_sample: bool, name: str) -> str:
         tuned, budget, sets, goal = _budgeted(in_sample)

@@ -1,11 +1,11 @@
-"""The ablation's plan (harness/report/ablation.py), without flying: every escape set on every
+"""The ablation's plan (harness/report/ablation/study.py), without flying: every escape set on every
 case, every controller tuned with the same budget from its law's committed tune, the goal
 scenario's escapes as the combined row."""
 
 from harness.config import read_yaml
 from harness.controllers.aapf_pid import AapfPidConfig
 from harness.core.aircraft import project_root
-from harness.report import ablation as A
+from harness.report.ablation import study as A
 
 
 def test_every_escape_alone_and_the_goal_scenarios_set_combined():

@@ -1,5 +1,5 @@
-"""The proof that an aircraft adopts with no hand edit: the J3Cub that ships inside the jsbsim package, adopted with no file
-edited by hand, in a temporary copy of the project root (``AAPF_ROOT``): ``aapf-aircraft new``
+"""The proof that a JSBSim model is adopted with no hand edit: the J3Cub that ships inside the
+jsbsim package, in a temporary copy of the project root (``AAPF_ROOT``): ``aapf-aircraft new``
 (copy, wiring, surfaces, engines, the envelope found by trimming), ``aapf-aircraft tune`` (the
 generic autopilot's inner-loop gains from the model's measured responses), ``aapf-aircraft
 check`` (the contract, the autopilot copy, trims at the envelope's lowest, cruise and highest

@@ -1,4 +1,4 @@
-"""The cross-fidelity findings (harness/report/fidelity.py): each sentence comes from a rule,
+"""The cross-fidelity findings (harness/report/plant/fidelity.py): each sentence comes from a rule,
 and the opposite data give the opposite sentence."""
 
 from __future__ import annotations
@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from harness.report import fidelity as F
+from harness.report.plant import fidelity as F
 
 CALM = {"at_max_fraction": 0.1, "offset_beyond_fraction": 0.0, "rms_beta_deg": 0.2, "std_alpha_deg": 0.3,
         "throttle_saturated_fraction": 0.0}

@@ -1,4 +1,4 @@
-"""The reports' findings (harness/report/findings.py): each rule fed data and the opposite data,
+"""The reports' findings (harness/report/paper/findings.py): each rule fed data and the opposite data,
 and the sentence changes with them."""
 
 from __future__ import annotations
@@ -9,7 +9,7 @@ import pandas as pd
 
 from harness.metrics.claims import Claim
 from harness.metrics.regime import ACROSS_KEY
-from harness.report import findings as F
+from harness.report.paper import findings as F
 
 
 def _trapped(**over) -> dict:
@@ -120,7 +120,7 @@ def test_boundaries_report_the_tested_range_the_crossing_and_non_monotonic_data(
 
 
 def test_plant_boundary_cell_reads_a_sweep_table():
-    from harness.report.plant_render import boundary_cell
+    from harness.report.plant.render import boundary_cell
 
     df = pd.DataFrame({"case": ["a"] * 3, "value": [0.0, 0.05, 0.1], "status": ["ok", "ok", "diverged"],
                        "rms_error_3d_m": [0.5, 2.0, 0.1]})

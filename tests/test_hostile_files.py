@@ -616,7 +616,7 @@ def test_aapf_export_force_replaces_only_a_recording(pm_yaml, tmp_path, capsys):
 
 
 def _fake_build(figure_bytes: bytes = b"new figure"):
-    def build(out, workers, progress=False):  # what harness.report.build.build writes, without flying
+    def build(out, workers, progress=False):  # what harness.report.paper.build.build writes, without flying
         out.mkdir(parents=True, exist_ok=True)
         (out / "fig9_printed.png").write_bytes(figure_bytes)
         (out / "README.md").write_text("# Reproduction report: a test\n")
@@ -626,7 +626,7 @@ def _fake_build(figure_bytes: bytes = b"new figure"):
 
 def test_aapf_report_never_overwrites_a_readme_it_did_not_write(tmp_path, capsys, monkeypatch):
     from harness.cli.report import main as report_main
-    from harness.report import build
+    from harness.report.paper import build
 
     called = []
     monkeypatch.setattr(build, "build", lambda *a, **k: called.append(1))
@@ -645,7 +645,7 @@ def test_aapf_report_replaces_its_own_files_and_keeps_the_others(tmp_path, capsy
     import matplotlib.pyplot as plt
 
     from harness.cli.report import main as report_main
-    from harness.report import build
+    from harness.report.paper import build
 
     out = tmp_path / "r"
     out.mkdir()
@@ -669,7 +669,7 @@ def test_aapf_report_replaces_its_own_files_and_keeps_the_others(tmp_path, capsy
 def test_sigterm_while_the_report_builds_leaves_the_old_report_whole(tmp_path, capsys, monkeypatch):
     from harness.cli.common import Terminated
     from harness.cli.report import main as report_main
-    from harness.report import build
+    from harness.report.paper import build
 
     out = tmp_path / "r"
     out.mkdir()

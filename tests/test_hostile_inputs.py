@@ -1,4 +1,5 @@
-"""Hostile input (the files and faults are tests/test_hostile_files.py): a test per cause, each one line and a bounded amount of work.
+"""Hostile input (files and faults: tests/test_hostile_files.py): a test per cause, each one line
+and a bounded amount of work.
 
 Each test names the cause it holds: the loader's limits (file size, nesting, alias expansion,
 long numbers), gust validation linear in the gusts, the documented ranges (rates, duration,

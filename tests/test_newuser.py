@@ -571,7 +571,7 @@ def test_the_makefile_run_target_can_run_twice():
 def test_the_report_text_holds_no_timing():
     import inspect
 
-    from harness.report import build
+    from harness.report.paper import build
 
     src = inspect.getsource(build)
     for clock in ("perf_counter", "time.time", "monotonic", "datetime", "took"):
@@ -581,7 +581,7 @@ def test_the_report_text_holds_no_timing():
 
 
 def test_the_report_shows_progress(monkeypatch, capsys):
-    from harness.report import build
+    from harness.report.paper import build
 
     bar = build._progress_bar(True)
     assert bar.total == build.STAGES
@@ -653,7 +653,7 @@ def test_the_track_plot_has_start_end_wind_scale_and_a_close_view(fake_result):
 
 def test_ctrl_c_in_aapf_report_is_one_line_and_honest(tmp_path, capsys, monkeypatch):
     from harness.cli.report import main as report_main
-    from harness.report import build
+    from harness.report.paper import build
 
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt

@@ -127,7 +127,7 @@ def test_cli_refuses_bad_tuning_with_exit_2_and_one_line():
 def test_boundary_value_is_the_worst_plant_with_every_better_one_under_the_bound():
     import pandas as pd
 
-    from harness.report.plant import boundary_value
+    from harness.report.plant.study import boundary_value
 
     df = pd.DataFrame({"case": ["a"] * 5, "value": [0.1, 0.2, 0.3, 0.4, 0.5], "status": ["ok"] * 5,
                        "rms_error_3d_m": [0.5, 0.9, 1.5, 0.8, 3.0]})

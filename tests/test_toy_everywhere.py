@@ -74,7 +74,7 @@ def test_listed_and_in_a_controller_type_grid():
 
 def test_in_the_baseline_comparison_of_the_report_and_of_the_benchmark(tmp_path):
     """sweeps/baselines.yaml flown as the report flies it (short, on the point mass): a toy row."""
-    from harness.report.build import baselines_table
+    from harness.report.paper.build import baselines_table
 
     bench = _module(ROOT / "benchmarks" / "compare_baselines.py", "compare_baselines_toy")
     with registered_controller(TOY):

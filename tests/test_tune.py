@@ -213,7 +213,7 @@ def test_heldout_evaluation_writes_the_comparison(tmp_path):
     }
     path = _write(tmp_path, ev, "ev.yaml")
     md = tmp_path / "which.md"
-    from harness.report.compare import write_report
+    from harness.report.paper.compare import write_report
 
     res = evaluate_files([path], out=tmp_path / "csv", report=md, workers=0, backend="fake",
                          write_report=write_report)
@@ -221,7 +221,7 @@ def test_heldout_evaluation_writes_the_comparison(tmp_path):
     text = md.read_text()
     assert "### zagi: turbulence" in text and "| stiff (tuned) | 3 | 0 |" in text
     assert (tmp_path / "which_controller_zagi.png").is_file()
-    from harness.report.compare import stats
+    from harness.report.paper.compare import stats
 
     s = stats([1.0, 2.0, 3.0])
     assert s["mean"] == 2.0 and s["std"] == 1.0 and s["ci95"] == pytest.approx(4.303 / 3 ** 0.5)

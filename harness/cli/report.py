@@ -18,7 +18,7 @@ from harness.cli.common import EXIT_BAD_INPUT, OneLineParser, interruptible
 
 PROG = "aapf-report"
 TITLE = b"# Reproduction report:"
-"""The first bytes of the README.md aapf-report writes (harness/report/build.py's _render): its mark."""
+"""The first bytes of the README.md aapf-report writes (harness/report/paper/build.py's _render): its mark."""
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -63,7 +63,7 @@ def _main(args) -> int:
             stage = out.parent / f".{out.name}.partial-{os.getpid()}"
             shutil.rmtree(stage, ignore_errors=True)
             try:
-                from harness.report.build import build
+                from harness.report.paper.build import build
 
                 build(stage, args.workers, progress=not args.quiet)
                 names = sorted(os.listdir(stage), key=lambda n: n == "README.md")  # README.md last

@@ -99,7 +99,7 @@ def _main(args: argparse.Namespace) -> int:
 
 def _evaluate(args: argparse.Namespace) -> int:
     from harness.outputs.owned import OutputRefused
-    from harness.report.compare import write_report
+    from harness.report.paper.compare import write_report
     from harness.sweep.spec import SweepError
     from harness.tune.evaluate import evaluate_files
 

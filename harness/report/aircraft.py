@@ -20,8 +20,8 @@ from typing import Any
 from harness.core.aircraft import project_root
 from harness.metrics import claims as C
 from harness.outputs.owned import write_text
-from harness.report import findings as F
-from harness.report.build import X_FORMS, baselines_table, run_table
+from harness.report.paper import findings as F
+from harness.report.paper.build import X_FORMS, baselines_table, run_table
 
 FIGURES = (("fig9", "Figure 9: Table 2, lateral gust (E_y)"),
            ("fig10", "Figure 10: Table 3, longitudinal gust (E_x)"),
@@ -86,7 +86,7 @@ def render(results: dict[str, dict[str, Any]]) -> str:
                      + F.not_comparable_sentence(results[a]["claims"]))
     lines += ["", "## Regimes", "",
               "Each run's regime and its figures (docs/metrics.md, 'Regime'); the sentences are made by the rules "
-              "of `harness/report/findings.py` from the figures.", ""]
+              "of `harness/report/paper/findings.py` from the figures.", ""]
     for a in names:
         for xf in X_FORMS:
             lines.append(f"- {a}, `{xf}`, Tables 2-3 and Figures 11-12: {F.regime_counts(results[a]['regimes'][xf])}.")

@@ -299,8 +299,8 @@ of the heading setpoint it drives, per message rate and noise level:
 
 
 def _findings(df: pd.DataFrame) -> str:
-    """Statements computed from the CSV, each by a rule of harness/report/findings.py."""
-    from harness.report import findings as F
+    """Statements computed from the CSV, each by a rule of harness/report/paper/findings.py."""
+    from harness.report.paper import findings as F
 
     ref = df[df["case"] == REFERENCE]
     out = []

@@ -5,7 +5,7 @@ An evaluation file (tunes/<aircraft>/heldout.yaml) names a base scenario, scenar
 each given inline (``controller:``) or taken from a scenario file (``scenario:``, e.g. a
 tune's best.yaml or a hand-tuned scenarios/tuned_*.yaml). It becomes one sweep
 (harness.sweep: the same runs, CSV and --resume), one row per family x case x seed x
-controller, labelled ``family | case | seed | controller``; harness.report.compare turns
+controller, labelled ``family | case | seed | controller``; harness.report.paper.compare turns
 the CSVs into the report section.
 """
 
@@ -157,7 +157,7 @@ def evaluate_files(files: Sequence[Path], *, out: Path | None = None, report: Pa
                    ) -> EvalResult:
     """Fly every evaluation file (a CSV each, resumable: a complete CSV is not flown again)
     and hand them all to ``write_report`` (the report section,
-    :func:`harness.report.compare.write_report`, passed in by the command line: the tuning
+    :func:`harness.report.paper.compare.write_report`, passed in by the command line: the tuning
     package does not depend on the report)."""
     from harness.sweep import expand, run_sweep, sweep_from_dict
 

@@ -32,11 +32,12 @@ from harness.core.aircraft import project_root
 from harness.metrics import claims as C
 from harness.metrics.regime import ACROSS_KEY
 from harness.outputs.owned import write_text
-from harness.report import fidelity as F
-from harness.report.fidelity import fidelity_md
-from harness.report.plant_render import BOUNDARIES, STARTS, X_FORMS, _plot, _render, boundary_value  # noqa: F401
+from harness.report.plant import fidelity as F
+from harness.report.plant.fidelity import fidelity_md
+from harness.report.plant.render import BOUNDARIES, STARTS, X_FORMS, _plot, _render, boundary_value  # noqa: F401
 
-_BASE = {"plant_delay_zagi": "point mass with the Zagi's time constants (roll 0.12 s, airspeed 1.6 s, heading 1.2 s) otherwise"}
+_BASE = {"plant_delay_zagi":
+         "point mass with the Zagi's time constants (roll 0.12 s, airspeed 1.6 s, heading 1.2 s) otherwise"}
 SEP = " | "
 FIG11_COLUMNS = ("plant", "x_form", "start", "rms_error_x_m", "rms_error_y_m", "rms_error_z_m", "rms_error_3d_m",
                  "max_error_3d_m", "mean_error_x_m", "airspeed_setpoint_at_max_fraction",
@@ -139,7 +140,7 @@ def _runs(df: pd.DataFrame, parts: pd.Series, family: str) -> pd.DataFrame:
 
 def run_indicators(names: Sequence[str]) -> list[dict[str, Any]]:
     """Figure 11 on JSBSim and on the point mass like each aircraft, every (x_form, start): the
-    trap and what-the-point-mass-lacks indicators of :func:`harness.report.fidelity.indicators`."""
+    trap and what-the-point-mass-lacks indicators of :func:`harness.report.plant.fidelity.indicators`."""
     from harness import api
     from harness.config import load_scenario
 

@@ -1,6 +1,6 @@
 """Cross-fidelity: how well the point mass like an aircraft predicts its JSBSim runs.
 
-The plant ladder (:mod:`harness.report.plant`) flies every case of Figure 11 and Tables 2-3
+The plant ladder (:mod:`harness.report.plant.study`) flies every case of Figure 11 and Tables 2-3
 on "JSBSim <name> as shipped" and on "point mass like <name>" (``backend: {type: point_mass,
 like: <name>}``, the point mass fitted to that aircraft, ``aapf-aircraft measure``). Here:
 
@@ -22,9 +22,10 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from harness.report.findings import PREDICTS_FACTOR, regime_counts
+from harness.report.paper.findings import PREDICTS_FACTOR, regime_counts
 
-GOAL_FACTOR = PREDICTS_FACTOR  # the point mass is a useful stand-in if it predicts the JSBSim RMS 3-D within a factor of 2
+# the point mass is a useful stand-in where it predicts the JSBSim RMS 3-D within this factor
+GOAL_FACTOR = PREDICTS_FACTOR
 # What the point mass lacks, measured on the JSBSim run; named when the run shows more than:
 SIDESLIP_RMS_DEG = 1.0  # the point mass flies with no sideslip
 ALPHA_STD_DEG = 1.0  # its flight path is its pitch: no angle of attack that changes with the flight

@@ -1,4 +1,5 @@
-"""The plant study's page: its tables, findings and plots from the measured data (harness.report.plant flies them)."""
+"""The plant study's page: its tables, findings and plots from the measured data
+(harness.report.plant.study flies them)."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from aapf_pid import X_FORMS  # the readings of the x numerator, declared once
 from harness.core.aircraft import project_root
 from harness.metrics import claims as C
 from harness.outputs.owned import savefig
-from harness.report import findings as F
+from harness.report.paper import findings as F
 
 # The two starts. "behind" is every paper scenario as written (20 m behind, 10 m left of a
 # point ramping 10 -> 15 m/s in 2 s); "on the point" starts on it with both at 15 m/s, so no
@@ -128,7 +129,7 @@ def _fig11_md(fig11: pd.DataFrame) -> str:
 
 
 def _findings_md(claims, fig11: pd.DataFrame, bounds) -> str:
-    """What the measurements say: each sentence from a rule of harness/report/findings.py."""
+    """What the measurements say: each sentence from a rule of harness/report/paper/findings.py."""
     from harness import api
 
     cols = [(xf, st) for xf in X_FORMS for st in STARTS]

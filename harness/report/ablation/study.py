@@ -17,8 +17,8 @@
 
 Every run goes through harness.sweep (one CSV per aircraft and section under ``--work``) and
 every tune through an Optuna study there, so an interrupted report resumes where it stopped.
-harness/report/ablation_render.py writes the page and its data (``ablation.csv``,
-``ablation.json``) from the CSVs; every finding is a rule of harness/report/ablation_findings.py.
+harness/report/ablation/render.py writes the page and its data (``ablation.csv``,
+``ablation.json``) from the CSVs; every finding is a rule of harness/report/ablation/findings.py.
 """
 
 from __future__ import annotations
@@ -36,8 +36,8 @@ import pandas as pd
 
 from harness.core.aircraft import project_root
 from harness.outputs.owned import write_text
-from harness.report.ablation_findings import NAV_NOISE_M  # the own-position noise family's level, m
-from harness.report.ablation_render import LINEAR_WIND  # the baseline given the same wind information
+from harness.report.ablation.findings import NAV_NOISE_M  # the own-position noise family's level, m
+from harness.report.ablation.render import LINEAR_WIND  # the baseline given the same wind information
 
 TRIALS = 3  # the aapf-tune budget of every controller, per aircraft (trials after the start)
 TURBULENCE_SEEDS = 3  # of the held-out turbulence family (the evaluation file has 20)
@@ -301,12 +301,12 @@ def indicator_runs(aircraft: str, sweeps: Mapping[str, Mapping[str, Any]], work:
     """Figure 11 with the paper's gains and each escape set, and the shipped escape set, on JSBSim
     and on the point mass like the aircraft (the ``fig11`` and ``fig11_pm`` sweeps' rows): what
     each time series shows of the trap and of what the point mass lacks
-    (:func:`harness.report.fidelity.indicators`). Kept in ``work`` by run id, so a resumed
+    (:func:`harness.report.plant.fidelity.indicators`). Kept in ``work`` by run id, so a resumed
     report flies only the rows that changed."""
     import math
 
     from harness import api
-    from harness.report.fidelity import indicators
+    from harness.report.plant.fidelity import indicators
     from harness.sweep import expand, sweep_from_dict
 
     csv = work / f"ablation_{aircraft}_indicators.csv"
@@ -396,7 +396,7 @@ def fly(aircraft: str, sweeps: Mapping[str, Mapping[str, Any]], work: Path, work
 
 def build(out: Path, work: Path, workers: int, trials: int, seeds: int) -> Path:
     from harness.core.aircraft import aircraft_names
-    from harness.report.ablation_render import write
+    from harness.report.ablation.render import write
 
     work.mkdir(parents=True, exist_ok=True)
     tuned: dict[str, dict[str, dict[str, Any]]] = {}

@@ -14,7 +14,7 @@ HIGHER_RATIO = 1.25  # and "raises" it above 1.25x; in between the two are "abou
 GOAL_RMS_M = 1.0  # the goal the escapes are measured against: Figure 11 RMS 3-D error under 1 m ...
 GOAL_MAX_M = 3.0  # ... and maximum 3-D error under 3 m on every aircraft ...
 GOAL_RATIO = 1.5  # ... and held-out mean RMS 3-D within 1.5x of the tuned linear PID
-NAV_NOISE_M = 1.0  # the own-position noise of the held-out family (harness/report/ablation.py), m
+NAV_NOISE_M = 1.0  # the own-position noise of the held-out family (harness/report/ablation/study.py), m
 AXES = ("x", "y", "z")
 AXIS_WORDS = {"x": "along track (E_x)", "y": "lateral (E_y)", "z": "vertical (E_z)"}
 
@@ -205,10 +205,10 @@ def cross_fidelity(what: str, ratios: Mapping[str, tuple[float, int, int, float]
                    js: Mapping[str, float] | None = None, pm: Mapping[str, float] | None = None) -> str:
     """Whether the point mass like an aircraft predicts its JSBSim runs for one row of the
     ablation: ``ratios`` family -> (median ratio of RMS 3-D, point mass / JSBSim; runs within
-    the factor of harness/report/fidelity.py; runs; the ratio furthest from 1). Where a family
+    the factor of harness/report/plant/fidelity.py; runs; the ratio furthest from 1). Where a family
     is not, what the JSBSim Figure 11 run (indicators ``js``, the point mass's ``pm``) shows
     that the point mass lacks."""
-    from harness.report.fidelity import GOAL_FACTOR, figure11_difference
+    from harness.report.plant.fidelity import GOAL_FACTOR, figure11_difference
 
     outside = {f: r for f, r in ratios.items() if r[1] < r[2]}
     if not outside:

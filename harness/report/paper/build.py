@@ -20,7 +20,7 @@ import pandas as pd
 from aapf_pid import X_FORMS  # the readings of the x numerator, declared once
 from harness.core.aircraft import project_root
 from harness.metrics import claims as C
-from harness.report import findings as F
+from harness.report.paper import findings as F
 
 if TYPE_CHECKING:
     from harness.sim.loop import RunResult
@@ -218,7 +218,7 @@ def _tuned_readings(tuned: dict[str, dict[str, Any]]) -> str:
 
 
 def _discussion(all_claims, tables, extra, baselines: pd.DataFrame) -> str:
-    """What the runs show, each sentence made by a rule of harness/report/findings.py."""
+    """What the runs show, each sentence made by a rule of harness/report/paper/findings.py."""
     lim = next(iter(extra.values())).scenario.limits
     lo, hi = lim.airspeed_min_mps, lim.airspeed_max_mps
     regimes = [str(r) for df in tables.values() for r in df["regime"]] + [r.summary["regime"] for r in extra.values()]
