@@ -7,7 +7,7 @@ copies whose model includes ``aircraft/common/generic_autopilot.xml`` instead, w
 below (the own autopilot's gains: the structure matches), with the airframe facts alone (the
 generic file's default gains), and with the gains ``aapf-aircraft tune`` designs for the copy.
 Prints one markdown table per aircraft (settle, overshoot, tail oscillation and final error, as
-step_responses.py measures them) and the sentences docs/aircraft.md quotes, produced from the
+step_responses.py measures them) and the sentences docs/aircraft_results.md quotes, produced from the
 numbers by :func:`verdict` and :func:`largest_difference`, and the cost of a JSBSim step of the
 generic copy relative to the own model (:func:`step_cost_ratio`, CPU time measured in this run).
 """
@@ -170,7 +170,7 @@ def better(own: StepResult, other: StepResult) -> str:
 
 
 def verdict(aircraft: str, which: str, pairs: Sequence[tuple[str, StepResult, StepResult]]) -> str:
-    """The finding docs/aircraft.md quotes, from the numbers: in how many of the (case, own,
+    """The finding docs/aircraft_results.md quotes, from the numbers: in how many of the (case, own,
     generic) steps each autopilot is better (:func:`better`)."""
     wins: dict[str, list[str]] = {"own": [], "generic": [], "tie": [], "mixed": []}
     for case, own, other in pairs:

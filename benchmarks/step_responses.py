@@ -4,7 +4,7 @@ Run: ``.venv/bin/python benchmarks/step_responses.py [--aircraft NAME]`` (``aapf
 (about 30 s per aircraft). Prints the trim at 10/15/20 m/s, per case the settling time,
 overshoot and the extreme roll/pitch/airspeed, and the roll-path figures (open-loop roll
 time constant and bank rate, bank step and reversal through the autopilot, dutch-roll
-frequency and damping fitted to a doublet), the figures quoted in docs/aircraft.md.
+frequency and damping fitted to a doublet), the figures quoted in docs/aircraft_results.md.
 Each case starts trimmed in level flight at 300 m, heading north.
 """
 
@@ -153,7 +153,7 @@ CASES = [
     ("airspeed", 10.0, 20.0, 30.0),
     ("airspeed", 20.0, 10.0, 30.0),
     ("airspeed", 15.0, 25.0, 30.0),
-    # the steps docs/aircraft.md compares across aircraft
+    # the steps docs/aircraft_results.md compares across aircraft
     ("heading", 15.0, 10.0, 30.0),
     ("heading", 15.0, 45.0, 30.0),
     ("heading", 15.0, -45.0, 30.0),
@@ -288,7 +288,7 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--aircraft", default="zagi", help="aircraft folder under aircraft/ (default zagi)")
     ap.add_argument("--duration", type=float, default=40.0, help="seconds after the step")
-    ap.add_argument("--markdown", action="store_true", help="print the tables as in docs/aircraft.md")
+    ap.add_argument("--markdown", action="store_true", help="print the tables as in docs/aircraft_results.md")
     args = ap.parse_args()
     if args.markdown:
         _markdown(args.duration, args.aircraft)

@@ -68,7 +68,7 @@ def test_the_zagis_declared_envelope_is_what_find_envelope_measures():
 
 def test_the_zagis_top_speed_against_a_hand_check(zagi, paper_limits):
     """Hand check of the top end: level flight ends where the trimmed throttle reaches 1. The
-    trims at 23 and 24 m/s (throttle 0.920 and 0.997 at 150 m, docs/aircraft.md's rise of about
+    trims at 23 and 24 m/s (throttle 0.920 and 0.997 at 150 m, docs/aircraft_results.md's rise of about
     0.08 per m/s) put that speed at 24 + (1 - 0.997) / 0.077 = 24.04 m/s by linear
     interpolation; the declared max_level_mps (rounded down to 0.01) is within the search's
     0.05 m/s of it, and a trim 0.1 m/s above it fails on udot, the throttle's axis."""

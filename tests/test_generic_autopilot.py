@@ -156,7 +156,7 @@ def test_the_generic_autopilot_turns_the_ultra_stick_45_deg_within_the_bank_limi
 
 def test_the_generic_autopilot_holds_pitch_and_airspeed_steps_on_the_ultra_stick(stick_root):
     # Pitch +5 deg from the trim: the pitch loop's omega_n of 23 rad/s at zeta 0.7 (its design,
-    # docs/aircraft.md) settles in about 4/(zeta omega_n) = 0.25 s: inside 1 deg by 0.6 s,
+    # docs/aircraft_design.md) settles in about 4/(zeta omega_n) = 0.25 s: inside 1 deg by 0.6 s,
     # overshoot under 1.5 deg. Airspeed 15 -> 18 m/s: the PI's crossover of 2.6 rad/s: inside
     # 0.5 m/s by 2.5 s, overshoot under 0.3 m/s; the pitch held meanwhile within 1 deg.
     b = JSBSimBackend(aircraft="ultrastick25e", root_dir=stick_root)
@@ -306,8 +306,9 @@ def test_the_canonical_file_is_where_the_docs_say():
 
 
 def test_every_property_of_the_file_is_documented_with_its_default():
-    docs = (ROOT / "docs" / "aircraft.md").read_text()
-    section = docs[docs.index("### The generic autopilot"):docs.index("#### Measured against the shipped autopilots")]
+    docs = (ROOT / "docs" / "aircraft_design.md").read_text()
+    start = docs.index("### The generic autopilot")
+    section = docs[start:docs.index("\n## ", start)]
     rows = [ln for ln in section.splitlines() if ln.startswith("| `ap/")]
     interface = {p.name for p in HARNESS_WRITES}
     for name, default in declared_defaults().items():

@@ -131,7 +131,7 @@ def test_margins_of_hand_cases():
 
 
 def test_margins_reproduce_the_ultrasticks_documented_table():
-    # docs/aircraft.md's Ultra Stick table (its autopilot's header): the roll loop with kp 1.0,
+    # docs/aircraft_design.md's Ultra Stick table (its autopilot's header): the roll loop with kp 1.0,
     # kd 0.05, ki 0.5 on a_phi1 20.2 / a_phi2 269, the 50.27 rad/s servo, one 120 Hz frame:
     # crossover 12.7 rad/s, PM 68 deg, GM 19.6 dB at 73 rad/s; the pitch loop (kp 2.0, kd 0.13,
     # ki 2.5 on 11.8 / 217 / -162): 26 rad/s, 53 deg, 14.6 dB
@@ -198,7 +198,7 @@ def test_lift_feedforward_holds_the_trim_of_the_lift_and_the_turn_pitch_rate(per
 
 
 def _lateral(**over: float) -> ld.Lateral:
-    # the Zagi's generic copy as tune identifies it at 16.6 m/s (docs/aircraft.md)
+    # the Zagi's generic copy as tune identifies it at 16.6 m/s (docs/aircraft_results.md)
     base = dict(y_beta=-0.47, p_beta=0.05, n_beta=14.2, n_r=-0.34, n_p=-0.26, n_da=-0.39, a_phi1=7.36,
                 a_phi2=90.1, l_beta=-15.1, l_r=0.70, airspeed_mps=16.6)
     return ld.Lateral(**{**base, **over})

@@ -43,7 +43,7 @@ def test_tune_writes_the_gains_it_designed_and_keeps_the_rest(tmp_path, monkeypa
     assert settings["ap/roll-guard-gain"] == 1.5  # not tuned: kept
     assert settings["ap/has-rudder"] == 1.0 and settings["ap/aileron-full-rad"] == pytest.approx(0.4363, rel=1e-4)
     # the hand design of the Ultra Stick's own autopilot, within a factor of 2 (its derivation:
-    # docs/aircraft.md), from the rules alone
+    # docs/aircraft_design.md), from the rules alone
     for key, hand in (("ap/roll-kp", 1.0), ("ap/pitch-kp", 2.0), ("ap/yaw-damper-gain-s", 0.3),
                       ("ap/sideslip-to-rudder-gain", 0.5), ("ap/heading-tau-s", 0.8),
                       ("ap/roll-cmd-rate-limit-radps", 2.0)):

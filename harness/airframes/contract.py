@@ -1,6 +1,6 @@
 """The ``ap/*`` contract between the harness, an aircraft's autopilot and its FCS, written once,
 and :func:`contract_problems`, which lists every missing item of it for an aircraft folder at
-once (docs/aircraft.md, "The contract"). Reads the XML with :mod:`xml.etree` (no JSBSim).
+once (docs/aircraft_design.md, "The contract, checked"). Reads the XML with :mod:`xml.etree` (no JSBSim).
 
 Both directions:
 

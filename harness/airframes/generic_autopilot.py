@@ -6,7 +6,7 @@ autopilots). Reads and writes XML and YAML text only (no JSBSim).
 An aircraft that uses it holds a byte-identical copy at ``aircraft/<name>/Systems/generic_autopilot.xml``
 (JSBSim finds ``<system file="generic_autopilot"/>`` there), declares
 ``autopilot: {file: Systems/generic_autopilot.xml, settings: {...}}`` and its FCS sums the
-``ap/*-cmd-norm`` commands into its surfaces and every engine's throttle (docs/aircraft.md,
+``ap/*-cmd-norm`` commands into its surfaces and every engine's throttle (docs/aircraft_design.md,
 "The generic autopilot").
 """
 

@@ -99,7 +99,7 @@ class Tunable(ConfigModel):
 class Autopilot(ConfigModel):
     """The autopilot file, the properties a scenario may tune after the trim (``tunable``), and
     ``settings``: property -> value written right after the model loads, before the trim (the
-    gains and limits of the generic autopilot, docs/aircraft.md "The generic autopilot")."""
+    gains and limits of the generic autopilot, docs/aircraft_design.md "The generic autopilot")."""
 
     file: str
     tunable: dict[PropName, Tunable] = {}
