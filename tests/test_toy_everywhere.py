@@ -1,6 +1,6 @@
 """A controller added to the registry appears everywhere with no other edit: ``aapf-run --list``,
 a sweep grid over ``controller.type``, the baseline comparison of the report and of the
-benchmark, the tune files and the held-out evaluation (issue 24).
+benchmark, the tune files and the held-out evaluation.
 
 The toy is declared here through the public registration only, inside a ``with`` block, as a
 contributor's module would declare it; nothing else in the repository names it.
@@ -76,7 +76,7 @@ def test_listed_and_in_a_controller_type_grid():
 
 def test_in_the_baseline_comparison_of_the_report_and_of_the_benchmark(tmp_path):
     """sweeps/baselines.yaml flown as the report flies it (short, on the point mass): a toy row."""
-    from harness.report.build import baselines_table
+    from harness.report.paper.build import baselines_table
 
     bench = _module(ROOT / "benchmarks" / "compare_baselines.py", "compare_baselines_toy")
     with registered_controller(TOY):

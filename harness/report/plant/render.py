@@ -1,4 +1,5 @@
-"""The plant study's page: its tables, findings and plots from the measured data (harness.report.plant flies them)."""
+"""The plant study's page: its tables, findings and plots from the measured data
+(harness.report.plant.study flies them)."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from aapf_pid import X_FORMS  # the readings of the x numerator, declared once
 from harness.core.aircraft import project_root
 from harness.metrics import claims as C
 from harness.outputs.owned import savefig
-from harness.report import findings as F
+from harness.report.paper import findings as F
 
 # The two starts. "behind" is every paper scenario as written (20 m behind, 10 m left of a
 # point ramping 10 -> 15 m/s in 2 s); "on the point" starts on it with both at 15 m/s, so no
@@ -128,7 +129,7 @@ def _fig11_md(fig11: pd.DataFrame) -> str:
 
 
 def _findings_md(claims, fig11: pd.DataFrame, bounds) -> str:
-    """What the measurements say: each sentence from a rule of harness/report/findings.py."""
+    """What the measurements say: each sentence from a rule of harness/report/paper/findings.py."""
     from harness import api
 
     cols = [(xf, st) for xf in X_FORMS for st in STARTS]
@@ -244,7 +245,7 @@ def _render(claims, bounds, measured, fig11, wall_s: float, fidelity: str = "") 
         f"{n_runs} runs in the five boundary sweeps with the one below). "
         f"Near-ideal, no delay: {ref_txt}. "
         "The setpoint delay once more on the point mass with the Zagi's time constants "
-        f"(issue 12's values: {_taus('plant_delay_zagi')}; `sweeps/plant_delay_zagi.yaml`).",
+        f"(the values measured on the JSBSim Zagi: {_taus('plant_delay_zagi')}; `sweeps/plant_delay_zagi.yaml`).",
         "",
         f"Each cell: whether Figure 11's RMS 3-D error stays under {C.PAPER_FIG11_M:g} m (passes) at the "
         "values tested, from the best plant to the worst, and where that line was crossed; a line crossed "
