@@ -12,26 +12,45 @@ point's course, a pitch and an airspeed. See ``docs/baselines.md``.
   a speed PI on the along-track error and a pitch PI on the vertical one
   (:class:`PursuitL1`, :class:`PursuitGains`);
 - :class:`OutputLimits`: the saturations every law clamps its outputs to.
+
+Each name is imported from its module on first use, so a program that flies one law (or
+only needs :class:`OutputLimits`) does not import the others.
 """
 
-from ._common import OutputLimits
-from .linear_pid import LINEAR_PID_TERM_NAMES, LinearPID, LinearPidGains, LinearPidOutput
-from .pursuit import (
-    PURSUIT_TERM_NAMES,
-    PursuitGains,
-    PursuitL1,
-    PursuitOutput,
-    l1_distance_m,
-    l1_eta_rad,
-    l1_lateral_accel_mps2,
-)
-from .symmetric_apf import (
-    SYMMETRIC_APF_TERM_NAMES,
-    SymmetricAPF,
-    SymmetricApfGains,
-    SymmetricApfOutput,
-    reversal_distance_m,
-)
+from __future__ import annotations
+
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from ._common import OutputLimits
+    from .linear_pid import LINEAR_PID_TERM_NAMES, LinearPID, LinearPidGains, LinearPidOutput
+    from .pursuit import (
+        PURSUIT_TERM_NAMES,
+        PursuitGains,
+        PursuitL1,
+        PursuitOutput,
+        l1_distance_m,
+        l1_eta_rad,
+        l1_lateral_accel_mps2,
+    )
+    from .symmetric_apf import (
+        SYMMETRIC_APF_TERM_NAMES,
+        SymmetricAPF,
+        SymmetricApfGains,
+        SymmetricApfOutput,
+        reversal_distance_m,
+    )
+
+_MODULES = {
+    "_common": ("OutputLimits",),
+    "linear_pid": ("LinearPID", "LinearPidGains", "LinearPidOutput", "LINEAR_PID_TERM_NAMES"),
+    "symmetric_apf": ("SymmetricAPF", "SymmetricApfGains", "SymmetricApfOutput", "SYMMETRIC_APF_TERM_NAMES",
+                      "reversal_distance_m"),
+    "pursuit": ("PursuitL1", "PursuitGains", "PursuitOutput", "PURSUIT_TERM_NAMES", "l1_distance_m", "l1_eta_rad",
+                "l1_lateral_accel_mps2"),
+}
+_WHERE = {name: module for module, names in _MODULES.items() for name in names}
 
 __all__ = [
     "OutputLimits",
@@ -40,3 +59,11 @@ __all__ = [
     "PursuitL1", "PursuitGains", "PursuitOutput", "PURSUIT_TERM_NAMES",
     "l1_distance_m", "l1_eta_rad", "l1_lateral_accel_mps2",
 ]
+assert sorted(__all__) == sorted(_WHERE)
+
+
+def __getattr__(name: str) -> Any:
+    module = _WHERE.get(name)
+    if module is None:
+        raise AttributeError(f"module 'baselines' has no attribute {name!r}")
+    return getattr(importlib.import_module(f"baselines.{module}"), name)

@@ -76,10 +76,11 @@ _REGISTRY: dict[str, BackendSpec] = {}
 _ALIASES: dict[str, str] = {}
 _discover = Discovery("harness.backends", group="aapf_harness.backends",
                       skip={"base", "registry", "properties", "jsbsim", "capture", "delay", "flightgear", "realtime",
-                            "engines", "model_ranges", "seeds", "trim_axes"})
-"""The package's other modules (the ones skipped declare no backend) and the plugins: imported
-when a lookup misses or all are listed (the built-ins are imported by name in
-``harness/backends/__init__.py``)."""
+                            "engines", "model_ranges", "seeds", "trim_axes"},
+                      builtins={"jsbsim": "jsbsim_spec", "point_mass": "point_mass", "fake": "point_mass"})
+"""The built-ins (a name or alias -> its module), each imported when looked up; the package's
+other modules (the ones skipped declare no backend) and the plugins, imported when a lookup
+misses or all are listed."""
 
 
 def register_backend(spec: BackendSpec) -> BackendSpec:
@@ -111,13 +112,14 @@ def registered_backend(spec: BackendSpec) -> Iterator[BackendSpec]:
 
 
 def backend_types() -> tuple[str, ...]:
+    """The registered backends: the built-ins, then the others in registration order."""
     _discover()
-    return tuple(_REGISTRY)
+    return _discover.ordered(_REGISTRY)
 
 
 def canonical_backend(name: str) -> str | None:
     """The registered type for ``name`` or one of its aliases; None if unknown."""
-    if name not in _REGISTRY and name not in _ALIASES:
+    if name not in _REGISTRY and name not in _ALIASES and not _discover.builtin(name):
         _discover()
     if name in _REGISTRY:
         return name
@@ -127,7 +129,7 @@ def canonical_backend(name: str) -> str | None:
 def backend_spec(name: str) -> BackendSpec:
     canon = canonical_backend(name)
     if canon is None:
-        raise ValueError(f"unknown backend {name!r}; one of {', '.join(_REGISTRY)}")
+        raise ValueError(f"unknown backend {name!r}; one of {', '.join(backend_types())}")
     return _REGISTRY[canon]
 
 
@@ -140,7 +142,7 @@ def parse_backend(value: Any) -> Any:
     tag = value.get("type", DEFAULT_BACKEND)
     canon = canonical_backend(tag) if isinstance(tag, str) else None
     if canon is None:
-        raise FieldError("type", tag, f"must be one of {', '.join(_REGISTRY)}")
+        raise FieldError("type", tag, f"must be one of {', '.join(backend_types())}")
     return validate_nested(_REGISTRY[canon].config, {**value, "type": canon})
 
 

@@ -11,6 +11,7 @@ folder holds one whole run or none (never a truncated CSV, never an earlier run'
 from __future__ import annotations
 
 import argparse
+import gc
 import math
 import sys
 import time
@@ -143,19 +144,30 @@ def default_out(scenario, overrides: list[str]) -> Path:
 
 def main(argv: list[str] | None = None) -> int:
     t0 = time.perf_counter()
-    parser = build_parser()
-    args = parser.parse_args(argv)
-    if args.listing is not None:
-        print(listing(args.listing))
-        return EXIT_OK
-    if args.scenario is None:
-        parser.error("the following arguments are required: scenario (or --list controllers|backends|aircraft)")
-    return interruptible(PROG, lambda: _with_plotter(args, t0))
+    # The start-up (imports, the configuration's models, the flight model) allocates much and
+    # frees little: the collector is off until the flight starts (in _fly), which runs with it.
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        parser = build_parser()
+        args = parser.parse_args(argv)
+        if args.listing is not None:
+            print(listing(args.listing))
+            return EXIT_OK
+        if args.scenario is None:
+            parser.error("the following arguments are required: scenario (or --list controllers|backends|aircraft)")
+        return interruptible(PROG, lambda: _with_plotter(args, t0, was_enabled))
+    finally:
+        if was_enabled:
+            gc.enable()
+        if argv is None:  # the command itself: what is left goes at the exit, whose collections
+            gc.freeze()  # would otherwise walk every object of the start-up (about 70 M instructions)
 
 
-def _with_plotter(args: argparse.Namespace, t0: float) -> int:
+def _with_plotter(args: argparse.Namespace, t0: float, gc_enabled: bool = True) -> int:
     """Fork the plotting process first (harness.outputs.background): matplotlib loads on the
     other core while this one reads the scenario, loads the model and flies."""
+    args.gc_enabled = gc_enabled
     if args.no_plots:
         return _main(args, t0, None)
     # The plotting process needs numpy, pydantic and the scenario's models too: imported here,
@@ -175,6 +187,31 @@ def _csv_stream(folder: Path, fmt: str):
     from harness.outputs import stream
 
     return stream.CsvStream(folder / "timeseries.csv") if fmt == "csv" and stream.available() else None
+
+
+class _Bar:
+    """The progress bar on a terminal (tqdm, imported only then)."""
+
+    def __init__(self, scenario) -> None:
+        from tqdm import tqdm
+
+        self._bar = tqdm(total=scenario.n_updates, unit="upd", desc=scenario.name, delay=0.5, leave=False,
+                         file=sys.stderr)
+
+    def progress(self, done: int, total: int) -> None:
+        self._bar.update(done - self._bar.n)
+
+    def close(self) -> None:
+        self._bar.close()
+
+
+def _progress_bar(scenario, quiet: bool) -> _Bar | None:
+    """None with ``--quiet`` or when stderr is not a terminal: tqdm would draw nothing then."""
+    try:
+        tty = sys.stderr.isatty()
+    except (AttributeError, ValueError):  # replaced or closed stderr
+        tty = False
+    return None if quiet or not tty else _Bar(scenario)
 
 
 class _TooLong(Exception):
@@ -222,24 +259,20 @@ def _main(args: argparse.Namespace, t0: float, plotter) -> int:
 
 
 def _fly(args: argparse.Namespace, t0: float, plotter, scenario, claim) -> int:
-    from tqdm import tqdm
-
     from harness import api
     from harness.outputs.owned import shown
 
     out_dir, tmp = claim.final, claim.tmp
-    bar = tqdm(total=scenario.n_updates, unit="upd", desc=scenario.name, disable=True if args.quiet else None,
-               delay=0.5, leave=False, file=sys.stderr)
-
-    def progress(done: int, total: int) -> None:
-        bar.update(done - bar.n)
+    bar = _progress_bar(scenario, args.quiet)
+    progress = None if bar is None else bar.progress
 
     from harness.sim.loop import make_backend
 
     try:
         backend = make_backend(scenario)  # only loading the model here: its errors are bad input
     except (FileNotFoundError, ValueError, RuntimeError) as err:
-        bar.close()
+        if bar is not None:
+            bar.close()
         reason = " ".join(str(err).split())  # JSBSim's messages span lines; ours is one
         _err(f"aircraft: cannot load {scenario.aircraft!r}: {reason}")
         return EXIT_BAD_INPUT
@@ -248,13 +281,16 @@ def _fly(args: argparse.Namespace, t0: float, plotter, scenario, claim) -> int:
         if plotter is not None:  # drawn in forked processes while this one flies
             plotter.begin(scenario, tmp)
         stream = _csv_stream(tmp, args.fmt)
+        if getattr(args, "gc_enabled", True):
+            gc.enable()  # the flight and what follows with the collector, as they always ran
         try:
             try:
                 result = api.run(scenario, backend=backend, progress=progress, log_sink=stream)
             except MemoryError:  # the log and the point's samples are allocated up front, for every update
                 raise _TooLong from None
             finally:
-                bar.close()
+                if bar is not None:
+                    bar.close()
             if stream is None:
                 paths = api.write(result, tmp, plots=False, fmt=args.fmt)
             else:

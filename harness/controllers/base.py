@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING, Any, NamedTuple, Protocol
 
-from baselines import OutputLimits
+from baselines._common import OutputLimits
 
 if TYPE_CHECKING:
     from harness.backends.base import Limits

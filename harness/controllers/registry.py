@@ -82,9 +82,11 @@ class ControllerSpec:
 
 
 _REGISTRY: dict[str, ControllerSpec] = {}
-_discover = Discovery("harness.controllers", skip={"base", "registry"}, group="aapf_harness.controllers")
-"""The package's other modules and the plugins: imported when a lookup misses or all are listed
-(the built-ins are imported by name in ``harness/controllers/__init__.py``)."""
+_discover = Discovery("harness.controllers", skip={"base", "registry"}, group="aapf_harness.controllers",
+                      builtins={"aapf_pid": "aapf_pid", "linear_pid": "linear_pid", "symmetric_apf": "symmetric_apf",
+                                "pursuit": "pursuit"})
+"""The built-ins, each imported when its type is looked up; the package's other modules and the
+plugins, imported when a lookup misses or all are listed."""
 
 
 TERM_PREFIX = "term_"
@@ -144,18 +146,23 @@ def registered_controller(spec: ControllerSpec) -> Iterator[ControllerSpec]:
 
 
 def controller_types() -> tuple[str, ...]:
-    """The registered ``controller.type`` values, in registration order."""
+    """The registered ``controller.type`` values: the built-ins, then the others in registration order."""
     _discover()
-    return tuple(_REGISTRY)
+    return _discover.ordered(_REGISTRY)
+
+
+def _lookup(name: object) -> None:
+    """Import what declares ``name`` if it is not registered yet: its built-in module, or everything."""
+    if not (isinstance(name, str) and name in _REGISTRY) and not _discover.builtin(name):
+        _discover()
 
 
 def controller_spec(name: str) -> ControllerSpec:
-    if name not in _REGISTRY:
-        _discover()
+    _lookup(name)
     try:
         return _REGISTRY[name]
     except KeyError:
-        raise ValueError(f"unknown controller type {name!r}; one of {', '.join(_REGISTRY)}") from None
+        raise ValueError(f"unknown controller type {name!r}; one of {', '.join(controller_types())}") from None
 
 
 def controller_tunings(name: str) -> tuple[Tuning, ...]:
@@ -178,10 +185,9 @@ def parse_controller(value: Any) -> Any:
     if not isinstance(value, Mapping):
         raise FieldError("", value, "must be a mapping")  # shown as 'controller: must be ...'
     tag = value.get("type", DEFAULT_CONTROLLER)
+    _lookup(tag)
     if not isinstance(tag, str) or tag not in _REGISTRY:
-        _discover()
-    if not isinstance(tag, str) or tag not in _REGISTRY:
-        raise FieldError("type", tag, f"must be one of {', '.join(_REGISTRY)}")
+        raise FieldError("type", tag, f"must be one of {', '.join(controller_types())}")
     return validate_nested(_REGISTRY[tag].config, dict(value))
 
 

@@ -53,9 +53,11 @@ class WindSpec:
 
 
 _REGISTRY: dict[str, WindSpec] = {}
-_discover = Discovery("harness.wind", skip={"base", "registry"}, group="aapf_harness.wind")
-"""The package's other modules and the plugins: imported when a lookup misses or all are listed
-(the built-ins are imported by name in ``harness/wind/__init__.py``)."""
+_discover = Discovery("harness.wind", skip={"base", "registry"}, group="aapf_harness.wind",
+                      builtins={"one_minus_cosine": "one_minus_cosine", "steady": "steady", "step": "step",
+                                "shear": "shear"})
+"""The built-ins, each imported when its type is looked up; the package's other modules and the
+plugins, imported when a lookup misses or all are listed."""
 
 
 def register_wind(spec: WindSpec) -> WindSpec:
@@ -84,17 +86,23 @@ def registered_wind(spec: WindSpec) -> Iterator[WindSpec]:
 
 
 def wind_types() -> tuple[str, ...]:
+    """The registered wind types: the built-ins, then the others in registration order."""
     _discover()
-    return tuple(_REGISTRY)
+    return _discover.ordered(_REGISTRY)
+
+
+def _lookup(name: object) -> None:
+    """Import what declares ``name`` if it is not registered yet: its built-in module, or everything."""
+    if not (isinstance(name, str) and name in _REGISTRY) and not _discover.builtin(name):
+        _discover()
 
 
 def wind_spec(name: str) -> WindSpec:
-    if name not in _REGISTRY:
-        _discover()
+    _lookup(name)
     try:
         return _REGISTRY[name]
     except KeyError:
-        raise ValueError(f"unknown wind type {name!r}; one of {', '.join(_REGISTRY)}") from None
+        raise ValueError(f"unknown wind type {name!r}; one of {', '.join(wind_types())}") from None
 
 
 def parse_wind(value: Any) -> Any:
@@ -104,10 +112,9 @@ def parse_wind(value: Any) -> Any:
     if not isinstance(value, Mapping):
         raise FieldError("", value, "must be a mapping with a 'type'")
     tag = value.get("type")
+    _lookup(tag)
     if not isinstance(tag, str) or tag not in _REGISTRY:
-        _discover()
-    if not isinstance(tag, str) or tag not in _REGISTRY:
-        raise FieldError("type", tag, f"must be one of {', '.join(_REGISTRY)}")
+        raise FieldError("type", tag, f"must be one of {', '.join(wind_types())}")
     return validate_nested(_REGISTRY[tag].config, dict(value))
 
 
