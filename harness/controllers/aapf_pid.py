@@ -20,6 +20,8 @@ from harness.controllers.base import Command, TrackingInput, output_limits
 from harness.controllers.registry import ControllerConfig, ControllerSpec, RegimeTerms, Tuning, register_controller
 from harness.core.base import NonNegFloat, OmitAtDefault, PositiveFloat
 
+_new_command = tuple.__new__  # Command(...) without its Python-level __new__: the same tuple, one call fewer
+
 _G = Gains()
 _E = Escapes()
 _ESCAPE_KEYS = ("airspeed_command", "x_integral_reset", "lateral_speed_limit_mps", "heading_offset_limit_deg",
@@ -126,7 +128,7 @@ class AapfPidLoop:
                 # the point's climb rate: the error's rate plus the UAV's own (both up)
                 leader_climb_rate_mps=inp.error_rate_mps[2] + inp.uav_velocity_mps[2] if inp.error_rate_mps else 0.0,
             )
-            return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + out[1:])
+            return _new_command(Command, (out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + out[1:]))
         out = self._pid.update(
             error_m=inp.error_m,
             error_rate_mps=inp.error_rate_mps if self._use_rate else None,
@@ -137,7 +139,7 @@ class AapfPidLoop:
         # The terms in TERM_NAMES order without building the dict of out.terms() (a third of
         # the adapter's cost), and without converting every value to float (another quarter):
         # the two flags stay bools, which the loop's log packs as 1.0/0.0, the bits float() gives.
-        return Command(out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + out[1:])
+        return _new_command(Command, (out.heading_offset_rad, out.pitch_rad, out.airspeed_mps, out[0] + out[1:]))
 
 
 # aapf-tune's search (tools/make_tunes.py): every gain on a log scale, one tune per reading of
