@@ -32,34 +32,62 @@ def _err(message: str) -> int:
     return EXIT_BAD_INPUT
 
 
+SYSTEM_FOLDERS = ("/dev", "/proc", "/sys")
+"""Folders of devices and kernel files: a recording is never created there (``/dev/null.acmi``;
+``/dev/shm``, a memory file system of files, is not one of them)."""
+
+
+def _not_a_folder_of_files(out: Path) -> str | None:
+    """Why ``out`` cannot be created as a file where it is, or None: its folder is a device's
+    (or kernel's) folder, or not a folder at all."""
+    import os
+
+    from harness.outputs.owned import shown
+
+    parent = Path(os.path.realpath(out.parent if str(out.parent) else "."))
+    for system in SYSTEM_FOLDERS:
+        if (parent == Path(system) or parent.is_relative_to(system)) and not parent.is_relative_to("/dev/shm"):
+            return (f"--acmi: {shown(out)} is in {system}, a folder of devices and kernel files, not of "
+                    "recordings; give a path in a folder of your own")
+    if parent.exists() and not parent.is_dir():
+        return f"--acmi: {shown(out)}: {shown(out.parent)} is not a folder"
+    return None
+
+
 def _main(args: argparse.Namespace) -> int:
     if args.acmi is None:
         return _err("nothing to export: give --acmi [OUT]")
-    from harness.config import ScenarioError
     from harness.outputs.acmi import write_acmi
-    from harness.outputs.acmi_run import folder_recording
+    from harness.outputs.acmi_run import RunFilesError, folder_recording
 
     out = Path(args.acmi) if args.acmi else args.run_dir / "flight.acmi"
     if not out.name.endswith(".acmi"):
         return _err(f"--acmi: the name must end in .acmi or .zip.acmi, got {str(out)!r}")
-    from harness.outputs.owned import OutputRefused, is_acmi, kind, refuse_to_replace
+    from harness.outputs.owned import OutputRefused, is_acmi, kind, refuse_to_replace, shown
 
-    if kind(out) != "missing" and not args.force:
-        return _err(f"--acmi: {str(out)!r} exists; use --force to replace it")
+    k = kind(out)
+    if k == "dir":
+        return _err(f"--acmi: {shown(out)} is a folder, not a file")
+    if k == "other":
+        return _err(f"--acmi: {shown(out)} is not a regular file (a device or a pipe); it is not written")
+    if (problem := _not_a_folder_of_files(out)) is not None:
+        return _err(problem)
+    if k != "missing" and not args.force:
+        return _err(f"--acmi: {shown(out)} exists; use --force to replace it")
     try:  # --force replaces a recording, never a link, a device or another file
         refuse_to_replace(out, "--acmi", is_acmi, "aapf-export (a recording)")
     except OutputRefused as err:
         return _err(str(err))
     if not args.run_dir.is_dir():
         return _err(f"RUN_DIR: not a folder, got {str(args.run_dir)!r}")
-    try:
+    try:  # every file checked before anything is written: a corrupt run is never half a recording
         text = folder_recording(args.run_dir)
     except FileNotFoundError as err:
         return _err(f"RUN_DIR: {err}")
-    except ScenarioError as err:
-        return _err(f"RUN_DIR: summary.json: scenario: {err}")
-    except (KeyError, ValueError) as err:
-        return _err(f"RUN_DIR: unreadable run files ({err})")
+    except RunFilesError as err:
+        return _err(str(err))
+    except (KeyError, ValueError, TypeError) as err:
+        return _err(f"RUN_DIR: unreadable run files ({' '.join(str(err).split())})")
     try:
         write_acmi(text, out)
     except OSError as err:

@@ -174,21 +174,246 @@ def result_recording(result) -> str:
 
 
 # --- from a finished run's files ---------------------------------------------------------------
+#
+# A run's files are read as what aapf-run wrote, or refused: every check below raises
+# RunFilesError, one line naming the file and what is wrong (a line or row, a column, a value),
+# before anything is written, so a corrupt folder never becomes half a recording.
+
+SUMMARY_MAX_BYTES = 16 << 20
+"""A summary.json larger than this is not one aapf-run wrote (a formation's is a few kB)."""
+POSITION_MAX_M = 2.0e7
+"""A finite position beyond this many metres from the origin is off the globe (half the
+meridian is 2.0e7 m; a day at 100 m/s is 8.6e6 m)."""
+TIME_TOL_S = 1e-6
+"""``time_s`` may pass the scenario's duration by this much (a CSV keeps nine digits)."""
+RUN_COLUMNS = ("time_s", "uav_north_m", "uav_east_m", "uav_alt_m", "heading_deg", "roll_deg", "pitch_deg",
+               "leader_north_m", "leader_east_m", "leader_alt_m", "leader_course_deg")
+"""The time series' columns a recording reads (a follower's may add ``link_age_s``)."""
+LEADER_COLUMNS = ("time_s", "north_m", "east_m", "alt_m", "course_deg")
+"""A formation's ``leader.csv`` columns a recording reads."""
+_POSITIONS = frozenset({"uav_north_m", "uav_east_m", "uav_alt_m", "leader_north_m", "leader_east_m",
+                        "leader_alt_m", "north_m", "east_m", "alt_m"})
 
 
-def read_table(folder: Path, stem: str = "timeseries") -> tuple[list[str], np.ndarray]:
-    """``<stem>.parquet`` or ``<stem>.csv`` of a run folder as (columns, float array), every value
-    as written (pandas parses a CSV number to the float nearest its text, as float() does)."""
+class RunFilesError(ValueError):
+    """A run file that is not what aapf-run writes; ``str()`` is one line naming the file."""
+
+
+def _shown(path: Path) -> str:
+    return repr(str(path))
+
+
+def _value(text: object) -> str:
+    s = repr(text)
+    return s if len(s) <= 40 else s[:37] + "..."
+
+
+def _json_kind(value: object) -> str:
+    if isinstance(value, bool) or value is None:
+        return json.dumps(value)
+    return {dict: "an object", list: "a list", str: "a string", int: "a number", float: "a number"}.get(
+        type(value), type(value).__name__)
+
+
+def read_summary(path: Path) -> dict[str, Any]:
+    """A run's ``summary.json`` as a JSON object (RunFilesError otherwise)."""
+    try:
+        with open(path, "rb") as f:
+            raw = f.read(SUMMARY_MAX_BYTES + 1)
+    except FileNotFoundError:
+        raise FileNotFoundError(f"no summary.json in {_shown(path.parent)}: not a run folder") from None
+    except OSError as err:
+        raise RunFilesError(f"{_shown(path)}: cannot read ({err.strerror})") from None
+    if len(raw) > SUMMARY_MAX_BYTES:
+        raise RunFilesError(f"{_shown(path)}: larger than {SUMMARY_MAX_BYTES >> 20} MiB, not a summary aapf-run wrote")
+    try:
+        data = json.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError as err:
+        raise RunFilesError(f"{_shown(path)}: not UTF-8 text (byte {err.start + 1})") from None
+    except json.JSONDecodeError as err:
+        raise RunFilesError(f"{_shown(path)}: not JSON ({err.msg} at line {err.lineno} column {err.colno})") from None
+    except (ValueError, RecursionError) as err:  # a 5000-digit integer; nesting deeper than the parser's stack
+        reason = "nested too deeply" if isinstance(err, RecursionError) else str(err).split(";")[0]
+        raise RunFilesError(f"{_shown(path)}: not JSON aapf-run wrote ({reason})") from None
+    if not isinstance(data, dict):
+        raise RunFilesError(f"{_shown(path)}: expected a JSON object, got {_json_kind(data)}")
+    if "status" in data and not isinstance(data["status"], str):
+        raise RunFilesError(f"{_shown(path)}: status: expected a string, got {_json_kind(data['status'])}")
+    if data.get("status") == "diverged":
+        at = data.get("diverged_at_s")
+        if at is not None and (isinstance(at, bool) or not isinstance(at, (int, float)) or not math.isfinite(at)):
+            raise RunFilesError(f"{_shown(path)}: diverged_at_s: expected a finite number or null, got {_value(at)}")
+    versions = data.get("versions", {})
+    if not isinstance(versions, dict) or not all(isinstance(v, (str, int, float)) for v in versions.values()):
+        raise RunFilesError(f"{_shown(path)}: versions: expected an object of version strings, got "
+                            f"{_json_kind(versions)}")
+    return data
+
+
+def _scenario_of(path: Path, summary: Mapping[str, Any]):
+    from harness.config import ScenarioError, scenario_from_dict
+
+    raw = summary.get("scenario")
+    if raw is None:
+        raise RunFilesError(f"{_shown(path)}: no scenario (aapf-run writes the validated scenario there)")
+    if not isinstance(raw, dict) or not raw.get("name"):
+        raise RunFilesError(f"{_shown(path)}: scenario: expected the scenario's object with its name, got "
+                            f"{_json_kind(raw) if not isinstance(raw, dict) else 'one without a name'}")
+    try:
+        return scenario_from_dict(raw)
+    except ScenarioError as err:
+        raise RunFilesError(f"{_shown(path)}: scenario: {' '.join(str(err).split())}") from None
+
+
+def _parse_csv(path: Path, raw: bytes) -> tuple[list[str], np.ndarray]:
+    """A CSV as aapf-run writes it (harness/outputs/files.py): a header, then lines of exactly
+    as many values, each ending in a line end; every value a number or empty (NaN)."""
+    import io
+
     import pandas as pd
 
+    if not raw.strip():
+        raise RunFilesError(f"{_shown(path)}: empty (no header line)")
+    lines = raw.split(b"\n")
+    rest = lines.pop()  # what follows the last line end: nothing in a whole file
+    if not lines:
+        raise RunFilesError(f"{_shown(path)}: line 1 is cut (no line end after the header)")
+    try:
+        header = lines[0].rstrip(b"\r").decode("utf-8").split(",")
+    except UnicodeDecodeError:
+        raise RunFilesError(f"{_shown(path)}: line 1: the header is not UTF-8 text") from None
+    n = len(header)
+    for i, line in enumerate(lines[1:], start=2):
+        if b'"' in line:
+            raise RunFilesError(f"{_shown(path)}: line {i}: a quoted value (aapf-run writes only numbers)")
+        got = line.count(b",") + 1
+        if got != n:
+            raise RunFilesError(f"{_shown(path)}: line {i} has {got} values, the header {n}")
+    if rest:
+        got = rest.count(b",") + 1
+        values = f" ({got} of {n} values)" if got != n else ""
+        raise RunFilesError(f"{_shown(path)}: line {len(lines) + 1} is cut{values}: the file ends mid-row, "
+                            "without a line end")
+    if len(lines) == 1:
+        raise RunFilesError(f"{_shown(path)}: no rows after the header (an empty flight)")
+    try:
+        frame = pd.read_csv(io.BytesIO(raw))
+    except (ValueError, pd.errors.ParserError) as err:
+        raise RunFilesError(f"{_shown(path)}: not a CSV aapf-run wrote ({' '.join(str(err).split())})") from None
+    if frame.shape != (len(lines) - 1, n):
+        raise RunFilesError(f"{_shown(path)}: {frame.shape[0]} rows of {frame.shape[1]} values read from "
+                            f"{len(lines) - 1} lines of {n}: not a CSV aapf-run wrote")
+    return header, _numbers(path, header, frame, first_line=2)
+
+
+def _numbers(path: Path, header: Sequence[str], frame, first_line: int) -> np.ndarray:
+    """The frame as floats, or the first value that is not a number (its line or row, its column)."""
+    where = "line" if first_line == 2 else "row"
+    for j, name in enumerate(header):
+        col = frame.iloc[:, j]
+        if col.dtype.kind in "fiu":
+            continue
+        for k, v in enumerate(col.tolist()):
+            try:
+                float(v)
+            except (TypeError, ValueError):
+                raise RunFilesError(f"{_shown(path)}: {where} {k + first_line}, column {name!r}: not a number, "
+                                    f"got {_value(v)}") from None
+        if col.dtype.kind == "b":
+            raise RunFilesError(f"{_shown(path)}: column {name!r}: true/false values, not numbers")
+    try:
+        return frame.to_numpy(dtype=np.float64)
+    except (TypeError, ValueError) as err:
+        raise RunFilesError(f"{_shown(path)}: not numbers ({' '.join(str(err).split())})") from None
+
+
+def _parse_parquet(path: Path) -> tuple[list[str], np.ndarray]:
+    import pandas as pd
+
+    try:
+        frame = pd.read_parquet(path)
+    except Exception as err:  # pyarrow's errors have no common base but Exception
+        reason = " ".join(str(err).split()) or type(err).__name__
+        raise RunFilesError(f"{_shown(path)}: not a Parquet file aapf-run wrote ({reason[:160]})") from None
+    header = [str(c) for c in frame.columns]
+    if len(frame) == 0:
+        raise RunFilesError(f"{_shown(path)}: no rows (an empty flight)")
+    return header, _numbers(path, header, frame, first_line=1)
+
+
+def read_table(folder: Path, stem: str = "timeseries", required: Sequence[str] = RUN_COLUMNS,
+               end_s: float = math.inf) -> tuple[list[str], np.ndarray]:
+    """``<stem>.parquet`` or ``<stem>.csv`` of a run folder as (columns, float array), every value
+    as written (pandas parses a CSV number to the float nearest its text, as float() does);
+    RunFilesError for a file that is not whole (the checks of :func:`_parse_csv`), a column
+    missing or twice, a value that is not a number, a time that is not finite, increasing and
+    within 0 .. ``end_s``, a position off the globe."""
     parquet, csv = folder / f"{stem}.parquet", folder / f"{stem}.csv"
     if parquet.is_file():
-        frame = pd.read_parquet(parquet)
+        path = parquet
+        columns, data = _parse_parquet(parquet)
+        where, first = "row", 1
     elif csv.is_file():
-        frame = pd.read_csv(csv)
+        path = csv
+        try:
+            raw = csv.read_bytes()
+        except OSError as err:
+            raise RunFilesError(f"{_shown(csv)}: cannot read ({err.strerror})") from None
+        columns, data = _parse_csv(csv, raw)
+        where, first = "line", 2
     else:
         raise FileNotFoundError(f"no {stem}.csv or {stem}.parquet in {str(folder)!r}")
-    return [str(c) for c in frame.columns], frame.to_numpy(dtype=np.float64)
+    seen: set[str] = set()
+    for c in columns:
+        if c in seen:
+            raise RunFilesError(f"{_shown(path)}: column {c!r} appears twice in the header")
+        seen.add(c)
+    for c in required:
+        if c not in seen:
+            raise RunFilesError(f"{_shown(path)}: no column {c!r} (aapf-run writes it)")
+    t = data[:, columns.index("time_s")]
+    bad = np.flatnonzero(~np.isfinite(t))
+    if bad.size:
+        k = int(bad[0])
+        raise RunFilesError(f"{_shown(path)}: {where} {k + first}, time_s: not a finite number, "
+                            f"got {float(t[k])!r}")
+    if t[0] < 0.0:
+        raise RunFilesError(f"{_shown(path)}: {where} {first}, time_s: before the flight's start (0 s), "
+                            f"got {float(t[0])!r}")
+    late = np.flatnonzero(t > end_s + TIME_TOL_S)
+    if late.size:
+        k = int(late[0])
+        raise RunFilesError(f"{_shown(path)}: {where} {k + first}, time_s: past the flight's end "
+                            f"(duration_s {end_s:g}), got {float(t[k])!r}")
+    back = np.flatnonzero(np.diff(t) <= 0.0)
+    if back.size:
+        k = int(back[0]) + 1
+        raise RunFilesError(f"{_shown(path)}: {where} {k + first}, time_s: does not increase "
+                            f"({float(t[k])!r} after {float(t[k - 1])!r})")
+    for j, c in enumerate(columns):
+        if c in _POSITIONS:
+            v = data[:, j]
+            far = np.flatnonzero(np.isfinite(v) & (np.abs(v) > POSITION_MAX_M))
+            if far.size:
+                k = int(far[0])
+                raise RunFilesError(f"{_shown(path)}: {where} {k + first}, column {c!r}: {float(v[k])!r} m is off the "
+                                    f"globe (at most {POSITION_MAX_M:g} m from the origin)")
+    return columns, data
+
+
+def _check_flight(folder: Path, stem: str, columns: Sequence[str], data: np.ndarray, scenario,
+                  summary: Mapping[str, Any]) -> None:
+    """The rows a flight of ``scenario`` logs: one per controller update, all of them unless
+    the run diverged."""
+    path = folder / (f"{stem}.parquet" if (folder / f"{stem}.parquet").is_file() else f"{stem}.csv")
+    t = data[:, list(columns).index("time_s")]
+    n, want = len(t), scenario.n_updates
+    flown = f"{scenario.duration_s:g} s at {scenario.controller_rate_hz:g} Hz, {want} updates"
+    if n > want:
+        raise RunFilesError(f"{_shown(path)}: {n} rows, more than the flight's ({flown})")
+    if n < want and summary.get("status") not in ("diverged", "error"):
+        raise RunFilesError(f"{_shown(path)}: {n} rows of the flight's {want} ({flown}), and summary.json says "
+                            f"it did not diverge: the file is incomplete")
 
 
 def _file_divergence(summary: Mapping[str, Any]) -> tuple[float, str] | None:
@@ -198,26 +423,54 @@ def _file_divergence(summary: Mapping[str, Any]) -> tuple[float, str] | None:
     return (float(at) if at is not None else math.nan, str(summary.get("cause", "")))
 
 
+def _followers(path: Path, summary: Mapping[str, Any], scenario) -> list[tuple[str, str]]:
+    """A formation summary's ``followers``: (name, folder) each, one per follower of the scenario,
+    each folder a ``follower_<i>`` inside the run folder."""
+    import re
+
+    entries = summary.get("followers")
+    if not isinstance(entries, list) or len(entries) != len(scenario.followers):
+        got = f"{len(entries)} entries" if isinstance(entries, list) else _json_kind(entries)
+        raise RunFilesError(f"{_shown(path)}: followers: expected a list of the scenario's "
+                            f"{len(scenario.followers)} followers, got {got}")
+    out = []
+    for i, f in enumerate(entries):
+        folder = f.get("folder") if isinstance(f, dict) else None
+        name = f.get("name") if isinstance(f, dict) else None
+        if not isinstance(folder, str) or not re.fullmatch(r"follower_[0-9]{1,3}", folder, flags=re.ASCII):
+            raise RunFilesError(f"{_shown(path)}: followers.{i}.folder: expected follower_<i>, got {_value(folder)}")
+        if not isinstance(name, str) or not name:
+            raise RunFilesError(f"{_shown(path)}: followers.{i}.name: expected a name, got {_value(name)}")
+        out.append((name, folder))
+    return out
+
+
 def folder_recording(folder: Path) -> str:
     """The recording of a finished run folder (``aapf-run``'s files: ``summary.json`` and the time
-    series, or a formation's ``leader.csv`` and ``follower_<i>/``)."""
-    from harness.config import scenario_from_dict
-
+    series, or a formation's ``leader.csv`` and ``follower_<i>/``); RunFilesError (one line) for
+    a file that is not what aapf-run writes, FileNotFoundError for one that is missing."""
     folder = Path(folder)
     summary_path = folder / "summary.json"
     if not summary_path.is_file():
         raise FileNotFoundError(f"no summary.json in {str(folder)!r}: not a run folder")
-    summary = json.loads(summary_path.read_text(encoding="utf-8"))
-    scenario = scenario_from_dict(summary["scenario"])
+    summary = read_summary(summary_path)
+    scenario = _scenario_of(summary_path, summary)
     versions = summary.get("versions", {})
     if scenario.followers:
-        lcols, ldata = read_table(folder, "leader")
+        entries = _followers(summary_path, summary, scenario)
+        lcols, ldata = read_table(folder, "leader", LEADER_COLUMNS, scenario.duration_s)
+        _check_flight(folder, "leader", lcols, ldata, scenario, summary)
         followers = []
-        for f in summary["followers"]:
-            sub = folder / f["folder"]
-            columns, data = read_table(sub)
-            fsum = json.loads((sub / "summary.json").read_text(encoding="utf-8"))
-            followers.append((f["name"], columns, data, _file_divergence(fsum)))
+        for name, sub_name in entries:
+            sub = folder / sub_name
+            fsum_path = sub / "summary.json"
+            if not fsum_path.is_file():
+                raise FileNotFoundError(f"no summary.json in {str(sub)!r}: not a follower's folder")
+            fsum = read_summary(fsum_path)
+            columns, data = read_table(sub, end_s=scenario.duration_s)
+            _check_flight(sub, "timeseries", columns, data, scenario, fsum)
+            followers.append((name, columns, data, _file_divergence(fsum)))
         return formation_recording(scenario, _cols(lcols, ldata), followers, versions, _file_divergence(summary))
-    columns, data = read_table(folder)
+    columns, data = read_table(folder, end_s=scenario.duration_s)
+    _check_flight(folder, "timeseries", columns, data, scenario, summary)
     return run_recording(scenario, columns, data, versions, _file_divergence(summary))
