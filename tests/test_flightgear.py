@@ -137,7 +137,8 @@ def test_bad_flightgear_input_is_one_line(tmp_path, capsys) -> None:
         with pytest.raises(ValueError):
             parse_target(text)
     assert parse_target("127.0.0.1:5500") == Target("127.0.0.1", 5500)
-    assert parse_target("[::1]:5500") == Target("::1", 5500)
+    with pytest.raises(ValueError, match="IPv4 only"):  # JSBSim's socket output cannot send there
+        parse_target("[::1]:5500")
     assert 'name="a&amp;b"' in output_directive(Target("a&b", 1))
     cases = (("--flightgear", "nohost"), ("--flightgear", "127.0.0.1:5500", "--set", "backend.type=point_mass"),
              ("--realtime", "0"), ("--realtime", "-1"))

@@ -8,7 +8,9 @@ backend is not wrapped (the whole-command benchmark, benchmarks/bench_command.py
 from __future__ import annotations
 
 import argparse
+import contextlib
 import math
+from collections.abc import Callable
 from pathlib import Path
 
 ACMI_FORMATS = ("text", "zip")
@@ -82,3 +84,14 @@ def attach(backend, args: argparse.Namespace):
 
         backend = RealTimePacing(backend, args.realtime)
     return backend
+
+
+def streaming(args: argparse.Namespace, report: Callable[[str], None]) -> contextlib.AbstractContextManager:
+    """Around the flight: with ``--flightgear``, JSBSim's per-packet send errors on standard
+    output counted and given to ``report`` as one line at the end
+    (harness.backends.flightgear.send_errors_counted); else nothing."""
+    if args.flightgear is None:
+        return contextlib.nullcontext()
+    from harness.backends.flightgear import parse_target, send_errors_counted
+
+    return send_errors_counted(parse_target(args.flightgear), report)

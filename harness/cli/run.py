@@ -250,7 +250,8 @@ def _fly(args: argparse.Namespace, t0: float, plotter, scenario, claim) -> int:
         stream = _csv_stream(tmp, args.fmt)
         try:
             try:
-                result = api.run(scenario, backend=backend, progress=progress, log_sink=stream)
+                with replay.streaming(args, lambda line: print(f"{PROG}: {line}", file=sys.stderr)):
+                    result = api.run(scenario, backend=backend, progress=progress, log_sink=stream)
             except MemoryError:  # the log and the point's samples are allocated up front, for every update
                 raise _TooLong from None
             finally:
