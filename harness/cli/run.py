@@ -290,7 +290,8 @@ def _fly(args: argparse.Namespace, t0: float, plotter, scenario, claim) -> int:
             gc.enable()  # the flight and what follows with the collector, as they always ran
         try:
             try:
-                result = api.run(scenario, backend=backend, progress=progress, log_sink=stream)
+                with replay.streaming(args, lambda line: print(f"{PROG}: {line}", file=sys.stderr)):
+                    result = api.run(scenario, backend=backend, progress=progress, log_sink=stream)
             except MemoryError:  # the log and the point's samples are allocated up front, for every update
                 raise _TooLong from None
             except PolicyError as err:  # a policy module that cannot fly (controller.type: policy): bad input
