@@ -253,9 +253,9 @@ def test_a_turn_by_radius_stays_on_its_circle_at_any_speed(v0, v1, ramp, radius,
     c0 = math.radians(course)
     centre_n, centre_e = -signed * math.sin(c0), signed * math.cos(c0)
     assert _circle_error_m(traj, centre_n, centre_e, radius) < 1e-6 * max(1.0, radius / 100.0)
-    a = (v1 - v0) / ramp if ramp > 0 else 0.0
     t_ramp = np.minimum(times, ramp)
-    arc = v0 * t_ramp + 0.5 * a * t_ramp**2 + v1 * (times - t_ramp) if ramp > 0 else v1 * times
+    # the ramp's distance, written so that a ramp of 1e-309 s does not overflow
+    arc = v0 * t_ramp + 0.5 * (v1 - v0) * t_ramp * (t_ramp / ramp) + v1 * (times - t_ramp) if ramp > 0 else v1 * times
     assert np.allclose(traj.course_rad, c0 + arc / signed, rtol=0, atol=1e-9)
 
 
