@@ -90,3 +90,41 @@ def check_inputs(error_m, rates, leader_speed_mps: float, dt_s: float) -> None:
     for i, (axis, value) in enumerate(zip("xyz", rates, strict=False)):
         if not math.isfinite(value):
             raise ValueError(f"error rate [{i}] (de_{axis}/dt) must be finite, got {value!r}")
+
+
+def bounded_integral(acc: float, err: float, dt_s: float, ki: float, i_max: float) -> float:
+    """The accumulator ``acc`` advanced by ``err * dt_s`` (forward rectangle), then bounded so
+    that its contribution ``|ki acc| <= i_max`` (no bound for ``ki == 0``)."""
+    acc += err * dt_s
+    if ki > 0.0:
+        bound = i_max / ki
+        acc = clamp(acc, -bound, bound)
+    return acc
+
+
+def speed_pi(acc: float, err_x_m: float, dt_s: float, leader_speed_mps: float, kp: float, ki: float,
+             i_max_mps: float, limits: OutputLimits) -> tuple[float, float, bool]:
+    """The along-track speed PI of the pursuit-style laws: airspeed ``V_L + kp e_x + ki A_x``
+    [m/s] clamped to the limits, ``A_x`` bounded by :func:`bounded_integral` and not advanced in
+    a step where the command is beyond a limit on the error's side (conditional integration).
+    Returns ``(A_x, airspeed, saturated)``."""
+    a = bounded_integral(acc, err_x_m, dt_s, ki, i_max_mps)
+    v = leader_speed_mps + kp * err_x_m + ki * a
+    if (v > limits.airspeed_max_mps and err_x_m > 0.0) or (v < limits.airspeed_min_mps and err_x_m < 0.0):
+        a = acc
+        v = leader_speed_mps + kp * err_x_m + ki * a
+    saturated = not limits.airspeed_min_mps <= v <= limits.airspeed_max_mps
+    return a, clamp(v, limits.airspeed_min_mps, limits.airspeed_max_mps), saturated
+
+
+def pitch_pi(acc: float, err_z_m: float, dt_s: float, kp: float, ki: float, i_max_rad: float,
+             pitch_max_rad: float) -> tuple[float, float, bool]:
+    """The vertical pitch PI of the pursuit-style laws: ``kp e_z + ki A_z`` [rad] clamped to
+    ``+-pitch_max_rad``, with the same two anti-windup layers as :func:`speed_pi`.
+    Returns ``(A_z, pitch, saturated)``."""
+    a = bounded_integral(acc, err_z_m, dt_s, ki, i_max_rad)
+    th = kp * err_z_m + ki * a
+    if abs(th) > pitch_max_rad and (th > 0.0) == (err_z_m > 0.0) and err_z_m != 0.0:
+        a = acc
+        th = kp * err_z_m + ki * a
+    return a, clamp(th, -pitch_max_rad, pitch_max_rad), abs(th) > pitch_max_rad

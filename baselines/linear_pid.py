@@ -33,7 +33,7 @@ import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from ._common import OutputLimits, check_inputs, clamp, validate_fields
+from ._common import OutputLimits, bounded_integral, check_inputs, clamp, validate_fields
 
 __all__ = ["LinearPidGains", "LinearPID", "LinearPidOutput", "LINEAR_PID_TERM_NAMES"]
 
@@ -104,21 +104,12 @@ LINEAR_PID_TERM_NAMES = tuple("term_" + n for n in LinearPidOutput._fields[3:])
 """Logged terms: every field after the three setpoints, prefixed ``term_``."""
 
 
-def _integrate(acc: float, e: float, dt: float, ki: float, i_max: float) -> float:
-    """Forward-rectangle step, then the bound ``|ki A| <= i_max``."""
-    acc += e * dt
-    if ki > 0.0:
-        bound = i_max / ki
-        acc = clamp(acc, -bound, bound)
-    return acc
-
-
 def _angle_axis(acc: float, e: float, rate: float, dt: float, kp: float, ki: float, kd: float, i_max: float,
                 airspeed: float, angle_max: float) -> tuple[float, float, float, bool]:
     """The y or z axis: the PID's velocity ``v`` [m/s] as the angle ``atan2(v, airspeed)``,
     clamped to ``+-angle_max``; the accumulator frozen (conditional integration) when the
     angle is beyond the limit on the error's side. Returns ``(A, v, clamped angle, saturated)``."""
-    c = _integrate(acc, e, dt, ki, i_max)
+    c = bounded_integral(acc, e, dt, ki, i_max)
     v = kp * e + kd * rate + ki * c
     angle = math.atan2(v, airspeed)
     if abs(angle) > angle_max and (angle > 0.0) == (e > 0.0) and e != 0.0:
@@ -170,7 +161,7 @@ class LinearPID:
         a_x, a_y, a_z = self._acc
 
         # x: airspeed. Candidate accumulator; keep it unless saturated in the error's direction.
-        c_x = _integrate(a_x, ex, dt_s, g.ki_x, g.i_max_x_mps)
+        c_x = bounded_integral(a_x, ex, dt_s, g.ki_x, g.i_max_x_mps)
         v_x = leader_speed_mps + g.kp_x * ex + g.kd_x * rx + g.ki_x * c_x
         if (v_x > lim.airspeed_max_mps and ex > 0.0) or (v_x < lim.airspeed_min_mps and ex < 0.0):
             c_x = a_x  # conditional integration: freeze

@@ -38,7 +38,7 @@ import math
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from ._common import OutputLimits, check_inputs, clamp, validate_fields, wrap_angle_rad
+from ._common import OutputLimits, check_inputs, clamp, pitch_pi, speed_pi, validate_fields, wrap_angle_rad
 
 __all__ = ["PursuitGains", "PursuitL1", "PursuitOutput", "PURSUIT_TERM_NAMES", "l1_distance_m",
            "l1_lateral_accel_mps2", "l1_eta_rad"]
@@ -187,30 +187,11 @@ class PursuitL1:
         self._heading = psi
         psi = wrap_angle_rad(psi + g.turn_lead_s * omega)
 
-        # along track: speed PI
-        acc_x = self._acc_x + ex * dt_s
-        if g.ki_x > 0.0:
-            b = g.i_max_x_mps / g.ki_x
-            acc_x = clamp(acc_x, -b, b)
-        v = leader_speed_mps + g.kp_x * ex + g.ki_x * acc_x
-        if (v > lim.airspeed_max_mps and ex > 0.0) or (v < lim.airspeed_min_mps and ex < 0.0):
-            acc_x = self._acc_x
-            v = leader_speed_mps + g.kp_x * ex + g.ki_x * acc_x
-        sat_x = not lim.airspeed_min_mps <= v <= lim.airspeed_max_mps
-        airspeed = clamp(v, lim.airspeed_min_mps, lim.airspeed_max_mps)
+        # along track: speed PI; vertical: pitch PI
+        acc_x, airspeed, sat_x = speed_pi(self._acc_x, ex, dt_s, leader_speed_mps, g.kp_x, g.ki_x, g.i_max_x_mps,
+                                          lim)
         self._acc_x = acc_x
-
-        # vertical: pitch PI
-        acc_z = self._acc_z + ez * dt_s
-        if g.ki_z > 0.0:
-            b = g.i_max_z_rad / g.ki_z
-            acc_z = clamp(acc_z, -b, b)
-        th = g.kp_z * ez + g.ki_z * acc_z
-        if abs(th) > lim.pitch_max_rad and (th > 0.0) == (ez > 0.0) and ez != 0.0:
-            acc_z = self._acc_z
-            th = g.kp_z * ez + g.ki_z * acc_z
-        sat_z = abs(th) > lim.pitch_max_rad
-        pitch = clamp(th, -lim.pitch_max_rad, lim.pitch_max_rad)
+        acc_z, pitch, sat_z = pitch_pi(self._acc_z, ez, dt_s, g.kp_z, g.ki_z, g.i_max_z_rad, lim.pitch_max_rad)
         self._acc_z = acc_z
 
         return PursuitOutput(psi, pitch, airspeed, l1, eta, a, omega, chi, acc_x, acc_z,

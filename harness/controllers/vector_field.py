@@ -33,7 +33,15 @@ from typing import Annotated, Literal, NamedTuple
 from pydantic import Field
 
 from baselines import OutputLimits
-from baselines._common import check_inputs, clamp, validate_fields, wrap_angle_rad
+from baselines._common import (
+    bounded_integral,
+    check_inputs,
+    clamp,
+    pitch_pi,
+    speed_pi,
+    validate_fields,
+    wrap_angle_rad,
+)
 from harness.controllers.base import BaselineLoop, Command, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, RegimeTerms, Tuning, register_controller
 from harness.core.base import NonNegFloat, Number, PositiveFloat
@@ -111,15 +119,6 @@ class VectorFieldOutput(NamedTuple):
 VECTOR_FIELD_TERM_NAMES = tuple("term_" + n for n in VectorFieldOutput._fields[3:])
 
 
-def _pi_step(acc: float, err: float, dt_s: float, ki: float, i_max: float) -> float:
-    """The accumulator advanced by ``err dt`` and bounded so that ``|ki acc| <= i_max``."""
-    acc += err * dt_s
-    if ki > 0.0:
-        b = i_max / ki
-        acc = clamp(acc, -b, b)
-    return acc
-
-
 class VectorField:
     """Stateful vector-field follower: the cross-track, speed and height integrators."""
 
@@ -155,7 +154,7 @@ class VectorField:
         if g.crab_correction:
             ff += crab_rad
         cap = g.heading_offset_max_rad
-        acc_y = _pi_step(self._acc_y, ey, dt_s, g.ki_y_radpms, g.i_max_y_rad)
+        acc_y = bounded_integral(self._acc_y, ey, dt_s, g.ki_y_radpms, g.i_max_y_rad)
         chi = chi_vf + g.ki_y_radpms * acc_y + ff
         if abs(chi) > cap and (chi > 0.0) == (ey > 0.0) and ey != 0.0:
             acc_y = self._acc_y
@@ -164,24 +163,11 @@ class VectorField:
         heading = clamp(chi, -cap, cap)
         self._acc_y = acc_y
 
-        # along track: speed PI
-        acc_x = _pi_step(self._acc_x, ex, dt_s, g.ki_x, g.i_max_x_mps)
-        v = leader_speed_mps + g.kp_x * ex + g.ki_x * acc_x
-        if (v > lim.airspeed_max_mps and ex > 0.0) or (v < lim.airspeed_min_mps and ex < 0.0):
-            acc_x = self._acc_x
-            v = leader_speed_mps + g.kp_x * ex + g.ki_x * acc_x
-        sat_x = not lim.airspeed_min_mps <= v <= lim.airspeed_max_mps
-        airspeed = clamp(v, lim.airspeed_min_mps, lim.airspeed_max_mps)
+        # along track: speed PI; vertical: pitch PI (the pursuit's, baselines._common)
+        acc_x, airspeed, sat_x = speed_pi(self._acc_x, ex, dt_s, leader_speed_mps, g.kp_x, g.ki_x, g.i_max_x_mps,
+                                          lim)
         self._acc_x = acc_x
-
-        # vertical: pitch PI
-        acc_z = _pi_step(self._acc_z, ez, dt_s, g.ki_z, g.i_max_z_rad)
-        th = g.kp_z * ez + g.ki_z * acc_z
-        if abs(th) > lim.pitch_max_rad and (th > 0.0) == (ez > 0.0) and ez != 0.0:
-            acc_z = self._acc_z
-            th = g.kp_z * ez + g.ki_z * acc_z
-        sat_z = abs(th) > lim.pitch_max_rad
-        pitch = clamp(th, -lim.pitch_max_rad, lim.pitch_max_rad)
+        acc_z, pitch, sat_z = pitch_pi(self._acc_z, ez, dt_s, g.kp_z, g.ki_z, g.i_max_z_rad, lim.pitch_max_rad)
         self._acc_z = acc_z
 
         return VectorFieldOutput(heading, pitch, airspeed, chi_vf, ff, acc_x, acc_y, acc_z, g.ki_x * acc_x,
