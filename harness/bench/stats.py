@@ -1,6 +1,6 @@
 """The race's statistics: scale-free means over cases and a paired bootstrap of their ratio.
 
-Cases differ in scale by two orders of magnitude (a 0.3 m gust case beside a 60 m capture),
+Cases differ in scale by orders of magnitude (a gust case beside a join-up from 150 m),
 so an arithmetic mean over cases is the capture cases' mean. Entries are compared by the
 **geometric mean** of a figure over the same cases: the ratio of two entries' geometric means
 is the geometric mean of their per-case ratios, so a case counts by how much better one entry
