@@ -203,6 +203,7 @@ class FlightCase:
     seed: int
     aircraft: str
     raw: dict[str, Any]
+    flight: str = ""  # its flight hash (:func:`flight_hash`)
 
 
 @dataclass(frozen=True)
@@ -266,10 +267,10 @@ def _expand(split: Literal["train", "test"], base: dict[str, Any], common: Mappi
                 try:
                     raw = apply_overrides(base, overrides)
                     raw.setdefault("name", "bench")
-                    scenario_from_dict({**raw, "controller": {"type": "aapf_pid"}})
+                    flight = flight_hash(raw)  # validates the case as a scenario, too
                 except ScenarioError as err:
                     raise SuiteError(f"{where} ({family + '/' if family else ''}{case.label}, {ac}): {err}") from None
-                out.append(FlightCase(split, family, case.label, seed, ac, raw))
+                out.append(FlightCase(split, family, case.label, seed, ac, raw, flight))
     return out
 
 
@@ -293,11 +294,10 @@ def suite_from_dict(data: Any, root: Path, name: str, path: Path) -> Suite:
 
 def check_disjoint(suite: Suite) -> None:
     """Refuse a test case that is a training case (the same flight hash on an aircraft)."""
-    seen = {flight_hash(c.raw): c for c in suite.train}
+    seen = {c.flight: c for c in suite.train}
     for c in suite.test:
-        h = flight_hash(c.raw)
-        if h in seen:
-            t = seen[h]
+        if c.flight in seen:
+            t = seen[c.flight]
             raise SuiteError(f"{suite.path}: test.families.{c.family} ({c.label}, seed {c.seed}, {c.aircraft}) is "
                              f"the training case {t.label!r} (seed {t.seed}): the test split must hold no case "
                              f"any entry is tuned on")
