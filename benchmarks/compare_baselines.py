@@ -20,8 +20,9 @@ to its right, 60 s) and tabulates what the paper's objection to a symmetric fiel
 how often the heading setpoint points behind the point's course (``|offset| > 90 deg``), the
 largest offset, the heading setpoint's total travel, and the largest 3-D error after 40 s.
 
-``--short D`` compresses every run's time line into ``D`` seconds (durations, gust times, the
-point's segments and the metrics window scaled by ``D / duration``): the CI size of the sweep.
+``--short D`` compresses every run's time line into ``D`` seconds (durations, gust and wind
+times, the point's segments, an orbit's turns and the metrics window scaled by
+``D / duration``): the CI size of the sweep.
 """
 
 from __future__ import annotations
@@ -40,12 +41,24 @@ SCENARIOS = ("lateral", "longitudinal", "combined", "turn")
 DEFAULT_WINDOW_S = 40.0
 
 
-def _scaled_gust(g: Mapping[str, Any], f: float) -> dict:
-    out = dict(g)
-    for key in ("start_s", "reverse_s"):
+def _scaled_times(entry: Mapping[str, Any], f: float, keys: tuple[str, ...]) -> dict:
+    out = dict(entry)
+    for key in keys:
         if out.get(key) is not None:
             out[key] = out[key] * f
     return out
+
+
+def _scaled_gust(g: Mapping[str, Any], f: float) -> dict:
+    return _scaled_times(g, f, ("start_s", "reverse_s"))
+
+
+def _scaled_segment(seg: Mapping[str, Any], f: float) -> dict:
+    """A segment flown in ``f`` of its time: its duration scaled, or an orbit by ``turns`` given
+    ``f`` of its turns (the same radius and speed, so the same share of the flight)."""
+    if seg.get("duration_s") is not None:
+        return dict(seg, duration_s=seg["duration_s"] * f)
+    return _scaled_times(seg, f, ("turns",))
 
 
 def short_sweep(data: Mapping[str, Any], duration_s: float) -> dict:
@@ -59,7 +72,9 @@ def short_sweep(data: Mapping[str, Any], duration_s: float) -> dict:
         f = duration_s / float(s["duration_s"])
         s["duration_s"] = duration_s
         s["gusts"] = [_scaled_gust(g, f) for g in s.get("gusts", [])]
-        s["leader.segments"] = [dict(seg, duration_s=seg["duration_s"] * f) for seg in s.get("leader.segments", [])]
+        s["leader.segments"] = [_scaled_segment(seg, f) for seg in s.get("leader.segments", [])]
+        if s.get("wind"):
+            s["wind"] = [_scaled_times(w, f, ("start_s", "end_s")) for w in s["wind"]]
         s["metrics.window_start_s"] = DEFAULT_WINDOW_S * f
         cases.append({"label": case["label"], "set": s})
     return {**{k: v for k, v in data.items() if k != "cases"}, "name": f"{data.get('name', 'baselines')}_short",

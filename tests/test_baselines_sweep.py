@@ -99,3 +99,21 @@ def test_comparison_sweep_runs_at_reduced_size_on_jsbsim(tmp_path):
         assert row["trim_ok"].lower() == "true"
     for c in set(controller_types()) - {DEFAULT_CONTROLLER}:  # the baselines finish every run
         assert all(table[(s, c)]["status"] == "ok" for s in SCENARIOS), c
+
+
+def test_short_sweep_scales_an_orbit_by_turns_and_the_wind_models_times():
+    """An orbit given by turns has no duration: it is flown for the same share of the run (a
+    quarter of the turns in a quarter of the time); a step of the wind moves with the time line."""
+    mod = _compare_module()
+    data = {"base": "../scenarios/orbit.yaml", "cases": [{"label": "loiter", "set": {
+        "duration_s": 80, "leader.segments": [{"type": "straight", "duration_s": 8},
+                                              {"type": "orbit", "radius_m": 150, "turns": 2}],
+        "wind": [{"type": "step", "speed_mps": 2, "start_s": 40, "end_s": 60}]}}]}
+    short = mod.short_sweep(data, 20.0)
+    s = short["cases"][0]["set"]
+    assert s["leader.segments"] == [{"type": "straight", "duration_s": 2.0},
+                                    {"type": "orbit", "radius_m": 150, "turns": 0.5}]
+    assert s["wind"] == [{"type": "step", "speed_mps": 2, "start_s": 10.0, "end_s": 15.0}]
+    assert data["cases"][0]["set"]["leader.segments"][1] == {"type": "orbit", "radius_m": 150, "turns": 2}
+    (run,) = sweep.expand(sweep.sweep_from_dict(short, root=SWEEP.parent))
+    assert run.scenario.leader.segments[1].turns == 0.5 and run.scenario.wind[0].start_s == 10.0
