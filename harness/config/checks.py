@@ -158,6 +158,103 @@ def _check_vertical_wind(s: Scenario, w_down_mps: float, changed: list[int], vec
     )
 
 
+class _Route:
+    """The point's course and height at a time, for the wind models' checks (exact: the
+    route's pieces, harness/core/path.py)."""
+
+    def __init__(self, leader: Any) -> None:
+        from harness.config.segments import path_pieces, speed_ramp
+
+        self._ramp = speed_ramp(leader)
+        self.pieces = path_pieces(leader.segments, self._ramp)
+        self._course0_rad = math.radians(leader.course_deg)
+        self._alt0_m = leader.alt_m
+
+    def course_at_s(self, t_s: float) -> float:
+        from harness.core.path import course_at_rad
+
+        return course_at_rad(self.pieces, self._ramp, self._course0_rad, t_s)
+
+    def height_at_s(self, t_s: float) -> float:
+        return self._alt0_m + sum(p.vertical_speed_mps * (min(t_s, p.t1_s) - p.t0_s)
+                                  for p in self.pieces if t_s > p.t0_s)
+
+
+def _arc_extremes(c_a: float, c_b: float, w: tuple[float, float, float],
+                  v: float) -> tuple[tuple[float, float], tuple[float, float]]:
+    """(airspeed, course) of the largest and of the smallest airspeed ``|v u(course) - w|`` over
+    the courses from ``c_a`` to ``c_b`` (rad, the point's course moving one way between them):
+    an end of the arc, or straight into (or with) the wind's horizontal part if the arc holds it."""
+
+    def need(c: float) -> float:
+        return math.sqrt((v * math.cos(c) - w[0]) ** 2 + (v * math.sin(c) - w[1]) ** 2 + w[2] ** 2)
+
+    lo, span = min(c_a, c_b), abs(c_b - c_a)
+    candidates = [c_a, c_b]
+    if w[0] != 0.0 or w[1] != 0.0:
+        for c in (math.atan2(-w[1], -w[0]), math.atan2(w[1], w[0])):  # into the wind, with it
+            if (c - lo) % (2.0 * math.pi) <= span:
+                candidates.append(c)
+    most, least = max(candidates, key=need), min(candidates, key=need)
+    return (need(most), most), (need(least), least)
+
+
+def check_wind_flyable(s: Scenario) -> None:
+    """Refuse a ``wind:`` list (with the gusts beside it) that the airspeed range or the pitch
+    limit cannot fly against, as :func:`check_gusts_flyable` refuses gusts.
+
+    The wind is each model's ``held_wind_ned`` (fully risen; a model that gives none is not
+    checked) plus the gusts' (each at its sign, as above), taken at every event and every
+    boundary of the route's pieces, and held until the next; over that span the point's
+    final speed is flown along every course it turns through, so a steady wind is met head on
+    in an orbit. The fields named are the largest model or gust blowing then."""
+    if not s.wind:
+        return
+    route = _Route(s.leader)
+    end_s = s.duration_s
+    times = sorted(t for t in {0.0, *(p.t0_s for p in route.pieces), *s.gust_event_times_s()} if t < end_s)
+    gust_vectors = [tuple(g.amplitude_mps * c for c in gust_unit_vector_ned(
+        g.direction, g.direction_ned, route.course_at_s(g.start_s))) for g in s.gusts]
+    v_final = s.leader.speed.final_mps
+    lim = s.limits
+    for k, t in enumerate(times):
+        sources: list[tuple[tuple[str, float], tuple[str, float], tuple[float, float, float]]] = []
+        for i, g in enumerate(s.gusts):  # ((horizontal field, value), (vertical field, value), wind)
+            if t + 1e-12 >= g.start_s:
+                sign = -1.0 if g.reverse_s is not None and t + 1e-12 >= g.reverse_s else 1.0
+                named = (f"gusts.{i}.amplitude_mps", g.amplitude_mps)
+                sources.append((named, named, (sign * gust_vectors[i][0], sign * gust_vectors[i][1],
+                                               sign * gust_vectors[i][2])))
+        for i, m in enumerate(s.wind):
+            held = m.held_wind_ned(t, route)
+            if held is not None and any(held):
+                horizontal, vertical = m.flyable_fields
+                sources.append(((f"wind.{i}.{horizontal}", getattr(m, horizontal)),
+                                (f"wind.{i}.{vertical}", getattr(m, vertical)), held))
+        if not sources:
+            continue
+        w = (sum(src[2][0] for src in sources), sum(src[2][1] for src in sources), sum(src[2][2] for src in sources))
+        t_next = times[k + 1] if k + 1 < len(times) else end_s
+        most, least = _arc_extremes(route.course_at_s(t), route.course_at_s(t_next), w, v_final)
+        if most[0] > lim.airspeed_max_mps or (least[0] < lim.airspeed_min_mps and v_final > 0):
+            (field, value), _, _ = max(sources, key=lambda src: math.hypot(src[2][0], src[2][1]))
+            need, course = most if most[0] > lim.airspeed_max_mps else least
+            raise FieldError(
+                field, value,
+                f"needs an airspeed of {need:.1f} m/s from {t:g} s to hold the point's {v_final:g} m/s "
+                f"(course {math.degrees(course) % 360.0:.0f} deg), outside "
+                f"{lim.airspeed_min_mps:g}-{lim.airspeed_max_mps:g} m/s")
+        ratio = abs(w[2]) / lim.airspeed_max_mps
+        need_deg = 90.0 if ratio >= 1.0 else math.degrees(math.asin(ratio))
+        if w[2] != 0.0 and need_deg > lim.pitch_deg:
+            _, (field, value), _ = max(sources, key=lambda src: abs(src[2][2]))
+            side, act = ("down", "climb") if w[2] > 0.0 else ("up", "descent")
+            raise FieldError(
+                field, value,
+                f"{abs(w[2]):.3g} m/s {side} from {t:g} s needs a {need_deg:.1f} deg {act} at "
+                f"{lim.airspeed_max_mps:g} m/s, beyond limits.pitch_deg {lim.pitch_deg:g}")
+
+
 def check_tuning(s: Scenario) -> None:
     """``autopilot.tuning`` against the aircraft's declared tunables (name, range)."""
     tuning = s.autopilot.tuning

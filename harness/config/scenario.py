@@ -276,6 +276,7 @@ class Scenario(OmitAtDefault, _Model):
         checks.check_window(self)
         checks.check_expect(self)
         checks.check_gusts_flyable(self)
+        checks.check_wind_flyable(self)
         checks.check_tuning(self)
         checks.check_followers(self)
         self.backend.check_scenario(self)

@@ -13,13 +13,13 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Annotated, Any, Literal, Protocol
+from typing import Annotated, Any, ClassVar, Literal, Protocol
 
 from pydantic import Field, model_validator
 
 from harness.core.base import FieldError, FiniteFloat, Number
-from harness.wind.base import Wind, WindState
-from harness.wind.registry import CourseAt, WindConfig, WindSpec, register_wind
+from harness.wind.base import CALM, Wind, WindState
+from harness.wind.registry import CourseAt, Route, WindConfig, WindSpec, register_wind
 
 GUST_DIRECTIONS = (
     "lateral_from_left",
@@ -217,6 +217,18 @@ class OneMinusCosineConfig(WindConfig):
 
     def event_times_s(self) -> tuple[float, ...]:
         return (self.start_s,) if self.reverse_s is None else (self.start_s, self.reverse_s)
+
+    flyable_fields: ClassVar[tuple[str, str]] = ("amplitude_mps", "amplitude_mps")
+
+    def held_wind_ned(self, t_s: float, route: Route) -> Wind:
+        """Fully risen: ``+A`` from its start, ``-A`` from its reversal (as ``gusts:`` are checked)."""
+        t = t_s + 1e-12
+        if t < self.start_s:
+            return CALM
+        sign = -1.0 if self.reverse_s is not None and t >= self.reverse_s else 1.0
+        unit = gust_unit_vector_ned(self.direction, self.direction_ned, route.course_at_s(self.start_s))
+        return (sign * self.amplitude_mps * unit[0], sign * self.amplitude_mps * unit[1],
+                sign * self.amplitude_mps * unit[2])
 
 
 def _build(config: OneMinusCosineConfig, course_at_s: CourseAt) -> GustField:

@@ -12,22 +12,42 @@ import builtins
 import contextlib
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, ClassVar, Protocol
 
 from harness.core.base import FieldError, TaggedConfig, validate_nested
 from harness.core.discovery import Discovery
-from harness.wind.base import WindModel
+from harness.wind.base import Wind, WindModel
 
 DEFAULT_WIND = "one_minus_cosine"
 CourseAt = Callable[[float], float]
 """``course_at_s(t_s) -> rad``: the tracked point's course, for a model named relative to it."""
 
 
+class Route(Protocol):
+    """The tracked point's route as the scenario's checks see it: its course (rad) and height
+    above mean sea level (m) at a time."""
+
+    def course_at_s(self, t_s: float) -> float: ...
+
+    def height_at_s(self, t_s: float) -> float: ...
+
+
 class WindConfig(TaggedConfig):
     """Base of every wind model's configuration; ``type`` is its registry tag.
 
     ``event_times_s()``: when the model starts to change the wind (the figures of merit
-    measure settling and overshoot from each); none by default."""
+    measure settling and overshoot from each); none by default.
+
+    ``held_wind_ned(t_s, route)``: the wind (NED, m/s) the aircraft must hold against from
+    ``t_s`` on, fully risen, for the scenario's flyability check (harness/config/checks.py,
+    asked at each event and each of the route's piece boundaries); ``None`` (the default): the
+    model is not checked. ``flyable_fields``: the keys that check names, for the horizontal
+    and the vertical part."""
+
+    flyable_fields: ClassVar[tuple[str, str]] = ("speed_mps", "down_mps")
+
+    def held_wind_ned(self, t_s: float, route: Route) -> Wind | None:
+        return None
 
     @classmethod
     def default_type(cls) -> str:

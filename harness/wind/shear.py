@@ -9,13 +9,13 @@ never steady, and a run with it asks the model every step.
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal
+from typing import Annotated, ClassVar, Literal
 
 from pydantic import Field
 
 from harness.core.base import Number
 from harness.wind.base import CALM, Wind, WindState, from_compass
-from harness.wind.registry import CourseAt, WindConfig, WindSpec, register_wind
+from harness.wind.registry import CourseAt, Route, WindConfig, WindSpec, register_wind
 from harness.wind.steady import Compass, WindSpeed
 
 
@@ -26,6 +26,13 @@ class ShearConfig(WindConfig):
     exponent: Annotated[float, Number, Field(ge=0, le=1, allow_inf_nan=False)] = 1.0 / 7.0
     from_deg: Compass = 0.0
 
+    flyable_fields: ClassVar[tuple[str, str]] = ("speed_mps", "speed_mps")
+
+    def held_wind_ned(self, t_s: float, route: Route) -> Wind:
+        """At the point's height: the aircraft holds that height, so it meets the wind there."""
+        return Shear(from_compass(self.speed_mps, self.from_deg), self.height_m, self.exponent).at_height(
+            route.height_at_s(t_s))
+
 
 class Shear:
     steady_until_s = -math.inf
@@ -35,7 +42,9 @@ class Shear:
         self._height_m, self._exponent = height_m, exponent
 
     def advance(self, state: WindState) -> Wind:
-        h = -state.pos_ned_m[2]
+        return self.at_height(-state.pos_ned_m[2])
+
+    def at_height(self, h: float) -> Wind:
         if not h > 0.0:
             return CALM
         k = (h / self._height_m) ** self._exponent

@@ -9,7 +9,7 @@ from pydantic import Field
 
 from harness.core.base import Number
 from harness.wind.base import Wind, WindState, from_compass
-from harness.wind.registry import CourseAt, WindConfig, WindSpec, register_wind
+from harness.wind.registry import CourseAt, Route, WindConfig, WindSpec, register_wind
 
 WindSpeed = Annotated[float, Number, Field(ge=0, le=50, allow_inf_nan=False)]  # m/s
 Compass = Annotated[float, Number, Field(ge=-360, le=360, allow_inf_nan=False)]  # deg, where it blows from
@@ -21,6 +21,9 @@ class SteadyConfig(WindConfig):
     speed_mps: WindSpeed
     from_deg: Compass = 0.0
     down_mps: Vertical = 0.0
+
+    def held_wind_ned(self, t_s: float, route: Route) -> Wind:
+        return from_compass(self.speed_mps, self.from_deg, self.down_mps)
 
 
 class Steady:

@@ -10,7 +10,7 @@ from pydantic import Field, model_validator
 
 from harness.core.base import FieldError, Number
 from harness.wind.base import CALM, Wind, WindState, from_compass
-from harness.wind.registry import CourseAt, WindConfig, WindSpec, register_wind
+from harness.wind.registry import CourseAt, Route, WindConfig, WindSpec, register_wind
 from harness.wind.steady import Compass, Vertical, WindSpeed
 
 _Time = Annotated[float, Number, Field(ge=0, le=86400.0, allow_inf_nan=False)]  # s
@@ -32,6 +32,12 @@ class StepConfig(WindConfig):
 
     def event_times_s(self) -> tuple[float, ...]:
         return (self.start_s,) if self.end_s is None else (self.start_s, self.end_s)
+
+    def held_wind_ned(self, t_s: float, route: Route) -> Wind:
+        t = t_s + 1e-12  # the loop's tolerance on event times
+        if t < self.start_s or (self.end_s is not None and t >= self.end_s):
+            return CALM
+        return from_compass(self.speed_mps, self.from_deg, self.down_mps)
 
 
 class Step:
