@@ -1,6 +1,6 @@
 """A controller added to the registry appears everywhere with no other edit: ``aapf-run --list``,
 a sweep grid over ``controller.type``, the baseline comparison of the report and of the
-benchmark, the tune files and the held-out evaluation.
+benchmark, the tune files, and the held-out evaluation once its tune's result is committed.
 
 The toy is declared here through the public registration only, inside a ``with`` block, as a
 contributor's module would declare it; nothing else in the repository names it.
@@ -9,6 +9,7 @@ contributor's module would declare it; nothing else in the repository names it.
 from __future__ import annotations
 
 import importlib.util
+import shutil
 import sys
 from pathlib import Path
 from typing import Any, Literal
@@ -29,6 +30,9 @@ from harness.core.base import NonNegFloat
 from harness.sweep import expand, sweep_from_dict
 
 ROOT = Path(__file__).resolve().parent.parent
+# Discovery first, as any listing does: the toy then registers after the package's own modules
+# (vector_field), as a contributor's plugin would, whichever test of the session runs first.
+controller_types()
 
 
 class ToyConfig(ControllerConfig):
@@ -101,6 +105,8 @@ def test_in_the_tunes_and_the_held_out_evaluation(tmp_path):
         make_tunes = _module(ROOT / "tools" / "make_tunes.py", "make_tunes_toy")
     finally:
         sys.path.remove(str(ROOT / "tools"))
+    committed = make_tunes.heldout("zagi")
+    tuned = [r for r in committed["controllers"] if r.get("tuned")]
     with registered_controller(TOY):
         tunes = make_tunes.tunes("zagi")
         body = tunes["toy_everywhere"]
@@ -111,7 +117,17 @@ def test_in_the_tunes_and_the_held_out_evaluation(tmp_path):
         assert body["start"] == {"controller.k_rad_per_m": 0.05}
         tune = tune_from_dict(body, root=ROOT / "tunes" / "zagi")  # every training case validated with it
         assert tune.cases and tune.scenario_for(tune.cases[0], tune.start_params()).controller.type == "toy_everywhere"
-        rows = make_tunes.heldout("zagi")["controllers"]
+        # Its held-out rows wait for its tune's result: the committed evaluation is left as it is ...
+        assert make_tunes.heldout("zagi") == committed
+        # ... until the result is there (here in a copy of the results folder with the toy's added).
+        results = tmp_path / "results"
+        shutil.copytree(ROOT / "tunes" / "results" / "zagi", results / "zagi")
+        (results / "zagi" / "toy_everywhere").mkdir()
+        (results / "zagi" / "toy_everywhere" / "best.yaml").write_text("{}\n")
+        rows = make_tunes.heldout("zagi", results)["controllers"]
         labels = [r["label"] for r in rows]
-        assert "toy_everywhere, stated defaults" in labels and "toy_everywhere" in labels
+        before = [r["label"] for r in committed["controllers"][:-len(tuned)]]
+        assert labels == [*before, "toy_everywhere, stated defaults", *(r["label"] for r in tuned), "toy_everywhere"]
+        assert rows[-1] == {"label": "toy_everywhere", "scenario": "../results/zagi/toy_everywhere/best.yaml",
+                            "tuned": True}
     assert "toy_everywhere" not in make_tunes.tunes("zagi")

@@ -255,9 +255,10 @@ def test_worker_processes_and_a_dask_cluster_share_one_study(tmp_path):
 
 def test_shipped_tunes_are_valid_and_written_by_make_tunes(tmp_path):
     """Every tunes/<aircraft>/ file loads (its cases validated at the start and range ends), the
-    tunings of every registered controller share one training set, objective, sampler and budget,
-    and the files are what tools/make_tunes.py writes (so an aircraft added by it gets exactly the
-    same setup, and a controller added to the registry a tune file of its own)."""
+    tunings share one training set, objective, sampler and budget, and the files are what
+    tools/make_tunes.py writes (so an aircraft added by it gets exactly the same setup, and a
+    controller added to the registry a tune file of its own). A tune is shipped for every
+    committed result; a registered controller with neither (one just added) is in no file."""
     sys.path.insert(0, str(ROOT / "tools"))
     try:
         import make_tunes
@@ -267,7 +268,10 @@ def test_shipped_tunes_are_valid_and_written_by_make_tunes(tmp_path):
 
     for folder in sorted(p for p in (ROOT / "tunes").iterdir() if p.is_dir() and p.name != "results"):
         tunes = {p.stem: load_tune(p) for p in sorted(folder.glob("*.yaml")) if p.stem != "heldout"}
-        assert set(tunes) == set(make_tunes.tunes(folder.name))
+        assert set(tunes) <= set(make_tunes.tunes(folder.name))
+        assert {t.name for _, t in make_tunes.tuned(folder.name)} <= set(tunes)
+        results = ROOT / "tunes" / "results" / folder.name
+        assert {p.parent.name for p in results.glob("*/best.yaml")} <= set(tunes)  # none without its tune
         specs = [t.spec for t in tunes.values()]
         assert len({(s.objective.model_dump_json(), s.sampler, s.pruner, s.trials) for s in specs}) == 1
         # The same training cases for every controller: equal but for the controller mapping.
@@ -275,7 +279,8 @@ def test_shipped_tunes_are_valid_and_written_by_make_tunes(tmp_path):
                        for c in t.cases) for t in tunes.values()}
         assert len(cases) == 1 and len(next(iter(cases))) >= 4
         for name, body in make_tunes.tunes(folder.name).items():
-            assert yaml.safe_load((folder / f"{name}.yaml").read_text()) == body
+            if name in tunes:
+                assert yaml.safe_load((folder / f"{name}.yaml").read_text()) == body
         assert yaml.safe_load((folder / "heldout.yaml").read_text()) == make_tunes.heldout(folder.name)
         ev = load_evaluation(folder / "heldout.yaml")
         assert ev.spec.aircraft == folder.name and len(ev.spec.families["turbulence"].seed_list()) >= 20

@@ -1,7 +1,10 @@
 """Write tunes/<aircraft>/<tuning>.yaml for one aircraft: one file per tuning of every
 registered controller (each declares its search space and start in its own module,
 ``Tuning`` in harness/controllers/registry.py), the same training set (tunes/training.yaml),
-objective, sampler, seeds and trials; and the held-out evaluation of all of them.
+objective, sampler, seeds and trials; and the held-out evaluation of those whose result is
+committed (tunes/results/<aircraft>/<tuning>/best.yaml): a new controller gets its tune file at
+once and its held-out rows when its tune's result is committed, so the evaluation's committed
+rows and report do not go stale in between.
 
     python tools/make_tunes.py zagi            # tunes/zagi/*.yaml
     python tools/make_tunes.py ultrastick25e   # another aircraft: the same files
@@ -14,10 +17,12 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
+from typing import Any
 
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
+RESULTS = ROOT / "tunes" / "results"  # <aircraft>/<tuning>/best.yaml: the committed tune results
 
 COMMON = {
     "training": "../training.yaml",
@@ -30,7 +35,7 @@ COMMON = {
 }
 
 
-def _tunings() -> list[tuple[str, object]]:
+def _tunings() -> list[tuple[str, Any]]:
     """(type, Tuning) of every registered controller, in the registry's order."""
     from harness.controllers import controller_tunings, controller_types
 
@@ -92,18 +97,26 @@ HELDOUT_FAMILIES = {
 }
 
 
-def heldout(aircraft: str) -> dict:
-    """The evaluation of every controller: the paper's controller with the paper's gains (and
-    the hand-tuned sets), every other registered controller with its stated defaults, and every
-    tune's result."""
-    from harness.controllers import DEFAULT_CONTROLLER, controller_types
+def tuned(aircraft: str, results: Path = RESULTS) -> list[tuple[str, Any]]:
+    """(type, Tuning) of every tuning whose result is committed (``results/<aircraft>/<name>/best.yaml``):
+    the tunes that joined the held-out comparison. A controller added since joins it when its
+    tune's result is committed, so until then the evaluation and its report stay as they are."""
+    return [(ctype, t) for ctype, t in _tunings() if (results / aircraft / t.name / "best.yaml").is_file()]
 
+
+def heldout(aircraft: str, results: Path = RESULTS) -> dict:
+    """The evaluation of every controller with a committed tune result: the paper's controller
+    with the paper's gains (and the hand-tuned sets), every other such controller with its
+    stated defaults, and each of those tunes' results."""
+    from harness.controllers import DEFAULT_CONTROLLER
+
+    done = tuned(aircraft, results)
+    stated = [c for c in dict.fromkeys(ctype for ctype, _ in done) if c != DEFAULT_CONTROLLER]
     controllers = [{"label": "AAPF-PID, paper Fig. 11 gains", "controller": PAPER}]
     controllers += [{"label": k, "scenario": v} for k, v in HAND_SCENARIOS.get(aircraft, {}).items()]
-    controllers += [{"label": f"{c}, stated defaults", "controller": {"type": c}}
-                    for c in controller_types() if c != DEFAULT_CONTROLLER]
+    controllers += [{"label": f"{c}, stated defaults", "controller": {"type": c}} for c in stated]
     controllers += [{"label": t.label or t.name, "scenario": f"../results/{aircraft}/{t.name}/best.yaml", "tuned": True}
-                    for _, t in _tunings()]
+                    for _, t in done]
     return {"name": f"{aircraft}_heldout", "aircraft": aircraft,
             "description": (f"The {aircraft}: the paper's gains, the hand-tuned and stated sets and every "
                             "aapf-tune result, on gusts, paths and turbulence seeds no tune was trained on."),
