@@ -189,15 +189,65 @@ def test_an_orbit_by_turns_closes_through_the_speed_ramp_too():
     assert traj.course_rad[-1] == pytest.approx(4.0 * math.pi, rel=1e-12)
 
 
-def test_an_orbit_for_a_duration_and_a_given_centre():
+def test_an_orbit_for_a_duration_about_the_centre_the_route_gives():
     leader = Leader(speed={"initial_mps": 12, "final_mps": 12},
                     segments=[{"type": "straight", "duration_s": 5},
-                              {"type": "orbit", "radius_m": 60, "duration_s": 20,
-                               "centre_north_m": 60.4, "centre_east_m": 60}])
+                              {"type": "orbit", "radius_m": 60, "duration_s": 20}])
     traj = LeaderPath(leader).sample(np.arange(0, 30.01, 0.05))
     inside = (traj.time_s >= 5) & (traj.time_s <= 25)
-    assert _circle_error_m(traj, 60.0, 60.0, 60.0, inside) < 1e-6  # the implied centre, 0.4 m off the given one
+    assert _circle_error_m(traj, 60.0, 60.0, 60.0, inside) < 1e-6  # 60 m ahead, then 60 m to the right
     assert traj.course_rad[-1] == pytest.approx(20.0 * 12.0 / 60.0, rel=1e-12)
+    # the same centre given: the same pieces, so the same flight
+    given = leader.model_copy(update={"segments": (leader.segments[0], leader.segments[1].model_copy(
+        update={"centre_north_m": 60.0, "centre_east_m": 60.0}))})
+    same = LeaderPath(given).sample(np.arange(0, 30.01, 0.05))
+    assert np.array_equal(same.north_m, traj.north_m) and np.array_equal(same.course_rad, traj.course_rad)
+
+
+def test_an_orbit_about_a_given_centre_is_joined_by_a_turn_and_its_tangent():
+    """From north at the origin, a right orbit of 100 m about (0, 500): the turn's circle is
+    centred at (0, 100), so the join is a quarter turn right (157.1 m, course 90 deg) then 400 m
+    east, reaching (100, 500), the top of the orbit, heading east; then one full circle."""
+    leader = Leader(speed={"initial_mps": 10, "final_mps": 10},
+                    segments=[{"type": "orbit", "radius_m": 100, "turns": 1,
+                               "centre_north_m": 0, "centre_east_m": 500}])
+    path = LeaderPath(leader)
+    join_s = (100.0 * math.pi / 2 + 400.0) / 10.0
+    assert path.breakpoints(1e6)[:2] == pytest.approx([100.0 * math.pi / 2 / 10.0, join_s], rel=1e-12)
+    end_s = join_s + 2.0 * math.pi * 100.0 / 10.0
+    times = np.append(np.arange(0, end_s, 0.05), end_s)
+    traj = path.sample(times)
+    joined = traj.time_s >= join_s
+    assert _circle_error_m(traj, 0.0, 500.0, 100.0, joined) < 1e-6
+    assert _circle_error_m(traj, 0.0, 100.0, 100.0, traj.time_s <= join_s - 40.0) < 1e-6  # the first turn
+    k = int(np.searchsorted(traj.time_s, join_s))
+    assert (traj.north_m[k], traj.east_m[k]) == pytest.approx((100.0, 500.0), abs=0.6)  # within a step of it
+    assert traj.course_rad[-1] == pytest.approx(math.pi / 2 + 2.0 * math.pi, rel=1e-12)
+    # continuous: no step longer than the distance flown in it
+    assert np.max(np.hypot(np.diff(traj.north_m), np.diff(traj.east_m))) <= 10.0 * 0.05 + 1e-9
+
+
+@settings(max_examples=40, deadline=None)
+@given(north=st.floats(-2000, 2000), east=st.floats(-2000, 2000), radius=st.floats(60, 500),
+       left=st.booleans(), course=st.floats(-360, 360), v0=st.floats(8, 25), v1=st.floats(8, 25),
+       ramp=st.floats(0, 30), lead_s=st.floats(0, 20))
+def test_an_orbit_about_any_given_centre_stays_on_its_circle_once_joined(north, east, radius, left, course, v0, v1,
+                                                                        ramp, lead_s):
+    segments = ([{"type": "straight", "duration_s": lead_s}] if lead_s > 0 else []) + [
+        {"type": "orbit", "radius_m": radius, "direction": "left" if left else "right", "turns": 1,
+         "centre_north_m": north, "centre_east_m": east}]
+    leader = Leader(course_deg=course, speed={"initial_mps": v0, "final_mps": v1, "ramp_s": ramp},
+                    segments=segments)
+    path = LeaderPath(leader)
+    pieces = path._pieces
+    join_s, end_s = pieces[-2].t0_s, pieces[-2].t1_s  # the loiter is the last piece before straight on
+    times = np.append(np.arange(0, end_s, 0.1), [join_s, end_s])
+    traj = path.sample(np.unique(times))
+    joined = traj.time_s >= join_s
+    assert _circle_error_m(traj, north, east, radius, joined) < 1e-6 * max(1.0, math.hypot(north, east) / 100.0)
+    # one full turn of course on the circle
+    on = traj.course_rad[joined]
+    assert abs(on[-1] - on[0]) == pytest.approx(2.0 * math.pi, rel=1e-9)
 
 
 # The time-parametrised turn as it flew before turns by radius existed: the sha256 of the
@@ -276,17 +326,36 @@ def test_a_turn_by_radius_stays_on_its_circle_at_any_speed(v0, v1, ramp, radius,
      "leader.segments.0.turns: Input should be greater than 0, got 0"),
     ([{"type": "orbit", "radius_m": 150, "turns": 1, "centre_north_m": 3}],
      "leader.segments.0.centre_east_m: give centre_north_m and centre_east_m together, got None"),
-    ([{"type": "straight", "duration_s": 10}, {"type": "orbit", "radius_m": 150, "turns": 1,
-                                               "centre_north_m": 145, "centre_east_m": 150}],
-     "leader.segments.1.centre_north_m: 5 m from the centre the route gives the orbit (north 150.0, east 150.0 m), "
-     "beyond 1 m, got (145.0, 150.0)"),
+    ([{"type": "orbit", "radius_m": 150, "turns": 1, "centre_north_m": 3e5, "centre_east_m": 0}],
+     "leader.segments.0.centre_north_m: Input should be less than or equal to 100000, got 300000"),
     ([{"type": "orbit", "radius_m": 150, "direction": "up", "turns": 1}], "leader.segments.0.direction"),
 ])
 def test_a_bad_turn_or_orbit_is_refused_in_one_line_naming_the_field(segments, message):
+    _refused(segments, message)
+
+
+def test_an_orbit_about_a_centre_the_point_stops_before_is_refused_naming_it():
+    """A centre 1 km away while the point ramps to a stop in 10 s (75 m flown): never reached,
+    naming the centre; without one the orbit begins at once and is refused as unending. At a
+    steady 15 m/s the same centre is joined."""
+    stop = {"initial_mps": 15, "final_mps": 0, "ramp_s": 10}
+    _refused([{"type": "orbit", "radius_m": 150, "turns": 1, "centre_north_m": 1000, "centre_east_m": 0}],
+             "leader.segments.0.centre_north_m: never reached: the point stops (speed.final_mps 0) on its way to "
+             "the circle, got (1000.0, 0.0)", stop)
+    _refused([{"type": "orbit", "radius_m": 150, "turns": 1}],
+             "leader.segments.0.turns: never completes: the point stops (speed.final_mps 0) before, got 1.0", stop)
+    from harness.config import scenario_from_dict
+
+    flown = {"type": "orbit", "radius_m": 150, "duration_s": 60, "centre_north_m": 1000, "centre_east_m": 0}
+    assert scenario_from_dict({"duration_s": 150, "leader": {"segments": [flown]}}).leader.segments[0].centre_north_m
+
+
+def _refused(segments, message, speed=None):
     from harness.config import ScenarioError, scenario_from_dict
 
+    speed = speed or {"initial_mps": 15, "final_mps": 15}
     with pytest.raises(ScenarioError) as err:
-        scenario_from_dict({"leader": {"speed": {"initial_mps": 15, "final_mps": 15}, "segments": segments}})
+        scenario_from_dict({"leader": {"speed": speed, "segments": segments}})
     assert str(err.value).startswith(message) and "\n" not in str(err.value)
 
 

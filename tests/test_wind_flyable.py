@@ -1,4 +1,4 @@
-"""The ``wind:`` models' flyability check (harness/config/checks.py), beside the gusts': a wind
+"""The ``wind:`` models' flyability check (harness/config/flyable.py), beside the gusts': a wind
 the airspeed range or the pitch limit cannot fly against is refused in one line naming the
 entry's field and its value, and the same wind the aircraft can hold is accepted.
 

@@ -23,7 +23,7 @@ from pydantic import (
 from harness.backends import BackendConfig, parse_backend
 from harness.backends.jsbsim_spec import JSBSimConfig
 from harness.backends.seeds import SEED_MAX  # JSBSim's generator has SEED_MAX + 1 distinct seeds
-from harness.config import checks, speeds
+from harness.config import checks, flyable, speeds
 from harness.config.formation import Follower, Formation
 from harness.config.navigation import Navigation
 from harness.config.segments import (  # noqa: F401  (the segment models, by their old address too)
@@ -275,8 +275,8 @@ class Scenario(OmitAtDefault, _Model):
         checks.check_duration(self)
         checks.check_window(self)
         checks.check_expect(self)
-        checks.check_gusts_flyable(self)
-        checks.check_wind_flyable(self)
+        flyable.check_gusts_flyable(self)
+        flyable.check_wind_flyable(self)
         checks.check_tuning(self)
         checks.check_followers(self)
         self.backend.check_scenario(self)

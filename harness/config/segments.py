@@ -4,7 +4,8 @@
 (``course_rate_deg_s``: the course grows with time, so the radius moves with the speed) or its
 radius (``radius_m``: the course grows with the arc length, so the radius holds at any speed,
 through the speed ramp too). An ``orbit`` is a loiter on a circle of ``radius_m`` entered
-tangentially, where the point is: for ``duration_s`` or a number of ``turns``. The side is
+tangentially, where the point is (or about a given centre, joined by a turn and a tangent):
+for ``duration_s`` or a number of ``turns``. The side is
 the sign (positive: right, the course increasing) or ``direction: left|right`` with a positive
 value. The ranges are in docs/limits.md.
 """
@@ -23,7 +24,6 @@ from harness.core.path import Piece, SpeedRamp, course_at_rad, integrate, side_c
 
 MAX_COURSE_RATE_DEG_S = 30.0  # a turn, by rate or by radius at the point's fastest speed
 MIN_RADIUS_M, MAX_RADIUS_M = 1.0, 1e5
-CENTRE_TOLERANCE_M = 1.0  # a given orbit centre against the one the route puts it at
 
 _Duration = Annotated[float, Number, Field(gt=0, le=checks.LONG_DURATION_S, allow_inf_nan=False)]
 _Position = Annotated[float, Number, Field(ge=-1e5, le=1e5, allow_inf_nan=False)]  # m, the local frame
@@ -116,10 +116,12 @@ class ClimbSegment(_Model):
 
 
 class OrbitSegment(_Model):
-    """A loiter on a circle of ``radius_m`` (m), entered where the point is, tangent to its
-    course: the centre is ``radius_m`` to the side. For ``duration_s`` (s) or ``turns`` (full
-    circles, by arc length, at any speed). ``centre_north_m`` and ``centre_east_m`` (m, the
-    local frame), if given, are checked against that centre: the route stays continuous."""
+    """A loiter on a circle of ``radius_m`` (m) for ``duration_s`` (s) or ``turns`` (full
+    circles, by arc length, at any speed). By default it is entered where the point is, tangent
+    to its course: the centre is ``radius_m`` to the side. ``centre_north_m`` and
+    ``centre_east_m`` (m, the local frame) put the centre anywhere: the point joins the circle
+    continuously, by a turn of the orbit's radius and side and then straight along the tangent
+    (:func:`join_pieces`), and loiters from there."""
 
     type: Literal["orbit"]
     radius_m: FiniteFloat
@@ -152,6 +154,29 @@ class OrbitSegment(_Model):
             t1_s = ramp.time_at_arc_s(ramp.arc_m(t0_s) + 2.0 * math.pi * abs(radius_m) * self.turns)
         return Piece(t0_s, t1_s, 0.0, 0.0, 1.0 / radius_m)
 
+    def join_pieces(self, t0_s: float, ramp: SpeedRamp, north_m: float, east_m: float,
+                    course_rad: float) -> tuple[Piece, ...]:
+        """The orbit about its given centre from the point at (``north_m``, ``east_m``) on
+        ``course_rad`` at ``t0_s``: a turn on the circle of the same radius and side tangent to
+        the course, straight along the two circles' common tangent (parallel to the line between
+        their centres, as long as it), then the loiter; each piece ends where the next is tangent."""
+        assert self.centre_north_m is not None and self.centre_east_m is not None
+        radius_m = self.signed_radius_m()
+        first_n, first_e = side_centre_m(north_m, east_m, course_rad, radius_m)
+        d_n, d_e = self.centre_north_m - first_n, self.centre_east_m - first_e
+        straight_m = math.hypot(d_n, d_e)
+        pieces: list[Piece] = []
+        t_s = t0_s
+        if straight_m > 0.0:
+            along = math.atan2(d_e, d_n)
+            turn_rad = (along - course_rad if radius_m > 0.0 else course_rad - along) % (2.0 * math.pi)
+            for length_m, curvature in ((abs(radius_m) * turn_rad, 1.0 / radius_m), (straight_m, 0.0)):
+                if length_m > 0.0:
+                    t1_s = ramp.time_at_arc_s(ramp.arc_m(t_s) + length_m)
+                    pieces.append(Piece(t_s, t1_s, 0.0, 0.0, curvature))
+                    t_s = t1_s
+        return (*pieces, self.piece(t_s, ramp)) if math.isfinite(t_s) else (*pieces, Piece(t_s, t_s, 0.0, 0.0))
+
 
 SEGMENT_MODELS = (StraightSegment, TurnSegment, ClimbSegment, OrbitSegment)
 Segment = Annotated[StraightSegment | TurnSegment | ClimbSegment | OrbitSegment, Field(discriminator="type")]
@@ -164,24 +189,63 @@ def speed_ramp(leader: Any) -> SpeedRamp:
     return SpeedRamp(sp.initial_mps, sp.final_mps, sp.ramp_s)
 
 
-def path_pieces(segments: Sequence[Any], ramp: SpeedRamp) -> list[Piece]:
-    """The route's pieces in order, then straight on for ever."""
-    pieces: list[Piece] = []
+Origin = tuple[float, float, float]
+"""The route's start: north and east (m, the local frame) and course (rad)."""
+
+
+def segment_pieces(segments: Sequence[Any], ramp: SpeedRamp, origin: Origin | None = None) -> list[tuple[Piece, ...]]:
+    """Each segment's pieces, in order: one, or an orbit's join and loiter about a given centre
+    (which needs the route's ``origin`` to find where the point is)."""
+    groups: list[tuple[Piece, ...]] = []
+    flown: list[Piece] = []
     t = 0.0
     for seg in segments:
-        p = seg.piece(t, ramp)
-        pieces.append(p)
-        t = p.t1_s
+        if getattr(seg, "centre_north_m", None) is not None and math.isfinite(t):
+            if origin is None:
+                raise ValueError("an orbit about a given centre needs the route's origin")
+            north_m, east_m, course_rad = pose_at(flown, ramp, origin, t)
+            group = seg.join_pieces(t, ramp, north_m, east_m, course_rad)
+        else:
+            group = (seg.piece(t, ramp),)
+        groups.append(group)
+        flown.extend(group)
+        t = group[-1].t1_s
+    return groups
+
+
+def path_pieces(segments: Sequence[Any], ramp: SpeedRamp, origin: Origin | None = None) -> list[Piece]:
+    """The route's pieces in order, then straight on for ever."""
+    pieces = [p for group in segment_pieces(segments, ramp, origin) for p in group]
+    t = pieces[-1].t1_s if pieces else 0.0
     pieces.append(Piece(t, math.inf, 0.0, 0.0))
     return pieces
 
 
+def leader_origin(leader: Any) -> Origin:
+    return (leader.north_m, leader.east_m, math.radians(leader.course_deg))
+
+
+def pose_at(pieces: Sequence[Piece], ramp: SpeedRamp, origin: Origin, t0_s: float) -> Origin:
+    """Where the point is (north, east; m, the local frame) and its course (rad) at ``t0_s``, the
+    end of ``pieces``: the sampler's integration (harness/core/path.py) on their ends."""
+    course0_rad = origin[2]
+    # The chord rule is exact but for a turn by rate while the speed changes: substeps there.
+    grid = {p.t1_s for p in pieces} | {t0_s} | ({ramp.ramp_s} if 0.0 < ramp.ramp_s < t0_s else set())
+    if any(p.course_rate_radps != 0.0 and p.t0_s < ramp.ramp_s for p in pieces):
+        end_s = min(ramp.ramp_s, t0_s)
+        grid |= {end_s * k / 2000 for k in range(1, 2000)}
+    tail = [*pieces, Piece(t0_s, math.inf, 0.0, 0.0)]
+    pos, _ = integrate(tail, ramp, course0_rad, 0.0, sorted(t for t in grid if 0.0 < t <= t0_s))
+    n_m, e_m, _ = pos[t0_s] if t0_s > 0.0 else (0.0, 0.0, 0.0)
+    return n_m + origin[0], e_m + origin[1], course_at_rad(tail, ramp, course0_rad, t0_s)
+
+
 def check_path(leader: Any) -> None:
     """What a segment alone cannot say: a radius flown at the point's speeds, an orbit that
-    ends, a given centre where the route puts it. Fields relative to ``leader``."""
+    ends and that reaches its given centre. Fields relative to ``leader``."""
     ramp = speed_ramp(leader)
     fastest_mps = ramp.fastest_mps()
-    pieces = path_pieces(leader.segments, ramp)
+    groups = segment_pieces(leader.segments, ramp, leader_origin(leader))
     for i, seg in enumerate(leader.segments):
         radius_m = getattr(seg, "radius_m", None)
         if radius_m is not None:
@@ -190,28 +254,10 @@ def check_path(leader: Any) -> None:
                 raise FieldError(f"segments.{i}.radius_m", radius_m,
                                  f"turns at {rate_deg_s:.3g} deg/s at the point's fastest speed {fastest_mps:g} m/s, "
                                  f"beyond {MAX_COURSE_RATE_DEG_S:g} deg/s")
-        if not math.isfinite(pieces[i].t1_s):
+        group = groups[i]
+        if len(group) > 1 and not math.isfinite(group[-2].t1_s):
+            raise FieldError(f"segments.{i}.centre_north_m", (seg.centre_north_m, seg.centre_east_m),
+                             "never reached: the point stops (speed.final_mps 0) on its way to the circle")
+        if not math.isfinite(group[-1].t1_s):
             raise FieldError(f"segments.{i}.turns", getattr(seg, "turns", None),
                              "never completes: the point stops (speed.final_mps 0) before")
-        if getattr(seg, "centre_north_m", None) is not None:
-            _check_centre(leader, i, seg, pieces, ramp)
-
-
-def _check_centre(leader: Any, i: int, orbit: OrbitSegment, pieces: list[Piece], ramp: SpeedRamp) -> None:
-    t0_s = pieces[i].t0_s
-    course0_rad = math.radians(leader.course_deg)
-    # The chord rule is exact but for a turn by rate while the speed changes: substeps there.
-    grid = {p.t1_s for p in pieces[:i]} | {t0_s} | ({ramp.ramp_s} if 0.0 < ramp.ramp_s < t0_s else set())
-    if any(p.course_rate_radps != 0.0 and p.t0_s < ramp.ramp_s for p in pieces[:i]):
-        end_s = min(ramp.ramp_s, t0_s)
-        grid |= {end_s * k / 2000 for k in range(1, 2000)}
-    pos, _ = integrate(pieces, ramp, course0_rad, leader.alt_m, sorted(t for t in grid if 0.0 < t <= t0_s))
-    n_m, e_m, _ = pos[t0_s] if t0_s > 0.0 else (0.0, 0.0, 0.0)
-    course_rad = course_at_rad(pieces, ramp, course0_rad, t0_s)
-    north_m, east_m = side_centre_m(n_m + leader.north_m, e_m + leader.east_m, course_rad, orbit.signed_radius_m())
-    assert orbit.centre_north_m is not None and orbit.centre_east_m is not None
-    off_m = math.hypot(orbit.centre_north_m - north_m, orbit.centre_east_m - east_m)
-    if off_m > CENTRE_TOLERANCE_M:
-        raise FieldError(f"segments.{i}.centre_north_m", (orbit.centre_north_m, orbit.centre_east_m),
-                         f"{off_m:.3g} m from the centre the route gives the orbit (north {north_m:.1f}, "
-                         f"east {east_m:.1f} m), beyond {CENTRE_TOLERANCE_M:g} m")

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harness.config.scenario import Leader
-from harness.config.segments import path_pieces, speed_ramp
+from harness.config.segments import leader_origin, path_pieces, speed_ramp
 from harness.core.path import Piece, course_at_rad, integrate
 
 
@@ -39,7 +39,7 @@ class LeaderPath:
     def __init__(self, leader: Leader) -> None:
         self.leader = leader
         self._ramp = speed_ramp(leader)
-        self._pieces: list[Piece] = path_pieces(leader.segments, self._ramp)
+        self._pieces: list[Piece] = path_pieces(leader.segments, self._ramp, leader_origin(leader))
         self._course0_rad = math.radians(leader.course_deg)
 
     def speed_mps(self, t: float) -> float:

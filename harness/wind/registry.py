@@ -39,7 +39,7 @@ class WindConfig(TaggedConfig):
     measure settling and overshoot from each); none by default.
 
     ``held_wind_ned(t_s, route)``: the wind (NED, m/s) the aircraft must hold against from
-    ``t_s`` on, fully risen, for the scenario's flyability check (harness/config/checks.py,
+    ``t_s`` on, fully risen, for the scenario's flyability check (harness/config/flyable.py,
     asked at each event and each of the route's piece boundaries); ``None`` (the default): the
     model is not checked. ``flyable_fields``: the keys that check names, for the horizontal
     and the vertical part."""
