@@ -37,7 +37,7 @@ def _flies(root: Path, model: str, engage: bool) -> str:
         fdm["ic/vt-fps"], fdm["ic/h-sl-ft"] = 150.0, 5000.0
         fdm.run_ic()
         if engage:
-            fdm["ap/engage"] = 1.0
+            fdm["aapf/engage"] = 1.0
         for _ in range(120):
             fdm.run()
     except Exception as err:  # JSBSim's own errors: a missing property, a bad table

@@ -37,13 +37,13 @@ from harness.cli import aircraft as aircraft_cli
 # loops, the sideslip-to-bank term, the constant aileron feed-forward of Clb beta + Clr r and the
 # lift feed-forward. The one difference: the generic file's reference qbar in Pa (137.8 = 2.878 psf).
 ZAGI_SETTINGS: dict[str, float] = {
-    "ap/aileron-full-rad": 0.5236, "ap/elevator-full-rad": 0.7854,
-    "ap/heading-tau-s": 1.2, "ap/roll-cmd-rate-limit-radps": 0.8, "ap/sideslip-to-roll-gain": 1.0,
-    "ap/roll-kp": 1.0, "ap/roll-kd-s": 0.12, "ap/roll-ki": 0.3, "ap/roll-guard-gain": 3.0,
-    "ap/aileron-ff-beta-gain": 0.16968, "ap/aileron-ff-r-gain": -0.18228,
-    "ap/pitch-kp": 2.0, "ap/pitch-kd-s": 0.35, "ap/pitch-ki": 1.0,
-    "ap/elevator-ff-dcl-gain": -0.57624, "ap/elevator-ff-q-gain": -3.30701, "ap/turn-dcl-max": 1.5,
-    "ap/airspeed-kp": 0.39, "ap/airspeed-ki": 0.22,
+    "aapf/aileron-full-rad": 0.5236, "aapf/elevator-full-rad": 0.7854,
+    "aapf/heading-tau-s": 1.2, "aapf/roll-cmd-rate-limit-radps": 0.8, "aapf/sideslip-to-roll-gain": 1.0,
+    "aapf/roll-kp": 1.0, "aapf/roll-kd-s": 0.12, "aapf/roll-ki": 0.3, "aapf/roll-guard-gain": 3.0,
+    "aapf/aileron-ff-beta-gain": 0.16968, "aapf/aileron-ff-r-gain": -0.18228,
+    "aapf/pitch-kp": 2.0, "aapf/pitch-kd-s": 0.35, "aapf/pitch-ki": 1.0,
+    "aapf/elevator-ff-dcl-gain": -0.57624, "aapf/elevator-ff-q-gain": -3.30701, "aapf/turn-dcl-max": 1.5,
+    "aapf/airspeed-kp": 0.39, "aapf/airspeed-ki": 0.22,
 }
 
 # The Ultra Stick's own gains (aircraft/ultrastick25e/Systems/ultrastick25e_autopilot.xml). Its
@@ -53,26 +53,26 @@ ZAGI_SETTINGS: dict[str, float] = {
 # 0.145 - 0.8938 s, on r_turn b/2V -1.0625 - 0.2323 s. The yaw-acceleration crossfeed
 # 0.30528 / (qbar Cn_dr) with Cn_dr = -0.05283 (15 m/s) is -0.0419 s^2 x qbar-ratio.
 ULTRASTICK_SETTINGS: dict[str, float] = {
-    "ap/has-rudder": 1.0,
-    "ap/heading-tau-s": 0.8, "ap/roll-cmd-rate-limit-radps": 2.0,
-    "ap/roll-kp": 1.0, "ap/roll-kd-s": 0.05, "ap/roll-ki": 0.5, "ap/roll-guard-gain": 1.5,
-    "ap/aileron-ff-beta-gain": -0.0096, "ap/aileron-ff-beta-lift-gain": 0.2611,
-    "ap/aileron-ff-r-gain": 0.0384, "ap/aileron-ff-r-lift-gain": -0.5427,
-    "ap/pitch-kp": 2.0, "ap/pitch-kd-s": 0.13, "ap/pitch-ki": 2.5,
-    "ap/elevator-ff-dcl-gain": -0.41924, "ap/elevator-ff-q-gain": -7.19659, "ap/turn-dcl-max": 1.0,
-    "ap/airspeed-kp": 0.5, "ap/airspeed-ki": 0.4,
-    "ap/yaw-damper-gain-s": 0.3, "ap/yaw-damper-washout-s": 1.0,
-    "ap/sideslip-to-rudder-gain": 0.5, "ap/sideslip-to-rudder-ki": 0.5,
-    "ap/rudder-ff-p-gain": 0.145, "ap/rudder-ff-p-lift-gain": -0.8938,
-    "ap/rudder-ff-r-gain": -1.0625, "ap/rudder-ff-r-lift-gain": -0.2323,
-    "ap/rudder-ff-accel-s2": -0.0419,
+    "aapf/has-rudder": 1.0,
+    "aapf/heading-tau-s": 0.8, "aapf/roll-cmd-rate-limit-radps": 2.0,
+    "aapf/roll-kp": 1.0, "aapf/roll-kd-s": 0.05, "aapf/roll-ki": 0.5, "aapf/roll-guard-gain": 1.5,
+    "aapf/aileron-ff-beta-gain": -0.0096, "aapf/aileron-ff-beta-lift-gain": 0.2611,
+    "aapf/aileron-ff-r-gain": 0.0384, "aapf/aileron-ff-r-lift-gain": -0.5427,
+    "aapf/pitch-kp": 2.0, "aapf/pitch-kd-s": 0.13, "aapf/pitch-ki": 2.5,
+    "aapf/elevator-ff-dcl-gain": -0.41924, "aapf/elevator-ff-q-gain": -7.19659, "aapf/turn-dcl-max": 1.0,
+    "aapf/airspeed-kp": 0.5, "aapf/airspeed-ki": 0.4,
+    "aapf/yaw-damper-gain-s": 0.3, "aapf/yaw-damper-washout-s": 1.0,
+    "aapf/sideslip-to-rudder-gain": 0.5, "aapf/sideslip-to-rudder-ki": 0.5,
+    "aapf/rudder-ff-p-gain": 0.145, "aapf/rudder-ff-p-lift-gain": -0.8938,
+    "aapf/rudder-ff-r-gain": -1.0625, "aapf/rudder-ff-r-lift-gain": -0.2323,
+    "aapf/rudder-ff-accel-s2": -0.0419,
 }
 
 SETTINGS = {"zagi": ZAGI_SETTINGS, "ultrastick25e": ULTRASTICK_SETTINGS}
 # The airframe facts alone (surface deflections, the rudder switch), every gain at the generic
 # file's default: what a newly adopted aircraft flies before its gains are tuned.
-FACTS = {"zagi": {k: ZAGI_SETTINGS[k] for k in ("ap/aileron-full-rad", "ap/elevator-full-rad")},
-         "ultrastick25e": {"ap/has-rudder": 1.0}}
+FACTS = {"zagi": {k: ZAGI_SETTINGS[k] for k in ("aapf/aileron-full-rad", "aapf/elevator-full-rad")},
+         "ultrastick25e": {"aapf/has-rudder": 1.0}}
 
 # a case is a tie unless the settling times differ by more than this (s) or, when both settle
 # alike, the overshoots by more than OVERSHOOT_TIE (the channel's unit)

@@ -5,7 +5,7 @@
 # "point mass like <name>" (backend: {type: point_mass, like: <name>}: the point mass fitted to its
 # JSBSim model by `aapf-aircraft measure <name>`) and "JSBSim <name> as shipped".
 # The row below with the Zagi's time constants as measured on the JSBSim Zagi
-# (roll 0.12 s, airspeed 1.6 s; heading 1.2 s = ap/heading-tau-s; pitch: the default 0.4 s).
+# (roll 0.12 s, airspeed 1.6 s; heading 1.2 s = aapf/heading-tau-s; pitch: the default 0.4 s).
 name: plant_ladder
 description: Figure 11 on the ladder of plants
 base: ../scenarios/combined.yaml
@@ -17,4 +17,4 @@ cases:
     set: {backend.type: point_mass, backend.roll_tau_s: 0.12, backend.pitch_tau_s: 0.4,
           backend.airspeed_tau_s: 1.6, backend.heading_tau_s: 1.2}
   - label: JSBSim zagi, roll path opened (bank rate limit 10 rad/s)
-    set: {aircraft: zagi, autopilot.tuning.ap/roll-cmd-rate-limit-radps: 10}
+    set: {aircraft: zagi, autopilot.tuning.aapf/roll-cmd-rate-limit-radps: 10}

@@ -1,6 +1,6 @@
 """Aircraft folders built in a temporary project root for the tests: a model shipped in the
 jsbsim package (J3Cub: a piston Continental A-65) copied under its own name with a stub
-autopilot (the ``ap/*`` properties the adapter writes, no control law: enough to start the
+autopilot (the ``aapf/*`` properties the adapter writes, no control law: enough to start the
 engines and trim), and a shipped aircraft copied with a changed declaration."""
 
 from __future__ import annotations
@@ -15,14 +15,14 @@ PACKAGE_AIRCRAFT = Path(jsbsim.__file__).parent / "aircraft"
 
 STUB_AUTOPILOT = """<?xml version="1.0"?>
 <system name="stub autopilot">
-  <property value="0">ap/engage</property>
-  <property value="0">ap/heading-setpoint-deg</property>
-  <property value="0">ap/pitch-setpoint-deg</property>
-  <property value="25">ap/airspeed-setpoint-mps</property>
-  <property value="30">ap/roll-limit-deg</property>
-  <property value="15">ap/pitch-limit-deg</property>
-  <property value="20">ap/airspeed-min-mps</property>
-  <property value="40">ap/airspeed-max-mps</property>
+  <property value="0">aapf/engage</property>
+  <property value="0">aapf/heading-setpoint-deg</property>
+  <property value="0">aapf/pitch-setpoint-deg</property>
+  <property value="25">aapf/airspeed-setpoint-mps</property>
+  <property value="30">aapf/roll-limit-deg</property>
+  <property value="15">aapf/pitch-limit-deg</property>
+  <property value="20">aapf/airspeed-min-mps</property>
+  <property value="40">aapf/airspeed-max-mps</property>
 </system>
 """
 

@@ -13,8 +13,8 @@ from harness.airframes import fcs_graph, wiring
 from harness.airframes.adopt import GENERIC_AUTOPILOT, AdoptError, adopt
 
 ROOT = Path(__file__).resolve().parents[1]
-WIRES = [wiring.Wire("fcs/aileron-cmd-norm", "ap/aileron-cmd-norm", "aapf-wiring/aileron-cmd-norm", -1, 1),
-         wiring.Wire("fcs/throttle-cmd-norm", "ap/throttle-cmd-norm", "aapf-wiring/throttle-cmd-norm-0", 0, 1)]
+WIRES = [wiring.Wire("fcs/aileron-cmd-norm", "aapf/aileron-cmd-norm", "aapf/wiring/aileron-cmd-norm", -1, 1),
+         wiring.Wire("fcs/throttle-cmd-norm", "aapf/throttle-cmd-norm", "aapf/wiring/throttle-cmd-norm-0", 0, 1)]
 
 
 def test_redirect_rewrites_the_reads_only():
@@ -35,11 +35,11 @@ def test_redirect_rewrites_the_reads_only():
     # read: the negated input, throttle [0], the default, the test's value and its condition (5);
     # kept: the comment, a component's name, throttle [1] and a longer name
     assert n == 5
-    assert "<input> -aapf-wiring/aileron-cmd-norm </input>" in out
-    assert "<input>aapf-wiring/throttle-cmd-norm-0</input>" in out
+    assert "<input> -aapf/wiring/aileron-cmd-norm </input>" in out
+    assert "<input>aapf/wiring/throttle-cmd-norm-0</input>" in out
     assert "<input>fcs/throttle-cmd-norm[1]</input>" in out
-    assert '<default value="aapf-wiring/aileron-cmd-norm"/>' in out
-    assert '<test value="aapf-wiring/throttle-cmd-norm-0"> aapf-wiring/aileron-cmd-norm GT 0.5 </test>' in out
+    assert '<default value="aapf/wiring/aileron-cmd-norm"/>' in out
+    assert '<test value="aapf/wiring/throttle-cmd-norm-0"> aapf/wiring/aileron-cmd-norm GT 0.5 </test>' in out
     assert "<!-- fcs/aileron-cmd-norm in a comment stays -->" in out
     assert 'name="fcs/aileron-cmd-norm-filtered"' in out and "fcs/aileron-cmd-norm-x" in out
     assert '<pure_gain name="fcs/aileron-cmd-norm">' in out
@@ -60,13 +60,13 @@ def test_a_component_that_passes_the_pilot_command_through_keeps_reading_it():
     out, n = wiring.redirect(text, WIRES)
     assert n == 2
     assert '<default value="fcs/throttle-cmd-norm[0]"/>' in out and "<output>fcs/throttle-cmd-norm[0]</output>" in out
-    assert "aapf-wiring/aileron-cmd-norm GT 0.0" in out
-    assert '<summer name="other"><input>aapf-wiring/throttle-cmd-norm-0</input></summer>' in out
+    assert "aapf/wiring/aileron-cmd-norm GT 0.0" in out
+    assert '<summer name="other"><input>aapf/wiring/throttle-cmd-norm-0</input></summer>' in out
 
 
 def test_component_names_become_jsbsims_properties():
     assert fcs_graph.component_property("Roll Trim Sum") == "fcs/roll-trim-sum"
-    assert fcs_graph.component_property(" ap/x[0] ") == "ap/x"
+    assert fcs_graph.component_property(" aapf/x[0] ") == "aapf/x"
 
 
 @pytest.fixture(scope="module")
@@ -94,14 +94,15 @@ def test_the_cub_is_copied_and_wired(cub):
     old = (source / "Systems/Conventional Controls.xml").read_text().splitlines()
     new = (folder / "Systems/Conventional Controls.xml").read_text().splitlines()
     changed = [(a.strip(), b.strip()) for a, b in zip(old, new, strict=True) if a != b]
-    assert changed == [(f"<input>fcs/{a}-cmd-norm</input>", f"<input>aapf-wiring/{a}-cmd-norm</input>")
+    assert changed == [(f"<input>fcs/{a}-cmd-norm</input>", f"<input>aapf/wiring/{a}-cmd-norm</input>")
                        for a in ("elevator", "aileron", "rudder")]
     assert found.redirected == 3
     model = fcs_graph.load_model(folder / "cub.xml")
     assert [w for w, _ in model.sections][:3] == ["Systems/generic_autopilot.xml", "Systems/aapf_wiring.xml",
                                                   "Systems/Conventional Controls.xml"]
     comps = model.components()
-    assert "fcs/throttle-pos-norm" in fcs_graph.reached(comps, "ap/throttle-cmd-norm")  # no FCS throttle: the wiring's
+    # no FCS throttle: the wiring's
+    assert "fcs/throttle-pos-norm" in fcs_graph.reached(comps, "aapf/throttle-cmd-norm")
     assert found.surfaces == {"aileron": "fcs/left-aileron-pos-rad", "elevator": "fcs/elevator-pos-rad",
                               "rudder": "fcs/rudder-pos-rad"}
     assert found.full_rad == {"aileron": 0.31, "elevator": 0.14, "rudder": 0.52}  # its aerosurface_scale ranges
@@ -121,12 +122,12 @@ def test_the_autopilots_command_reaches_the_cubs_surfaces_in_the_same_frame(cub)
     fdm.run_ic()
     fdm["propulsion/set-running"] = -1
     fdm["fcs/aileron-cmd-norm"], fdm["fcs/elevator-cmd-norm"], fdm["fcs/throttle-cmd-norm"] = 0.2, -0.1, 0.6
-    fdm["ap/engage"], fdm["ap/heading-setpoint-deg"], fdm["ap/pitch-setpoint-deg"] = 1.0, 60.0, 5.0
-    fdm["ap/airspeed-setpoint-mps"] = 26.0
+    fdm["aapf/engage"], fdm["aapf/heading-setpoint-deg"], fdm["aapf/pitch-setpoint-deg"] = 1.0, 60.0, 5.0
+    fdm["aapf/airspeed-setpoint-mps"] = 26.0
     seen = set()
     for _ in range(40):
         fdm.run()
-        ail, elev, thr = fdm["ap/aileron-cmd-norm"], fdm["ap/elevator-cmd-norm"], fdm["ap/throttle-cmd-norm"]
+        ail, elev, thr = fdm["aapf/aileron-cmd-norm"], fdm["aapf/elevator-cmd-norm"], fdm["aapf/throttle-cmd-norm"]
         seen |= {round(ail, 3) != 0, round(elev, 3) != 0, round(thr, 3) != 0}
         clip = lambda x, lo=-1.0: max(lo, min(1.0, x))  # noqa: E731
         assert fdm["fcs/left-aileron-pos-rad"] == pytest.approx(0.31 * clip(0.2 + ail), abs=1e-9)
@@ -169,18 +170,18 @@ def test_every_engines_throttle_is_pilot_plus_autopilot(tmp_path):
     folder, found = adopt("twin", "jsbsim:c310", tmp_path / "aircraft", package_root(), ROOT / GENERIC_AUTOPILOT)
     assert [k for _, k in found.engines] == ["piston", "piston"]
     comps = fcs_graph.load_model(folder / "twin.xml").components()
-    assert {"fcs/throttle-pos-norm", "fcs/throttle-pos-norm[1]"} <= fcs_graph.reached(comps, "ap/throttle-cmd-norm")
+    assert {"fcs/throttle-pos-norm", "fcs/throttle-pos-norm[1]"} <= fcs_graph.reached(comps, "aapf/throttle-cmd-norm")
     fdm = jsbsim.FGFDMExec(str(tmp_path), None)
     fdm.set_debug_level(0)
     assert fdm.load_model("twin")
     fdm["ic/h-sl-ft"], fdm["ic/vt-fps"] = 5000.0, 150.0
     fdm.run_ic()
     fdm["fcs/throttle-cmd-norm[0]"], fdm["fcs/throttle-cmd-norm[1]"] = 0.3, 0.4
-    fdm["ap/engage"], fdm["ap/airspeed-min-mps"], fdm["ap/airspeed-max-mps"] = 1.0, 1.0, 100.0
-    fdm["ap/airspeed-setpoint-mps"] = 47.0  # above the 45.7 m/s it flies: the autopilot adds throttle
+    fdm["aapf/engage"], fdm["aapf/airspeed-min-mps"], fdm["aapf/airspeed-max-mps"] = 1.0, 1.0, 100.0
+    fdm["aapf/airspeed-setpoint-mps"] = 47.0  # above the 45.7 m/s it flies: the autopilot adds throttle
     for _ in range(10):
         fdm.run()
-        ap = fdm["ap/throttle-cmd-norm"]
+        ap = fdm["aapf/throttle-cmd-norm"]
         assert fdm["fcs/throttle-pos-norm[0]"] == pytest.approx(min(1.0, max(0.0, 0.3 + ap)), abs=1e-9)
         assert fdm["fcs/throttle-pos-norm[1]"] == pytest.approx(min(1.0, max(0.0, 0.4 + ap)), abs=1e-9)
     assert ap > 0.1
@@ -280,12 +281,68 @@ def test_a_models_own_pass_through_of_the_pilot_throttle_does_not_integrate_the_
     fdm.run_ic()
     for i in range(4):
         fdm[f"fcs/throttle-cmd-norm[{i}]"] = 0.3
-    fdm["ap/engage"], fdm["ap/airspeed-min-mps"], fdm["ap/airspeed-max-mps"] = 1.0, 1.0, 100.0
-    fdm["ap/airspeed-setpoint-mps"] = 46.0  # just above its 45.7 m/s: a small, unsaturated increment
+    fdm["aapf/engage"], fdm["aapf/airspeed-min-mps"], fdm["aapf/airspeed-max-mps"] = 1.0, 1.0, 100.0
+    fdm["aapf/airspeed-setpoint-mps"] = 46.0  # just above its 45.7 m/s: a small, unsaturated increment
     for _ in range(60):
         fdm.run()
-        ap = fdm["ap/throttle-cmd-norm"]
+        ap = fdm["aapf/throttle-cmd-norm"]
         for i in range(4):
             assert fdm[f"fcs/throttle-cmd-norm[{i}]"] == pytest.approx(0.3, abs=1e-12)
             assert fdm[f"fcs/throttle-pos-norm[{i}]"] == pytest.approx(min(1.0, max(0.0, 0.3 + ap)), abs=1e-9)
     assert 0.0 < ap < 0.7
+
+
+def test_a_models_own_ap_autopilot_stays_beside_the_harness_namespace(tmp_path):
+    """The c172x has its own autopilot (c172ap.xml, JSBSim's systems/Autopilot.xml) in ``ap/*``,
+    writing ``ap/throttle-cmd-norm`` among others. Adopted, it stays in place with every ``ap/*``
+    line as shipped; on the real model the harness's properties (the catalog's, the generic
+    autopilot's, the wiring's) all lie under ``aapf/``, the model's under ``ap/``, and the
+    generic autopilot's throttle increment moves the throttle while the model's own stays put."""
+    import re
+
+    import jsbsim
+
+    from harness.backends import properties as P
+    from harness.backends.jsbsim import package_root
+
+    source = package_root() / "aircraft" / "c172x"
+    (tmp_path / "aircraft").mkdir()
+    folder, _ = adopt("c172", "jsbsim:c172x", tmp_path / "aircraft", package_root(), ROOT / GENERIC_AUTOPILOT)
+
+    def ap_lines(text: str) -> list[str]:
+        return [line for line in text.splitlines() if re.search(r"(?<![\w/.-])ap/", line)]
+
+    for own, copy in (("c172ap.xml", "c172ap.xml"), ("../../systems/Autopilot.xml", "Systems/Autopilot.xml")):
+        shipped = ap_lines((source / own).read_text(encoding="utf-8"))
+        assert shipped and ap_lines((folder / copy).read_text(encoding="utf-8")) == shipped, own
+    for harness_file in ("generic_autopilot.xml", "aapf_wiring.xml"):
+        assert ap_lines((folder / "Systems" / harness_file).read_text(encoding="utf-8")) == [], harness_file
+
+    fdm = jsbsim.FGFDMExec(str(tmp_path), None)
+    fdm.set_debug_level(0)
+    assert fdm.load_model("c172")
+    leaves = [line.split(" ")[0] for line in fdm.query_property_catalog("/").splitlines()]
+    tree = {"/".join(leaf.split("/")[:k]) for leaf in leaves for k in range(2, leaf.count("/") + 2)}
+    model_names = {n for n in tree if n.startswith("ap/")}
+    harness_names = {n for n in tree if n.startswith("aapf/")}
+    assert {"ap/throttle-cmd-norm", "ap/heading_hold", "ap/roll-pid-kp"} <= model_names
+    catalog = [p.name for p in vars(P).values() if isinstance(p, P.Prop)]
+    catalog += [p.name for p in vars(P.GENERIC_AP).values() if isinstance(p, P.Prop)]
+    catalog += [p.name for p in P.RUDDER_ONLY + P.GENERIC_ELEVONS]
+    assert {n for n in catalog if n.split("/")[0] in ("ap", "aapf")} <= harness_names
+    assert P.wired_name("fcs/throttle-cmd-norm", 0) in harness_names
+    # the one leaf name both autopilots use is two nodes, one in each namespace
+    shared = {n.split("/", 1)[1] for n in model_names} & {n.split("/", 1)[1] for n in harness_names}
+    assert shared == {"throttle-cmd-norm"} and not model_names & harness_names
+    fdm["ic/h-sl-ft"], fdm["ic/vt-fps"] = 3000.0, 150.0
+    fdm.run_ic()
+    fdm["propulsion/set-running"] = -1
+    fdm["fcs/throttle-cmd-norm"] = 0.4
+    own_throttle = fdm["ap/throttle-cmd-norm"]
+    fdm[P.AP_ENGAGE.name], fdm[P.AP_AIRSPEED_MIN.name], fdm[P.AP_AIRSPEED_MAX.name] = 1.0, 1.0, 100.0
+    fdm[P.AP_AIRSPEED_SETPOINT.name] = 60.0  # far above its 45.7 m/s: the generic autopilot adds throttle
+    for _ in range(20):
+        fdm.run()
+    assert fdm[P.AP_THROTTLE_CMD.name] > 0.1
+    assert fdm["ap/throttle-cmd-norm"] == own_throttle
+    assert fdm["fcs/throttle-pos-norm"] == pytest.approx(min(1.0, 0.4 + fdm[P.AP_THROTTLE_CMD.name]), abs=1e-9)

@@ -51,8 +51,8 @@ def test_the_j3cub_is_adopted_tuned_checked_and_flown_with_no_file_edited(tmp_pa
     out = capsys.readouterr().out
     assert "| roll |" in out and "wrote autopilot.settings" in out, out
     tuned = yaml.safe_load((folder / "aircraft.yaml").read_text())["autopilot"]["settings"]
-    assert {"ap/roll-kp", "ap/pitch-kp", "ap/airspeed-kp", "ap/yaw-damper-gain-s"} <= set(tuned)
-    assert tuned["ap/has-rudder"] == 1 and tuned["ap/elevator-full-rad"] == 0.14  # new's settings kept
+    assert {"aapf/roll-kp", "aapf/pitch-kp", "aapf/airspeed-kp", "aapf/yaw-damper-gain-s"} <= set(tuned)
+    assert tuned["aapf/has-rudder"] == 1 and tuned["aapf/elevator-full-rad"] == 0.14  # new's settings kept
     written["aircraft.yaml"] = (folder / "aircraft.yaml").read_bytes()
 
     assert aircraft(["check", "cub"]) == 0

@@ -49,22 +49,23 @@ def test_a_broken_adoption_lists_every_problem_at_once(tmp_path, monkeypatch, ca
     assert wiring.read_text().count("<output> fcs/throttle-pos-norm[0] </output>") == 1
     wiring.write_text(wiring.read_text().replace("<output> fcs/throttle-pos-norm[0] </output>", ""))
     fcs = folder / "Systems" / "Conventional Controls.xml"
-    fcs.write_text(fcs.read_text().replace("<input>aapf-wiring/rudder-cmd-norm</input>", "<input>fcs/other</input>"))
+    fcs.write_text(fcs.read_text().replace("<input>aapf/wiring/rudder-cmd-norm</input>", "<input>fcs/other</input>"))
     assert main(["check", "cub"]) == 1
     err = capsys.readouterr().err
     problems = [line for line in err.splitlines() if line.startswith("  - ")]
     assert err.splitlines()[0] == "cub: not flyable, 3 problems:", err
     assert any("differs from aircraft/common/generic_autopilot.xml" in p for p in problems), problems
-    assert any("ap/throttle-cmd-norm is consumed but does not reach fcs/throttle-pos-norm[0]" in p
+    assert any("aapf/throttle-cmd-norm is consumed but does not reach fcs/throttle-pos-norm[0]" in p
                for p in problems), problems
-    assert any("ap/rudder-cmd-norm is consumed but does not reach fcs/rudder-pos-rad" in p for p in problems), problems
+    assert any("aapf/rudder-cmd-norm is consumed but does not reach fcs/rudder-pos-rad" in p
+               for p in problems), problems
 
 
 def test_a_speed_beyond_the_envelope_and_a_wrong_sign_are_named(tmp_path, monkeypatch, capsys):
     """The Cub trims level from about 17 to 46 m/s (its envelope, found by trimming): declared up
     to 50 m/s, the highest speed fails on the throttle (udot), the other two trim. Its + aileron
-    rolls it right, as JSBSim's convention: declared the other way (ap/aileron-sign -1), named."""
-    root = _cub(tmp_path, (25.0, 30.0, 50.0), settings="\n    ap/aileron-sign: -1")
+    rolls it right, as JSBSim's convention: declared the other way (aapf/aileron-sign -1), named."""
+    root = _cub(tmp_path, (25.0, 30.0, 50.0), settings="\n    aapf/aileron-sign: -1")
     monkeypatch.setenv("AAPF_ROOT", str(root))
     assert main(["check", "cub"]) == 1
     out, err = capsys.readouterr()
@@ -72,5 +73,5 @@ def test_a_speed_beyond_the_envelope_and_a_wrong_sign_are_named(tmp_path, monkey
     problems = [line for line in err.splitlines() if line.startswith("  - ")]
     assert len(problems) == 2, problems
     assert "sign: a + fcs/aileron-cmd-norm rolls right (velocities/p-rad_sec +" in problems[0], problems
-    assert problems[0].endswith("set autopilot.settings ap/aileron-sign: 1"), problems
+    assert problems[0].endswith("set autopilot.settings aapf/aileron-sign: 1"), problems
     assert "highest speed, 50.0 m/s" in problems[1] and "udot" in problems[1], problems

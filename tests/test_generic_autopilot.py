@@ -67,7 +67,7 @@ def test_every_setting_of_the_benchmark_is_a_declared_property_and_the_interface
     # the same names as the shipped autopilots for the same role: every tunable either declares
     shipped = set(load_aircraft("zagi").autopilot.tunable) | set(load_aircraft("ultrastick25e").autopilot.tunable)
     assert shipped <= set(defaults), shipped - set(defaults)
-    assert defaults["ap/engage"] == 0.0 and defaults["ap/has-rudder"] == 0.0
+    assert defaults["aapf/engage"] == 0.0 and defaults["aapf/has-rudder"] == 0.0
 
 
 def test_the_shipped_aircraft_have_no_settings():
@@ -77,9 +77,9 @@ def test_the_shipped_aircraft_have_no_settings():
 
 
 @pytest.mark.parametrize(("settings", "field"), [
-    ({"ap/roll-kp": "fast"}, "ap/roll-kp"),
-    ({"ap/roll-kp": float("nan")}, "ap/roll-kp"),
-    ({"ap/roll kp": 1.0}, "settings"),
+    ({"aapf/roll-kp": "fast"}, "aapf/roll-kp"),
+    ({"aapf/roll-kp": float("nan")}, "aapf/roll-kp"),
+    ({"aapf/roll kp": 1.0}, "settings"),
 ])
 def test_bad_settings_are_one_line_naming_the_field(tmp_path, settings, field):
     folder = tmp_path / "aircraft" / "zagi"
@@ -93,26 +93,26 @@ def test_bad_settings_are_one_line_naming_the_field(tmp_path, settings, field):
 
 
 def test_a_setting_the_autopilot_does_not_declare_is_a_contract_problem(tmp_path):
-    copied = copy_with_generic_autopilot("zagi", tmp_path / "a", {"ap/roll-kp": 1.1})
+    copied = copy_with_generic_autopilot("zagi", tmp_path / "a", {"aapf/roll-kp": 1.1})
     folder = tmp_path / "aircraft" / "zagi"  # a fresh folder: declarations are cached by path
     shutil.copytree(copied, folder)
-    text = (folder / "aircraft.yaml").read_text().replace("ap/roll-kp: 1.1", "ap/roll-kpp: 1.1")
+    text = (folder / "aircraft.yaml").read_text().replace("aapf/roll-kp: 1.1", "aapf/roll-kpp: 1.1")
     (folder / "aircraft.yaml").write_text(text)
     assert contract_problems(folder) == [
-        f"autopilot {SYSTEM_FILE}: does not declare ap/roll-kpp (autopilot.settings of aircraft.yaml)"]
-    with pytest.raises(ValueError, match="ap/roll-kpp"):
-        copy_with_generic_autopilot("zagi", tmp_path / "b", {"ap/roll-kpp": 1.0})
+        f"autopilot {SYSTEM_FILE}: does not declare aapf/roll-kpp (autopilot.settings of aircraft.yaml)"]
+    with pytest.raises(ValueError, match="aapf/roll-kpp"):
+        copy_with_generic_autopilot("zagi", tmp_path / "b", {"aapf/roll-kpp": 1.0})
     assert not (tmp_path / "b").exists()  # refused before anything is written
 
 
 def test_settings_are_in_force_from_the_trim_on(tmp_path):
-    copy_with_generic_autopilot("zagi", tmp_path, {**bench.ZAGI_SETTINGS, "ap/roll-kp": 0.77})
+    copy_with_generic_autopilot("zagi", tmp_path, {**bench.ZAGI_SETTINGS, "aapf/roll-kp": 0.77})
     b = JSBSimBackend(aircraft="zagi", root_dir=tmp_path)
-    assert b.get_property(_prop("ap/roll-kp")) == 0.77  # written on load, before spin-up and trim
+    assert b.get_property(_prop("aapf/roll-kp")) == 0.77  # written on load, before spin-up and trim
     assert b.initialize(IC, LIMITS).ok
-    assert b.get_property(_prop("ap/roll-kp")) == 0.77
-    assert declared_defaults()["ap/sideslip-to-roll-gain"] == 0.0  # a setting that differs from the file's default
-    assert b.get_property(_prop("ap/sideslip-to-roll-gain")) == 1.0
+    assert b.get_property(_prop("aapf/roll-kp")) == 0.77
+    assert declared_defaults()["aapf/sideslip-to-roll-gain"] == 0.0  # a setting that differs from the file's default
+    assert b.get_property(_prop("aapf/sideslip-to-roll-gain")) == 1.0
 
 
 def _fly(b: JSBSimBackend, seconds: float, record: tuple[str, ...] = ()) -> dict[str, list[float]]:
@@ -139,18 +139,18 @@ def test_the_generic_autopilot_turns_the_ultra_stick_45_deg_within_the_bank_limi
     rep = b.initialize(IC, LIMITS)
     assert rep.ok, rep.message
     b.set_setpoints(heading_rad=math.radians(45.0), pitch_rad=rep.pitch_rad, airspeed_mps=15.0)
-    h = _fly(b, 5.0, ("ap/rudder-cmd-norm", "ap/aileron-cmd-norm", "ap/elevator-cmd-norm",
-                      "ap/elevon-left-cmd-norm", "ap/elevon-right-cmd-norm"))
+    h = _fly(b, 5.0, ("aapf/rudder-cmd-norm", "aapf/aileron-cmd-norm", "aapf/elevator-cmd-norm",
+                      "aapf/elevon-left-cmd-norm", "aapf/elevon-right-cmd-norm"))
     err = [hd - 45.0 for hd in h["heading_deg"]]
     outside = [t for t, e in zip(h["t"], err, strict=True) if abs(e) > 3.0]
     assert 1.8 <= outside[-1] <= 3.0, outside[-1]
     assert max(err) < 0.5 and abs(err[-1]) < 0.5
     assert max(abs(r) for r in h["roll_deg"]) < 31.0
     assert max(abs(x) for x in h["beta_deg"]) < 4.0
-    assert max(abs(x) for x in h["ap/rudder-cmd-norm"]) > 0.01  # the rudder works with ap/has-rudder = 1
+    assert max(abs(x) for x in h["aapf/rudder-cmd-norm"]) > 0.01  # the rudder works with aapf/has-rudder = 1
     # elevon mixing: left = elevator + aileron, right = elevator - aileron, at every frame
-    for e, a, left, right in zip(h["ap/elevator-cmd-norm"], h["ap/aileron-cmd-norm"],
-                                 h["ap/elevon-left-cmd-norm"], h["ap/elevon-right-cmd-norm"], strict=True):
+    for e, a, left, right in zip(h["aapf/elevator-cmd-norm"], h["aapf/aileron-cmd-norm"],
+                                 h["aapf/elevon-left-cmd-norm"], h["aapf/elevon-right-cmd-norm"], strict=True):
         assert left == pytest.approx(e + a, abs=1e-12) and right == pytest.approx(e - a, abs=1e-12)
 
 
@@ -185,15 +185,15 @@ def test_the_generic_autopilot_holds_pitch_and_airspeed_steps_on_the_ultra_stick
 
 
 def test_without_the_rudder_switch_the_rudder_stays_neutral_and_the_sideslip_grows(tmp_path, stick_root):
-    copy_with_generic_autopilot("ultrastick25e", tmp_path, {**bench.ULTRASTICK_SETTINGS, "ap/has-rudder": 0.0})
+    copy_with_generic_autopilot("ultrastick25e", tmp_path, {**bench.ULTRASTICK_SETTINGS, "aapf/has-rudder": 0.0})
     sideslip = {}
     for label, root in (("off", tmp_path), ("on", stick_root)):
         b = JSBSimBackend(aircraft="ultrastick25e", root_dir=root)
         rep = b.initialize(IC, LIMITS)
         b.set_setpoints(heading_rad=math.radians(45.0), pitch_rad=rep.pitch_rad, airspeed_mps=15.0)
-        h = _fly(b, 3.0, ("ap/rudder-cmd-norm",))
+        h = _fly(b, 3.0, ("aapf/rudder-cmd-norm",))
         if label == "off":
-            assert set(h["ap/rudder-cmd-norm"]) == {0.0}
+            assert set(h["aapf/rudder-cmd-norm"]) == {0.0}
         sideslip[label] = max(abs(x) for x in h["beta_deg"])
     assert sideslip["off"] > 1.5 * sideslip["on"], sideslip
 
@@ -203,33 +203,33 @@ def test_disengaged_every_output_is_zero_and_the_integrators_reset(stick_root):
     rep = b.initialize(IC, LIMITS)
     b.set_setpoints(heading_rad=math.radians(90.0), pitch_rad=rep.pitch_rad + 0.05, airspeed_mps=17.0)
     _fly(b, 1.0)
-    outputs = ("ap/aileron-cmd-norm", "ap/elevator-cmd-norm", "ap/rudder-cmd-norm", "ap/throttle-cmd-norm")
+    outputs = ("aapf/aileron-cmd-norm", "aapf/elevator-cmd-norm", "aapf/rudder-cmd-norm", "aapf/throttle-cmd-norm")
     assert all(abs(b.get_property(_prop(n))) > 1e-4 for n in outputs)
-    assert abs(b.get_property(_prop("ap/airspeed-int-norm"))) > 1e-4
+    assert abs(b.get_property(_prop("aapf/airspeed-int-norm"))) > 1e-4
     b.set_property(jp.AP_ENGAGE, 0.0)
     b.step()
-    for n in (*outputs, "ap/roll-int-rad", "ap/pitch-int-rad", "ap/airspeed-int-norm", "ap/sideslip-int-rad"):
+    for n in (*outputs, "aapf/roll-int-rad", "aapf/pitch-int-rad", "aapf/airspeed-int-norm", "aapf/sideslip-int-rad"):
         assert b.get_property(_prop(n)) == 0.0, n
 
 
 def _unmixed_zagi(root: Path) -> Path:
     """A generic-autopilot copy of the Zagi whose FCS does not mix the autopilot's commands: its
-    elevon summers take ap/elevon-left/right-cmd-norm (x 0.7854 rad, the elevon's deflection),
+    elevon summers take aapf/elevon-left/right-cmd-norm (x 0.7854 rad, the elevon's deflection),
     the aileron and elevator summers only the pilot and trim commands."""
     folder = copy_with_generic_autopilot(
-        "zagi", root, {**bench.ZAGI_SETTINGS, "ap/aileron-full-rad": 0.7854, "ap/elevator-full-rad": 0.7854})
+        "zagi", root, {**bench.ZAGI_SETTINGS, "aapf/aileron-full-rad": 0.7854, "aapf/elevator-full-rad": 0.7854})
     model = folder / "zagi.xml"
     text = model.read_text()
     def gain(side: str) -> str:
-        return (f'<pure_gain name="fcs/ap-elevon-{side}-rad"> <input> ap/elevon-{side}-cmd-norm </input> '
+        return (f'<pure_gain name="fcs/ap-elevon-{side}-rad"> <input> aapf/elevon-{side}-cmd-norm </input> '
                 "<gain> 0.7854 </gain> </pure_gain>")
 
     def summer(side: str) -> str:
         return f'<summer name="fcs/elevon-{side}-cmd-rad">'
 
     for old, new in (
-        ("<input> ap/elevator-cmd-norm </input>", ""),
-        ("<input> ap/aileron-cmd-norm </input>", ""),
+        ("<input> aapf/elevator-cmd-norm </input>", ""),
+        ("<input> aapf/aileron-cmd-norm </input>", ""),
         (summer("left"), gain("left") + gain("right") + summer("left") + " <input> fcs/ap-elevon-left-rad </input>"),
         (summer("right"), summer("right") + " <input> fcs/ap-elevon-right-rad </input>"),
     ):
@@ -309,7 +309,7 @@ def test_every_property_of_the_file_is_documented_with_its_default():
     docs = (ROOT / "docs" / "aircraft_design.md").read_text()
     start = docs.index("### The generic autopilot")
     section = docs[start:docs.index("\n## ", start)]
-    rows = [ln for ln in section.splitlines() if ln.startswith("| `ap/")]
+    rows = [ln for ln in section.splitlines() if ln.startswith("| `aapf/")]
     interface = {p.name for p in HARNESS_WRITES}
     for name, default in declared_defaults().items():
         if name in interface:
@@ -345,19 +345,19 @@ def test_the_ultra_sticks_crossfeed_settings_are_the_least_squares_fit_of_its_ta
     # benchmarks/generic_autopilot.py are that fit to 4 decimals, and it misses no row by 0.04.
     text = (ROOT / "aircraft" / "ultrastick25e" / "Systems" / "ultrastick25e_autopilot.xml").read_text()
     rho = 1.225 * ((288.15 - 0.0065 * 300.0) / 288.15) ** 4.2559
-    names = {"ap/aileron-ff-rad": ("aileron-ff-beta", "aileron-ff-r"),
-             "ap/rudder-ff-rad": ("rudder-ff-p", "rudder-ff-r")}
+    names = {"aapf/aileron-ff-rad": ("aileron-ff-beta", "aileron-ff-r"),
+             "aapf/rudder-ff-rad": ("rudder-ff-p", "rudder-ff-r")}
     for component, keys in names.items():
         for key, table in zip(keys, _tables(text, component), strict=True):
             v, y = np.array([r for r in table if 10.0 <= r[0] <= 20.0]).T
             s = 137.8 / (0.5 * rho * v**2)
             (c, c_lift), *_ = np.linalg.lstsq(np.c_[np.ones_like(s), s], y, rcond=None)
-            assert bench.ULTRASTICK_SETTINGS[f"ap/{key}-gain"] == pytest.approx(c, abs=1e-4), key
-            assert bench.ULTRASTICK_SETTINGS[f"ap/{key}-lift-gain"] == pytest.approx(c_lift, abs=1e-4), key
+            assert bench.ULTRASTICK_SETTINGS[f"aapf/{key}-gain"] == pytest.approx(c, abs=1e-4), key
+            assert bench.ULTRASTICK_SETTINGS[f"aapf/{key}-lift-gain"] == pytest.approx(c_lift, abs=1e-4), key
             assert max(abs(c + c_lift * s - y)) < 0.04, key
     # the yaw-acceleration crossfeed 0.30528 / (qbar Cn_dr) is k_acc s with k_acc = 0.30528 /
     # (137.8 Pa Cn_dr), Cn_dr of its table at 15 m/s
-    (cn_dr,) = _tables(text, "ap/rudder-ff-accel-rad")
+    (cn_dr,) = _tables(text, "aapf/rudder-ff-accel-rad")
     v, cn = np.array(cn_dr).T
     k_acc = 0.30528 / (137.8 * float(np.interp(15.0, v, cn)))
-    assert bench.ULTRASTICK_SETTINGS["ap/rudder-ff-accel-s2"] == pytest.approx(k_acc, abs=1e-4)
+    assert bench.ULTRASTICK_SETTINGS["aapf/rudder-ff-accel-s2"] == pytest.approx(k_acc, abs=1e-4)

@@ -98,10 +98,10 @@ def test_replace_section_writes_a_nested_section_in_place(tmp_path):
     shutil.copytree(project_root() / "aircraft" / "zagi", tmp_path / "aircraft" / "zagi")
     path = tmp_path / "aircraft" / "zagi" / "aircraft.yaml"
     before = path.read_text(encoding="utf-8")
-    block = "  settings:\n    # a comment\n    ap/roll-kp: 1.25\n"
+    block = "  settings:\n    # a comment\n    aapf/roll-kp: 1.25\n"
     replace_section("zagi", "autopilot.settings", block, tmp_path)
     once = path.read_text(encoding="utf-8")
-    assert load_aircraft("zagi", tmp_path).autopilot.settings == {"ap/roll-kp": 1.25}
+    assert load_aircraft("zagi", tmp_path).autopilot.settings == {"aapf/roll-kp": 1.25}
     assert once.replace(block, "") == before  # inserted after the autopilot's last line, nothing else moved
     replace_section("zagi", "autopilot.settings", block.replace("1.25", "0.5"), tmp_path)
     assert path.read_text(encoding="utf-8") == once.replace("1.25", "0.5")  # replaced in place

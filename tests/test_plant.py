@@ -35,7 +35,7 @@ def test_near_ideal_point_mass_flies_figure_11_near_the_paper(near_ideal):
 
 
 def test_the_zagi_bank_rate_limit_breaks_it(near_ideal):
-    """46 deg/s = the Zagi autopilot's ap/roll-cmd-rate-limit-radps of 0.8 rad/s."""
+    """46 deg/s = the Zagi autopilot's aapf/roll-cmd-rate-limit-radps of 0.8 rad/s."""
     limited = api.run(load_scenario(COMBINED, {**NEAR_IDEAL, "backend.roll_rate_limit_deg_s": 46})).summary
     assert limited["rms_error_3d_m"] > 10 * near_ideal["rms_error_3d_m"], limited["rms_error_3d_m"]
 
@@ -79,13 +79,13 @@ def test_delay_zero_builds_no_wrapper_and_a_delay_builds_one():
 
 
 def test_autopilot_tuning_reaches_the_jsbsim_property():
-    prop = jp.Prop("ap/roll-cmd-rate-limit-radps", "rad/s")
+    prop = jp.Prop("aapf/roll-cmd-rate-limit-radps", "rad/s")
     short = {"duration_s": 1, "gusts": []}
     plain = load_scenario(COMBINED, short)
     b0 = make_backend(plain)
     api.run(plain, backend=b0)
     assert b0.get_property(prop) == pytest.approx(0.8)  # as shipped (aircraft/zagi/Systems/zagi_autopilot.xml)
-    tuned = load_scenario(COMBINED, [*short.items(), ("autopilot.tuning.ap/roll-cmd-rate-limit-radps", 3.2)])
+    tuned = load_scenario(COMBINED, [*short.items(), ("autopilot.tuning.aapf/roll-cmd-rate-limit-radps", 3.2)])
     b = make_backend(tuned)
     api.run(tuned, backend=b)
     assert b.get_property(prop) == pytest.approx(3.2)
@@ -98,9 +98,9 @@ def test_autopilot_tuning_reaches_the_jsbsim_property():
     ("backend.rol_tau_s", 0.1, "backend.rol_tau_s: unknown key"),
     ("backend.setpoint_delay_s", -0.1, "backend.setpoint_delay_s"),
     ("backend.roll_rate_limit_deg_s", 0, "backend.roll_rate_limit_deg_s"),
-    ("autopilot.tuning.ap/roll-nope", 1.0, "autopilot.tuning.ap/roll-nope"),
-    ("autopilot.tuning.ap/roll-cmd-rate-limit-radps", 100.0, "outside 0.1-20 rad/s"),
-    ("autopilot.tuning.ap/roll-cmd-rate-limit-radps", "fast", "autopilot.tuning.ap/roll-cmd-rate-limit-radps"),
+    ("autopilot.tuning.aapf/roll-nope", 1.0, "autopilot.tuning.aapf/roll-nope"),
+    ("autopilot.tuning.aapf/roll-cmd-rate-limit-radps", 100.0, "outside 0.1-20 rad/s"),
+    ("autopilot.tuning.aapf/roll-cmd-rate-limit-radps", "fast", "autopilot.tuning.aapf/roll-cmd-rate-limit-radps"),
 ])
 def test_bad_backend_and_tuning_input_is_one_line(key, value, needle):
     with pytest.raises(ScenarioError) as err:
@@ -110,18 +110,18 @@ def test_bad_backend_and_tuning_input_is_one_line(key, value, needle):
 
 
 def test_tuning_on_the_point_mass_is_refused():
-    data = {"backend": {"type": "point_mass"}, "autopilot": {"tuning": {"ap/roll-kp": 1.0}}}
+    data = {"backend": {"type": "point_mass"}, "autopilot": {"tuning": {"aapf/roll-kp": 1.0}}}
     with pytest.raises(ScenarioError, match="point_mass backend has no autopilot properties"):
         scenario_from_dict(data)
 
 
 def test_cli_refuses_bad_tuning_with_exit_2_and_one_line():
     proc = subprocess.run([sys.executable, "-m", "harness.cli.run", str(COMBINED), "--quiet", "--no-plots",
-                           "--set", "autopilot.tuning.ap/roll-cmd-rate-limit-radps=50"],
+                           "--set", "autopilot.tuning.aapf/roll-cmd-rate-limit-radps=50"],
                           capture_output=True, text=True, cwd=ROOT)
     assert proc.returncode == 2, proc.stderr
     lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and "autopilot.tuning.ap/roll-cmd-rate-limit-radps" in lines[0], proc.stderr
+    assert len(lines) == 1 and "autopilot.tuning.aapf/roll-cmd-rate-limit-radps" in lines[0], proc.stderr
 
 
 def test_boundary_value_is_the_worst_plant_with_every_better_one_under_the_bound():

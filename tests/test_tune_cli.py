@@ -25,10 +25,10 @@ def _tuning() -> Tuning:
                        ii.PitchPlant(3.0, 20.0, -30.0, 0.998), None, None)
     m = ld.Margins(3.0, 60.0, 12.5, 20.0)
     bad = ld.Margins(9.0, 20.0, 3.0, 12.0)
-    loops = (LoopResult("roll", {"ap/roll-kp": 0.5}, "omega_n 4 rad/s, zeta 0.90", m, True),
-             LoopResult("pitch", {"ap/pitch-kp": 1.0}, "omega_n 6 rad/s, zeta 0.70", bad, False))
+    loops = (LoopResult("roll", {"aapf/roll-kp": 0.5}, "omega_n 4 rad/s, zeta 0.90", m, True),
+             LoopResult("pitch", {"aapf/pitch-kp": 1.0}, "omega_n 6 rad/s, zeta 0.70", bad, False))
     steps = (StepCheck("heading", 10.0, 2.5, 0.01, True), StepCheck("pitch", 3.0, math.nan, 0.0, False))
-    return Tuning(plants, loops, steps, {"ap/roll-kp": 0.5, "ap/pitch-kp": 1.0}, ("pitch: margins not met",))
+    return Tuning(plants, loops, steps, {"aapf/roll-kp": 0.5, "aapf/pitch-kp": 1.0}, ("pitch: margins not met",))
 
 
 def test_the_table_says_each_loops_margins_and_verdict():
@@ -40,10 +40,10 @@ def test_the_table_says_each_loops_margins_and_verdict():
 
 
 def test_the_settings_block_keeps_what_it_did_not_tune():
-    block = ct.settings_block("cub", {"ap/roll-kp": 0.5}, {"ap/roll-guard-gain": 1.5}, 30.0, 300.0)
+    block = ct.settings_block("cub", {"aapf/roll-kp": 0.5}, {"aapf/roll-guard-gain": 1.5}, 30.0, 300.0)
     lines = block.splitlines()
     assert lines[0] == "  settings:"
-    assert "    ap/roll-kp: 0.5" in lines and "    ap/roll-guard-gain: 1.5" in lines
-    assert lines.index("    # kept") < lines.index("    ap/roll-guard-gain: 1.5")
+    assert "    aapf/roll-kp: 0.5" in lines and "    aapf/roll-guard-gain: 1.5" in lines
+    assert lines.index("    # kept") < lines.index("    aapf/roll-guard-gain: 1.5")
     assert all(ln.startswith("    ") for ln in lines[1:])
 

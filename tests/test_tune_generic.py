@@ -26,7 +26,7 @@ def _generic_ultrastick(root: Path, design: str = "") -> Path:
         "surfaces: {aileron_pos: fcs/effective-aileron-pos-rad, elevator_pos: fcs/elevator-pos-rad, "
         "rudder_pos: fcs/rudder-pos-rad}\n"
         "autopilot:\n  file: Systems/generic_autopilot.xml\n" + design
-        + "  settings: {ap/roll-guard-gain: 1.5}\n# the end\n", encoding="utf-8")
+        + "  settings: {aapf/roll-guard-gain: 1.5}\n# the end\n", encoding="utf-8")
     return folder / "aircraft.yaml"
 
 
@@ -40,13 +40,13 @@ def test_tune_writes_the_gains_it_designed_and_keeps_the_rest(tmp_path, monkeypa
     beta_60 = float(next(ln for ln in out.splitlines() if ln.startswith("| heading | 60 deg")).split("|")[5])
     assert beta_60 < 4.5
     settings = A.load_aircraft("usgen", tmp_path).autopilot.settings
-    assert settings["ap/roll-guard-gain"] == 1.5  # not tuned: kept
-    assert settings["ap/has-rudder"] == 1.0 and settings["ap/aileron-full-rad"] == pytest.approx(0.4363, rel=1e-4)
+    assert settings["aapf/roll-guard-gain"] == 1.5  # not tuned: kept
+    assert settings["aapf/has-rudder"] == 1.0 and settings["aapf/aileron-full-rad"] == pytest.approx(0.4363, rel=1e-4)
     # the hand design of the Ultra Stick's own autopilot, within a factor of 2 (its derivation:
     # docs/aircraft_design.md), from the rules alone
-    for key, hand in (("ap/roll-kp", 1.0), ("ap/pitch-kp", 2.0), ("ap/yaw-damper-gain-s", 0.3),
-                      ("ap/sideslip-to-rudder-gain", 0.5), ("ap/heading-tau-s", 0.8),
-                      ("ap/roll-cmd-rate-limit-radps", 2.0)):
+    for key, hand in (("aapf/roll-kp", 1.0), ("aapf/pitch-kp", 2.0), ("aapf/yaw-damper-gain-s", 0.3),
+                      ("aapf/sideslip-to-rudder-gain", 0.5), ("aapf/heading-tau-s", 0.8),
+                      ("aapf/roll-cmd-rate-limit-radps", 2.0)):
         assert hand / 2 < settings[key] < hand * 2, key
     text = path.read_text(encoding="utf-8")
     assert text.endswith("# the end\n")
@@ -92,13 +92,13 @@ def test_tune_designs_the_dutch_roll_damping_of_a_rudderless_flying_wing(tmp_pat
     # about 2 s of JSBSim.
     from harness.airframes.generic_autopilot import copy_with_generic_autopilot
 
-    copy_with_generic_autopilot("zagi", tmp_path, {"ap/aileron-full-rad": 0.5236, "ap/elevator-full-rad": 0.7854})
+    copy_with_generic_autopilot("zagi", tmp_path, {"aapf/aileron-full-rad": 0.5236, "aapf/elevator-full-rad": 0.7854})
     monkeypatch.setenv("AAPF_ROOT", str(tmp_path))
     assert cli.main(["tune", "zagi"]) == 0, capsys.readouterr().err
     out = capsys.readouterr().out
     row = next(ln for ln in out.splitlines() if ln.startswith("| sideslip |"))
     assert "no rudder: dutch roll" in row and row.endswith("| met |")
-    gain = A.load_aircraft("zagi").autopilot.settings["ap/sideslip-to-roll-gain"]
+    gain = A.load_aircraft("zagi").autopilot.settings["aapf/sideslip-to-roll-gain"]
     assert gain > 0.5
     heading = [ln for ln in out.splitlines() if ln.startswith("| heading | 10 deg")]
     assert heading and heading[0].endswith("| ok |")
@@ -109,4 +109,4 @@ def test_tune_designs_the_dutch_roll_damping_of_a_rudderless_flying_wing(tmp_pat
     # the lift feed-forward from two trims (0.9 and 1.1 of the cruise): the Zagi's own autopilot
     # derived -0.57624 rad per unit CL from its aerodynamic tables (zagi_autopilot.xml), measured -0.546
     settings = A.load_aircraft("zagi").autopilot.settings
-    assert settings["ap/elevator-ff-dcl-gain"] == pytest.approx(-0.57624, rel=0.1)
+    assert settings["aapf/elevator-ff-dcl-gain"] == pytest.approx(-0.57624, rel=0.1)

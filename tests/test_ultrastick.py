@@ -423,7 +423,7 @@ def test_aircraft_yaml_declares_what_the_model_has(name):
             b.get_property(jp.Prop(d["surfaces"][key], "rad"))
     assert d["autopilot"]["tunable"], "no tunable properties declared"
     for prop, spec in d["autopilot"]["tunable"].items():
-        assert prop.startswith("ap/") and spec["unit"] and spec["doc"], prop
+        assert prop.startswith("aapf/") and spec["unit"] and spec["doc"], prop
         value = b.get_property(jp.Prop(prop, spec["unit"]))  # raises if the model lacks it
         assert spec["min"] <= value <= spec["max"], f"{prop} default {value} outside [{spec['min']}, {spec['max']}]"
     if name == "ultrastick25e":  # golden values from the source data above

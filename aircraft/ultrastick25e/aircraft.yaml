@@ -22,21 +22,21 @@ surfaces:
 autopilot:
   file: Systems/ultrastick25e_autopilot.xml
   tunable:   # properties a user may set after trim; defaults and design notes in the autopilot file
-    ap/heading-tau-s: {unit: s, min: 0.5, max: 5.0, doc: "heading loop time constant (K_psi = Va/(g tau)); below 0.8 s a 90 deg step overshoots"}
-    ap/roll-cmd-rate-limit-radps: {unit: rad/s, min: 0.1, max: 2.5, doc: "bank-command rate limit; above 2.0 the bank overshoots its limit at 10 m/s"}
-    ap/roll-kp: {unit: rad/rad, min: 0.2, max: 1.5, doc: "aileron per rad of bank error at 15 m/s (scaled with 1/qbar)"}
-    ap/roll-kd-s: {unit: s, min: 0.0, max: 0.1, doc: "aileron per rad/s of Euler roll rate at 15 m/s (scaled with 1/qbar)"}
-    ap/roll-ki: {unit: 1/s, min: 0.0, max: 2.0, doc: "roll integrator (active within 5 deg of the command)"}
-    ap/roll-guard-gain: {unit: rad/rad, min: 0.0, max: 2.0, doc: "aileron per rad of bank beyond (roll limit - 1 deg); 3 limit-cycles with the servo"}
-    ap/pitch-kp: {unit: rad/rad, min: 0.3, max: 2.5, doc: "elevator per rad of pitch error at 15 m/s (scaled with 1/qbar)"}
-    ap/pitch-kd-s: {unit: s, min: 0.0, max: 0.2, doc: "elevator per rad/s of Euler pitch rate at 15 m/s (scaled with 1/qbar)"}
-    ap/pitch-ki: {unit: 1/s, min: 0.0, max: 4.0, doc: "pitch integrator (frozen while the elevator is saturated)"}
-    ap/airspeed-kp: {unit: 1/(m/s), min: 0.05, max: 1.0, doc: "power fraction per m/s of airspeed error"}
-    ap/airspeed-ki: {unit: 1/m, min: 0.0, max: 1.0, doc: "airspeed integrator (frozen while the throttle is saturated)"}
-    ap/yaw-damper-gain-s: {unit: s, min: 0.0, max: 0.6, doc: "rudder per rad/s of washed-out yaw rate at 15 m/s (scaled with 1/qbar)"}
-    ap/yaw-damper-washout-s: {unit: s, min: 0.3, max: 5.0, doc: "yaw-damper washout time constant"}
-    ap/sideslip-to-rudder-gain: {unit: rad/rad, min: 0.0, max: 1.5, doc: "rudder per rad of sideslip at 15 m/s (scaled with 1/qbar)"}
-    ap/sideslip-to-rudder-ki: {unit: 1/s, min: 0.0, max: 2.0, doc: "sideslip integrator (frozen while the rudder is saturated)"}
+    aapf/heading-tau-s: {unit: s, min: 0.5, max: 5.0, doc: "heading loop time constant (K_psi = Va/(g tau)); below 0.8 s a 90 deg step overshoots"}
+    aapf/roll-cmd-rate-limit-radps: {unit: rad/s, min: 0.1, max: 2.5, doc: "bank-command rate limit; above 2.0 the bank overshoots its limit at 10 m/s"}
+    aapf/roll-kp: {unit: rad/rad, min: 0.2, max: 1.5, doc: "aileron per rad of bank error at 15 m/s (scaled with 1/qbar)"}
+    aapf/roll-kd-s: {unit: s, min: 0.0, max: 0.1, doc: "aileron per rad/s of Euler roll rate at 15 m/s (scaled with 1/qbar)"}
+    aapf/roll-ki: {unit: 1/s, min: 0.0, max: 2.0, doc: "roll integrator (active within 5 deg of the command)"}
+    aapf/roll-guard-gain: {unit: rad/rad, min: 0.0, max: 2.0, doc: "aileron per rad of bank beyond (roll limit - 1 deg); 3 limit-cycles with the servo"}
+    aapf/pitch-kp: {unit: rad/rad, min: 0.3, max: 2.5, doc: "elevator per rad of pitch error at 15 m/s (scaled with 1/qbar)"}
+    aapf/pitch-kd-s: {unit: s, min: 0.0, max: 0.2, doc: "elevator per rad/s of Euler pitch rate at 15 m/s (scaled with 1/qbar)"}
+    aapf/pitch-ki: {unit: 1/s, min: 0.0, max: 4.0, doc: "pitch integrator (frozen while the elevator is saturated)"}
+    aapf/airspeed-kp: {unit: 1/(m/s), min: 0.05, max: 1.0, doc: "power fraction per m/s of airspeed error"}
+    aapf/airspeed-ki: {unit: 1/m, min: 0.0, max: 1.0, doc: "airspeed integrator (frozen while the throttle is saturated)"}
+    aapf/yaw-damper-gain-s: {unit: s, min: 0.0, max: 0.6, doc: "rudder per rad/s of washed-out yaw rate at 15 m/s (scaled with 1/qbar)"}
+    aapf/yaw-damper-washout-s: {unit: s, min: 0.3, max: 5.0, doc: "yaw-damper washout time constant"}
+    aapf/sideslip-to-rudder-gain: {unit: rad/rad, min: 0.0, max: 1.5, doc: "rudder per rad of sideslip at 15 m/s (scaled with 1/qbar)"}
+    aapf/sideslip-to-rudder-ki: {unit: 1/s, min: 0.0, max: 2.0, doc: "sideslip integrator (frozen while the rudder is saturated)"}
 envelope:
   # Written by `aapf-aircraft envelope ultrastick25e`: the speeds at which this model trims level
   # (harness/airframes/envelope.py). Scenario speeds outside them are refused, or adapted with

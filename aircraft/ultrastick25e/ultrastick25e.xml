@@ -193,7 +193,7 @@
   <flight_control name="ultrastick25e_fcs">
     <!--
       Pilot/trim inputs (JSBSim's fcs/*-cmd-norm, written by the trim routine) plus the
-      autopilot outputs (ap/*-cmd-norm, zero while ap/engage = 0). A normalised command of 1
+      autopilot outputs (aapf/*-cmd-norm, zero while aapf/engage = 0). A normalised command of 1
       is 25 deg (0.4363 rad) on every surface (note 7): elevator trailing edge down (nose
       down), aileron right wing down, rudder trailing edge left (nose left).
     -->
@@ -201,7 +201,7 @@
       <summer name="fcs/elevator-total-norm">
         <input> fcs/elevator-cmd-norm </input>
         <input> fcs/pitch-trim-cmd-norm </input>
-        <input> ap/elevator-cmd-norm </input>
+        <input> aapf/elevator-cmd-norm </input>
         <clipto> <min> -1.0 </min> <max> 1.0 </max> </clipto>
       </summer>
       <pure_gain name="fcs/elevator-cmd-rad">
@@ -220,7 +220,7 @@
     <channel name="roll">
       <summer name="fcs/aileron-total-norm">
         <input> fcs/aileron-cmd-norm </input>
-        <input> ap/aileron-cmd-norm </input>
+        <input> aapf/aileron-cmd-norm </input>
         <clipto> <min> -1.0 </min> <max> 1.0 </max> </clipto>
       </summer>
       <pure_gain name="fcs/aileron-cmd-rad">
@@ -262,7 +262,7 @@
     <channel name="yaw">
       <summer name="fcs/rudder-total-norm">
         <input> fcs/rudder-cmd-norm </input>
-        <input> ap/rudder-cmd-norm </input>
+        <input> aapf/rudder-cmd-norm </input>
         <clipto> <min> -1.0 </min> <max> 1.0 </max> </clipto>
       </summer>
       <pure_gain name="fcs/rudder-cmd-rad">
@@ -284,7 +284,7 @@
            fraction of the motor's 240.2 W (Engines/ultrastick25e_motor.xml). -->
       <summer name="fcs/throttle-total-norm">
         <input> fcs/throttle-cmd-norm </input>
-        <input> ap/throttle-cmd-norm </input>
+        <input> aapf/throttle-cmd-norm </input>
         <clipto> <min> 0.0 </min> <max> 1.0 </max> </clipto>
         <output> fcs/throttle-pos-norm </output>
       </summer>

@@ -16,18 +16,18 @@ surfaces:
 autopilot:
   file: Systems/zagi_autopilot.xml
   tunable:   # properties a user may set after trim; defaults and design notes in the autopilot file
-    ap/heading-tau-s: {unit: s, min: 0.8, max: 5.0, doc: "heading loop time constant (K_psi = Va/(g tau)); 1.2 s keeps it 8x below the roll loop"}
-    ap/roll-cmd-rate-limit-radps: {unit: rad/s, min: 0.1, max: 20.0, doc: "bank-command rate limit"}
-    ap/roll-kp: {unit: rad/rad, min: 0.3, max: 3.0, doc: "aileron per rad of bank error at 15 m/s (scaled with 1/qbar)"}
-    ap/roll-kd-s: {unit: s, min: 0.0, max: 0.3, doc: "aileron per rad/s of Euler roll rate at 15 m/s (scaled with 1/qbar)"}
-    ap/roll-ki: {unit: 1/s, min: 0.0, max: 1.0, doc: "roll integrator (active within 5 deg of the command)"}
-    ap/roll-guard-gain: {unit: rad/rad, min: 0.0, max: 5.0, doc: "aileron per rad of bank beyond (roll limit - 1 deg)"}
-    ap/sideslip-to-roll-gain: {unit: rad/rad, min: 0.0, max: 2.0, doc: "bank command per rad of sideslip (dutch-roll damping through the velocity vector)"}
-    ap/pitch-kp: {unit: rad/rad, min: 0.5, max: 3.0, doc: "elevator per rad of pitch error at 15 m/s (scaled with 1/qbar)"}
-    ap/pitch-kd-s: {unit: s, min: 0.0, max: 0.6, doc: "elevator per rad/s of Euler pitch rate at 15 m/s (scaled with 1/qbar)"}
-    ap/pitch-ki: {unit: 1/s, min: 0.0, max: 2.0, doc: "pitch integrator (frozen while the elevator is saturated)"}
-    ap/airspeed-kp: {unit: 1/(m/s), min: 0.05, max: 1.0, doc: "throttle per m/s of airspeed error"}
-    ap/airspeed-ki: {unit: 1/m, min: 0.0, max: 1.0, doc: "airspeed integrator (frozen while the throttle is saturated)"}
+    aapf/heading-tau-s: {unit: s, min: 0.8, max: 5.0, doc: "heading loop time constant (K_psi = Va/(g tau)); 1.2 s keeps it 8x below the roll loop"}
+    aapf/roll-cmd-rate-limit-radps: {unit: rad/s, min: 0.1, max: 20.0, doc: "bank-command rate limit"}
+    aapf/roll-kp: {unit: rad/rad, min: 0.3, max: 3.0, doc: "aileron per rad of bank error at 15 m/s (scaled with 1/qbar)"}
+    aapf/roll-kd-s: {unit: s, min: 0.0, max: 0.3, doc: "aileron per rad/s of Euler roll rate at 15 m/s (scaled with 1/qbar)"}
+    aapf/roll-ki: {unit: 1/s, min: 0.0, max: 1.0, doc: "roll integrator (active within 5 deg of the command)"}
+    aapf/roll-guard-gain: {unit: rad/rad, min: 0.0, max: 5.0, doc: "aileron per rad of bank beyond (roll limit - 1 deg)"}
+    aapf/sideslip-to-roll-gain: {unit: rad/rad, min: 0.0, max: 2.0, doc: "bank command per rad of sideslip (dutch-roll damping through the velocity vector)"}
+    aapf/pitch-kp: {unit: rad/rad, min: 0.5, max: 3.0, doc: "elevator per rad of pitch error at 15 m/s (scaled with 1/qbar)"}
+    aapf/pitch-kd-s: {unit: s, min: 0.0, max: 0.6, doc: "elevator per rad/s of Euler pitch rate at 15 m/s (scaled with 1/qbar)"}
+    aapf/pitch-ki: {unit: 1/s, min: 0.0, max: 2.0, doc: "pitch integrator (frozen while the elevator is saturated)"}
+    aapf/airspeed-kp: {unit: 1/(m/s), min: 0.05, max: 1.0, doc: "throttle per m/s of airspeed error"}
+    aapf/airspeed-ki: {unit: 1/m, min: 0.0, max: 1.0, doc: "airspeed integrator (frozen while the throttle is saturated)"}
 envelope:
   # Written by `aapf-aircraft envelope zagi`: the speeds at which this model trims level
   # (harness/airframes/envelope.py). Scenario speeds outside them are refused, or adapted with

@@ -175,7 +175,7 @@
   <flight_control name="zagi_fcs">
     <!--
       Pilot/trim inputs (JSBSim's standard fcs/*-cmd-norm, written by the trim routine)
-      plus the autopilot outputs (ap/*-cmd-norm, zero when ap/engage = 0).
+      plus the autopilot outputs (aapf/*-cmd-norm, zero when aapf/engage = 0).
       Normalised elevator 1.0 = 45 deg (0.7854 rad) trailing edge down (nose down);
       normalised aileron 1.0 = 30 deg (0.5236 rad) differential, right wing down.
     -->
@@ -183,7 +183,7 @@
       <summer name="fcs/elevator-total-norm">
         <input> fcs/elevator-cmd-norm </input>
         <input> fcs/pitch-trim-cmd-norm </input>
-        <input> ap/elevator-cmd-norm </input>
+        <input> aapf/elevator-cmd-norm </input>
         <clipto> <min> -1.0 </min> <max> 1.0 </max> </clipto>
       </summer>
       <pure_gain name="fcs/elevator-mix-cmd-rad">
@@ -195,7 +195,7 @@
     <channel name="roll">
       <summer name="fcs/aileron-total-norm">
         <input> fcs/aileron-cmd-norm </input>
-        <input> ap/aileron-cmd-norm </input>
+        <input> aapf/aileron-cmd-norm </input>
         <clipto> <min> -1.0 </min> <max> 1.0 </max> </clipto>
       </summer>
       <pure_gain name="fcs/aileron-mix-cmd-rad">
@@ -254,7 +254,7 @@
            anti-windup logic must see the previous frame's total). -->
       <summer name="fcs/throttle-total-norm">
         <input> fcs/throttle-cmd-norm </input>
-        <input> ap/throttle-cmd-norm </input>
+        <input> aapf/throttle-cmd-norm </input>
         <clipto> <min> 0.0 </min> <max> 1.0 </max> </clipto>
         <output> fcs/throttle-pos-norm </output>
       </summer>

@@ -370,15 +370,15 @@ def autopilot_block(found: Found, autopilot_rel: str, qbar_ref_pa: float | None 
              "  settings:   # written after the model loads, before the trim (`aapf-aircraft tune` adds the gains)"]
     for axis in ("aileron", "elevator", "rudder"):
         if axis in found.full_rad:
-            lines.append(f"    ap/{axis}-full-rad: {found.full_rad[axis]:.4g}   # {found.how[f'{axis}_full']}")
+            lines.append(f"    aapf/{axis}-full-rad: {found.full_rad[axis]:.4g}   # {found.how[f'{axis}_full']}")
         elif axis in found.surfaces:
-            lines.append(f"    # ap/{axis}-full-rad: not found (no aerosurface_scale of domain -1..1 writes "
+            lines.append(f"    # aapf/{axis}-full-rad: not found (no aerosurface_scale of domain -1..1 writes "
                          f"{found.surfaces[axis]}): the autopilot's default")
-    lines.append(f"    ap/has-rudder: {1 if 'rudder' in found.surfaces else 0}   # "
+    lines.append(f"    aapf/has-rudder: {1 if 'rudder' in found.surfaces else 0}   # "
                  + ("the rudder command reaches the rudder: yaw damper and turn coordinator on"
                     if "rudder" in found.surfaces else "no rudder: the rudder output stays 0"))
     if qbar_ref_pa is not None:
-        lines.append(f"    ap/qbar-ref-pa: {qbar_ref_pa:.4g}   # {how_qbar}")
+        lines.append(f"    aapf/qbar-ref-pa: {qbar_ref_pa:.4g}   # {how_qbar}")
     return "\n".join(lines) + "\n"
 
 

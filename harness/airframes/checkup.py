@@ -3,7 +3,7 @@
 generic autopilot's copy against the project's, the declared envelope, and a trim at its lowest,
 cruise and highest speed on the JSBSim model (the adapter's trim, whose failure says which axis
 would not trim, at what speed and configuration, and what to try), and at the cruise each
-surface's sign against the autopilot's ``ap/*-sign``.
+surface's sign against the autopilot's ``aapf/*-sign``.
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ def trim_at(name: str, root: Path, speed_mps: float, altitude_m: float) -> TrimR
     return backend.initialize(ic, Limits(ROLL_LIMIT_RAD, PITCH_LIMIT_RAD, speed_mps, speed_mps))
 
 
-# Each surface's sign, as the generic autopilot assumes it (JSBSim's convention, ap/*-sign = 1): a
+# Each surface's sign, as the generic autopilot assumes it (JSBSim's convention, aapf/*-sign = 1): a
 # +0.1 pilot command from the cruise trim, held 0.3 s with the autopilot disengaged, must turn the
 # body rate this way.
 SIGNS = (("aileron", P.AILERON_CMD, P.P, 1.0, ("rolls right", "rolls left")),
@@ -41,7 +41,7 @@ PULSE, PULSE_S = 0.1, 0.3
 
 
 def sign_problems(name: str, root: Path, spec: AircraftSpec, speed_mps: float, altitude_m: float) -> list[str]:
-    """Each surface whose response to a + command is not the one its ``ap/*-sign`` declares."""
+    """Each surface whose response to a + command is not the one its ``aapf/*-sign`` declares."""
     from harness.backends.jsbsim import JSBSimBackend
 
     problems = []
@@ -55,14 +55,14 @@ def sign_problems(name: str, root: Path, spec: AircraftSpec, speed_mps: float, a
         backend.set_property(P.AP_ENGAGE, 0.0)
         backend.set_property(command, backend.get_property(command) + PULSE)
         backend.step_many(round(PULSE_S / backend.dt_s))
-        declared = spec.autopilot.settings.get(f"ap/{axis}-sign", 1.0)
+        declared = spec.autopilot.settings.get(f"aapf/{axis}-sign", 1.0)
         value = backend.get_property(rate)
         needed = 1.0 if value * expected > 0 else -1.0  # the sign that makes + the convention's way
         if needed != declared:
             does = meaning[0] if needed > 0 else meaning[1]
             problems.append(f"sign: a + {command.name} {does} ({rate.name} {value:+.3g} after {PULSE_S:g} s at "
-                            f"{speed_mps:.1f} m/s) but ap/{axis}-sign is {declared:g}: set autopilot.settings "
-                            f"ap/{axis}-sign: {needed:g}")
+                            f"{speed_mps:.1f} m/s) but aapf/{axis}-sign is {declared:g}: set autopilot.settings "
+                            f"aapf/{axis}-sign: {needed:g}")
     return problems
 
 
@@ -118,6 +118,6 @@ def check(root: Path, name: str) -> tuple[list[str], list[str]]:
             problems += signs
             if not signs:
                 rudder = ", + rudder yaws nose left" if spec.surfaces.rudder_pos else ""
-                lines.append("signs: each surface turns the aircraft the way its ap/*-sign declares (+ aileron "
+                lines.append("signs: each surface turns the aircraft the way its aapf/*-sign declares (+ aileron "
                              f"rolls right, + elevator pitches nose down{rudder} at sign 1)")
     return lines, problems

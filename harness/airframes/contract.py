@@ -1,4 +1,4 @@
-"""The ``ap/*`` contract between the harness, an aircraft's autopilot and its FCS, written once,
+"""The ``aapf/*`` contract between the harness, an aircraft's autopilot and its FCS, written once,
 and :func:`contract_problems`, which lists every missing item of it for an aircraft folder at
 once (docs/aircraft_design.md, "The contract, checked"). Reads the XML with :mod:`xml.etree` (no JSBSim).
 
@@ -8,7 +8,7 @@ Both directions:
   declared tunables): the autopilot file must declare each (a ``<property>``) or compute it;
   the declaration's ``autopilot.settings`` (written before the trim) must be declared;
 - the harness reads the autopilot's commands after its limits: the file must compute them;
-- the autopilot produces the normalised surface and throttle commands (``ap/*-cmd-norm``; the
+- the autopilot produces the normalised surface and throttle commands (``aapf/*-cmd-norm``; the
   rudder's only where the declaration has a rudder): the file must compute them, and the
   model's flight controls (its ``<flight_control>`` and the ``<system>`` files it includes,
   :mod:`harness.airframes.fcs_graph`) must consume each (an ``<input>`` or a function's

@@ -6,7 +6,7 @@ autopilots). Reads and writes XML and YAML text only (no JSBSim).
 An aircraft that uses it holds a byte-identical copy at ``aircraft/<name>/Systems/generic_autopilot.xml``
 (JSBSim finds ``<system file="generic_autopilot"/>`` there), declares
 ``autopilot: {file: Systems/generic_autopilot.xml, settings: {...}}`` and its FCS sums the
-``ap/*-cmd-norm`` commands into its surfaces and every engine's throttle (docs/aircraft_design.md,
+``aapf/*-cmd-norm`` commands into its surfaces and every engine's throttle (docs/aircraft_design.md,
 "The generic autopilot").
 """
 
@@ -58,7 +58,7 @@ def copy_with_generic_autopilot(name: str, dest_root: Path, settings: Mapping[st
     ``<system file=...>`` of its autopilot replaced by ``generic_autopilot``, the canonical file
     copied into its Systems/, and its declaration's ``autopilot`` section rewritten to the
     generic file with ``settings`` and those of its tunables the generic file declares.
-    The FCS is kept: it must already sum the ap/*-cmd-norm commands (the shipped aircraft do).
+    The FCS is kept: it must already sum the aapf/*-cmd-norm commands (the shipped aircraft do).
     Returns the copy's folder."""
     src_root = project_root() if src_root is None else Path(src_root)
     spec = load_aircraft(name, src_root)

@@ -3,11 +3,11 @@ hand (``aapf-aircraft new``, docs/aircraft.md "Adopting a JSBSim model").
 
 The design: a generated system file ``Systems/aapf_wiring.xml``, included after the autopilot
 and before the model's own flight controls, sums each pilot command the model reads and the
-autopilot's increment on it (``aapf-wiring/aileron-cmd-norm = fcs/aileron-cmd-norm +
-ap/aileron-cmd-norm``, clipped to the command's range; the throttle once per engine), and every
+autopilot's increment on it (``aapf/wiring/aileron-cmd-norm = fcs/aileron-cmd-norm +
+aapf/aileron-cmd-norm``, clipped to the command's range; the throttle once per engine), and every
 read of that pilot command in the model's files is redirected to the sum. Whatever the model's
 FCS does with its pilot commands (a summer, a gain, a table, elevon mixing, a switch) it then
-does with pilot + autopilot, so the ap/* commands reach the surfaces through the model's own
+does with pilot + autopilot, so the aapf/* commands reach the surfaces through the model's own
 servos and limits, and JSBSim's trim, which writes the pilot commands, still trims the model.
 An engine whose throttle position no component writes (JSBSim copies the command to it) gets
 it from the wiring's sum.

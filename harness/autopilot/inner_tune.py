@@ -300,7 +300,7 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
                                     settings=_props(off)), flight.airspeed_mps)
         plants = _replace(plants, yaw=yaw)
         _, gains, _ = design_loops(plants, design)
-        hold = {**hold, **{k: v for k, v in gains.items() if k.startswith(("ap/yaw", "ap/sideslip"))}}
+        hold = {**hold, **{k: v for k, v in gains.items() if k.startswith(("aapf/yaw", "aapf/sideslip"))}}
     else:  # rudderless: the dutch roll from an aileron doublet with the roll hold on
         hold[GA.SIDESLIP_TO_ROLL.name] = 0.0
         dutch = ii.fit_dutch_roll(ii._record(backend, flight, jp.AILERON_CMD, ii.doublet(0.1, 0.5), 4.0,

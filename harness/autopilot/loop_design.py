@@ -17,7 +17,7 @@ per unit of error, positive, and the autopilot supplies the signs.
   beside it in the margins): the PI law closes ``s^2 + (a_v + b_v kp) s + b_v ki``, so
   ``ki = w^2 / b_v``, ``kp = (2 z w - a_v) / b_v``;
 - heading: ``psi' = (g/Va) phi``; ``phi_c = Va/(g tau) e_psi`` makes it first order with time
-  constant ``tau = 1/w`` (the generic autopilot's ``ap/heading-tau-s``);
+  constant ``tau = 1/w`` (the generic autopilot's ``aapf/heading-tau-s``);
 - yaw (a rudder): the dutch roll ``beta' = Y_b beta - r``, ``r' = N_b beta + N_r r + N_dr dr``;
   sideslip feedback ``k_b`` stiffens it (``N_b + |N_dr| k_b``), the yaw damper ``k_r`` on the
   (washed-out) yaw rate damps it (``N_r - |N_dr| k_r``), :func:`design_yaw`.

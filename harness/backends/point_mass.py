@@ -13,7 +13,7 @@ inner-loop property is a key, so the plant is an experimental variable: time con
 so the small-angle heading response is first order with that time constant; unset, the
 fixed gain of 2 rad of bank per rad of heading error, about 0.77 s at 15 m/s), a rate limit
 of the bank command (``roll_rate_limit_deg_s``, the Zagi autopilot's
-``ap/roll-cmd-rate-limit-radps``) and of the airspeed (``airspeed_rate_limit_mps2``). The
+``aapf/roll-cmd-rate-limit-radps``) and of the airspeed (``airspeed_rate_limit_mps2``). The
 paper's saturations (roll, pitch, airspeed range) are always on. The defaults are the
 model as it was before these keys existed, so old results stay byte-identical.
 """
@@ -130,7 +130,7 @@ class PointMassConfig(OmitAtDefault, BackendConfig):
     Seconds, deg/s and m/s^2. ``heading_tau_s`` None keeps the fixed heading gain of 2 rad
     of bank per rad of heading error (a heading time constant of ``V / (2 g)``, 0.77 s at
     15 m/s); a number makes the bank command ``max(V, 5) / (g heading_tau_s)`` times the
-    heading error, the Zagi autopilot's law (``ap/heading-tau-s``). Rate limits None are off.
+    heading error, the Zagi autopilot's law (``aapf/heading-tau-s``). Rate limits None are off.
 
     ``like: <aircraft>`` takes every key not given from the aircraft's measured point mass
     (``point_mass_model`` in ``aircraft/<aircraft>/aircraft.yaml``, written by

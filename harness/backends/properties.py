@@ -5,10 +5,12 @@ unit, so no property-name string literal appears anywhere else (the adapter
 :mod:`harness.backends.jsbsim` and the tests import from this module). Units follow
 JSBSim's suffix convention (``-ft``, ``-fps``, ``-rad``, ``-deg``, ``-norm``).
 
-The ``ap/`` properties are the interface every aircraft's autopilot system file provides
+The ``aapf/`` properties are the interface every aircraft's autopilot system file provides
 (e.g. ``aircraft/zagi/Systems/zagi_autopilot.xml``), and the ``fcs/`` command properties the
-interface of its ``<flight_control>`` section. Only generic names are here (JSBSim's own, and
-the ``ap/*`` contract of harness/airframes/contract.py); what differs between aircraft (which
+interface of its ``<flight_control>`` section. ``aapf/`` and not JSBSim's customary ``ap/``:
+stock models' own autopilots live there (the c172x's declares ``ap/throttle-cmd-norm``), and an
+adopted model keeps its own autopilot beside the harness's. Only generic names are here (JSBSim's own, and
+the ``aapf/*`` contract of harness/airframes/contract.py); what differs between aircraft (which
 properties are its surfaces, its trim constants, its engines and how they start, the gains and
 limits of its autopilot that a scenario may tune) is in each aircraft's ``aircraft.yaml``
 (:mod:`harness.core.aircraft`) or its XML, not here.
@@ -147,19 +149,19 @@ ATMOSPHERE_RANDOM_SEED = Prop("atmosphere/randomseed", "int")
 TURB_TYPE_CODES = {"none": 0, "milspec": 3, "tustin": 4}
 
 # ---------------------------------------------------------------- autopilot (every aircraft's autopilot file)
-AP_ENGAGE = Prop("ap/engage", "0/1", "0: outputs zero, integrators reset")
-AP_HEADING_SETPOINT = Prop("ap/heading-setpoint-deg", "deg", "true heading, any value")
-AP_PITCH_SETPOINT = Prop("ap/pitch-setpoint-deg", "deg")
-AP_AIRSPEED_SETPOINT = Prop("ap/airspeed-setpoint-mps", "m/s", "true airspeed")
-AP_ROLL_LIMIT = Prop("ap/roll-limit-deg", "deg")
-AP_PITCH_LIMIT = Prop("ap/pitch-limit-deg", "deg")
-AP_AIRSPEED_MIN = Prop("ap/airspeed-min-mps", "m/s")
-AP_AIRSPEED_MAX = Prop("ap/airspeed-max-mps", "m/s")
-AP_ROLL_CMD = Prop("ap/roll-cmd-rad", "rad", "roll command after the limit")
-AP_PITCH_CMD = Prop("ap/pitch-cmd-rad", "rad", "pitch command after the limit")
-AP_AIRSPEED_CMD = Prop("ap/airspeed-cmd-mps", "m/s", "airspeed command after the limits")
-AP_HEADING_ERROR = Prop("ap/heading-error-rad", "rad", "wrapped to (-pi, pi]")
-# The shipped autopilots' gains and limits (ap/roll-kp, ap/heading-tau-s, ...) are their own:
+AP_ENGAGE = Prop("aapf/engage", "0/1", "0: outputs zero, integrators reset")
+AP_HEADING_SETPOINT = Prop("aapf/heading-setpoint-deg", "deg", "true heading, any value")
+AP_PITCH_SETPOINT = Prop("aapf/pitch-setpoint-deg", "deg")
+AP_AIRSPEED_SETPOINT = Prop("aapf/airspeed-setpoint-mps", "m/s", "true airspeed")
+AP_ROLL_LIMIT = Prop("aapf/roll-limit-deg", "deg")
+AP_PITCH_LIMIT = Prop("aapf/pitch-limit-deg", "deg")
+AP_AIRSPEED_MIN = Prop("aapf/airspeed-min-mps", "m/s")
+AP_AIRSPEED_MAX = Prop("aapf/airspeed-max-mps", "m/s")
+AP_ROLL_CMD = Prop("aapf/roll-cmd-rad", "rad", "roll command after the limit")
+AP_PITCH_CMD = Prop("aapf/pitch-cmd-rad", "rad", "pitch command after the limit")
+AP_AIRSPEED_CMD = Prop("aapf/airspeed-cmd-mps", "m/s", "airspeed command after the limits")
+AP_HEADING_ERROR = Prop("aapf/heading-error-rad", "rad", "wrapped to (-pi, pi]")
+# The shipped autopilots' gains and limits (aapf/roll-kp, aapf/heading-tau-s, ...) are their own:
 # declared with unit and range in their aircraft.yaml (autopilot.tunable), not catalogued here.
 
 
@@ -169,62 +171,62 @@ class GENERIC_AP:  # noqa: N801 - a namespace of Props, not a type
     module-level Props: tests/test_aircraft.py looks every module-level Prop up on the Zagi,
     whose own autopilot has not all of them."""
 
-    AILERON_FULL = Prop("ap/aileron-full-rad", "rad", "deflection at normalised command 1")
-    ELEVATOR_FULL = Prop("ap/elevator-full-rad", "rad")
-    RUDDER_FULL = Prop("ap/rudder-full-rad", "rad")
-    AILERON_SIGN = Prop("ap/aileron-sign", "+-1", "-1 where + aileron rolls left wing down")
-    ELEVATOR_SIGN = Prop("ap/elevator-sign", "+-1", "-1 where + elevator is nose up")
-    RUDDER_SIGN = Prop("ap/rudder-sign", "+-1", "-1 where + rudder is nose right")
-    HAS_RUDDER = Prop("ap/has-rudder", "0/1")
-    AILERON_FF_BETA = Prop("ap/aileron-ff-beta-gain", "rad/rad", "aileron per rad of sideslip, -Cl_beta/Cl_da")
-    AILERON_FF_R = Prop("ap/aileron-ff-r-gain", "rad", "aileron per unit r b/(2V), -Cl_r/Cl_da")
-    RUDDER_FF_P = Prop("ap/rudder-ff-p-gain", "rad", "rudder per unit p b/(2V)")
-    RUDDER_FF_R = Prop("ap/rudder-ff-r-gain", "rad", "rudder per unit r_turn b/(2V)")
-    RUDDER_FF_ACCEL = Prop("ap/rudder-ff-accel-s2", "s^2", "rudder per rad/s^2 of turn-rate spin-up")
-    HEADING_TAU = Prop("ap/heading-tau-s", "s", "heading loop time constant, K_psi = Va/(g tau)")
-    ROLL_RATE_LIMIT = Prop("ap/roll-cmd-rate-limit-radps", "rad/s", "bank-command rate limit")
-    ROLL_KP = Prop("ap/roll-kp", "rad/rad")
-    ROLL_KD = Prop("ap/roll-kd-s", "s")
-    ROLL_KI = Prop("ap/roll-ki", "1/s")
-    PITCH_KP = Prop("ap/pitch-kp", "rad/rad")
-    PITCH_KD = Prop("ap/pitch-kd-s", "s")
-    PITCH_KI = Prop("ap/pitch-ki", "1/s")
-    AIRSPEED_KP = Prop("ap/airspeed-kp", "1/(m/s)")
-    AIRSPEED_KI = Prop("ap/airspeed-ki", "1/m")
-    QBAR_REF = Prop("ap/qbar-ref-pa", "Pa", "dynamic pressure at which the gains hold (scaling 1)")
-    YAW_DAMPER = Prop("ap/yaw-damper-gain-s", "s", "rudder per rad/s of washed-out yaw rate")
-    YAW_WASHOUT = Prop("ap/yaw-damper-washout-s", "s")
-    SIDESLIP_KP = Prop("ap/sideslip-to-rudder-gain", "rad/rad")
-    SIDESLIP_KI = Prop("ap/sideslip-to-rudder-ki", "1/s")
-    ELEVATOR_FF_DCL = Prop("ap/elevator-ff-dcl-gain", "rad", "elevator per unit of lift coefficient needed")
-    ELEVATOR_FF_Q = Prop("ap/elevator-ff-q-gain", "rad", "elevator per unit q_turn c/(2V)")
-    SIDESLIP_TO_ROLL = Prop("ap/sideslip-to-roll-gain", "rad/rad", "bank command per rad of sideslip (rudderless)")
+    AILERON_FULL = Prop("aapf/aileron-full-rad", "rad", "deflection at normalised command 1")
+    ELEVATOR_FULL = Prop("aapf/elevator-full-rad", "rad")
+    RUDDER_FULL = Prop("aapf/rudder-full-rad", "rad")
+    AILERON_SIGN = Prop("aapf/aileron-sign", "+-1", "-1 where + aileron rolls left wing down")
+    ELEVATOR_SIGN = Prop("aapf/elevator-sign", "+-1", "-1 where + elevator is nose up")
+    RUDDER_SIGN = Prop("aapf/rudder-sign", "+-1", "-1 where + rudder is nose right")
+    HAS_RUDDER = Prop("aapf/has-rudder", "0/1")
+    AILERON_FF_BETA = Prop("aapf/aileron-ff-beta-gain", "rad/rad", "aileron per rad of sideslip, -Cl_beta/Cl_da")
+    AILERON_FF_R = Prop("aapf/aileron-ff-r-gain", "rad", "aileron per unit r b/(2V), -Cl_r/Cl_da")
+    RUDDER_FF_P = Prop("aapf/rudder-ff-p-gain", "rad", "rudder per unit p b/(2V)")
+    RUDDER_FF_R = Prop("aapf/rudder-ff-r-gain", "rad", "rudder per unit r_turn b/(2V)")
+    RUDDER_FF_ACCEL = Prop("aapf/rudder-ff-accel-s2", "s^2", "rudder per rad/s^2 of turn-rate spin-up")
+    HEADING_TAU = Prop("aapf/heading-tau-s", "s", "heading loop time constant, K_psi = Va/(g tau)")
+    ROLL_RATE_LIMIT = Prop("aapf/roll-cmd-rate-limit-radps", "rad/s", "bank-command rate limit")
+    ROLL_KP = Prop("aapf/roll-kp", "rad/rad")
+    ROLL_KD = Prop("aapf/roll-kd-s", "s")
+    ROLL_KI = Prop("aapf/roll-ki", "1/s")
+    PITCH_KP = Prop("aapf/pitch-kp", "rad/rad")
+    PITCH_KD = Prop("aapf/pitch-kd-s", "s")
+    PITCH_KI = Prop("aapf/pitch-ki", "1/s")
+    AIRSPEED_KP = Prop("aapf/airspeed-kp", "1/(m/s)")
+    AIRSPEED_KI = Prop("aapf/airspeed-ki", "1/m")
+    QBAR_REF = Prop("aapf/qbar-ref-pa", "Pa", "dynamic pressure at which the gains hold (scaling 1)")
+    YAW_DAMPER = Prop("aapf/yaw-damper-gain-s", "s", "rudder per rad/s of washed-out yaw rate")
+    YAW_WASHOUT = Prop("aapf/yaw-damper-washout-s", "s")
+    SIDESLIP_KP = Prop("aapf/sideslip-to-rudder-gain", "rad/rad")
+    SIDESLIP_KI = Prop("aapf/sideslip-to-rudder-ki", "1/s")
+    ELEVATOR_FF_DCL = Prop("aapf/elevator-ff-dcl-gain", "rad", "elevator per unit of lift coefficient needed")
+    ELEVATOR_FF_Q = Prop("aapf/elevator-ff-q-gain", "rad", "elevator per unit q_turn c/(2V)")
+    SIDESLIP_TO_ROLL = Prop("aapf/sideslip-to-roll-gain", "rad/rad", "bank command per rad of sideslip (rudderless)")
 
 
 # The autopilot's outputs the airframe's <flight_control> sums into its surfaces and throttle
 # (the contract: harness/airframes/contract.py); increments on the trimmed pilot commands.
-AP_AILERON_CMD = Prop("ap/aileron-cmd-norm", "-1..1")
-AP_ELEVATOR_CMD = Prop("ap/elevator-cmd-norm", "-1..1")
+AP_AILERON_CMD = Prop("aapf/aileron-cmd-norm", "-1..1")
+AP_ELEVATOR_CMD = Prop("aapf/elevator-cmd-norm", "-1..1")
 # Only where the airframe has a rudder, so in a tuple: not every model has it (tests/test_aircraft.py
 # looks every module-level Prop up on the Zagi, which has none).
-RUDDER_ONLY = (Prop("ap/rudder-cmd-norm", "-1..1", "only where the airframe has a rudder"),)
-AP_THROTTLE_CMD = Prop("ap/throttle-cmd-norm", "-1..1")
+RUDDER_ONLY = (Prop("aapf/rudder-cmd-norm", "-1..1", "only where the airframe has a rudder"),)
+AP_THROTTLE_CMD = Prop("aapf/throttle-cmd-norm", "-1..1")
 # The generic autopilot's elevator + aileron and elevator - aileron, for a flying wing whose FCS
 # does not mix (aircraft/common/generic_autopilot.xml); a tuple for the same reason as RUDDER_ONLY.
-GENERIC_ELEVONS = (Prop("ap/elevon-left-cmd-norm", "-1..1", "elevator + aileron"),
-                   Prop("ap/elevon-right-cmd-norm", "-1..1", "elevator - aileron"))
+GENERIC_ELEVONS = (Prop("aapf/elevon-left-cmd-norm", "-1..1", "elevator + aileron"),
+                   Prop("aapf/elevon-right-cmd-norm", "-1..1", "elevator - aileron"))
 
 # ---------------------------------------------------------------- wiring of an adopted model
 # `aapf-aircraft new` writes Systems/aapf_wiring.xml into a model it adopts: the sum of each pilot
 # command and the autopilot's increment on it, which the model's files then read in place of the
 # pilot command (harness/airframes/wiring.py). Only adopted models have these, so they are names
 # made from the pilot command's, not module-level Props (every one of those exists on the Zagi).
-WIRING_PREFIX = "aapf-wiring/"
+WIRING_PREFIX = "aapf/wiring/"
 
 
 def wired_name(pilot: str, engine: int | None = None) -> str:
     """The wiring's sum for pilot command ``pilot`` (``fcs/aileron-cmd-norm`` ->
-    ``aapf-wiring/aileron-cmd-norm``; a throttle gets its engine's index: ``-0``, ``-1``...)."""
+    ``aapf/wiring/aileron-cmd-norm``; a throttle gets its engine's index: ``-0``, ``-1``...)."""
     base = WIRING_PREFIX + pilot.split("/", 1)[-1].split("[", 1)[0]
     return base if engine is None else f"{base}-{engine}"
 

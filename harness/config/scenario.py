@@ -166,7 +166,7 @@ class Autopilot(_Model):
     the trim attitude (docs/controller.md, choices).
 
     ``tuning``: autopilot properties written after the trim, before the first step, e.g.
-    ``{ap/roll-cmd-rate-limit-radps: 3.2}``; only those the aircraft's declaration lists as
+    ``{aapf/roll-cmd-rate-limit-radps: 3.2}``; only those the aircraft's declaration lists as
     tunable (``aircraft/<name>/aircraft.yaml``), inside their ranges, in their units.
     """
 

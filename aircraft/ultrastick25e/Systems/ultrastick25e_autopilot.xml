@@ -3,12 +3,12 @@
   Ultra Stick 25e autopilot: the inner loops of Figure 5 of Kownacki & Ambroziak (Sensors
   2022), same interface as aircraft/zagi/Systems/zagi_autopilot.xml. The outer (AAPF) loop
   writes only the three setpoints:
-    ap/heading-setpoint-deg   true heading, deg, any value (wrapped below)
-    ap/pitch-setpoint-deg     pitch attitude, deg
-    ap/airspeed-setpoint-mps  true airspeed, m/s
+    aapf/heading-setpoint-deg   true heading, deg, any value (wrapped below)
+    aapf/pitch-setpoint-deg     pitch attitude, deg
+    aapf/airspeed-setpoint-mps  true airspeed, m/s
   Limits (paper, Section 5), overridable at run time:
-    ap/roll-limit-deg 30, ap/pitch-limit-deg 15, ap/airspeed-min-mps 10, ap/airspeed-max-mps 20
-  ap/engage: 0 = outputs zero and integrators reset (used while trimming), 1 = engaged.
+    aapf/roll-limit-deg 30, aapf/pitch-limit-deg 15, aapf/airspeed-min-mps 10, aapf/airspeed-max-mps 20
+  aapf/engage: 0 = outputs zero and integrators reset (used while trimming), 1 = engaged.
 
   Structure (successive loop closure, Beard & McLain ch. 6):
     heading error (wrapped, on the azimuth of the air-relative velocity)
@@ -28,7 +28,7 @@
   fcs/throttle-cmd-norm, fcs/aileron-cmd-norm), so engagement at trim is bumpless.
   Integrators: JSBSim pid components (kp = kd = 0) whose trigger freezes them while the
   surface/throttle they drive is saturated in the direction the error pushes
-  (conditional-integration anti-windup) and resets them while ap/engage = 0.
+  (conditional-integration anti-windup) and resets them while aapf/engage = 0.
 
   PLANT at 15 m/s, sea level (source numbers of ultrastick25e.xml, mean of its 14 and
   16 m/s rows; qbar S = 42.63 N, qbar S b = 53.87 N m, qbar S c = 10.79 N m):
@@ -45,21 +45,21 @@
     actuators: 50.3 rad/s lag, 2.618 rad/s rate limit, +-0.436 rad. The roll loop crosses
            over at 12.7 rad/s (4x below the servo pole), the pitch loop at 26 rad/s (2x below;
            its phase margin of 53 deg includes the servo's 27 deg there).
-  Roll, pitch and rudder gains are scheduled with 1/qbar (ap/qbar-ratio, 1 at 15 m/s);
+  Roll, pitch and rudder gains are scheduled with 1/qbar (aapf/qbar-ratio, 1 at 15 m/s);
   the heading gain with airspeed. The design numbers and the margins (linear analysis with
   the servo lag and one 120 Hz frame of delay) are at each gain.
 -->
 <system name="ultrastick25e_autopilot">
 
   <!-- setpoints, limits, engage -->
-  <property value="0.0"> ap/engage </property>
-  <property value="0.0"> ap/heading-setpoint-deg </property>
-  <property value="0.0"> ap/pitch-setpoint-deg </property>
-  <property value="15.0"> ap/airspeed-setpoint-mps </property>
-  <property value="30.0"> ap/roll-limit-deg </property>
-  <property value="15.0"> ap/pitch-limit-deg </property>
-  <property value="10.0"> ap/airspeed-min-mps </property>
-  <property value="20.0"> ap/airspeed-max-mps </property>
+  <property value="0.0"> aapf/engage </property>
+  <property value="0.0"> aapf/heading-setpoint-deg </property>
+  <property value="0.0"> aapf/pitch-setpoint-deg </property>
+  <property value="15.0"> aapf/airspeed-setpoint-mps </property>
+  <property value="30.0"> aapf/roll-limit-deg </property>
+  <property value="15.0"> aapf/pitch-limit-deg </property>
+  <property value="10.0"> aapf/airspeed-min-mps </property>
+  <property value="20.0"> aapf/airspeed-max-mps </property>
 
   <!-- GAINS. Margins: linear loops at 15 m/s with the 50.27 rad/s servo lag and one 120 Hz
        frame of delay, loop broken at the surface command (benchmarks/step_responses.py
@@ -92,28 +92,28 @@
          about 0.75; sideslip feedback 0.5 rad/rad and its integral 0.5 1/s null the steady
          sideslip. Sideslip 1.0 / 1.0 stiffens the dutch roll to 6.8 rad/s and lowers the
          damping to 0.36, with larger rudder activity at 10 m/s. -->
-  <property value="0.8"> ap/heading-tau-s </property>
-  <property value="2.0"> ap/roll-cmd-rate-limit-radps </property>
-  <property value="1.5"> ap/roll-guard-gain </property>
-  <property value="1.0"> ap/roll-kp </property>
-  <property value="0.05"> ap/roll-kd-s </property>
-  <property value="0.5"> ap/roll-ki </property>
-  <property value="2.0"> ap/pitch-kp </property>
-  <property value="0.13"> ap/pitch-kd-s </property>
-  <property value="2.5"> ap/pitch-ki </property>
-  <property value="0.5"> ap/airspeed-kp </property>
-  <property value="0.4"> ap/airspeed-ki </property>
-  <property value="0.3"> ap/yaw-damper-gain-s </property>
-  <property value="1.0"> ap/yaw-damper-washout-s </property>
-  <property value="0.5"> ap/sideslip-to-rudder-gain </property>
-  <property value="0.5"> ap/sideslip-to-rudder-ki </property>
+  <property value="0.8"> aapf/heading-tau-s </property>
+  <property value="2.0"> aapf/roll-cmd-rate-limit-radps </property>
+  <property value="1.5"> aapf/roll-guard-gain </property>
+  <property value="1.0"> aapf/roll-kp </property>
+  <property value="0.05"> aapf/roll-kd-s </property>
+  <property value="0.5"> aapf/roll-ki </property>
+  <property value="2.0"> aapf/pitch-kp </property>
+  <property value="0.13"> aapf/pitch-kd-s </property>
+  <property value="2.5"> aapf/pitch-ki </property>
+  <property value="0.5"> aapf/airspeed-kp </property>
+  <property value="0.4"> aapf/airspeed-ki </property>
+  <property value="0.3"> aapf/yaw-damper-gain-s </property>
+  <property value="1.0"> aapf/yaw-damper-washout-s </property>
+  <property value="0.5"> aapf/sideslip-to-rudder-gain </property>
+  <property value="0.5"> aapf/sideslip-to-rudder-ki </property>
 
   <channel name="common">
-    <fcs_function name="ap/vt-mps">
+    <fcs_function name="aapf/vt-mps">
       <function> <product> <property> velocities/vt-fps </property> <value> 0.3048 </value> </product> </function>
     </fcs_function>
     <!-- qbar at 15 m/s, sea level: 0.5 * 1.225 * 15^2 = 137.8 Pa = 2.878 psf -->
-    <fcs_function name="ap/qbar-ratio">
+    <fcs_function name="aapf/qbar-ratio">
       <function>
         <min> <value> 4.0 </value>
           <max> <value> 0.25 </value>
@@ -130,7 +130,7 @@
     <!-- Azimuth of the air-relative velocity (ground velocity minus total wind): equal to
          the true heading in unsideslipped flight, and it does not swing with the nose in a
          dutch-roll oscillation. -->
-    <fcs_function name="ap/air-course-rad">
+    <fcs_function name="aapf/air-course-rad">
       <function>
         <atan2>
           <difference> <property> velocities/v-east-fps </property> <property> atmosphere/total-wind-east-fps </property> </difference>
@@ -138,78 +138,78 @@
         </atan2>
       </function>
     </fcs_function>
-    <fcs_function name="ap/heading-error-rad">
+    <fcs_function name="aapf/heading-error-rad">
       <!-- wrapped error in (-pi, pi]: atan2(sin(e), cos(e)) for any setpoint value -->
       <function>
         <atan2>
           <sin> <difference>
-            <product> <property> ap/heading-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
-            <property> ap/air-course-rad </property>
+            <product> <property> aapf/heading-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
+            <property> aapf/air-course-rad </property>
           </difference> </sin>
           <cos> <difference>
-            <product> <property> ap/heading-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
-            <property> ap/air-course-rad </property>
+            <product> <property> aapf/heading-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
+            <property> aapf/air-course-rad </property>
           </difference> </cos>
         </atan2>
       </function>
     </fcs_function>
-    <fcs_function name="ap/roll-limit-rad">
-      <function> <product> <abs> <property> ap/roll-limit-deg </property> </abs> <value> 0.017453292519943295 </value> </product> </function>
+    <fcs_function name="aapf/roll-limit-rad">
+      <function> <product> <abs> <property> aapf/roll-limit-deg </property> </abs> <value> 0.017453292519943295 </value> </product> </function>
     </fcs_function>
     <!-- coordinated-turn kinematics psi' = (g/Va) tan(phi) ~ (g/Va) phi; phi_c = K_psi e_psi
          gives a first-order heading loop of time constant tau = Va/(g K_psi), so
          K_psi = Va/(g tau), scheduled on Va. -->
-    <fcs_function name="ap/roll-cmd-raw-rad">
+    <fcs_function name="aapf/roll-cmd-raw-rad">
       <function>
-        <product> <property> ap/engage </property>
-        <min> <property> ap/roll-limit-rad </property>
-          <max> <product> <value> -1.0 </value> <property> ap/roll-limit-rad </property> </product>
+        <product> <property> aapf/engage </property>
+        <min> <property> aapf/roll-limit-rad </property>
+          <max> <product> <value> -1.0 </value> <property> aapf/roll-limit-rad </property> </product>
             <product>
               <quotient>
-                <max> <value> 5.0 </value> <property> ap/vt-mps </property> </max>
-                <product> <value> 9.80665 </value> <property> ap/heading-tau-s </property> </product>
+                <max> <value> 5.0 </value> <property> aapf/vt-mps </property> </max>
+                <product> <value> 9.80665 </value> <property> aapf/heading-tau-s </property> </product>
               </quotient>
-              <property> ap/heading-error-rad </property>
+              <property> aapf/heading-error-rad </property>
             </product>
           </max>
         </min>
         </product>
       </function>
     </fcs_function>
-    <actuator name="ap/roll-cmd-rad">
-      <input> ap/roll-cmd-raw-rad </input>
-      <rate_limit> ap/roll-cmd-rate-limit-radps </rate_limit>
+    <actuator name="aapf/roll-cmd-rad">
+      <input> aapf/roll-cmd-raw-rad </input>
+      <rate_limit> aapf/roll-cmd-rate-limit-radps </rate_limit>
     </actuator>
   </channel>
 
   <channel name="roll hold">
-    <fcs_function name="ap/roll-error-rad">
-      <function> <difference> <property> ap/roll-cmd-rad </property> <property> attitude/phi-rad </property> </difference> </function>
+    <fcs_function name="aapf/roll-error-rad">
+      <function> <difference> <property> aapf/roll-cmd-rad </property> <property> attitude/phi-rad </property> </difference> </function>
     </fcs_function>
-    <fcs_function name="ap/roll-int-trigger">
+    <fcs_function name="aapf/roll-int-trigger">
       <function>
-        <ifthen> <lt> <property> ap/engage </property> <value> 0.5 </value> </lt>
+        <ifthen> <lt> <property> aapf/engage </property> <value> 0.5 </value> </lt>
           <value> -1.0 </value>
           <ifthen>
             <or>
               <!-- large-signal transients (|error| > 5 deg) are left to the PD terms -->
-              <gt> <abs> <property> ap/roll-error-rad </property> </abs> <value> 0.0873 </value> </gt>
+              <gt> <abs> <property> aapf/roll-error-rad </property> </abs> <value> 0.0873 </value> </gt>
               <and> <ge> <property> fcs/aileron-total-norm </property> <value> 0.999 </value> </ge>
-                    <gt> <property> ap/roll-error-rad </property> <value> 0.0 </value> </gt> </and>
+                    <gt> <property> aapf/roll-error-rad </property> <value> 0.0 </value> </gt> </and>
               <and> <le> <property> fcs/aileron-total-norm </property> <value> -0.999 </value> </le>
-                    <lt> <property> ap/roll-error-rad </property> <value> 0.0 </value> </lt> </and>
+                    <lt> <property> aapf/roll-error-rad </property> <value> 0.0 </value> </lt> </and>
             </or>
             <value> 1.0 </value> <value> 0.0 </value>
           </ifthen>
         </ifthen>
       </function>
     </fcs_function>
-    <pid name="ap/roll-int-rad">
-      <input> ap/roll-error-rad </input>
+    <pid name="aapf/roll-int-rad">
+      <input> aapf/roll-error-rad </input>
       <kp> 0.0 </kp>
-      <ki> ap/roll-ki </ki>
+      <ki> aapf/roll-ki </ki>
       <kd> 0.0 </kd>
-      <trigger> ap/roll-int-trigger </trigger>
+      <trigger> aapf/roll-int-trigger </trigger>
     </pid>
     <!-- Sideslip/yaw-rate feed-forward: the aileron that cancels the rolling moments
          Cl_beta beta + Cl_r r b/(2V) (source tables over airspeed, ultrastick25e.xml):
@@ -217,12 +217,12 @@
          The source's dihedral effect and Cl_r grow with CL (at 10 m/s Cl_beta = -0.122,
          Cl_r = 0.250): the sideslip of a turn entry and the turn's yaw rate would
          otherwise roll the aircraft past the command. -->
-    <fcs_function name="ap/aileron-ff-rad">
+    <fcs_function name="aapf/aileron-ff-rad">
       <function>
         <sum>
           <product> <property> aero/beta-rad </property>
           <table>
-            <independentVar lookup="row"> ap/vt-mps </independentVar>
+            <independentVar lookup="row"> aapf/vt-mps </independentVar>
             <tableData>
                 10    0.6000
                 12    0.4043
@@ -238,7 +238,7 @@
           </product>
           <product> <property> aero/bi2vel </property> <property> velocities/r-aero-rad_sec </property>
           <table>
-            <independentVar lookup="row"> ap/vt-mps </independentVar>
+            <independentVar lookup="row"> aapf/vt-mps </independentVar>
             <tableData>
                 10   -1.2332
                 12   -0.8169
@@ -256,44 +256,44 @@
       </function>
     </fcs_function>
     <!-- Roll-limit guard (envelope protection): beyond 1 deg inside the roll limit, an
-         extra aileron of ap/roll-guard-gain rad per rad of excess opposes further bank. -->
-    <fcs_function name="ap/roll-guard-rad">
+         extra aileron of aapf/roll-guard-gain rad per rad of excess opposes further bank. -->
+    <fcs_function name="aapf/roll-guard-rad">
       <function>
-        <product> <value> -1.0 </value> <property> ap/roll-guard-gain </property> <property> ap/qbar-ratio </property>
+        <product> <value> -1.0 </value> <property> aapf/roll-guard-gain </property> <property> aapf/qbar-ratio </property>
           <sum>
             <max> <value> 0.0 </value>
               <difference> <property> attitude/phi-rad </property>
-                <difference> <property> ap/roll-limit-rad </property> <value> 0.01745 </value> </difference>
+                <difference> <property> aapf/roll-limit-rad </property> <value> 0.01745 </value> </difference>
               </difference>
             </max>
             <min> <value> 0.0 </value>
               <sum> <property> attitude/phi-rad </property>
-                <difference> <property> ap/roll-limit-rad </property> <value> 0.01745 </value> </difference>
+                <difference> <property> aapf/roll-limit-rad </property> <value> 0.01745 </value> </difference>
               </sum>
             </min>
           </sum>
         </product>
       </function>
     </fcs_function>
-    <fcs_function name="ap/aileron-cmd-rad">
+    <fcs_function name="aapf/aileron-cmd-rad">
       <function>
         <sum>
-          <property> ap/roll-guard-rad </property>
-          <property> ap/aileron-ff-rad </property>
-          <product> <property> ap/qbar-ratio </property>
+          <property> aapf/roll-guard-rad </property>
+          <property> aapf/aileron-ff-rad </property>
+          <product> <property> aapf/qbar-ratio </property>
             <difference>
-              <product> <property> ap/roll-kp </property> <property> ap/roll-error-rad </property> </product>
-              <product> <property> ap/roll-kd-s </property> <property> velocities/phidot-rad_sec </property> </product>
+              <product> <property> aapf/roll-kp </property> <property> aapf/roll-error-rad </property> </product>
+              <product> <property> aapf/roll-kd-s </property> <property> velocities/phidot-rad_sec </property> </product>
             </difference>
           </product>
-          <property> ap/roll-int-rad </property>
+          <property> aapf/roll-int-rad </property>
         </sum>
       </function>
     </fcs_function>
-    <fcs_function name="ap/aileron-cmd-norm">
+    <fcs_function name="aapf/aileron-cmd-norm">
       <!-- 0.4363 rad = full aileron (ultrastick25e.xml) -->
-      <function> <product> <property> ap/engage </property>
-        <quotient> <property> ap/aileron-cmd-rad </property> <value> 0.4363 </value> </quotient>
+      <function> <product> <property> aapf/engage </property>
+        <quotient> <property> aapf/aileron-cmd-rad </property> <value> 0.4363 </value> </quotient>
       </product> </function>
     </fcs_function>
   </channel>
@@ -304,16 +304,16 @@
          Turn coordinator: rudder against sideslip, proportional + integral, so that the
          steady sideslip in turns, climbs and with the propeller's torque goes to zero.
          Rudder + is trailing edge left (nose left), so: dr = k_r r_wo - k_b beta - k_bi int(beta). -->
-    <fcs_function name="ap/yaw-washout-c1">
-      <function> <quotient> <value> 1.0 </value> <max> <value> 0.1 </value> <property> ap/yaw-damper-washout-s </property> </max> </quotient> </function>
+    <fcs_function name="aapf/yaw-washout-c1">
+      <function> <quotient> <value> 1.0 </value> <max> <value> 0.1 </value> <property> aapf/yaw-damper-washout-s </property> </max> </quotient> </function>
     </fcs_function>
-    <washout_filter name="ap/yaw-rate-washout-radps">
+    <washout_filter name="aapf/yaw-rate-washout-radps">
       <input> velocities/r-rad_sec </input>
-      <c1> ap/yaw-washout-c1 </c1>
+      <c1> aapf/yaw-washout-c1 </c1>
     </washout_filter>
-    <fcs_function name="ap/sideslip-int-trigger">
+    <fcs_function name="aapf/sideslip-int-trigger">
       <function>
-        <ifthen> <lt> <property> ap/engage </property> <value> 0.5 </value> </lt>
+        <ifthen> <lt> <property> aapf/engage </property> <value> 0.5 </value> </lt>
           <value> -1.0 </value>
           <ifthen>
             <or>
@@ -327,12 +327,12 @@
         </ifthen>
       </function>
     </fcs_function>
-    <pid name="ap/sideslip-int-rad">
+    <pid name="aapf/sideslip-int-rad">
       <input> aero/beta-rad </input>
       <kp> 0.0 </kp>
-      <ki> ap/sideslip-to-rudder-ki </ki>
+      <ki> aapf/sideslip-to-rudder-ki </ki>
       <kd> 0.0 </kd>
-      <trigger> ap/sideslip-int-trigger </trigger>
+      <trigger> aapf/sideslip-int-trigger </trigger>
     </pid>
     <!-- Crossfeeds (turn coordination by feed-forward): the rudder that cancels the yaw
          moments of the roll rate (Cn_p, adverse: -0.104 at 10 m/s, -0.041 at 15 m/s) and of
@@ -340,22 +340,22 @@
            dr_ff = -(Cn_p/Cn_dr) p b/(2V) - (Cn_r/Cn_dr) r_turn b/(2V)
          (source tables over airspeed). The damping of the dutch roll is left to the yaw
          damper: the crossfeed uses the kinematic turn rate, not the measured one. -->
-    <fcs_function name="ap/r-turn-rad_sec">
+    <fcs_function name="aapf/r-turn-rad_sec">
       <function>
         <product>
-          <quotient> <value> 9.80665 </value> <max> <value> 5.0 </value> <property> ap/vt-mps </property> </max> </quotient>
+          <quotient> <value> 9.80665 </value> <max> <value> 5.0 </value> <property> aapf/vt-mps </property> </max> </quotient>
           <sin> <property> attitude/phi-rad </property> </sin>
           <cos> <property> attitude/theta-rad </property> </cos>
         </product>
       </function>
     </fcs_function>
-    <fcs_function name="ap/rudder-ff-rad">
+    <fcs_function name="aapf/rudder-ff-rad">
       <function>
         <product> <property> aero/bi2vel </property>
           <sum>
             <product> <property> velocities/p-aero-rad_sec </property>
             <table>
-            <independentVar lookup="row"> ap/vt-mps </independentVar>
+            <independentVar lookup="row"> aapf/vt-mps </independentVar>
             <tableData>
                 10   -1.9556
                 12   -1.2547
@@ -369,9 +369,9 @@
             </tableData>
           </table>
             </product>
-            <product> <property> ap/r-turn-rad_sec </property>
+            <product> <property> aapf/r-turn-rad_sec </property>
             <table>
-            <independentVar lookup="row"> ap/vt-mps </independentVar>
+            <independentVar lookup="row"> aapf/vt-mps </independentVar>
             <tableData>
                 10   -1.6259
                 12   -1.4080
@@ -394,17 +394,17 @@
          rudder that gives it: dr = Izz r_turn' / (qbar S b Cn_dr),
          Izz/(S b) = 0.119344/(0.30937 * 1.26365) = 0.30528 kg/m (qbar in Pa). Without it the
          sideslip at turn entry and roll-out reaches 2.5 deg at 15 m/s. -->
-    <fcs_function name="ap/rudder-ff-accel-rad">
+    <fcs_function name="aapf/rudder-ff-accel-rad">
       <function>
         <quotient>
           <product> <value> 0.30528 </value>
-            <quotient> <value> 9.80665 </value> <max> <value> 5.0 </value> <property> ap/vt-mps </property> </max> </quotient>
+            <quotient> <value> 9.80665 </value> <max> <value> 5.0 </value> <property> aapf/vt-mps </property> </max> </quotient>
             <cos> <property> attitude/phi-rad </property> </cos>
             <property> velocities/p-rad_sec </property>
           </product>
           <product> <max> <value> 5.0 </value> <product> <property> aero/qbar-psf </property> <value> 47.880259 </value> </product> </max>
             <table>
-              <independentVar lookup="row"> ap/vt-mps </independentVar>
+              <independentVar lookup="row"> aapf/vt-mps </independentVar>
               <tableData>
                   10   -0.05340
                   12   -0.05351
@@ -421,45 +421,45 @@
         </quotient>
       </function>
     </fcs_function>
-    <fcs_function name="ap/rudder-cmd-rad">
+    <fcs_function name="aapf/rudder-cmd-rad">
       <function>
         <difference>
           <sum>
-          <property> ap/rudder-ff-rad </property>
-          <property> ap/rudder-ff-accel-rad </property>
-          <product> <property> ap/qbar-ratio </property>
+          <property> aapf/rudder-ff-rad </property>
+          <property> aapf/rudder-ff-accel-rad </property>
+          <product> <property> aapf/qbar-ratio </property>
             <difference>
-              <product> <property> ap/yaw-damper-gain-s </property> <property> ap/yaw-rate-washout-radps </property> </product>
-              <product> <property> ap/sideslip-to-rudder-gain </property> <property> aero/beta-rad </property> </product>
+              <product> <property> aapf/yaw-damper-gain-s </property> <property> aapf/yaw-rate-washout-radps </property> </product>
+              <product> <property> aapf/sideslip-to-rudder-gain </property> <property> aero/beta-rad </property> </product>
             </difference>
           </product>
           </sum>
-          <property> ap/sideslip-int-rad </property>
+          <property> aapf/sideslip-int-rad </property>
         </difference>
       </function>
     </fcs_function>
-    <fcs_function name="ap/rudder-cmd-norm">
-      <function> <product> <property> ap/engage </property>
-        <quotient> <property> ap/rudder-cmd-rad </property> <value> 0.4363 </value> </quotient>
+    <fcs_function name="aapf/rudder-cmd-norm">
+      <function> <product> <property> aapf/engage </property>
+        <quotient> <property> aapf/rudder-cmd-rad </property> <value> 0.4363 </value> </quotient>
       </product> </function>
     </fcs_function>
   </channel>
 
   <channel name="pitch hold">
-    <fcs_function name="ap/pitch-limit-rad">
-      <function> <product> <abs> <property> ap/pitch-limit-deg </property> </abs> <value> 0.017453292519943295 </value> </product> </function>
+    <fcs_function name="aapf/pitch-limit-rad">
+      <function> <product> <abs> <property> aapf/pitch-limit-deg </property> </abs> <value> 0.017453292519943295 </value> </product> </function>
     </fcs_function>
-    <fcs_function name="ap/pitch-cmd-rad">
+    <fcs_function name="aapf/pitch-cmd-rad">
       <function>
-        <min> <property> ap/pitch-limit-rad </property>
-          <max> <product> <value> -1.0 </value> <property> ap/pitch-limit-rad </property> </product>
-            <product> <property> ap/pitch-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
+        <min> <property> aapf/pitch-limit-rad </property>
+          <max> <product> <value> -1.0 </value> <property> aapf/pitch-limit-rad </property> </product>
+            <product> <property> aapf/pitch-setpoint-deg </property> <value> 0.017453292519943295 </value> </product>
           </max>
         </min>
       </function>
     </fcs_function>
-    <fcs_function name="ap/pitch-error-rad">
-      <function> <difference> <property> ap/pitch-cmd-rad </property> <property> attitude/theta-rad </property> </difference> </function>
+    <fcs_function name="aapf/pitch-error-rad">
+      <function> <difference> <property> aapf/pitch-cmd-rad </property> <property> attitude/theta-rad </property> </difference> </function>
     </fcs_function>
     <!-- Lift feed-forward (turn compensation and trim change with airspeed), as in the
          Zagi's autopilot, with the source's derivatives at 15 m/s:
@@ -468,136 +468,136 @@
          Cma -1.6827, Cmde -1.2556, Cmq -10.8365, CLa 3.8994, CLde 0.5244, CLq 7.9452;
          det = Cma CLde - Cmde CLa = 4.01379 gives
            dde = -0.41924 dCL - 7.19659 c/(2Va) q_turn   (rad, negative = nose up). -->
-    <fcs_function name="ap/phi-comp-rad">
+    <fcs_function name="aapf/phi-comp-rad">
       <function> <min> <value> 1.2 </value> <max> <value> -1.2 </value> <property> attitude/phi-rad </property> </max> </min> </function>
     </fcs_function>
-    <fcs_function name="ap/q-turn-rad_sec">
+    <fcs_function name="aapf/q-turn-rad_sec">
       <function>
         <product>
           <quotient> <value> 32.174 </value> <max> <value> 16.4 </value> <property> velocities/vt-fps </property> </max> </quotient>
-          <tan> <property> ap/phi-comp-rad </property> </tan>
-          <sin> <property> ap/phi-comp-rad </property> </sin>
+          <tan> <property> aapf/phi-comp-rad </property> </tan>
+          <sin> <property> aapf/phi-comp-rad </property> </sin>
           <cos> <property> attitude/theta-rad </property> </cos>
         </product>
       </function>
     </fcs_function>
-    <fcs_function name="ap/cl-level">
+    <fcs_function name="aapf/cl-level">
       <function>
         <quotient> <property> inertia/weight-lbs </property>
           <product> <max> <value> 0.1 </value> <property> aero/qbar-psf </property> </max> <property> metrics/Sw-sqft </property>
-            <cos> <property> ap/phi-comp-rad </property> </cos> </product>
+            <cos> <property> aapf/phi-comp-rad </property> </cos> </product>
         </quotient>
       </function>
     </fcs_function>
-    <fcs_function name="ap/cl-trim">
+    <fcs_function name="aapf/cl-trim">
       <function>
-        <ifthen> <lt> <property> ap/engage </property> <value> 0.5 </value> </lt>
-          <property> ap/cl-level </property>
-          <property> ap/cl-trim </property>
+        <ifthen> <lt> <property> aapf/engage </property> <value> 0.5 </value> </lt>
+          <property> aapf/cl-level </property>
+          <property> aapf/cl-trim </property>
         </ifthen>
       </function>
     </fcs_function>
-    <fcs_function name="ap/turn-dcl">
+    <fcs_function name="aapf/turn-dcl">
       <function>
         <min> <value> 1.0 </value>
-          <difference> <property> ap/cl-level </property> <property> ap/cl-trim </property> </difference>
+          <difference> <property> aapf/cl-level </property> <property> aapf/cl-trim </property> </difference>
         </min>
       </function>
     </fcs_function>
-    <fcs_function name="ap/elevator-ff-rad">
+    <fcs_function name="aapf/elevator-ff-rad">
       <function>
         <sum>
-          <product> <value> -0.41924 </value> <property> ap/turn-dcl </property> </product>
-          <product> <value> -7.19659 </value> <property> aero/ci2vel </property> <property> ap/q-turn-rad_sec </property> </product>
+          <product> <value> -0.41924 </value> <property> aapf/turn-dcl </property> </product>
+          <product> <value> -7.19659 </value> <property> aero/ci2vel </property> <property> aapf/q-turn-rad_sec </property> </product>
         </sum>
       </function>
     </fcs_function>
-    <fcs_function name="ap/pitch-int-trigger">
+    <fcs_function name="aapf/pitch-int-trigger">
       <function>
-        <ifthen> <lt> <property> ap/engage </property> <value> 0.5 </value> </lt>
+        <ifthen> <lt> <property> aapf/engage </property> <value> 0.5 </value> </lt>
           <value> -1.0 </value>
           <ifthen>
             <or>
               <and> <le> <property> fcs/elevator-total-norm </property> <value> -0.999 </value> </le>
-                    <gt> <property> ap/pitch-error-rad </property> <value> 0.0 </value> </gt> </and>
+                    <gt> <property> aapf/pitch-error-rad </property> <value> 0.0 </value> </gt> </and>
               <and> <ge> <property> fcs/elevator-total-norm </property> <value> 0.999 </value> </ge>
-                    <lt> <property> ap/pitch-error-rad </property> <value> 0.0 </value> </lt> </and>
+                    <lt> <property> aapf/pitch-error-rad </property> <value> 0.0 </value> </lt> </and>
             </or>
             <value> 1.0 </value> <value> 0.0 </value>
           </ifthen>
         </ifthen>
       </function>
     </fcs_function>
-    <pid name="ap/pitch-int-rad">
-      <input> ap/pitch-error-rad </input>
+    <pid name="aapf/pitch-int-rad">
+      <input> aapf/pitch-error-rad </input>
       <kp> 0.0 </kp>
-      <ki> ap/pitch-ki </ki>
+      <ki> aapf/pitch-ki </ki>
       <kd> 0.0 </kd>
-      <trigger> ap/pitch-int-trigger </trigger>
+      <trigger> aapf/pitch-int-trigger </trigger>
     </pid>
-    <fcs_function name="ap/elevator-cmd-rad">
+    <fcs_function name="aapf/elevator-cmd-rad">
       <!-- positive elevator is nose down, so the error terms enter with a minus sign -->
       <function>
         <sum>
-          <product> <property> ap/qbar-ratio </property>
+          <product> <property> aapf/qbar-ratio </property>
             <difference>
-              <product> <property> ap/pitch-kd-s </property> <property> velocities/thetadot-rad_sec </property> </product>
-              <product> <property> ap/pitch-kp </property> <property> ap/pitch-error-rad </property> </product>
+              <product> <property> aapf/pitch-kd-s </property> <property> velocities/thetadot-rad_sec </property> </product>
+              <product> <property> aapf/pitch-kp </property> <property> aapf/pitch-error-rad </property> </product>
             </difference>
           </product>
-          <product> <value> -1.0 </value> <property> ap/pitch-int-rad </property> </product>
-          <property> ap/elevator-ff-rad </property>
+          <product> <value> -1.0 </value> <property> aapf/pitch-int-rad </property> </product>
+          <property> aapf/elevator-ff-rad </property>
         </sum>
       </function>
     </fcs_function>
-    <fcs_function name="ap/elevator-cmd-norm">
+    <fcs_function name="aapf/elevator-cmd-norm">
       <!-- 0.4363 rad = full elevator (ultrastick25e.xml) -->
-      <function> <product> <property> ap/engage </property>
-        <quotient> <property> ap/elevator-cmd-rad </property> <value> 0.4363 </value> </quotient>
+      <function> <product> <property> aapf/engage </property>
+        <quotient> <property> aapf/elevator-cmd-rad </property> <value> 0.4363 </value> </quotient>
       </product> </function>
     </fcs_function>
   </channel>
 
   <channel name="airspeed hold">
-    <fcs_function name="ap/airspeed-cmd-mps">
+    <fcs_function name="aapf/airspeed-cmd-mps">
       <function>
-        <min> <property> ap/airspeed-max-mps </property>
-          <max> <property> ap/airspeed-min-mps </property> <property> ap/airspeed-setpoint-mps </property> </max>
+        <min> <property> aapf/airspeed-max-mps </property>
+          <max> <property> aapf/airspeed-min-mps </property> <property> aapf/airspeed-setpoint-mps </property> </max>
         </min>
       </function>
     </fcs_function>
-    <fcs_function name="ap/airspeed-error-mps">
-      <function> <difference> <property> ap/airspeed-cmd-mps </property> <property> ap/vt-mps </property> </difference> </function>
+    <fcs_function name="aapf/airspeed-error-mps">
+      <function> <difference> <property> aapf/airspeed-cmd-mps </property> <property> aapf/vt-mps </property> </difference> </function>
     </fcs_function>
-    <fcs_function name="ap/airspeed-int-trigger">
+    <fcs_function name="aapf/airspeed-int-trigger">
       <function>
-        <ifthen> <lt> <property> ap/engage </property> <value> 0.5 </value> </lt>
+        <ifthen> <lt> <property> aapf/engage </property> <value> 0.5 </value> </lt>
           <value> -1.0 </value>
           <ifthen>
             <or>
               <and> <ge> <property> fcs/throttle-total-norm </property> <value> 0.999 </value> </ge>
-                    <gt> <property> ap/airspeed-error-mps </property> <value> 0.0 </value> </gt> </and>
+                    <gt> <property> aapf/airspeed-error-mps </property> <value> 0.0 </value> </gt> </and>
               <and> <le> <property> fcs/throttle-total-norm </property> <value> 0.001 </value> </le>
-                    <lt> <property> ap/airspeed-error-mps </property> <value> 0.0 </value> </lt> </and>
+                    <lt> <property> aapf/airspeed-error-mps </property> <value> 0.0 </value> </lt> </and>
             </or>
             <value> 1.0 </value> <value> 0.0 </value>
           </ifthen>
         </ifthen>
       </function>
     </fcs_function>
-    <pid name="ap/airspeed-int-norm">
-      <input> ap/airspeed-error-mps </input>
+    <pid name="aapf/airspeed-int-norm">
+      <input> aapf/airspeed-error-mps </input>
       <kp> 0.0 </kp>
-      <ki> ap/airspeed-ki </ki>
+      <ki> aapf/airspeed-ki </ki>
       <kd> 0.0 </kd>
-      <trigger> ap/airspeed-int-trigger </trigger>
+      <trigger> aapf/airspeed-int-trigger </trigger>
     </pid>
-    <fcs_function name="ap/throttle-cmd-norm">
+    <fcs_function name="aapf/throttle-cmd-norm">
       <function>
-        <product> <property> ap/engage </property>
+        <product> <property> aapf/engage </property>
           <sum>
-            <product> <property> ap/airspeed-kp </property> <property> ap/airspeed-error-mps </property> </product>
-            <property> ap/airspeed-int-norm </property>
+            <product> <property> aapf/airspeed-kp </property> <property> aapf/airspeed-error-mps </property> </product>
+            <property> aapf/airspeed-int-norm </property>
           </sum>
         </product>
       </function>
