@@ -52,9 +52,86 @@ def test_nothing_trims_says_which_axis_failed_over_which_speeds_and_what_to_try(
     with pytest.raises(EnvelopeError) as err:
         search(trim, name="brick", altitude_m=150.0, resolution_mps=0.05)
     text = str(err.value)
-    assert "brick: no level trim at 150 m anywhere from 1 to 100 m/s" in text
-    assert "wdot/alpha at 1-39 m/s; udot/throttle at 40-100 m/s" in text
+    assert "brick: no level trim at 150 m anywhere from 1 to 100 m/s, the search's cap" in text
+    # the scan's grid: 1 m/s steps to 20 m/s, then 10 % (whole m/s): ... 36, 39, 42, ... 97, 100
+    assert "wdot/alpha at 1-39 m/s; udot/throttle at 42-100 m/s" in text
     assert "fly faster" in text and "fly slower" in text and "\n" not in text
+
+
+def test_a_wing_short_of_lift_up_to_the_cap_is_told_so():
+    """Concorde's case: every speed up to the cap fails on the angle of attack."""
+    with pytest.raises(EnvelopeError) as err:
+        search(lambda v: _Trim(v, False, "wdot/alpha", 0.5, 0.0), name="dart", altitude_m=150.0,
+               resolution_mps=0.05, floor_mps=60.0)
+    assert ("from 60 to 100 m/s, the search's cap: the harness flies no faster, and dart's wing lacks the lift for "
+            "level flight up to it") in str(err.value)
+
+
+def test_the_scan_from_the_lift_floor_finds_the_ends_of_a_scan_from_1_mps_in_fewer_trims(monkeypatch):
+    """The scan starts where a lift coefficient of 3 would hold the weight and steps 10 % above
+    20 m/s while nothing trims; each edge is then bisected on whole speeds to the neighbours a
+    1 m/s scan would have found, so the ends are the same, speed for speed."""
+    import harness.airframes.envelope as envelope
+
+    trim, calls = _fake(47.3, 61.8)
+    with monkeypatch.context() as m:
+        m.setattr(envelope, "ALTERNATE_STEP", 0.0)  # 1 m/s steps all the way: the plain scan
+        from_one = search(trim, name="fake", altitude_m=150.0, resolution_mps=0.05)
+    failed_one = [v for v in calls if v < 47.3]
+    calls.clear()
+    from_floor = search(trim, name="fake", altitude_m=150.0, resolution_mps=0.05, floor_mps=26.3)
+    failed_floor = [v for v in calls if v < 47.3]
+    assert (from_floor.min_level_mps, from_floor.max_level_mps) == (from_one.min_level_mps, from_one.max_level_mps)
+    # the failed trims below the stall (JSBSim's costly ones): 1, 2, ... 47 against 26, 28, 30, 33, ... 46
+    assert calls[:3] == [26.0, 28.0, 30.0] and len(failed_one) >= 47 and len(failed_floor) <= 15, failed_floor
+
+
+def test_a_floor_that_already_trims_walks_down_to_the_edge():
+    trim, calls = _fake(12.34, 30.71)
+    env = search(trim, name="fake", altitude_m=150.0, resolution_mps=0.05, floor_mps=15.0)
+    assert 12.34 <= env.min_level_mps <= 12.40 and calls[:4] == [15.0, 14.0, 13.0, 12.0]
+
+
+def test_the_cap_is_said_not_silent():
+    trim, _ = _fake(40.0, 180.0)
+    env = search(trim, name="fast", altitude_m=150.0, resolution_mps=0.05)
+    assert env.max_level_mps == 100.0
+    assert env.max_limited_by.startswith("100 m/s, the search's cap (the harness flies no faster), trims")
+
+
+def test_the_top_end_names_the_control_at_its_end_never_fly_faster():
+    trim, _ = _fake(12.34, 30.71)  # the throttle reaches 1 at the top
+    env = search(trim, name="fake", altitude_m=150.0, resolution_mps=0.05)
+    assert "udot/throttle at 30.7" in env.max_limited_by and "the throttle at full" in env.max_limited_by
+
+    def alpha_gap(v: float) -> _Trim:  # the angle of attack's iteration gives up; throttle and elevator inside
+        ok = 12.34 <= v <= 30.71
+        return _Trim(v, ok, "" if ok else "wdot/alpha", 0.6, -0.2, 4.0)
+
+    flaky = search(alpha_gap, name="fake", altitude_m=150.0, resolution_mps=0.05)
+    assert "wdot/alpha at 30.7" in flaky.max_limited_by and "not the throttle nor the elevator" in flaky.max_limited_by
+    assert "faster" not in flaky.max_limited_by
+
+
+def test_a_declared_end_that_does_not_trim_moves_inwards_until_one_does():
+    """A trim's convergence is not monotone at an edge: the rounded end is trimmed again and
+    moved inwards 0.01 m/s at a time until it trims, so `check` trims it."""
+    trim, _ = _fake(12.34, 30.71)
+
+    def flaky(v: float) -> _Trim:
+        t = trim(v)
+        return t if round(v, 3) not in (30.68, 30.67) else _Trim(v, False, "wdot/alpha", t.throttle, t.elevator)
+
+    env = search(flaky, name="fake", altitude_m=150.0, resolution_mps=0.05)
+    assert env.max_level_mps == 30.66 and flaky(env.max_level_mps).ok  # 30.6875 trimmed: 30.68, 30.67 do not
+
+
+def test_a_single_trimmed_speed_is_no_envelope_and_one_line():
+    trim, _ = _fake(30.0, 30.004)
+    with pytest.raises(EnvelopeError) as err:
+        search(trim, name="pin", altitude_m=150.0, resolution_mps=0.05)
+    assert "pin: trims level at 150 m only at 30.00-30.00 m/s, no range of speeds to fly" in str(err.value)
+    assert "\n" not in str(err.value)
 
 
 def test_the_zagis_declared_envelope_is_what_find_envelope_measures():

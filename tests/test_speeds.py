@@ -129,6 +129,19 @@ def test_aapf_run_refuses_with_exit_2_and_no_traceback(fast_root):
     assert proc.stderr.strip().count("\n") == 0 and "envelope of fast" in proc.stderr
 
 
+def test_speeds_adapt_without_an_envelope_is_refused_in_one_line(fast_root):
+    """Nothing to adapt to: refused by the scenario's validation (exit 2), where it used to fly
+    the document's 15 m/s and fail the trim at 0 s (exit 1)."""
+    text = (fast_root / "aircraft" / "fast" / "aircraft.yaml").read_text(encoding="utf-8")
+    (fast_root / "aircraft" / "fast" / "aircraft.yaml").write_text(text.replace(FAST, ""), encoding="utf-8")
+    proc = subprocess.run([sys.executable, "-m", "harness.cli.run", str(LATERAL), "--set", "aircraft=fast",
+                           "--set", "speeds=adapt", "--out", str(fast_root / "out")],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr and proc.stderr.strip().count("\n") == 0
+    assert "speeds: aircraft fast declares no envelope to adapt to" in proc.stderr, proc.stderr
+    assert not (fast_root / "out").exists()
+
+
 def test_adapted_speeds_lie_inside_the_envelope_whatever_the_document_says(fast_root):
     """Property: for any speeds, ``speeds: adapt`` on ``fast`` gives a scenario whose speeds all
     lie inside 17.13-46.03 m/s with the limits still ordered around the UAV's, or a one-line

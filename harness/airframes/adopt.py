@@ -52,6 +52,7 @@ class Found:
     engine_tags: list[str] = field(default_factory=list)  # each engine file's root element
     wired: list[str] = field(default_factory=list)
     redirected: int = 0
+    outputs: list[str] = field(default_factory=list)  # the model's own <output> directives, disabled
 
 
 def source_model(source: str, package_root: Path) -> tuple[Path, Path]:
@@ -248,6 +249,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
         text = model_path.read_text(encoding="utf-8")
         text, n = wiring.redirect(text, wires)
         found.redirected += n
+        text, found.outputs = wiring.without_outputs(text)
         included = wiring.include(text)
         if included is None:
             raise AdoptError(f"cannot wire {model_path.name}: it has no <system>, <autopilot> or <flight_control>")

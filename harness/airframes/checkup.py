@@ -14,8 +14,9 @@ from pathlib import Path
 from harness.airframes import generic_autopilot
 from harness.airframes.adopt import GENERIC_AUTOPILOT
 from harness.airframes.contract import contract_problems
+from harness.airframes.envelope import level_ic
 from harness.backends import properties as P
-from harness.backends.base import InitialConditions, Limits, TrimReport
+from harness.backends.base import Limits, TrimReport
 from harness.core.aircraft import AircraftError, AircraftSpec, load_aircraft
 
 PITCH_LIMIT_RAD = math.radians(15.0)
@@ -27,7 +28,8 @@ def trim_at(name: str, root: Path, speed_mps: float, altitude_m: float) -> TrimR
     from harness.backends.jsbsim import JSBSimBackend
 
     backend = JSBSimBackend(aircraft=name, root_dir=root)
-    ic = InitialConditions(lat_deg=0.0, lon_deg=0.0, alt_m=altitude_m, heading_rad=0.0, airspeed_mps=speed_mps)
+    # where find_envelope trims (gravity varies with latitude): an end it declared trims here too
+    ic = level_ic(altitude_m, speed_mps)
     return backend.initialize(ic, Limits(ROLL_LIMIT_RAD, PITCH_LIMIT_RAD, speed_mps, speed_mps))
 
 
@@ -49,7 +51,7 @@ def sign_problems(name: str, root: Path, spec: AircraftSpec, speed_mps: float, a
         if axis == "rudder" and not spec.surfaces.rudder_pos:
             continue
         backend = JSBSimBackend(aircraft=name, root_dir=root)
-        ic = InitialConditions(lat_deg=0.0, lon_deg=0.0, alt_m=altitude_m, heading_rad=0.0, airspeed_mps=speed_mps)
+        ic = level_ic(altitude_m, speed_mps)
         if not backend.initialize(ic, Limits(ROLL_LIMIT_RAD, PITCH_LIMIT_RAD, speed_mps, speed_mps)).ok:
             return []  # the trim's own problem is reported
         backend.set_property(P.AP_ENGAGE, 0.0)

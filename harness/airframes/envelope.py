@@ -30,11 +30,19 @@ from harness.backends.base import InitialConditions, Limits, TrimReport
 from harness.backends.trim_axes import what_to_try
 from harness.core.aircraft import Envelope
 
-SCAN_MPS = (1.0, 100.0, 1.0)  # first, last, step: the scenarios' airspeeds are at most 100 m/s
+SCAN_FIRST_MPS = 1
+# The harness's top speed: a scenario's speeds and a declared envelope are at most 100 m/s
+# (harness/config/scenario.py, harness/core/aircraft.py), so the search stops there and says so.
+SCAN_CAP_MPS = 100
+# No clean wing lifts more: below the speed at which this lift coefficient holds the weight no
+# speed can trim level, so the scan starts there (a 1 m/s grid from it, then 10 % steps).
+CL_CEILING = 3.0
+ALTERNATE_STEP = 0.1  # the scan's step above 10 m/s, a fraction of the speed (whole m/s)
 RESOLUTION_MPS = 0.05
 ALTITUDE_M = 150.0  # the shipped scenarios' leader altitude
+LAT_DEG, LON_DEG = 52.0, 21.0  # where the trims are (checkup.py trims the declared ends at the same place)
 _LIMITS = Limits(math.radians(30.0), math.radians(15.0), 1.0, 100.0)  # the autopilot's: not used by the trim
-
+ENDS_TRIED = 10  # declared ends moved inwards by 0.01 m/s at most this often until they trim
 
 class EnvelopeError(RuntimeError):
     """No level trim anywhere: one line with each failed axis, its speeds and what to try."""
@@ -47,20 +55,43 @@ class _Trim:
     axis: str
     throttle: float
     elevator: float
+    alpha_deg: float = math.nan
+
+
+Progress = Callable[[float, bool, int], None]  # (speed tried, it trimmed, trims so far)
+
+
+def level_ic(altitude_m: float, airspeed_mps: float) -> InitialConditions:
+    """The level start every trim of the envelope flies from (and `check`'s of its ends)."""
+    return InitialConditions(LAT_DEG, LON_DEG, altitude_m, 0.0, airspeed_mps)
 
 
 def find_envelope(name: str, root: Path | None = None, *, altitude_m: float = ALTITUDE_M,
-                  resolution_mps: float = RESOLUTION_MPS) -> Envelope:
+                  resolution_mps: float = RESOLUTION_MPS, progress: Progress | None = None) -> Envelope:
     """The level-flight envelope of aircraft ``name`` of ``root`` (default the project root)."""
+    from harness.backends import properties as P
     from harness.backends.jsbsim import JSBSimBackend  # the JSBSim import stays lazy
 
     backend = JSBSimBackend(aircraft=name, root_dir=root)
+    weight_n = backend.get_property(P.WEIGHT) * P.N_PER_LBF
+    area_m2 = backend.get_property(P.WING_AREA) * P.M_PER_FT ** 2
 
     def trim(v: float) -> _Trim:
-        rep = backend.initialize(InitialConditions(52.0, 21.0, altitude_m, 0.0, v), _LIMITS)
+        rep = backend.initialize(level_ic(altitude_m, v), _LIMITS)
         return _judge(v, rep)
 
-    return search(trim, name=name, altitude_m=altitude_m, resolution_mps=resolution_mps)
+    return search(trim, name=name, altitude_m=altitude_m, resolution_mps=resolution_mps,
+                  floor_mps=lowest_lift_speed(weight_n, area_m2, altitude_m), progress=progress)
+
+
+def lowest_lift_speed(weight_n: float, area_m2: float, altitude_m: float) -> float:
+    """The speed at which :data:`CL_CEILING` holds ``weight_n`` level (1 m/s if the model gives
+    no weight or wing area)."""
+    from harness.airframes.adopt import isa_density_kgpm3
+
+    if not (math.isfinite(weight_n) and math.isfinite(area_m2) and weight_n > 0 and area_m2 > 0):
+        return float(SCAN_FIRST_MPS)
+    return math.sqrt(2.0 * weight_n / (isa_density_kgpm3(altitude_m) * area_m2 * CL_CEILING))
 
 
 def _judge(v: float, rep: TrimReport) -> _Trim:
@@ -69,44 +100,94 @@ def _judge(v: float, rep: TrimReport) -> _Trim:
         ok, axis = False, "udot/throttle"
     if ok and not -1.0 <= rep.elevator_norm <= 1.0:
         ok, axis = False, "qdot/elevator"
-    return _Trim(v, ok, axis, rep.throttle, rep.elevator_norm)
+    return _Trim(v, ok, axis, rep.throttle, rep.elevator_norm, math.degrees(rep.alpha_rad))
 
 
-def search(trim: Callable[[float], _Trim], *, name: str, altitude_m: float, resolution_mps: float) -> Envelope:
-    """The scan and bisection of :func:`find_envelope` over ``trim(v)`` (separate for tests)."""
-    first, last, step = SCAN_MPS
+def _next(v: int) -> int:
+    """The scan's next speed: 1 m/s steps to 20 m/s, then about 10 % (whole m/s), ending on the cap."""
+    return min(SCAN_CAP_MPS, v + max(1, int(v * ALTERNATE_STEP)))
+
+
+def search(trim: Callable[[float], _Trim], *, name: str, altitude_m: float, resolution_mps: float,
+           floor_mps: float = SCAN_FIRST_MPS, progress: Progress | None = None) -> Envelope:
+    """The scan and bisection of :func:`find_envelope` over ``trim(v)`` (separate for tests).
+
+    Whole speeds from ``floor_mps`` up (1 m/s steps, 10 % above 20 m/s) to the first that trims
+    (down in 1 m/s steps where the first tried already does), then on up in 1 m/s steps to the
+    first that does not; the lower edge is bisected on whole speeds to two neighbours, each edge
+    then to ``resolution_mps``. The failed trims below the stall are the costly ones (JSBSim
+    iterates to its limit), the 1 m/s scan of the trimmed run is cheap."""
     tried: list[_Trim] = []
-    below = low = high = above = None
-    v = first
-    while v <= last + 1e-9:
-        t = trim(v)
+
+    def at(v: float) -> _Trim:
+        t = trim(float(v))
         tried.append(t)
-        if t.ok and low is None:
-            low = high = t
-        elif t.ok:
-            high = t
-        elif low is None:
-            below = t
+        if progress is not None:
+            progress(v, t.ok, len(tried))
+        return t
+
+    start = max(SCAN_FIRST_MPS, min(SCAN_CAP_MPS, int(floor_mps)))
+    below = low = None
+    v = start
+    while low is None:
+        t = at(v)
+        if t.ok:
+            low = t
         else:
-            above = t
+            below = t
+        if v >= SCAN_CAP_MPS:
             break
-        v += step
-    if low is None or high is None:
+        v = _next(v)
+    if low is None:
         raise EnvelopeError(_nowhere(name, altitude_m, tried))
+    while below is None and low.v > SCAN_FIRST_MPS:  # the first speed tried trims: down to its edge
+        t = at(low.v - 1)
+        low, below = (t, None) if t.ok else (low, t)
+    high, above = low, None
+    up = int(low.v)
+    while up < SCAN_CAP_MPS and above is None:  # 1 m/s steps: the run the first trim is in, no gap jumped
+        up += 1
+        t = at(up)
+        high, above = (t, None) if t.ok else (high, t)
     inner_low = inner_high = None
     if below is not None:
-        low, below, inner_low = _bisect(trim, low, below, resolution_mps)
+        low, below = _whole(at, low, below)
+        low, below, inner_low = _bisect(at, low, below, resolution_mps)
     if above is not None:
-        high, above, inner_high = _bisect(trim, high, above, resolution_mps)
-    lo = math.ceil(low.v * 100.0 - 1e-6) / 100.0  # rounded inwards: each declared end still trims
-    hi = math.floor(high.v * 100.0 + 1e-6) / 100.0
-    lo, hi = min(lo, hi), max(lo, hi)
+        high, above = _whole(at, high, above)
+        high, above, inner_high = _bisect(at, high, above, resolution_mps)
+    lo = _trimmed_end(at, math.ceil(low.v * 100.0 - 1e-6) / 100.0, +0.01)  # inwards: each declared end trims
+    hi = _trimmed_end(at, math.floor(high.v * 100.0 + 1e-6) / 100.0, -0.01)
+    if not lo < hi:  # a single speed, or a band narrower than the rounding: nothing to fly between
+        raise EnvelopeError(f"{name}: trims level at {altitude_m:g} m only at {low.v:.2f}-{high.v:.2f} m/s, no "
+                            f"range of speeds to fly (below: {_limit(low, inner_low, below, 'none', 'low')}; above: "
+                            f"{_limit(high, inner_high, above, 'none', 'high')})")
+    cap = f"{SCAN_CAP_MPS:g} m/s, the search's cap (the harness flies no faster), trims: the model's top is above it"
     return Envelope(
         min_level_mps=lo, max_level_mps=hi, cruise_mps=round((lo + hi) / 2.0, 2), altitude_m=altitude_m,
-        found_by=f"find_envelope: level trims at {altitude_m:g} m from {first:g} m/s up, ends bisected to "
-                 f"{resolution_mps:g} m/s (harness/airframes/envelope.py)",
-        min_limited_by=_limit(low, inner_low, below, f"{first:g} m/s, the lowest tried, trims"),
-        max_limited_by=_limit(high, inner_high, above, f"{last:g} m/s, the highest tried, trims"))
+        found_by=f"find_envelope: level trims at {altitude_m:g} m from {start:g} m/s (lift coefficient "
+                 f"{CL_CEILING:g}) up to the cap of {SCAN_CAP_MPS:g} m/s, ends bisected to {resolution_mps:g} m/s "
+                 "(harness/airframes/envelope.py)",
+        min_limited_by=_limit(low, inner_low, below, f"{SCAN_FIRST_MPS:g} m/s, the lowest tried, trims", "low"),
+        max_limited_by=_limit(high, inner_high, above, cap, "high"))
+
+
+def _whole(at: Callable[[float], _Trim], ok: _Trim, bad: _Trim) -> tuple[_Trim, _Trim]:
+    """A trimmed and a failed whole speed narrowed to neighbours, by bisection on whole speeds."""
+    while abs(bad.v - ok.v) > 1:
+        t = at(float(int((ok.v + bad.v) / 2.0)))
+        ok, bad = (t, bad) if t.ok else (ok, t)
+    return ok, bad
+
+
+def _trimmed_end(at: Callable[[float], _Trim], v: float, inwards: float) -> float:
+    """``v`` if it trims, else the first of up to :data:`ENDS_TRIED` speeds ``inwards`` of it that
+    does (a trim's convergence is not monotone in speed at an edge); ``v`` if none does."""
+    for k in range(ENDS_TRIED):
+        u = round(v + k * inwards, 2)
+        if at(u).ok:
+            return u
+    return v
 
 
 def _bisect(trim: Callable[[float], _Trim], ok: _Trim, bad: _Trim, resolution_mps: float) -> tuple[_Trim, _Trim, _Trim]:
@@ -122,12 +203,27 @@ def _bisect(trim: Callable[[float], _Trim], ok: _Trim, bad: _Trim, resolution_mp
     return ok, bad, inner
 
 
-def _limit(edge: _Trim, inner: _Trim | None, failed: _Trim | None, none: str) -> str:
+def _limit(edge: _Trim, inner: _Trim | None, failed: _Trim | None, none: str, side: str) -> str:
+    """What ends the run at ``failed``: the axis and, from the last trim inside, the control that
+    is at its end (the throttle at full, the elevator at its stop) or, for the angle of attack,
+    where it was."""
     if failed is None:
         return none
     axis = failed.axis or _ran_out(edge, inner, failed.v)
     said = "" if failed.axis else " (extrapolated: JSBSim named no axis)"
-    return f"{axis or 'no axis named'} at {failed.v:.2f} m/s{said}"
+    last = (f"throttle {edge.throttle:.3f}, elevator {edge.elevator:+.3f}"
+            + (f", alpha {edge.alpha_deg:+.1f} deg" if math.isfinite(edge.alpha_deg) else ""))
+    if axis.startswith("udot") and edge.throttle >= 0.9:
+        why = "the throttle at full"
+    elif axis.startswith("qdot") and abs(edge.elevator) >= 0.9:
+        why = "the elevator at its stop"
+    elif axis.startswith("wdot"):
+        why = ("the wing at its highest lift" if side == "low" else
+               "no angle of attack JSBSim's trim can find; not the throttle nor the elevator")
+    else:
+        why = ""
+    return (f"{axis or 'no axis named'} at {failed.v:.2f} m/s{said}" + (f": {why}" if why else "")
+            + f" (the last trim, at {edge.v:.2f} m/s: {last})")
 
 
 def _ran_out(edge: _Trim, inner: _Trim | None, v: float) -> str:
@@ -155,7 +251,10 @@ def _nowhere(name: str, altitude_m: float, tried: list[_Trim]) -> str:
     parts = [f"{axis} at {a:g}-{b:g} m/s" if a != b else f"{axis} at {a:g} m/s" for axis, a, b in spans]
     advice = [f"{axis}: {what_to_try('' if axis == 'no axis named' else axis)}"
               for axis in dict.fromkeys(a for a, _, _ in spans)]
-    return (f"{name}: no level trim at {altitude_m:g} m anywhere from {tried[0].v:g} to {tried[-1].v:g} m/s "
+    cap = (f", the search's cap: the harness flies no faster, and {name}'s wing lacks the lift for level flight up "
+           "to it (its level flight, if any, is faster)" if tried[-1].axis == "wdot/alpha" else
+           ", the search's cap (the harness flies no faster)")
+    return (f"{name}: no level trim at {altitude_m:g} m anywhere from {tried[0].v:g} to {tried[-1].v:g} m/s{cap} "
             f"({'; '.join(parts)}); what to try: {' / '.join(advice)}")
 
 

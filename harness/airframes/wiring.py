@@ -179,3 +179,38 @@ def include(text: str) -> str | None:
             return text[:offset] + added + text[offset:]
         offset += len(part)
     return None
+
+
+_DISABLED = "<!-- disabled by aapf-aircraft new (the harness writes its own outputs): {} -->"
+
+
+def without_outputs(text: str) -> tuple[str, list[str]]:
+    """The model's text with each of its own ``<output>`` directives (children of the root: a
+    CSV file, a socket) replaced by a comment, and their opening tags. JSBSim would write them
+    into the working directory on every run; the harness writes its own outputs. A component's
+    ``<output>`` (a property it writes) lies deeper and stays."""
+    parts = re.split(r"(<!--.*?-->|<!\[CDATA\[.*?\]\]>|<[^>]*>)", text, flags=re.DOTALL)
+    depth, start, removed = 0, None, []
+    out: list[str] = []
+    for i, part in enumerate(parts):
+        tag = i % 2 == 1 and not part.startswith(("<!--", "<![CDATA[", "<?", "<!"))
+        if tag and part.startswith("</"):
+            depth -= 1
+            if start is None:
+                out.append(part)
+            elif depth == 1:
+                out.append(_DISABLED.format(removed[-1]))
+                start = None
+            continue
+        if tag and depth == 1 and start is None and re.match(r"<output\b", part):
+            removed.append(" ".join(part.replace("--", "- -").split()))
+            if part.endswith("/>"):
+                out.append(_DISABLED.format(removed[-1]))
+                continue
+            start, depth = i, depth + 1
+            continue
+        if tag and not part.endswith("/>"):
+            depth += 1
+        if start is None:
+            out.append(part)
+    return "".join(out), removed

@@ -209,7 +209,8 @@ class JSBSimBackend(BackendBase):
         if not ok:
             axis = failed_axis(said)
             message = failure_message(axis, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m, mode=self.spec.trim.mode,
-                                      said=" ".join(w for w in (message, said) if w), envelope=self._envelope_text())
+                                      said=" ".join(w for w in (message, said) if w), envelope=self._envelope_text(),
+                                      side=self._side(ic.airspeed_mps))
 
         residuals = {
             "udot_fps2": self._get(jp.UDOT),
@@ -227,7 +228,7 @@ class JSBSimBackend(BackendBase):
                 ok, axis = False, axis_with_control(bad[0].split('_')[0])
                 message = failure_message(axis, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m, mode=self.spec.trim.mode,
                                           said="residuals out of tolerance: " + ", ".join(bad),
-                                          envelope=self._envelope_text())
+                                          envelope=self._envelope_text(), side=self._side(ic.airspeed_mps))
         if ok:
             message = (
                 "{mode} trim ok (udot {udot_fps2:.1e} ft/s^2, wdot {wdot_fps2:.1e} ft/s^2, "
@@ -262,6 +263,10 @@ class JSBSimBackend(BackendBase):
     def _envelope_text(self) -> str:
         env = self.spec.envelope
         return "" if env is None else env.describe(self.aircraft)
+
+    def _side(self, airspeed_mps: float) -> str:
+        env = self.spec.envelope
+        return "" if env is None else ("high" if airspeed_mps > env.cruise_mps else "low")
 
     def _trim_aileron(self) -> None:
         """Aileron that cancels the propeller's roll moment: da = -L_prop / (Clda qbar S b)."""

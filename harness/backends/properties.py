@@ -235,3 +235,4 @@ def wired_name(pilot: str, engine: int | None = None) -> str:
 FT_PER_M = 1.0 / 0.3048
 M_PER_FT = 0.3048
 N_M_PER_LBF_FT = 1.3558179483314004
+N_PER_LBF = 4.4482216152605

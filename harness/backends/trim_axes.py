@@ -26,6 +26,14 @@ AXES = {
              "with trim.propeller_torque: aileron"),
     "rdot": ("rudder", "the yaw moment does not balance (no rudder?): use trim.mode: longitudinal"),
 }
+# Where the speed lies against the aircraft's envelope changes the advice of two axes: past the top,
+# "fly faster" would lead away from level flight.
+_BY_SIDE = {
+    ("udot", "low"): "the thrust cannot balance the drag this slow (behind the power curve): fly faster, within "
+                     "the aircraft's envelope, or check propulsion.engines and propulsion.start",
+    ("wdot", "high"): "no angle of attack JSBSim's trim finds gives level flight this fast (the throttle and the "
+                      "elevator are not the limit): fly slower, within the aircraft's envelope",
+}
 _NO_AXIS = ("JSBSim named no axis (its iterations did not converge): try an airspeed inside the aircraft's "
             "envelope, or trim.mode: longitudinal")
 _SORRY = re.compile(r"Sorry,\s+(\w+)\s+doesn't appear to be trimmable")
@@ -42,18 +50,20 @@ def axis_with_control(axis: str) -> str:
     return f"{axis}/{AXES.get(axis, ('?', ''))[0]}"
 
 
-def what_to_try(axis: str) -> str:
-    """The advice for ``axis`` (as :func:`failed_axis` gives it; ``""``: none named)."""
-    entry = AXES.get(axis.split("/", 1)[0])
-    return entry[1] if entry else _NO_AXIS
+def what_to_try(axis: str, side: str = "") -> str:
+    """The advice for ``axis`` (as :func:`failed_axis` gives it; ``""``: none named) at a speed
+    below (``side`` "low") or above ("high") the envelope's cruise, or where it is not known."""
+    name = axis.split("/", 1)[0]
+    entry = AXES.get(name)
+    return _BY_SIDE.get((name, side)) or (entry[1] if entry else _NO_AXIS)
 
 
 def failure_message(axis: str, *, airspeed_mps: float, alt_m: float, mode: str, said: str,
-                    envelope: str = "") -> str:
+                    envelope: str = "", side: str = "") -> str:
     """One line: the axis, the speed and configuration, what to try (with the aircraft's declared
     ``envelope``, as text, where it has one), and JSBSim's own words."""
     where = f"at {airspeed_mps:.3g} m/s, {alt_m:.4g} m, {mode} trim"
     head = f"{axis} would not trim {where}" if axis else f"did not converge {where}"
     known = f"; its envelope: {envelope}" if envelope else ""
     words = f" (JSBSim: {said})" if said else ""
-    return f"JSBSim trim failed: {head}; {what_to_try(axis)}{known}{words}"
+    return f"JSBSim trim failed: {head}; {what_to_try(axis, side)}{known}{words}"

@@ -69,6 +69,13 @@ def table(name: str, params: Mapping[str, float | None], residual: Mapping[str, 
     return "\n".join(out)
 
 
+LINE_CHARS = 300  # a line of `list`, and the text of an unforeseen error, at most
+
+
+def _bounded(line: str) -> str:
+    return line if len(line) <= LINE_CHARS else line[:LINE_CHARS - 3] + "..."
+
+
 def _cmd_list(args: argparse.Namespace) -> int:
     from harness.core.aircraft import AircraftError, aircraft_names, load_aircraft
 
@@ -78,7 +85,7 @@ def _cmd_list(args: argparse.Namespace) -> int:
         try:
             spec = load_aircraft(n)
         except AircraftError as err:
-            print(f"{n:<{width}}  (bad declaration: {err})")
+            print(_bounded(f"{n:<{width}}  (bad declaration: {' '.join(str(err).split())})"))
             continue
         m, env = spec.point_mass_model, spec.envelope
         note = ("point mass not measured" if m is None else
@@ -86,7 +93,7 @@ def _cmd_list(args: argparse.Namespace) -> int:
         note += ("; no envelope" if env is None else
                  f"; envelope {env.min_level_mps:g}-{env.max_level_mps:g} m/s, cruise {env.cruise_mps:g}")
         desc = spec.description if len(spec.description) <= 200 else spec.description[:197] + "..."
-        print(f"{n:<{width}}  {' '.join(desc.split())}  [{note}]")
+        print(_bounded(f"{n:<{width}}  {' '.join(desc.split())}  [{note}]"))
     return 0
 
 
@@ -214,9 +221,25 @@ def _parser() -> OneLineParser:
     return p
 
 
+def _one_line(args: argparse.Namespace) -> int:
+    """The command, with any error it did not foresee as one line and exit 1, not a traceback
+    (the model is a stranger's XML: JSBSim and the fits can fail in ways no check anticipates)."""
+    try:
+        return COMMANDS[args.command](args)
+    except BrokenPipeError:  # interruptible's: a reader of stdout that went away
+        raise
+    except Exception as err:  # noqa: BLE001 - the boundary of the command
+        what = " ".join(f"{args.command} {getattr(args, 'name', '')}".split())
+        text = " ".join(str(err).split())
+        if len(text) > LINE_CHARS:
+            text = text[:LINE_CHARS - 3] + "..."
+        print(f"{PROG}: error: {what} failed: {type(err).__name__}: {text}", file=sys.stderr)
+        return EXIT_FAILED
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    return interruptible(PROG, lambda: COMMANDS[args.command](args))
+    return interruptible(PROG, lambda: _one_line(args))
 
 
 if __name__ == "__main__":

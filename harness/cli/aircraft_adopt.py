@@ -117,6 +117,8 @@ def _build(args: argparse.Namespace, name: str, root: Path, final: Path, staging
     print(f"  engines  {len(found.engines)}: {engines}")
     print(f"  wiring   Systems/aapf_wiring.xml: {found.redirected} reads of the pilot commands "
           "now read pilot + autopilot")
+    if found.outputs:
+        print(f"  outputs  the model's own {', '.join(found.outputs)} disabled (JSBSim would write it on every run)")
     code = _write_envelope(name, staging, found, rel)
     os.rename(folder, final)  # under the lock, into a name checked missing at its start
     print(f"next: {PROG} tune {name}, then {PROG} check {name}")
@@ -150,18 +152,49 @@ def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     from harness.airframes.envelope import declaration_block, find_envelope
     from harness.core.aircraft import replace_section
 
+    bar = _TrimBar(name)
     try:
-        env = find_envelope(name, root)
+        env = find_envelope(name, root, progress=bar.update)
     except (RuntimeError, ValueError) as err:
+        bar.close()
         print(f"{PROG}: error: {name}: no envelope found, aircraft/{name}/ written without one (`{PROG} check "
               f"{name}` lists what is missing; remove the folder to adopt it again): {' '.join(str(err).split())}",
               file=sys.stderr)
         return EXIT_FAILED
+    bar.close()
     block = declaration_block(name, env).replace(f"Written by `{PROG} envelope {name}`",
                                                  f"Written by `{PROG} new {name}` (as `{PROG} envelope {name}`)")
     replace_section(name, "envelope", block, root)
     q, how = qbar_reference(env.cruise_mps, env.altitude_m)
     replace_section(name, "autopilot", autopilot_block(found, autopilot_rel, q, how), root)
     print(f"  envelope level flight {env.min_level_mps:.1f}-{env.max_level_mps:.1f} m/s, cruise "
-          f"{env.cruise_mps:.1f} m/s at {env.altitude_m:g} m (found by trimming)")
+          f"{env.cruise_mps:.1f} m/s at {env.altitude_m:g} m (found by trimming, {bar.count} trims)")
+    print(f"           below it: {env.min_limited_by}")
+    print(f"           above it: {env.max_limited_by}")
     return 0
+
+
+class _TrimBar:
+    """The envelope's trims as a progress line on stderr, on a terminal only (as ``aapf-run``'s bar)."""
+
+    def __init__(self, name: str) -> None:
+        self.count = 0
+        self._bar = None
+        try:
+            tty = sys.stderr.isatty()
+        except (AttributeError, ValueError):  # replaced or closed stderr
+            tty = False
+        if tty:
+            from tqdm import tqdm
+
+            self._bar = tqdm(desc=f"{name}: envelope", unit="trim", leave=False, file=sys.stderr, delay=0.5)
+
+    def update(self, speed_mps: float, ok: bool, count: int) -> None:
+        self.count = count
+        if self._bar is not None:
+            self._bar.set_postfix_str(f"{speed_mps:.2f} m/s {'trims' if ok else 'does not trim'}", refresh=False)
+            self._bar.update(1)
+
+    def close(self) -> None:
+        if self._bar is not None:
+            self._bar.close()

@@ -81,6 +81,22 @@ def settings_block(name: str, settings: Mapping[str, float], kept: Mapping[str, 
     return "\n".join(out) + "\n"
 
 
+# The identified plant parameter each loop's design rule needs positive (harness/autopilot/loop_design.py).
+_LOOP_OF = {"a_phi2": ("roll", "aileron"), "a_th3": ("pitch", "elevator"), "b_v": ("airspeed", "throttle"),
+            "n_dr": ("yaw", "rudder"), "roll_omega_radps": ("heading", "roll loop")}
+
+
+def design_failure(err: Exception) -> str:
+    """One line for a loop design that raised: the loop, the identified value, what to try."""
+    text = " ".join(str(err).split())
+    name = text.split(" ", 1)[0]
+    if name in _LOOP_OF:
+        loop, control = _LOOP_OF[name]
+        return (f"{loop}: the identified plant's {text} (the {control}'s measured effect has the wrong sign or "
+                f"none); try another --airspeed, or check that the {control} acts at this speed")
+    return f"the design of the inner loops stopped: {type(err).__name__}: {text[:300]}"
+
+
 def _error(message: str) -> int:
     print(f"{PROG}: error: {message}", file=sys.stderr)
     return EXIT_BAD_INPUT
@@ -117,6 +133,9 @@ def cmd_tune(args: argparse.Namespace) -> int:
                  has_rudder=spec.surfaces.rudder_pos is not None, engines=engines)
     except IdentificationError as err:
         print(f"{PROG}: tune {args.name} failed: {err}", file=sys.stderr)
+        return EXIT_FAILED
+    except (ValueError, ArithmeticError) as err:  # a design rule given an identified plant it cannot take
+        print(f"{PROG}: tune {args.name} failed: {design_failure(err)}", file=sys.stderr)
         return EXIT_FAILED
     print(margins_table(args.name, t))
     if t.problems:

@@ -52,6 +52,21 @@ def _envelopes(names: Sequence[Any]) -> list[tuple[str, Envelope]]:
     return out
 
 
+def _refuse_without_envelope(flown: Sequence[Any], envs: list[tuple[str, Envelope]]) -> None:
+    """``speeds: adapt`` needs every flown aircraft's envelope: without one there is nothing to
+    adapt to, and the run would fail its trim at the scenario's own speeds."""
+    have = {n for n, _ in envs}
+    for name in dict.fromkeys(flown):
+        if not isinstance(name, str) or name in have:
+            continue
+        try:
+            load_aircraft(name)
+        except AircraftError:
+            continue  # a missing or bad aircraft is reported on its own
+        raise FieldError("speeds", "adapt", f"aircraft {name} declares no envelope to adapt to (find it with "
+                         f"`aapf-aircraft envelope {name}`, or give the speeds and speeds: check)")
+
+
 def _flown(aircraft: Any, leader: tuple[str, Any], followers: Sequence[Any]) -> list[Any]:
     if not followers:
         return [aircraft]
@@ -132,7 +147,9 @@ def adapt_speeds(data: dict, given: Sequence[tuple[str, ...]], notes: list[str] 
     aircraft = data.get("aircraft") or "zagi"
     if not isinstance(aircraft, str) or not all(isinstance(n, str) for n in followers):
         return  # validation reports it
-    envs = _envelopes(_flown(aircraft, (str(leader.get("type") or "virtual"), leader.get("aircraft")), followers))
+    flown = _flown(aircraft, (str(leader.get("type") or "virtual"), leader.get("aircraft")), followers)
+    envs = _envelopes(flown)
+    _refuse_without_envelope(flown, envs)
     if not envs:
         return
     lo, hi = max(e.min_level_mps for _, e in envs), min(e.max_level_mps for _, e in envs)
