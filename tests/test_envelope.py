@@ -178,3 +178,11 @@ def test_cli_envelope_dry_run_prints_and_bad_input_is_one_line(capsys):
     assert cli.main(["envelope", "no_such", "--dry-run"]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 2 and "--altitude" in err[0] and "no such aircraft" in err[1]
+
+
+def test_progress_is_told_every_trim():
+    trim, calls = _fake(12.34, 30.71)
+    seen: list[tuple[float, bool, int]] = []
+    search(trim, name="fake", altitude_m=150.0, resolution_mps=0.05, progress=lambda v, ok, n: seen.append((v, ok, n)))
+    assert [v for v, _, _ in seen] == calls and [n for _, _, n in seen] == list(range(1, len(calls) + 1))
+    assert [ok for _, ok, _ in seen] == [12.34 <= v <= 30.71 for v in calls]

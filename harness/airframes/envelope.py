@@ -1,22 +1,28 @@
 """An aircraft's level-flight speed envelope, found by trimming its JSBSim model.
 
 :func:`find_envelope` trims the model level (the adapter's :meth:`JSBSimBackend.initialize`,
-the trim mode and engine start of its declaration) at ``altitude_m`` from 1 m/s up in 1 m/s
-steps until a speed that trimmed is followed by one that does not, then bisects each edge to
-``resolution_mps``. A speed counts when JSBSim's trim converges with its controls inside their
-ranges (throttle 0..1 and pitch trim -1..1: JSBSim's trim holds them there, and the result is
-checked). The envelope is the run of speeds that trim around the first one found (a model
+the trim mode and engine start of its declaration) at ``altitude_m``, at whole speeds from where
+a lift coefficient of :data:`CL_CEILING` would hold the model's weight (1 m/s steps to 20 m/s,
+10 % above) until one trims, then up the trimmed run in 1 m/s steps until one does not; each
+edge is bisected on whole speeds to neighbours and then to ``resolution_mps`` (:func:`search`).
+The ends are those of a scan of every whole speed from 1 m/s, in fewer of the costly failed
+trims below the stall. A speed counts when JSBSim's trim converges with its controls inside
+their ranges (throttle 0..1 and pitch trim -1..1: JSBSim's trim holds them there, and the result
+is checked). The envelope is the run of speeds that trim around the first one found (a model
 whose trims have a gap is described by its lowest run); its ends are the lowest and highest
-speed that trimmed, so each declared end trims. The cruise is the middle of the two: the
-paper flies the Zagi at 15 m/s within airspeed limits of 10-20 m/s, near the middle of its
-9.5-24 m/s; the middle keeps the largest margin to both ends for another aircraft too.
+speed that trimmed, trimmed again once rounded (moved inwards until they do), so each declared
+end trims. The search stops at :data:`SCAN_CAP_MPS`, the harness's top speed, and says so. The
+cruise is the middle of the two: the paper flies the Zagi at 15 m/s within airspeed limits of
+10-20 m/s, near the middle of its 9.5-24 m/s; the middle keeps the largest margin to both ends
+for another aircraft too.
 
 Each end records the axis that would not trim just beyond it (JSBSim's "Sorry, udot doesn't
 appear to be trimmable": udot/throttle, wdot/alpha, qdot/elevator; where JSBSim names none,
-the control that the trims inside run out of, extrapolated linearly to the failed speed).
-A model that trims nowhere raises :class:`EnvelopeError`, one line naming each axis that would
-not trim over which speeds, and what to try. ``aapf-aircraft envelope NAME`` writes the result
-into the declaration (:func:`declaration_block`).
+the control that the trims inside run out of, extrapolated linearly to the failed speed), the
+control at its end and the last trim's values. A model that trims nowhere raises
+:class:`EnvelopeError`, one line naming each axis that would not trim over which speeds, and
+what to try. ``aapf-aircraft envelope NAME`` writes the result into the declaration
+(:func:`declaration_block`).
 """
 
 from __future__ import annotations
@@ -35,7 +41,7 @@ SCAN_FIRST_MPS = 1
 # (harness/config/scenario.py, harness/core/aircraft.py), so the search stops there and says so.
 SCAN_CAP_MPS = 100
 # No clean wing lifts more: below the speed at which this lift coefficient holds the weight no
-# speed can trim level, so the scan starts there (a 1 m/s grid from it, then 10 % steps).
+# speed can trim level, so the scan starts there.
 CL_CEILING = 3.0
 ALTERNATE_STEP = 0.1  # the scan's step above 10 m/s, a fraction of the speed (whole m/s)
 RESOLUTION_MPS = 0.05

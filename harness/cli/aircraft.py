@@ -26,7 +26,7 @@ import math
 import sys
 from collections.abc import Mapping
 
-from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, OneLineParser, interruptible
+from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, OneLineParser, error_text, interruptible
 
 PROG = "aapf-aircraft"
 
@@ -85,13 +85,14 @@ def _cmd_list(args: argparse.Namespace) -> int:
         try:
             spec = load_aircraft(n)
         except AircraftError as err:
-            print(_bounded(f"{n:<{width}}  (bad declaration: {' '.join(str(err).split())})"))
+            print(_bounded(f"{n:<{width}}  (bad declaration: {error_text(err)})"))
             continue
         m, env = spec.point_mass_model, spec.envelope
         note = ("point mass not measured" if m is None else
                 f"point mass: roll {m.roll_tau_s:.3g} s, bank rate {_number(m.roll_rate_limit_deg_s, '.3g')} deg/s")
         note += ("; no envelope" if env is None else
-                 f"; envelope {env.min_level_mps:g}-{env.max_level_mps:g} m/s, cruise {env.cruise_mps:g}")
+                 f"; envelope {env.min_level_mps:g}-{env.max_level_mps:g} m/s, cruise {env.cruise_mps:g}"
+                 + (" (its top: the search's cap)" if "the search's cap" in env.max_limited_by else ""))
         desc = spec.description if len(spec.description) <= 200 else spec.description[:197] + "..."
         print(_bounded(f"{n:<{width}}  {' '.join(desc.split())}  [{note}]"))
     return 0
@@ -122,7 +123,7 @@ def _cmd_measure(args: argparse.Namespace) -> int:
     try:
         m = measure(args.name, args.airspeed)
     except RuntimeError as err:  # a trim that fails: the model cannot fly there
-        print(f"{PROG}: error: {err}", file=sys.stderr)
+        print(f"{PROG}: error: {error_text(err)}", file=sys.stderr)
         return EXIT_FAILED
     print(table(args.name, m.params, m.residual))
     if args.dry_run:
@@ -170,7 +171,7 @@ def _cmd_envelope(args: argparse.Namespace) -> int:
     try:
         env = find_envelope(args.name, altitude_m=args.altitude)
     except (EnvelopeError, RuntimeError, ValueError) as err:  # no trim, or the model does not start
-        print(f"{PROG}: error: {' '.join(str(err).split())}", file=sys.stderr)
+        print(f"{PROG}: error: {error_text(err)}", file=sys.stderr)
         return EXIT_FAILED
     print(f"{args.name}: level flight at {env.altitude_m:g} m from {env.min_level_mps:g} m/s "
           f"({env.min_limited_by} below) to {env.max_level_mps:g} m/s ({env.max_limited_by} above), "
@@ -230,7 +231,7 @@ def _one_line(args: argparse.Namespace) -> int:
         raise
     except Exception as err:  # noqa: BLE001 - the boundary of the command
         what = " ".join(f"{args.command} {getattr(args, 'name', '')}".split())
-        text = " ".join(str(err).split())
+        text = error_text(err)
         if len(text) > LINE_CHARS:
             text = text[:LINE_CHARS - 3] + "..."
         print(f"{PROG}: error: {what} failed: {type(err).__name__}: {text}", file=sys.stderr)

@@ -16,7 +16,7 @@ import shutil
 import sys
 from pathlib import Path
 
-from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED
+from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, error_text
 
 PROG = "aapf-aircraft"
 NAME_RE = re.compile(r"[A-Za-z][A-Za-z0-9_\-]{0,63}")  # fullmatch: "$" would let a trailing newline through
@@ -158,7 +158,8 @@ def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     except (RuntimeError, ValueError) as err:
         bar.close()
         print(f"{PROG}: error: {name}: no envelope found, aircraft/{name}/ written without one (`{PROG} check "
-              f"{name}` lists what is missing; remove the folder to adopt it again): {' '.join(str(err).split())}",
+              f"{name}` lists what is missing; remove the folder to adopt it again): {error_text(err)}"
+              + (f"; {bar.cost()}" if bar.count else ""),
               file=sys.stderr)
         return EXIT_FAILED
     bar.close()
@@ -169,6 +170,7 @@ def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     replace_section(name, "autopilot", autopilot_block(found, autopilot_rel, q, how), root)
     print(f"  envelope level flight {env.min_level_mps:.1f}-{env.max_level_mps:.1f} m/s, cruise "
           f"{env.cruise_mps:.1f} m/s at {env.altitude_m:g} m (found by trimming, {bar.count} trims)")
+    print(f"           cost: {bar.cost()}")
     print(f"           below it: {env.min_limited_by}")
     print(f"           above it: {env.max_limited_by}")
     return 0
@@ -178,7 +180,13 @@ class _TrimBar:
     """The envelope's trims as a progress line on stderr, on a terminal only (as ``aapf-run``'s bar)."""
 
     def __init__(self, name: str) -> None:
+        import time
+
         self.count = 0
+        self._clock = time.process_time  # JSBSim trims in this process: its CPU time is theirs
+        self._last = self._clock()
+        self.cpu_s = {True: 0.0, False: 0.0}  # by whether the trim converged
+        self.n = {True: 0, False: 0}
         self._bar = None
         try:
             tty = sys.stderr.isatty()
@@ -190,6 +198,10 @@ class _TrimBar:
             self._bar = tqdm(desc=f"{name}: envelope", unit="trim", leave=False, file=sys.stderr, delay=0.5)
 
     def update(self, speed_mps: float, ok: bool, count: int) -> None:
+        now = self._clock()
+        self.cpu_s[ok] += now - self._last
+        self.n[ok] += 1
+        self._last = now
         self.count = count
         if self._bar is not None:
             self._bar.set_postfix_str(f"{speed_mps:.2f} m/s {'trims' if ok else 'does not trim'}", refresh=False)
@@ -198,3 +210,10 @@ class _TrimBar:
     def close(self) -> None:
         if self._bar is not None:
             self._bar.close()
+
+    def cost(self) -> str:
+        """What the trims cost, the failed ones apart: where the time of a slow `new` goes."""
+        total = self.cpu_s[True] + self.cpu_s[False]
+        return (f"{self.count} trims in {total:.1f} s of CPU: {self.n[False]} that did not trim took "
+                f"{self.cpu_s[False]:.1f} s (JSBSim iterates to its limit where a trim does not converge), "
+                f"{self.n[True]} that did {self.cpu_s[True]:.1f} s")

@@ -22,6 +22,17 @@ EXIT_INTERRUPTED = 130  # 128 + SIGINT, what a shell reports for a command stopp
 PACKAGE = "aapf-pid-harness"
 
 
+def error_text(err: BaseException) -> str:
+    """An exception as one line: a pydantic validation error as ``field: reason, got value``
+    (not its multi-line dump), anything else its text with the whitespace folded."""
+    from pydantic import ValidationError
+
+    from harness.core.base import format_validation_error
+
+    text = format_validation_error(err) if isinstance(err, ValidationError) else str(err)
+    return " ".join(text.split())
+
+
 class OneLineParser(argparse.ArgumentParser):
     """An argument parser whose errors are one line and exit 2, as for any bad input
     (argparse's own print the usage too), with ``--version``; every ``aapf-*`` command uses it."""

@@ -17,7 +17,8 @@ settled speed goes to the aircraft's cruise, the others keep their ratio to it) 
 the envelope; ``divergence.stall_airspeed_mps`` is scaled the same way, at most to the envelope's
 lowest speed. Speeds that all lie inside are left as written (the shipped aircraft fly the
 shipped scenarios unchanged). Gusts and turbulence are not scaled. Several flown aircraft adapt
-to the speeds they share (the intersection of their envelopes, its middle as the cruise).
+to the speeds they share (the intersection of their envelopes, its middle as the cruise). A
+flown aircraft without an envelope is refused under ``speeds: adapt``: nothing to adapt to.
 """
 
 from __future__ import annotations
