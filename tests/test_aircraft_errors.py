@@ -5,6 +5,7 @@ and a subprocess where the whole process's stderr matters)."""
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 import sys
@@ -98,7 +99,7 @@ def test_list_lines_are_bounded(root):
     (bad / "aircraft.yaml").write_text(text.replace("trim:", "trim_typo: {" + ", ".join(
         f"k{i}: {i}" for i in range(200)) + "}\ntrim:", 1), encoding="utf-8")
     proc = subprocess.run([sys.executable, "-m", "harness.cli.aircraft", "list"], capture_output=True, text=True,
-                          timeout=120, env={**__import__("os").environ, "AAPF_ROOT": str(root)})
+                          timeout=120, env={**os.environ, "AAPF_ROOT": str(root)})
     assert proc.returncode == 0 and "Traceback" not in proc.stderr
     lines = proc.stdout.splitlines()
     assert any(line.startswith("wordy") and "bad declaration" in line for line in lines), proc.stdout

@@ -75,7 +75,7 @@ def test_the_scan_from_the_lift_floor_finds_the_ends_of_a_scan_from_1_mps_in_few
 
     trim, calls = _fake(47.3, 61.8)
     with monkeypatch.context() as m:
-        m.setattr(envelope, "ALTERNATE_STEP", 0.0)  # 1 m/s steps all the way: the plain scan
+        m.setattr(envelope, "SCAN_STEP_FRACTION", 0.0)  # 1 m/s steps all the way: the plain scan
         from_one = search(trim, name="fake", altitude_m=150.0, resolution_mps=0.05)
     failed_one = [v for v in calls if v < 47.3]
     calls.clear()
@@ -186,3 +186,14 @@ def test_progress_is_told_every_trim():
     search(trim, name="fake", altitude_m=150.0, resolution_mps=0.05, progress=lambda v, ok, n: seen.append((v, ok, n)))
     assert [v for v, _, _ in seen] == calls and [n for _, _, n in seen] == list(range(1, len(calls) + 1))
     assert [ok for _, ok, _ in seen] == [12.34 <= v <= 30.71 for v in calls]
+
+
+def test_the_advice_past_the_cruise_never_says_fly_faster():
+    """A trim that fails above the cruise on the angle of attack (c310's gap at 52.5 m/s) is
+    told to fly slower; the throttle below it, to fly faster."""
+    from harness.backends.trim_axes import failure_message, what_to_try
+
+    top = failure_message("wdot/alpha", airspeed_mps=52.5, alt_m=150.0, mode="full", said="", side="high")
+    assert "fly slower" in top and "faster" not in top
+    assert "fly faster" in what_to_try("udot/throttle", "low") and "fly slower" in what_to_try("udot/throttle", "high")
+    assert what_to_try("wdot/alpha") == what_to_try("wdot/alpha", "low")  # unknown side: as before

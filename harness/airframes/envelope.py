@@ -43,7 +43,7 @@ SCAN_CAP_MPS = 100
 # No clean wing lifts more: below the speed at which this lift coefficient holds the weight no
 # speed can trim level, so the scan starts there.
 CL_CEILING = 3.0
-ALTERNATE_STEP = 0.1  # the scan's step above 10 m/s, a fraction of the speed (whole m/s)
+SCAN_STEP_FRACTION = 0.1  # the scan's step up to the first trim, of the speed (whole m/s, at least 1)
 RESOLUTION_MPS = 0.05
 ALTITUDE_M = 150.0  # the shipped scenarios' leader altitude
 LAT_DEG, LON_DEG = 52.0, 21.0  # where the trims are (checkup.py trims the declared ends at the same place)
@@ -111,7 +111,7 @@ def _judge(v: float, rep: TrimReport) -> _Trim:
 
 def _next(v: int) -> int:
     """The scan's next speed: 1 m/s steps to 20 m/s, then about 10 % (whole m/s), ending on the cap."""
-    return min(SCAN_CAP_MPS, v + max(1, int(v * ALTERNATE_STEP)))
+    return min(SCAN_CAP_MPS, v + max(1, int(v * SCAN_STEP_FRACTION)))
 
 
 def search(trim: Callable[[float], _Trim], *, name: str, altitude_m: float, resolution_mps: float,
