@@ -52,6 +52,7 @@ class Found:
     engine_tags: list[str] = field(default_factory=list)  # each engine file's root element
     wired: list[str] = field(default_factory=list)
     redirected: int = 0
+    outputs: list[str] = field(default_factory=list)  # the model's own <output> directives, disabled
 
 
 def source_model(source: str, package_root: Path) -> tuple[Path, Path]:
@@ -248,6 +249,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
         text = model_path.read_text(encoding="utf-8")
         text, n = wiring.redirect(text, wires)
         found.redirected += n
+        text, found.outputs = wiring.without_outputs(text)
         included = wiring.include(text)
         if included is None:
             raise AdoptError(f"cannot wire {model_path.name}: it has no <system>, <autopilot> or <flight_control>")
@@ -370,15 +372,15 @@ def autopilot_block(found: Found, autopilot_rel: str, qbar_ref_pa: float | None 
              "  settings:   # written after the model loads, before the trim (`aapf-aircraft tune` adds the gains)"]
     for axis in ("aileron", "elevator", "rudder"):
         if axis in found.full_rad:
-            lines.append(f"    ap/{axis}-full-rad: {found.full_rad[axis]:.4g}   # {found.how[f'{axis}_full']}")
+            lines.append(f"    aapf/{axis}-full-rad: {found.full_rad[axis]:.4g}   # {found.how[f'{axis}_full']}")
         elif axis in found.surfaces:
-            lines.append(f"    # ap/{axis}-full-rad: not found (no aerosurface_scale of domain -1..1 writes "
+            lines.append(f"    # aapf/{axis}-full-rad: not found (no aerosurface_scale of domain -1..1 writes "
                          f"{found.surfaces[axis]}): the autopilot's default")
-    lines.append(f"    ap/has-rudder: {1 if 'rudder' in found.surfaces else 0}   # "
+    lines.append(f"    aapf/has-rudder: {1 if 'rudder' in found.surfaces else 0}   # "
                  + ("the rudder command reaches the rudder: yaw damper and turn coordinator on"
                     if "rudder" in found.surfaces else "no rudder: the rudder output stays 0"))
     if qbar_ref_pa is not None:
-        lines.append(f"    ap/qbar-ref-pa: {qbar_ref_pa:.4g}   # {how_qbar}")
+        lines.append(f"    aapf/qbar-ref-pa: {qbar_ref_pa:.4g}   # {how_qbar}")
     return "\n".join(lines) + "\n"
 
 

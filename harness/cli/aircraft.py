@@ -26,7 +26,7 @@ import math
 import sys
 from collections.abc import Mapping
 
-from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, OneLineParser, interruptible
+from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED, OneLineParser, error_text, interruptible
 
 PROG = "aapf-aircraft"
 
@@ -69,6 +69,13 @@ def table(name: str, params: Mapping[str, float | None], residual: Mapping[str, 
     return "\n".join(out)
 
 
+LINE_CHARS = 300  # a line of `list`, and the text of an unforeseen error, at most
+
+
+def _bounded(line: str) -> str:
+    return line if len(line) <= LINE_CHARS else line[:LINE_CHARS - 3] + "..."
+
+
 def _cmd_list(args: argparse.Namespace) -> int:
     from harness.core.aircraft import AircraftError, aircraft_names, load_aircraft
 
@@ -78,15 +85,16 @@ def _cmd_list(args: argparse.Namespace) -> int:
         try:
             spec = load_aircraft(n)
         except AircraftError as err:
-            print(f"{n:<{width}}  (bad declaration: {err})")
+            print(_bounded(f"{n:<{width}}  (bad declaration: {error_text(err)})"))
             continue
         m, env = spec.point_mass_model, spec.envelope
         note = ("point mass not measured" if m is None else
                 f"point mass: roll {m.roll_tau_s:.3g} s, bank rate {_number(m.roll_rate_limit_deg_s, '.3g')} deg/s")
         note += ("; no envelope" if env is None else
-                 f"; envelope {env.min_level_mps:g}-{env.max_level_mps:g} m/s, cruise {env.cruise_mps:g}")
+                 f"; envelope {env.min_level_mps:g}-{env.max_level_mps:g} m/s, cruise {env.cruise_mps:g}"
+                 + (" (its top: the search's cap)" if "the search's cap" in env.max_limited_by else ""))
         desc = spec.description if len(spec.description) <= 200 else spec.description[:197] + "..."
-        print(f"{n:<{width}}  {' '.join(desc.split())}  [{note}]")
+        print(_bounded(f"{n:<{width}}  {' '.join(desc.split())}  [{note}]"))
     return 0
 
 
@@ -115,7 +123,7 @@ def _cmd_measure(args: argparse.Namespace) -> int:
     try:
         m = measure(args.name, args.airspeed)
     except RuntimeError as err:  # a trim that fails: the model cannot fly there
-        print(f"{PROG}: error: {err}", file=sys.stderr)
+        print(f"{PROG}: error: {error_text(err)}", file=sys.stderr)
         return EXIT_FAILED
     print(table(args.name, m.params, m.residual))
     if args.dry_run:
@@ -163,7 +171,7 @@ def _cmd_envelope(args: argparse.Namespace) -> int:
     try:
         env = find_envelope(args.name, altitude_m=args.altitude)
     except (EnvelopeError, RuntimeError, ValueError) as err:  # no trim, or the model does not start
-        print(f"{PROG}: error: {' '.join(str(err).split())}", file=sys.stderr)
+        print(f"{PROG}: error: {error_text(err)}", file=sys.stderr)
         return EXIT_FAILED
     print(f"{args.name}: level flight at {env.altitude_m:g} m from {env.min_level_mps:g} m/s "
           f"({env.min_limited_by} below) to {env.max_level_mps:g} m/s ({env.max_limited_by} above), "
@@ -214,9 +222,25 @@ def _parser() -> OneLineParser:
     return p
 
 
+def _one_line(args: argparse.Namespace) -> int:
+    """The command, with any error it did not foresee as one line and exit 1, not a traceback
+    (the model is a stranger's XML: JSBSim and the fits can fail in ways no check anticipates)."""
+    try:
+        return COMMANDS[args.command](args)
+    except BrokenPipeError:  # interruptible's: a reader of stdout that went away
+        raise
+    except Exception as err:  # noqa: BLE001 - the boundary of the command
+        what = " ".join(f"{args.command} {getattr(args, 'name', '')}".split())
+        text = error_text(err)
+        if len(text) > LINE_CHARS:
+            text = text[:LINE_CHARS - 3] + "..."
+        print(f"{PROG}: error: {what} failed: {type(err).__name__}: {text}", file=sys.stderr)
+        return EXIT_FAILED
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    return interruptible(PROG, lambda: COMMANDS[args.command](args))
+    return interruptible(PROG, lambda: _one_line(args))
 
 
 if __name__ == "__main__":

@@ -50,12 +50,12 @@ def margins_table(name: str, tuning) -> str:
     lines += ["", "| loop | gains | design | crossover rad/s | PM deg | GM dB | margins |",
               "|---|---|---|---|---|---|---|"]
     for lp in tuning.loops:
-        gains = ", ".join(f"{k.removeprefix('ap/')} {v:.3g}" for k, v in lp.gains.items())
+        gains = ", ".join(f"{k.removeprefix('aapf/')} {v:.3g}" for k, v in lp.gains.items())
         m = lp.margins
         lines.append(f"| {lp.loop} | {gains} | {lp.design} | {_g(m.crossover_radps)} | {_g(m.phase_margin_deg, '.0f')} "
                      f"| {_g(m.gain_margin_db, '.1f')} | {'met' if lp.ok else 'NOT MET'} |")
     if tuning.crossfeeds:
-        feeds = ", ".join(f"{k.removeprefix('ap/')} {v:.3g}" for k, v in tuning.crossfeeds.items())
+        feeds = ", ".join(f"{k.removeprefix('aapf/')} {v:.3g}" for k, v in tuning.crossfeeds.items())
         lines += ["", f"crossfeeds (feed-forward, no loop): {feeds}"]
     lines += ["", "| step (closed loop, JSBSim) | size | settle s (5 %) | overshoot | max sideslip deg | |",
               "|---|---|---|---|---|---|"]
@@ -79,6 +79,22 @@ def settings_block(name: str, settings: Mapping[str, float], kept: Mapping[str, 
         out.append("    # kept")
         out += [f"    {k}: {v:.6g}" for k, v in kept.items()]
     return "\n".join(out) + "\n"
+
+
+# The identified plant parameter each loop's design rule needs positive (harness/autopilot/loop_design.py).
+_LOOP_OF = {"a_phi2": ("roll", "aileron"), "a_th3": ("pitch", "elevator"), "b_v": ("airspeed", "throttle"),
+            "n_dr": ("yaw", "rudder"), "roll_omega_radps": ("heading", "roll loop")}
+
+
+def design_failure(err: Exception) -> str:
+    """One line for a loop design that raised: the loop, the identified value, what to try."""
+    text = " ".join(str(err).split())
+    name = text.split(" ", 1)[0]
+    if name in _LOOP_OF:
+        loop, control = _LOOP_OF[name]
+        return (f"{loop}: the identified plant's {text} (the {control}'s measured effect has the wrong sign or "
+                f"none); try another --airspeed, or check that the {control} acts at this speed")
+    return f"the design of the inner loops stopped: {type(err).__name__}: {text[:300]}"
 
 
 def _error(message: str) -> int:
@@ -117,6 +133,9 @@ def cmd_tune(args: argparse.Namespace) -> int:
                  has_rudder=spec.surfaces.rudder_pos is not None, engines=engines)
     except IdentificationError as err:
         print(f"{PROG}: tune {args.name} failed: {err}", file=sys.stderr)
+        return EXIT_FAILED
+    except (ValueError, ArithmeticError) as err:  # a design rule given an identified plant it cannot take
+        print(f"{PROG}: tune {args.name} failed: {design_failure(err)}", file=sys.stderr)
         return EXIT_FAILED
     print(margins_table(args.name, t))
     if t.problems:

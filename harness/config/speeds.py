@@ -17,7 +17,8 @@ settled speed goes to the aircraft's cruise, the others keep their ratio to it) 
 the envelope; ``divergence.stall_airspeed_mps`` is scaled the same way, at most to the envelope's
 lowest speed. Speeds that all lie inside are left as written (the shipped aircraft fly the
 shipped scenarios unchanged). Gusts and turbulence are not scaled. Several flown aircraft adapt
-to the speeds they share (the intersection of their envelopes, its middle as the cruise).
+to the speeds they share (the intersection of their envelopes, its middle as the cruise). A
+flown aircraft without an envelope is refused under ``speeds: adapt``: nothing to adapt to.
 """
 
 from __future__ import annotations
@@ -50,6 +51,21 @@ def _envelopes(names: Sequence[Any]) -> list[tuple[str, Envelope]]:
         if env is not None:
             out.append((name, env))
     return out
+
+
+def _refuse_without_envelope(flown: Sequence[Any], envs: list[tuple[str, Envelope]]) -> None:
+    """``speeds: adapt`` needs every flown aircraft's envelope: without one there is nothing to
+    adapt to, and the run would fail its trim at the scenario's own speeds."""
+    have = {n for n, _ in envs}
+    for name in dict.fromkeys(flown):
+        if not isinstance(name, str) or name in have:
+            continue
+        try:
+            load_aircraft(name)
+        except AircraftError:
+            continue  # a missing or bad aircraft is reported on its own
+        raise FieldError("speeds", "adapt", f"aircraft {name} declares no envelope to adapt to (find it with "
+                         f"`aapf-aircraft envelope {name}`, or give the speeds and speeds: check)")
 
 
 def _flown(aircraft: Any, leader: tuple[str, Any], followers: Sequence[Any]) -> list[Any]:
@@ -132,7 +148,9 @@ def adapt_speeds(data: dict, given: Sequence[tuple[str, ...]], notes: list[str] 
     aircraft = data.get("aircraft") or "zagi"
     if not isinstance(aircraft, str) or not all(isinstance(n, str) for n in followers):
         return  # validation reports it
-    envs = _envelopes(_flown(aircraft, (str(leader.get("type") or "virtual"), leader.get("aircraft")), followers))
+    flown = _flown(aircraft, (str(leader.get("type") or "virtual"), leader.get("aircraft")), followers)
+    envs = _envelopes(flown)
+    _refuse_without_envelope(flown, envs)
     if not envs:
         return
     lo, hi = max(e.min_level_mps for _, e in envs), min(e.max_level_mps for _, e in envs)
