@@ -20,6 +20,7 @@ from pathlib import Path, PurePosixPath
 
 from harness.airframes import generic_autopilot, wiring
 from harness.airframes.fcs_graph import canonical, find_file, load_model, reached, writers, xml_name
+from harness.airframes.levers import ModelLevers, find_levers, levers_block
 from harness.backends import properties as P
 from harness.backends.engines import KINDS
 
@@ -52,6 +53,7 @@ class Found:
     engine_tags: list[str] = field(default_factory=list)  # each engine file's root element
     wired: list[str] = field(default_factory=list)
     redirected: int = 0
+    levers: ModelLevers = ModelLevers(False, (), False)  # mixture, propeller, gear
 
 
 def source_model(source: str, package_root: Path) -> tuple[Path, Path]:
@@ -236,6 +238,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
         tag = _engine_tag(path)
         found.engine_tags.append(tag)
         found.engines.append((el.get("file", ""), ENGINE_KINDS.get(tag, tag)))
+    found.levers = find_levers(model.root, model_path.parent, lookup_root, [k for _, k in found.engines])
     bad = [f"{f} ({k})" for f, k in found.engines if k not in ENGINE_KINDS.values()]
     if bad:
         raise AdoptError(f"cannot adopt {model_path.name}: engines of a kind the harness cannot start: "
@@ -346,8 +349,9 @@ def declaration_text(name: str, source: str, folder: Path, found: Found, autopil
     return "\n".join(lines) + "\n" + propulsion_block(found) + autopilot_block(found, autopilot_rel)
 
 
-def propulsion_block(found: Found) -> str:
-    """The ``propulsion:`` section: each engine's kind from its file, and how to start them."""
+def propulsion_block(found: Found, blade_deg: float | None = None) -> str:
+    """The ``propulsion:`` section: each engine's kind from its file, how to start them, and the
+    levers the model has (a governed propeller's blade at ``blade_deg``, once measured)."""
     kinds = [k for _, k in found.engines]
     files = "; ".join(f"engine {i}: {xml_name(f)} is a <{tag}>"
                       for i, ((f, _), tag) in enumerate(zip(found.engines, found.engine_tags, strict=True)))
@@ -355,7 +359,8 @@ def propulsion_block(found: Found) -> str:
     start = ("{method: spin_up}   # electric motors only: spun up at throttle 0.5 with the airframe frozen"
              if electric else "{method: set_running}   # not electric: started by JSBSim's propulsion/set-running")
     return "\n".join(["propulsion:", f"  # found in the model's <propulsion>: {files}",
-                      f"  engines: [{', '.join(kinds)}]", f"  start: {start}", ""])
+                      f"  engines: [{', '.join(kinds)}]", f"  start: {start}",
+                      *levers_block(found.levers, blade_deg), ""])
 
 
 def autopilot_block(found: Found, autopilot_rel: str, qbar_ref_pa: float | None = None, how_qbar: str = "") -> str:

@@ -116,6 +116,7 @@ class AirspeedPlant:
     b_v: float  # [m/s^2 per unit throttle]
     engine_tau_s: float
     r2: float
+    with_gravity: bool = False  # fitted to the acceleration less the along-path gravity
 
 
 @dataclass(frozen=True)
@@ -242,6 +243,43 @@ def fit_actuator(rec: Record, surface: str, axis: str) -> Actuator:
     return Actuator(2.0 * b / (1.0 - c), dt * (1.0 + c) / (2.0 * (1.0 - c)))
 
 
+# the command steps tried until one moves the surface beyond its actuator's hysteresis or deadband
+ACTUATOR_STEPS = (0.05, 0.1, 0.2, 0.4)
+PRELOAD_S = 0.5  # how long the first step holds before the second (the actuator settles)
+
+
+def preloaded_step(first: float, second: float, at_s: float = PRELOAD_S) -> Schedule:
+    """``first``, then ``first + second`` from ``at_s`` on: the second step starts from a surface
+    already pushed through its hysteresis band, so it moves it as a linear actuator would."""
+    return lambda t: first if t < at_s else first + second
+
+
+def identify_actuator(record: Callable[[Schedule, float], Record], surface: str, axis: str) -> tuple[Actuator, float]:
+    """The actuator of ``surface`` and the smallest command step (of :data:`ACTUATOR_STEPS`) that
+    moves it. A 0.05 step that a linear fit explains is the answer; else (a hysteresis band, a
+    deadband, a rate limit swallowing it) the smallest step that moves the surface is found and a
+    second step of the same size, after it, is fitted (:func:`preloaded_step`): beyond the band
+    the surface follows the command's increments."""
+    first = record(step(ACTUATOR_STEPS[0]), 0.5)
+    try:
+        return fit_actuator(first, surface, axis), ACTUATOR_STEPS[0]
+    except IdentificationError:
+        pass
+    for size in ACTUATOR_STEPS:
+        rec = record(preloaded_step(size, size), PRELOAD_S + 0.5)
+        k1 = int(round(PRELOAD_S / rec_dt(rec)))
+        moved = rec[surface][k1] - rec[surface][0]
+        if abs(moved) < 1e-6:
+            continue
+        tail = {k: v[k1:] - v[k1] for k, v in rec.items()}
+        tail["time_s"] = rec["time_s"][k1:]
+        try:
+            return fit_actuator(tail, surface, axis), size
+        except IdentificationError:
+            continue
+    return fit_actuator(first, surface, axis), ACTUATOR_STEPS[0]  # raises: the surface does not follow
+
+
 def rec_dt(rec: Record) -> float:
     return float(rec["time_s"][1] - rec["time_s"][0])
 
@@ -313,10 +351,26 @@ def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, 5.0)) ->
     """The airspeed's first-order response to the throttle through the engine lag that fits best:
     the linear fit's residual minimised over the lag (:func:`scipy.optimize.least_squares` on its
     logarithm, from the best of a coarse grid within ``tau_range_s``: the residual has a second,
-    shallower minimum at a few seconds)."""
+    shallower minimum at a few seconds). Where that explains less than :data:`MIN_R2` and the
+    record has the pitch and the angle of attack, the same fit of the acceleration less the
+    along-path gravity, ``V' + g (sin gamma - sin gamma0)`` with ``gamma = theta - alpha``: with
+    the pitch held a faster aircraft flies a lower alpha and climbs, which a first-order model of
+    the speed alone does not explain (c172x: 78 % plain, 99 % with it); the better of the two."""
+    plain = _fit_airspeed(rec, tau_range_s, None)
+    if plain[0].r2 >= MIN_R2 or "pitch_rad" not in rec or "alpha_rad" not in rec:
+        return _checked_airspeed(rec, *plain)
+    gamma = rec["pitch_rad"] - rec["alpha_rad"]
+    gravity = _fit_airspeed(rec, tau_range_s, G_MPS2 * (np.sin(gamma[:-1]) - math.sin(gamma[0])))
+    return _checked_airspeed(rec, *max(plain, gravity, key=lambda f: f[0].r2))
+
+
+def _fit_airspeed(rec: Record, tau_range_s: tuple[float, float], gravity: np.ndarray | None
+                  ) -> tuple[AirspeedPlant, float]:
+    """The fit of :func:`fit_airspeed` on ``V'`` plus ``gravity`` (per frame, or none): the plant
+    (its ``r2`` the fit's) and the throttle coefficient's standard error."""
     dt = rec_dt(rec)
     v, u = rec["airspeed_mps"], rec["u"]
-    y = np.diff(v) / dt
+    y = np.diff(v) / dt + (gravity if gravity is not None else 0.0)
 
     def columns(log_tau: float) -> dict[str, np.ndarray]:
         return {"v": v[:-1] - v[0], "x": engine_lagged(u, math.exp(log_tau), dt)[1:], "c": np.ones(len(y))}
@@ -331,5 +385,16 @@ def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, 5.0)) ->
     log_tau = float(optimize.least_squares(residual, [start], bounds=([lo], [hi]), xtol=1e-12, ftol=1e-12,
                                            gtol=1e-12).x[0])
     coef, r2, se = _lstsq(y, columns(log_tau))
-    _check("airspeed", r2, coef["x"], se["x"], "acceleration")
-    return AirspeedPlant(-coef["v"], coef["x"], math.exp(log_tau), r2)
+    return AirspeedPlant(-coef["v"], coef["x"], math.exp(log_tau), r2, gravity is not None), se["x"]
+
+
+def _checked_airspeed(rec: Record, plant: AirspeedPlant, se_x: float) -> AirspeedPlant:
+    _check("airspeed", plant.r2, plant.b_v, se_x, "acceleration")
+    if plant.b_v <= 0.0:
+        v, u = rec["airspeed_mps"], rec["u"]
+        raise IdentificationError(
+            f"airspeed: a throttle step of {float(u[-1]):+.2g} changed the airspeed by {float(v[-1] - v[0]):+.2g} m/s "
+            f"in {float(rec['time_s'][-1] - rec['time_s'][0]):.0f} s, against the throttle (acceleration per unit "
+            f"throttle {plant.b_v:.3g} m/s^2): the engine does not answer the throttle within the experiment; "
+            "try another --airspeed")
+    return plant

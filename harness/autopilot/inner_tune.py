@@ -51,6 +51,7 @@ class LoopResult:
     design: str
     margins: ld.Margins
     ok: bool
+    bandwidth_radps: float = math.nan  # the design's frequency (a retry's starting point)
 
 
 @dataclass(frozen=True)
@@ -74,6 +75,7 @@ class Tuning:
     settings: Mapping[str, float]
     problems: tuple[str, ...]
     crossfeeds: Mapping[str, float] = field(default_factory=dict)
+    choices: tuple[str, ...] = ()  # the redesigns after a failed step, in order
 
 
 def _meets(m: ld.Margins, design: AutopilotDesign) -> bool:
@@ -98,8 +100,12 @@ def _margins_text(m: ld.Margins) -> str:
     return f"crossover {m.crossover_radps:.3g} rad/s, PM {m.phase_margin_deg:.0f} deg, GM {m.gain_margin_db:.1f} dB"
 
 
-def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult], dict[str, float], list[str]]:
-    """Roll, pitch and heading from the attitude plants (and yaw, airspeed where identified)."""
+def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, float] | None = None
+                 ) -> tuple[list[LoopResult], dict[str, float], list[str]]:
+    """Roll, pitch and heading from the attitude plants (and yaw, airspeed where identified);
+    ``start``: loop -> the bandwidth an automatic search starts from instead of its rule's (a
+    retry after a failed step, :func:`tune`)."""
+    start = start or {}
     dt, problems, out = p.dt_s, [], []
     ratio = design.integrator_ratio
     a1, a2 = p.roll.a_phi1, abs(p.roll.a_phi2)
@@ -129,8 +135,8 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
     out.append(LoopResult("heading", {GA.HEADING_TAU.name: tau}, why, mh, _meets(mh, design)))
     t1, t2, t3 = p.pitch.a_th1, p.pitch.a_th2, p.pitch.a_th3
     pd = design.pitch
-    w0 = pd.bandwidth_radps or math.sqrt(max(t2, 0.0) + abs(t3) * abs(p.elevator.full_rad)
-                                         / math.radians(pd.saturation_error_deg))
+    w0 = pd.bandwidth_radps or start.get("pitch") or math.sqrt(
+        max(t2, 0.0) + abs(t3) * abs(p.elevator.full_rad) / math.radians(pd.saturation_error_deg))
     floor = 1.05 * math.sqrt(max(t2, 0.0))
 
     z_a = p.pitch.z_alpha
@@ -149,7 +155,7 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
     out.append(LoopResult("pitch", {GA.PITCH_KP.name: pitch_pid.kp, GA.PITCH_KD.name: pitch_pid.kd_s,
                                     GA.PITCH_KI.name: pitch_pid.ki_per_s},
                           _second_order(w_pitch, (t1 + pitch_pid.kd_s * abs(t3)) / (2.0 * w_pitch), pd.damping)
-                          + lagged, m, _meets(m, design)))
+                          + lagged, m, _meets(m, design), w_pitch))
     if p.yaw is not None and p.rudder is not None:
         y, yd = p.yaw, design.yaw
         try:
@@ -168,15 +174,16 @@ def design_loops(p: ii.Plants, design: AutopilotDesign) -> tuple[list[LoopResult
     if p.airspeed is not None:
         a = p.airspeed
         ad = design.airspeed
-        w0 = ad.bandwidth_radps or min(w_pitch / ad.separation, 1.0 / (3.0 * a.engine_tau_s))
+        w0 = ad.bandwidth_radps or start.get("airspeed") or w_pitch / ad.separation
 
         def speed(w: float) -> tuple[ld.Pid, ld.Margins]:
-            pid = ld.design_airspeed(a.a_v, a.b_v, w, ad.damping)
+            pid = ld.design_airspeed_crossover(a.a_v, a.b_v, a.engine_tau_s, w, ad.zero_ratio)
             return pid, ld.margins(ld.airspeed_loop(a.a_v, a.b_v, pid, a.engine_tau_s, dt))
 
         w_v, v_pid, m = _search(w0, ad.bandwidth_radps is not None, speed, design)
         out.append(LoopResult("airspeed", {GA.AIRSPEED_KP.name: v_pid.kp, GA.AIRSPEED_KI.name: v_pid.ki_per_s},
-                              f"omega_n {w_v:.3g} rad/s, zeta {ad.damping:.2f}", m, _meets(m, design)))
+                              f"crossover {w_v:.3g} rad/s, PI zero {w_v / ad.zero_ratio:.3g} rad/s; engine lag "
+                              f"{a.engine_tau_s:.3g} s", m, _meets(m, design), w_v))
     for loop in out:
         if not loop.ok:
             problems.append(f"{loop.loop}: margins not met ({_margins_text(loop.margins)}; required PM "
@@ -270,14 +277,18 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
              engines: int = 1) -> tuple[ii.Plants, dict[str, float]]:
     """Every plant and the airframe settings (yaw and airspeed are identified with the attitude
     loops of the first design holding; the throttle step moves every engine's throttle)."""
-    def actuator(cmd: jp.Prop, surface: str, axis: str) -> ii.Actuator:
-        return ii.fit_actuator(ii._record(backend, flight, cmd, ii.step(0.05), 0.5, engaged=False), surface, axis)
+    def actuator(cmd: jp.Prop, surface: str, axis: str) -> tuple[ii.Actuator, float]:
+        return ii.identify_actuator(lambda schedule, seconds: ii._record(backend, flight, cmd, schedule, seconds,
+                                                                         engaged=False), surface, axis)
 
-    ail = actuator(jp.AILERON_CMD, "aileron_rad", "aileron")
-    elev = actuator(jp.ELEVATOR_CMD, "elevator_rad", "elevator")
-    rud = actuator(jp.RUDDER_CMD, "rudder_rad", "rudder") if has_rudder else None
-    roll = ii.fit_roll(ii._record(backend, flight, jp.AILERON_CMD, ii.doublet(0.1, 0.5), 2.0, engaged=False))
-    pitch = ii.fit_pitch(ii._record(backend, flight, jp.ELEVATOR_CMD, ii.doublet(0.1, 0.5), 2.0, engaged=False))
+    # each doublet twice the step that moves its surface (0.1 where 0.05 does): beyond the band
+    ail, ail_step = actuator(jp.AILERON_CMD, "aileron_rad", "aileron")
+    elev, elev_step = actuator(jp.ELEVATOR_CMD, "elevator_rad", "elevator")
+    rud, rud_step = actuator(jp.RUDDER_CMD, "rudder_rad", "rudder") if has_rudder else (None, 0.05)
+    roll = ii.fit_roll(ii._record(backend, flight, jp.AILERON_CMD, ii.doublet(2.0 * ail_step, 0.5), 2.0,
+                                  engaged=False))
+    pitch = ii.fit_pitch(ii._record(backend, flight, jp.ELEVATOR_CMD, ii.doublet(2.0 * elev_step, 0.5), 2.0,
+                                    engaged=False))
     backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, flight.airspeed_mps), flight.limits())
     qbar = backend.get_property(jp.QBAR) * PA_PER_PSF
     plants = ii.Plants(flight.airspeed_mps, flight.alt_m, qbar, backend.dt_s, ail, elev, rud, roll, pitch, None, None,
@@ -296,7 +307,7 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     yaw = None
     if rud is not None:
         off = {**hold, GA.YAW_DAMPER.name: 0.0, GA.SIDESLIP_KP.name: 0.0, GA.SIDESLIP_KI.name: 0.0}
-        yaw = ii.fit_yaw(ii._record(backend, flight, jp.RUDDER_CMD, ii.doublet(0.1, 0.5), 3.0, engaged=True,
+        yaw = ii.fit_yaw(ii._record(backend, flight, jp.RUDDER_CMD, ii.doublet(2.0 * rud_step, 0.5), 3.0, engaged=True,
                                     settings=_props(off)), flight.airspeed_mps)
         plants = _replace(plants, yaw=yaw)
         _, gains, _ = design_loops(plants, design)
@@ -308,13 +319,28 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
         plants = _replace(plants, dutch_roll=dutch)
         _, gains, _ = design_loops(plants, design)
         hold[GA.SIDESLIP_TO_ROLL.name] = gains.get(GA.SIDESLIP_TO_ROLL.name, 0.0)
-    thr = backend.get_property(jp.THROTTLE_CMD)
-    du = 0.1 if thr < 0.85 else -0.1
+    du = throttle_step(backend.get_property(jp.THROTTLE_CMD))
     throttles = tuple(jp.throttle_cmd(i) for i in range(engines))
-    speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), 6.0, engaged=True,
+    speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), AIRSPEED_RECORD_S, engaged=True,
                                        settings=_props(hold)))
     plants = _replace(plants, airspeed=speed)
     return plants, airframe_settings(plants, has_rudder)
+
+
+THROTTLE_STEP = 0.1
+# the throttle step's record: t6texan2's a_v of 0.05 1/s gives a fit of its increments explaining
+# 84 % over 6 s, 95 % over 10 s
+AIRSPEED_RECORD_S = 10.0
+
+
+def throttle_step(trim_throttle: float) -> float:
+    """The airspeed experiment's throttle step from the trim's throttle: +0.1 where the throttle
+    has that much room, else toward the side with more, at most half of it (a step into the stop
+    would be cut, and the fit would see a smaller one than it was told)."""
+    up, down = 1.0 - trim_throttle, trim_throttle
+    if up >= 2.0 * THROTTLE_STEP:
+        return THROTTLE_STEP
+    return min(THROTTLE_STEP, 0.5 * up) if up >= down else -min(THROTTLE_STEP, 0.5 * down)
 
 
 def _elevator_per_cl(backend, flight: ii.Flight) -> float:
@@ -337,57 +363,74 @@ def _replace(p: ii.Plants, **changes: object) -> ii.Plants:
     return replace(p, **changes)  # type: ignore[arg-type]
 
 
+def airspeed_step(v_mps: float, trim_throttle: float, throttle_per_mps: float,
+                  envelope: tuple[float, float] | None) -> float:
+    """The verifying airspeed step [m/s], signed: 10 % of the speed, up or down, whichever keeps
+    more of it with the target 5 % of the envelope's width inside it and the throttle that holds
+    the target (``throttle_per_mps`` = ``a_v/b_v``, the plant's) 2 % inside its stops."""
+    lo, hi = envelope if envelope is not None else (0.5 * v_mps, 1.5 * v_mps)
+    pad = 0.05 * (hi - lo)
+    per = max(throttle_per_mps, 1e-6)
+    up = min(0.1 * v_mps, hi - pad - v_mps, (0.98 - trim_throttle) / per)
+    down = min(0.1 * v_mps, v_mps - lo - pad, (trim_throttle - 0.02) / per)
+    size = up if up >= down else -down
+    return math.copysign(max(round(abs(size), 1), 0.1), size)
+
+
 def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: AutopilotDesign,
-           taus: Mapping[str, float]) -> list[StepCheck]:
-    """Heading, pitch and airspeed steps through the generic autopilot with ``settings``."""
+           taus: Mapping[str, float], throttle_per_mps: float = 0.0,
+           envelope: tuple[float, float] | None = None, only: tuple[str, ...] = ()) -> list[StepCheck]:
+    """Heading, pitch and airspeed steps through the generic autopilot with ``settings`` (those
+    of ``only`` where given); the airspeed step sized by :func:`airspeed_step`."""
     out = []
     v = flight.airspeed_mps
+    slow = design.max_settle_s + 2.0  # long enough to see a step settle too late
     for name, size, seconds in (("heading", 10.0, 4.0 + 8.0 * taus["heading"]),
                                 ("heading", 60.0, 8.0 + 8.0 * taus["heading"]),
-                                ("pitch", 3.0, 3.0 + 8.0 * taus["pitch"]),
-                                ("airspeed", round(0.1 * v, 1), 5.0 + 8.0 * taus["airspeed"])):
+                                ("pitch", 3.0, max(3.0 + 8.0 * taus["pitch"], slow)),
+                                ("airspeed", math.nan, max(5.0 + 8.0 * taus["airspeed"], slow))):
+        if only and name not in only:
+            continue
         trim = backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, v), flight.limits())
         for prop, value in _props(settings).items():
             backend.set_property(prop, value)
+        if name == "airspeed":
+            size = airspeed_step(v, trim.throttle, throttle_per_mps, envelope)
+        sign, size = math.copysign(1.0, size), abs(size)
         sp = {"heading_rad": backend.state().heading_rad, "pitch_rad": trim.pitch_rad,
               "airspeed_mps": trim.airspeed_mps}
         start = {"heading": math.degrees(sp["heading_rad"]), "pitch": math.degrees(trim.pitch_rad),
                  "airspeed": trim.airspeed_mps}[name]
         key = {"heading": "heading_rad", "pitch": "pitch_rad", "airspeed": "airspeed_mps"}[name]
-        sp[key] += math.radians(size) if name != "airspeed" else size
+        sp[key] += sign * (math.radians(size) if name != "airspeed" else size)
         backend.set_setpoints(**sp)
         n = int(round(seconds / backend.dt_s))
         values, beta = [], 0.0
         for _ in range(n):
             backend.step()
-            s = backend.state()
-            x = getattr(s, key)
+            st = backend.state()
+            x = getattr(st, key)
             values.append((math.degrees(x) if name != "airspeed" else x) - start)
-            beta = max(beta, abs(s.beta_rad))
+            beta = max(beta, abs(st.beta_rad))
         if name == "heading":
             values = [(e + 180.0) % 360.0 - 180.0 for e in values]
+        values = [sign * x for x in values]
         err = [abs(x - size) for x in values]
         outside = [k for k, e in enumerate(err) if e > 0.05 * size or not math.isfinite(e)]
         settle = math.nan if outside and outside[-1] == n - 1 else (outside[-1] + 1) * backend.dt_s if outside else 0.0
         over = max(0.0, max(values) - size) / size
-        ok = math.isfinite(settle) and over <= design.max_overshoot
-        out.append(StepCheck(name, size, settle, over, ok, math.degrees(beta)))
+        ok = (math.isfinite(settle) and over <= design.max_overshoot
+              and (name == "heading" or settle <= design.max_settle_s))
+        out.append(StepCheck(name, sign * size, settle, over, ok, math.degrees(beta)))
     return out
 
 
-def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design: AutopilotDesign,
-         has_rudder: bool, engines: int = 1) -> Tuning:
-    """Identify, design, compute the margins and verify (module docstring)."""
-    from harness.backends.jsbsim import JSBSimBackend
+RETRIES = 4  # redesigns of a loop whose verifying step fails, each at another bandwidth
+RETRY_FACTOR = 0.7  # the bandwidth times this after an overshoot or no settling, over it after a slow step
 
-    backend = JSBSimBackend(aircraft=name, sim_rate_hz=ii.SIM_RATE_HZ, root_dir=root)
-    flight = ii.Flight(airspeed_mps, alt_m)
-    plants, air = identify(backend, flight, has_rudder, design, engines)
-    loops, gains, problems = design_loops(plants, design)
-    feeds = crossfeeds(plants)
-    settings = {**air, **gains, **feeds}
-    if problems:
-        return Tuning(plants, tuple(loops), (), settings, tuple(problems), feeds)
+
+def _taus(plants: ii.Plants, loops: list[LoopResult], gains: Mapping[str, float]) -> dict[str, float]:
+    """Each verified loop's slowest time constant [s], for the length of its step."""
     bw = {lp.loop: lp.margins.crossover_radps for lp in loops}
     taus = {k: 1.0 / bw[k] if math.isfinite(bw.get(k, math.nan)) and bw[k] > 0 else 5.0
             for k in ("heading", "pitch", "airspeed")}
@@ -399,11 +442,73 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
         pid = ld.Pid(gains[GA.PITCH_KP.name], gains[GA.PITCH_KD.name], gains[GA.PITCH_KI.name])
         lam = np.linalg.eigvals(ld.pitch_matrix(pp.a_th1, pp.a_th2, pp.a_th3, pp.z_alpha, pid, plants.elevator.tau_s))
         taus["pitch"] = 1.0 / max(float(np.min(-lam.real)), 1e-3)
-    steps = verify(backend, flight, settings, design, taus)
-    for s in steps:
-        if not s.ok:
-            problems.append(f"{s.name}: the {s.size:g} step " + (
-                "never settled within 5 %" if not math.isfinite(s.settle_s) else
-                f"overshot by {s.overshoot:.0%} (at most {design.max_overshoot:.0%})")
-                + f": {_what_to_try(s.name)}")
-    return Tuning(plants, tuple(loops), tuple(steps), settings, tuple(problems), feeds)
+    return taus
+
+
+def _step_problem(s: StepCheck, design: AutopilotDesign) -> str:
+    if not math.isfinite(s.settle_s):
+        why = "never settled within 5 %"
+    elif s.overshoot > design.max_overshoot:
+        why = f"overshot by {s.overshoot:.0%} (at most {design.max_overshoot:.0%})"
+    else:
+        why = f"settled in {s.settle_s:.0f} s (at most {design.max_settle_s:g}, autopilot.design.max_settle_s)"
+    return f"the {s.size:g} step {why}"
+
+
+def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design: AutopilotDesign,
+         has_rudder: bool, engines: int = 1, envelope: tuple[float, float] | None = None) -> Tuning:
+    """Identify, design, compute the margins and verify (module docstring). A pitch or airspeed
+    loop of an automatic bandwidth whose step fails is designed again, its bandwidth lowered by
+    :data:`RETRY_FACTOR` after an overshoot or no settling and raised after a slow step (the
+    margins search still lowering it where they fail), up to :data:`RETRIES` times, and what it
+    chose is said in ``choices``."""
+    from harness.backends.jsbsim import JSBSimBackend
+
+    backend = JSBSimBackend(aircraft=name, sim_rate_hz=ii.SIM_RATE_HZ, root_dir=root)
+    flight = ii.Flight(airspeed_mps, alt_m)
+    plants, air = identify(backend, flight, has_rudder, design, engines)
+    feeds = crossfeeds(plants)
+    per_mps = plants.airspeed.a_v / plants.airspeed.b_v if plants.airspeed is not None else 0.0
+    start: dict[str, float] = {}
+    choices: list[str] = []
+    steps: dict[tuple[str, int], StepCheck] = {}
+    previous: dict[str, float] = {}
+    for attempt in range(RETRIES + 1):
+        loops, gains, problems = design_loops(plants, design, start)
+        settings = {**air, **gains, **feeds}
+        if problems:
+            return Tuning(plants, tuple(loops), (), settings, tuple(problems), feeds, tuple(choices))
+        changed = tuple(n for n in ("heading", "pitch", "airspeed")
+                        if any(previous.get(k) != v for k, v in gains.items() if _loop_of(k) == n))
+        previous = dict(gains)
+        checks = verify(backend, flight, settings, design, _taus(plants, loops, gains), per_mps, envelope, changed)
+        for c in checks:  # a heading step is known by its size; pitch's and airspeed's by the name
+            steps[(c.name, round(abs(c.size)) if c.name == "heading" else 0)] = c
+        failed = [c for c in steps.values() if not c.ok]
+        bws = {lp.loop: lp.bandwidth_radps for lp in loops}
+        retry = {}
+        for c in failed:
+            automatic = {"pitch": design.pitch.bandwidth_radps, "airspeed": design.airspeed.bandwidth_radps}
+            if c.name not in automatic or automatic[c.name] is not None or attempt == RETRIES:
+                continue
+            slow = math.isfinite(c.settle_s) and c.overshoot <= design.max_overshoot
+            retry[c.name] = bws[c.name] / RETRY_FACTOR if slow else bws[c.name] * RETRY_FACTOR
+            choices.append(f"{c.name}: {_step_problem(c, design)} at {bws[c.name]:.3g} rad/s: designed again "
+                           f"at {retry[c.name]:.3g} rad/s")
+        if not retry:
+            break
+        start.update(retry)
+    for c in steps.values():
+        if not c.ok:
+            problems.append(f"{c.name}: {_step_problem(c, design)}: {_what_to_try(c.name)}")
+    order = sorted(steps.values(), key=lambda c: ("heading", "pitch", "airspeed").index(c.name))
+    return Tuning(plants, tuple(loops), tuple(order), settings, tuple(problems), feeds, tuple(choices))
+
+
+def _loop_of(prop: str) -> str:
+    """The verified loop a gain belongs to (heading, pitch, airspeed; '' for the others)."""
+    if prop.startswith("ap/heading"):
+        return "heading"
+    if prop.startswith("ap/pitch"):
+        return "pitch"
+    return "airspeed" if prop.startswith("ap/airspeed") else ""

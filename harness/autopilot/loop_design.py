@@ -13,9 +13,10 @@ per unit of error, positive, and the autopilot supplies the signs.
 - pitch: ``theta'' = -a_th1 theta' - a_th2 theta + a_th3 de`` (``|a_th3|``: the autopilot flips
   the elevator's sign): ``s^2 + (a_th1 + kd |a_th3|) s + (a_th2 + kp |a_th3|)``, so
   ``kp = (w^2 - a_th2) / |a_th3|``, ``kd = (2 z w - a_th1) / |a_th3|`` (eq. 6.19-6.20);
-- airspeed from throttle with the pitch held: ``V' = -a_v V + b_v dt`` (eq. 6.32, an engine lag
-  beside it in the margins): the PI law closes ``s^2 + (a_v + b_v kp) s + b_v ki``, so
-  ``ki = w^2 / b_v``, ``kp = (2 z w - a_v) / b_v``;
+- airspeed from throttle with the pitch held: ``V' = -a_v V + b_v dt`` (eq. 6.32) through the
+  engine's lag: the PI whose loop crosses over at the declared frequency with its zero a quarter
+  below it (:func:`design_airspeed_crossover`; Beard & McLain's pole placement, ``ki = w^2 / b_v``,
+  ``kp = (2 z w - a_v) / b_v``, is :func:`design_airspeed`);
 - heading: ``psi' = (g/Va) phi``; ``phi_c = Va/(g tau) e_psi`` makes it first order with time
   constant ``tau = 1/w`` (the generic autopilot's ``ap/heading-tau-s``);
 - yaw (a rudder): the dutch roll ``beta' = Y_b beta - r``, ``r' = N_b beta + N_r r + N_dr dr``;
@@ -95,6 +96,22 @@ def design_airspeed(a_v: float, b_v: float, omega_radps: float, zeta: float) -> 
     """Airspeed-from-throttle PI (Beard & McLain eq. 6.32-6.33): ``kd_s`` 0."""
     _positive(b_v=b_v, omega_radps=omega_radps, zeta=zeta)
     return Pid(max(0.0, (2.0 * zeta * omega_radps - a_v) / b_v), 0.0, omega_radps ** 2 / b_v)
+
+
+def design_airspeed_crossover(a_v: float, b_v: float, engine_tau_s: float, crossover_radps: float,
+                              zero_ratio: float = 4.0) -> Pid:
+    """Airspeed-from-throttle PI ``kp (1 + w_z/s)`` whose loop on ``b_v/(s + a_v)`` and the engine
+    lag ``1/(tau s + 1)`` crosses over at ``crossover_radps``, its zero ``w_z`` ``zero_ratio``
+    below: ``kp = 1/|C1(jw) P(jw)|``. Beard & McLain's pole placement (:func:`design_airspeed`)
+    ignores the engine lag, which sets the loop's phase once ``w tau`` nears 1 (a piston engine's
+    propeller spins up in 1-3 s), and for a well-damped plant (``a_v > 2 zeta w``) leaves an
+    integral-only loop that settles in minutes."""
+    _positive(b_v=b_v, crossover_radps=crossover_radps, zero_ratio=zero_ratio)
+    w = crossover_radps
+    s = 1j * w
+    plant = b_v / (s + a_v) / (engine_tau_s * s + 1.0)
+    kp = 1.0 / abs((1.0 + (w / zero_ratio) / s) * plant)
+    return Pid(kp, 0.0, kp * w / zero_ratio)
 
 
 @dataclass(frozen=True)

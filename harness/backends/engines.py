@@ -47,20 +47,64 @@ def start_engines(model: Model, spec: AircraftSpec, dt_s: float) -> None:
     """Start every engine as ``spec.propulsion.start`` declares, with the airframe frozen; raise
     RuntimeError (one line: the engine, what it reached, what to try) when one is not running."""
     start = spec.propulsion.start
+    _frozen_run(model, spec, start.airspeed_mps, start.duration_s, dt_s,
+                lambda: set_throttles(model, spec, start.throttle))
+    check_started(model, spec)
+
+
+def _frozen_run(model: Model, spec: AircraftSpec, airspeed_mps: float, duration_s: float, dt_s: float,
+                levers: Callable[[], None]) -> None:
+    """Start every engine, then run ``duration_s`` with the airframe frozen at ``airspeed_mps`` of
+    relative wind, the declared levers and then ``levers()`` set."""
+    gear_up = spec.propulsion.levers.gear_up
+    if gear_up:  # before the initial conditions, which carry a kinematic gear's position over
+        model.set(jp.GEAR_CMD, 0.0)
+        model.set(jp.GEAR_POS, 0.0)
     model.set(jp.IC_ALT_SL, START_ALT_FT)
-    model.set(jp.IC_VT, start.airspeed_mps * jp.FT_PER_M)
+    model.set(jp.IC_VT, airspeed_mps * jp.FT_PER_M)
     model.run_ic()
-    if start.method == "set_running":
+    if spec.propulsion.start.method == "set_running":
         model.set(jp.SET_RUNNING, -1.0)  # every engine: a piston's magnetos and mixture, a turbine's spool
+    set_levers(model, spec)
     saved = [model.get(p) for p in jp.INTEGRATORS]
     for p in jp.INTEGRATORS:
         model.set(p, 0.0)
-    set_throttles(model, spec, start.throttle)
-    for _ in range(int(round(start.duration_s / dt_s))):
+    levers()
+    for _ in range(int(round(duration_s / dt_s))):
         model.run()
     for p, v in zip(jp.INTEGRATORS, saved, strict=False):
         model.set(p, v)
-    check_started(model, spec)
+
+
+def set_levers(model: Model, spec: AircraftSpec) -> None:
+    """The declared mixture and propeller blade on every engine that has them (``propulsion.levers``)."""
+    levers = spec.propulsion.levers
+    for i in range(spec.propulsion.count):
+        if levers.mixture is not None and model.has(jp.mixture_cmd(i)):
+            model.set(jp.mixture_cmd(i), levers.mixture)
+        if levers.propeller_blade_deg is not None and model.has(jp.blade_angle(i)):
+            model.set(jp.constant_speed_mode(i), 0.0)
+            model.set(jp.blade_angle(i), levers.propeller_blade_deg)
+
+
+def governed_blade_deg(model: Model, spec: AircraftSpec, airspeed_mps: float, dt_s: float,
+                       duration_s: float = 5.0) -> tuple[float, ...]:
+    """The blade angle of each engine's propeller (nan: none) after its own governor has held the
+    propeller's maximum rpm (``fcs/advance-cmd-norm`` 1) for ``duration_s`` at full throttle with
+    the airframe frozen at ``airspeed_mps`` of relative wind: the pitch a constant-speed propeller
+    takes for the engine's full power there (``propulsion.levers.propeller_blade_deg``)."""
+    n = spec.propulsion.count
+
+    def full_power() -> None:
+        for i in range(n):
+            if model.has(jp.constant_speed_mode(i)):
+                model.set(jp.constant_speed_mode(i), 1.0)
+            if model.has(jp.advance_cmd(i)):
+                model.set(jp.advance_cmd(i), 1.0)
+        set_throttles(model, spec, 1.0)
+
+    _frozen_run(model, spec, airspeed_mps, duration_s, dt_s, full_power)
+    return tuple(model.get(jp.blade_angle(i)) if model.has(jp.blade_angle(i)) else math.nan for i in range(n))
 
 
 def check_started(model: Model, spec: AircraftSpec) -> None:

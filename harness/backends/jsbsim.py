@@ -377,6 +377,13 @@ class JSBSimBackend(BackendBase):
             if not self._fdm.set_output_directive(str(path)):
                 raise ValueError(f"JSBSim refused the output directive {xml.strip()!r}")
 
+    def governed_blade_deg(self, airspeed_mps: float) -> tuple[float, ...]:
+        """Each propeller's blade angle under its own governor at full power and ``airspeed_mps``
+        (:func:`harness.backends.engines.governed_blade_deg`), on a fresh model."""
+        self._load()
+        self._fresh = False  # the next initialize starts from a clean model
+        return engine_start.governed_blade_deg(self._model, self.spec, airspeed_mps, self.dt_s)
+
     def get_property(self, prop: jp.Prop) -> float:
         """Read any catalogued property (tests and diagnostics; not for the hot loop)."""
         return self._get(prop)

@@ -127,6 +127,30 @@ def engine_running(engine: int) -> Prop:
     return Prop(f"propulsion/engine[{engine}]/set-running", "0/1")
 
 
+def mixture_cmd(engine: int) -> Prop:
+    """Engine ``engine``'s mixture lever (a piston engine's; 1 full rich)."""
+    return Prop(f"fcs/mixture-cmd-norm[{engine}]", "0..1", "mixture lever")
+
+
+def advance_cmd(engine: int) -> Prop:
+    """Engine ``engine``'s propeller lever: a governor's rpm, minrpm at 0 to maxrpm at 1."""
+    return Prop(f"fcs/advance-cmd-norm[{engine}]", "0..1", "propeller lever")
+
+
+def constant_speed_mode(engine: int) -> Prop:
+    """1: engine ``engine``'s variable-pitch propeller is governed; 0: its blade angle is held."""
+    return Prop(f"propulsion/engine[{engine}]/constant-speed-mode", "0/1")
+
+
+def blade_angle(engine: int) -> Prop:
+    """Engine ``engine``'s propeller blade angle (held where the constant-speed mode is 0)."""
+    return Prop(f"propulsion/engine[{engine}]/blade-angle", "deg")
+
+
+GEAR_CMD = Prop("gear/gear-cmd-norm", "0..1", "landing gear lever, 1 down")
+GEAR_POS = Prop("gear/gear-pos-norm", "0..1", "landing gear position, 1 down")
+
+
 # ---------------------------------------------------------------- trim
 DO_SIMPLE_TRIM = Prop("simulation/do_simple_trim", "mode")
 

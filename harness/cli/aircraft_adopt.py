@@ -117,6 +117,8 @@ def _build(args: argparse.Namespace, name: str, root: Path, final: Path, staging
     print(f"  engines  {len(found.engines)}: {engines}")
     print(f"  wiring   Systems/aapf_wiring.xml: {found.redirected} reads of the pilot commands "
           "now read pilot + autopilot")
+    if found.levers.governed:
+        _write_blade(name, staging, found)
     code = _write_envelope(name, staging, found, rel)
     os.rename(folder, final)  # under the lock, into a name checked missing at its start
     print(f"next: {PROG} tune {name}, then {PROG} check {name}")
@@ -141,6 +143,32 @@ def cmd_check(args: argparse.Namespace) -> int:
         return EXIT_FAILED
     print(f"{args.name}: flyable (every check above passed)")
     return 0
+
+
+def _write_blade(name: str, root: Path, found) -> None:
+    """Measure the blade angle the model's governor holds at full power
+    (harness.backends.engines.governed_blade_deg) and declare it as the propeller lever (left
+    null, said on stderr, where it cannot be measured: the envelope is then the coarse stop's)."""
+    import math
+
+    from harness.airframes.adopt import propulsion_block
+    from harness.airframes.levers import GOVERNED_AT_MPS
+    from harness.backends.jsbsim import JSBSimBackend
+    from harness.core.aircraft import replace_section
+
+    try:
+        blades = JSBSimBackend(aircraft=name, root_dir=root).governed_blade_deg(GOVERNED_AT_MPS)
+    except (RuntimeError, ValueError) as err:
+        print(f"{PROG}: note: {name}: its propellers' blade could not be measured: {' '.join(str(err).split())}",
+              file=sys.stderr)
+        return
+    measured = [b for b in blades if math.isfinite(b)]
+    if not measured:
+        return
+    blade = sum(measured) / len(measured)
+    replace_section(name, "propulsion", propulsion_block(found, blade), root)
+    print(f"  propeller blade held at {blade:.4g} deg (its governor's at maximum rpm, full throttle, "
+          f"{GOVERNED_AT_MPS:g} m/s)")
 
 
 def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:

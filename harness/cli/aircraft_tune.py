@@ -57,6 +57,8 @@ def margins_table(name: str, tuning) -> str:
     if tuning.crossfeeds:
         feeds = ", ".join(f"{k.removeprefix('ap/')} {v:.3g}" for k, v in tuning.crossfeeds.items())
         lines += ["", f"crossfeeds (feed-forward, no loop): {feeds}"]
+    if tuning.choices:
+        lines += ["", "redesigned after a failed step: " + "; ".join(tuning.choices)]
     lines += ["", "| step (closed loop, JSBSim) | size | settle s (5 %) | overshoot | max sideslip deg | |",
               "|---|---|---|---|---|---|"]
     units = {"heading": "deg", "pitch": "deg", "airspeed": "m/s"}
@@ -79,6 +81,13 @@ def settings_block(name: str, settings: Mapping[str, float], kept: Mapping[str, 
         out.append("    # kept")
         out += [f"    {k}: {v:.6g}" for k, v in kept.items()]
     return "\n".join(out) + "\n"
+
+
+def tuning_speeds(envelope) -> list[float]:
+    """Where tune designs the loops, in order: the cruise, then the middle of its upper half,
+    then of its lower half (rounded to 0.01 m/s)."""
+    lo, mid, hi = envelope.min_level_mps, envelope.cruise_mps, envelope.max_level_mps
+    return [mid, round(0.5 * (mid + hi), 2), round(0.5 * (lo + mid), 2)]
 
 
 def _error(message: str) -> int:
@@ -112,12 +121,27 @@ def cmd_tune(args: argparse.Namespace) -> int:
     from harness.autopilot.inner_identify import IdentificationError
     from harness.autopilot.inner_tune import tune
 
-    try:
-        t = tune(args.name, project_root(), airspeed, alt, spec.autopilot.design,
-                 has_rudder=spec.surfaces.rudder_pos is not None, engines=engines)
-    except IdentificationError as err:
-        print(f"{PROG}: tune {args.name} failed: {err}", file=sys.stderr)
+    bounds = (envelope.min_level_mps, envelope.max_level_mps) if envelope is not None else None
+    # the declared speed, or the cruise and then two others of the envelope where the cruise fails
+    speeds = [airspeed] if args.airspeed is not None or envelope is None else tuning_speeds(envelope)
+    tried: list[str] = []
+    for v in speeds:
+        try:
+            t = tune(args.name, project_root(), v, alt, spec.autopilot.design,
+                     has_rudder=spec.surfaces.rudder_pos is not None, engines=engines, envelope=bounds)
+        except IdentificationError as err:
+            tried.append(f"at {v:g} m/s: {err}")
+            continue
+        if not t.problems or v == speeds[-1]:
+            break
+        tried.append(f"at {v:g} m/s: " + "; ".join(t.problems))
+    else:
+        for line in tried:
+            print(f"{PROG}: tune {args.name} failed {line}", file=sys.stderr)
         return EXIT_FAILED
+    airspeed = v
+    for line in tried:
+        print(f"{PROG}: tune {args.name}: note: not tuned {line}; tried the next speed", file=sys.stderr)
     print(margins_table(args.name, t))
     if t.problems:
         for problem in t.problems:

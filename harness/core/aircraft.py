@@ -159,13 +159,29 @@ class Start(ConfigModel):
 SPIN_UP_MIN_RPM = 1000.0  # a running electric propeller; its trim marches the rpm in 0.5 s steps
 
 
+class Levers(ConfigModel):
+    """The engine, propeller and gear levers, set on every engine before each start (null or
+    false: the model's own). ``mixture``: ``fcs/mixture-cmd-norm[i]``. ``propeller_blade_deg``:
+    each variable-pitch propeller's blade held at this angle (its constant-speed mode off), for
+    JSBSim's trim cannot hold a governed propeller (its engine steady state marches in 0.5 s
+    steps, between which the governor swings the blade from stop to stop until the engine
+    stops; at the governor's minimum, ``fcs/advance-cmd-norm`` 0, the blade sits at the coarse
+    stop). ``gear_up``: a retractable gear up (``gear/gear-cmd-norm`` and ``-pos-norm`` 0)."""
+
+    mixture: Annotated[float, Number, Field(ge=0.0, le=1.0, allow_inf_nan=False)] | None = None
+    propeller_blade_deg: Annotated[float, Number, Field(ge=-30.0, le=90.0, allow_inf_nan=False)] | None = None
+    gear_up: bool = False
+
+
 class Propulsion(ConfigModel):
     """The model's engines (the kind of each, in the order of its ``<engine>`` elements; the
-    throttle ``fcs/throttle-cmd-norm[i]`` of each is written in the start and the trim) and how
-    they are started. The default is one electric motor spun up (both shipped aircraft)."""
+    throttle ``fcs/throttle-cmd-norm[i]`` of each is written in the start and the trim), how
+    they are started, and their levers. The default is one electric motor spun up, no lever set
+    (both shipped aircraft)."""
 
     engines: Annotated[tuple[EngineKind, ...], Field(min_length=1, max_length=16)] = ("electric",)
     start: Start = Start()
+    levers: Levers = Levers()
 
     @model_validator(mode="after")
     def _startable(self) -> Propulsion:

@@ -36,9 +36,9 @@ class HeadingDesign(ConfigModel):
 
 
 class AirspeedDesign(ConfigModel):
-    bandwidth_radps: PositiveFloat | None = None  # null: the pitch loop's / separation, below the engine lag
-    damping: Damping = 1.0
+    bandwidth_radps: PositiveFloat | None = None  # the crossover; null: the pitch loop's / separation, lowered
     separation: Separation = 10.0
+    zero_ratio: Annotated[float, Field(ge=1.0, le=20.0)] = 4.0  # the PI's zero this many times below the crossover
 
 
 class YawDesign(ConfigModel):
@@ -55,7 +55,8 @@ class MarginsRequired(ConfigModel):
 class AutopilotDesign(ConfigModel):
     """The design targets of every inner loop; ``integrator_ratio``: each integrator's zero
     this many times below its loop's bandwidth; ``max_overshoot``: of the verifying step
-    responses, as a fraction of the step."""
+    responses, as a fraction of the step; ``max_settle_s``: the latest a verifying pitch or airspeed
+    step may settle (the heading steps' time is the turn's, at the bank limit)."""
 
     roll: RollDesign = RollDesign()
     pitch: PitchDesign = PitchDesign()
@@ -65,3 +66,4 @@ class AutopilotDesign(ConfigModel):
     margins: MarginsRequired = MarginsRequired()
     integrator_ratio: PositiveFloat = 10.0
     max_overshoot: PositiveFloat = 0.25
+    max_settle_s: PositiveFloat = 20.0  # a pitch or airspeed step settling later (into 5 %) is refused

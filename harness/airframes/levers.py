@@ -1,0 +1,100 @@
+"""The levers a JSBSim model has besides the throttle, found in its XML for ``aapf-aircraft new``
+(the declaration's ``propulsion.levers``, :class:`harness.core.aircraft.Levers`): a piston
+engine's mixture, a constant-speed propeller, a retractable gear. No JSBSim here; the blade angle
+a governed propeller is held at is measured on the model afterwards
+(:func:`harness.backends.engines.governed_blade_deg`).
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+from harness.airframes.fcs_graph import find_file, xml_name
+
+# the relative wind at which a governed propeller's blade is measured at full power: the top of
+# the level-flight range of the targeted light aircraft (pa28, c310, Camel 50-65 m/s), so that the
+# held blade keeps the propeller near its maximum rpm where the power is needed most
+GOVERNED_AT_MPS = 50.0
+
+
+@dataclass(frozen=True)
+class ModelLevers:
+    """What :func:`find_levers` found, each with how (the declaration's comments)."""
+
+    mixture: bool  # a piston engine
+    governed: tuple[str, ...]  # each constant-speed propeller: file, pitch and rpm range
+    gear_up: bool  # a retractable gear
+    gear_how: str = ""
+
+    @property
+    def any(self) -> bool:
+        return self.mixture or bool(self.governed) or self.gear_up
+
+
+def _number(el: ET.Element, tag: str) -> float | None:
+    child = el.find(tag)
+    try:
+        return float((child.text or "").strip()) if child is not None else None
+    except ValueError:
+        return None
+
+
+def constant_speed(propeller: ET.Element) -> str | None:
+    """``"pitch 11-27 deg, 700-2700 rpm"`` for a propeller JSBSim governs (a variable pitch with
+    an rpm range or ``<constspeed>``, as FGPropeller reads it), else None."""
+    if propeller.tag != "propeller":
+        return None
+    lo, hi = _number(propeller, "minpitch"), _number(propeller, "maxpitch")
+    if lo is None or hi is None or lo == hi:
+        return None
+    rpm_lo, rpm_hi, flag = _number(propeller, "minrpm"), _number(propeller, "maxrpm"), _number(propeller, "constspeed")
+    governed = (rpm_lo is not None or rpm_hi is not None) if flag is None else flag != 0
+    if not governed:
+        return None
+    rpm = f", {rpm_lo:g}-{rpm_hi:g} rpm" if rpm_lo is not None and rpm_hi is not None else ""
+    return f"pitch {lo:g}-{hi:g} deg{rpm}"
+
+
+def find_levers(root: ET.Element, model_dir: Path, package_root: Path | None, kinds: list[str]) -> ModelLevers:
+    """The levers of the model whose root element is ``root`` (its files looked up from
+    ``model_dir`` as JSBSim does), ``kinds`` the kind of each engine."""
+    governed = []
+    propulsion = root.find("propulsion")
+    for engine in ([] if propulsion is None else propulsion.findall("engine")):
+        thruster = engine.find("thruster")
+        if thruster is None or not thruster.get("file"):
+            continue
+        path = find_file(thruster.get("file", ""), model_dir, "engine", package_root)
+        try:
+            prop = ET.parse(path).getroot() if path is not None else None
+        except (ET.ParseError, OSError):
+            prop = None
+        how = constant_speed(prop) if prop is not None else None
+        if how is not None:
+            governed.append(f"{xml_name(thruster.get('file', ''))} ({how})")
+    retractable = [c.get("name", "?") for c in root.iter("contact")
+                   if c.get("type", "BOGEY").upper() == "BOGEY" and (_number(c, "retractable") or 0) != 0]
+    how = f"{len(retractable)} retractable <contact> (<retractable>1: {', '.join(retractable)})" if retractable else ""
+    return ModelLevers("piston" in kinds, tuple(governed), bool(retractable), how)
+
+
+def levers_block(levers: ModelLevers, blade_deg: float | None = None) -> list[str]:
+    """The ``levers:`` lines of the ``propulsion:`` section (two-space indented), empty where
+    the model has none."""
+    if not levers.any:
+        return []
+    out = ["  levers:   # set on every engine before each start (docs/aircraft.md, \"aircraft.yaml\")"]
+    if levers.mixture:
+        out.append("    mixture: 1   # a piston engine: full rich, JSBSim's piston model's most power low down")
+    if levers.governed:
+        props = "; ".join(levers.governed)
+        if blade_deg is None:
+            out.append(f"    propeller_blade_deg: null   # constant-speed {props}: not measured yet")
+        else:
+            out.append(f"    propeller_blade_deg: {blade_deg:.4g}   # constant-speed {props}: the blade its governor "
+                       f"holds at maximum rpm, full throttle and {GOVERNED_AT_MPS:g} m/s, held fixed")
+    if levers.gear_up:
+        out.append(f"    gear_up: true   # {levers.gear_how}: up, as in cruise")
+    return out
