@@ -44,7 +44,7 @@ def test_the_j3cub_is_adopted_tuned_checked_and_flown_with_no_file_edited(tmp_pa
     # the Cub (stall about 17 m/s, 65 hp): level flight from the stall to full throttle
     assert 15.0 < env["min_level_mps"] < 20.0 < 40.0 < env["max_level_mps"] < 50.0, env
     assert env["min_level_mps"] < env["cruise_mps"] < env["max_level_mps"]
-    assert decl["propulsion"] == {"engines": ["piston"], "start": {"method": "set_running"}}
+    assert decl["propulsion"] == {"engines": ["piston"], "start": {"method": "set_running"}, "levers": {"mixture": 1}}
     assert decl["trim"]["mode"] == "full" and decl["surfaces"]["rudder_pos"] == "fcs/rudder-pos-rad"
 
     assert aircraft(["tune", "cub"]) == 0

@@ -27,7 +27,7 @@ def _tuning() -> Tuning:
     bad = ld.Margins(9.0, 20.0, 3.0, 12.0)
     loops = (LoopResult("roll", {"ap/roll-kp": 0.5}, "omega_n 4 rad/s, zeta 0.90", m, True),
              LoopResult("pitch", {"ap/pitch-kp": 1.0}, "omega_n 6 rad/s, zeta 0.70", bad, False))
-    steps = (StepCheck("heading", 10.0, 2.5, 0.01, True), StepCheck("pitch", 3.0, math.nan, 0.0, False))
+    steps = (StepCheck("heading", 10.0, 2.5, 0.01, True, airspeed_mps=30.0), StepCheck("pitch", 3.0, math.nan, 0.0, False))
     return Tuning(plants, loops, steps, {"ap/roll-kp": 0.5, "ap/pitch-kp": 1.0}, ("pitch: margins not met",))
 
 
@@ -35,8 +35,8 @@ def test_the_table_says_each_loops_margins_and_verdict():
     text = ct.margins_table("cub", _tuning())
     assert "| roll | roll-kp 0.5 | omega_n 4 rad/s, zeta 0.90 | 3 | 60 | 12.5 | met |" in text
     assert "| pitch | pitch-kp 1 | omega_n 6 rad/s, zeta 0.70 | 9 | 20 | 3.0 | NOT MET |" in text
-    assert "| heading | 10 deg | 2.50 | 1% | - | ok |" in text
-    assert "| pitch | 3 deg | - | 0% | - | FAILED |" in text
+    assert "| heading | 10 deg | 2.50 | 1% | - | 30 | ok |" in text
+    assert "| pitch | 3 deg | - | 0% | - | - | FAILED |" in text
 
 
 def test_the_settings_block_keeps_what_it_did_not_tune():

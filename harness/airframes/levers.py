@@ -1,6 +1,6 @@
 """The levers a JSBSim model has besides the throttle, found in its XML for ``aapf-aircraft new``
 (the declaration's ``propulsion.levers``, :class:`harness.core.aircraft.Levers`): a piston
-engine's mixture, a constant-speed propeller, a retractable gear. No JSBSim here; the blade angle
+engine's mixture and its constant-speed propeller, a retractable gear. No JSBSim here; the blade angle
 a governed propeller is held at is measured on the model afterwards
 (:func:`harness.backends.engines.governed_blade_deg`).
 """
@@ -62,9 +62,11 @@ def find_levers(root: ET.Element, model_dir: Path, package_root: Path | None, ki
     ``model_dir`` as JSBSim does), ``kinds`` the kind of each engine."""
     governed = []
     propulsion = root.find("propulsion")
-    for engine in ([] if propulsion is None else propulsion.findall("engine")):
+    for engine, kind in zip([] if propulsion is None else propulsion.findall("engine"), kinds, strict=False):
         thruster = engine.find("thruster")
-        if thruster is None or not thruster.get("file"):
+        # a piston engine's only: a turbine's governed propeller held at its blade trims nowhere
+        # (C130 at 13 deg: udot/throttle at 48-100 m/s), and with its governor it trims
+        if kind != "piston" or thruster is None or not thruster.get("file"):
             continue
         path = find_file(thruster.get("file", ""), model_dir, "engine", package_root)
         try:

@@ -255,29 +255,41 @@ def preloaded_step(first: float, second: float, at_s: float = PRELOAD_S) -> Sche
 
 
 def identify_actuator(record: Callable[[Schedule, float], Record], surface: str, axis: str) -> tuple[Actuator, float]:
-    """The actuator of ``surface`` and the smallest command step (of :data:`ACTUATOR_STEPS`) that
-    moves it. A 0.05 step that a linear fit explains is the answer; else (a hysteresis band, a
-    deadband, a rate limit swallowing it) the smallest step that moves the surface is found and a
-    second step of the same size, after it, is fitted (:func:`preloaded_step`): beyond the band
-    the surface follows the command's increments."""
-    first = record(step(ACTUATOR_STEPS[0]), 0.5)
-    try:
-        return fit_actuator(first, surface, axis), ACTUATOR_STEPS[0]
-    except IdentificationError:
-        pass
+    """The actuator of ``surface`` and the smallest command step of :data:`ACTUATOR_STEPS` that
+    moves it, from that step and a second one of the same size after it (:func:`preloaded_step`).
+    The fit starts where the surface starts moving and has a constant beside the lag's terms:
+    past a hysteresis band or a deadband the surface follows the command less a constant (c172x's
+    elevator, 0.05 rad of hysteresis on 0.34 rad of travel, does not move for a 0.05 step, and a
+    band narrower than the step would shrink the gain of a fit without the constant)."""
     for size in ACTUATOR_STEPS:
         rec = record(preloaded_step(size, size), PRELOAD_S + 0.5)
-        k1 = int(round(PRELOAD_S / rec_dt(rec)))
-        moved = rec[surface][k1] - rec[surface][0]
-        if abs(moved) < 1e-6:
+        d = rec[surface] - rec[surface][0]
+        moving = np.flatnonzero(np.abs(d) > 1e-9)
+        if len(moving) == 0 or moving[0] > len(d) // 2:
             continue
-        tail = {k: v[k1:] - v[k1] for k, v in rec.items()}
-        tail["time_s"] = rec["time_s"][k1:]
+        k0 = int(moving[0])  # the first frame moved: from it on the surface is past the band
         try:
-            return fit_actuator(tail, surface, axis), size
+            return _fit_moving(d[k0:], rec["u"][k0:], rec_dt(rec), surface, axis), size
         except IdentificationError:
             continue
-    return fit_actuator(first, surface, axis), ACTUATOR_STEPS[0]  # raises: the surface does not follow
+    raise IdentificationError(
+        f"{axis} actuator: a command step of up to {ACTUATOR_STEPS[-1]:g} does not move "
+        f"{surface.removesuffix('_rad')} (surfaces.{surface.replace('_rad', '_pos')} of aircraft.yaml) as a "
+        "lagged gain; check the declared surface property and the FCS wiring")
+
+
+def _fit_moving(d: np.ndarray, u: np.ndarray, dt: float, surface: str, axis: str) -> Actuator:
+    """The lag and gain of ``d`` after ``u`` (:func:`fit_actuator`'s model) with a constant; a
+    surface that follows the command at once is its static gain (with a constant)."""
+    ones = np.ones(len(d) - 1)
+    coef, r2, _ = _lstsq(d[1:], {"c": d[:-1], "b": u[1:] + u[:-1], "e": ones})
+    c, b = coef["c"], coef["b"]
+    if abs(c) >= 1e-6 and abs(b) >= 1e-9 and r2 >= MIN_R2 and -1.0 < c < 1.0:
+        return Actuator(2.0 * b / (1.0 - c), dt * (1.0 + c) / (2.0 * (1.0 - c)))
+    static, r2_static, _ = _lstsq(d[1:], {"g": u[1:], "e": ones})
+    if abs(static["g"]) < 1e-9 or r2_static < MIN_R2:
+        raise IdentificationError(f"{axis} actuator: {surface.removesuffix('_rad')} does not follow the command")
+    return Actuator(static["g"], 0.0)
 
 
 def rec_dt(rec: Record) -> float:

@@ -65,6 +65,7 @@ class StepCheck:
     overshoot: float
     ok: bool
     max_beta_deg: float = math.nan
+    airspeed_mps: float = math.nan  # the trimmed speed it was flown from
 
 
 @dataclass(frozen=True)
@@ -76,6 +77,7 @@ class Tuning:
     problems: tuple[str, ...]
     crossfeeds: Mapping[str, float] = field(default_factory=dict)
     choices: tuple[str, ...] = ()  # the redesigns after a failed step, in order
+    across: tuple[str, ...] = ()  # the steps that fail near the envelope's ends (reported, not refused)
 
 
 def _meets(m: ld.Margins, design: AutopilotDesign) -> bool:
@@ -421,8 +423,19 @@ def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: Au
         over = max(0.0, max(values) - size) / size
         ok = (math.isfinite(settle) and over <= design.max_overshoot
               and (name == "heading" or settle <= design.max_settle_s))
-        out.append(StepCheck(name, sign * size, settle, over, ok, math.degrees(beta)))
+        out.append(StepCheck(name, sign * size, settle, over, ok, math.degrees(beta), v))
     return out
+
+
+def verification_speeds(airspeed_mps: float, envelope: tuple[float, float] | None) -> list[float]:
+    """Besides the tuning speed, the low and the high end of the envelope, a tenth of its width
+    inside each (rounded to 0.01 m/s; none without an envelope): one set of gains, scaled with
+    the dynamic pressure by the generic autopilot, must hold across it."""
+    if envelope is None:
+        return []
+    lo, hi = envelope
+    ends = [round(lo + 0.1 * (hi - lo), 2), round(hi - 0.1 * (hi - lo), 2)]
+    return [v for v in ends if abs(v - airspeed_mps) > 0.05 * (hi - lo)]
 
 
 RETRIES = 4  # redesigns of a loop whose verifying step fails, each at another bandwidth
@@ -471,7 +484,14 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
     per_mps = plants.airspeed.a_v / plants.airspeed.b_v if plants.airspeed is not None else 0.0
     start: dict[str, float] = {}
     choices: list[str] = []
-    steps: dict[tuple[str, int], StepCheck] = {}
+    steps: dict[tuple[float, str, int], StepCheck] = {}
+    flights = [flight]
+    for v in verification_speeds(airspeed_mps, envelope):
+        f = ii.Flight(v, alt_m)
+        if backend.initialize(InitialConditions(52.0, 21.0, alt_m, 0.0, v), f.limits()).ok:
+            flights.append(f)
+        else:
+            choices.append(f"not verified at {v:g} m/s: the model does not trim there")
     previous: dict[str, float] = {}
     for attempt in range(RETRIES + 1):
         loops, gains, problems = design_loops(plants, design, start)
@@ -481,28 +501,37 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
         changed = tuple(n for n in ("heading", "pitch", "airspeed")
                         if any(previous.get(k) != v for k, v in gains.items() if _loop_of(k) == n))
         previous = dict(gains)
-        checks = verify(backend, flight, settings, design, _taus(plants, loops, gains), per_mps, envelope, changed)
-        for c in checks:  # a heading step is known by its size; pitch's and airspeed's by the name
-            steps[(c.name, round(abs(c.size)) if c.name == "heading" else 0)] = c
+        taus = _taus(plants, loops, gains)
+        for c in verify(backend, flight, settings, design, taus, per_mps, envelope, changed):
+            # a heading step is known by its size; pitch's and airspeed's by the name
+            steps[(airspeed_mps, c.name, round(abs(c.size)) if c.name == "heading" else 0)] = c
         failed = [c for c in steps.values() if not c.ok]
         bws = {lp.loop: lp.bandwidth_radps for lp in loops}
         retry = {}
         for c in failed:
+            if c.name in retry:
+                continue
             automatic = {"pitch": design.pitch.bandwidth_radps, "airspeed": design.airspeed.bandwidth_radps}
             if c.name not in automatic or automatic[c.name] is not None or attempt == RETRIES:
                 continue
             slow = math.isfinite(c.settle_s) and c.overshoot <= design.max_overshoot
             retry[c.name] = bws[c.name] / RETRY_FACTOR if slow else bws[c.name] * RETRY_FACTOR
-            choices.append(f"{c.name}: {_step_problem(c, design)} at {bws[c.name]:.3g} rad/s: designed again "
-                           f"at {retry[c.name]:.3g} rad/s")
+            choices.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s with "
+                           f"{bws[c.name]:.3g} rad/s: designed again at {retry[c.name]:.3g} rad/s")
         if not retry:
             break
         start.update(retry)
     for c in steps.values():
         if not c.ok:
-            problems.append(f"{c.name}: {_step_problem(c, design)}: {_what_to_try(c.name)}")
-    order = sorted(steps.values(), key=lambda c: ("heading", "pitch", "airspeed").index(c.name))
-    return Tuning(plants, tuple(loops), tuple(order), settings, tuple(problems), feeds, tuple(choices))
+            problems.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s: {_what_to_try(c.name)}")
+    across: list[str] = []
+    if not problems:  # the same gains (the autopilot scales them with the dynamic pressure) at both ends
+        for f in flights[1:]:
+            checks = verify(backend, f, settings, design, taus, per_mps, envelope)
+            steps |= {(f.airspeed_mps, c.name, k): c for k, c in enumerate(checks)}
+            across += [f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s" for c in checks if not c.ok]
+    order = list(steps.values())  # by speed as flown (the tuning speed first), each in verify's order
+    return Tuning(plants, tuple(loops), tuple(order), settings, tuple(problems), feeds, tuple(choices), tuple(across))
 
 
 def _loop_of(prop: str) -> str:

@@ -59,12 +59,14 @@ def margins_table(name: str, tuning) -> str:
         lines += ["", f"crossfeeds (feed-forward, no loop): {feeds}"]
     if tuning.choices:
         lines += ["", "redesigned after a failed step: " + "; ".join(tuning.choices)]
-    lines += ["", "| step (closed loop, JSBSim) | size | settle s (5 %) | overshoot | max sideslip deg | |",
-              "|---|---|---|---|---|---|"]
+    if tuning.across:
+        lines += ["", "near the envelope's ends, not holding (reported, not refused): " + "; ".join(tuning.across)]
+    lines += ["", "| step (closed loop, JSBSim) | size | settle s (5 %) | overshoot | max sideslip deg | from m/s | |",
+              "|---|---|---|---|---|---|---|"]
     units = {"heading": "deg", "pitch": "deg", "airspeed": "m/s"}
     for s in tuning.steps:
         lines.append(f"| {s.name} | {s.size:g} {units[s.name]} | {_g(s.settle_s, '.2f')} | {s.overshoot:.0%} "
-                     f"| {_g(s.max_beta_deg, '.1f')} | {'ok' if s.ok else 'FAILED'} |")
+                     f"| {_g(s.max_beta_deg, '.1f')} | {_g(s.airspeed_mps, 'g')} | {'ok' if s.ok else 'FAILED'} |")
     return "\n".join(lines)
 
 
