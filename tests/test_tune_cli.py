@@ -27,7 +27,8 @@ def _tuning() -> Tuning:
     bad = ld.Margins(9.0, 20.0, 3.0, 12.0)
     loops = (LoopResult("roll", {"ap/roll-kp": 0.5}, "omega_n 4 rad/s, zeta 0.90", m, True),
              LoopResult("pitch", {"ap/pitch-kp": 1.0}, "omega_n 6 rad/s, zeta 0.70", bad, False))
-    steps = (StepCheck("heading", 10.0, 2.5, 0.01, True, airspeed_mps=30.0), StepCheck("pitch", 3.0, math.nan, 0.0, False))
+    steps = (StepCheck("heading", 10.0, 2.5, 0.01, True, airspeed_mps=30.0),
+             StepCheck("pitch", 3.0, math.nan, 0.0, False))
     return Tuning(plants, loops, steps, {"ap/roll-kp": 0.5, "ap/pitch-kp": 1.0}, ("pitch: margins not met",))
 
 
