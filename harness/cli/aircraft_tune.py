@@ -57,12 +57,16 @@ def margins_table(name: str, tuning) -> str:
     if tuning.crossfeeds:
         feeds = ", ".join(f"{k.removeprefix('aapf/')} {v:.3g}" for k, v in tuning.crossfeeds.items())
         lines += ["", f"crossfeeds (feed-forward, no loop): {feeds}"]
-    lines += ["", "| step (closed loop, JSBSim) | size | settle s (5 %) | overshoot | max sideslip deg | |",
-              "|---|---|---|---|---|---|"]
+    if tuning.choices:
+        lines += ["", "redesigned after a failed step: " + "; ".join(tuning.choices)]
+    if tuning.across:
+        lines += ["", "near the envelope's ends, not holding (reported, not refused): " + "; ".join(tuning.across)]
+    lines += ["", "| step (closed loop, JSBSim) | size | settle s (5 %) | overshoot | max sideslip deg | from m/s | |",
+              "|---|---|---|---|---|---|---|"]
     units = {"heading": "deg", "pitch": "deg", "airspeed": "m/s"}
     for s in tuning.steps:
         lines.append(f"| {s.name} | {s.size:g} {units[s.name]} | {_g(s.settle_s, '.2f')} | {s.overshoot:.0%} "
-                     f"| {_g(s.max_beta_deg, '.1f')} | {'ok' if s.ok else 'FAILED'} |")
+                     f"| {_g(s.max_beta_deg, '.1f')} | {_g(s.airspeed_mps, 'g')} | {'ok' if s.ok else 'FAILED'} |")
     return "\n".join(lines)
 
 
@@ -97,6 +101,13 @@ def design_failure(err: Exception) -> str:
     return f"the design of the inner loops stopped: {type(err).__name__}: {text[:300]}"
 
 
+def tuning_speeds(envelope) -> list[float]:
+    """Where tune designs the loops, in order: the cruise, then the middle of its upper half,
+    then of its lower half (rounded to 0.01 m/s)."""
+    lo, mid, hi = envelope.min_level_mps, envelope.cruise_mps, envelope.max_level_mps
+    return [mid, round(0.5 * (mid + hi), 2), round(0.5 * (lo + mid), 2)]
+
+
 def _error(message: str) -> int:
     print(f"{PROG}: error: {message}", file=sys.stderr)
     return EXIT_BAD_INPUT
@@ -128,15 +139,30 @@ def cmd_tune(args: argparse.Namespace) -> int:
     from harness.autopilot.inner_identify import IdentificationError
     from harness.autopilot.inner_tune import tune
 
-    try:
-        t = tune(args.name, project_root(), airspeed, alt, spec.autopilot.design,
-                 has_rudder=spec.surfaces.rudder_pos is not None, engines=engines)
-    except IdentificationError as err:
-        print(f"{PROG}: tune {args.name} failed: {err}", file=sys.stderr)
+    bounds = (envelope.min_level_mps, envelope.max_level_mps) if envelope is not None else None
+    # the declared speed, or the cruise and then two others of the envelope where the cruise fails
+    speeds = [airspeed] if args.airspeed is not None or envelope is None else tuning_speeds(envelope)
+    tried: list[str] = []
+    for v in speeds:
+        try:
+            t = tune(args.name, project_root(), v, alt, spec.autopilot.design,
+                     has_rudder=spec.surfaces.rudder_pos is not None, engines=engines, envelope=bounds)
+        except IdentificationError as err:
+            tried.append(f"at {v:g} m/s: {err}")
+            continue
+        except (ValueError, ArithmeticError) as err:  # a design rule given an identified plant it cannot take
+            tried.append(f"at {v:g} m/s: {design_failure(err)}")
+            continue
+        if not t.problems or v == speeds[-1]:
+            break
+        tried.append(f"at {v:g} m/s: " + "; ".join(t.problems))
+    else:
+        for line in tried:
+            print(f"{PROG}: tune {args.name} failed {line}", file=sys.stderr)
         return EXIT_FAILED
-    except (ValueError, ArithmeticError) as err:  # a design rule given an identified plant it cannot take
-        print(f"{PROG}: tune {args.name} failed: {design_failure(err)}", file=sys.stderr)
-        return EXIT_FAILED
+    airspeed = v
+    for line in tried:
+        print(f"{PROG}: tune {args.name}: note: not tuned {line}; tried the next speed", file=sys.stderr)
     print(margins_table(args.name, t))
     if t.problems:
         for problem in t.problems:
