@@ -12,7 +12,7 @@ TYPED       := aapf_pid baselines harness
 CHECKED     := $(TYPED) tests benchmarks tools
 
 .DEFAULT_GOAL := help
-.PHONY: help run test report plant-report ablation-report leaderboard setup lock clean venv-run venv-test have-python
+.PHONY: help run test report plant-report ablation-report leaderboard airframes setup lock clean venv-run venv-test have-python
 
 help: ## list the targets
 	@awk 'BEGIN {FS = ":.*## "} /^[a-z][a-z-]*:.*## / {printf "  make %-7s %s\n", $$1, $$2}' $(MAKEFILE_LIST)
@@ -43,6 +43,9 @@ ablation-report: venv-run ## the escapes' ablation: each escape alone and combin
 leaderboard: venv-run ## the fair race (aapf-bench suites/gusttrack.yaml) into docs/reproduction/leaderboard (~1 h on 2 cores)
 	$(BIN)/aapf-bench suites/gusttrack.yaml --out docs/reproduction/leaderboard --resume --workers 2
 	$(BIN)/python -m harness.report.leaderboard docs/reproduction
+
+airframes: venv-run ## every stock JSBSim model through new, tune, check and the lateral case: docs/reproduction/airframes.md
+	$(BIN)/python benchmarks/adopt_survey.py --out docs/reproduction --workers 2 --resume
 
 test: venv-test ## static checks (ruff, mypy), then the test suite, as CI does (sets up .venv with the test extra)
 	$(BIN)/ruff check $(CHECKED)
