@@ -70,8 +70,7 @@ def test_the_j3cub_is_adopted_tuned_checked_and_flown_with_no_file_edited(tmp_pa
     cruise = pytest.approx(env["cruise_mps"], abs=1e-3)
     assert flown["uav"]["airspeed_mps"] == cruise and flown["leader"]["speed"]["final_mps"] == cruise
     assert summary["status"] == "ok" and summary["regime"] == "tracking"
-    # measured: RMS lateral error 1.26 m, 3-D maximum 5.38 m (the 5 m/s gust and its reversal); the
-    # first tuning rules gave 96 m (a limit cycle: the bank-command rate limit too slow for this
-    # outer loop), the generic defaults before tune 1.30 m
+    # the outer loop at the time scale of the Cub's tuned heading hold (harness/config/outer_scaling.py);
+    # a bank-command rate limit too slow for the outer loop gives a limit cycle of about 100 m
     assert summary["rms_error_y_m"] < 3.0 and summary["max_error_3d_m"] < 12.0, summary
     assert not summary["extrapolated"]

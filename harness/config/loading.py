@@ -10,6 +10,7 @@ from typing import Any
 import yaml
 from pydantic import ValidationError
 
+from harness.config.outer_scaling import scale_controller
 from harness.config.scenario import Scenario, ScenarioError
 from harness.config.segments import SEGMENT_TYPES
 from harness.config.speeds import adapt_speeds
@@ -54,7 +55,9 @@ def apply_overrides(raw: Mapping[str, Any], overrides: Mapping[str, Any] | Seque
     ``controller.type`` override that flies another controller than the document's drops both
     ``expect`` and ``expect_for`` (every bound is the document's controller's), with a note. A
     document asking ``speeds: adapt`` has its speeds adapted to the flown aircraft's envelope
-    after the overrides, those they set left as set (:func:`harness.config.speeds.adapt_speeds`).
+    after the overrides, those they set left as set (:func:`harness.config.speeds.adapt_speeds`),
+    and its route's turns kept at their bank; the controller's gains are then put in the time scale
+    of the flown aircraft's heading hold (:mod:`harness.config.outer_scaling`).
 
     ``controller.type=X`` (any registry-dispatched mapping: ``backend``, ``followers.N.controller``)
     that changes the type makes the mapping the new type's: the keys the old type had from
@@ -92,6 +95,7 @@ def apply_overrides(raw: Mapping[str, Any], overrides: Mapping[str, Any] | Seque
     _bounds_for_another_aircraft(data, raw, given, notes)
     try:
         adapt_speeds(data, given, notes)  # speeds: adapt, once the document is complete
+        scale_controller(data, given, notes)  # the outer loop at the flown aircraft's time scale
     except FieldError as err:
         raise ScenarioError(str(err)) from None
     return data

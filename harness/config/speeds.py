@@ -25,6 +25,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+from harness.config.outer_scaling import scale_route
 from harness.core.aircraft import AircraftError, Envelope, adapt_speed, load_aircraft
 from harness.core.base import FieldError
 
@@ -79,7 +80,7 @@ def check_speeds(s: Scenario) -> None:
                                  f"({env.describe(name)}); {hint}")
 
 
-def _flies_the_model(backend: Any) -> bool:
+def flies_the_model(backend: Any) -> bool:
     """Whether the document's backend flies the aircraft's JSBSim model (a bad one: validation says)."""
     from harness.backends.registry import DEFAULT_BACKEND, backend_spec, canonical_backend
 
@@ -124,7 +125,7 @@ def _number(value: Any) -> float | None:
 def adapt_speeds(data: dict, given: Sequence[tuple[str, ...]], notes: list[str] | None = None) -> None:
     """Rewrite, in place, the speeds of the document ``data`` that asks ``speeds: adapt`` (the
     rule of the module docstring); ``given``: the dotted paths set explicitly, kept as set."""
-    if data.get("speeds") != "adapt" or not _flies_the_model(data.get("backend")):
+    if data.get("speeds") != "adapt" or not flies_the_model(data.get("backend")):
         return
     raw_followers = data.get("followers") or []
     followers = [_get(f, ("aircraft",), "zagi") for f in raw_followers] if isinstance(raw_followers, list) else []
@@ -171,3 +172,4 @@ def adapt_speeds(data: dict, given: Sequence[tuple[str, ...]], notes: list[str] 
         names = ", ".join(n for n, _ in envs)
         notes.append(f"speeds: adapt: to the envelope of {names} ({lo:g}-{hi:g} m/s), every speed x {k:.4g} "
                      f"(cruise {cruise:g} m/s / the point's {reference:g} m/s), clamped into it: " + ", ".join(changed))
+    scale_route(data, k, given, notes)

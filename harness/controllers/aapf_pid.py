@@ -164,6 +164,11 @@ TUNINGS = tuple(Tuning(name=f"aapf_pid_{form}", label=f"AAPF-PID {form}", fixed=
 SPEC = register_controller(ControllerSpec(
     type="aapf_pid", config=AapfPidConfig, build=AapfPidLoop,
     summary="the paper's AAPF nonlinear PID (eq. 1-18), unclamped", tunings=TUNINGS,
+    # the units with r, e in m and the accumulators in m s (docs/outer_loop_scaling.md): beta,
+    # gamma [1/(m s)], epsilon [s], delta_ix1 [1/(m^3 s)], delta_ix2 [1/(m^2 s^2)], delta_iy,
+    # delta_iz [1/s^2], delta_dx1 [s/m^3]; alpha [1/m^2] and the other deltas hold no second
+    time_powers=dict(beta=-1, gamma=-1, epsilon=1, delta_ix1=-1, delta_ix2=-2, delta_iy=-2, delta_iz=-2,
+                     delta_dx1=1),
     # V_x, V_y after the turn rotation (eq. 3), the vector eq. 16 and 18 read; the x integral is
     # the accumulator A_x of r = -e_x, which the sign gate (eq. 8) reads and never resets
     regime_terms=RegimeTerms(velocity_x="term_vel_x", velocity_y="term_vel_y", x_integral="term_acc_x")))

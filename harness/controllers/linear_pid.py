@@ -93,5 +93,7 @@ TUNING = Tuning(name="linear_pid", ranges={k: (lo, hi, "log") for k, (lo, hi) in
 SPEC = register_controller(ControllerSpec(
     type="linear_pid", config=LinearPidConfig, build=LinearPidLoop,
     summary="a linear PID per axis with clamped integrators", tunings=(TUNING,),
+    # kp [1/s], ki [1/s^2], kd [-]; the integral bounds cover the wind, which no time scale changes
+    time_powers={**{f"kp_{a}": -1 for a in "xyz"}, **{f"ki_{a}": -2 for a in "xyz"}},
     # its velocity command before the clamps, and the accumulator of e_x (bounded by i_max_x / ki_x)
     regime_terms=RegimeTerms(velocity_x="term_v_x_mps", velocity_y="term_v_y_mps", x_integral="term_acc_x")))

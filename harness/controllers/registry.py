@@ -76,7 +76,10 @@ class ControllerSpec:
     ``adapter``: not a law but a way to fly one given elsewhere (``policy``: a policy module), so
     flown only where a scenario names it: :func:`controller_types` (``all``, the tunes, the
     baseline comparison) leaves it out, ``--list controllers`` shows it; ``example``: the keys
-    beyond its defaults that a valid config needs (the registration builds the loop from them)."""
+    beyond its defaults that a valid config needs (the registration builds the loop from them);
+    ``time_powers``: gain -> the power of seconds in its unit, for the gains that the outer loop's
+    time scale rescales (harness/config/outer_scaling.py; a gain not named, a velocity bound, an
+    angle, a length, is kept)."""
 
     type: str
     config: builtins.type[ControllerConfig]
@@ -86,6 +89,7 @@ class ControllerSpec:
     regime_terms: RegimeTerms = RegimeTerms()
     adapter: bool = False
     example: Mapping[str, Any] = dataclasses.field(default_factory=dict)
+    time_powers: Mapping[str, int] = dataclasses.field(default_factory=dict)
 
 
 _REGISTRY: dict[str, ControllerSpec] = {}

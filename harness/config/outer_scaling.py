@@ -1,0 +1,140 @@
+"""The outer loop and the route scaled to the flown aircraft (docs/outer_loop_scaling.md).
+
+Two rules, each applied to the scenario document once its overrides are in, each leaving what
+was set explicitly (``--set``, a sweep's ``set`` or grid) as set, each noted on stderr:
+
+1. **The outer loop in the time scale of the aircraft's heading hold** (:func:`scale_controller`).
+   The controllers' gains were tuned on the Zagi, whose heading hold has the time constant
+   :data:`REFERENCE_HEADING_TAU_S`. An aircraft whose heading hold is slower, ``tau_psi`` (its
+   ``ap/heading-tau-s``: the scenario's ``autopilot.tuning``, else its declaration's
+   ``autopilot.settings``, else its autopilot file's default), flies the outer loop ``s = tau_psi /
+   REFERENCE_HEADING_TAU_S`` times slower: every gain whose unit holds seconds to the power ``n``
+   (the controller's :attr:`~harness.controllers.registry.ControllerSpec.time_powers`) is
+   multiplied by ``s**n``. ``s`` is at least 1: a faster heading hold (the Ultra Stick's) keeps
+   the gains, so the shipped aircraft fly exactly the gains they were tuned with.
+2. **The route's turns at the bank they were written for** (:func:`scale_route`), with ``speeds:
+   adapt``'s factor ``k`` (harness/config/speeds.py): a turn's bank is ``atan(V omega / g) =
+   atan(V^2 / (g R))``, so at ``k`` times the speed a turn's course rate is divided by ``k`` and
+   a radius (a turn's, an orbit's) multiplied by ``k^2``. Durations, climbs and gusts are kept.
+"""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+from harness.backends.properties import GENERIC_AP
+from harness.core.aircraft import AircraftError, aircraft_file, load_aircraft
+
+REFERENCE_HEADING_TAU_S = 1.2
+"""The Zagi autopilot's ``ap/heading-tau-s``, the heading hold the controllers' gains were tuned on."""
+HEADING_TAU = GENERIC_AP.HEADING_TAU.name
+
+
+def time_scale(heading_tau_s: float) -> float:
+    """The outer loop's time scale ``s`` for a heading hold of ``heading_tau_s`` (rule 1): at least 1."""
+    return max(1.0, heading_tau_s / REFERENCE_HEADING_TAU_S)
+
+
+def scaled_gain(value: float, power: int, s: float) -> float:
+    """A gain whose unit holds seconds to the ``power``, at the time scale ``s``, to 6 significant digits."""
+    return value if s == 1.0 or power == 0 else float(f"{value * s ** power:.6g}")
+
+
+def heading_tau_s(aircraft: str, tuning: Mapping[str, Any]) -> float | None:
+    """The flown ``ap/heading-tau-s`` of ``aircraft`` (rule 1's order), or None where none is declared."""
+    if isinstance(tuning.get(HEADING_TAU), (int, float)):
+        return float(tuning[HEADING_TAU])
+    try:
+        spec = load_aircraft(aircraft)
+    except AircraftError:
+        return None  # a missing or bad aircraft is reported on its own
+    if HEADING_TAU in spec.autopilot.settings:
+        return float(spec.autopilot.settings[HEADING_TAU])
+    try:
+        root = ET.parse(aircraft_file(aircraft).parent / spec.autopilot.file).getroot()
+    except (OSError, ET.ParseError):
+        return None
+    for prop in root.iter("property"):
+        if (prop.text or "").strip() == HEADING_TAU and prop.get("value") is not None:
+            try:
+                return float(prop.get("value", ""))
+            except ValueError:
+                return None
+    return None
+
+
+def _explicit(path: tuple[str, ...], given: Sequence[tuple[str, ...]]) -> bool:
+    return any(path[: len(g)] == g for g in given)
+
+
+def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[str] | None = None) -> None:
+    """Rule 1 on the document ``data``, in place: the controller's gains at the flown aircraft's time
+    scale. A backend that does not fly the aircraft's JSBSim model (the point mass, whose heading lag
+    is its own), a formation (its followers fly aircraft of their own) and an unknown controller
+    are left."""
+    from harness.config.speeds import flies_the_model
+    from harness.controllers.registry import DEFAULT_CONTROLLER, controller_spec
+
+    aircraft = data.get("aircraft") or "zagi"
+    controller = data.get("controller")
+    if not flies_the_model(data.get("backend")) or data.get("followers") or not isinstance(aircraft, str):
+        return
+    if controller is not None and not isinstance(controller, dict):
+        return  # validation reports it
+    autopilot = data.get("autopilot")
+    tuning = autopilot.get("tuning") if isinstance(autopilot, Mapping) else None
+    tau = heading_tau_s(aircraft, tuning if isinstance(tuning, Mapping) else {})
+    if tau is None or time_scale(tau) == 1.0:
+        return
+    s = time_scale(tau)
+    kind = (controller or {}).get("type") or DEFAULT_CONTROLLER
+    try:
+        spec = controller_spec(kind)
+    except Exception:  # an unknown type: validation reports it
+        return
+    if not spec.time_powers:
+        if notes is not None:
+            notes.append(f"outer loop: {kind} declares no gain time units; flown as written on {aircraft} "
+                         f"(heading hold {tau:g} s)")
+        return
+    node = data.setdefault("controller", {}) if controller is None else controller
+    changed = []
+    for name, power in spec.time_powers.items():
+        if _explicit(("controller", name), given):
+            continue
+        old = node.get(name, spec.config.model_fields[name].default)
+        if not isinstance(old, (int, float)) or isinstance(old, bool):
+            continue  # validation reports it
+        new = scaled_gain(float(old), power, s)
+        if new != old:
+            node[name] = new
+            changed.append(f"{name} {old:g} -> {new:g}")
+    if notes is not None and changed:
+        notes.append(f"outer loop: at the time scale of {aircraft}'s heading hold ({tau:g} s, x {s:.4g} the "
+                     f"{REFERENCE_HEADING_TAU_S:g} s the gains were tuned on): " + ", ".join(changed))
+
+
+def scale_route(data: dict, k: float, given: Sequence[tuple[str, ...]], notes: list[str] | None = None) -> None:
+    """Rule 2 on the document ``data``, in place, at ``speeds: adapt``'s factor ``k``. An orbit whose
+    centre is given is left (its centre follows from its radius)."""
+    leader = data.get("leader")
+    segments = leader.get("segments") if isinstance(leader, Mapping) else None
+    if k == 1.0 or not isinstance(segments, list):
+        return
+    changed = []
+    for i, seg in enumerate(segments):
+        if not isinstance(seg, dict) or seg.get("type") not in ("turn", "orbit"):
+            continue
+        if seg.get("centre_north_m") is not None or seg.get("centre_east_m") is not None:
+            continue
+        for key, factor in (("course_rate_deg_s", 1.0 / k), ("radius_m", k * k)):
+            value = seg.get(key)
+            path = ("leader", "segments", str(i), key)
+            if isinstance(value, (int, float)) and not isinstance(value, bool) and not _explicit(path, given):
+                seg[key] = float(f"{value * factor:.6g}")
+                changed.append(f"{'.'.join(path)} {value:g} -> {seg[key]:g}")
+    if notes is not None and changed:
+        notes.append(f"speeds: adapt: the route's turns at their written bank (course rate / {k:.4g}, radius x "
+                     f"{k * k:.4g}): " + ", ".join(changed))
