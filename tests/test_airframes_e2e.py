@@ -1,0 +1,62 @@
+"""Stock models of the jsbsim package end to end, in a temporary copy of the project root
+(``AAPF_ROOT``): ``aapf-aircraft new``, ``tune``, ``check``, then the paper's lateral gust case
+flown with the linear PID at the model's own speeds (``speeds: adapt``), which must track: regime
+``tracking`` and RMS 3-D error at most 5 m (the airframes survey's rule,
+harness/report/airframes.py). The J3Cub's own proof is tests/test_adopt_j3cub.py.
+
+Adding a model is one line of :data:`MODELS`; each case is its own xdist group, so the suite's
+two workers share them.
+"""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+import yaml
+
+from harness.cli.aircraft import main as aircraft
+from harness.cli.run import main as run
+from harness.report.airframes import TARGETED, Row, classify, read_facts, tracks
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _case(model: str):
+    return pytest.param(model, marks=pytest.mark.xdist_group(f"e2e-{model}"), id=model)
+
+
+MODELS = [
+    _case("t6texan2"),
+]
+
+
+@pytest.mark.parametrize("model", MODELS)
+def test_a_stock_model_is_adopted_tuned_checked_and_tracks(model, tmp_path, monkeypatch, capsys):
+    from harness.backends.jsbsim import package_root
+
+    root = tmp_path / "root"
+    shutil.copytree(ROOT / "aircraft", root / "aircraft")
+    shutil.copytree(ROOT / "scenarios", root / "scenarios")
+    monkeypatch.setenv("AAPF_ROOT", str(root))
+    name = "e2e"
+
+    assert aircraft(["new", name, "--from", f"jsbsim:{model}"]) == 0, capsys.readouterr().err
+    env = yaml.safe_load((root / "aircraft" / name / "aircraft.yaml").read_text())["envelope"]
+    pkg = package_root()
+    klass, _ = classify(read_facts(pkg / "aircraft" / model / f"{model}.xml", pkg), env["min_level_mps"])
+    assert klass == TARGETED
+    assert aircraft(["tune", name]) == 0, capsys.readouterr().err
+    assert aircraft(["check", name]) == 0, capsys.readouterr().err
+    assert capsys.readouterr().out.splitlines()[-1].startswith(f"{name}: flyable")
+
+    out = tmp_path / "run"
+    argv = [str(root / "scenarios" / "lateral.yaml"), "--out", str(out), "--no-plots", "--quiet",
+            "--set", f"aircraft={name}", "--set", "controller.type=linear_pid", "--set", "speeds=adapt"]
+    assert run(argv) == 0, capsys.readouterr().err
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["scenario"]["uav"]["airspeed_mps"] == pytest.approx(env["cruise_mps"], abs=1e-3)
+    row = Row(model, klass, "", regime=summary["regime"], rms_3d_m=str(summary["rms_error_3d_m"]))
+    assert summary["status"] == "ok" and tracks(row), summary
