@@ -181,7 +181,7 @@ def main(argv: list[str] | None = None) -> int:
             with lock:
                 append_row(csv_path, row)
                 done[0] += 1
-                flight = f", flight {row.regime} {row.rms_3d_m} m" if row.regime else ""
+                flight = f", flight {row.regime}" + (f" {row.rms_3d_m} m" if row.rms_3d_m else "") if row.regime else ""
                 fail = f", {row.failed_step}: {row.reason}" if row.failed_step else ""
                 print(f"[{done[0]}/{len(todo)}] {row.model}: {row.klass}{flight}{fail} ({row.seconds or 0} s)",
                       file=sys.stderr, flush=True)
