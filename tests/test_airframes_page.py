@@ -104,3 +104,27 @@ def test_the_csv_round_trips_and_the_error_line_is_the_commands(tmp_path):
     assert adopt_survey.first_line(tb) == "traceback: ValueError: b_v must be positive"
     assert adopt_survey.first_line("aapf-run: note: speeds\naapf-run: trim failed at 0 s\n") == \
         "aapf-run: trim failed at 0 s"
+
+
+def test_the_survey_writes_rows_as_they_finish_resumes_and_refuses_bad_input(tmp_path, capsys):
+    # models the class rule refuses from their XML alone: no command runs
+    assert adopt_survey.main(["--models", "SGS,J246", "--out", str(tmp_path)]) == 0
+    rows = af.read_rows(tmp_path / "airframes.csv")
+    assert sorted(r.model for r in rows) == ["J246", "SGS"]
+    assert {r.klass for r in rows} == {af.REFUSED}
+    page = (tmp_path / "airframes.md").read_text()
+    assert "| SGS | no engine" in page and "| J246 | rocket engine" in page
+    assert "[1/2]" in capsys.readouterr().err
+    assert adopt_survey.main(["--models", "SGS,ball", "--out", str(tmp_path), "--resume"]) == 0
+    assert "1 models to survey (2 rows kept)" in capsys.readouterr().err
+    assert len(af.read_rows(tmp_path / "airframes.csv")) == 3
+    assert adopt_survey.main(["--models", "SGS", "--out", str(tmp_path)]) == 0  # rerun: SGS replaced, not doubled
+    assert sorted(r.model for r in af.read_rows(tmp_path / "airframes.csv")) == ["J246", "SGS", "ball"]
+    assert adopt_survey.main(["--models", "J3Cubb", "--out", str(tmp_path)]) == 2
+    assert adopt_survey.main(["--workers", "0", "--out", str(tmp_path)]) == 2
+    assert "--models: no model 'J3Cubb'" in capsys.readouterr().err
+
+
+def test_a_step_that_outlasts_its_limit_is_reported_as_a_timeout(tmp_path):
+    rc, _, line = adopt_survey._step("aircraft", ["list"], tmp_path, 0.01)
+    assert rc is None and line == "timeout: no answer within 0.01 s"

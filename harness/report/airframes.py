@@ -223,6 +223,11 @@ def render(rows: Iterable[Row], command: str = "make airframes") -> str:
            "| model | adopted | envelope | tuned | flyable | lateral flight (regime, RMS 3-D) | tracks | "
            "first failure |", "|---|---|---|---|---|---|---|---|",
            *[_row_line(r) for r in targeted], "", "## Refused by design", "",
+           "The class comes from the model (`read_facts`, `classify`), in this order: no `<engine>` (a glider, "
+           "a balloon, a store), a rocket engine, buoyant gas cells (an airship), a rotor thruster (a rotorcraft), "
+           "no wing area (a multirotor, an object): refused; every thruster a propeller: targeted; otherwise "
+           "(turbine thrust without a propeller, a jet): targeted when `new` finds it trims level from "
+           f"{CLASS_TOP_MPS:g} m/s or below, else refused.", "",
            "| model | reason |", "|---|---|", *[f"| {_cell(r.model)} | {_cell(r.class_reason)} |" for r in refused]]
     return "\n".join(out) + "\n"
 
