@@ -45,7 +45,7 @@ leaderboard: venv-run ## the fair race (aapf-bench suites/gusttrack.yaml) into d
 	$(BIN)/python -m harness.report.leaderboard docs/reproduction
 
 airframes: venv-run ## every stock JSBSim model through new, tune, check and the lateral case: docs/reproduction/airframes.md
-	$(BIN)/python benchmarks/adopt_survey.py --out docs/reproduction --workers 2 --resume
+	$(BIN)/python benchmarks/adopt_survey.py --out docs/reproduction --workers 2
 
 test: venv-test ## static checks (ruff, mypy), then the test suite, as CI does (sets up .venv with the test extra)
 	$(BIN)/ruff check $(CHECKED)
