@@ -2,7 +2,7 @@
 ``check`` and a flight of the paper's lateral case, into ``docs/reproduction/airframes.md``.
 
 Run: ``.venv/bin/python benchmarks/adopt_survey.py [--out docs/reproduction] [--workers 2]
-[--models a,b] [--resume] [--timeout-s 300]`` (``make airframes``). Each model is adopted into a
+[--models a,b] [--resume] [--timeout-s 600]`` (``make airframes``). Each model is adopted into a
 temporary project root of its own (``AAPF_ROOT``: a copy of ``aircraft/`` and ``scenarios/``,
 never the project's ``aircraft/``), each command a fresh process with a timeout, reported as such.
 The flight: ``aapf-run scenarios/lateral.yaml --set controller.type=linear_pid --set speeds=adapt
@@ -145,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int, default=2, help="models surveyed at once (default 2)")
     p.add_argument("--models", default="", help="a comma-separated subset of the package's models")
     p.add_argument("--resume", action="store_true", help="keep the rows already in airframes.csv, run the rest")
-    p.add_argument("--timeout-s", type=float, default=300.0, help="each command's time limit (default 300 s)")
+    p.add_argument("--timeout-s", type=float, default=600.0, help="each command's time limit (default 600 s)")
     args = p.parse_args(argv)
     if args.workers < 1:
         print(f"adopt_survey: --workers: must be at least 1, got {args.workers}", file=sys.stderr)
