@@ -35,6 +35,8 @@ def test_a_jet_is_targeted_only_when_it_trims_at_or_below_the_class_top():
     assert af.classify(JET, af.CLASS_TOP_MPS)[0] == af.TARGETED
     assert af.classify(JET, af.CLASS_TOP_MPS + 0.01)[0] == af.REFUSED
     assert af.classify(JET, None) == (af.REFUSED, "jet: trims level nowhere at or below 100 m/s")
+    electric = af.Facts(engines=("electric",), thrusters=("direct",), wing_area_m2=4.4)
+    assert af.classify(electric, None)[1].startswith("thrust without a propeller:")
 
 
 @pytest.mark.parametrize("facts, word", [

@@ -107,9 +107,10 @@ def classify(facts: Facts, lowest_level_mps: float | None = None) -> tuple[str, 
         return REFUSED, "no wing area: a multirotor or an object, not a wing the harness can bank"
     if all(t == "propeller" for t in facts.thrusters):
         return TARGETED, "propeller aircraft"
+    what = "jet" if "turbine" in facts.engines else "thrust without a propeller"
     if lowest_level_mps is not None and lowest_level_mps <= CLASS_TOP_MPS:
-        return TARGETED, f"jet that trims level from {lowest_level_mps:.1f} m/s"
-    return REFUSED, f"jet: trims level nowhere at or below {CLASS_TOP_MPS:g} m/s"
+        return TARGETED, f"{what}, trims level from {lowest_level_mps:.1f} m/s"
+    return REFUSED, f"{what}: trims level nowhere at or below {CLASS_TOP_MPS:g} m/s"
 
 
 def needs_trim(facts: Facts) -> bool:
