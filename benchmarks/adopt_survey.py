@@ -108,6 +108,8 @@ def survey_model(model: str, timeout_s: float) -> Row:
         if env:
             fields["envelope"] = f"{env['min_level_mps']:.1f}-{env['max_level_mps']:.1f} m/s"
         klass, why = classify(facts, env["min_level_mps"] if env else None)
+        if klass != TARGETED and rc is None:  # where a jet trims is unknown: its timeout counts as a failure
+            klass, why = TARGETED, "jet, where it trims unknown (new timed out)"
         if klass != TARGETED or not folder.is_dir():
             return Row(model, klass, why, **fields, failed_step=failures[0][0] if failures else "",
                        reason=failures[0][1] if failures else "", seconds=f"{time.monotonic() - start:.0f}")
