@@ -91,6 +91,7 @@ def test_the_page_is_a_function_of_the_rows_and_counts_only_the_targeted():
     assert "| `tune` writes gains | 1 of 3 |" in page and "| `new` adopts | 3 of 3 |" in page
     assert "| glider | no engine: nothing to hold the airspeed with |" in page
     assert "| b | yes |  |  |  | limit_cycle 300 m | no | flight: regime limit_cycle |" in page
+    assert "| d | yes |  |  |  | diverged | no |" in af.render([_row("d", regime="diverged", rms="")])
     flipped = af.render([_row("a"), _row("b"), _row("c"), rows[3]])
     assert "3 of 3 targeted models track (100%); the goal is 80%: met." in flipped
 

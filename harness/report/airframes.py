@@ -194,8 +194,8 @@ def _cell(text: str) -> str:
 
 
 def _row_line(r: Row) -> str:
-    rms = f"{float(r.rms_3d_m):.3g}" if r.rms_3d_m else ""
-    flight = f"{r.regime} {rms} m".strip() if r.regime else ""
+    rms = f" {float(r.rms_3d_m):.3g} m" if r.rms_3d_m else ""
+    flight = f"{r.regime}{rms}" if r.regime else ""
     why = f"{r.failed_step}: {r.reason}" if r.failed_step else ""
     return "| " + " | ".join(_cell(c) for c in (r.model, r.adopted, r.envelope, r.tuned, r.flyable, flight,
                                                 "yes" if tracks(r) else "no", why)) + " |"
