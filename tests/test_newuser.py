@@ -620,7 +620,6 @@ def test_the_error_plot_names_quantities_units_and_gust_changes(fake_result, tmp
     path = tmp_path / "e.png"
     fig.savefig(path)
     assert path.stat().st_size > 10_000
-    plots.plt.close(fig)
 
 
 def test_the_track_plot_has_start_end_wind_scale_and_a_close_view(fake_result):
@@ -648,7 +647,6 @@ def test_the_track_plot_has_start_end_wind_scale_and_a_close_view(fake_result):
     lb = legend.get_window_extent()
     for ax in (top, rel):
         assert not lb.overlaps(ax.get_window_extent())
-    plots.plt.close(fig)
 
 
 def test_ctrl_c_in_aapf_report_is_one_line_and_honest(tmp_path, capsys, monkeypatch):

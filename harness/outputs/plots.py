@@ -4,14 +4,12 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from harness.metrics.names import AXES, axis_label  # noqa: E402
-from harness.sim.loop import RunResult  # noqa: E402
+from harness.metrics.names import AXES, axis_label
+from harness.sim.loop import RunResult
 
 # Fixed margins (figure fractions) instead of constrained layout: the layout engine measured
 # every tick label's text extent in two extra passes, half the cost of a figure
@@ -25,6 +23,15 @@ _FIELD_GRID = {"left": 0.135, "right": 0.82, "bottom": 0.16, "top": 0.88}
 _FIELD_COLORBAR = (0.85, 0.16, 0.035, 0.72)  # left, bottom, width, height
 _DPI = 110
 _PNG = {"compress_level": 1}  # zlib's fastest level: a tenth of a figure's cost at level 6, files ~8 % larger
+
+
+def _figure(figsize: tuple[float, float]) -> Figure:
+    """A figure on its own Agg canvas: no pyplot (its import, its figure manager, the backend
+    switch), the same pixels."""
+    fig = Figure(figsize=figsize)
+    FigureCanvasAgg(fig)
+    return fig
+
 
 AXIS_NAMES = {"x": "along-track error", "y": "cross-track error", "z": "vertical error"}
 AXIS_LABELS = {a: f"{AXIS_NAMES[a]} {axis_label(a)}" for a in AXES}
@@ -61,7 +68,8 @@ def errors_axes(result: RunResult):
     """The figure of :func:`errors_figure`, not yet saved (tests read its labels)."""
     col = result.column
     t = col("time_s")
-    fig, axes = plt.subplots(3, 1, figsize=(8, 7), sharex=True, gridspec_kw=_ERRORS_GRID)
+    fig = _figure((8, 7))
+    axes = fig.subplots(3, 1, sharex=True, gridspec_kw=_ERRORS_GRID)
     events = gust_events(result.scenario)
     div = result.divergence.time_s if result.divergence else None
     for i, (ax, a) in enumerate(zip(axes, "xyz", strict=True)):
@@ -82,7 +90,6 @@ def errors_figure(result: RunResult, path: Path) -> Path:
     """E_x, E_y, E_z against time, stacked, gust changes dashed and named (paper, Figures 9-11)."""
     fig = errors_axes(result)
     fig.savefig(path, dpi=_DPI, pil_kwargs=_PNG)
-    plt.close(fig)
     return path
 
 
@@ -94,7 +101,8 @@ def _start_end(ax, x, y) -> None:
 def track_axes(result: RunResult):
     """The figure of :func:`track_figure`, not yet saved (tests read its labels)."""
     col = result.column
-    fig, (ax, rel) = plt.subplots(1, 2, figsize=(11, 6.5), gridspec_kw=_TRACK_GRID)
+    fig = _figure((11, 6.5))
+    ax, rel = fig.subplots(1, 2, gridspec_kw=_TRACK_GRID)
     east, north = col("uav_east_m"), col("uav_north_m")
     ax.plot(col("leader_east_m"), col("leader_north_m"), "k--", lw=1.0, label="tracked point")
     ax.plot(east, north, lw=1.2, color="tab:blue", label="UAV")
@@ -139,7 +147,6 @@ def track_figure(result: RunResult, path: Path) -> Path:
     marked, beside the UAV's position relative to the point (where metre-level errors show)."""
     fig = track_axes(result)
     fig.savefig(path, dpi=_DPI, pil_kwargs=_PNG)
-    plt.close(fig)
     return path
 
 
@@ -159,7 +166,8 @@ def field_figure(controller_config, leader_speed_mps: float, path: Path, extent_
     vx, vy, _ = velocity_field(-px, -py, np.zeros_like(px), gains, leader_speed_mps,
                                x_form=controller_config.x_form)
     speed = np.hypot(vx, vy)
-    fig, ax = plt.subplots(figsize=(6, 6), gridspec_kw=_FIELD_GRID)
+    fig = _figure((6, 6))
+    ax = fig.subplots(gridspec_kw=_FIELD_GRID)
     from matplotlib.colors import LogNorm
 
     # Log colours: the acceleration branch grows with r^2 and would wash out the rest.
@@ -175,17 +183,15 @@ def field_figure(controller_config, leader_speed_mps: float, path: Path, extent_
     ax.set_title(title or f"AAPF velocity field ({controller_config.x_form}), V_L = {leader_speed_mps:g} m/s\n"
                           f"alpha={gains.alpha:g}  beta={gains.beta:g}  gamma={gains.gamma:g}")
     fig.savefig(path, dpi=_DPI, pil_kwargs=_PNG)
-    plt.close(fig)
     return path
 
 
 def warm_up() -> None:
     """Load what every figure loads on first use (the font, the mathtext parser of the axis
     labels' subscripts): a process that forks after this shares it (harness.outputs.background)."""
-    fig = plt.figure(figsize=(1, 1))
+    fig = _figure((1, 1))
     fig.text(0.5, 0.5, AXIS_LABELS["x"])
     fig.canvas.draw()
-    plt.close(fig)
 
 
 def write_plots(result: RunResult, out_dir: Path) -> dict[str, Path]:
