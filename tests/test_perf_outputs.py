@@ -117,6 +117,33 @@ def test_background_figures_are_the_png_bytes_of_in_process_drawing(tmp_path):
     assert not list((tmp_path / "cli").glob(".*"))  # the hand-over file is gone
 
 
+def test_the_plotting_process_lean_import_draws_the_bytes_of_the_full_one(tmp_path):
+    """The plotting process's import (no property lists in the ``set()`` docstrings), in a
+    fresh interpreter, draws the PNGs a full import draws."""
+    scenario = ROOT / "scenarios" / "lateral.yaml"
+    code = (
+        "from pathlib import Path\n"
+        "from harness.outputs.background import _import_plots\n"
+        "plots = _import_plots()\n"
+        "from matplotlib.lines import Line2D\n"
+        "from harness import api\n"
+        "from harness.backends.point_mass import FakeBackend\n"
+        f"sc = api.load({str(scenario)!r}, {{'duration_s': 80, 'expect': {{}}}})\n"
+        "res = api.run(sc, backend=FakeBackend(sim_rate_hz=sc.sim_rate_hz))\n"
+        f"plots.write_plots(res, Path({str(tmp_path / 'lean')!r}))\n"
+        "print((Line2D.set.__doc__ or '').rstrip().endswith('Supported properties are'))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
+    assert out.stdout.strip().splitlines()[-1] == "True"
+    from harness.outputs.plots import write_plots
+
+    sc = api.load(scenario, {"duration_s": 80, "expect": {}})
+    paths = write_plots(api.run(sc, backend=FakeBackend(sim_rate_hz=sc.sim_rate_hz)), tmp_path / "full")
+    assert sorted(paths) == ["errors", "field", "track"]
+    for name, path in paths.items():
+        assert (tmp_path / "lean" / f"{name}.png").read_bytes() == path.read_bytes(), name
+
+
 def test_no_plots_run_imports_neither_pandas_nor_matplotlib(tmp_path):
     code = (
         "import sys\n"

@@ -24,6 +24,7 @@ import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
+from types import ModuleType
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
@@ -58,6 +59,19 @@ def _draw(name: str, result: RunResult | None, scenario: Scenario, out_dir: Path
     if name == "track":
         return plots.track_figure(result, out_dir / "track.png")
     return plots.errors_figure(result, out_dir / "errors.png")
+
+
+def _import_plots() -> ModuleType:
+    """:mod:`harness.outputs.plots` imported for drawing only. matplotlib writes a docstring
+    for the ``set()`` of every artist class it defines, listing every property
+    (``matplotlib.artist.kwdoc``): 40 % of its import's instructions, and nothing a process
+    that only saves PNGs reads. The figures are the same bytes (a test)."""
+    import matplotlib.artist
+
+    matplotlib.artist.kwdoc = lambda artist: ""  # its only use is docstring text
+    from harness.outputs import plots
+
+    return plots
 
 
 def _read_message(fd: int) -> bytes:
@@ -98,8 +112,7 @@ def _plotting_process(fds: tuple[int, ...]) -> int:
     failed; 0 also when the parent gave up)."""
     import pickle
 
-    from harness.outputs import plots
-
+    plots = _import_plots()
     plots.warm_up()  # matplotlib imported, fonts and the mathtext parser loaded: once, for all
     where = _read_message(fds[0])  # the scenario's hand-over file (the parent closes the pipe after it)
     if not where:  # the parent gave up before the flight (bad input, a formation, Ctrl-C)
