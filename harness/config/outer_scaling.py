@@ -65,6 +65,15 @@ def heading_tau_s(aircraft: str, tuning: Mapping[str, Any]) -> float | None:
     return None
 
 
+def flies_the_model(backend: Any) -> bool:
+    """Whether the document's backend flies the aircraft's JSBSim model (a bad one: validation says)."""
+    from harness.backends.registry import DEFAULT_BACKEND, backend_spec, canonical_backend
+
+    kind = backend.get("type") if isinstance(backend, Mapping) else backend
+    name = canonical_backend(kind) if isinstance(kind, str) else (DEFAULT_BACKEND if kind is None else None)
+    return name is not None and backend_spec(name).config.flies_aero_tables
+
+
 def _explicit(path: tuple[str, ...], given: Sequence[tuple[str, ...]]) -> bool:
     return any(path[: len(g)] == g for g in given)
 
@@ -74,7 +83,6 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
     scale. A backend that does not fly the aircraft's JSBSim model (the point mass, whose heading lag
     is its own), a formation (its followers fly aircraft of their own) and an unknown controller
     are left."""
-    from harness.config.speeds import flies_the_model
     from harness.controllers.registry import DEFAULT_CONTROLLER, controller_spec
 
     aircraft = data.get("aircraft") or "zagi"

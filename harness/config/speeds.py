@@ -25,7 +25,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from harness.config.outer_scaling import scale_route
+from harness.config.outer_scaling import flies_the_model, scale_route
 from harness.core.aircraft import AircraftError, Envelope, adapt_speed, load_aircraft
 from harness.core.base import FieldError
 
@@ -78,15 +78,6 @@ def check_speeds(s: Scenario) -> None:
                         "fly it at the aircraft's speeds with speeds: adapt (--set speeds=adapt), or set the speed")
                 raise FieldError(field, value, f"outside the level-flight envelope of {name} "
                                  f"({env.describe(name)}); {hint}")
-
-
-def flies_the_model(backend: Any) -> bool:
-    """Whether the document's backend flies the aircraft's JSBSim model (a bad one: validation says)."""
-    from harness.backends.registry import DEFAULT_BACKEND, backend_spec, canonical_backend
-
-    kind = backend.get("type") if isinstance(backend, Mapping) else backend
-    name = canonical_backend(kind) if isinstance(kind, str) else (DEFAULT_BACKEND if kind is None else None)
-    return name is not None and backend_spec(name).config.flies_aero_tables
 
 
 def _get(data: Mapping[str, Any], path: Sequence[str], default: Any) -> Any:
