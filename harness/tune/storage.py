@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import contextlib
 import datetime
+import os
 import re
 import time
 import warnings
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -79,6 +81,34 @@ def _creation_race(err: BaseException) -> bool:
     return any(k in text for k in ("unique constraint", "already exists", "database is locked"))
 
 
+def worker_name() -> str:
+    """``host:pid`` of this process, as the study records its workers and their trials."""
+    import socket
+
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def register_worker(study: Any) -> None:
+    """Record in the study, before this process creates a trial, that it works on it. A kill
+    between a trial's creation and the recording of its worker leaves a RUNNING trial with no
+    worker; it is known dead once every registered worker of this host is gone and none of
+    another host's is registered (there the heartbeat's grace decides)."""
+    study._storage.set_study_system_attr(study._study_id, f"{WORKER_ATTR}:{worker_name()}", True)
+
+
+def _a_worker_may_live(study: Any, host: str, pid_alive: Callable[[int], bool]) -> bool:
+    """Whether a registered worker of ``study`` may still be running (unknown: True)."""
+    prefix = f"{WORKER_ATTR}:"
+    workers = [k[len(prefix):] for k in study._storage.get_study_system_attrs(study._study_id) if k.startswith(prefix)]
+    if not workers:
+        return True  # a study from before workers were registered
+    for w in workers:
+        where, _, pid = w.rpartition(":")
+        if where != host or not pid.isdigit() or pid_alive(int(pid)):
+            return True
+    return False
+
+
 def fail_dead_trials(study: Any, started: datetime.datetime | None = None) -> int:
     """Mark FAIL the RUNNING trials whose process is gone, so they are run again; a trial another
     live process is running is left alone (two tunes may share a ``--storage``). Gone: its
@@ -106,7 +136,8 @@ def fail_dead_trials(study: Any, started: datetime.datetime | None = None) -> in
             dead = where == host and pid.isdigit() and not pid_alive(int(pid))
         else:
             dead = (started is not None or t.datetime_start is None
-                    or (now - t.datetime_start).total_seconds() > GRACE_S)
+                    or (now - t.datetime_start).total_seconds() > GRACE_S
+                    or not _a_worker_may_live(study, host, pid_alive))
         if dead:
             with contextlib.suppress(optuna.exceptions.UpdateFinishedTrialError):
                 study._storage.set_trial_state_values(t._trial_id, optuna.trial.TrialState.FAIL)

@@ -32,7 +32,9 @@ from harness.tune.storage import (  # noqa: F401  (mask_password, storage_url: t
     fail_dead_trials,
     make_storage,
     mask_password,
+    register_worker,
     storage_url,
+    worker_name,
 )
 
 POLL_S = 1.0  # how often the progress bar reads the storage
@@ -80,11 +82,8 @@ def make_objective(tune: Tune, backend: BackendSpec) -> Callable[[Any], float]:
     import optuna
 
     def objective(trial: Any) -> float:
-        import socket
-
         # who runs it: a --resume by another tune on the same storage fails it only once this pid is gone
-        worker = f"{socket.gethostname()}:{os.getpid()}"
-        trial.study._storage.set_trial_system_attr(trial._trial_id, WORKER_ATTR, worker)
+        trial.study._storage.set_trial_system_attr(trial._trial_id, WORKER_ATTR, worker_name())
         params = suggest(trial, tune)
 
         def report(step: int, value: float) -> None:
@@ -128,6 +127,7 @@ def optimize_worker(tune: Tune, url: str, name: str, total: int, worker: int, ba
     study = optuna.load_study(study_name=name, storage=make_storage(url), sampler=make_sampler(tune, worker),
                               pruner=make_pruner(tune))
     objective = make_objective(tune, backend)
+    register_worker(study)
     if worker > 0:
         _wait_for_empty_queue(study)
     ran = 0
