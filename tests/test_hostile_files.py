@@ -478,7 +478,7 @@ def test_sigterm_marks_the_trial_in_flight_failed(tmp_path, workers):
 
     _wait_for(running, 90, proc)
     proc.send_signal(signal.SIGTERM)
-    err = proc.communicate(timeout=60)[1]
+    err = proc.communicate(timeout=180)[1]  # a loaded machine: the outcome is asserted, not the time
     assert proc.returncode == 143, err
     assert "Traceback" not in err and err.strip().splitlines()[-1].startswith("aapf-tune: ")
     s = optuna.load_study(study_name="tn", storage=f"sqlite:///{out / 'study.db'}")
