@@ -29,6 +29,8 @@ def _case(model: str):
 
 
 MODELS = [
+    _case("c172p"),
+    _case("c172r"),
     _case("t6texan2"),
 ]
 
