@@ -119,29 +119,31 @@ def test_background_figures_are_the_png_bytes_of_in_process_drawing(tmp_path):
 
 def test_the_plotting_process_lean_import_draws_the_bytes_of_the_full_one(tmp_path):
     """The plotting process's import (no property lists in the ``set()`` docstrings), in a
-    fresh interpreter, draws the PNGs a full import draws."""
+    fresh interpreter, draws the PNGs a full import draws in another fresh interpreter (not in
+    this test process, whose matplotlib state earlier tests of the same worker may have moved)."""
     scenario = ROOT / "scenarios" / "lateral.yaml"
-    code = (
-        "from pathlib import Path\n"
-        "from harness.outputs.background import _import_plots\n"
-        "plots = _import_plots()\n"
-        "from matplotlib.lines import Line2D\n"
-        "from harness import api\n"
-        "from harness.backends.point_mass import FakeBackend\n"
-        f"sc = api.load({str(scenario)!r}, {{'duration_s': 80, 'expect': {{}}}})\n"
-        "res = api.run(sc, backend=FakeBackend(sim_rate_hz=sc.sim_rate_hz))\n"
-        f"plots.write_plots(res, Path({str(tmp_path / 'lean')!r}))\n"
-        "print((Line2D.set.__doc__ or '').rstrip().endswith('Supported properties are'))\n"
-    )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
-    assert out.stdout.strip().splitlines()[-1] == "True"
-    from harness.outputs.plots import write_plots
 
-    sc = api.load(scenario, {"duration_s": 80, "expect": {}})
-    paths = write_plots(api.run(sc, backend=FakeBackend(sim_rate_hz=sc.sim_rate_hz)), tmp_path / "full")
-    assert sorted(paths) == ["errors", "field", "track"]
-    for name, path in paths.items():
-        assert (tmp_path / "lean" / f"{name}.png").read_bytes() == path.read_bytes(), name
+    def draw(lean: bool, folder: str) -> str:
+        code = (
+            "from pathlib import Path\n"
+            + ("from harness.outputs.background import _import_plots\nplots = _import_plots()\n" if lean else
+               "from harness.outputs import plots\n")
+            + "from matplotlib.lines import Line2D\n"
+            "from harness import api\n"
+            "from harness.backends.point_mass import FakeBackend\n"
+            f"sc = api.load({str(scenario)!r}, {{'duration_s': 80, 'expect': {{}}}})\n"
+            "res = api.run(sc, backend=FakeBackend(sim_rate_hz=sc.sim_rate_hz))\n"
+            f"print(sorted(plots.write_plots(res, Path({str(tmp_path / folder)!r}))))\n"
+            "print((Line2D.set.__doc__ or '').rstrip().endswith('Supported properties are'))\n"
+        )
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
+        return out.stdout
+
+    assert draw(True, "lean").strip().splitlines()[-2:] == ["['errors', 'field', 'track']", "True"]
+    assert draw(False, "full").strip().splitlines()[-2:] == ["['errors', 'field', 'track']", "False"]
+    for name in ("errors", "field", "track"):
+        lean, full = (tmp_path / "lean" / f"{name}.png"), (tmp_path / "full" / f"{name}.png")
+        assert lean.read_bytes() == full.read_bytes(), name
 
 
 def test_no_plots_run_imports_neither_pandas_nor_matplotlib(tmp_path):

@@ -48,3 +48,13 @@ def test_the_settings_block_keeps_what_it_did_not_tune():
     assert lines.index("    # kept") < lines.index("    aapf/roll-guard-gain: 1.5")
     assert all(ln.startswith("    ") for ln in lines[1:])
 
+
+
+def test_a_tune_failed_at_every_speed_is_one_line():
+    from harness.cli.aircraft_tune import _failures
+
+    same = ["at 30 m/s: airspeed: fit 87 %", "at 40 m/s: airspeed: fit 87 %"]
+    assert _failures([30.0, 40.0], same) == "airspeed: fit 87 % (at 30, 40 m/s)"
+    differ = ["at 30 m/s: airspeed: fit 87 %", "at 40 m/s: pitch: never settled"]
+    assert _failures([30.0, 40.0], differ) == "at 30 m/s: airspeed: fit 87 %; at 40 m/s: pitch: never settled"
+    assert _failures([30.0], same[:1]) == "airspeed: fit 87 %"

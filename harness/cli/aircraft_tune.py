@@ -101,6 +101,16 @@ def design_failure(err: Exception) -> str:
     return f"the design of the inner loops stopped: {type(err).__name__}: {text[:300]}"
 
 
+def _failures(speeds: list[float], tried: list[str]) -> str:
+    """One line for a tune that failed at every speed it tried (``tried``: "at V m/s: why" each):
+    the reason once with its speeds when they agree, else each speed's in turn."""
+    reasons = [t.split(": ", 1)[1] for t in tried]
+    if len(set(reasons)) == 1:
+        where = ", ".join(f"{v:g}" for v in speeds)
+        return reasons[0] + (f" (at {where} m/s)" if len(speeds) > 1 else "")
+    return "; ".join(tried)
+
+
 def tuning_speeds(envelope) -> list[float]:
     """Where tune designs the loops, in order: the cruise, then the middle of its upper half,
     then of its lower half (rounded to 0.01 m/s)."""
@@ -157,8 +167,7 @@ def cmd_tune(args: argparse.Namespace) -> int:
             break
         tried.append(f"at {v:g} m/s: " + "; ".join(t.problems))
     else:
-        for line in tried:
-            print(f"{PROG}: tune {args.name} failed {line}", file=sys.stderr)
+        print(f"{PROG}: tune {args.name} failed: {_failures(speeds, tried)}", file=sys.stderr)
         return EXIT_FAILED
     airspeed = v
     for line in tried:
