@@ -15,7 +15,7 @@ import yaml
 
 from harness import sweep
 from harness.cli.sweep import main as sweep_main
-from harness.metrics.names import summary_keys
+from harness.metrics.keys import summary_keys
 from harness.sweep import SweepError, expand
 
 ROOT = Path(__file__).resolve().parent.parent

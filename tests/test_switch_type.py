@@ -13,7 +13,7 @@ from harness.cli.run import listing, paper_note
 from harness.config import apply_overrides, load_scenario, read_yaml
 from harness.controllers import controller_spec, controller_types, parse_controller
 from harness.core.aircraft import aircraft_names, load_aircraft
-from harness.metrics.names import FIGURES, console_keys, is_summary_key, summary_keys, unit_of
+from harness.metrics.keys import all_figures, console_keys, is_summary_key, summary_keys, unit_of
 from harness.sweep import SweepError, expand, run_notes, sweep_from_dict
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -183,10 +183,11 @@ def test_summary_keys_are_recognised_for_any_number_of_gust_changes():
 
 
 def test_the_console_order_is_the_declared_order_of_the_figures():
-    marked = [f for f in FIGURES if f.console]
+    figures = all_figures()  # the table's, then any plug-in metric's
+    marked = [f for f in figures if f.console]
     keys = console_keys()
     assert keys == tuple(k for f in marked for k in f.keys(0, f.console_axes))
-    positions = [next(i for i, f in enumerate(FIGURES) if f.matches(k)) for k in keys]
+    positions = [next(i for i, f in enumerate(figures) if f.matches(k)) for k in keys]
     assert positions == sorted(positions)
     assert "max_overshoot_z_m" not in keys and "max_overshoot_y_m" in keys
 

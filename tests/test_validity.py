@@ -14,7 +14,7 @@ from harness import api
 from harness.backends.model_ranges import table_ranges
 from harness.config import apply_overrides, scenario_from_dict
 from harness.metrics.compute import run_validity
-from harness.metrics.names import is_summary_key
+from harness.metrics.keys import is_summary_key
 from harness.metrics.validity import COLUMNS, FLAG_KEY, validity_figures, warning_line
 
 ROOT = Path(__file__).resolve().parents[1]

@@ -79,7 +79,7 @@ def listing(what: str) -> str:
 
 def table_keys() -> tuple[str, ...]:
     """The figures printed after a run (harness.metrics.names marks them)."""
-    from harness.metrics.names import console_keys
+    from harness.metrics.keys import console_keys
 
     return console_keys()
 

@@ -44,7 +44,7 @@ from harness.core.base import (
     OmitAtDefault,
 )
 from harness.core.paths import PathName
-from harness.metrics.names import summary_keys
+from harness.metrics.keys import summary_keys
 from harness.wind import WindConfig, parse_wind
 from harness.wind.one_minus_cosine import GUST_DIRECTIONS, check_gust
 
@@ -287,7 +287,10 @@ class Scenario(OmitAtDefault, _Model):
                                   f"outside the airspeed range {lim.airspeed_min_mps:g}-{lim.airspeed_max_mps:g} m/s")
         if self.leader.type == "aircraft" and not self.followers:
             raise _FieldError("leader.type", self.leader.type, "a leader aircraft needs followers")
-        known = summary_keys(len(self.gust_event_times_s()))
+        n_events = len(self.gust_event_times_s())
+        known = summary_keys(n_events, plugins=False)
+        if any(k not in known for keys in (self.expect, *self.expect_for.values()) for k in keys):
+            known = summary_keys(n_events)  # the plug-in metrics are discovered only when a key needs them
         for key in self.expect:
             if key not in known:
                 raise _FieldError(f"expect.{key}", key, "not a summary figure (see docs/metrics.md)")

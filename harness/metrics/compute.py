@@ -133,6 +133,7 @@ def summarize(result: RunLike, regime_terms: RegimeTerms | None = None) -> dict[
                               sc.limits.airspeed_max_mps, regime_terms))
     summary["regime"] = classify(result.status, summary)
     summary.update(run_validity(df, m.window_start_s, m.window_end_s, model_ranges(sc)))
+    summary.update(run_extra(df, m.window_start_s, m.window_end_s))
     t = df["time_s"]
     if result.divergence is None and len(t) and math.isnan(summary.get("window_start_s", 0.0)):
         # flown to the end with no update in the window: flagged, never a silent n/a
@@ -228,6 +229,17 @@ def run_validity(df, window_start_s: float, window_end_s: float | None,
         return {}
     window = _window_mask(cols, window_start_s, window_end_s)
     return validity_figures(cols.__getitem__, window, ranges)
+
+
+def run_extra(df, window_start_s: float, window_end_s: float | None) -> dict[str, float]:
+    """The plug-in figures of :mod:`harness.metrics.extra` over the metrics window, after the
+    built-in ones (none registered: nothing, and the summary is the table's alone)."""
+    from harness.metrics.extra import extra_figures
+
+    cols = _columns(df)
+    if len(cols["time_s"]) == 0:
+        return {}
+    return extra_figures(cols._get, _window_mask(cols, window_start_s, window_end_s))
 
 
 def check_expect(summary: Mapping, expect: Mapping[str, Mapping]) -> list[str]:

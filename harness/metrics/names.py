@@ -3,6 +3,10 @@
 ``summary.json`` keys, the sweep CSV's headers, the console table, ``expect`` validation and
 plot labels read this table; :func:`harness.metrics.compute.figures` computes them (a test holds
 the two to each other). Definitions: docs/metrics.md. Pure data: importing it costs nothing.
+
+Plug-in figures (:mod:`harness.metrics.extra`, one module each) follow the table's; the
+questions asked of both (a run's keys, whether a key is a figure, its unit, the console's keys)
+are :mod:`harness.metrics.keys`'s, which discovers the plug-ins on first use.
 """
 
 from __future__ import annotations
@@ -72,27 +76,6 @@ FIGURES: tuple[Figure, ...] = (
 )
 
 
-def summary_keys(n_events: int) -> set[str]:
-    """Every scalar key :func:`harness.metrics.compute.figures` can produce for ``n_events``."""
-    return {k for f in FIGURES for k in f.keys(n_events)}
-
-
-def is_summary_key(key: str) -> bool:
-    """Whether ``key`` is a summary figure of some run (any number of gust changes)."""
-    return any(f.matches(key) for f in FIGURES)
-
-
-def console_keys() -> tuple[str, ...]:
-    """The figures ``aapf-run`` prints after a run: those marked ``console``, in the order of
-    :data:`FIGURES`, each ``{a}`` figure on its ``console_axes``."""
-    return tuple(k for f in FIGURES if f.console and "{i}" not in f.key for k in f.keys(0, f.console_axes))
-
-
 def axis_label(axis: str) -> str:
     """The label of a tracking-error axis on a plot: quantity and unit."""
     return f"E$_{axis}$ [m]"
-
-
-def unit_of(key: str) -> str:
-    """The unit of a summary key (empty if the key is not a figure of merit)."""
-    return next((f.unit for f in FIGURES if f.matches(key)), "")

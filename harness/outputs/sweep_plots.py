@@ -72,7 +72,7 @@ def read_timeseries(path: Path) -> pd.DataFrame:
 
 def param_columns(df: pd.DataFrame) -> list[str]:
     """The varied parameters: every column that is not an id, a summary figure or metadata."""
-    from harness.metrics.names import summary_keys
+    from harness.metrics.keys import summary_keys
 
     n = max((int(m.group(1)) for c in df.columns if (m := re.search(r"_e(\d+)$", c))), default=0)
     figures = summary_keys(n)

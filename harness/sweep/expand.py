@@ -198,7 +198,7 @@ def varied_paths(runs: Sequence[RunSpec]) -> list[str]:
 
 def columns_for(runs: Sequence[RunSpec]) -> list[str]:
     """The CSV header: fixed for the whole sweep, before anything runs."""
-    from harness.metrics.names import summary_keys
+    from harness.metrics.keys import summary_keys
 
     n_events = max((len(r.scenario.gust_event_times_s()) for r in runs), default=0)
     figures = summary_keys(n_events)

@@ -21,7 +21,7 @@ from harness.backends.seeds import SEED_MAX
 from harness.config import ScenarioError, apply_overrides, scenario_from_dict
 from harness.config.scenario import Scenario
 from harness.core.paths import name_error
-from harness.metrics.names import is_summary_key
+from harness.metrics.keys import is_summary_key
 from harness.sweep.spec import (
     Case,
     RandomParam,
