@@ -1,9 +1,9 @@
-"""The walk-throughs of docs/architecture.md (a new controller, wind model and backend, each one
-file) are files a contributor pastes as they are printed: each must pass the project's mypy
+"""The walk-throughs of docs/architecture.md (a new controller, wind model, backend and figure
+of merit, each one file) are files a contributor pastes as they are printed: each must pass the project's mypy
 (``make test`` runs it first), register, and leave the suite green with nothing else added.
 
 The blocks are read from the doc each time, so an edit of the doc or of the API it uses that
-breaks a printed file fails here, not in a contributor's hands. The last test installs the three
+breaks a printed file fails here, not in a contributor's hands. The last test installs the four
 as a plugin distribution (its entry points, on ``PYTHONPATH`` in a temporary folder: nothing is
 written into the repository) and runs the suite's checks that read the registries.
 """
@@ -24,13 +24,15 @@ KINDS = {  # heading -> (the package the printed path names, the entry-point gro
     "### Walk-through: a new controller in one file": ("controllers", "aapf_harness.controllers"),
     "### Walk-through: a new wind model in one file": ("wind", "aapf_harness.wind"),
     "### Walk-through: a new backend in one file": ("backends", "aapf_harness.backends"),
+    "### Walk-through: a new figure of merit in one file": ("metrics/extra", "aapf_harness.metrics"),
 }
 LISTS = {"controllers": "harness.controllers:controller_types", "wind": "harness.wind:wind_types",
-         "backends": "harness.backends:backend_types"}
-# The checks that read the registries: every controller, wind model and backend conforms, is in
-# every listing, sweep, comparison and tune, and the shipped tunes and held-out files are still
-# what tools/make_tunes.py writes. (The JSBSim flights of every controller are left out: minutes.)
-SUITE = ["tests/test_registries.py", "tests/test_baselines_config.py", "tests/test_baselines_loop.py",
+         "backends": "harness.backends:backend_types", "metrics/extra": "harness.metrics.extra:metric_names"}
+# The checks that read the registries: every controller, wind model, backend and metric conforms,
+# is in every listing, summary, sweep, comparison and tune, and the shipped tunes and held-out
+# files are still what tools/make_tunes.py writes. (The JSBSim flights of every controller are left out: minutes.)
+SUITE = ["tests/test_registries.py", "tests/test_metrics_extra.py", "tests/test_metrics.py",
+         "tests/test_baselines_config.py", "tests/test_baselines_loop.py",
          "tests/test_switch_type.py", "tests/test_toy_everywhere.py", "tests/test_wind.py",
          "tests/test_tune.py::test_shipped_tunes_are_valid_and_written_by_make_tunes",
          "tests/test_hostile_inputs.py::test_the_held_out_families_hold_distinct_samples",
@@ -82,15 +84,25 @@ def test_the_walkthroughs_type_check_as_printed(tmp_path):
 def test_the_walkthroughs_register_and_build(tmp_path):
     paths = _modules(tmp_path / "src")
     ctrl, wind, backend = paths["controllers"].stem, paths["wind"].stem, paths["backends"].stem
+    metric = paths["metrics/extra"].stem
     probe = (f"import sys; sys.path.insert(0, {str(tmp_path / 'src')!r})\n"
-             f"import {ctrl}, {wind}, {backend}\n"
+             f"import {ctrl}, {wind}, {backend}, {metric}\n"
              "from harness.controllers import build_controller, controller_spec, controller_types\n"
              "from harness.wind import wind_types\n"
              "from harness.backends import backend_types\n"
              f"spec = controller_spec({ctrl!r})\n"
              "loop = build_controller(spec.config.model_validate({'type': spec.type}))\n"
              f"assert {ctrl!r} in controller_types() and loop.term_names == ('term_heading_rad',)\n"
-             f"assert {wind!r} in wind_types() and {backend!r} in backend_types()\n")
+             f"assert {wind!r} in wind_types() and {backend!r} in backend_types()\n"
+             "import numpy as np\n"
+             "from harness.metrics.extra import metric_names, metric_specs\n"
+             "from harness.metrics.keys import is_summary_key\n"
+             f"assert {metric!r} in metric_names() and is_summary_key('rms_bank_rate_dps')\n"
+             # roll 0, 2, 6, 6 deg at 0, 1, 2, 4 s: rates 2, 4, 0 deg/s, RMS sqrt(20 / 3)
+             "cols = {'time_s': np.array([0, 1, 2, 4.0]), 'roll_deg': np.array([0, 2, 6, 6.0])}\n"
+             f"spec = next(s for s in metric_specs() if s.name == {metric!r})\n"
+             "got = spec.evaluate(cols.__getitem__, np.ones(4, bool))['rms_bank_rate_dps']\n"
+             "assert abs(got - (20 / 3) ** 0.5) < 1e-12, got\n")
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=ROOT)
     assert done.returncode == 0, done.stderr
 
