@@ -57,14 +57,14 @@ def sign_problems(name: str, root: Path, spec: AircraftSpec, speed_mps: float, a
         backend.set_property(P.AP_ENGAGE, 0.0)
         backend.set_property(command, backend.get_property(command) + PULSE)
         backend.step_many(round(PULSE_S / backend.dt_s))
-        declared = spec.autopilot.settings.get(f"aapf/{axis}-sign", 1.0)
+        declared = spec.autopilot.settings.get(f"{P.NAMESPACE}{axis}-sign", 1.0)
         value = backend.get_property(rate)
         needed = 1.0 if value * expected > 0 else -1.0  # the sign that makes + the convention's way
         if needed != declared:
             does = meaning[0] if needed > 0 else meaning[1]
             problems.append(f"sign: a + {command.name} {does} ({rate.name} {value:+.3g} after {PULSE_S:g} s at "
                             f"{speed_mps:.1f} m/s) but aapf/{axis}-sign is {declared:g}: set autopilot.settings "
-                            f"aapf/{axis}-sign: {needed:g}")
+                            f"{P.NAMESPACE}{axis}-sign: {needed:g}")
     return problems
 
 

@@ -313,7 +313,8 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
                                     settings=_props(off)), flight.airspeed_mps)
         plants = _replace(plants, yaw=yaw)
         _, gains, _ = design_loops(plants, design)
-        hold = {**hold, **{k: v for k, v in gains.items() if k.startswith(("aapf/yaw", "aapf/sideslip"))}}
+        lateral = (jp.NAMESPACE + "yaw", jp.NAMESPACE + "sideslip")
+        hold = {**hold, **{k: v for k, v in gains.items() if k.startswith(lateral)}}
     else:  # rudderless: the dutch roll from an aileron doublet with the roll hold on
         hold[GA.SIDESLIP_TO_ROLL.name] = 0.0
         dutch = ii.fit_dutch_roll(ii._record(backend, flight, jp.AILERON_CMD, ii.doublet(0.1, 0.5), 4.0,
@@ -536,8 +537,7 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
 
 def _loop_of(prop: str) -> str:
     """The verified loop a gain belongs to (heading, pitch, airspeed; '' for the others)."""
-    if prop.startswith("aapf/heading"):
-        return "heading"
-    if prop.startswith("aapf/pitch"):
-        return "pitch"
-    return "airspeed" if prop.startswith("aapf/airspeed") else ""
+    for loop in ("heading", "pitch", "airspeed"):
+        if prop.startswith(jp.NAMESPACE + loop):
+            return loop
+    return ""

@@ -245,7 +245,8 @@ GENERIC_ELEVONS = (Prop("aapf/elevon-left-cmd-norm", "-1..1", "elevator + ailero
 # command and the autopilot's increment on it, which the model's files then read in place of the
 # pilot command (harness/airframes/wiring.py). Only adopted models have these, so they are names
 # made from the pilot command's, not module-level Props (every one of those exists on the Zagi).
-WIRING_PREFIX = "aapf/wiring/"
+NAMESPACE = "aapf/"  # every property the harness owns (its autopilots, the wiring) lies under it
+WIRING_PREFIX = NAMESPACE + "wiring/"
 
 
 def wired_name(pilot: str, engine: int | None = None) -> str:

@@ -13,6 +13,7 @@ import sys
 from collections.abc import Mapping
 from pathlib import Path
 
+from harness.backends.properties import NAMESPACE
 from harness.cli.common import EXIT_BAD_INPUT, EXIT_FAILED
 
 PROG = "aapf-aircraft"
@@ -50,12 +51,12 @@ def margins_table(name: str, tuning) -> str:
     lines += ["", "| loop | gains | design | crossover rad/s | PM deg | GM dB | margins |",
               "|---|---|---|---|---|---|---|"]
     for lp in tuning.loops:
-        gains = ", ".join(f"{k.removeprefix('aapf/')} {v:.3g}" for k, v in lp.gains.items())
+        gains = ", ".join(f"{k.removeprefix(NAMESPACE)} {v:.3g}" for k, v in lp.gains.items())
         m = lp.margins
         lines.append(f"| {lp.loop} | {gains} | {lp.design} | {_g(m.crossover_radps)} | {_g(m.phase_margin_deg, '.0f')} "
                      f"| {_g(m.gain_margin_db, '.1f')} | {'met' if lp.ok else 'NOT MET'} |")
     if tuning.crossfeeds:
-        feeds = ", ".join(f"{k.removeprefix('aapf/')} {v:.3g}" for k, v in tuning.crossfeeds.items())
+        feeds = ", ".join(f"{k.removeprefix(NAMESPACE)} {v:.3g}" for k, v in tuning.crossfeeds.items())
         lines += ["", f"crossfeeds (feed-forward, no loop): {feeds}"]
     if tuning.choices:
         lines += ["", "redesigned after a failed step: " + "; ".join(tuning.choices)]
