@@ -14,7 +14,7 @@ import sys
 from collections.abc import Callable
 from typing import NoReturn
 
-from harness.core.interrupts import reraise_swallowed_interrupt
+from harness.core.interrupts import interrupt_on_sigint, raise_interrupt, reraise_swallowed_interrupt
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, what a shell reports for a command stopped by Ctrl-C
@@ -154,7 +154,7 @@ def interruptible(prog: str, main: Callable[[], int],
 
     def _terminate(signum, frame):  # a batch scheduler's stop ends the command as Ctrl-C does
         received.append(signum)
-        raise Terminated(signum)
+        raise_interrupt(Terminated(signum))
 
     previous = {}
     previous_hook = sys.unraisablehook
@@ -163,6 +163,8 @@ def interruptible(prog: str, main: Callable[[], int],
         for sig in (signal.SIGTERM, getattr(signal, "SIGHUP", None)):
             if sig is not None:
                 previous[sig] = signal.signal(sig, _terminate)
+        if signal.getsignal(signal.SIGINT) is signal.default_int_handler:  # not where Ctrl-C is ignored
+            previous[signal.SIGINT] = signal.signal(signal.SIGINT, interrupt_on_sigint)
         sys.unraisablehook = reraise_swallowed_interrupt(previous_hook)
     try:
         try:

@@ -27,3 +27,55 @@ def reraise_swallowed_interrupt(previous: Callable[[Any], object]) -> Callable[[
         previous(unraisable)
 
     return hook
+
+
+class _Hold:
+    """The main thread's depth inside :func:`held` and the interrupt that arrived there."""
+
+    depth = 0
+    pending: BaseException | None = None
+
+
+def raise_interrupt(exc: BaseException) -> None:
+    """What a signal handler calls instead of ``raise exc``: raised at once, or, while the main
+    thread is inside :func:`held`, kept and raised as that block ends (the first one only)."""
+    if _Hold.depth:
+        if _Hold.pending is None:
+            _Hold.pending = exc
+        return
+    raise exc
+
+
+def interrupt_on_sigint(signum: int, frame: Any) -> None:
+    """A SIGINT handler: Python's own ``KeyboardInterrupt``, held off by :func:`held` too."""
+    raise_interrupt(KeyboardInterrupt())
+
+
+class held:
+    """Ctrl-C and the commands' SIGTERM held off until the block ends, in the main thread.
+
+    A signal is handled between two bytecodes wherever the main thread is; inside SQLAlchemy's
+    commit it leaves the connection with its transaction open, so the same process's next write
+    (Optuna marking the interrupted trial failed) waits for its own lock until the driver's timeout
+    ("database is locked"), or finds the connection closed under it. Storage calls run inside
+    this block; a handler that calls :func:`raise_interrupt` then raises as the call returns.
+    Other threads pass through (their writes are not interrupted: handlers run in the main one).
+    A reentrant context manager; a plain class, as it is entered on every storage call.
+    """
+
+    __slots__ = ("_main",)
+
+    def __enter__(self) -> None:
+        import threading
+
+        self._main = threading.current_thread() is threading.main_thread()
+        if self._main:
+            _Hold.depth += 1
+
+    def __exit__(self, *exc_info: object) -> None:
+        if not self._main:
+            return
+        _Hold.depth -= 1
+        if _Hold.depth == 0 and _Hold.pending is not None:
+            pending, _Hold.pending = _Hold.pending, None
+            raise pending

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import contextlib
 import datetime
+import functools
+import inspect
 import os
 import re
 import time
@@ -18,6 +20,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from harness.core.interrupts import held
 from harness.tune.spec import TuneError
 
 SQLITE_TIMEOUT_S = 60.0  # a worker waits this long for another's write lock
@@ -60,7 +63,8 @@ def make_storage(url: str) -> Any:
         try:
             with warnings.catch_warnings():  # the heartbeat arguments are "experimental" since Optuna 2
                 warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
-                return optuna.storages.RDBStorage(url, **kwargs)
+                with held():
+                    return _held_storage_class()(url, **kwargs)
         except (sqlalchemy.exc.IntegrityError, sqlalchemy.exc.OperationalError) as err:
             if attempt + 1 < STORAGE_TRIES and _creation_race(err):
                 time.sleep(0.1 * (attempt + 1))  # the other creator has finished the tables by then
@@ -69,6 +73,29 @@ def make_storage(url: str) -> Any:
         except Exception as err:  # noqa: BLE001  a bad URL or an unreachable server is bad input
             raise TuneError(mask_password(f"--storage: cannot open {url!r} ({_reason(err)})", url)) from None
     raise AssertionError("unreachable")
+
+
+@functools.cache
+def _held_storage_class() -> type:
+    """Optuna's RDB storage with every public method run inside :class:`held`: a Ctrl-C or
+    SIGTERM arriving mid-transaction is raised as the call returns, with the transaction
+    committed or rolled back (a subclass, not a proxy: Optuna wraps an ``RDBStorage`` in its
+    cache and checks the type for the heartbeat)."""
+    import optuna
+
+    base = optuna.storages.RDBStorage
+
+    def holding(method: Callable[..., Any]) -> Callable[..., Any]:
+        @functools.wraps(method)
+        def call(*args: Any, **kwargs: Any) -> Any:
+            with held():
+                return method(*args, **kwargs)
+
+        return call
+
+    methods = {name: holding(getattr(base, name)) for name in dir(base)
+               if not name.startswith("_") and inspect.isfunction(getattr(base, name))}
+    return type("HeldRDBStorage", (base,), methods)
 
 
 def _reason(err: BaseException) -> str:

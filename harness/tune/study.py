@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from harness.core.interrupts import reraise_swallowed_interrupt
+from harness.core.interrupts import interrupt_on_sigint, raise_interrupt, reraise_swallowed_interrupt
 from harness.sweep.executors import MAX_WORKERS
 from harness.sweep.worker import BackendSpec, _worker_init, resolve_backend
 from harness.tune.objective import evaluate_params
@@ -168,13 +168,15 @@ def _quiet_interrupted_trials() -> None:
 
 
 def _stop(signum, frame):
-    raise KeyboardInterrupt  # in a trial, Optuna marks it FAIL and re-raises
+    raise_interrupt(KeyboardInterrupt())  # in a trial, Optuna marks it FAIL and re-raises
 
 
 def _process_main(tune: Tune, url: str, name: str, total: int, worker: int, backend: BackendSpec,
                   parent_pid: int | None = None) -> None:
     _worker_init(parent_pid)  # dies with this command (SIGTERM), as a sweep's workers
     signal.signal(signal.SIGTERM, _stop)  # stopped by the command: the trial in flight is marked failed
+    if signal.getsignal(signal.SIGINT) is signal.default_int_handler:  # Ctrl-C reaches the whole group
+        signal.signal(signal.SIGINT, interrupt_on_sigint)
     # a SIGTERM landing in a weakref callback would print a traceback and be swallowed: raise it again
     sys.unraisablehook = reraise_swallowed_interrupt(sys.unraisablehook)
     try:

@@ -1,0 +1,82 @@
+"""A Ctrl-C or SIGTERM inside a storage write is raised once the write is done (harness.core.interrupts.held)."""
+
+from __future__ import annotations
+
+import os
+import signal
+import sqlite3
+
+import pytest
+
+from harness.core.interrupts import held, raise_interrupt
+
+
+@pytest.fixture
+def usr1_interrupts():
+    previous = signal.signal(signal.SIGUSR1, lambda signum, frame: raise_interrupt(KeyboardInterrupt()))
+    yield lambda: os.kill(os.getpid(), signal.SIGUSR1)
+    signal.signal(signal.SIGUSR1, previous)
+
+
+def test_an_interrupt_inside_the_block_is_raised_as_it_ends(usr1_interrupts):
+    done = []
+    with pytest.raises(KeyboardInterrupt):
+        with held():
+            usr1_interrupts()
+            for k in range(3):  # bytecodes after the signal: each a chance for the handler
+                done.append(k)
+            with held():  # nested: only the outer end raises
+                done.append("inner")
+            done.append("end")
+    assert done == [0, 1, 2, "inner", "end"]
+
+
+def test_without_the_block_the_interrupt_is_raised_at_once(usr1_interrupts):
+    done = []
+    with pytest.raises(KeyboardInterrupt):
+        usr1_interrupts()
+        for k in range(3):
+            done.append(k)
+    assert done == []
+
+
+def test_the_block_raises_nothing_without_a_signal_and_holds_only_the_first():
+    with held():
+        pass
+    with pytest.raises(KeyboardInterrupt, match="first"):
+        with held():
+            raise_interrupt(KeyboardInterrupt("first"))
+            raise_interrupt(KeyboardInterrupt("second"))
+    with held():  # the second one is not left pending
+        pass
+
+
+def _attrs(db) -> list[str]:
+    with sqlite3.connect(f"file:{db}?mode=ro", uri=True) as con:  # another connection: committed rows only
+        return [k for (k,) in con.execute("SELECT key FROM study_user_attributes")]
+
+
+@pytest.mark.parametrize("storage", ["held", "optuna"])
+def test_an_interrupt_in_a_commit_lands_after_the_commit_only_when_held(tmp_path, usr1_interrupts, storage):
+    import optuna
+    import sqlalchemy
+
+    from harness.tune.storage import make_storage
+
+    db = tmp_path / "s.db"
+    url = f"sqlite:///{db}"
+    store = make_storage(url) if storage == "held" else optuna.storages.RDBStorage(url)
+    study = optuna.create_study(storage=store, study_name="s")
+    fired: list[int] = []
+
+    @sqlalchemy.event.listens_for(store.engine, "commit")
+    def interrupt_the_commit(conn):  # the signal arrives as SQLAlchemy is about to commit
+        if not fired:
+            fired.append(1)
+            usr1_interrupts()
+
+    with pytest.raises(KeyboardInterrupt):
+        study.set_user_attr("k", 1)
+    assert fired
+    # held: the write committed, then the interrupt; Optuna's own: the interrupt left it uncommitted
+    assert _attrs(db) == (["k"] if storage == "held" else [])
