@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import shutil
 
@@ -39,17 +40,48 @@ def test_the_vectorised_model_is_the_point_mass():
 
 
 def test_the_fit_recovers_a_point_mass_it_flew():
-    # The model class contains the truth, so the fit must find it: every parameter within 3 %
-    # (the grid's last zoom is finer than that) and residuals near zero.
+    # The model class contains the truth and the flights are noiseless, so the least squares
+    # must end on it: every parameter to 1e-6 and the residuals at zero.
     m = I.fit(I.fly("point mass", backend=_fake()), 15.0)
     for k, v in TRUTH.items():
+        assert m.params[k] == pytest.approx(v, rel=1e-6), k
+    assert max(m.residual.values()) < 1e-6, m.residual
+
+
+def _objectives(residual):
+    """Each channel's fitted sum of squares, up to its number of flights, from the RMS residuals."""
+    return {"lateral": residual["roll_deg"] ** 2 + residual["heading_deg"] ** 2,
+            "pitch": residual["pitch_deg"] ** 2, "airspeed": residual["airspeed_mps"] ** 2}
+
+
+def test_the_fit_of_noisy_flights_is_their_least_squares():
+    # White noise on every recorded signal: the fit stays near the truth (within 3 %: the pitch
+    # lag, from two 3 s flights, moves most, 1.6 % at this seed), its residual is the noise's
+    # RMS, and on each channel it is no worse than the truth (one of its candidates).
+    rng = np.random.default_rng(7)
+    sigma = {"roll_rad": math.radians(0.3), "heading_rad": math.radians(0.3), "pitch_rad": math.radians(0.3),
+             "airspeed_mps": 0.1}
+    noisy = {ch: [dataclasses.replace(f, **{s: getattr(f, s) + rng.normal(0.0, sd, len(f.roll_rad))
+                                            for s, sd in sigma.items()}) for f in fl]
+             for ch, fl in I.fly("point mass", backend=_fake()).items()}
+    m = I.fit(noisy, 15.0)
+    for k, v in TRUTH.items():
         assert m.params[k] == pytest.approx(v, rel=0.03), k
-    assert max(m.residual.values()) < 0.05, m.residual
+    for key, sd in (("roll_deg", 0.3), ("heading_deg", 0.3), ("pitch_deg", 0.3), ("airspeed_mps", 0.1)):
+        assert m.residual[key] == pytest.approx(sd, rel=0.05), key
+    at_truth = _objectives(I.residual(noisy, TRUTH))
+    for ch, value in _objectives(m.residual).items():
+        assert value <= at_truth[ch], ch
 
 
-def test_grid_fit_finds_the_minimum_of_a_bowl():
-    best = I.grid_fit(lambda a, b: (np.log(a / 0.37)) ** 2 + (np.log(b / 4.2)) ** 2, {"a": (0.01, 10), "b": (0.1, 50)})
-    assert best["a"] == pytest.approx(0.37, rel=0.01) and best["b"] == pytest.approx(4.2, rel=0.01)
+def test_fit_log_finds_the_minimum_in_the_logarithms_within_the_bounds():
+    def errors(a, b):  # a bowl in log a, log b with its minimum at (0.37, 4.2)
+        return np.stack([np.log(a / 0.37), 2.0 * np.log(b / 4.2), np.log(a * b / (0.37 * 4.2))])
+
+    best = I.fit_log(errors, {"a": (0.01, 10.0), "b": (0.1, 50.0)})
+    assert best["a"] == pytest.approx(0.37, rel=1e-8) and best["b"] == pytest.approx(4.2, rel=1e-8)
+    bounded = I.fit_log(errors, {"a": (0.5, 10.0), "b": (0.1, 50.0)})
+    assert bounded["a"] == pytest.approx(0.5, rel=1e-8) and bounded["b"] < 4.2  # b makes up for a
 
 
 MEASURED = [n for n in A.aircraft_names() if A.load_aircraft(n).point_mass_model is not None]
@@ -62,14 +94,26 @@ def test_the_shipped_aircraft_are_measured():
 
 @pytest.mark.parametrize("name", MEASURED)
 def test_the_declaration_holds_what_the_model_measures(name):
-    # Re-measure on JSBSim (about 4 s): the declaration must be what `aapf-aircraft measure`
-    # writes today (4 significant digits there); a changed autopilot or model fails here until
-    # it is measured again.
+    """Re-measure on JSBSim (the flights and the fit as `aapf-aircraft measure` does them): the
+    declaration must hold what it writes today, each parameter to 2 %, and fly the measured
+    flights within 0.05 % of the fit's least squares on each channel; a changed autopilot or
+    model fails here until it is measured again.
+
+    2 %, not the 4 digits written: the lateral flights set the roll lag loosely. On the Zagi the
+    least squares' lateral objective rises 0.009 % with the lag 1 % lower and 0.17 % with it 5 %
+    lower (the other two re-fitted), and the declaration, written by a zoomed grid search, has
+    the lag 1.46 % above the least squares' at 0.011 % more of the objective (every other
+    parameter of both aircraft within 0.5 %)."""
     declared = A.load_aircraft(name).point_mass_model
     assert declared is not None, f"aapf-aircraft measure {name}"
-    m = I.measure(name, declared.measured_at_mps)
+    _, low, high = I.measured_speeds(A.load_aircraft(name).envelope)
+    flights = I.fly(name, declared.measured_at_mps, airspeed_range_mps=(low, high))
+    m = I.fit(flights, declared.measured_at_mps)
     for k, v in declared.backend_keys().items():
-        assert m.params[k] == pytest.approx(v, rel=0.01), k
+        assert m.params[k] == pytest.approx(v, rel=0.02), k
+    fitted, held = _objectives(m.residual), _objectives(I.residual(flights, declared.backend_keys()))
+    for ch, value in fitted.items():
+        assert held[ch] <= value * (1.0 + 5e-4), ch
 
 
 def test_like_takes_the_declared_point_mass_and_explicit_keys_win():

@@ -24,8 +24,11 @@ whose envelope holds them (both shipped ones); on another (the J3Cub: 17-46 m/s)
 by the rule of a scenario's ``speeds: adapt`` (x cruise / 15, clamped into the envelope;
 :func:`measured_speeds`), so that the measurement flies where the aircraft's scenarios do.
 
-The fit is a least-squares grid search in log space, zoomed in three times around the best
-cell. The result is a :class:`Measurement`: the parameters (the keys of ``backend.type:
+The fit is :func:`scipy.optimize.least_squares` of each channel's signals over the logarithms of
+its parameters, within bounds, from the best point of a coarse scan (:func:`fit_log`). The
+rate limits' clip makes the objective piecewise smooth: local minima a few 0.1 % apart in the
+parameters differ in it by about 1e-6 of its value, and the fit ends in the one its start
+leads to. The result is a :class:`Measurement`: the parameters (the keys of ``backend.type:
 point_mass``) and the RMS residual of each fitted signal. Pure computation: the command that
 writes it into ``aircraft/<name>/aircraft.yaml`` is ``aapf-aircraft measure``.
 """
@@ -38,6 +41,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from scipy import optimize
 
 from harness.backends.point_mass import G_MPS2
 
@@ -110,26 +114,38 @@ def _wrap(x: np.ndarray) -> np.ndarray:
     return np.remainder(x + math.pi, 2.0 * math.pi) - math.pi
 
 
-def grid_fit(loss: Callable[..., np.ndarray], ranges: Mapping[str, tuple[float, float]], n: int = 12,
-             zooms: int = 3) -> dict[str, float]:
-    """The parameters (log-spaced within ``ranges``) that minimise ``loss(**arrays)`` (one value
-    per candidate): an ``n``-point grid per parameter, zoomed ``zooms`` times to the cells
-    either side of the best point."""
+def fit_log(errors: Callable[..., np.ndarray], ranges: Mapping[str, tuple[float, float]], scan: int = 4,
+            rel_step: float = 1e-7) -> dict[str, float]:
+    """The parameters within ``ranges`` (low, high > 0) that minimise the sum of squares of
+    ``errors(**arrays)`` (rows: the residuals; columns: the candidates in the arrays):
+    :func:`scipy.optimize.least_squares` over their logarithms, bounded, started from the best
+    point of a ``scan``-point log grid inside the bounds (a rate limit that never acts has no
+    gradient, so a start there would not move). The Jacobian is a forward difference of
+    ``rel_step`` in the logarithms, every column in one vectorised call."""
     names = list(ranges)
-    lo = {k: math.log(ranges[k][0]) for k in names}
-    hi = {k: math.log(ranges[k][1]) for k in names}
-    best: dict[str, float] = {}
-    for _ in range(zooms + 1):
-        axes = [np.exp(np.linspace(lo[k], hi[k], n)) for k in names]
-        mesh = np.meshgrid(*axes, indexing="ij")
-        values = np.asarray(loss(**{k: m.ravel() for k, m in zip(names, mesh)}))
-        i = int(np.nanargmin(values))
-        best = {k: float(m.ravel()[i]) for k, m in zip(names, mesh)}
-        for k in names:
-            step = (hi[k] - lo[k]) / (n - 1)
-            c = math.log(best[k])
-            lo[k], hi[k] = max(math.log(ranges[k][0]), c - step), min(math.log(ranges[k][1]), c + step)
-    return best
+    lo, hi = (np.log([ranges[k][i] for k in names]) for i in (0, 1))
+
+    def at(x: np.ndarray) -> np.ndarray:  # x: (parameter, candidate) in logs
+        return np.asarray(errors(**{k: np.exp(x[i]) for i, k in enumerate(names)}))
+
+    axes = np.meshgrid(*[np.linspace(a, b, scan + 2)[1:-1] for a, b in zip(lo, hi)], indexing="ij")
+    grid = np.array([a.ravel() for a in axes])
+    x0 = grid[:, int(np.nanargmin(np.sum(at(grid) ** 2, axis=0)))]
+
+    last: dict[str, np.ndarray] = {}
+
+    def fun(x: np.ndarray) -> np.ndarray:  # the Jacobian's columns in the same call: as cheap as one
+        cols = at(np.column_stack([x, x[:, None] + rel_step * np.eye(len(x))]))
+        last.update(x=x.copy(), jac=(cols[:, 1:] - cols[:, :1]) / rel_step)
+        return cols[:, 0]
+
+    def jac(x: np.ndarray) -> np.ndarray:
+        if not np.array_equal(x, last.get("x")):
+            fun(x)
+        return last["jac"]
+
+    sol = optimize.least_squares(fun, x0, jac=jac, bounds=(lo, hi), x_scale=1.0, ftol=1e-10, xtol=1e-10, gtol=1e-10)
+    return {k: float(np.exp(sol.x[i])) for i, k in enumerate(names)}
 
 
 def measured_speeds(envelope: Any) -> tuple[float, float, float]:
@@ -202,57 +218,55 @@ def fly(aircraft: str, airspeed_mps: float = 15.0, backend: Any = None,
     }
 
 
-def _rms(x: np.ndarray, axis: int = 0) -> np.ndarray:
-    return np.sqrt(np.mean(np.square(x), axis=axis))
+FIXED = {"roll_tau_s": 0.3, "roll_rate_limit_radps": math.inf, "heading_tau_s": 1.0, "pitch_tau_s": 0.4,
+         "airspeed_tau_s": 1.5, "airspeed_rate_limit_mps2": math.inf}
+"""The parameters a channel's fit does not fit (SI, rad/s)."""
+LATERAL_RANGES = {"roll_tau_s": (0.02, 1.0), "roll_rate_limit_radps": (0.1, 20.0), "heading_tau_s": (0.2, 5.0)}
+PITCH_RANGES = {"pitch_tau_s": (0.02, 3.0)}
+AIRSPEED_RANGES = {"airspeed_tau_s": (0.05, 10.0), "airspeed_rate_limit_mps2": (0.1, 20.0)}
+_UNITS = {"roll_rad": ("roll_deg", math.degrees(1.0)), "heading_rad": ("heading_deg", math.degrees(1.0)),
+          "pitch_rad": ("pitch_deg", math.degrees(1.0)), "airspeed_mps": ("airspeed_mps", 1.0)}
 
 
-def _one(params: Mapping[str, float]) -> dict[str, np.ndarray]:
-    return {k: np.asarray([v]) for k, v in params.items()}
+def errors(flights: Sequence[Flight], signals: Sequence[str], dt_s: float, **params: Any) -> np.ndarray:
+    """The fit's residuals (rows; columns: the candidates in ``params``' arrays, over
+    :data:`FIXED`): the point mass's ``signals`` less the flights' [deg, m/s], each flight's
+    weighted by 1/sqrt(its length), so that the sum of squares is the sum over flights and
+    signals of the mean square error."""
+    rows = []
+    for f in flights:
+        sim = simulate({**FIXED, **params}, f, dt_s)
+        for sig in signals:
+            e = sim[sig] - getattr(f, sig)[:, None]
+            rows.append((_wrap(e) if sig == "heading_rad" else e) * (_UNITS[sig][1] / math.sqrt(len(e))))
+    return np.concatenate(rows)
+
+
+def residual(flights: Mapping[str, Sequence[Flight]], params: Mapping[str, float | None],
+             dt_s: float = 1.0 / SIM_RATE_HZ) -> dict[str, float]:
+    """The RMS error of each fitted signal [deg, m/s] of the point mass ``params`` (the keys of
+    :attr:`Measurement.params`) flying ``flights``: the residual of :func:`fit`."""
+    si = {k: v for k, v in params.items() if k != "roll_rate_limit_deg_s"}
+    si["roll_rate_limit_radps"] = None if (r := params["roll_rate_limit_deg_s"]) is None else math.radians(r)
+    p = {k: np.asarray([math.inf if v is None else v]) for k, v in si.items()}
+    channels = {"roll_rad": "lateral", "heading_rad": "lateral", "pitch_rad": "pitch", "airspeed_mps": "airspeed"}
+    return {_UNITS[sig][0]: math.sqrt(float(np.sum(errors(flights[ch], (sig,), dt_s, **p) ** 2)) / len(flights[ch]))
+            for sig, ch in channels.items()}
 
 
 def fit(flights: Mapping[str, Sequence[Flight]], airspeed_mps: float, dt_s: float = 1.0 / SIM_RATE_HZ) -> Measurement:
-    """The point mass that flies ``flights`` (from :func:`fly`) closest to the aircraft."""
-    lat, pit, spd = flights["lateral"], flights["pitch"], flights["airspeed"]
-    fixed = {"pitch_tau_s": 0.4, "airspeed_tau_s": 1.5, "airspeed_rate_limit_mps2": math.inf}
-
-    def lateral_loss(roll_tau_s, roll_rate_limit_radps, heading_tau_s, per_signal=False):
-        total, parts = 0.0, {"roll_deg": 0.0, "heading_deg": 0.0}
-        for f in lat:
-            sim = simulate({**fixed, "roll_tau_s": roll_tau_s, "roll_rate_limit_radps": roll_rate_limit_radps,
-                            "heading_tau_s": heading_tau_s}, f, dt_s)
-            e_roll = np.degrees(sim["roll_rad"] - f.roll_rad[:, None])
-            e_head = np.degrees(_wrap(sim["heading_rad"] - f.heading_rad[:, None]))
-            total = total + np.mean(e_roll ** 2, axis=0) + np.mean(e_head ** 2, axis=0)
-            parts["roll_deg"] += float(np.mean(e_roll ** 2)) / len(lat)
-            parts["heading_deg"] += float(np.mean(e_head ** 2)) / len(lat)
-        return parts if per_signal else total
-
-    lateral = grid_fit(lateral_loss, {"roll_tau_s": (0.02, 1.0), "roll_rate_limit_radps": (0.1, 20.0),
-                                      "heading_tau_s": (0.2, 5.0)})
-
-    def channel_loss(flights_: Sequence[Flight], signal: str, scale: float, **p):
-        base = {"roll_tau_s": 0.3, "roll_rate_limit_radps": math.inf, "heading_tau_s": 1.0, **fixed, **p}
-        return sum(np.mean((scale * (simulate(base, f, dt_s)[signal] - getattr(f, signal)[:, None])) ** 2, axis=0)
-                   for f in flights_)
-
-    pitch = grid_fit(lambda pitch_tau_s: channel_loss(pit, "pitch_rad", math.degrees(1.0), pitch_tau_s=pitch_tau_s),
-                     {"pitch_tau_s": (0.02, 3.0)}, n=40)
-    speed = grid_fit(lambda airspeed_tau_s, airspeed_rate_limit_mps2: channel_loss(
-        spd, "airspeed_mps", 1.0, airspeed_tau_s=airspeed_tau_s, airspeed_rate_limit_mps2=airspeed_rate_limit_mps2),
-        {"airspeed_tau_s": (0.05, 10.0), "airspeed_rate_limit_mps2": (0.1, 20.0)})
-    parts = lateral_loss(**_one(lateral), per_signal=True)
-    residual = {
-        "roll_deg": math.sqrt(parts["roll_deg"]), "heading_deg": math.sqrt(parts["heading_deg"]),
-        "pitch_deg": math.sqrt(float(channel_loss(pit, "pitch_rad", math.degrees(1.0), **_one(pitch))[0]) / len(pit)),
-        "airspeed_mps": math.sqrt(float(channel_loss(spd, "airspeed_mps", 1.0, **_one(speed))[0]) / len(spd)),
-    }
+    """The point mass that flies ``flights`` (from :func:`fly`) closest to the aircraft: the
+    least squares of each channel's signals (:func:`fit_log`), the others at :data:`FIXED`."""
+    lateral = fit_log(lambda **p: errors(flights["lateral"], ("roll_rad", "heading_rad"), dt_s, **p), LATERAL_RANGES)
+    pitch = fit_log(lambda **p: errors(flights["pitch"], ("pitch_rad",), dt_s, **p), PITCH_RANGES)
+    speed = fit_log(lambda **p: errors(flights["airspeed"], ("airspeed_mps",), dt_s, **p), AIRSPEED_RANGES)
     params: dict[str, float | None] = {
         "roll_tau_s": lateral["roll_tau_s"], "pitch_tau_s": pitch["pitch_tau_s"],
         "airspeed_tau_s": speed["airspeed_tau_s"], "heading_tau_s": lateral["heading_tau_s"],
         "roll_rate_limit_deg_s": math.degrees(lateral["roll_rate_limit_radps"]),
         "airspeed_rate_limit_mps2": speed["airspeed_rate_limit_mps2"],
     }
-    return Measurement(params=params, residual=residual, airspeed_mps=airspeed_mps)
+    return Measurement(params=params, residual=residual(flights, params, dt_s), airspeed_mps=airspeed_mps)
 
 
 def measure(aircraft: str, airspeed_mps: float | None = None) -> Measurement:
