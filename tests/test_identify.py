@@ -101,8 +101,8 @@ def test_the_declaration_holds_what_the_model_measures(name):
 
     2 %, not the 4 digits written: the lateral flights set the roll lag loosely. On the Zagi the
     least squares' lateral objective rises 0.009 % with the lag 1 % lower and 0.17 % with it 5 %
-    lower (the other two re-fitted), and the declaration, written by a zoomed grid search, has
-    the lag 1.46 % above the least squares' at 0.011 % more of the objective (every other
+    lower (the other two re-fitted), and the declaration (from a zoomed grid search) has the
+    lag 1.46 % above the least squares' at 0.011 % more of the objective (every other
     parameter of both aircraft within 0.5 %)."""
     declared = A.load_aircraft(name).point_mass_model
     assert declared is not None, f"aapf-aircraft measure {name}"

@@ -132,7 +132,7 @@ def fit_log(errors: Callable[..., np.ndarray], ranges: Mapping[str, tuple[float,
     grid = np.array([a.ravel() for a in axes])
     x0 = grid[:, int(np.nanargmin(np.sum(at(grid) ** 2, axis=0)))]
 
-    last: dict[str, np.ndarray] = {}
+    last = {"x": np.full_like(x0, np.nan), "jac": np.empty(0)}
 
     def fun(x: np.ndarray) -> np.ndarray:  # the Jacobian's columns in the same call: as cheap as one
         cols = at(np.column_stack([x, x[:, None] + rel_step * np.eye(len(x))]))
@@ -140,7 +140,7 @@ def fit_log(errors: Callable[..., np.ndarray], ranges: Mapping[str, tuple[float,
         return cols[:, 0]
 
     def jac(x: np.ndarray) -> np.ndarray:
-        if not np.array_equal(x, last.get("x")):
+        if not np.array_equal(x, last["x"]):
             fun(x)
         return last["jac"]
 
