@@ -11,12 +11,13 @@ from __future__ import annotations
 import builtins
 import contextlib
 import dataclasses
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
-from harness.core.base import FieldError, TaggedConfig, validate_nested
+from harness.core.base import TaggedConfig
 from harness.core.discovery import Discovery
+from harness.core.registry import Registry
 
 if TYPE_CHECKING:
     from harness.backends.base import Limits
@@ -92,14 +93,6 @@ class ControllerSpec:
     time_powers: Mapping[str, int] = dataclasses.field(default_factory=dict)
 
 
-_REGISTRY: dict[str, ControllerSpec] = {}
-_discover = Discovery("harness.controllers", skip={"base", "registry"}, group="aapf_harness.controllers",
-                      builtins={"aapf_pid": "aapf_pid", "linear_pid": "linear_pid", "symmetric_apf": "symmetric_apf",
-                                "pursuit": "pursuit"})
-"""The built-ins, each imported when its type is looked up; the package's other modules and the
-plugins, imported when a lookup misses or all are listed."""
-
-
 TERM_PREFIX = "term_"
 """Every logged controller term starts with this: the loop's own columns (``throttle``,
 ``heading_setpoint_deg``, ...) never do, so a term cannot take one of their names."""
@@ -121,62 +114,52 @@ def check_term_names(ctype: str, names: Any) -> tuple[str, ...]:
     return names
 
 
-def register_controller(spec: ControllerSpec) -> ControllerSpec:
-    """Add ``spec``; a second spec under the same tag is refused (a typo would shadow one), and
-    so is a controller whose loop, built from its defaults, logs terms the time series cannot
-    hold (:func:`check_term_names`)."""
-    if not spec.type or not spec.type.isidentifier():
-        raise ValueError(f"controller type must be an identifier, got {spec.type!r}")
-    if spec.type in _REGISTRY and _REGISTRY[spec.type] is not spec:
-        raise ValueError(f"controller type {spec.type!r} is registered already")
-    if "type" not in spec.config.model_fields:
-        raise ValueError(f"{spec.config.__name__} has no 'type' field")
+def _check_loop(spec: ControllerSpec) -> None:
+    """Refuse a controller whose loop, built from its defaults, logs terms the time series
+    cannot hold (:func:`check_term_names`) or names regime terms it does not log."""
     loop = spec.build(spec.config.model_validate({"type": spec.type, **spec.example}), None)
     check_term_names(spec.type, getattr(loop, "term_names", None))
     rt = spec.regime_terms
     missing = [t for t in (rt.velocity_x, rt.velocity_y, rt.x_integral) if t is not None and t not in loop.term_names]
     if missing:
         raise ValueError(f"controller {spec.type!r}: regime_terms names terms its loop does not log: {missing}")
-    _REGISTRY[spec.type] = spec
-    return spec
+
+
+_REGISTRY: Registry[ControllerSpec] = Registry(
+    "controller type", Discovery("harness.controllers", skip={"base", "registry"}, group="aapf_harness.controllers",
+                                 builtins={"aapf_pid": "aapf_pid", "linear_pid": "linear_pid",
+                                           "symmetric_apf": "symmetric_apf", "pursuit": "pursuit"}),
+    check=_check_loop)
+"""The built-ins, each imported when its type is looked up; the package's other modules and the
+plugins, imported when a lookup misses or all are listed."""
+
+
+def register_controller(spec: ControllerSpec) -> ControllerSpec:
+    """Add ``spec``; a second spec under the same tag is refused (a typo would shadow one), and
+    so is one :func:`_check_loop` refuses."""
+    return _REGISTRY.register(spec)
 
 
 def unregister_controller(name: str) -> None:
     """Remove a registered controller (tests that register a toy one)."""
-    _REGISTRY.pop(name, None)
+    _REGISTRY.unregister(name)
 
 
-@contextlib.contextmanager
-def registered_controller(spec: ControllerSpec) -> Iterator[ControllerSpec]:
+def registered_controller(spec: ControllerSpec) -> contextlib.AbstractContextManager[ControllerSpec]:
     """``with registered_controller(spec):`` the controller exists inside the block only."""
-    register_controller(spec)
-    try:
-        yield spec
-    finally:
-        unregister_controller(spec.type)
+    return _REGISTRY.registered(spec)
 
 
 def controller_types(adapters: bool = False) -> tuple[str, ...]:
     """The registered ``controller.type`` values of the laws (the built-ins, then the others in
     registration order); with ``adapters``, the adapters after them (:attr:`ControllerSpec.adapter`)."""
-    _discover()
-    ordered = tuple(_discover.ordered(_REGISTRY))
-    laws = tuple(name for name in ordered if not _REGISTRY[name].adapter)
-    return laws + tuple(name for name in ordered if _REGISTRY[name].adapter) if adapters else laws
-
-
-def _lookup(name: object) -> None:
-    """Import what declares ``name`` if it is not registered yet: its built-in module, or everything."""
-    if not (isinstance(name, str) and name in _REGISTRY) and not _discover.builtin(name):
-        _discover()
+    ordered = _REGISTRY.names()
+    laws = tuple(name for name in ordered if not _REGISTRY.specs[name].adapter)
+    return laws + tuple(name for name in ordered if _REGISTRY.specs[name].adapter) if adapters else laws
 
 
 def controller_spec(name: str) -> ControllerSpec:
-    _lookup(name)
-    try:
-        return _REGISTRY[name]
-    except KeyError:
-        raise ValueError(f"unknown controller type {name!r}; one of {', '.join(controller_types())}") from None
+    return _REGISTRY.get(name, controller_types)
 
 
 def controller_tunings(name: str) -> tuple[Tuning, ...]:
@@ -194,15 +177,8 @@ def controller_tunings(name: str) -> tuple[Tuning, ...]:
 def parse_controller(value: Any) -> Any:
     """The ``controller`` key of a scenario: a mapping dispatched on ``type`` to its model
     (no ``type``: :data:`DEFAULT_CONTROLLER`), or a config object as it is."""
-    if isinstance(value, ControllerConfig):
-        return value
-    if not isinstance(value, Mapping):
-        raise FieldError("", value, "must be a mapping")  # shown as 'controller: must be ...'
-    tag = value.get("type", DEFAULT_CONTROLLER)
-    _lookup(tag)
-    if not isinstance(tag, str) or tag not in _REGISTRY:
-        raise FieldError("type", tag, f"must be one of {', '.join(controller_types(adapters=True))}")
-    return validate_nested(_REGISTRY[tag].config, dict(value))
+    return _REGISTRY.parse(value, ControllerConfig, DEFAULT_CONTROLLER, "must be a mapping",
+                           lambda: controller_types(adapters=True))  # shown as 'controller: must be ...'
 
 
 def build_controller(config: ControllerConfig, limits: Limits | None = None) -> OuterLoop:

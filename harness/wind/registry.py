@@ -10,12 +10,13 @@ from __future__ import annotations
 
 import builtins
 import contextlib
-from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any, ClassVar, Protocol
 
-from harness.core.base import FieldError, TaggedConfig, validate_nested
+from harness.core.base import TaggedConfig
 from harness.core.discovery import Discovery
+from harness.core.registry import Registry
 from harness.wind.base import Wind, WindModel
 
 DEFAULT_WIND = "one_minus_cosine"
@@ -72,70 +73,39 @@ class WindSpec:
     summary: str = ""
 
 
-_REGISTRY: dict[str, WindSpec] = {}
-_discover = Discovery("harness.wind", skip={"base", "registry"}, group="aapf_harness.wind",
-                      builtins={"one_minus_cosine": "one_minus_cosine", "steady": "steady", "step": "step",
-                                "shear": "shear"})
+_REGISTRY: Registry[WindSpec] = Registry(
+    "wind type", Discovery("harness.wind", skip={"base", "registry"}, group="aapf_harness.wind",
+                           builtins={"one_minus_cosine": "one_minus_cosine", "steady": "steady", "step": "step",
+                                     "shear": "shear"}))
 """The built-ins, each imported when its type is looked up; the package's other modules and the
 plugins, imported when a lookup misses or all are listed."""
 
 
 def register_wind(spec: WindSpec) -> WindSpec:
-    if not spec.type or not spec.type.isidentifier():
-        raise ValueError(f"wind type must be an identifier, got {spec.type!r}")
-    if spec.type in _REGISTRY and _REGISTRY[spec.type] is not spec:
-        raise ValueError(f"wind type {spec.type!r} is registered already")
-    if "type" not in spec.config.model_fields:
-        raise ValueError(f"{spec.config.__name__} has no 'type' field")
-    _REGISTRY[spec.type] = spec
-    return spec
+    return _REGISTRY.register(spec)
 
 
 def unregister_wind(name: str) -> None:
-    _REGISTRY.pop(name, None)
+    _REGISTRY.unregister(name)
 
 
-@contextlib.contextmanager
-def registered_wind(spec: WindSpec) -> Iterator[WindSpec]:
+def registered_wind(spec: WindSpec) -> contextlib.AbstractContextManager[WindSpec]:
     """``with registered_wind(spec):`` the model exists inside the block only."""
-    register_wind(spec)
-    try:
-        yield spec
-    finally:
-        unregister_wind(spec.type)
+    return _REGISTRY.registered(spec)
 
 
 def wind_types() -> tuple[str, ...]:
     """The registered wind types: the built-ins, then the others in registration order."""
-    _discover()
-    return _discover.ordered(_REGISTRY)
-
-
-def _lookup(name: object) -> None:
-    """Import what declares ``name`` if it is not registered yet: its built-in module, or everything."""
-    if not (isinstance(name, str) and name in _REGISTRY) and not _discover.builtin(name):
-        _discover()
+    return _REGISTRY.names()
 
 
 def wind_spec(name: str) -> WindSpec:
-    _lookup(name)
-    try:
-        return _REGISTRY[name]
-    except KeyError:
-        raise ValueError(f"unknown wind type {name!r}; one of {', '.join(wind_types())}") from None
+    return _REGISTRY.get(name)
 
 
 def parse_wind(value: Any) -> Any:
     """One entry of a scenario's ``wind:`` list, dispatched on its ``type`` (required)."""
-    if isinstance(value, WindConfig):
-        return value
-    if not isinstance(value, Mapping):
-        raise FieldError("", value, "must be a mapping with a 'type'")
-    tag = value.get("type")
-    _lookup(tag)
-    if not isinstance(tag, str) or tag not in _REGISTRY:
-        raise FieldError("type", tag, f"must be one of {', '.join(wind_types())}")
-    return validate_nested(_REGISTRY[tag].config, dict(value))
+    return _REGISTRY.parse(value, WindConfig, None, "must be a mapping with a 'type'")
 
 
 def build_wind(configs: Sequence[WindConfig], course_at_s: CourseAt) -> list[WindModel]:

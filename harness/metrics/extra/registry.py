@@ -12,12 +12,13 @@ from __future__ import annotations
 
 import contextlib
 import math
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 import numpy as np
 
 from harness.core.discovery import Discovery
+from harness.core.registry import Registry
 from harness.metrics.names import FIGURES, Figure
 
 # The summary's and a sweep row's own keys: a figure named like one would overwrite it.
@@ -54,15 +55,11 @@ class MetricSpec:
         return {k: float(got[k]) for k in keys}
 
 
-_REGISTRY: dict[str, MetricSpec] = {}
-_discover = Discovery("harness.metrics.extra", skip={"registry"}, group="aapf_harness.metrics")
-
-
 def _collision(spec: MetricSpec) -> str | None:
     """The first of ``spec``'s keys another figure (built-in or registered) can also produce."""
     others = [(f, "built-in figure") for f in FIGURES]
     others += [(f, f"figure of metric {s.name!r}")
-               for s in _REGISTRY.values() if s.name != spec.name for f in s.figures]
+               for s in _REGISTRY.specs.values() if s.name != spec.name for f in s.figures]
     for g in spec.figures:
         for key in g.keys(0):
             if key in RESERVED:
@@ -75,11 +72,9 @@ def _collision(spec: MetricSpec) -> str | None:
     return None
 
 
-def register_metric(spec: MetricSpec) -> MetricSpec:
-    if not spec.name or not spec.name.isidentifier():
-        raise ValueError(f"metric name must be an identifier, got {spec.name!r}")
-    if spec.name in _REGISTRY and _REGISTRY[spec.name] is not spec:
-        raise ValueError(f"metric {spec.name!r} is registered already")
+def _check_figures(spec: MetricSpec) -> None:
+    """Refuse a metric without figures, with a figure of the gust changes, with a key twice or
+    with one another figure can also produce (:func:`_collision`)."""
     if not spec.figures:
         raise ValueError(f"metric {spec.name!r} declares no figure")
     held = [f.key for f in spec.figures if "{i}" in f.key]
@@ -92,29 +87,30 @@ def register_metric(spec: MetricSpec) -> MetricSpec:
     clash = _collision(spec)
     if clash:
         raise ValueError(f"metric {spec.name!r}: {clash}")
-    _REGISTRY[spec.name] = spec
-    return spec
+
+
+_REGISTRY: Registry[MetricSpec] = Registry(
+    "metric", Discovery("harness.metrics.extra", skip={"registry"}, group="aapf_harness.metrics"),
+    id_noun="metric name", name_of=lambda spec: spec.name, check=_check_figures)
+
+
+def register_metric(spec: MetricSpec) -> MetricSpec:
+    return _REGISTRY.register(spec)
 
 
 def unregister_metric(name: str) -> None:
-    _REGISTRY.pop(name, None)
+    _REGISTRY.unregister(name)
 
 
-@contextlib.contextmanager
-def registered_metric(spec: MetricSpec) -> Iterator[MetricSpec]:
+def registered_metric(spec: MetricSpec) -> contextlib.AbstractContextManager[MetricSpec]:
     """``with registered_metric(spec):`` the metric exists inside the block only."""
-    register_metric(spec)
-    try:
-        yield spec
-    finally:
-        unregister_metric(spec.name)
+    return _REGISTRY.registered(spec)
 
 
 def metric_specs() -> tuple[MetricSpec, ...]:
     """The registered metrics, in registration order (the package's modules by name, then the
     plugins), after discovery."""
-    _discover()
-    return tuple(_REGISTRY.values())
+    return tuple(_REGISTRY.specs[name] for name in _REGISTRY.names())
 
 
 def metric_names() -> tuple[str, ...]:
