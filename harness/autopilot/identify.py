@@ -114,10 +114,10 @@ def _wrap(x: np.ndarray) -> np.ndarray:
     return np.remainder(x + math.pi, 2.0 * math.pi) - math.pi
 
 
-def fit_log(errors: Callable[..., np.ndarray], ranges: Mapping[str, tuple[float, float]], scan: int = 4,
+def fit_log(residuals: Callable[..., np.ndarray], ranges: Mapping[str, tuple[float, float]], scan: int = 4,
             rel_step: float = 1e-7) -> dict[str, float]:
     """The parameters within ``ranges`` (low, high > 0) that minimise the sum of squares of
-    ``errors(**arrays)`` (rows: the residuals; columns: the candidates in the arrays):
+    ``residuals(**arrays)`` (rows: the residuals; columns: the candidates in the arrays):
     :func:`scipy.optimize.least_squares` over their logarithms, bounded, started from the best
     point of a ``scan``-point log grid inside the bounds (a rate limit that never acts has no
     gradient, so a start there would not move). The Jacobian is a forward difference of
@@ -126,7 +126,7 @@ def fit_log(errors: Callable[..., np.ndarray], ranges: Mapping[str, tuple[float,
     lo, hi = (np.log([ranges[k][i] for k in names]) for i in (0, 1))
 
     def at(x: np.ndarray) -> np.ndarray:  # x: (parameter, candidate) in logs
-        return np.asarray(errors(**{k: np.exp(x[i]) for i, k in enumerate(names)}))
+        return np.asarray(residuals(**{k: np.exp(x[i]) for i, k in enumerate(names)}))
 
     axes = np.meshgrid(*[np.linspace(a, b, scan + 2)[1:-1] for a, b in zip(lo, hi)], indexing="ij")
     grid = np.array([a.ravel() for a in axes])
