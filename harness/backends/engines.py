@@ -65,15 +65,48 @@ def _frozen_run(model: Model, spec: AircraftSpec, airspeed_mps: float, duration_
     model.run_ic()
     if spec.propulsion.start.method == "set_running":
         model.set(jp.SET_RUNNING, -1.0)  # every engine: a piston's magnetos and mixture, a turbine's spool
-    set_levers(model, spec)
     saved = [model.get(p) for p in jp.INTEGRATORS]
     for p in jp.INTEGRATORS:
         model.set(p, 0.0)
+    steps = int(round(duration_s / dt_s))
+    if spec.propulsion.start.method == "set_running" and not all_running(model, spec):
+        crank(model, spec, steps)
+    set_levers(model, spec)
     levers()
-    for _ in range(int(round(duration_s / dt_s))):
+    for _ in range(steps):
         model.run()
     for p, v in zip(jp.INTEGRATORS, saved, strict=False):
         model.set(p, v)
+
+
+def all_running(model: Model, spec: AircraftSpec) -> bool:
+    """Every engine's JSBSim running flag set."""
+    return all(model.get(jp.engine_running(i)) >= 0.5 for i in range(spec.propulsion.count))
+
+
+def crank(model: Model, spec: AircraftSpec, steps: int) -> None:
+    """The pilot's start for the engines ``propulsion/set-running`` left stopped (JSBSim's
+    InitRunning leaves a piston dead whose rpm its steady-state search pulls under 80 % of idle,
+    a governed propeller's at its minimum rpm for one, and a piston runs again only from a
+    starter or a windmill above that rpm): mixture rich, each governor at its maximum rpm, the
+    throttle at the start's, magnetos both, a turbine's fuel cutoff open and the starter on for up
+    to ``steps`` frames, until every engine runs; then the starter off (magnetos and fuel on)."""
+    for i in range(spec.propulsion.count):
+        if model.has(jp.mixture_cmd(i)):
+            model.set(jp.mixture_cmd(i), 1.0)
+        if model.has(jp.advance_cmd(i)):
+            model.set(jp.advance_cmd(i), 1.0)
+    set_throttles(model, spec, spec.propulsion.start.throttle)
+    if model.has(jp.MAGNETO_CMD):
+        model.set(jp.MAGNETO_CMD, 3.0)
+    if model.has(jp.CUTOFF_CMD):
+        model.set(jp.CUTOFF_CMD, 0.0)
+    model.set(jp.STARTER_CMD, 1.0)
+    for _ in range(steps):
+        model.run()
+        if all_running(model, spec):
+            break
+    model.set(jp.STARTER_CMD, 0.0)
 
 
 def set_levers(model: Model, spec: AircraftSpec) -> None:
