@@ -9,6 +9,7 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+from harness.airframes import fcs_graph, wiring
 from harness.airframes.adopt import GENERIC_AUTOPILOT, adopt, declaration_text
 from harness.backends import engines, properties as jp
 from harness.backends.jsbsim import JSBSimBackend, package_root
@@ -68,3 +69,32 @@ def test_an_engine_set_running_starts_is_never_cranked_and_a_stopped_one_is():
         starter = [v for p, v in fake.writes if p == jp.STARTER_CMD.name]
         assert (starter == [1.0, 0.0]) is cranked and (starter == []) is not cranked, fake.writes
         assert fake.values[jp.engine_running(0).name] == 1.0
+
+
+def _comp(reads: set[str], writes: set[str]) -> fcs_graph.Component:
+    return fcs_graph.Component(where="test", reads=reads, writes=writes)
+
+
+def test_flightgears_throttle_lever_and_engine_copies_read_as_the_harness_throttle_and_jsbsims():
+    wires, _ = wiring.plan([_comp({"fcs/aileron-cmd-norm", "fcs/elevator-cmd-norm"}, set())], 1)
+    reads = {"/controls/engines/engine/throttle", "controls/engines/engine[0]/mixture", "/engines/engine/mp-inhg"}
+    renames = wiring.flightgear_renames([_comp(reads, {"systems/x"})], wires, 1)
+    assert renames["/controls/engines/engine/throttle"] == "aapf/wiring/throttle-cmd-norm-0"
+    assert renames["/controls/engines/engine[0]/throttle"] == "aapf/wiring/throttle-cmd-norm-0"
+    assert renames["/engines/engine/mp-inhg"] == "propulsion/engine[0]/map-inhg"
+    assert renames["controls/engines/engine[0]/mixture"] == "fcs/mixture-cmd-norm[0]"
+    text, n = wiring.redirect("<test> /controls/engines/engine[0]/throttle LT 0.25 </test>"
+                              "<input>-/engines/engine/mp-inhg</input><output>/engines/engine/mp-inhg-x</output>",
+                              wires, renames)
+    assert n == 2 and "aapf/wiring/throttle-cmd-norm-0 LT" in text and "-propulsion/engine[0]/map-inhg" in text
+    # opposite data: a model that writes the lever itself (its own FlightGear side) keeps it
+    assert wiring.flightgear_renames([_comp(reads, {"/controls/engines/engine/throttle"})], wires, 1).get(
+        "/controls/engines/engine/throttle") is None
+    assert wiring.flightgear_renames([_comp({"fcs/throttle-cmd-norm"}, set())], wires, 1) == {}
+
+
+def test_properties_only_flightgear_sets_are_declared_zero_in_the_wiring():
+    wires, _ = wiring.plan([_comp({"fcs/aileron-cmd-norm", "fcs/elevator-cmd-norm"}, set())], 1)
+    text = wiring.wiring_xml(wires, "m", "jsbsim:m", ("/sim/model/pushback/position-norm",))
+    assert '<property value="0"> /sim/model/pushback/position-norm </property>' in text
+    assert "<property" not in wiring.wiring_xml(wires, "m", "jsbsim:m")

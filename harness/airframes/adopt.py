@@ -55,6 +55,9 @@ class Found:
     redirected: int = 0
     outputs: list[str] = field(default_factory=list)  # the model's own <output> directives, disabled
     levers: ModelLevers = ModelLevers(False, (), False)  # mixture, propeller, gear
+    flightgear: list[str] = field(default_factory=list)  # FlightGear properties read -> the JSBSim ones
+    defaults: tuple[str, ...] = ()  # properties read that only FlightGear sets, declared 0
+    wires: list[wiring.Wire] = field(default_factory=list)
 
 
 def source_model(source: str, package_root: Path) -> tuple[Path, Path]:
@@ -233,7 +236,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
     if problems:
         raise AdoptError(f"cannot wire {model_path.name}: {'; '.join(problems)} (looked in its <system>, "
                          "<autopilot> and <flight_control> files for the components that read the pilot commands)")
-    found = Found(wired=[f"{w.autopilot} {w.pilot}" for w in wires])
+    found = Found(wired=[f"{w.autopilot} {w.pilot}" for w in wires], wires=wires)
     for el in model.engines:
         path = find_file(el.get("file", ""), model_path.parent, "engine", lookup_root)
         tag = _engine_tag(path)
@@ -250,7 +253,9 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
     try:
         (tmp / "Systems").mkdir(parents=True)
         text = model_path.read_text(encoding="utf-8")
-        text, n = wiring.redirect(text, wires)
+        renames = wiring.flightgear_renames(comps, wires, len(model.engines))
+        found.flightgear = sorted({v: f"/{k.lstrip('/')} -> {v}" for k, v in reversed(renames.items())}.values())
+        text, n = wiring.redirect(text, wires, renames)
         found.redirected += n
         text, found.outputs = wiring.without_outputs(text)
         included = wiring.include(text)
@@ -263,7 +268,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
             out = _inside(tmp, rel)
             out.parent.mkdir(parents=True, exist_ok=True)
             if src in fcs_files:
-                sub, n = wiring.redirect(src.read_text(encoding="utf-8"), wires)
+                sub, n = wiring.redirect(src.read_text(encoding="utf-8"), wires, renames)
                 found.redirected += n
                 out.write_text(sub, encoding="utf-8")
             else:
@@ -386,7 +391,20 @@ def autopilot_block(found: Found, autopilot_rel: str, qbar_ref_pa: float | None 
                     if "rudder" in found.surfaces else "no rudder: the rudder output stays 0"))
     if qbar_ref_pa is not None:
         lines.append(f"    aapf/qbar-ref-pa: {qbar_ref_pa:.4g}   # {how_qbar}")
+    lines += flightgear_lines(found)
     return "\n".join(lines) + "\n"
+
+
+def flightgear_lines(found: Found) -> list[str]:
+    """Comments of the ``autopilot:`` section on what the model reads of FlightGear's tree."""
+    lines = []
+    if found.flightgear:
+        lines.append("  # FlightGear's properties the model reads, read as JSBSim's (Systems/aapf_wiring.xml's "
+                     "redirection): " + "; ".join(found.flightgear))
+    if found.defaults:
+        lines.append("  # read by the model, set only by FlightGear, declared 0 (FlightGear's unset value) in "
+                     "Systems/aapf_wiring.xml: " + ", ".join(found.defaults))
+    return lines
 
 
 

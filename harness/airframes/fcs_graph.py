@@ -22,7 +22,8 @@ FCS_SECTIONS = ("system", "autopilot", "flight_control")
 # Elements of a component that are not properties it reads or writes (its settings).
 _NOT_READ = {"output", "clipto", "range", "domain", "c1", "c2", "c3", "c4", "c5", "c6", "width",
              "gain", "kp", "ki", "kd", "bias", "rate_limit", "delay", "description", "documentation"}
-_PROPERTY_RE = re.compile(r"-?([A-Za-z_][\w\-]*(?:/[\w\-]+(?:\[\d+\])?)+(?:\[\d+\])?)")
+# a leading "/" kept: an absolute name is FlightGear's tree root, a relative one JSBSim's /fdm/jsbsim
+_PROPERTY_RE = re.compile(r"-?(/?[A-Za-z_][\w\-]*(?:/[\w\-]+(?:\[\d+\])?)+(?:\[\d+\])?)")
 
 
 def canonical(prop: str) -> str:
@@ -141,6 +142,20 @@ def load_model(path: Path, package_root: Path | None = None) -> Model:
     propulsion = root.find("propulsion")
     engines = [] if propulsion is None else propulsion.findall("engine")
     return Model(path=path, root=root, sections=sections, missing=missing, engines=engines)
+
+
+def all_reads(model: Model) -> set[str]:
+    """Every property name the model's file and its FCS files hold anywhere (a component's input
+    or gain, a function, a table, a test, a switch's value), as :func:`canonical` names; what
+    JSBSim itself defines is among them (:func:`harness.backends.jsbsim.absent_properties` sorts)."""
+    names: set[str] = set()
+    for el in (model.root, *(s for _, s in model.sections)):
+        names |= set(_reads(el))
+        for child in el.iter():
+            text = (child.text or "").strip()
+            if _PROPERTY_RE.fullmatch(text):
+                names.add(canonical(text))
+    return names
 
 
 def readers(comps: Iterable[Component], prop: str) -> list[Component]:

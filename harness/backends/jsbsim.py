@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -45,6 +45,20 @@ _TRIM_TOL_TRANS_FPS2 = 1e-2
 _TRIM_TOL_ROT_RADPS2 = 1e-3
 
 _TRIM_MODES = {"longitudinal": 0, "full": 1}  # JSBSim do_trim modes
+
+
+def absent_properties(root_dir: Path, aircraft: str, names: Iterable[str]) -> list[str]:
+    """Those of ``names`` that the model ``aircraft`` of JSBSim root ``root_dir`` does not define
+    once loaded (no node in its property tree): properties it reads that only FlightGear sets,
+    whose first read stops JSBSim ("FGPropertyValue::GetValue() The property ... does not exist")."""
+    os.environ.setdefault("JSBSIM_DEBUG", "0")
+    fdm = jsbsim.FGFDMExec(str(root_dir), None)
+    fdm.set_debug_level(0)
+    with _captured_stdout():
+        if not fdm.load_model(aircraft):
+            raise ValueError(f"JSBSim failed to load aircraft {aircraft!r} from {root_dir}")
+    pm = fdm.get_property_manager()
+    return sorted({n for n in names if pm.get_node(n, False) is None})
 
 
 class JSBSimBackend(BackendBase):

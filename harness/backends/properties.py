@@ -122,6 +122,35 @@ def throttle_cmd(engine: int) -> Prop:
     return Prop(f"fcs/throttle-cmd-norm[{engine}]", "0..1", "pilot/trim throttle")
 
 
+def flightgear_throttle(engine: int) -> Prop:
+    """FlightGear's throttle lever of engine ``engine`` (its property tree's, which FlightGear
+    copies into :func:`throttle_cmd`; absent in bare JSBSim): a model whose FCS reads it instead of
+    the JSBSim command has its reads wired to the harness's throttle (harness/airframes/wiring.py)."""
+    return Prop(f"/controls/engines/engine[{engine}]/throttle", "0..1", "FlightGear's throttle lever")
+
+
+# FlightGear's copies of JSBSim's engine properties into its own tree (its JSBSim interface copies
+# them each frame; bare JSBSim has none): the FlightGear name under /engines/engine[i]/ -> JSBSim's
+# under propulsion/engine[i]/. A model that reads the copy reads JSBSim's own once adopted.
+FLIGHTGEAR_ENGINE_COPIES = {
+    "rpm": "engine-rpm", "mp-inhg": "map-inhg", "egt-degf": "egt-degF", "cht-degf": "cht-degF",
+    "oil-temperature-degf": "oil-temperature-degF", "oil-pressure-psi": "oil-pressure-psi",
+    "fuel-flow-gph": "fuel-flow-rate-gph", "running": "set-running", "thrust_lb": "thrust-lbs",
+    "n1": "n1", "n2": "n2",
+}
+# FlightGear's levers that its JSBSim interface copies into JSBSim's commands, per engine.
+FLIGHTGEAR_ENGINE_LEVERS = {"mixture": "fcs/mixture-cmd-norm", "propeller-pitch": "fcs/advance-cmd-norm"}
+
+
+def flightgear_engine_copies(engine: int) -> dict[str, str]:
+    """FlightGear property -> the JSBSim property it copies (or is copied into), for engine ``engine``."""
+    out = {f"/engines/engine[{engine}]/{fg}": f"propulsion/engine[{engine}]/{js}"
+           for fg, js in FLIGHTGEAR_ENGINE_COPIES.items()}
+    out.update({f"/controls/engines/engine[{engine}]/{fg}": f"{js}[{engine}]"
+                for fg, js in FLIGHTGEAR_ENGINE_LEVERS.items()})
+    return out
+
+
 def propeller_rpm(engine: int) -> Prop:
     """The rpm of engine ``engine``'s propeller (absent where its thruster is no propeller)."""
     return Prop(f"propulsion/engine[{engine}]/propeller-rpm", "rpm")

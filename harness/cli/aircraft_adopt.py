@@ -119,6 +119,7 @@ def _build(args: argparse.Namespace, name: str, root: Path, final: Path, staging
           "now read pilot + autopilot")
     if found.outputs:
         print(f"  outputs  the model's own {', '.join(found.outputs)} disabled (JSBSim would write it on every run)")
+    _declare_flightgear_only(name, staging, folder, found, args.source)
     if found.levers.governed:
         _write_blade(name, staging, found)
     code = _write_envelope(name, staging, found, rel)
@@ -145,6 +146,28 @@ def cmd_check(args: argparse.Namespace) -> int:
         return EXIT_FAILED
     print(f"{args.name}: flyable (every check above passed)")
     return 0
+
+
+def _declare_flightgear_only(name: str, root: Path, folder: Path, found, source: str) -> None:
+    """Declare, with FlightGear's unset value 0, each property the model reads that it does not
+    define once loaded in bare JSBSim (set only by FlightGear's Nasal or property tree): JSBSim
+    stops at the first read of an absent property. Written into Systems/aapf_wiring.xml and said
+    in the declaration."""
+    from harness.airframes import wiring
+    from harness.airframes.adopt import autopilot_block
+    from harness.airframes.fcs_graph import all_reads, load_model
+    from harness.backends.jsbsim import absent_properties
+    from harness.core.aircraft import replace_section
+
+    absent = absent_properties(root, name, all_reads(load_model(folder / f"{name}.xml")))
+    if not absent:
+        return
+    found.defaults = tuple(absent)
+    (folder / "Systems" / f"{wiring.WIRING_FILE}.xml").write_text(
+        wiring.wiring_xml(found.wires, name, source, found.defaults), encoding="utf-8")
+    replace_section(name, "autopilot", autopilot_block(found, f"Systems/{wiring.AUTOPILOT_FILE}.xml"), root)
+    shown = ", ".join(absent[:4]) + (f" and {len(absent) - 4} more" if len(absent) > 4 else "")
+    print(f"  defaults {len(absent)} properties only FlightGear sets, declared 0 in Systems/aapf_wiring.xml: {shown}")
 
 
 def _write_blade(name: str, root: Path, found) -> None:
