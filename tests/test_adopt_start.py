@@ -9,23 +9,28 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+import pytest
+import yaml
+
 from harness.airframes import fcs_graph, wiring
 from harness.airframes.adopt import GENERIC_AUTOPILOT, adopt, declaration_text
 from harness.backends import engines, properties as jp
+from harness.backends.base import InitialConditions, Limits
 from harness.backends.jsbsim import JSBSimBackend, package_root
+from harness.cli.aircraft import main as aircraft
 from harness.core.aircraft import DECLARATION, AircraftSpec, Propulsion, Start
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _adopted(tmp_path: Path, model: str) -> str:
+def _adopted(tmp_path: Path, model: str, with_found: bool = False):
     name = f"s_{model.lower()}"
     (tmp_path / "aircraft").mkdir()
     shutil.copytree(ROOT / "aircraft" / "common", tmp_path / "aircraft" / "common")
     folder, found = adopt(name, f"jsbsim:{model}", tmp_path / "aircraft", package_root(), ROOT / GENERIC_AUTOPILOT)
     (folder / DECLARATION).write_text(declaration_text(name, f"jsbsim:{model}", folder, found,
                                                        f"Systems/{GENERIC_AUTOPILOT.name}"))
-    return name
+    return (name, found) if with_found else name
 
 
 def test_the_c182s_engine_that_set_running_leaves_stopped_is_cranked_and_runs(tmp_path):
@@ -98,3 +103,36 @@ def test_properties_only_flightgear_sets_are_declared_zero_in_the_wiring():
     text = wiring.wiring_xml(wires, "m", "jsbsim:m", ("/sim/model/pushback/position-norm",))
     assert '<property value="0"> /sim/model/pushback/position-norm </property>' in text
     assert "<property" not in wiring.wiring_xml(wires, "m", "jsbsim:m")
+
+
+def test_the_boeing314_trims_with_its_blade_at_the_fine_stop_where_the_governors_trims_nowhere(
+        tmp_path, monkeypatch, capsys):
+    """Its governor at maximum rpm and full throttle sits at the coarse stop (30 deg), where the
+    four 1600 hp pistons stop in JSBSim's trim and no speed trims; `new` then holds the fine stop."""
+    shutil.copytree(ROOT / "aircraft", tmp_path / "aircraft")
+    monkeypatch.setenv("AAPF_ROOT", str(tmp_path))
+    assert aircraft(["new", "b314", "--from", "jsbsim:Boeing314"]) == 0
+    out = capsys.readouterr().out
+    assert "held at 30 deg" in out and "held at 10 deg, its fine stop" in out, out
+    decl = yaml.safe_load((tmp_path / "aircraft" / "b314" / "aircraft.yaml").read_text())
+    assert decl["propulsion"]["levers"]["propeller_blade_deg"] == 10
+    assert decl["envelope"]["min_level_mps"] < 45.0 < 70.0 < decl["envelope"]["max_level_mps"], decl["envelope"]
+    assert "its fine stop" in (tmp_path / "aircraft" / "b314" / "aircraft.yaml").read_text()
+
+
+def test_a_flightgear_only_property_declared_lets_the_l17_trim(tmp_path):
+    """L17's flap normaliser reads fcs/flaps-pos-deg, which nothing in bare JSBSim defines (its
+    kinematic writes fcs/flap-pos-deg): undeclared, JSBSim stops at its first read."""
+    from harness.cli.aircraft_adopt import _declare_flightgear_only
+
+    name, found = _adopted(tmp_path, "L17", with_found=True)
+    with pytest.raises(Exception, match="fcs/flaps-pos-deg does not exist"):
+        JSBSimBackend(aircraft=name, root_dir=tmp_path)
+    folder = tmp_path / "aircraft" / name
+    _declare_flightgear_only(name, tmp_path, folder, found, "jsbsim:L17")
+    assert found.defaults == ("fcs/flaps-pos-deg",)
+    assert '<property value="0"> fcs/flaps-pos-deg </property>' in (folder / "Systems" / "aapf_wiring.xml").read_text()
+    assert "declared 0" in (folder / "aircraft.yaml").read_text()
+    rep = JSBSimBackend(aircraft=name, root_dir=tmp_path).initialize(
+        InitialConditions(52.0, 21.0, 150.0, 0.0, 50.0), Limits(0.5, 0.26, 30.0, 70.0))
+    assert rep.ok, rep.message

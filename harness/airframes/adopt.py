@@ -356,7 +356,7 @@ def declaration_text(name: str, source: str, folder: Path, found: Found, autopil
     return "\n".join(lines) + "\n" + propulsion_block(found) + autopilot_block(found, autopilot_rel)
 
 
-def propulsion_block(found: Found, blade_deg: float | None = None) -> str:
+def propulsion_block(found: Found, blade_deg: float | None = None, fine_because: str = "") -> str:
     """The ``propulsion:`` section: each engine's kind from its file, how to start them, and the
     levers the model has (a governed propeller's blade at ``blade_deg``, once measured)."""
     kinds = [k for _, k in found.engines]
@@ -367,7 +367,7 @@ def propulsion_block(found: Found, blade_deg: float | None = None) -> str:
              if electric else "{method: set_running}   # not electric: started by JSBSim's propulsion/set-running")
     return "\n".join(["propulsion:", f"  # found in the model's <propulsion>: {files}",
                       f"  engines: [{', '.join(kinds)}]", f"  start: {start}",
-                      *levers_block(found.levers, blade_deg), ""])
+                      *levers_block(found.levers, blade_deg, fine_because), ""])
 
 
 def autopilot_block(found: Found, autopilot_rel: str, qbar_ref_pa: float | None = None, how_qbar: str = "") -> str:

@@ -27,6 +27,7 @@ class ModelLevers:
     governed: tuple[str, ...]  # each constant-speed propeller: file, pitch and rpm range
     gear_up: bool  # a retractable gear
     gear_how: str = ""
+    fine_deg: tuple[float, ...] = ()  # each governed propeller's fine stop (its <minpitch>), deg
 
     @property
     def any(self) -> bool:
@@ -60,7 +61,8 @@ def constant_speed(propeller: ET.Element) -> str | None:
 def find_levers(root: ET.Element, model_dir: Path, package_root: Path | None, kinds: list[str]) -> ModelLevers:
     """The levers of the model whose root element is ``root`` (its files looked up from
     ``model_dir`` as JSBSim does), ``kinds`` the kind of each engine."""
-    governed = []
+    governed: list[str] = []
+    fine: list[float] = []
     propulsion = root.find("propulsion")
     for engine, kind in zip([] if propulsion is None else propulsion.findall("engine"), kinds, strict=False):
         thruster = engine.find("thruster")
@@ -74,17 +76,18 @@ def find_levers(root: ET.Element, model_dir: Path, package_root: Path | None, ki
         except (ET.ParseError, OSError):
             prop = None
         how = constant_speed(prop) if prop is not None else None
-        if how is not None:
+        if how is not None and prop is not None:
             governed.append(f"{xml_name(thruster.get('file', ''))} ({how})")
+            fine.append(_number(prop, "minpitch") or 0.0)
     retractable = [c.get("name", "?") for c in root.iter("contact")
                    if c.get("type", "BOGEY").upper() == "BOGEY" and (_number(c, "retractable") or 0) != 0]
     how = f"{len(retractable)} retractable <contact> (<retractable>1: {', '.join(retractable)})" if retractable else ""
-    return ModelLevers("piston" in kinds, tuple(governed), bool(retractable), how)
+    return ModelLevers("piston" in kinds, tuple(governed), bool(retractable), how, tuple(fine))
 
 
-def levers_block(levers: ModelLevers, blade_deg: float | None = None) -> list[str]:
+def levers_block(levers: ModelLevers, blade_deg: float | None = None, fine_because: str = "") -> list[str]:
     """The ``levers:`` lines of the ``propulsion:`` section (two-space indented), empty where
-    the model has none."""
+    the model has none; ``fine_because``: the blade is the fine stop, and why."""
     if not levers.any:
         return []
     out = ["  levers:   # set on every engine before each start (docs/aircraft.md, \"aircraft.yaml\")"]
@@ -94,6 +97,9 @@ def levers_block(levers: ModelLevers, blade_deg: float | None = None) -> list[st
         props = "; ".join(levers.governed)
         if blade_deg is None:
             out.append(f"    propeller_blade_deg: null   # constant-speed {props}: not measured yet")
+        elif fine_because:
+            out.append(f"    propeller_blade_deg: {blade_deg:.4g}   # constant-speed {props}: its fine stop, the "
+                       f"propeller lever full forward ({fine_because})")
         else:
             out.append(f"    propeller_blade_deg: {blade_deg:.4g}   # constant-speed {props}: the blade its governor "
                        f"holds at maximum rpm, full throttle and {GOVERNED_AT_MPS:g} m/s, held fixed")

@@ -196,16 +196,40 @@ def _write_blade(name: str, root: Path, found) -> None:
           f"{GOVERNED_AT_MPS:g} m/s)")
 
 
+def _fine_pitch(name: str, root: Path, found, err: Exception) -> bool:
+    """Where the blade held at the governor's full-power pitch trims nowhere (at its coarse stop a
+    heavy propeller stops its piston in JSBSim's trim, the Boeing314's), declare the fine stop
+    instead, the propeller lever full forward, and say so; False where there is nothing to change."""
+    from harness.airframes.adopt import propulsion_block
+    from harness.core.aircraft import load_aircraft, replace_section
+
+    fine = found.levers.fine_deg
+    held = load_aircraft(name, root).propulsion.levers.propeller_blade_deg
+    if not fine or held is None or held <= max(fine):
+        return False
+    why = f"at the governor's {held:.4g} deg it trimmed nowhere"
+    replace_section(name, "propulsion", propulsion_block(found, max(fine), why), root)
+    print(f"{PROG}: note: {name}: {' '.join(str(err).split())[:160]}...; the blade held at its fine stop, "
+          f"{max(fine):g} deg, instead", file=sys.stderr)
+    print(f"  propeller blade held at {max(fine):g} deg, its fine stop ({why})")
+    return True
+
+
 def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     """Find the envelope of the new aircraft by trimming (harness.airframes.envelope) and write it,
     with the gain-scaling reference at its cruise, into its declaration."""
     from harness.airframes.adopt import autopilot_block, qbar_reference
-    from harness.airframes.envelope import declaration_block, find_envelope
+    from harness.airframes.envelope import EnvelopeError, declaration_block, find_envelope
     from harness.core.aircraft import replace_section
 
     bar = _TrimBar(name)
     try:
-        env = find_envelope(name, root, progress=bar.update)
+        try:
+            env = find_envelope(name, root, progress=bar.update)
+        except EnvelopeError as err:
+            if not _fine_pitch(name, root, found, err):
+                raise
+            env = find_envelope(name, root, progress=bar.update)
     except (RuntimeError, ValueError) as err:
         bar.close()
         print(f"{PROG}: error: {name}: no envelope found, aircraft/{name}/ written without one (`{PROG} check "
