@@ -5,6 +5,7 @@ round trip and its error line (benchmarks/adopt_survey.py)."""
 
 from __future__ import annotations
 
+import dataclasses
 import sys
 from pathlib import Path
 
@@ -45,6 +46,8 @@ def test_a_jet_is_targeted_only_when_it_trims_at_or_below_the_class_top():
     (af.Facts(engines=("piston",), thrusters=("propeller",), buoyant=True, wing_area_m2=6.0), "airship"),
     (af.Facts(engines=("electric",), thrusters=("rotor",), wing_area_m2=1.5), "rotorcraft"),
     (af.Facts(engines=("brushless_dc_motor",) * 4, thrusters=("propeller",) * 4), "no wing area"),
+    (af.Facts(engines=("turboprop",), thrusters=("propeller",), wing_area_m2=31.0, gear_pitch_deg=80.0),
+     "tail-sitter"),
 ])
 def test_what_the_harness_refuses_by_design_each_with_its_reason(facts, word):
     klass, reason = af.classify(facts, 20.0)  # trimming does not rescue a refusal by what the model is
@@ -62,6 +65,11 @@ def test_the_facts_come_from_the_models_xml():
     assert af.classify(af.read_facts(pkg / "aircraft" / "SGS" / "SGS.xml", pkg))[0] == af.REFUSED
     zlt = af.read_facts(pkg / "aircraft" / "ZLT-NT" / "ZLT-NT.xml", pkg)
     assert zlt.buoyant and af.classify(zlt)[1].startswith("airship")
+    pogo = af.read_facts(pkg / "aircraft" / "pogo-jsbsim" / "pogo-jsbsim.xml", pkg)
+    assert pogo.gear_pitch_deg == 80.0 and af.classify(pogo)[1].startswith("tail-sitter")
+    # opposite data: a gear pitched less than the rule's 60 deg (or none) keeps a propeller aircraft
+    assert cub.gear_pitch_deg == 0.0
+    assert af.classify(dataclasses.replace(pogo, gear_pitch_deg=59.0)) == (af.TARGETED, "propeller aircraft")
 
 
 def _row(model="m", regime="tracking", rms="1.0", klass=af.TARGETED, **kw):

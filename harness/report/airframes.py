@@ -15,6 +15,8 @@ thrusters, buoyancy, wing area) and, for a jet, from whether it trims in the cla
 3. buoyant gas cells: refused (an airship: lift from buoyancy, not from airspeed);
 4. a rotor thruster: refused (a rotorcraft: no fixed wing to bank);
 5. no wing area: refused (a multirotor or an object: the harness steers by banking a wing);
+5a. landing gear pitched 60 deg or more from the body's axes: refused (a tail-sitter VTOL, which
+   rests, takes off and lands on its tail; the Pogo's <contact> <orientation> pitch -80 deg);
 6. every thruster a propeller: **targeted** (the class the harness is built for: propeller
    aircraft flying level between about 10 and 100 m/s); its not trimming is a failure to fix;
 7. otherwise (turbine thrust without a propeller, a jet): targeted when ``new`` finds it trims
@@ -50,6 +52,7 @@ class Facts:
     thrusters: tuple[str, ...] = ()
     buoyant: bool = False
     wing_area_m2: float = 0.0
+    gear_pitch_deg: float = 0.0  # the largest |pitch| of a ground contact's <orientation>
 
 
 FT2_TO_M2 = 0.09290304
@@ -89,7 +92,25 @@ def read_facts(model_xml: Path, package: Path) -> Facts:
         value = 0.0
     unit = (area.get("unit") or "FT2").upper() if area is not None else "FT2"
     return Facts(tuple(kinds), tuple(thrusters), root.find("buoyant_forces") is not None,
-                 value if unit == "M2" else value * FT2_TO_M2)
+                 value if unit == "M2" else value * FT2_TO_M2, _gear_pitch_deg(root))
+
+
+TAIL_SITTER_DEG = 60.0
+"""A ground contact pitched this far from the body's axes holds the aircraft on its tail."""
+
+
+def _gear_pitch_deg(root: ET.Element) -> float:
+    """The largest |pitch| [deg] of a ``<contact>``'s ``<orientation>`` (0: none oriented)."""
+    worst = 0.0
+    for contact in root.iter("contact"):
+        pitch = contact.find("orientation/pitch")
+        try:
+            value = abs(float((pitch.text or "0").strip())) if pitch is not None else 0.0
+        except ValueError:
+            continue
+        unit = (contact.find("orientation").get("unit") or "RAD").upper() if pitch is not None else "DEG"
+        worst = max(worst, value if unit == "DEG" else value * 57.29577951308232)
+    return worst
 
 
 def classify(facts: Facts, lowest_level_mps: float | None = None) -> tuple[str, str]:
@@ -105,6 +126,9 @@ def classify(facts: Facts, lowest_level_mps: float | None = None) -> tuple[str, 
         return REFUSED, "rotorcraft: no fixed wing to bank"
     if facts.wing_area_m2 <= 0.0:
         return REFUSED, "no wing area: a multirotor or an object, not a wing the harness can bank"
+    if facts.gear_pitch_deg >= TAIL_SITTER_DEG:
+        return REFUSED, (f"tail-sitter VTOL: its landing gear is pitched {facts.gear_pitch_deg:.0f} deg, it rests, "
+                         "takes off and lands on its tail")
     if all(t == "propeller" for t in facts.thrusters):
         return TARGETED, "propeller aircraft"
     what = "jet" if "turbine" in facts.engines else "thrust without a propeller"
