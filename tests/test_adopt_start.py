@@ -136,3 +136,22 @@ def test_a_flightgear_only_property_declared_lets_the_l17_trim(tmp_path):
     rep = JSBSimBackend(aircraft=name, root_dir=tmp_path).initialize(
         InitialConditions(52.0, 21.0, 150.0, 0.0, 50.0), Limits(0.5, 0.26, 30.0, 70.0))
     assert rep.ok, rep.message
+
+
+def test_a_model_that_reads_no_pitch_trim_gets_it_summed_into_its_elevator():
+    """JSBSim's trim zeroes qdot with fcs/pitch-trim-cmd-norm; the Wright Flyer's FCS reads none,
+    so its elevator sum carries it (opposite data: a model that reads it keeps its own)."""
+    untrimmed = [_comp({"fcs/aileron-cmd-norm", "fcs/elevator-cmd-norm"}, {"fcs/elevator-pos-rad"})]
+    wires, _ = wiring.plan(untrimmed, 1)
+    elevator = next(w for w in wires if w.pilot == "fcs/elevator-cmd-norm")
+    assert elevator.trim == "fcs/pitch-trim-cmd-norm"
+    assert "<input> fcs/pitch-trim-cmd-norm </input>" in wiring.wiring_xml(wires, "m", "jsbsim:m")
+    trimmed = [*untrimmed, _comp({"fcs/pitch-trim-cmd-norm"}, {"fcs/pitch-trim-sum"})]
+    assert all(w.trim is None for w in wiring.plan(trimmed, 1)[0])
+
+
+def test_the_wright_flyer_trims_once_its_elevator_carries_the_pitch_trim(tmp_path):
+    name = _adopted(tmp_path, "wrightFlyer1903")
+    rep = JSBSimBackend(aircraft=name, root_dir=tmp_path).initialize(
+        InitialConditions(52.0, 21.0, 150.0, 0.0, 15.7), Limits(0.5, 0.26, 10.0, 20.0))
+    assert rep.ok and -1.0 < rep.elevator_norm < 0.0, rep.message

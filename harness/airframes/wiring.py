@@ -14,6 +14,8 @@ it from the wiring's sum. A model whose FCS reads FlightGear's throttle lever
 (``/controls/engines/engine[i]/throttle``, which FlightGear copies from the JSBSim command and
 bare JSBSim never sets) has those reads redirected to the same sum: its lever is the command; its
 reads of FlightGear's copies of the engine's state (``/engines/engine[i]/mp-inhg``) read JSBSim's.
+A model that reads no pitch trim (``fcs/pitch-trim-cmd-norm``, which JSBSim's trim moves to zero
+qdot) gets it summed into its elevator command, or its trim could not move the elevator.
 """
 
 from __future__ import annotations
@@ -43,6 +45,7 @@ class Wire:
     low: float
     high: float
     writes: str | None = None
+    trim: str | None = None  # JSBSim's pitch trim, summed in where no component of the model reads it
 
 
 def throttle(index: int, name: str) -> str:
@@ -57,9 +60,11 @@ def plan(comps: list[Component], n_engines: int) -> tuple[list[Wire], list[str]]
     missing: list[str] = []
     axes = ((P.AILERON_CMD, P.AP_AILERON_CMD, True), (P.ELEVATOR_CMD, P.AP_ELEVATOR_CMD, True),
             (P.RUDDER_CMD, P.RUDDER_ONLY[0], False))
+    untrimmed = not readers(comps, P.PITCH_TRIM_CMD.name)  # JSBSim's trim moves it for qdot
     for pilot, ap, required in axes:
         if readers(comps, pilot.name):
-            wires.append(Wire(pilot.name, ap.name, P.wired_name(pilot.name), -1.0, 1.0))
+            trim = P.PITCH_TRIM_CMD.name if pilot == P.ELEVATOR_CMD and untrimmed else None
+            wires.append(Wire(pilot.name, ap.name, P.wired_name(pilot.name), -1.0, 1.0, trim=trim))
         elif required:
             missing.append(f"no component of its flight controls reads {pilot.name}")
     if n_engines < 1:
@@ -117,6 +122,8 @@ def wiring_xml(wires: list[Wire], model: str, source: str, defaults: tuple[str, 
         out += [f'    <summer name="{w.summed}">',
                 f"      <input> {w.pilot} </input>",
                 f"      <input> {w.autopilot} </input>",
+                *([f"      <input> {w.trim} </input>   <!-- JSBSim's pitch trim: the model reads none -->"]
+                  if w.trim else []),
                 f"      <clipto> <min> {w.low:g} </min> <max> {w.high:g} </max> </clipto>"]
         if w.writes:
             out.append(f"      <output> {w.writes} </output>")
