@@ -155,3 +155,16 @@ def test_the_wright_flyer_trims_once_its_elevator_carries_the_pitch_trim(tmp_pat
     rep = JSBSimBackend(aircraft=name, root_dir=tmp_path).initialize(
         InitialConditions(52.0, 21.0, 150.0, 0.0, 15.7), Limits(0.5, 0.26, 10.0, 20.0))
     assert rep.ok and -1.0 < rep.elevator_norm < 0.0, rep.message
+
+
+def test_the_dr1_trims_with_its_flightgear_only_properties_declared_and_its_pitch_trim_wired(tmp_path):
+    """The Dr.1's pushback system reads /sim/model/pushback/* and /gear/gear/wow (FlightGear's),
+    and its pitch-trim input is commented out: both fixed, it trims at its 40 m/s cruise."""
+    from harness.cli.aircraft_adopt import _declare_flightgear_only
+
+    name, found = _adopted(tmp_path, "dr1", with_found=True)
+    _declare_flightgear_only(name, tmp_path, tmp_path / "aircraft" / name, found, "jsbsim:dr1")
+    assert "/sim/model/pushback/position-norm" in found.defaults and "/gear/gear/wow" in found.defaults
+    rep = JSBSimBackend(aircraft=name, root_dir=tmp_path).initialize(
+        InitialConditions(52.0, 21.0, 150.0, 0.0, 40.0), Limits(0.5, 0.26, 25.0, 55.0))
+    assert rep.ok and 0.0 < rep.throttle < 1.0, rep.message
