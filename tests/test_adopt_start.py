@@ -168,3 +168,22 @@ def test_the_dr1_trims_with_its_flightgear_only_properties_declared_and_its_pitc
     rep = JSBSimBackend(aircraft=name, root_dir=tmp_path).initialize(
         InitialConditions(52.0, 21.0, 150.0, 0.0, 40.0), Limits(0.5, 0.26, 25.0, 55.0))
     assert rep.ok and 0.0 < rep.throttle < 1.0, rep.message
+
+
+def test_a_throttle_command_computed_from_flightgears_lever_becomes_the_throttle_position():
+    """The fokker50's engine control writes fcs/throttle-cmd-norm[i] = multiplier x FlightGear's
+    lever: adopted, it reads the throttle sum and writes the throttle position (JSBSim's trim
+    writes the command); a component that writes the command from anything else is left alone."""
+    flight = _comp({"fcs/aileron-cmd-norm", "fcs/elevator-cmd-norm"}, set())
+    schedule = _comp({"fcs/eec-throttle-multiplier", "/controls/engines/engine/throttle"}, {"fcs/throttle-cmd-norm"})
+    wires, _ = wiring.plan([flight, schedule], 1)
+    throttle = next(w for w in wires if w.pilot == "fcs/throttle-cmd-norm")
+    assert throttle.schedule == "fcs/throttle-pos-norm[0]" and throttle.writes is None
+    renames = wiring.flightgear_renames([flight, schedule], wires, 1)
+    text, _ = wiring.redirect("<fcs_function name='x'><function><product><property> fcs/eec-throttle-multiplier"
+                              " </property><property> /controls/engines/engine/throttle </property></product>"
+                              "</function><output>fcs/throttle-cmd-norm[0]</output></fcs_function>", wires, renames)
+    assert "<property> aapf/wiring/throttle-cmd-norm-0 </property>" in text
+    assert "<output>fcs/throttle-pos-norm[0]</output>" in text
+    other = _comp({"systems/autothrottle"}, {"fcs/throttle-cmd-norm"})
+    assert all(w.schedule is None for w in wiring.plan([flight, other], 1)[0])

@@ -46,6 +46,7 @@ class Wire:
     high: float
     writes: str | None = None
     trim: str | None = None  # JSBSim's pitch trim, summed in where no component of the model reads it
+    schedule: str | None = None  # the throttle position the model's lever schedule now writes
 
 
 def throttle(index: int, name: str) -> str:
@@ -72,10 +73,24 @@ def plan(comps: list[Component], n_engines: int) -> tuple[list[Wire], list[str]]
     for i in range(n_engines):
         pos = canonical(throttle(i, P.THROTTLE_POS.name))
         cmd = throttle(i, P.THROTTLE_CMD.name)
-        written = bool(writers(comps, pos))
+        scheduled = lever_schedule(comps, i)
+        written = bool(writers(comps, pos)) or scheduled
         wires.append(Wire(canonical(cmd), P.AP_THROTTLE_CMD.name, P.wired_name(P.THROTTLE_CMD.name, i),
-                          0.0, 1.0, None if written else throttle(i, P.THROTTLE_POS.name)))
+                          0.0, 1.0, None if written else throttle(i, P.THROTTLE_POS.name),
+                          schedule=throttle(i, P.THROTTLE_POS.name) if scheduled else None))
     return wires, missing
+
+
+def lever_schedule(comps: list[Component], engine: int) -> bool:
+    """Whether the model computes JSBSim's throttle command of ``engine`` from FlightGear's lever
+    (every component writing it reads the lever: the fokker50's engine control multiplies it).
+    Such a component is the engine's throttle schedule: adopted, it reads the throttle sum and
+    writes the throttle position, or JSBSim's trim, which writes the command, would be
+    overwritten every frame and the sum would feed back into itself."""
+    cmd = canonical(throttle(engine, P.THROTTLE_CMD.name))
+    forms = {canonical(f) for f in spellings(P.flightgear_throttle(engine).name)}
+    found = writers(comps, cmd)
+    return bool(found) and all(c.reads & forms for c in found)
 
 
 def spellings(name: str) -> tuple[str, ...]:
@@ -202,6 +217,11 @@ def redirect(text: str, wires: list[Wire], renames: dict[str, str] | None = None
                 parts[i] = re.sub(r'value="([^"]*)"', lambda m: f'value="{sub(m.group(1))}"', part)
         elif not in_output:
             parts[i] = sub(part)
+        else:  # a lever schedule's command becomes the throttle position it sets
+            for w in wires:
+                if w.schedule:
+                    parts[i], n = _token(w.pilot).subn(w.schedule, parts[i])
+                    count += n
     return "".join(parts), count
 
 
