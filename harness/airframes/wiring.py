@@ -10,7 +10,12 @@ FCS does with its pilot commands (a summer, a gain, a table, elevon mixing, a sw
 does with pilot + autopilot, so the aapf/* commands reach the surfaces through the model's own
 servos and limits, and JSBSim's trim, which writes the pilot commands, still trims the model.
 An engine whose throttle position no component writes (JSBSim copies the command to it) gets
-it from the wiring's sum.
+it from the wiring's sum. A model whose FCS reads FlightGear's throttle lever
+(``/controls/engines/engine[i]/throttle``, which FlightGear copies from the JSBSim command and
+bare JSBSim never sets) has those reads redirected to the same sum: its lever is the command; its
+reads of FlightGear's copies of the engine's state (``/engines/engine[i]/mp-inhg``) read JSBSim's.
+A model that reads no pitch trim (``fcs/pitch-trim-cmd-norm``, which JSBSim's trim moves to zero
+qdot) gets it summed into its elevator command, or its trim could not move the elevator.
 """
 
 from __future__ import annotations
@@ -40,6 +45,8 @@ class Wire:
     low: float
     high: float
     writes: str | None = None
+    trim: str | None = None  # JSBSim's pitch trim, summed in where no component of the model reads it
+    schedule: str | None = None  # the throttle position the model's lever schedule now writes
 
 
 def throttle(index: int, name: str) -> str:
@@ -54,9 +61,11 @@ def plan(comps: list[Component], n_engines: int) -> tuple[list[Wire], list[str]]
     missing: list[str] = []
     axes = ((P.AILERON_CMD, P.AP_AILERON_CMD, True), (P.ELEVATOR_CMD, P.AP_ELEVATOR_CMD, True),
             (P.RUDDER_CMD, P.RUDDER_ONLY[0], False))
+    untrimmed = not readers(comps, P.PITCH_TRIM_CMD.name)  # JSBSim's trim moves it for qdot
     for pilot, ap, required in axes:
         if readers(comps, pilot.name):
-            wires.append(Wire(pilot.name, ap.name, P.wired_name(pilot.name), -1.0, 1.0))
+            trim = P.PITCH_TRIM_CMD.name if pilot == P.ELEVATOR_CMD and untrimmed else None
+            wires.append(Wire(pilot.name, ap.name, P.wired_name(pilot.name), -1.0, 1.0, trim=trim))
         elif required:
             missing.append(f"no component of its flight controls reads {pilot.name}")
     if n_engines < 1:
@@ -64,14 +73,54 @@ def plan(comps: list[Component], n_engines: int) -> tuple[list[Wire], list[str]]
     for i in range(n_engines):
         pos = canonical(throttle(i, P.THROTTLE_POS.name))
         cmd = throttle(i, P.THROTTLE_CMD.name)
-        written = bool(writers(comps, pos))
+        scheduled = lever_schedule(comps, i)
+        written = bool(writers(comps, pos)) or scheduled
         wires.append(Wire(canonical(cmd), P.AP_THROTTLE_CMD.name, P.wired_name(P.THROTTLE_CMD.name, i),
-                          0.0, 1.0, None if written else throttle(i, P.THROTTLE_POS.name)))
+                          0.0, 1.0, None if written else throttle(i, P.THROTTLE_POS.name),
+                          schedule=throttle(i, P.THROTTLE_POS.name) if scheduled else None))
     return wires, missing
 
 
-def wiring_xml(wires: list[Wire], model: str, source: str) -> str:
-    """The text of ``Systems/aapf_wiring.xml``."""
+def lever_schedule(comps: list[Component], engine: int) -> bool:
+    """Whether the model computes JSBSim's throttle command of ``engine`` from FlightGear's lever
+    (every component writing it reads the lever: the fokker50's engine control multiplies it).
+    Such a component is the engine's throttle schedule: adopted, it reads the throttle sum and
+    writes the throttle position, or JSBSim's trim, which writes the command, would be
+    overwritten every frame and the sum would feed back into itself."""
+    cmd = canonical(throttle(engine, P.THROTTLE_CMD.name))
+    forms = {canonical(f) for f in spellings(P.flightgear_throttle(engine).name)}
+    found = writers(comps, cmd)
+    return bool(found) and all(c.reads & forms for c in found)
+
+
+def spellings(name: str) -> tuple[str, ...]:
+    """The ways a model may spell property ``name``: with and without the root's ``/``, and an
+    index ``[0]`` with and without it."""
+    forms = [name, name.replace("[0]", "")]
+    return tuple(dict.fromkeys(f for form in forms for f in (form, form.lstrip("/"))))
+
+
+def flightgear_renames(comps: list[Component], wires: list[Wire], n_engines: int) -> dict[str, str]:
+    """What the model reads of FlightGear's property tree, by each spelling, -> the JSBSim property
+    it stands for: each engine's throttle lever -> the wiring's throttle sum, its other levers
+    and FlightGear's copies of its state -> JSBSim's own (``properties.flightgear_engine_copies``).
+    Only where the model reads it and no component of the model writes it."""
+    sums = {canonical(w.pilot): w.summed for w in wires}
+    table: dict[str, str] = {}
+    for i in range(n_engines):
+        table[P.flightgear_throttle(i).name] = sums[canonical(throttle(i, P.THROTTLE_CMD.name))]
+        table.update(P.flightgear_engine_copies(i))
+    out: dict[str, str] = {}
+    for fg, js in table.items():
+        forms = spellings(fg)
+        if any(readers(comps, f) for f in forms) and not any(writers(comps, f) for f in forms):
+            out.update({f: js for f in forms})
+    return out
+
+
+def wiring_xml(wires: list[Wire], model: str, source: str, defaults: tuple[str, ...] = ()) -> str:
+    """The text of ``Systems/aapf_wiring.xml``; ``defaults``: properties the model reads that
+    only FlightGear sets, declared there with FlightGear's value of an unset property, 0."""
     out = ['<?xml version="1.0"?>',
            "<!--",
            f"  Generated by `aapf-aircraft new` (harness/airframes/wiring.py) for {model}, adopted from",
@@ -79,12 +128,17 @@ def wiring_xml(wires: list[Wire], model: str, source: str) -> str:
            "  plus the generic autopilot's increment on it; the model's files read the sum wherever",
            "  they read the pilot command (docs/aircraft.md, \"Adopting a JSBSim model\").",
            "-->",
-           f'<system name="{WIRING_FILE}">',
-           '  <channel name="pilot plus autopilot">']
+           f'<system name="{WIRING_FILE}">']
+    if defaults:
+        out.append("  <!-- read by the model, set only by FlightGear: 0, as FlightGear reads an unset property -->")
+        out += [f'  <property value="0"> {d} </property>' for d in defaults]
+    out.append('  <channel name="pilot plus autopilot">')
     for w in wires:
         out += [f'    <summer name="{w.summed}">',
                 f"      <input> {w.pilot} </input>",
                 f"      <input> {w.autopilot} </input>",
+                *([f"      <input> {w.trim} </input>   <!-- JSBSim's pitch trim: the model reads none -->"]
+                  if w.trim else []),
                 f"      <clipto> <min> {w.low:g} </min> <max> {w.high:g} </max> </clipto>"]
         if w.writes:
             out.append(f"      <output> {w.writes} </output>")
@@ -122,9 +176,10 @@ def _pass_throughs(text: str, wires: list[Wire]) -> dict[tuple[str, str], set[st
     return found
 
 
-def redirect(text: str, wires: list[Wire]) -> tuple[str, int]:
+def redirect(text: str, wires: list[Wire], renames: dict[str, str] | None = None) -> tuple[str, int]:
     """``text`` (a model or system file) with every read of a wired pilot command replaced by
-    its sum, and the count of replacements. What the text writes (``<output>``, a component's
+    its sum, every read of a name in ``renames`` (:func:`flightgear_renames`) by its JSBSim
+    property, and the count of replacements. What the text writes (``<output>``, a component's
     ``name``), its comments, and the reads of a component that writes that pilot command itself
     are left as they are."""
     keep = _pass_throughs(text, wires)
@@ -140,6 +195,9 @@ def redirect(text: str, wires: list[Wire]) -> tuple[str, int]:
             if canonical(w.pilot) not in skip:
                 s, n = _token(w.pilot).subn(w.summed, s)
                 count += n
+        for name, to in (renames or {}).items():
+            s, n = _token(name).subn(to, s)
+            count += n
         return s
 
     for i, part in enumerate(parts):
@@ -159,6 +217,11 @@ def redirect(text: str, wires: list[Wire]) -> tuple[str, int]:
                 parts[i] = re.sub(r'value="([^"]*)"', lambda m: f'value="{sub(m.group(1))}"', part)
         elif not in_output:
             parts[i] = sub(part)
+        else:  # a lever schedule's command becomes the throttle position it sets
+            for w in wires:
+                if w.schedule:
+                    parts[i], n = _token(w.pilot).subn(w.schedule, parts[i])
+                    count += n
     return "".join(parts), count
 
 

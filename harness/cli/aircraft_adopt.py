@@ -119,6 +119,7 @@ def _build(args: argparse.Namespace, name: str, root: Path, final: Path, staging
           "now read pilot + autopilot")
     if found.outputs:
         print(f"  outputs  the model's own {', '.join(found.outputs)} disabled (JSBSim would write it on every run)")
+    _declare_flightgear_only(name, staging, folder, found, args.source)
     if found.levers.governed:
         _write_blade(name, staging, found)
     code = _write_envelope(name, staging, found, rel)
@@ -147,6 +148,28 @@ def cmd_check(args: argparse.Namespace) -> int:
     return 0
 
 
+def _declare_flightgear_only(name: str, root: Path, folder: Path, found, source: str) -> None:
+    """Declare, with FlightGear's unset value 0, each property the model reads that it does not
+    define once loaded in bare JSBSim (set only by FlightGear's Nasal or property tree): JSBSim
+    stops at the first read of an absent property. Written into Systems/aapf_wiring.xml and said
+    in the declaration."""
+    from harness.airframes import wiring
+    from harness.airframes.adopt import autopilot_block
+    from harness.airframes.fcs_graph import all_reads, load_model
+    from harness.backends.jsbsim import absent_properties
+    from harness.core.aircraft import replace_section
+
+    absent = absent_properties(root, name, all_reads(load_model(folder / f"{name}.xml")))
+    if not absent:
+        return
+    found.defaults = tuple(absent)
+    (folder / "Systems" / f"{wiring.WIRING_FILE}.xml").write_text(
+        wiring.wiring_xml(found.wires, name, source, found.defaults), encoding="utf-8")
+    replace_section(name, "autopilot", autopilot_block(found, f"Systems/{wiring.AUTOPILOT_FILE}.xml"), root)
+    shown = ", ".join(absent[:4]) + (f" and {len(absent) - 4} more" if len(absent) > 4 else "")
+    print(f"  defaults {len(absent)} properties only FlightGear sets, declared 0 in Systems/aapf_wiring.xml: {shown}")
+
+
 def _write_blade(name: str, root: Path, found) -> None:
     """Measure the blade angle the model's governor holds at full power
     (harness.backends.engines.governed_blade_deg) and declare it as the propeller lever (left
@@ -173,16 +196,40 @@ def _write_blade(name: str, root: Path, found) -> None:
           f"{GOVERNED_AT_MPS:g} m/s)")
 
 
+def _fine_pitch(name: str, root: Path, found, err: Exception) -> bool:
+    """Where the blade held at the governor's full-power pitch trims nowhere (at its coarse stop a
+    heavy propeller stops its piston in JSBSim's trim, the Boeing314's), declare the fine stop
+    instead, the propeller lever full forward, and say so; False where there is nothing to change."""
+    from harness.airframes.adopt import propulsion_block
+    from harness.core.aircraft import load_aircraft, replace_section
+
+    fine = found.levers.fine_deg
+    held = load_aircraft(name, root).propulsion.levers.propeller_blade_deg
+    if not fine or held is None or held <= max(fine):
+        return False
+    why = f"at the governor's {held:.4g} deg it trimmed nowhere"
+    replace_section(name, "propulsion", propulsion_block(found, max(fine), why), root)
+    print(f"{PROG}: note: {name}: {' '.join(str(err).split())[:160]}...; the blade held at its fine stop, "
+          f"{max(fine):g} deg, instead", file=sys.stderr)
+    print(f"  propeller blade held at {max(fine):g} deg, its fine stop ({why})")
+    return True
+
+
 def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     """Find the envelope of the new aircraft by trimming (harness.airframes.envelope) and write it,
     with the gain-scaling reference at its cruise, into its declaration."""
     from harness.airframes.adopt import autopilot_block, qbar_reference
-    from harness.airframes.envelope import declaration_block, find_envelope
+    from harness.airframes.envelope import EnvelopeError, declaration_block, find_envelope
     from harness.core.aircraft import replace_section
 
     bar = _TrimBar(name)
     try:
-        env = find_envelope(name, root, progress=bar.update)
+        try:
+            env = find_envelope(name, root, progress=bar.update)
+        except EnvelopeError as err:
+            if not _fine_pitch(name, root, found, err):
+                raise
+            env = find_envelope(name, root, progress=bar.update)
     except (RuntimeError, ValueError) as err:
         bar.close()
         print(f"{PROG}: error: {name}: no envelope found, aircraft/{name}/ written without one (`{PROG} check "
