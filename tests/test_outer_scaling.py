@@ -125,3 +125,31 @@ def test_the_routes_turns_keep_their_bank_at_k_times_the_speed():
     same = copy.deepcopy(doc)
     osc.scale_route(doc, 1.0, [], [])
     assert doc == same
+
+
+def _with_outer_loop(name: str, time_scale: float, heading_tau_s: float) -> None:
+    from harness.core.aircraft import project_root, replace_section
+
+    replace_section(name, "outer_loop", f"outer_loop:\n  time_scale: {time_scale}\n  heading_tau_s: {heading_tau_s}\n")
+    assert yaml.safe_load((project_root() / "aircraft" / name / "aircraft.yaml").read_text())["outer_loop"]
+
+
+def test_a_measured_time_scale_is_flown_only_for_the_heading_hold_it_was_measured_with(slow_zagi):
+    _with_outer_loop(slow_zagi, 1.6, 2.4)
+    assert osc.flown_time_scale(slow_zagi, 2.4) == (1.6, True)
+    assert osc.flown_time_scale(slow_zagi, 3.0) == (2.5, False)  # another heading hold: tau / 1.2 s
+    doc, notes = {"aircraft": slow_zagi, "controller": {"type": "linear_pid"}}, []
+    osc.scale_controller(doc, [], notes)
+    assert doc["controller"]["kp_y"] == 1.25 and doc["controller"]["ki_y"] == pytest.approx(0.5 / 1.6 ** 2, rel=1e-5)
+    assert "measured on the model" in notes[0] and "would be x 2" in notes[0]
+    tuned = {"aircraft": slow_zagi, "autopilot": {"tuning": {"aapf/heading-tau-s": 3.6}},
+             "controller": {"type": "linear_pid"}}
+    osc.scale_controller(tuned, [], [])
+    assert tuned["controller"]["kp_y"] == pytest.approx(2.0 / 3.0, rel=1e-5)  # the scenario's heading hold: rule 1
+
+
+def test_a_measured_time_scale_below_one_is_refused_naming_the_field(slow_zagi):
+    from harness.core.aircraft import AircraftError
+
+    with pytest.raises(AircraftError, match="time_scale"):
+        _with_outer_loop(slow_zagi, 0.5, 2.4)

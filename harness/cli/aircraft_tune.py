@@ -189,6 +189,38 @@ def cmd_tune(args: argparse.Namespace) -> int:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return EXIT_FAILED
     print(f"wrote autopilot.settings into {path}")
+    return _tune_outer_loop(args.name)
+
+
+def _tune_outer_loop(name: str) -> int:
+    """The outer loop's time scale measured with the inner loops just written
+    (:mod:`harness.autopilot.outer_tune`), written as ``outer_loop:``; none tracking leaves rule 1's."""
+    from harness.autopilot import outer_tune
+    from harness.config.outer_scaling import heading_tau_s, time_scale
+    from harness.core.aircraft import AircraftError, replace_section
+
+    tau = heading_tau_s(name, {})
+    if tau is None or time_scale(tau) == 1.0:
+        return 0  # the gains as written: nothing to measure
+    try:
+        chosen, rungs = outer_tune.measure(name, time_scale(tau))
+    except Exception as err:  # a flight that fails its trim or its start: rule 1 stays
+        print(f"{PROG}: tune {name}: note: outer loop not measured ({type(err).__name__}: "
+              f"{' '.join(str(err).split())[:200]}); flown at tau / 1.2 s", file=sys.stderr)
+        return 0
+    flown = ", ".join(f"s {r.time_scale:g}: {r.regime} {r.rms_3d_m:.3g} m" for r in rungs)
+    if chosen is None:
+        print(f"{PROG}: tune {name}: note: the outer loop tracked at no time scale ({flown}); flown at "
+              "tau / 1.2 s", file=sys.stderr)
+        return 0
+    try:
+        path = replace_section(name, "outer_loop", outer_tune.outer_loop_block(chosen, rungs, tau))
+    except AircraftError as err:
+        print(f"{PROG}: error: {err}", file=sys.stderr)
+        return EXIT_FAILED
+    print(f"outer loop: time scale {chosen.time_scale:g} (tau / 1.2 s: {time_scale(tau):.4g}) from the crosswind "
+          f"experiment ({flown})")
+    print(f"wrote outer_loop into {path}")
     return 0
 
 

@@ -11,7 +11,9 @@ was set explicitly (``--set``, a sweep's ``set`` or grid) as set, each noted on 
    REFERENCE_HEADING_TAU_S`` times slower: every gain whose unit holds seconds to the power ``n``
    (the controller's :attr:`~harness.controllers.registry.ControllerSpec.time_powers`) is
    multiplied by ``s**n``. ``s`` is at least 1: a faster heading hold (the Ultra Stick's) keeps
-   the gains, so the shipped aircraft fly exactly the gains they were tuned with.
+   the gains, so the shipped aircraft fly exactly the gains they were tuned with. Where the
+   declaration holds an ``outer_loop.time_scale`` measured on the model (``aapf-aircraft tune``,
+   :mod:`harness.autopilot.outer_tune`) for the heading hold flown, that ``s`` is flown instead.
 2. **The route's turns at the bank they were written for** (:func:`scale_route`), with ``speeds:
    adapt``'s factor ``k`` (harness/config/speeds.py): a turn's bank is ``atan(V omega / g) =
    atan(V^2 / (g R))``, so at ``k`` times the speed a turn's course rate is divided by ``k`` and
@@ -65,6 +67,18 @@ def heading_tau_s(aircraft: str, tuning: Mapping[str, Any]) -> float | None:
     return None
 
 
+def flown_time_scale(aircraft: str, heading_tau_s: float) -> tuple[float, bool]:
+    """``(s, measured)``: the declaration's measured ``outer_loop.time_scale`` where it was measured
+    with this heading hold (``heading_tau_s`` [s], to 1e-6 of it), else :func:`time_scale`."""
+    try:
+        outer = load_aircraft(aircraft).outer_loop
+    except AircraftError:
+        outer = None
+    if outer is not None and abs(outer.heading_tau_s - heading_tau_s) <= 1e-6 * heading_tau_s:
+        return outer.time_scale, True
+    return time_scale(heading_tau_s), False
+
+
 def flies_the_model(backend: Any) -> bool:
     """Whether the document's backend flies the aircraft's JSBSim model (a bad one: validation says)."""
     from harness.backends.registry import DEFAULT_BACKEND, backend_spec, canonical_backend
@@ -94,9 +108,11 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
     autopilot = data.get("autopilot")
     tuning = autopilot.get("tuning") if isinstance(autopilot, Mapping) else None
     tau = heading_tau_s(aircraft, tuning if isinstance(tuning, Mapping) else {})
-    if tau is None or time_scale(tau) == 1.0:
+    if tau is None:
         return
-    s = time_scale(tau)
+    s, measured = flown_time_scale(aircraft, tau)
+    if s == 1.0:
+        return
     kind = (controller or {}).get("type") or DEFAULT_CONTROLLER
     try:
         spec = controller_spec(kind)
@@ -120,8 +136,10 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
             node[name] = new
             changed.append(f"{name} {old:g} -> {new:g}")
     if notes is not None and changed:
-        notes.append(f"outer loop: at the time scale of {aircraft}'s heading hold ({tau:g} s, x {s:.4g} the "
-                     f"{REFERENCE_HEADING_TAU_S:g} s the gains were tuned on): " + ", ".join(changed))
+        why = (f"x {s:.4g}, measured on the model for its heading hold of {tau:g} s (outer_loop of its declaration; "
+               f"tau / {REFERENCE_HEADING_TAU_S:g} s would be x {time_scale(tau):.4g})" if measured else
+               f"{tau:g} s, x {s:.4g} the {REFERENCE_HEADING_TAU_S:g} s the gains were tuned on")
+        notes.append(f"outer loop: at the time scale of {aircraft}'s heading hold ({why}): " + ", ".join(changed))
 
 
 def scale_route(data: dict, k: float, given: Sequence[tuple[str, ...]], notes: list[str] | None = None) -> None:

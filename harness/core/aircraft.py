@@ -245,6 +245,17 @@ class Envelope(ConfigModel):
                 f"aircraft/{name}/aircraft.yaml")
 
 
+class OuterLoop(ConfigModel):
+    """The outer loop's time scale measured on the model (``aapf-aircraft tune``,
+    :mod:`harness.autopilot.outer_tune`): the controllers' gains are flown at ``time_scale``
+    (rule 1 of harness/config/outer_scaling.py) while the heading hold is the ``heading_tau_s``
+    [s] it was measured with; ``found_by`` lists the flights."""
+
+    time_scale: Annotated[float, Number, Field(ge=1.0, le=100.0, allow_inf_nan=False)]
+    heading_tau_s: PositiveFloat
+    found_by: str = "declared"
+
+
 class AircraftSpec(ConfigModel):
     """The declaration ``aircraft/<name>/aircraft.yaml``."""
 
@@ -257,6 +268,7 @@ class AircraftSpec(ConfigModel):
     propulsion: Propulsion = Propulsion()
     envelope: Envelope | None = None
     point_mass_model: PointMassModel | None = None
+    outer_loop: OuterLoop | None = None
 
 
 class AircraftError(ConfigError):

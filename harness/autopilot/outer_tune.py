@@ -1,0 +1,128 @@
+"""The outer loop's time scale measured on the aircraft's own JSBSim model (``aapf-aircraft tune``;
+docs/outer_loop_scaling.md, "Rule 1, measured").
+
+Rule 1 (:mod:`harness.config.outer_scaling`) slows the outer loop by ``s_max = max(1, tau_psi /
+1.2 s)``, which keeps the phase of a loop closed around a first-order heading lag as it is on the
+Zagi. Measured on the adopted aircraft it is too slow: a 5 m/s crosswind then drifts the aircraft
+by about ``s`` times the Zagi's error, and the aircraft whose heading hold is 3.5-6.7 s track best
+at ``s`` near 2 whatever their ``tau_psi`` (the lag alone does not set where the loop begins to
+limit-cycle: the bank and its rate limits, the roll loop and the airframe's own yaw do too). So
+``tune`` flies the linear PID's outer loop on the model, with the tuned inner loops, through
+:func:`experiment` at ``s_max``, ``0.8 s_max``, ``0.64 s_max`` ... down to 1, slowest first,
+stopping at the first that does not track, and :func:`choose` keeps the one with the smallest RMS
+error among those that track, never the fastest that tracks next to one that did not (one rung,
+x 1.25, of margin to the limit cycle). It is written as ``outer_loop.time_scale`` of the
+declaration, which rule 1 then flies instead of ``s_max``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+LADDER_RATIO = 0.8
+"""Each rung of the ladder is this times the one before (1.25 x faster)."""
+EXPERIMENT_DURATION_S = 70.0
+GUST_MPS = 5.0  # the shipped scenarios' crosswind gust amplitude
+
+
+@dataclass(frozen=True)
+class Rung:
+    """One flight of the experiment: the time scale ``s``, the regime (harness/metrics/regime.py)
+    and the RMS 3-D error from the window's start [m]."""
+
+    time_scale: float
+    regime: str
+    rms_3d_m: float
+
+    @property
+    def tracks(self) -> bool:
+        return self.regime == "tracking" and math.isfinite(self.rms_3d_m)
+
+
+def ladder(s_max: float) -> list[float]:
+    """The time scales flown, slowest first: ``s_max`` times :data:`LADDER_RATIO` to the power
+    0, 1, 2 ... while above 1, then 1 (4 significant digits); ``[1.0]`` for ``s_max`` <= 1."""
+    if not (math.isfinite(s_max) and s_max > 1.0):
+        return [1.0]
+    out, s = [], s_max
+    while s > 1.0 + 1e-9:
+        out.append(float(f"{s:.4g}"))
+        s *= LADDER_RATIO
+    return [*out, 1.0]
+
+
+def choose(rungs: Sequence[Rung]) -> Rung | None:
+    """The rung to fly from ``rungs`` (flown slowest first, up to the first that does not track):
+    the smallest RMS error among those that track, the fastest that tracks left out when a faster
+    one did not (it borders the limit cycle); None when none tracks."""
+    tracked = [r for r in rungs if r.tracks]
+    if not tracked:
+        return None
+    failed = any(not r.tracks for r in rungs)
+    fastest = min(tracked, key=lambda r: r.time_scale)
+    pool = [r for r in tracked if r is not fastest] if failed and len(tracked) > 1 else tracked
+    return min(pool, key=lambda r: (r.rms_3d_m, -r.time_scale))
+
+
+def experiment(name: str, time_scale: float) -> dict[str, Any]:
+    """The experiment's scenario document on aircraft ``name`` at the outer loop's ``time_scale``:
+    the point flies straight and level at the cruise (``speeds: adapt``), the aircraft starts 10 m
+    to its right, a crosswind of :data:`GUST_MPS` from the right sets in at 20 s and reverses at
+    40 s; the linear PID with its default gains times ``s**n`` (rule 1's powers), the RMS error
+    from 10 s."""
+    from harness.controllers.registry import controller_spec
+
+    spec = controller_spec("linear_pid")
+    gains = {k: float(f"{spec.config.model_fields[k].default * time_scale ** n:.6g}")
+             for k, n in spec.time_powers.items()}
+    return {
+        "name": "outer-loop-time-scale", "description": f"{name}: the outer loop at s = {time_scale:g}",
+        "aircraft": name, "duration_s": EXPERIMENT_DURATION_S, "sim_rate_hz": 120, "controller_rate_hz": 40,
+        "seed": 0, "speeds": "adapt",
+        "leader": {"alt_m": 150, "course_deg": 0, "speed": {"initial_mps": 15, "final_mps": 15, "ramp_s": 0}},
+        "uav": {"along_track_m": 0, "cross_track_m": 10, "airspeed_mps": 15},
+        "controller": {"type": "linear_pid", **gains},
+        "limits": {"roll_deg": 30, "pitch_deg": 15, "airspeed_min_mps": 10, "airspeed_max_mps": 20},
+        "gusts": [{"direction": "lateral_from_right", "amplitude_mps": GUST_MPS, "length_m": 30,
+                   "start_s": 20, "reverse_s": 40}],
+        "metrics": {"window_start_s": 10},
+    }
+
+
+def fly(name: str, time_scale: float) -> Rung:
+    """One flight of :func:`experiment` (the gains given, so rule 1 leaves them as they are)."""
+    from harness import api
+    from harness.config import apply_overrides, scenario_from_dict
+
+    doc = experiment(name, time_scale)
+    gains = [(f"controller.{k}", v) for k, v in doc["controller"].items() if k != "type"]
+    scenario = scenario_from_dict(apply_overrides(doc, gains, notes=[]))
+    summary = api.run(scenario).summary
+    rms = summary.get("rms_error_3d_m")
+    return Rung(time_scale, str(summary.get("regime") or summary.get("status") or ""),
+                float(rms) if isinstance(rms, (int, float)) else math.nan)
+
+
+def measure(name: str, s_max: float, flight: Callable[[str, float], Rung] = fly) -> tuple[Rung | None, list[Rung]]:
+    """The chosen rung (None: none tracked) and every rung flown, down the :func:`ladder` from
+    ``s_max`` to the first that does not track."""
+    rungs: list[Rung] = []
+    for s in ladder(s_max):
+        rungs.append(flight(name, s))
+        if not rungs[-1].tracks:
+            break
+    return choose(rungs), rungs
+
+
+def outer_loop_block(chosen: Rung, rungs: Sequence[Rung], heading_tau_s: float) -> str:
+    """The declaration's ``outer_loop:`` section."""
+    flown = ", ".join(f"{r.time_scale:g} {r.rms_3d_m:.3g} m" + ("" if r.tracks else f" {r.regime}") for r in rungs)
+    return ("outer_loop:   # written by `aapf-aircraft tune` (harness/autopilot/outer_tune.py): measure again, "
+            "do not edit\n"
+            f"  time_scale: {chosen.time_scale:g}\n"
+            f"  heading_tau_s: {heading_tau_s:.6g}\n"
+            f"  found_by: \"the crosswind experiment flown at s = {flown} (RMS 3-D from 10 s); "
+            f"rule 1's tau_psi / 1.2 s would be {max(1.0, heading_tau_s / 1.2):.4g}\"\n")

@@ -1,0 +1,72 @@
+"""The outer loop's time scale measured on the model (harness/autopilot/outer_tune.py): the ladder
+against hand-derived values, the choice rule fed data on both sides of each of its clauses, the
+stop at the first rung that does not track, and the experiment's document validating as a
+scenario with the gains at the rung's scale."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from hypothesis import given, strategies as st
+
+from harness.autopilot import outer_tune as ot
+
+
+def test_the_ladder_steps_down_by_a_fifth_to_one():
+    assert ot.ladder(4.604) == [4.604, 3.683, 2.947, 2.357, 1.886, 1.509, 1.207, 1.0]
+    assert ot.ladder(1.25) == [1.25, 1.0] and ot.ladder(1.0) == [1.0] and ot.ladder(0.7) == [1.0]
+    assert ot.ladder(math.nan) == [1.0]
+
+
+def R(s: float, rms: float, regime: str = "tracking") -> ot.Rung:
+    return ot.Rung(s, regime, rms)
+
+
+def test_the_smallest_error_is_chosen_where_every_rung_tracks():
+    assert ot.choose([R(3.0, 6.0), R(2.4, 4.0), R(1.9, 3.0), R(1.0, 3.5)]).time_scale == 1.9
+    assert ot.choose([R(3.0, 6.0), R(2.4, 4.0), R(1.0, 3.0)]).time_scale == 1.0  # the floor: no limit cycle below
+
+
+def test_the_fastest_that_tracks_beside_a_limit_cycle_is_left_out():
+    rungs = [R(2.9, 5.2), R(2.3, 3.9), R(1.9, 3.5), R(1.5, 19.9, "limit_cycle")]
+    assert ot.choose(rungs).time_scale == 2.3  # 1.9 has the smaller error but borders the limit cycle
+    assert ot.choose(rungs[:3]).time_scale == 1.9  # without the limit cycle it is chosen
+    assert ot.choose([R(2.9, 5.2), R(2.3, 30.0, "diverged")]).time_scale == 2.9  # one tracked: kept
+    assert ot.choose([R(2.9, math.nan)]) is None and ot.choose([R(2.9, 9.0, "limit_cycle")]) is None
+
+
+@given(st.lists(st.tuples(st.floats(0.1, 50.0), st.booleans()), min_size=1, max_size=8))
+def test_the_choice_tracks_and_never_borders_a_failure(flights):
+    rungs = [R(10.0 * 0.8 ** i, rms, "tracking" if ok else "limit_cycle") for i, (rms, ok) in enumerate(flights)]
+    chosen, tracked = ot.choose(rungs), [r for r in rungs if r.tracks]
+    if not tracked:
+        assert chosen is None
+        return
+    assert chosen.tracks
+    if len(tracked) > 1 and len(tracked) < len(rungs):
+        assert chosen.time_scale > min(r.time_scale for r in tracked)
+
+
+def test_measure_stops_at_the_first_rung_that_does_not_track():
+    flown: list[float] = []
+
+    def flight(name: str, s: float) -> ot.Rung:
+        flown.append(s)
+        return R(s, 2.0 * s) if s > 1.5 else R(s, 40.0, "limit_cycle")
+
+    chosen, rungs = ot.measure("x", 3.0, flight)
+    assert flown == [3.0, 2.4, 1.92, 1.536, 1.229] and len(rungs) == 5
+    assert chosen.time_scale == 1.92  # 1.536 borders the limit cycle at 1.229
+
+
+@pytest.mark.parametrize("s", [1.0, 2.5])
+def test_the_experiment_is_a_valid_scenario_with_the_gains_at_the_rungs_scale(s):
+    from harness.config import scenario_from_dict
+
+    doc = ot.experiment("zagi", s)
+    scenario = scenario_from_dict(doc)
+    c = scenario.controller
+    assert c.kp_y == pytest.approx(2.0 / s) and c.ki_x == pytest.approx(0.5 / s ** 2)
+    assert c.kd_y == 1.0 and scenario.gusts[0].amplitude_mps == ot.GUST_MPS
+    assert scenario.duration_s == ot.EXPERIMENT_DURATION_S
