@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import pytest
 
+from harness.airframes import envelope
 from harness.airframes.envelope import EnvelopeError, _Trim, declaration_block, find_envelope, search
 from harness.backends.base import InitialConditions
 from harness.cli import aircraft as cli
@@ -197,3 +198,34 @@ def test_the_advice_past_the_cruise_never_says_fly_faster():
     assert "fly slower" in top and "faster" not in top
     assert "fly faster" in what_to_try("udot/throttle", "low") and "fly slower" in what_to_try("udot/throttle", "high")
     assert what_to_try("wdot/alpha") == what_to_try("wdot/alpha", "low")  # unknown side: as before
+
+
+def _gapped(gap: tuple[float, float], axis: str = "wdot/alpha", throttle: float = 0.67):
+    """The c310's trims as measured: level from 47.2 to 92.5 m/s but JSBSim's trim failing inside,
+    over ``gap``, naming ``axis``, with the throttle at ``throttle`` there (the top: the throttle at full)."""
+    def trim(v: float) -> _Trim:
+        if gap[0] <= v <= gap[1]:
+            return _Trim(v, False, axis, 0.5, 0.0)
+        if not 47.2 <= v <= 92.5:
+            return _Trim(v, False, "wdot/alpha" if v < 47.2 else "udot/throttle", 0.5, 0.0)
+        return _Trim(v, True, "", throttle if v < gap[0] else 0.7 + 0.3 * (v - 57) / 35.5, -0.1)
+
+    return trim
+
+
+def test_a_trim_that_fails_inside_with_the_controls_to_spare_is_looked_past():
+    env = search(_gapped((50.5, 56.5)), name="c310", altitude_m=150.0, resolution_mps=0.05)
+    assert env.min_level_mps == pytest.approx(47.2, abs=0.06) and env.max_level_mps == pytest.approx(92.5, abs=0.06)
+    assert "did not converge at 51-56 m/s" in env.found_by and env.max_limited_by.startswith("udot/throttle")
+
+
+@pytest.mark.parametrize("axis, throttle", [("udot/throttle", 0.67), ("qdot/elevator", 0.67), ("wdot/alpha", 0.97)])
+def test_a_failure_at_a_control_or_with_a_control_at_its_end_ends_the_run(axis, throttle):
+    env = search(_gapped((50.5, 56.5), axis, throttle), name="c310", altitude_m=150.0, resolution_mps=0.05)
+    assert env.max_level_mps == pytest.approx(50.5, abs=0.06) and "did not converge" not in env.found_by
+
+
+def test_a_gap_wider_than_the_tries_ends_the_run():
+    # GAP_TRIES failed whole speeds are bridged (the test above), one more is not
+    env = search(_gapped((50.5, 51.5 + envelope.GAP_TRIES)), name="c310", altitude_m=150.0, resolution_mps=0.05)
+    assert env.max_level_mps == pytest.approx(50.5, abs=0.06)

@@ -8,8 +8,11 @@ edge is bisected on whole speeds to neighbours and then to ``resolution_mps`` (:
 The ends are those of a scan of every whole speed from 1 m/s, in fewer of the costly failed
 trims below the stall. A speed counts when JSBSim's trim converges with its controls inside
 their ranges (throttle 0..1 and pitch trim -1..1: JSBSim's trim holds them there, and the result
-is checked). The envelope is the run of speeds that trim around the first one found (a model
-whose trims have a gap is described by its lowest run); its ends are the lowest and highest
+is checked). The envelope is the run of speeds that trim around the first one found, going on
+upwards past a failure that is JSBSim's trim rather than a limit (one that names neither the
+throttle nor the elevator, both short of their ends: up to :data:`GAP_TRIES` whole speeds are
+tried beyond it; the c310 fails at 51-56 m/s between trims at 50 and 57 m/s, with the throttle
+at 0.67); its ends are the lowest and highest
 speed that trimmed, trimmed again once rounded (moved inwards until they do), so each declared
 end trims. The search stops at :data:`SCAN_CAP_MPS`, the harness's top speed, and says so. The
 cruise is the middle of the two: the paper flies the Zagi at 15 m/s within airspeed limits of
@@ -49,6 +52,10 @@ ALTITUDE_M = 150.0  # the shipped scenarios' leader altitude
 LAT_DEG, LON_DEG = 52.0, 21.0  # where the trims are (checkup.py trims the declared ends at the same place)
 _LIMITS = Limits(math.radians(30.0), math.radians(15.0), 1.0, 100.0)  # the autopilot's: not used by the trim
 ENDS_TRIED = 10  # declared ends moved inwards by 0.01 m/s at most this often until they trim
+# Past a failed trim above the run that names neither the throttle nor the elevator, with both
+# short of ROOM of their range at the last trim, a gap of up to this many failed whole speeds is bridged.
+GAP_TRIES = 8
+ROOM = 0.95
 
 class EnvelopeError(RuntimeError):
     """No level trim anywhere: one line with each failed axis, its speeds and what to try."""
@@ -151,10 +158,18 @@ def search(trim: Callable[[float], _Trim], *, name: str, altitude_m: float, reso
         low, below = (t, None) if t.ok else (low, t)
     high, above = low, None
     up = int(low.v)
-    while up < SCAN_CAP_MPS and above is None:  # 1 m/s steps: the run the first trim is in, no gap jumped
+    gaps: list[tuple[float, float]] = []
+    while up < SCAN_CAP_MPS and above is None:  # 1 m/s steps: the run the first trim is in
         up += 1
         t = at(up)
         high, above = (t, None) if t.ok else (high, t)
+        if above is not None and _has_room(high, above):  # JSBSim's trim, not a limit: look past it
+            for ahead in range(up + 1, min(SCAN_CAP_MPS, up + GAP_TRIES) + 1):
+                t = at(ahead)
+                if t.ok:
+                    gaps.append((float(up), ahead - 1.0))
+                    high, above, up = t, None, ahead
+                    break
     inner_low = inner_high = None
     if below is not None:
         low, below = _whole(at, low, below)
@@ -173,9 +188,26 @@ def search(trim: Callable[[float], _Trim], *, name: str, altitude_m: float, reso
         min_level_mps=lo, max_level_mps=hi, cruise_mps=round((lo + hi) / 2.0, 2), altitude_m=altitude_m,
         found_by=f"find_envelope: level trims at {altitude_m:g} m from {start:g} m/s (lift coefficient "
                  f"{CL_CEILING:g}) up to the cap of {SCAN_CAP_MPS:g} m/s, ends bisected to {resolution_mps:g} m/s "
-                 "(harness/airframes/envelope.py)",
+                 "(harness/airframes/envelope.py)" + _gaps_text(gaps),
         min_limited_by=_limit(low, inner_low, below, f"{SCAN_FIRST_MPS:g} m/s, the lowest tried, trims", "low"),
         max_limited_by=_limit(high, inner_high, above, cap, "high"))
+
+
+def _has_room(last: _Trim, failed: _Trim) -> bool:
+    """Whether a failed trim above the trimmed ``last`` is JSBSim's trim failing to converge rather
+    than a limit: it names neither the throttle nor the elevator, and both had room at ``last``.
+    Level flight between two speeds that trim is physical (the drag is convex in the speed, the
+    throttle and the elevator monotone), so the search looks past such a failure."""
+    return (not failed.axis.startswith(("udot", "qdot")) and last.throttle < ROOM
+            and abs(last.elevator) < ROOM)
+
+
+def _gaps_text(gaps: list[tuple[float, float]]) -> str:
+    if not gaps:
+        return ""
+    spans = ", ".join(f"{a:g}" if a == b else f"{a:g}-{b:g}" for a, b in gaps)
+    return (f"; inside it JSBSim's trim did not converge at {spans} m/s, with the throttle and the elevator "
+            "short of their ends on both sides (flown, not trimmed there)")
 
 
 def _whole(at: Callable[[float], _Trim], ok: _Trim, bad: _Trim) -> tuple[_Trim, _Trim]:
