@@ -1,5 +1,6 @@
 """Stock models of the jsbsim package end to end, in a temporary copy of the project root
-(``AAPF_ROOT``): ``aapf-aircraft new``, ``tune``, ``check``, then the paper's lateral gust case
+(``AAPF_ROOT``): ``aapf-aircraft new``, ``tune`` (the inner loops, then the outer loop's time
+scale measured on the model), ``check``, then the paper's lateral gust case
 flown with the linear PID at the model's own speeds (``speeds: adapt``), which must track: regime
 ``tracking`` and RMS 3-D error at most 5 m (the airframes survey's rule,
 harness/report/airframes.py). The J3Cub's own proof is tests/test_adopt_j3cub.py.
@@ -32,6 +33,8 @@ MODELS = [
     _case("c172p"),
     _case("c172r"),
     _case("t6texan2"),
+    _case("pa28"),  # its heading hold is 5.5 s: tracks only at the outer loop's measured time scale
+    _case("c310"),  # JSBSim's trim fails at 51-56 m/s: tracks only on the envelope past that gap
 ]
 
 
@@ -51,6 +54,11 @@ def test_a_stock_model_is_adopted_tuned_checked_and_tracks(model, tmp_path, monk
     klass, _ = classify(read_facts(pkg / "aircraft" / model / f"{model}.xml", pkg), env["min_level_mps"])
     assert klass == TARGETED
     assert aircraft(["tune", name]) == 0, capsys.readouterr().err
+    decl = yaml.safe_load((root / "aircraft" / name / "aircraft.yaml").read_text())
+    tau = decl["autopilot"]["settings"]["aapf/heading-tau-s"]
+    if tau > 1.2:  # the outer loop measured, never slower than tau_psi / 1.2 s
+        assert 1.0 <= decl["outer_loop"]["time_scale"] <= tau / 1.2 + 1e-3
+        assert decl["outer_loop"]["heading_tau_s"] == pytest.approx(tau, rel=1e-5)
     assert aircraft(["check", name]) == 0, capsys.readouterr().err
     assert capsys.readouterr().out.splitlines()[-1].startswith(f"{name}: flyable")
 
