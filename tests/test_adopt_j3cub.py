@@ -54,6 +54,7 @@ def test_the_j3cub_is_adopted_tuned_checked_and_flown_with_no_file_edited(tmp_pa
     assert {"aapf/roll-kp", "aapf/pitch-kp", "aapf/airspeed-kp", "aapf/yaw-damper-gain-s"} <= set(tuned)
     assert tuned["aapf/has-rudder"] == 1 and tuned["aapf/elevator-full-rad"] == 0.14  # new's settings kept
     written["aircraft.yaml"] = (folder / "aircraft.yaml").read_bytes()
+    decl_outer = yaml.safe_load(written["aircraft.yaml"])["outer_loop"]
 
     assert aircraft(["check", "cub"]) == 0
     out = capsys.readouterr().out
@@ -70,7 +71,9 @@ def test_the_j3cub_is_adopted_tuned_checked_and_flown_with_no_file_edited(tmp_pa
     cruise = pytest.approx(env["cruise_mps"], abs=1e-3)
     assert flown["uav"]["airspeed_mps"] == cruise and flown["leader"]["speed"]["final_mps"] == cruise
     assert summary["status"] == "ok" and summary["regime"] == "tracking"
-    # the outer loop at the time scale of the Cub's tuned heading hold (harness/config/outer_scaling.py);
-    # a bank-command rate limit too slow for the outer loop gives a limit cycle of about 100 m
-    assert summary["rms_error_y_m"] < 3.0 and summary["max_error_3d_m"] < 12.0, summary
+    # the outer loop at the time scale tune measured on the Cub (harness/autopilot/outer_tune.py: 1,
+    # 1.2 m RMS 3-D; 2.9 m at rule 1's tau / 1.2 s = 1.9); a bank-command rate limit too slow for
+    # the outer loop gives a limit cycle of about 100 m
+    assert 1.0 <= decl_outer["time_scale"] < tuned["aapf/heading-tau-s"] / 1.2, decl_outer
+    assert summary["rms_error_y_m"] < 2.0 and summary["max_error_3d_m"] < 12.0, summary
     assert not summary["extrapolated"]
