@@ -9,6 +9,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from harness.metrics.names import AXES, axis_label
+from harness.outputs.png import save_figure_png
 from harness.sim.loop import RunResult
 
 # Fixed margins (figure fractions) instead of constrained layout: the layout engine measured
@@ -22,7 +23,6 @@ _TRACK_GRID = {"width_ratios": [1.15, 1], "left": 0.075, "right": 0.985, "bottom
 _FIELD_GRID = {"left": 0.135, "right": 0.82, "bottom": 0.16, "top": 0.88}
 _FIELD_COLORBAR = (0.85, 0.16, 0.035, 0.72)  # left, bottom, width, height
 _DPI = 110
-_PNG = {"compress_level": 1}  # zlib's fastest level: a tenth of a figure's cost at level 6, files ~8 % larger
 
 
 def _figure(figsize: tuple[float, float]) -> Figure:
@@ -89,7 +89,7 @@ def errors_axes(result: RunResult):
 def errors_figure(result: RunResult, path: Path) -> Path:
     """E_x, E_y, E_z against time, stacked, gust changes dashed and named (paper, Figures 9-11)."""
     fig = errors_axes(result)
-    fig.savefig(path, dpi=_DPI, pil_kwargs=_PNG)
+    save_figure_png(fig, path, _DPI)
     return path
 
 
@@ -146,7 +146,7 @@ def track_figure(result: RunResult, path: Path) -> Path:
     """Top view of the point and the UAV with the wind (arrows and their scale), start and end
     marked, beside the UAV's position relative to the point (where metre-level errors show)."""
     fig = track_axes(result)
-    fig.savefig(path, dpi=_DPI, pil_kwargs=_PNG)
+    save_figure_png(fig, path, _DPI)
     return path
 
 
@@ -182,7 +182,7 @@ def field_figure(controller_config, leader_speed_mps: float, path: Path, extent_
     fig.legend(loc="lower center", fontsize=9)  # in the bottom margin, clear of the arrows
     ax.set_title(title or f"AAPF velocity field ({controller_config.x_form}), V_L = {leader_speed_mps:g} m/s\n"
                           f"alpha={gains.alpha:g}  beta={gains.beta:g}  gamma={gains.gamma:g}")
-    fig.savefig(path, dpi=_DPI, pil_kwargs=_PNG)
+    save_figure_png(fig, path, _DPI)
     return path
 
 
