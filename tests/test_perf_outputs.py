@@ -118,9 +118,10 @@ def test_background_figures_are_the_png_bytes_of_in_process_drawing(tmp_path):
 
 
 def test_the_plotting_process_lean_import_draws_the_bytes_of_the_full_one(tmp_path):
-    """The plotting process's import (no property lists in the ``set()`` docstrings), in a
-    fresh interpreter, draws the PNGs a full import draws in another fresh interpreter (not in
-    this test process, whose matplotlib state earlier tests of the same worker may have moved)."""
+    """The plotting process's import (no generated ``set()`` signatures and docstrings, no 3-D
+    axes, no fontTools), in a fresh interpreter, draws the PNGs a full import draws in another
+    fresh interpreter (not in this test process, whose matplotlib state earlier tests of the
+    same worker may have moved)."""
     scenario = ROOT / "scenarios" / "lateral.yaml"
 
     def draw(lean: bool, folder: str) -> str:
@@ -134,13 +135,18 @@ def test_the_plotting_process_lean_import_draws_the_bytes_of_the_full_one(tmp_pa
             f"sc = api.load({str(scenario)!r}, {{'duration_s': 80, 'expect': {{}}}})\n"
             "res = api.run(sc, backend=FakeBackend(sim_rate_hz=sc.sim_rate_hz))\n"
             f"print(sorted(plots.write_plots(res, Path({str(tmp_path / folder)!r}))))\n"
-            "print((Line2D.set.__doc__ or '').rstrip().endswith('Supported properties are'))\n"
+            "import sys\n"
+            "print(hasattr(Line2D.set, '__signature__'), 'mpl_toolkits.mplot3d' in sys.modules,"
+            " 'fontTools.agl' in sys.modules)\n"
+            "from matplotlib.dviread import fontTools\n"  # the stand-in imports the real module when read
+            "print(fontTools.agl.toUnicode('A'), 'fontTools.agl' in sys.modules)\n"
         )
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
         return out.stdout
 
-    assert draw(True, "lean").strip().splitlines()[-2:] == ["['errors', 'field', 'track']", "True"]
-    assert draw(False, "full").strip().splitlines()[-2:] == ["['errors', 'field', 'track']", "False"]
+    figures = "['errors', 'field', 'track']"
+    assert draw(True, "lean").strip().splitlines()[-3:] == [figures, "False False False", "A True"]
+    assert draw(False, "full").strip().splitlines()[-3:] == [figures, "True True True", "A True"]
     for name in ("errors", "field", "track"):
         lean, full = (tmp_path / "lean" / f"{name}.png"), (tmp_path / "full" / f"{name}.png")
         assert lean.read_bytes() == full.read_bytes(), name

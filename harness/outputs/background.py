@@ -61,16 +61,50 @@ def _draw(name: str, result: RunResult | None, scenario: Scenario, out_dir: Path
     return plots.errors_figure(result, out_dir / "errors.png")
 
 
+class _Deferred(ModuleType):
+    """A module that stands in for another during the plotting process's import: the real
+    module is imported when one of its attributes is first read."""
+
+    def __getattr__(self, attr: str):
+        if attr.startswith("__"):  # the import machinery's probes (``__path__``): not a package
+            raise AttributeError(attr)
+        if sys.modules.get(self.__name__) is self:
+            del sys.modules[self.__name__]
+        import importlib
+
+        return getattr(importlib.import_module(self.__name__), attr)
+
+
 def _import_plots() -> ModuleType:
-    """:mod:`harness.outputs.plots` imported for drawing only. matplotlib writes a docstring
-    for the ``set()`` of every artist class it defines, listing every property
-    (``matplotlib.artist.kwdoc``): 40 % of its import's instructions, and nothing a process
-    that only saves PNGs reads. The figures are the same bytes (a test)."""
+    """:mod:`harness.outputs.plots` imported for drawing only, without what a process that
+    only saves PNGs never reads (the figures are the same bytes: a test):
+
+    - the ``set()`` of every artist class matplotlib defines: its signature and docstring,
+      built from every property's setter and its docstring (``ArtistInspector``,
+      ``kwdoc``): about half of the import's instructions. ``set()`` itself works as before;
+    - the 3-D axes (``mpl_toolkits.mplot3d``), which ``matplotlib.projections`` registers
+      when it can import them;
+    - fontTools' glyph-name tables, which ``matplotlib.dviread`` imports for TeX fonts: a
+      stand-in imports them if they are ever read.
+
+    The stand-ins leave ``sys.modules`` once the import is done, so a later import is real."""
     import matplotlib.artist
 
     matplotlib.artist.kwdoc = lambda artist: ""  # its only use is docstring text
-    from harness.outputs import plots
-
+    matplotlib.artist.Artist._update_set_signature_and_docstring = classmethod(lambda cls: None)  # type: ignore[attr-defined]
+    no_3d = ModuleType("mpl_toolkits.mplot3d")
+    no_3d.Axes3D = None  # type: ignore[attr-defined]  # matplotlib.projections: "the 3D projection is not available"
+    font_tools, agl = _Deferred("fontTools"), _Deferred("fontTools.agl")
+    font_tools.agl = agl  # type: ignore[attr-defined]
+    stand_ins = {"mpl_toolkits.mplot3d": no_3d, "fontTools": font_tools, "fontTools.agl": agl}
+    stand_ins = {name: module for name, module in stand_ins.items() if name not in sys.modules}
+    sys.modules.update(stand_ins)
+    try:
+        from harness.outputs import plots
+    finally:
+        for name, module in stand_ins.items():
+            if sys.modules.get(name) is module:
+                del sys.modules[name]
     return plots
 
 
