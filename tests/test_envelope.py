@@ -197,3 +197,24 @@ def test_the_advice_past_the_cruise_never_says_fly_faster():
     assert "fly slower" in top and "faster" not in top
     assert "fly faster" in what_to_try("udot/throttle", "low") and "fly slower" in what_to_try("udot/throttle", "high")
     assert what_to_try("wdot/alpha") == what_to_try("wdot/alpha", "low")  # unknown side: as before
+
+
+def test_engines_stopped_by_the_trim_at_the_first_speeds_end_the_search_in_three_trims():
+    tried: list[float] = []
+
+    def stopped(v: float) -> _Trim:
+        tried.append(v)
+        return _Trim(v, False, "udot/throttle", 0.5, 0.0, stopped=True)
+
+    with pytest.raises(EnvelopeError, match=r"engines stopped in JSBSim's trim at each of the first 3 speeds"):
+        search(stopped, name="b314", altitude_m=150.0, resolution_mps=0.05, floor_mps=27.0)
+    assert tried == [27.0, 29.0, 31.0]
+    # opposite data: engines that stop only below the stall, then run, give the envelope
+    fake, _ = _fake(30.0, 60.0)
+
+    def low_stops(v: float) -> _Trim:
+        t = fake(v)
+        return t if v >= 29.0 else _Trim(v, False, "wdot/alpha", 0.5, 0.0, stopped=True)
+
+    env = search(low_stops, name="x", altitude_m=150.0, resolution_mps=0.05, floor_mps=27.0)
+    assert env.min_level_mps == pytest.approx(30.0, abs=0.06) and env.max_level_mps == pytest.approx(60.0, abs=0.06)

@@ -11,7 +11,8 @@ their ranges (throttle 0..1 and pitch trim -1..1: JSBSim's trim holds them there
 is checked). The envelope is the run of speeds that trim around the first one found (a model
 whose trims have a gap is described by its lowest run); its ends are the lowest and highest
 speed that trimmed, trimmed again once rounded (moved inwards until they do), so each declared
-end trims. The search stops at :data:`SCAN_CAP_MPS`, the harness's top speed, and says so. The
+end trims. The search stops at :data:`SCAN_CAP_MPS`, the harness's top speed, and says so, or after the
+first :data:`STOPPED_TRIES` speeds where every trim left an engine stopped. The
 cruise is the middle of the two: the paper flies the Zagi at 15 m/s within airspeed limits of
 10-20 m/s, near the middle of its 9.5-24 m/s; the middle keeps the largest margin to both ends
 for another aircraft too.
@@ -49,6 +50,9 @@ ALTITUDE_M = 150.0  # the shipped scenarios' leader altitude
 LAT_DEG, LON_DEG = 52.0, 21.0  # where the trims are (checkup.py trims the declared ends at the same place)
 _LIMITS = Limits(math.radians(30.0), math.radians(15.0), 1.0, 100.0)  # the autopilot's: not used by the trim
 ENDS_TRIED = 10  # declared ends moved inwards by 0.01 m/s at most this often until they trim
+# The scan gives up once this many speeds in a row, from the first, failed with the engines stopped
+# (or diverged) by JSBSim's trim: a failed trim costs seconds, and the scan would go on to the cap.
+STOPPED_TRIES = 3
 
 class EnvelopeError(RuntimeError):
     """No level trim anywhere: one line with each failed axis, its speeds and what to try."""
@@ -62,6 +66,7 @@ class _Trim:
     throttle: float
     elevator: float
     alpha_deg: float = math.nan
+    stopped: bool = False  # the engines stopped (or diverged) in the failed trim
 
 
 Progress = Callable[[float, bool, int], None]  # (speed tried, it trimmed, trims so far)
@@ -106,7 +111,8 @@ def _judge(v: float, rep: TrimReport) -> _Trim:
         ok, axis = False, "udot/throttle"
     if ok and not -1.0 <= rep.elevator_norm <= 1.0:
         ok, axis = False, "qdot/elevator"
-    return _Trim(v, ok, axis, rep.throttle, rep.elevator_norm, math.degrees(rep.alpha_rad))
+    return _Trim(v, ok, axis, rep.throttle, rep.elevator_norm, math.degrees(rep.alpha_rad),
+                 not ok and bool(rep.engines_stopped))
 
 
 def _next(v: int) -> int:
@@ -143,6 +149,8 @@ def search(trim: Callable[[float], _Trim], *, name: str, altitude_m: float, reso
             below = t
         if v >= SCAN_CAP_MPS:
             break
+        if len(tried) >= STOPPED_TRIES and all(x.stopped for x in tried):
+            raise EnvelopeError(_stopped(name, altitude_m, tried))
         v = _next(v)
     if low is None:
         raise EnvelopeError(_nowhere(name, altitude_m, tried))
@@ -244,6 +252,14 @@ def _ran_out(edge: _Trim, inner: _Trim | None, v: float) -> str:
         if beyond > worst:
             worst, axis = beyond, name
     return axis
+
+
+def _stopped(name: str, altitude_m: float, tried: list[_Trim]) -> str:
+    speeds = ", ".join(f"{t.v:g}" for t in tried)
+    return (f"{name}: no level trim at {altitude_m:g} m: its engines stopped in JSBSim's trim at each of the first "
+            f"{len(tried)} speeds tried ({speeds} m/s; its steady-state search marches the engines in 0.5 s steps), "
+            "so the search stops; what to try: check propulsion.start and propulsion.levers (a propeller blade held "
+            "nearer its fine stop, a governor), or the model's engine and propeller files")
 
 
 def _nowhere(name: str, altitude_m: float, tried: list[_Trim]) -> str:

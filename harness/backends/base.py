@@ -46,6 +46,7 @@ class TrimReport:
     elevator_norm: float
     message: str = ""
     axis: str = ""  # a failed trim: the axis that would not trim and its control ("udot/throttle"), if named
+    engines_stopped: tuple[int, ...] = ()  # a failed trim: the engines JSBSim's trim left stopped
 
 
 @dataclass(frozen=True, slots=True)

@@ -61,6 +61,10 @@ def absent_properties(root_dir: Path, aircraft: str, names: Iterable[str]) -> li
     return sorted({n for n in names if pm.get_node(n, False) is None})
 
 
+_RPM_DIVERGED = 20000.0  # no stock propeller turns this fast: an rpm beyond it is a diverged integration
+_N1_RUNNING = 10.0  # % N1: below it a turbine is windmilling, not running (idle is 50-70 %)
+
+
 class JSBSimBackend(BackendBase):
     """A JSBSim aircraft flown through its own FCS autopilot channels.
 
@@ -220,8 +224,13 @@ class JSBSimBackend(BackendBase):
             except RuntimeError as exc:  # older bindings raise a plain RuntimeError
                 ok, message = False, str(exc).strip()
         said = " ".join(line.strip() for line in captured.text.splitlines() if line.strip())
+        stopped: tuple[int, ...] = ()
         if not ok:
             axis = failed_axis(said)
+            stopped = self._stopped_engines()
+            if stopped:
+                said = (f"engine {', '.join(map(str, stopped))} stopped in the trim ({self._stopped_how(stopped[0])}); "
+                        + said)
             message = failure_message(axis, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m, mode=self.spec.trim.mode,
                                       said=" ".join(w for w in (message, said) if w), envelope=self._envelope_text(),
                                       side=self._side(ic.airspeed_mps))
@@ -272,7 +281,30 @@ class JSBSimBackend(BackendBase):
             elevator_norm=self._get(jp.PITCH_TRIM_CMD),
             message=message,
             axis=axis,
+            engines_stopped=stopped,
         )
+
+    def _stopped_engines(self) -> tuple[int, ...]:
+        """The engines a failed trim left stopped: a piston or turbine whose running flag is off, a
+        turbine or turboprop under :data:`_N1_RUNNING` % N1, or any propeller's rpm beyond a
+        finite rate (JSBSim's steady-state search, in 0.5 s steps, stopped or diverged them)."""
+        out = []
+        for i, kind in enumerate(self.spec.propulsion.engines):
+            rpm = self._get(jp.propeller_rpm(i)) if self._model.has(jp.propeller_rpm(i)) else 0.0
+            stopped = not (math.isfinite(rpm) and rpm < _RPM_DIVERGED)
+            if kind != "electric":
+                stopped = stopped or self._get(jp.engine_running(i)) < 0.5
+            if kind in ("turbine", "turboprop") and self._model.has(jp.engine_n1(i)):
+                stopped = stopped or self._get(jp.engine_n1(i)) < _N1_RUNNING
+            if stopped:
+                out.append(i)
+        return tuple(out)
+
+    def _stopped_how(self, engine: int) -> str:
+        rpm = self._get(jp.propeller_rpm(engine)) if self._model.has(jp.propeller_rpm(engine)) else math.nan
+        running = self._get(jp.engine_running(engine)) >= 0.5
+        n1 = (f", N1 {self._get(jp.engine_n1(engine)):.1f} %" if self._model.has(jp.engine_n1(engine)) else "")
+        return f"{'running' if running else 'not running'}{n1}, propeller at {rpm:.0f} rpm"
 
     def _envelope_text(self) -> str:
         env = self.spec.envelope

@@ -161,6 +161,11 @@ def engine_running(engine: int) -> Prop:
     return Prop(f"propulsion/engine[{engine}]/set-running", "0/1")
 
 
+def engine_n1(engine: int) -> Prop:
+    """A turbine's or turboprop's gas-generator speed (absent for a piston or a motor)."""
+    return Prop(f"propulsion/engine[{engine}]/n1", "%")
+
+
 def mixture_cmd(engine: int) -> Prop:
     """Engine ``engine``'s mixture lever (a piston engine's; 1 full rich)."""
     return Prop(f"fcs/mixture-cmd-norm[{engine}]", "0..1", "mixture lever")
