@@ -159,7 +159,12 @@ def _declare_flightgear_only(name: str, root: Path, folder: Path, found, source:
     from harness.backends.jsbsim import absent_properties
     from harness.core.aircraft import replace_section
 
-    absent = absent_properties(root, name, all_reads(load_model(folder / f"{name}.xml")))
+    try:
+        absent = absent_properties(root, name, all_reads(load_model(folder / f"{name}.xml")))
+    except (RuntimeError, ValueError) as err:  # the envelope's trims say the same, once, after
+        print(f"{PROG}: note: {name}: its properties could not be listed: {' '.join(str(err).split())[:200]}",
+              file=sys.stderr)
+        return
     if not absent:
         return
     found.defaults = tuple(absent)
