@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import csv
 import dataclasses
+import math
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -102,14 +103,16 @@ TAIL_SITTER_DEG = 60.0
 def _gear_pitch_deg(root: ET.Element) -> float:
     """The largest |pitch| [deg] of a ``<contact>``'s ``<orientation>`` (0: none oriented)."""
     worst = 0.0
-    for contact in root.iter("contact"):
-        pitch = contact.find("orientation/pitch")
+    for orientation in (c.find("orientation") for c in root.iter("contact")):
+        pitch = orientation.find("pitch") if orientation is not None else None
+        if orientation is None or pitch is None:
+            continue
         try:
-            value = abs(float((pitch.text or "0").strip())) if pitch is not None else 0.0
+            value = abs(float((pitch.text or "0").strip()))
         except ValueError:
             continue
-        unit = (contact.find("orientation").get("unit") or "RAD").upper() if pitch is not None else "DEG"
-        worst = max(worst, value if unit == "DEG" else value * 57.29577951308232)
+        unit = (orientation.get("unit") or "RAD").upper()  # JSBSim's unit where none is given
+        worst = max(worst, value if unit == "DEG" else math.degrees(value))
     return worst
 
 
