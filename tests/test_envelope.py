@@ -229,3 +229,22 @@ def test_a_gap_wider_than_the_tries_ends_the_run():
     # GAP_TRIES failed whole speeds are bridged (the test above), one more is not
     env = search(_gapped((50.5, 51.5 + envelope.GAP_TRIES)), name="c310", altitude_m=150.0, resolution_mps=0.05)
     assert env.max_level_mps == pytest.approx(50.5, abs=0.06)
+def test_engines_stopped_by_the_trim_at_the_first_speeds_end_the_search_in_three_trims():
+    tried: list[float] = []
+
+    def stopped(v: float) -> _Trim:
+        tried.append(v)
+        return _Trim(v, False, "udot/throttle", 0.5, 0.0, stopped=True)
+
+    with pytest.raises(EnvelopeError, match=r"engines stopped in JSBSim's trim at each of the first 3 speeds"):
+        search(stopped, name="b314", altitude_m=150.0, resolution_mps=0.05, floor_mps=27.0)
+    assert tried == [27.0, 29.0, 31.0]
+    # opposite data: engines that stop only below the stall, then run, give the envelope
+    fake, _ = _fake(30.0, 60.0)
+
+    def low_stops(v: float) -> _Trim:
+        t = fake(v)
+        return t if v >= 29.0 else _Trim(v, False, "wdot/alpha", 0.5, 0.0, stopped=True)
+
+    env = search(low_stops, name="x", altitude_m=150.0, resolution_mps=0.05, floor_mps=27.0)
+    assert env.min_level_mps == pytest.approx(30.0, abs=0.06) and env.max_level_mps == pytest.approx(60.0, abs=0.06)

@@ -14,7 +14,8 @@ throttle nor the elevator, both short of their ends: up to :data:`GAP_TRIES` who
 tried beyond it; the c310 fails at 51-56 m/s between trims at 50 and 57 m/s, with the throttle
 at 0.67); its ends are the lowest and highest
 speed that trimmed, trimmed again once rounded (moved inwards until they do), so each declared
-end trims. The search stops at :data:`SCAN_CAP_MPS`, the harness's top speed, and says so. The
+end trims. The search stops at :data:`SCAN_CAP_MPS`, the harness's top speed, and says so, or after the
+first :data:`STOPPED_TRIES` speeds where every trim left an engine stopped. The
 cruise is the middle of the two: the paper flies the Zagi at 15 m/s within airspeed limits of
 10-20 m/s, near the middle of its 9.5-24 m/s; the middle keeps the largest margin to both ends
 for another aircraft too.
@@ -56,6 +57,10 @@ ENDS_TRIED = 10  # declared ends moved inwards by 0.01 m/s at most this often un
 # short of ROOM of their range at the last trim, a gap of up to this many failed whole speeds is bridged.
 GAP_TRIES = 8
 ROOM = 0.95
+# The scan gives up once this many speeds in a row, from the first, failed with the engines stopped
+# (or diverged) by JSBSim's trim: a failed trim costs seconds, and the scan would go on to the cap.
+STOPPED_TRIES = 3
+
 
 class EnvelopeError(RuntimeError):
     """No level trim anywhere: one line with each failed axis, its speeds and what to try."""
@@ -69,6 +74,7 @@ class _Trim:
     throttle: float
     elevator: float
     alpha_deg: float = math.nan
+    stopped: bool = False  # the engines stopped (or diverged) in the failed trim
 
 
 Progress = Callable[[float, bool, int], None]  # (speed tried, it trimmed, trims so far)
@@ -113,7 +119,8 @@ def _judge(v: float, rep: TrimReport) -> _Trim:
         ok, axis = False, "udot/throttle"
     if ok and not -1.0 <= rep.elevator_norm <= 1.0:
         ok, axis = False, "qdot/elevator"
-    return _Trim(v, ok, axis, rep.throttle, rep.elevator_norm, math.degrees(rep.alpha_rad))
+    return _Trim(v, ok, axis, rep.throttle, rep.elevator_norm, math.degrees(rep.alpha_rad),
+                 not ok and bool(rep.engines_stopped))
 
 
 def _next(v: int) -> int:
@@ -150,6 +157,8 @@ def search(trim: Callable[[float], _Trim], *, name: str, altitude_m: float, reso
             below = t
         if v >= SCAN_CAP_MPS:
             break
+        if len(tried) >= STOPPED_TRIES and all(x.stopped for x in tried):
+            raise EnvelopeError(_stopped(name, altitude_m, tried))
         v = _next(v)
     if low is None:
         raise EnvelopeError(_nowhere(name, altitude_m, tried))
@@ -276,6 +285,14 @@ def _ran_out(edge: _Trim, inner: _Trim | None, v: float) -> str:
         if beyond > worst:
             worst, axis = beyond, name
     return axis
+
+
+def _stopped(name: str, altitude_m: float, tried: list[_Trim]) -> str:
+    speeds = ", ".join(f"{t.v:g}" for t in tried)
+    return (f"{name}: no level trim at {altitude_m:g} m: its engines stopped in JSBSim's trim at each of the first "
+            f"{len(tried)} speeds tried ({speeds} m/s; its steady-state search marches the engines in 0.5 s steps), "
+            "so the search stops; what to try: check propulsion.start and propulsion.levers (a propeller blade held "
+            "nearer its fine stop, a governor), or the model's engine and propeller files")
 
 
 def _nowhere(name: str, altitude_m: float, tried: list[_Trim]) -> str:
