@@ -275,7 +275,8 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
         surface_problems = find_surfaces(wired.components(), found)  # the autopilot writes no -pos-rad
         if surface_problems:
             raise AdoptError(f"cannot wire {model_path.name}: {'; '.join(surface_problems)}")
-        own = [c for c in wired.components() if c.where != f"Systems/{autopilot.name}"]
+        own = [c for c in wired.components()
+               if c.where not in (f"Systems/{autopilot.name}", f"Systems/{wiring.WIRING_FILE}.xml")]
         leftover = [w.pilot for w in wires for c in own if canonical(w.pilot) in c.reads
                     and not {w.summed, canonical(w.pilot)} & c.writes]  # a pass-through keeps the pilot's
         if leftover:

@@ -11,6 +11,14 @@ does with pilot + autopilot, so the aapf/* commands reach the surfaces through t
 servos and limits, and JSBSim's trim, which writes the pilot commands, still trims the model.
 An engine whose throttle position no component writes (JSBSim copies the command to it) gets
 it from the wiring's sum.
+
+A surface whose actuator has a hysteresis band (``<hysteresis_width>``, c172x's elevator: 0.05
+rad) gets the band's inverse on its sum: the sum plus half the band in the direction the sum
+last moved (:func:`band_of`), so the surface follows the command as a linear actuator would and
+the autopilot's hold settles instead of hunting inside the band. The direction is the sign of
+the sum less a copy of it through a play a tenth of the band wide (a JSBSim ``<actuator>`` of
+that hysteresis, reset by the trim as the model's own is), ramped across that tenth so the
+inverse stays continuous.
 """
 
 from __future__ import annotations
@@ -40,6 +48,7 @@ class Wire:
     low: float
     high: float
     writes: str | None = None
+    band: float = 0.0  # the hysteresis band of the surface it drives, in command units (0: none)
 
 
 def throttle(index: int, name: str) -> str:
@@ -56,7 +65,8 @@ def plan(comps: list[Component], n_engines: int) -> tuple[list[Wire], list[str]]
             (P.RUDDER_CMD, P.RUDDER_ONLY[0], False))
     for pilot, ap, required in axes:
         if readers(comps, pilot.name):
-            wires.append(Wire(pilot.name, ap.name, P.wired_name(pilot.name), -1.0, 1.0))
+            wires.append(Wire(pilot.name, ap.name, P.wired_name(pilot.name), -1.0, 1.0,
+                              band=band_of(comps, pilot.name)))
         elif required:
             missing.append(f"no component of its flight controls reads {pilot.name}")
     if n_engines < 1:
@@ -68,6 +78,71 @@ def plan(comps: list[Component], n_engines: int) -> tuple[list[Wire], list[str]]
         wires.append(Wire(canonical(cmd), P.AP_THROTTLE_CMD.name, P.wired_name(P.THROTTLE_CMD.name, i),
                           0.0, 1.0, None if written else throttle(i, P.THROTTLE_POS.name)))
     return wires, missing
+
+
+PLAY_FRACTION = 0.1  # the direction detector's play, a fraction of the band
+
+
+def band_of(comps: list[Component], command: str) -> float:
+    """The hysteresis band that ``command`` (normalised) meets on its way to the surfaces, in
+    command units: the narrowest ``<hysteresis_width>`` [rad] of an ``<actuator>`` it reaches
+    over the largest deflection per unit command of an ``aerosurface_scale`` before it (the
+    larger side of an asymmetric range: a band compensated by less than it is, never more, so
+    the inverse never overshoots the band and makes one of its own). 0 where there is none, or
+    no scale turns the band into command units."""
+    props, todo, chain = {canonical(command)}, [canonical(command)], []
+    while todo:
+        prop = todo.pop()
+        for c in comps:
+            if prop in c.reads and c not in chain:
+                chain.append(c)
+                for w in c.writes - props:
+                    props.add(w)
+                    todo.append(w)
+    widths, per_norm = [], []
+    for c in chain:
+        el = c.element
+        if el is None:
+            continue
+        try:
+            if el.tag == "actuator" and el.findtext("hysteresis_width"):
+                widths.append(abs(float(el.findtext("hysteresis_width", "0"))))
+            elif el.tag == "aerosurface_scale" and (rng := el.find("range")) is not None and el.find("domain") is None:
+                gain = abs(float(el.findtext("gain", "1")))
+                per_norm.append(gain * max(abs(float(rng.findtext("min", "0"))), abs(float(rng.findtext("max", "0")))))
+        except ValueError:
+            continue
+    widths = [w for w in widths if w > 0.0]
+    if not widths or not per_norm or max(per_norm) <= 0.0:
+        return 0.0
+    return min(widths) / max(per_norm)
+
+
+def _compensated(w: Wire) -> list[str]:
+    """The band inverse of a sum (module docstring): the sum, its play, and the command the
+    model reads."""
+    raw, play = f"{w.summed}-sum", f"{w.summed}-play"
+    eps = PLAY_FRACTION * w.band
+    return [f'    <summer name="{raw}">',
+            f"      <input> {w.pilot} </input>",
+            f"      <input> {w.autopilot} </input>",
+            f"      <clipto> <min> {w.low:g} </min> <max> {w.high:g} </max> </clipto>",
+            "    </summer>",
+            f"    <!-- the surface's hysteresis band, {w.band:.6g} of the command: half of it added in the "
+            "direction the command last moved -->",
+            f'    <actuator name="{play}">',
+            f"      <input> {raw} </input>",
+            f"      <hysteresis_width> {eps:.6g} </hysteresis_width>",
+            "    </actuator>",
+            f'    <fcs_function name="{w.summed}">',
+            f"      <function> <sum> <property> {raw} </property>",
+            f"        <product> <value> {0.5 * w.band:.6g} </value>",
+            "          <min> <value> 1 </value> <max> <value> -1 </value>",
+            f"            <quotient> <difference> <property> {raw} </property> <property> {play} </property> "
+            f"</difference> <value> {0.5 * eps:.6g} </value> </quotient>",
+            "          </max> </min> </product> </sum> </function>",
+            f"      <clipto> <min> {w.low:g} </min> <max> {w.high:g} </max> </clipto>",
+            "    </fcs_function>"]
 
 
 def wiring_xml(wires: list[Wire], model: str, source: str) -> str:
@@ -82,6 +157,9 @@ def wiring_xml(wires: list[Wire], model: str, source: str) -> str:
            f'<system name="{WIRING_FILE}">',
            '  <channel name="pilot plus autopilot">']
     for w in wires:
+        if w.band > 0.0 and not w.writes:
+            out += _compensated(w)
+            continue
         out += [f'    <summer name="{w.summed}">',
                 f"      <input> {w.pilot} </input>",
                 f"      <input> {w.autopilot} </input>",
