@@ -28,24 +28,22 @@ def _comps(band: str) -> list[fcs_graph.Component]:
     return list(fcs_graph.components(ET.fromstring(FCS.format(band=band)), "x"))
 
 
-def test_the_band_in_command_units_is_the_width_over_the_larger_side_of_the_scale():
-    # 0.05 rad over 28 deg x 0.01745 rad/deg = 0.4886 rad per unit command (the 23 deg side
-    # would give 0.1246: compensating that much would overshoot the band on the 28 deg side)
+def test_the_band_and_both_sides_of_the_scale_are_read_from_the_model():
     band = wiring.band_of(_comps("<hysteresis_width>0.05</hysteresis_width>"), "fcs/elevator-cmd-norm")
-    assert band == pytest.approx(0.05 / (28 * 0.01745), rel=1e-12)
+    assert band == wiring.Band(0.05, pytest.approx(23 * 0.01745), pytest.approx(28 * 0.01745))
     # the opposite data: no band, or a band the command does not reach
-    assert wiring.band_of(_comps(""), "fcs/elevator-cmd-norm") == 0.0
-    assert wiring.band_of(_comps("<hysteresis_width>0.05</hysteresis_width>"), "fcs/aileron-cmd-norm") == 0.0
+    assert wiring.band_of(_comps(""), "fcs/elevator-cmd-norm") is None
+    assert wiring.band_of(_comps("<hysteresis_width>0.05</hysteresis_width>"), "fcs/aileron-cmd-norm") is None
 
 
 def test_a_sum_without_a_band_is_the_plain_summer():
     plain = wiring.Wire("fcs/elevator-cmd-norm", "aapf/elevator-cmd-norm", "aapf/wiring/elevator-cmd-norm", -1, 1)
     text = wiring.wiring_xml([plain], "m", "jsbsim:m")
     assert "hysteresis_width" not in text and '<summer name="aapf/wiring/elevator-cmd-norm">' in text
-    banded = wiring.Wire(plain.pilot, plain.autopilot, plain.summed, -1, 1, band=0.1)
+    banded = wiring.Wire(plain.pilot, plain.autopilot, plain.summed, -1, 1, band=wiring.Band(0.05, 0.4, 0.5))
     text = wiring.wiring_xml([banded], "m", "jsbsim:m")
     assert '<fcs_function name="aapf/wiring/elevator-cmd-norm">' in text
-    assert "<hysteresis_width> 0.01 </hysteresis_width>" in text  # the play: a tenth of the band
+    assert "<hysteresis_width> 0.01 </hysteresis_width>" in text  # the play: a tenth of 0.05 rad / 0.5
 
 
 def test_the_c172x_elevator_follows_a_command_inside_its_band_both_ways(tmp_path):
@@ -81,7 +79,7 @@ def test_the_c172x_elevator_follows_a_command_inside_its_band_both_ways(tmp_path
     bare = surface_after(loaded(package_root(), "c172x"), "fcs/elevator-cmd-norm", [0.0, 0.03, 0.0, -0.03, 0.0])
     assert max(bare) - min(bare) < 1e-9  # the band swallows every step
     moves = [b - a for a, b in zip(wired, wired[1:])]
-    # up 0.03 x 0.401 (the 23 deg side), down, down 0.03 x 0.489, up: within the play and the
-    # under-compensation of the 23 deg side (0.05 x (1 - 0.401/0.489) = 0.009 rad)
-    assert moves[0] > 0.003 and moves[1] < -0.003 and moves[2] < -0.003 and moves[3] > 0.003
-    assert abs(moves[2]) == pytest.approx(0.03 * 28 * 0.01745, abs=0.004)
+    # up 0.03 x 0.401 (the 23 deg side), back, down 0.03 x 0.489, back: each within the play
+    # (a tenth of the band, 0.005 rad) of the linear actuator's
+    expected = [0.03 * 23 * 0.01745, -0.03 * 23 * 0.01745, -0.03 * 28 * 0.01745, 0.03 * 28 * 0.01745]
+    assert moves == pytest.approx(expected, abs=0.005)

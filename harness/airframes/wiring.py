@@ -14,7 +14,8 @@ it from the wiring's sum.
 
 A surface whose actuator has a hysteresis band (``<hysteresis_width>``, c172x's elevator: 0.05
 rad) gets the band's inverse on its sum: the sum plus half the band in the direction the sum
-last moved (:func:`band_of`), so the surface follows the command as a linear actuator would and
+last moved (:func:`band_of`, through the two sides of the model's scale from command to rad), so the
+surface follows the command as a linear actuator would and
 the autopilot's hold settles instead of hunting inside the band. The direction is the sign of
 the sum less a copy of it through a play a tenth of the band wide (a JSBSim ``<actuator>`` of
 that hysteresis, reset by the trim as the model's own is), ramped across that tenth so the
@@ -48,7 +49,7 @@ class Wire:
     low: float
     high: float
     writes: str | None = None
-    band: float = 0.0  # the hysteresis band of the surface it drives, in command units (0: none)
+    band: Band | None = None  # the hysteresis band of the surface it drives (none: a plain sum)
 
 
 def throttle(index: int, name: str) -> str:
@@ -83,13 +84,22 @@ def plan(comps: list[Component], n_engines: int) -> tuple[list[Wire], list[str]]
 PLAY_FRACTION = 0.1  # the direction detector's play, a fraction of the band
 
 
-def band_of(comps: list[Component], command: str) -> float:
-    """The hysteresis band that ``command`` (normalised) meets on its way to the surfaces, in
-    command units: the narrowest ``<hysteresis_width>`` [rad] of an ``<actuator>`` it reaches
-    over the largest deflection per unit command of an ``aerosurface_scale`` before it (the
-    larger side of an asymmetric range: a band compensated by less than it is, never more, so
-    the inverse never overshoots the band and makes one of its own). 0 where there is none, or
-    no scale turns the band into command units."""
+@dataclass(frozen=True)
+class Band:
+    """A surface actuator's hysteresis band [rad] and the deflection per unit command [rad] of
+    the ``aerosurface_scale`` before it, for a positive and a negative command."""
+
+    width_rad: float
+    rad_per_up: float
+    rad_per_down: float
+
+
+def band_of(comps: list[Component], command: str) -> Band | None:
+    """The hysteresis band that ``command`` (normalised) meets on its way to the surfaces: the
+    narrowest ``<hysteresis_width>`` of an ``<actuator>`` it reaches (a band compensated by more
+    than it is would make one of its own), with the two sides of the ``aerosurface_scale``
+    (default domain -1..1) before it; None where there is none, or no scale gives the band in
+    command units."""
     props, todo, chain = {canonical(command)}, [canonical(command)], []
     while todo:
         prop = todo.pop()
@@ -99,7 +109,7 @@ def band_of(comps: list[Component], command: str) -> float:
                 for w in c.writes - props:
                     props.add(w)
                     todo.append(w)
-    widths, per_norm = [], []
+    widths, scales = [], []
     for c in chain:
         el = c.element
         if el is None:
@@ -109,38 +119,52 @@ def band_of(comps: list[Component], command: str) -> float:
                 widths.append(abs(float(el.findtext("hysteresis_width", "0"))))
             elif el.tag == "aerosurface_scale" and (rng := el.find("range")) is not None and el.find("domain") is None:
                 gain = abs(float(el.findtext("gain", "1")))
-                per_norm.append(gain * max(abs(float(rng.findtext("min", "0"))), abs(float(rng.findtext("max", "0")))))
+                up, down = (gain * abs(float(rng.findtext(k, "0"))) for k in ("max", "min"))
+                scales.append((up, down))
         except ValueError:
             continue
     widths = [w for w in widths if w > 0.0]
-    if not widths or not per_norm or max(per_norm) <= 0.0:
-        return 0.0
-    return min(widths) / max(per_norm)
+    scales = [(up, down) for up, down in scales if up > 0.0 and down > 0.0]
+    if not widths or not scales:
+        return None
+    return Band(min(widths), *scales[0])
 
 
 def _compensated(w: Wire) -> list[str]:
-    """The band inverse of a sum (module docstring): the sum, its play, and the command the
-    model reads."""
-    raw, play = f"{w.summed}-sum", f"{w.summed}-play"
-    eps = PLAY_FRACTION * w.band
+    """The band inverse of a sum (module docstring): the sum ``u``, its play, the direction
+    ``d`` in -1..1, and the command the model reads, ``g^-1(g(u) + d width/2)`` with ``g`` the
+    scale's two-sided deflection per unit command: the surface past the band is then ``g(u)``."""
+    assert w.band is not None
+    b = w.band
+    raw, play, rad = f"{w.summed}-sum", f"{w.summed}-play", f"{w.summed}-rad"
+    eps = PLAY_FRACTION * b.width_rad / max(b.rad_per_up, b.rad_per_down)
+
+    def sided(x: str, up: str, down: str) -> str:
+        return (f"<ifthen> <ge> <property> {x} </property> <value> 0 </value> </ge> "
+                f"<product> <property> {x} </property> <value> {up} </value> </product> "
+                f"<product> <property> {x} </property> <value> {down} </value> </product> </ifthen>")
+
     return [f'    <summer name="{raw}">',
             f"      <input> {w.pilot} </input>",
             f"      <input> {w.autopilot} </input>",
             f"      <clipto> <min> {w.low:g} </min> <max> {w.high:g} </max> </clipto>",
             "    </summer>",
-            f"    <!-- the surface's hysteresis band, {w.band:.6g} of the command: half of it added in the "
-            "direction the command last moved -->",
+            f"    <!-- the surface's hysteresis band, {b.width_rad:g} rad: half of it added in the direction the "
+            "command last moved -->",
             f'    <actuator name="{play}">',
             f"      <input> {raw} </input>",
             f"      <hysteresis_width> {eps:.6g} </hysteresis_width>",
             "    </actuator>",
-            f'    <fcs_function name="{w.summed}">',
-            f"      <function> <sum> <property> {raw} </property>",
-            f"        <product> <value> {0.5 * w.band:.6g} </value>",
+            f'    <fcs_function name="{rad}">',
+            f"      <function> <sum> {sided(raw, f'{b.rad_per_up:.6g}', f'{b.rad_per_down:.6g}')}",
+            f"        <product> <value> {0.5 * b.width_rad:.6g} </value>",
             "          <min> <value> 1 </value> <max> <value> -1 </value>",
             f"            <quotient> <difference> <property> {raw} </property> <property> {play} </property> "
             f"</difference> <value> {0.5 * eps:.6g} </value> </quotient>",
             "          </max> </min> </product> </sum> </function>",
+            "    </fcs_function>",
+            f'    <fcs_function name="{w.summed}">',
+            f"      <function> {sided(rad, f'{1.0 / b.rad_per_up:.9g}', f'{1.0 / b.rad_per_down:.9g}')} </function>",
             f"      <clipto> <min> {w.low:g} </min> <max> {w.high:g} </max> </clipto>",
             "    </fcs_function>"]
 
@@ -157,7 +181,7 @@ def wiring_xml(wires: list[Wire], model: str, source: str) -> str:
            f'<system name="{WIRING_FILE}">',
            '  <channel name="pilot plus autopilot">']
     for w in wires:
-        if w.band > 0.0 and not w.writes:
+        if w.band is not None and not w.writes:
             out += _compensated(w)
             continue
         out += [f'    <summer name="{w.summed}">',
