@@ -359,7 +359,16 @@ def engine_lagged(u: np.ndarray, tau_s: float, dt_s: float) -> np.ndarray:
     return signal.lfilter([a], [1.0, a - 1.0], np.r_[0.0, u[1:]])
 
 
-def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, 5.0)) -> AirspeedPlant:
+ENGINE_TAU_MAX_S = 5.0  # the engine lag's first search bound: a propeller's spin-up, 1-3 s
+
+
+def engine_lag_bounded(plant: AirspeedPlant, bound_s: float = ENGINE_TAU_MAX_S) -> bool:
+    """Whether the fit's engine lag sits at the search's upper bound (within 1 %): the response
+    is slower than the bound, and a longer record fitted to a wider bound is needed."""
+    return plant.engine_tau_s >= 0.99 * bound_s
+
+
+def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, ENGINE_TAU_MAX_S)) -> AirspeedPlant:
     """The airspeed's first-order response to the throttle through the engine lag that fits best:
     the linear fit's residual minimised over the lag (:func:`scipy.optimize.least_squares` on its
     logarithm, from the best of a coarse grid within ``tau_range_s``: the residual has a second,
