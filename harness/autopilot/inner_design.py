@@ -51,14 +51,6 @@ def _search(start_radps: float, declared: bool, build: Callable[[float], tuple[l
     return w, gains, m
 
 
-SETTLE_HORIZON = 4.0  # a designed loop's predicted step is followed this many max_settle_s
-BY_STEP = "airspeed-by-step"  # a redesign's key: the airspeed PI by its predicted step (design_loops)
-
-
-def _g(x: float) -> str:
-    return f"in {x:.3g} s" if math.isfinite(x) else "never"
-
-
 def _margins_text(m: ld.Margins) -> str:
     return f"crossover {m.crossover_radps:.3g} rad/s, PM {m.phase_margin_deg:.0f} deg, GM {m.gain_margin_db:.1f} dB"
 
@@ -67,8 +59,7 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
                  ) -> tuple[list[LoopResult], dict[str, float], list[str]]:
     """Roll, pitch and heading from the attitude plants (and yaw, airspeed where identified);
     ``start``: loop -> the bandwidth an automatic search starts from instead of its rule's (a
-    retry after a failed step, :func:`tune`), and with :data:`BY_STEP` the airspeed PI whose
-    step on the identified plant settles first (:func:`loop_design.design_airspeed_settling`)."""
+    retry after a failed step, :func:`tune`)."""
     start = start or {}
     dt, problems, out = p.dt_s, [], []
     ratio = design.integrator_ratio
@@ -145,23 +136,9 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
             return pid, ld.margins(ld.airspeed_loop(a.a_v, a.b_v, pid, a.engine_tau_s, dt))
 
         w_v, v_pid, m = _search(w0, ad.bandwidth_radps is not None, speed, design)
-        zero = w_v / ad.zero_ratio
-        horizon = SETTLE_HORIZON * design.max_settle_s
-        by_step = ""
-        if ad.bandwidth_radps is None and BY_STEP in start:
-            # the rule's loop failed its step on the model: the PI whose step on the plant settles first
-            settle, _ = ld.step_settling(ld.airspeed_loop(a.a_v, a.b_v, v_pid, a.engine_tau_s, dt), horizon)
-            alt = ld.design_airspeed_settling(a.a_v, a.b_v, a.engine_tau_s, w0, design.max_overshoot,
-                                              lambda mm: _meets(mm, design), dt, horizon)
-            if alt is not None and not alt[2] >= settle:
-                v_pid, w_v, settle_alt, _ = alt
-                zero = v_pid.ki_per_s / v_pid.kp
-                m = ld.margins(ld.airspeed_loop(a.a_v, a.b_v, v_pid, a.engine_tau_s, dt))
-                by_step = (f"; the rule's step on the plant settles {_g(settle)}: the PI whose step settles "
-                           f"first, {settle_alt:.3g} s")
         out.append(LoopResult("airspeed", {GA.AIRSPEED_KP.name: v_pid.kp, GA.AIRSPEED_KI.name: v_pid.ki_per_s},
-                              f"crossover {w_v:.3g} rad/s, PI zero {zero:.3g} rad/s; engine lag "
-                              f"{a.engine_tau_s:.3g} s" + by_step, m, _meets(m, design), w_v))
+                              f"crossover {w_v:.3g} rad/s, PI zero {w_v / ad.zero_ratio:.3g} rad/s; engine lag "
+                              f"{a.engine_tau_s:.3g} s", m, _meets(m, design), w_v))
     for loop in out:
         if not loop.ok:
             problems.append(f"{loop.loop}: margins not met ({_margins_text(loop.margins)}; required PM "

@@ -33,7 +33,6 @@ from pathlib import Path
 
 from harness.autopilot import inner_identify as ii
 from harness.autopilot.inner_design import (
-    BY_STEP,
     FEEDS,
     GA,
     LoopResult,
@@ -115,12 +114,6 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             if c.name not in automatic or automatic[c.name] is not None or attempt == RETRIES:
                 continue
             slow = math.isfinite(c.settle_s) and c.overshoot <= design.max_overshoot
-            if c.name == "airspeed" and BY_STEP not in start:
-                # first the PI whose step on the identified plant settles first, from the same crossover
-                retry[c.name], retry[BY_STEP] = bws[c.name], 1.0
-                choices.append(f"airspeed: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s with "
-                               f"{bws[c.name]:.3g} rad/s: designed again by its step on the identified plant")
-                continue
             retry[c.name] = bws[c.name] / RETRY_FACTOR if slow else bws[c.name] * RETRY_FACTOR
             choices.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s with "
                            f"{bws[c.name]:.3g} rad/s: designed again at {retry[c.name]:.3g} rad/s")

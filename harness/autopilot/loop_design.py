@@ -36,7 +36,6 @@ crossings that :func:`control.stability_margins` finds on them.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TypeAlias
 
@@ -383,51 +382,3 @@ def sideslip_roll_loop(p: Lateral, roll: Pid, k_beta: float, servo_tau_s: float,
     frame of delay."""
     a, b, c = lateral_matrices(p, roll, servo_tau_s, heading_tau_s)
     return k_beta * ct.ss2tf(a, b.reshape(-1, 1), c.reshape(1, -1), 0.0) * delay(delay_s)
-
-
-# ---------------------------------------------------------------- airspeed by its step
-
-SETTLE_BAND = 0.05  # a step has settled once it stays within 5 % of its size
-
-
-def step_settling(loop_gain: Loop, horizon_s: float) -> tuple[float, float]:
-    """The unit step of the closed loop ``L/(1 + L)``: its settling time into :data:`SETTLE_BAND`
-    [s] (nan: not within ``horizon_s``) and its overshoot as a fraction of the step."""
-    closed = ct.feedback(loop_gain, 1)
-    if np.any(np.real(ct.poles(closed)) >= 0.0):
-        return math.nan, math.inf
-    t = np.linspace(0.0, horizon_s, 4001)
-    _, y = ct.step_response(closed, t)
-    y = np.asarray(y).reshape(-1)
-    outside = np.flatnonzero(np.abs(y - 1.0) > SETTLE_BAND)
-    if len(outside) and outside[-1] == len(t) - 1:
-        return math.nan, max(0.0, float(y.max()) - 1.0)
-    settle = float(t[outside[-1] + 1]) if len(outside) else 0.0
-    return settle, max(0.0, float(y.max()) - 1.0)
-
-
-# the PI zero's place below the crossover, tried by design_airspeed_settling (1: at it)
-ZERO_RATIOS = (1.0, 1.25, 1.5, 2.0, 2.5, 3.0, 4.0, 6.0)
-
-
-def design_airspeed_settling(a_v: float, b_v: float, engine_tau_s: float, max_crossover_radps: float,
-                             max_overshoot: float, accept: Callable[[Margins], bool], delay_s: float,
-                             horizon_s: float) -> tuple[Pid, float, float, float] | None:
-    """The airspeed PI of :func:`design_airspeed_crossover` (crossovers up to
-    ``max_crossover_radps``, the zero :data:`ZERO_RATIOS` below) whose step on the identified
-    plant settles first with at most ``max_overshoot`` and margins ``accept`` takes: returns the
-    gains, the crossover, the settling time [s] and the overshoot, or None. Where the engine's
-    lag is long against the plant's own pole (Camel: 7.7 s, ``a_v`` 0.11 1/s) a zero a quarter
-    below the crossover lies far below ``a_v`` and leaves a closed-loop pole near it whose tail
-    takes tens of seconds into 5 %; a zero nearer the crossover removes it."""
-    best: tuple[Pid, float, float, float] | None = None
-    for w in np.geomspace(max_crossover_radps / 10.0, max_crossover_radps, 41):
-        for ratio in ZERO_RATIOS:
-            pid = design_airspeed_crossover(a_v, b_v, engine_tau_s, float(w), ratio)
-            loop = airspeed_loop(a_v, b_v, pid, engine_tau_s, delay_s)
-            if not accept(margins(loop)):
-                continue
-            settle, over = step_settling(loop, horizon_s)
-            if math.isfinite(settle) and over <= max_overshoot and (best is None or settle < best[2]):
-                best = (pid, float(w), settle, over)
-    return best
