@@ -32,6 +32,8 @@ MODELS = [
     _case("c172p"),
     _case("c172r"),
     _case("t6texan2"),
+    # its elevator's 0.05 rad hysteresis band inverted by the wiring (tests/test_wiring_band.py)
+    _case("c172x"),
 ]
 
 
