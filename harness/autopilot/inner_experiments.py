@@ -68,8 +68,15 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
         hold[GA.SIDESLIP_TO_ROLL.name] = gains.get(GA.SIDESLIP_TO_ROLL.name, 0.0)
     du = throttle_step(backend.get_property(jp.THROTTLE_CMD))
     throttles = tuple(jp.throttle_cmd(i) for i in range(engines))
-    speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), AIRSPEED_RECORD_S, engaged=True,
-                                       settings=_props(hold)))
+    try:
+        speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), AIRSPEED_RECORD_S, engaged=True,
+                                           settings=_props(hold)))
+    except ii.AgainstThrottle:
+        # a short engine lag makes the lagged throttle a constant from the first frame on, which
+        # the fit's constant then takes for itself (f15: a steady +0.8 m/s^2 fitted as b_v -2.5
+        # and c +1.1): the step after a baseline of the trim, which pins the constant
+        speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du, BASELINE_S),
+                                           BASELINE_S + AIRSPEED_RECORD_S, engaged=True, settings=_props(hold)))
     if ii.engine_lag_bounded(speed):  # an engine slower than the bound: a record that sees it settle
         seconds = AIRSPEED_RECORD_S * LONG_RECORD_FACTOR
         speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), seconds, engaged=True,
@@ -85,6 +92,7 @@ AIRSPEED_RECORD_S = 10.0
 # where the lag fits at its bound: Camel's rotary engine, 7.7 s over 30 s (9.6 s over 10 s, the
 # response not yet bent over; the bound of 5 s gave 5.0 s and a loop that settled in 33 s)
 LONG_RECORD_FACTOR = 3.0
+BASELINE_S = 2.0  # the trim held before the throttle step where the plain step's fit is against it
 
 
 def throttle_step(trim_throttle: float) -> float:

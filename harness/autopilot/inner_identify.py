@@ -53,6 +53,10 @@ class IdentificationError(RuntimeError):
     """A plant that could not be identified: the message names the axis and what to try."""
 
 
+class AgainstThrottle(IdentificationError):
+    """An airspeed fit whose throttle coefficient came out negative."""
+
+
 @dataclass(frozen=True)
 class Actuator:
     """Deflection per unit normalised command [rad] (signed) and first-order lag [s]."""
@@ -195,8 +199,9 @@ def doublet(amplitude: float, half_s: float) -> Schedule:
     return lambda t: amplitude if t < half_s else (-amplitude if t < 2.0 * half_s else 0.0)
 
 
-def step(amplitude: float) -> Schedule:
-    return lambda t: amplitude
+def step(amplitude: float, at_s: float = 0.0) -> Schedule:
+    """``amplitude`` from ``at_s`` on (0 before: a baseline of the trim)."""
+    return lambda t: amplitude if t >= at_s else 0.0
 
 
 def _lstsq(y: np.ndarray, columns: Mapping[str, np.ndarray]) -> tuple[dict[str, float], float, dict[str, float]]:
@@ -413,7 +418,7 @@ def _checked_airspeed(rec: Record, plant: AirspeedPlant, se_x: float) -> Airspee
     _check("airspeed", plant.r2, plant.b_v, se_x, "acceleration")
     if plant.b_v <= 0.0:
         v, u = rec["airspeed_mps"], rec["u"]
-        raise IdentificationError(
+        raise AgainstThrottle(
             f"airspeed: a throttle step of {float(u[-1]):+.2g} changed the airspeed by {float(v[-1] - v[0]):+.2g} m/s "
             f"in {float(rec['time_s'][-1] - rec['time_s'][0]):.0f} s, against the throttle (acceleration per unit "
             f"throttle {plant.b_v:.3g} m/s^2): the engine does not answer the throttle within the experiment; "
