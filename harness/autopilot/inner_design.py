@@ -132,8 +132,8 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
         w0 = ad.bandwidth_radps or start.get("airspeed") or w_pitch / ad.separation
 
         def speed(w: float) -> tuple[ld.Pid, ld.Margins]:
-            pid = ld.design_airspeed_crossover(a.a_v, a.b_v, a.engine_tau_s, w, ad.zero_ratio)
-            return pid, ld.margins(ld.airspeed_loop(a.a_v, a.b_v, pid, a.engine_tau_s, dt))
+            pid = ld.design_airspeed_crossover(a.loop_a_v, a.b_v, a.engine_tau_s, w, ad.zero_ratio)
+            return pid, ld.margins(ld.airspeed_loop(a.loop_a_v, a.b_v, pid, a.engine_tau_s, dt))
 
         w_v, v_pid, m = _search(w0, ad.bandwidth_radps is not None, speed, design)
         out.append(LoopResult("airspeed", {GA.AIRSPEED_KP.name: v_pid.kp, GA.AIRSPEED_KI.name: v_pid.ki_per_s},

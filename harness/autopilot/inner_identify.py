@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import optimize, signal
@@ -121,6 +121,16 @@ class AirspeedPlant:
     engine_tau_s: float
     r2: float
     with_gravity: bool = False  # fitted to the acceleration less the along-path gravity
+    # with it: the flight path's steady climb per unit speed, d(gamma)/dV [rad per m/s], over the record
+    climb_per_mps: float = 0.0
+
+    @property
+    def loop_a_v(self) -> float:
+        """The speed's damping the airspeed loop sees with the pitch held [1/s]: ``a_v`` and, for
+        a fit with the gravity taken out, the gravity's share of the climb a faster aircraft
+        makes, ``g d(gamma)/dV`` (DHC6 at 49.6 m/s: 0.037 + 0.137 1/s; designed on 0.037 alone
+        its PI's integrator was a fifth of what the loop needs and the step crept for minutes)."""
+        return self.a_v + G_MPS2 * self.climb_per_mps
 
 
 @dataclass(frozen=True)
@@ -387,6 +397,10 @@ def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, ENGINE_T
         return _checked_airspeed(rec, *plain)
     gamma = rec["pitch_rad"] - rec["alpha_rad"]
     gravity = _fit_airspeed(rec, tau_range_s, G_MPS2 * (np.sin(gamma[:-1]) - math.sin(gamma[0])))
+    if gravity[0].r2 > plain[0].r2:
+        dv, dg = rec["airspeed_mps"] - rec["airspeed_mps"][0], gamma - gamma[0]
+        climb = float(dv @ dg / (dv @ dv)) if float(dv @ dv) > 0.0 else 0.0
+        gravity = (replace(gravity[0], climb_per_mps=max(climb, 0.0)), gravity[1])
     return _checked_airspeed(rec, *max(plain, gravity, key=lambda f: f[0].r2))
 
 

@@ -80,7 +80,7 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
     flight = ii.Flight(airspeed_mps, alt_m)
     plants, air = identify(backend, flight, has_rudder, design, engines)
     feeds = crossfeeds(plants)
-    per_mps = plants.airspeed.a_v / plants.airspeed.b_v if plants.airspeed is not None else 0.0
+    per_mps = plants.airspeed.loop_a_v / plants.airspeed.b_v if plants.airspeed is not None else 0.0
     start: dict[str, float] = {}
     choices: list[str] = []
     steps: dict[tuple[float, str, int], StepCheck] = {}

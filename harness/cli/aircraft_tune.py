@@ -43,8 +43,9 @@ def margins_table(name: str, tuning) -> str:
                      f"N_r {d.n_r:.3g} 1/s, N_p {d.n_p:.3g} 1/s, N_da {d.n_da:.3g} 1/s^2 (R^2 {d.r2:.4f})")
     if p.airspeed is not None:
         a = p.airspeed
-        lines.append(f"        airspeed a_v {a.a_v:.3g} 1/s, b_v {a.b_v:.3g} m/s^2, engine lag {a.engine_tau_s:.3g} s "
-                     f"(R^2 {a.r2:.4f})")
+        climb = f", climb g dgamma/dV {a.loop_a_v - a.a_v:.3g} 1/s" if a.climb_per_mps else ""
+        lines.append(f"        airspeed a_v {a.a_v:.3g} 1/s{climb}, b_v {a.b_v:.3g} m/s^2, engine lag "
+                     f"{a.engine_tau_s:.3g} s (R^2 {a.r2:.4f})")
     acts = [("aileron", p.aileron), ("elevator", p.elevator)] + ([("rudder", p.rudder)] if p.rudder else [])
     lines.append("actuators: " + ", ".join(f"{k} {abs(a.full_rad):.4g} rad at full command, lag "
                                            f"{a.tau_s:.3g} s" for k, a in acts))
