@@ -31,3 +31,30 @@ def test_a_lag_longer_than_the_bound_is_found_from_a_longer_record():
     assert (long.a_v, long.b_v, long.engine_tau_s) == pytest.approx(CAMEL, rel=1e-4)
     # the opposite data: a propeller's spin-up (c172x's 1.4 s) is inside the bound
     assert not ii.engine_lag_bounded(ii.fit_airspeed(_throttle_step(0.03, 4.4, 1.4, 10.0)))
+
+
+def _climbing_step(climb_per_mps: float) -> dict[str, np.ndarray]:
+    # a first-order speed (a_v 0.04, b_v 11, lag 3.9 s: DHC6's) less g sin(gamma), the flight path
+    # (pitch held at 0) climbing by climb_per_mps per m/s of speed gained, and swinging by 1.1 deg
+    # at 1.5 rad/s, which the speed alone does not explain (the plain fit then falls short)
+    n = int(10.0 / DT) + 1
+    t = np.arange(n) * DT
+    u = np.r_[0.0, np.full(n - 1, 0.1)]
+    x = ii.engine_lagged(u, 3.9, DT)
+    v, alpha = np.full(n, 49.5), np.zeros(n)
+    for k in range(1, n):
+        gamma = -alpha[k - 1]
+        v[k] = v[k - 1] + DT * (-0.04 * (v[k - 1] - 49.5) + 11.0 * x[k] - 9.80665 * np.sin(gamma))
+        alpha[k] = -climb_per_mps * (v[k] - 49.5) + 0.02 * np.sin(1.5 * t[k])
+    return {"time_s": t, "u": u, "airspeed_mps": v, "pitch_rad": np.zeros(n), "alpha_rad": alpha}
+
+
+def test_the_loop_sees_the_climbs_gravity_beside_the_speeds_own_damping():
+    plant = ii.fit_airspeed(_climbing_step(0.014))
+    assert plant.with_gravity and plant.a_v == pytest.approx(0.04, rel=0.05)
+    # g x 0.014 = 0.137 1/s more damping with the pitch held
+    assert plant.loop_a_v == pytest.approx(0.04 + 9.80665 * 0.014, rel=0.1)
+    # the opposite data: a path that swings but does not climb with the speed
+    level = ii.fit_airspeed(_climbing_step(0.0))
+    assert level.with_gravity and level.loop_a_v == pytest.approx(level.a_v + 9.80665 * level.climb_per_mps)
+    assert level.loop_a_v == pytest.approx(0.04, abs=0.01)
