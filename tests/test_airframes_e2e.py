@@ -35,6 +35,8 @@ MODELS = [
     _case("t6texan2"),
     _case("pa28"),  # its heading hold is 5.5 s: tracks only at the outer loop's measured time scale
     _case("c310"),  # JSBSim's trim fails at 51-56 m/s: tracks only on the envelope past that gap
+    # its elevator's 0.05 rad hysteresis band inverted by the wiring (tests/test_wiring_band.py)
+    _case("c172x"),
 ]
 
 

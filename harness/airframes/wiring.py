@@ -16,6 +16,15 @@ bare JSBSim never sets) has those reads redirected to the same sum: its lever is
 reads of FlightGear's copies of the engine's state (``/engines/engine[i]/mp-inhg``) read JSBSim's.
 A model that reads no pitch trim (``fcs/pitch-trim-cmd-norm``, which JSBSim's trim moves to zero
 qdot) gets it summed into its elevator command, or its trim could not move the elevator.
+
+A surface whose actuator has a hysteresis band (``<hysteresis_width>``, c172x's elevator: 0.05
+rad) gets the band's inverse on its sum: the sum plus half the band in the direction the sum
+last moved (:func:`band_of`, through the two sides of the model's scale from command to rad), so the
+surface follows the command as a linear actuator would and
+the autopilot's hold settles instead of hunting inside the band. The direction is the sign of
+the sum less a copy of it through a play a tenth of the band wide (a JSBSim ``<actuator>`` of
+that hysteresis, reset by the trim as the model's own is), ramped across that tenth so the
+inverse stays continuous.
 """
 
 from __future__ import annotations
@@ -47,6 +56,7 @@ class Wire:
     writes: str | None = None
     trim: str | None = None  # JSBSim's pitch trim, summed in where no component of the model reads it
     schedule: str | None = None  # the throttle position the model's lever schedule now writes
+    band: Band | None = None  # the hysteresis band of the surface it drives (none: a plain sum)
 
 
 def throttle(index: int, name: str) -> str:
@@ -65,7 +75,8 @@ def plan(comps: list[Component], n_engines: int) -> tuple[list[Wire], list[str]]
     for pilot, ap, required in axes:
         if readers(comps, pilot.name):
             trim = P.PITCH_TRIM_CMD.name if pilot == P.ELEVATOR_CMD and untrimmed else None
-            wires.append(Wire(pilot.name, ap.name, P.wired_name(pilot.name), -1.0, 1.0, trim=trim))
+            wires.append(Wire(pilot.name, ap.name, P.wired_name(pilot.name), -1.0, 1.0, trim=trim,
+                              band=band_of(comps, pilot.name)))
         elif required:
             missing.append(f"no component of its flight controls reads {pilot.name}")
     if n_engines < 1:
@@ -118,6 +129,96 @@ def flightgear_renames(comps: list[Component], wires: list[Wire], n_engines: int
     return out
 
 
+PLAY_FRACTION = 0.1  # the direction detector's play, a fraction of the band
+
+
+@dataclass(frozen=True)
+class Band:
+    """A surface actuator's hysteresis band [rad] and the deflection per unit command [rad] of
+    the ``aerosurface_scale`` before it, for a positive and a negative command."""
+
+    width_rad: float
+    rad_per_up: float
+    rad_per_down: float
+
+
+def band_of(comps: list[Component], command: str) -> Band | None:
+    """The hysteresis band that ``command`` (normalised) meets on its way to the surfaces: the
+    narrowest ``<hysteresis_width>`` of an ``<actuator>`` it reaches (a band compensated by more
+    than it is would make one of its own), with the two sides of the ``aerosurface_scale``
+    (default domain -1..1) before it; None where there is none, or no scale gives the band in
+    command units."""
+    props, todo, chain = {canonical(command)}, [canonical(command)], []
+    while todo:
+        prop = todo.pop()
+        for c in comps:
+            if prop in c.reads and c not in chain:
+                chain.append(c)
+                for w in c.writes - props:
+                    props.add(w)
+                    todo.append(w)
+    widths, scales = [], []
+    for c in chain:
+        el = c.element
+        if el is None:
+            continue
+        try:
+            if el.tag == "actuator" and el.findtext("hysteresis_width"):
+                widths.append(abs(float(el.findtext("hysteresis_width", "0"))))
+            elif el.tag == "aerosurface_scale" and (rng := el.find("range")) is not None and el.find("domain") is None:
+                gain = abs(float(el.findtext("gain", "1")))
+                up, down = (gain * abs(float(rng.findtext(k, "0"))) for k in ("max", "min"))
+                scales.append((up, down))
+        except ValueError:
+            continue
+    widths = [w for w in widths if w > 0.0]
+    scales = [(up, down) for up, down in scales if up > 0.0 and down > 0.0]
+    if not widths or not scales:
+        return None
+    return Band(min(widths), *scales[0])
+
+
+def _compensated(w: Wire) -> list[str]:
+    """The band inverse of a sum (module docstring): the sum ``u``, its play, the direction
+    ``d`` in -1..1, and the command the model reads, ``g^-1(g(u) + d width/2)`` with ``g`` the
+    scale's two-sided deflection per unit command: the surface past the band is then ``g(u)``."""
+    assert w.band is not None
+    b = w.band
+    raw, play, rad = f"{w.summed}-sum", f"{w.summed}-play", f"{w.summed}-rad"
+    eps = PLAY_FRACTION * b.width_rad / max(b.rad_per_up, b.rad_per_down)
+
+    def sided(x: str, up: str, down: str) -> str:
+        return (f"<ifthen> <ge> <property> {x} </property> <value> 0 </value> </ge> "
+                f"<product> <property> {x} </property> <value> {up} </value> </product> "
+                f"<product> <property> {x} </property> <value> {down} </value> </product> </ifthen>")
+
+    return [f'    <summer name="{raw}">',
+            f"      <input> {w.pilot} </input>",
+            f"      <input> {w.autopilot} </input>",
+            *([f"      <input> {w.trim} </input>   <!-- JSBSim's pitch trim: the model reads none -->"]
+              if w.trim else []),
+            f"      <clipto> <min> {w.low:g} </min> <max> {w.high:g} </max> </clipto>",
+            "    </summer>",
+            f"    <!-- the surface's hysteresis band, {b.width_rad:g} rad: half of it added in the direction the "
+            "command last moved -->",
+            f'    <actuator name="{play}">',
+            f"      <input> {raw} </input>",
+            f"      <hysteresis_width> {eps:.6g} </hysteresis_width>",
+            "    </actuator>",
+            f'    <fcs_function name="{rad}">',
+            f"      <function> <sum> {sided(raw, f'{b.rad_per_up:.6g}', f'{b.rad_per_down:.6g}')}",
+            f"        <product> <value> {0.5 * b.width_rad:.6g} </value>",
+            "          <min> <value> 1 </value> <max> <value> -1 </value>",
+            f"            <quotient> <difference> <property> {raw} </property> <property> {play} </property> "
+            f"</difference> <value> {0.5 * eps:.6g} </value> </quotient>",
+            "          </max> </min> </product> </sum> </function>",
+            "    </fcs_function>",
+            f'    <fcs_function name="{w.summed}">',
+            f"      <function> {sided(rad, f'{1.0 / b.rad_per_up:.9g}', f'{1.0 / b.rad_per_down:.9g}')} </function>",
+            f"      <clipto> <min> {w.low:g} </min> <max> {w.high:g} </max> </clipto>",
+            "    </fcs_function>"]
+
+
 def wiring_xml(wires: list[Wire], model: str, source: str, defaults: tuple[str, ...] = ()) -> str:
     """The text of ``Systems/aapf_wiring.xml``; ``defaults``: properties the model reads that
     only FlightGear sets, declared there with FlightGear's value of an unset property, 0."""
@@ -134,6 +235,9 @@ def wiring_xml(wires: list[Wire], model: str, source: str, defaults: tuple[str, 
         out += [f'  <property value="0"> {d} </property>' for d in defaults]
     out.append('  <channel name="pilot plus autopilot">')
     for w in wires:
+        if w.band is not None and not w.writes:
+            out += _compensated(w)
+            continue
         out += [f'    <summer name="{w.summed}">',
                 f"      <input> {w.pilot} </input>",
                 f"      <input> {w.autopilot} </input>",

@@ -36,7 +36,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import optimize, signal
@@ -51,6 +51,10 @@ MIN_R2 = 0.9
 
 class IdentificationError(RuntimeError):
     """A plant that could not be identified: the message names the axis and what to try."""
+
+
+class AgainstThrottle(IdentificationError):
+    """An airspeed fit whose throttle coefficient came out negative."""
 
 
 @dataclass(frozen=True)
@@ -117,6 +121,16 @@ class AirspeedPlant:
     engine_tau_s: float
     r2: float
     with_gravity: bool = False  # fitted to the acceleration less the along-path gravity
+    # with it: the flight path's steady climb per unit speed, d(gamma)/dV [rad per m/s], over the record
+    climb_per_mps: float = 0.0
+
+    @property
+    def loop_a_v(self) -> float:
+        """The speed's damping the airspeed loop sees with the pitch held [1/s]: ``a_v`` and, for
+        a fit with the gravity taken out, the gravity's share of the climb a faster aircraft
+        makes, ``g d(gamma)/dV`` (DHC6 at 49.6 m/s: 0.037 + 0.137 1/s; designed on 0.037 alone
+        its PI's integrator was a fifth of what the loop needs and the step crept for minutes)."""
+        return self.a_v + G_MPS2 * self.climb_per_mps
 
 
 @dataclass(frozen=True)
@@ -195,8 +209,9 @@ def doublet(amplitude: float, half_s: float) -> Schedule:
     return lambda t: amplitude if t < half_s else (-amplitude if t < 2.0 * half_s else 0.0)
 
 
-def step(amplitude: float) -> Schedule:
-    return lambda t: amplitude
+def step(amplitude: float, at_s: float = 0.0) -> Schedule:
+    """``amplitude`` from ``at_s`` on (0 before: a baseline of the trim)."""
+    return lambda t: amplitude if t >= at_s else 0.0
 
 
 def _lstsq(y: np.ndarray, columns: Mapping[str, np.ndarray]) -> tuple[dict[str, float], float, dict[str, float]]:
@@ -359,7 +374,16 @@ def engine_lagged(u: np.ndarray, tau_s: float, dt_s: float) -> np.ndarray:
     return signal.lfilter([a], [1.0, a - 1.0], np.r_[0.0, u[1:]])
 
 
-def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, 5.0)) -> AirspeedPlant:
+ENGINE_TAU_MAX_S = 5.0  # the engine lag's first search bound: a propeller's spin-up, 1-3 s
+
+
+def engine_lag_bounded(plant: AirspeedPlant, bound_s: float = ENGINE_TAU_MAX_S) -> bool:
+    """Whether the fit's engine lag sits at the search's upper bound (within 1 %): the response
+    is slower than the bound, and a longer record fitted to a wider bound is needed."""
+    return plant.engine_tau_s >= 0.99 * bound_s
+
+
+def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, ENGINE_TAU_MAX_S)) -> AirspeedPlant:
     """The airspeed's first-order response to the throttle through the engine lag that fits best:
     the linear fit's residual minimised over the lag (:func:`scipy.optimize.least_squares` on its
     logarithm, from the best of a coarse grid within ``tau_range_s``: the residual has a second,
@@ -373,6 +397,10 @@ def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, 5.0)) ->
         return _checked_airspeed(rec, *plain)
     gamma = rec["pitch_rad"] - rec["alpha_rad"]
     gravity = _fit_airspeed(rec, tau_range_s, G_MPS2 * (np.sin(gamma[:-1]) - math.sin(gamma[0])))
+    if gravity[0].r2 > plain[0].r2:
+        dv, dg = rec["airspeed_mps"] - rec["airspeed_mps"][0], gamma - gamma[0]
+        climb = float(dv @ dg / (dv @ dv)) if float(dv @ dv) > 0.0 else 0.0
+        gravity = (replace(gravity[0], climb_per_mps=max(climb, 0.0)), gravity[1])
     return _checked_airspeed(rec, *max(plain, gravity, key=lambda f: f[0].r2))
 
 
@@ -404,7 +432,7 @@ def _checked_airspeed(rec: Record, plant: AirspeedPlant, se_x: float) -> Airspee
     _check("airspeed", plant.r2, plant.b_v, se_x, "acceleration")
     if plant.b_v <= 0.0:
         v, u = rec["airspeed_mps"], rec["u"]
-        raise IdentificationError(
+        raise AgainstThrottle(
             f"airspeed: a throttle step of {float(u[-1]):+.2g} changed the airspeed by {float(v[-1] - v[0]):+.2g} m/s "
             f"in {float(rec['time_s'][-1] - rec['time_s'][0]):.0f} s, against the throttle (acceleration per unit "
             f"throttle {plant.b_v:.3g} m/s^2): the engine does not answer the throttle within the experiment; "
