@@ -43,21 +43,32 @@ def csv_header(columns: Sequence[str]) -> str:
     return buf.getvalue()
 
 
-def csv_rows(values: np.ndarray) -> str:
-    """The lines of :func:`csv_text` below its header: rows are formatted independently, so the
-    text of a table is the text of its blocks of rows, one after another."""
+def csv_rows(values: np.ndarray) -> bytes:
+    """The lines of :func:`csv_text` below its header, as ASCII bytes: rows are formatted
+    independently, so the text of a table is the text of its blocks of rows, one after another.
+
+    ``bytes % values`` rather than ``str % values``: the same C formatter, whose digits the
+    bytes formatting copies straight into its buffer instead of building a string object per
+    value (a tenth fewer instructions), and nothing to encode on the way to the file."""
     rows, width = values.shape
     parts = []
-    line = ",".join([_FLOAT_FORMAT] * width) + "\n"
+    line = (",".join([_FLOAT_FORMAT] * width) + "\n").encode("ascii")
     if width == 1:
-        line_nan = '""\n'  # the csv module quotes a lone empty field, so a NaN row reads back as a row
+        line_nan = b'""\n'  # the csv module quotes a lone empty field, so a NaN row reads back as a row
     for start in range(0, rows, _BLOCK_ROWS):
         block = values[start:start + _BLOCK_ROWS]
         text = (line * len(block)) % tuple(block.ravel().tolist())
-        if width == 1 and "nan" in text:
-            text = text.replace("nan\n", line_nan)
-        parts.append(text.replace("nan", ""))
-    return "".join(parts)
+        if width == 1 and b"nan" in text:
+            text = text.replace(b"nan\n", line_nan)
+        parts.append(text.replace(b"nan", b""))
+    return b"".join(parts)
+
+
+def _float_values(columns: Sequence[str], values) -> np.ndarray:
+    values = np.asarray(values, dtype=np.float64)
+    if values.ndim != 2 or values.shape[1] != len(columns):
+        raise ValueError(f"values: expected a 2-D array of {len(columns)} columns, got shape {values.shape}")
+    return values
 
 
 def csv_text(columns: Sequence[str], values: np.ndarray) -> str:
@@ -67,10 +78,7 @@ def csv_text(columns: Sequence[str], values: np.ndarray) -> str:
     stay as they are, as in pandas; no column name reaches the body), so removing ``nan``
     leaves the empty field pandas writes for a missing value.
     """
-    values = np.asarray(values, dtype=np.float64)
-    if values.ndim != 2 or values.shape[1] != len(columns):
-        raise ValueError(f"values: expected a 2-D array of {len(columns)} columns, got shape {values.shape}")
-    return csv_header(columns) + csv_rows(values)
+    return csv_header(columns) + csv_rows(_float_values(columns, values)).decode("ascii")
 
 
 def _float_table(timeseries) -> tuple[tuple[str, ...], np.ndarray] | None:
@@ -92,8 +100,11 @@ def timeseries_to_csv(timeseries, path: Path, columns: Sequence[str] | None = No
     if table is None:  # not all float: pandas' own writer (the format it defines)
         timeseries.to_csv(path, index=False, float_format=_FLOAT_FORMAT, lineterminator="\n")
         return
-    with open(path, "w", encoding="utf-8", newline="") as f:
-        f.write(csv_text(*table))
+    names, values = table
+    values = _float_values(names, values)
+    with open(path, "wb") as f:  # the text is ASCII below a UTF-8 header: written as bytes, as the stream does
+        f.write(csv_header(names).encode("utf-8"))
+        f.write(csv_rows(values))
 
 
 def timeseries_to_parquet(timeseries, path: Path, columns: Sequence[str] | None = None) -> None:

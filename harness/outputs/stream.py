@@ -133,8 +133,8 @@ def _writer(fd: int, buf: mmap.mmap, width: int, columns: Sequence[str],
     log = np.frombuffer(buf, dtype=np.float64).reshape(-1, width)
     done = 0
     pending = b""
-    with open(path, "w", encoding="utf-8", newline="") as f:
-        f.write(files.csv_header(columns))
+    with open(path, "wb") as f:
+        f.write(files.csv_header(columns).encode("utf-8"))
         while True:
             chunk = os.read(fd, 65536)
             if not chunk:  # the parent stopped without a final count: no complete file
