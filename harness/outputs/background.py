@@ -81,7 +81,8 @@ def _import_plots() -> ModuleType:
 
     - the ``set()`` of every artist class matplotlib defines: its signature and docstring,
       built from every property's setter and its docstring (``ArtistInspector``,
-      ``kwdoc``): about half of the import's instructions. ``set()`` itself works as before;
+      ``kwdoc``): about half of the import's instructions, the docstrings alone 40 %.
+      ``set()`` itself works as before;
     - the 3-D axes (``mpl_toolkits.mplot3d``), which ``matplotlib.projections`` registers
       when it can import them;
     - fontTools' glyph-name tables, which ``matplotlib.dviread`` imports for TeX fonts: a

@@ -2,9 +2,9 @@
 
 Pillow picks a PNG filter for every row by trying four of them on it (``None``, ``Up``,
 ``Sub``, ``Paeth``) before zlib compresses the result: for a figure of the run that choice
-was two thirds of the PNG's cost and a third of the whole figure's (docs/performance.md).
+was two thirds of the PNG's cost, and the PNG a third of the whole figure's (docs/performance.md).
 The figures are mostly flat colour, and unfiltered rows compress as well (the files come out
-a few per cent smaller at zlib level 3), so :func:`write_png` writes every row unfiltered
+a few per cent smaller at zlib level 3), so :func:`png_bytes` writes every row unfiltered
 and compresses the image in one zlib call. The pixels are matplotlib's own RGBA buffer, the
 same a ``savefig`` to PNG hands Pillow; the text and resolution chunks are the ones
 matplotlib writes (its ``Software`` entry, the dots per inch as pixels per metre), so a
