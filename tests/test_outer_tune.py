@@ -44,8 +44,11 @@ def test_the_choice_tracks_and_never_borders_a_failure(flights):
         assert chosen is None
         return
     assert chosen.tracks
-    if len(tracked) > 1 and len(tracked) < len(rungs):
-        assert chosen.time_scale > min(r.time_scale for r in tracked)
+    fastest = min(r.time_scale for r in tracked)
+    if len(tracked) > 1 and any(not r.tracks and r.time_scale < fastest for r in rungs):
+        assert chosen.time_scale > fastest
+    else:
+        assert chosen.rms_3d_m == min(r.rms_3d_m for r in tracked)
 
 
 def test_measure_stops_at_the_first_rung_that_does_not_track():
@@ -58,6 +61,16 @@ def test_measure_stops_at_the_first_rung_that_does_not_track():
     chosen, rungs = ot.measure("x", 3.0, flight)
     assert flown == [3.0, 2.4, 1.92, 1.536, 1.229] and len(rungs) == 5
     assert chosen.time_scale == 1.92  # 1.536 borders the limit cycle at 1.229
+
+
+def test_a_loop_too_slow_at_the_top_goes_on_down_the_ladder():
+    def flight(name: str, s: float) -> ot.Rung:  # a slow oscillation at s_max, a limit cycle below 1.5
+        return R(s, 30.0, "limit_cycle") if s > 2.5 or s < 1.5 else R(s, s)
+
+    chosen, rungs = ot.measure("x", 3.0, flight)
+    assert [r.time_scale for r in rungs] == [3.0, 2.4, 1.92, 1.536, 1.229]
+    assert chosen.time_scale == 1.92  # the slow failure at 3 does not count as a border
+    assert ot.choose([R(3.0, 30.0, "limit_cycle"), R(2.4, 4.0)]).time_scale == 2.4
 
 
 @pytest.mark.parametrize("s", [1.0, 2.5])

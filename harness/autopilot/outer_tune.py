@@ -9,7 +9,7 @@ at ``s`` near 2 whatever their ``tau_psi`` (the lag alone does not set where the
 limit-cycle: the bank and its rate limits, the roll loop and the airframe's own yaw do too). So
 ``tune`` flies the linear PID's outer loop on the model, with the tuned inner loops, through
 :func:`experiment` at ``s_max``, ``0.8 s_max``, ``0.64 s_max`` ... down to 1, slowest first,
-stopping at the first that does not track, and :func:`choose` keeps the one with the smallest RMS
+stopping at the first that does not track after one that did, and :func:`choose` keeps the one with the smallest RMS
 error among those that track, never the fastest that tracks next to one that did not (one rung,
 x 1.25, of margin to the limit cycle). It is written as ``outer_loop.time_scale`` of the
 declaration, which rule 1 then flies instead of ``s_max``.
@@ -55,14 +55,14 @@ def ladder(s_max: float) -> list[float]:
 
 
 def choose(rungs: Sequence[Rung]) -> Rung | None:
-    """The rung to fly from ``rungs`` (flown slowest first, up to the first that does not track):
-    the smallest RMS error among those that track, the fastest that tracks left out when a faster
-    one did not (it borders the limit cycle); None when none tracks."""
+    """The rung to fly from ``rungs`` (flown slowest first, up to the first that does not track
+    after one that did): the smallest RMS error among those that track, the fastest that tracks
+    left out when a faster one did not (it borders the limit cycle); None when none tracks."""
     tracked = [r for r in rungs if r.tracks]
     if not tracked:
         return None
-    failed = any(not r.tracks for r in rungs)
     fastest = min(tracked, key=lambda r: r.time_scale)
+    failed = any(not r.tracks and r.time_scale < fastest.time_scale for r in rungs)
     pool = [r for r in tracked if r is not fastest] if failed and len(tracked) > 1 else tracked
     return min(pool, key=lambda r: (r.rms_3d_m, -r.time_scale))
 
@@ -108,11 +108,12 @@ def fly(name: str, time_scale: float) -> Rung:
 
 def measure(name: str, s_max: float, flight: Callable[[str, float], Rung] = fly) -> tuple[Rung | None, list[Rung]]:
     """The chosen rung (None: none tracked) and every rung flown, down the :func:`ladder` from
-    ``s_max`` to the first that does not track."""
+    ``s_max`` to the first that does not track after one that did (a loop too slow for the
+    crosswind can oscillate slowly at ``s_max`` and track faster)."""
     rungs: list[Rung] = []
     for s in ladder(s_max):
         rungs.append(flight(name, s))
-        if not rungs[-1].tracks:
+        if not rungs[-1].tracks and any(r.tracks for r in rungs):
             break
     return choose(rungs), rungs
 
