@@ -76,8 +76,11 @@ def test_a_loop_too_slow_at_the_top_goes_on_down_the_ladder():
 @pytest.mark.parametrize("s", [1.0, 2.5])
 def test_the_experiment_is_a_valid_scenario_with_the_gains_at_the_rungs_scale(s):
     from harness.config import scenario_from_dict
+    from harness.controllers.registry import controller_spec
 
-    doc = ot.experiment("zagi", s)
+    spec = controller_spec("linear_pid")
+    defaults = {k: spec.config.model_fields[k].default for k in spec.time_powers}
+    doc = ot.experiment("zagi", s, defaults, spec.time_powers)
     scenario = scenario_from_dict(doc)
     c = scenario.controller
     assert c.kp_y == pytest.approx(2.0 / s) and c.ki_x == pytest.approx(0.5 / s ** 2)

@@ -18,7 +18,7 @@ declaration, which rule 1 then flies instead of ``s_max``.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -67,17 +67,14 @@ def choose(rungs: Sequence[Rung]) -> Rung | None:
     return min(pool, key=lambda r: (r.rms_3d_m, -r.time_scale))
 
 
-def experiment(name: str, time_scale: float) -> dict[str, Any]:
+def experiment(name: str, time_scale: float, defaults: Mapping[str, float], powers: Mapping[str, int]
+               ) -> dict[str, Any]:
     """The experiment's scenario document on aircraft ``name`` at the outer loop's ``time_scale``:
     the point flies straight and level at the cruise (``speeds: adapt``), the aircraft starts 10 m
     to its right, a crosswind of :data:`GUST_MPS` from the right sets in at 20 s and reverses at
-    40 s; the linear PID with its default gains times ``s**n`` (rule 1's powers), the RMS error
-    from 10 s."""
-    from harness.controllers.registry import controller_spec
-
-    spec = controller_spec("linear_pid")
-    gains = {k: float(f"{spec.config.model_fields[k].default * time_scale ** n:.6g}")
-             for k, n in spec.time_powers.items()}
+    40 s; the linear PID with its ``defaults`` gains times ``s**n`` (``powers``: rule 1's), the RMS
+    error from 10 s."""
+    gains = {k: float(f"{defaults[k] * time_scale ** n:.6g}") for k, n in powers.items()}
     return {
         "name": "outer-loop-time-scale", "description": f"{name}: the outer loop at s = {time_scale:g}",
         "aircraft": name, "duration_s": EXPERIMENT_DURATION_S, "sim_rate_hz": 120, "controller_rate_hz": 40,
@@ -92,22 +89,9 @@ def experiment(name: str, time_scale: float) -> dict[str, Any]:
     }
 
 
-def fly(name: str, time_scale: float) -> Rung:
-    """One flight of :func:`experiment` (the gains given, so rule 1 leaves them as they are)."""
-    from harness import api
-    from harness.config import apply_overrides, scenario_from_dict
-
-    doc = experiment(name, time_scale)
-    gains = [(f"controller.{k}", v) for k, v in doc["controller"].items() if k != "type"]
-    scenario = scenario_from_dict(apply_overrides(doc, gains, notes=[]))
-    summary = api.run(scenario).summary
-    rms = summary.get("rms_error_3d_m")
-    return Rung(time_scale, str(summary.get("regime") or summary.get("status") or ""),
-                float(rms) if isinstance(rms, (int, float)) else math.nan)
-
-
-def measure(name: str, s_max: float, flight: Callable[[str, float], Rung] = fly) -> tuple[Rung | None, list[Rung]]:
-    """The chosen rung (None: none tracked) and every rung flown, down the :func:`ladder` from
+def measure(name: str, s_max: float, flight: Callable[[str, float], Rung]) -> tuple[Rung | None, list[Rung]]:
+    """The chosen rung (None: none tracked) and every rung ``flight`` flew (one flight of
+    :func:`experiment`: harness/cli/aircraft_tune.py), down the :func:`ladder` from
     ``s_max`` to the first that does not track after one that did (a loop too slow for the
     crosswind can oscillate slowly at ``s_max`` and track faster)."""
     rungs: list[Rung] = []

@@ -192,6 +192,24 @@ def cmd_tune(args: argparse.Namespace) -> int:
     return _tune_outer_loop(args.name)
 
 
+def fly_experiment(name: str, time_scale: float):
+    """One flight of the outer loop's experiment (:func:`harness.autopilot.outer_tune.experiment`)
+    at ``time_scale``, its gains given so rule 1 leaves them as they are: an ``outer_tune.Rung``."""
+    from harness import api
+    from harness.autopilot import outer_tune
+    from harness.config import apply_overrides, scenario_from_dict
+    from harness.controllers.registry import controller_spec
+
+    spec = controller_spec("linear_pid")
+    defaults = {k: spec.config.model_fields[k].default for k in spec.time_powers}
+    doc = outer_tune.experiment(name, time_scale, defaults, spec.time_powers)
+    gains = [(f"controller.{k}", v) for k, v in doc["controller"].items() if k != "type"]
+    summary = api.run(scenario_from_dict(apply_overrides(doc, gains, notes=[]))).summary
+    rms = summary.get("rms_error_3d_m")
+    return outer_tune.Rung(time_scale, str(summary.get("regime") or summary.get("status") or ""),
+                           float(rms) if isinstance(rms, (int, float)) else math.nan)
+
+
 def _tune_outer_loop(name: str) -> int:
     """The outer loop's time scale measured with the inner loops just written
     (:mod:`harness.autopilot.outer_tune`), written as ``outer_loop:``; none tracking leaves rule 1's."""
@@ -203,7 +221,7 @@ def _tune_outer_loop(name: str) -> int:
     if tau is None or time_scale(tau) == 1.0:
         return 0  # the gains as written: nothing to measure
     try:
-        chosen, rungs = outer_tune.measure(name, time_scale(tau))
+        chosen, rungs = outer_tune.measure(name, time_scale(tau), fly_experiment)
     except Exception as err:  # a flight that fails its trim or its start: rule 1 stays
         print(f"{PROG}: tune {name}: note: outer loop not measured ({type(err).__name__}: "
               f"{' '.join(str(err).split())[:200]}); flown at tau / 1.2 s", file=sys.stderr)
