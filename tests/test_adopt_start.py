@@ -38,14 +38,15 @@ def test_the_c182s_engine_that_set_running_leaves_stopped_is_cranked_and_runs(tm
     b = JSBSimBackend(aircraft=name, root_dir=tmp_path)
     assert b.get_property(jp.engine_running(0)) == 1.0
     assert b.get_property(jp.PROPELLER_RPM) > 1000.0  # under power, not the starter's crank
-    assert b.get_property(jp.STARTER_CMD) == 0.0  # released once it runs
+    assert b.get_property(jp.START_SWITCHES[0]) == 0.0  # released once it runs
 
 
 class _Fake:
     """A model whose engines run from the start (``running``) or only once the starter turns."""
 
     def __init__(self, running: bool) -> None:
-        self.values: dict[str, float] = {jp.engine_running(0).name: 1.0 if running else 0.0}
+        self.values: dict[str, float] = {jp.engine_running(0).name: 1.0 if running else 0.0,
+                                         jp.START_SWITCHES[0].name: 0.0}
         self.writes: list[tuple[str, float]] = []
 
     def model(self) -> engines.Model:
@@ -54,7 +55,7 @@ class _Fake:
             self.values[p.name] = v
 
         def run() -> None:
-            if self.values.get(jp.STARTER_CMD.name) == 1.0:
+            if self.values.get(jp.START_SWITCHES[0].name) == 1.0:
                 self.values[jp.engine_running(0).name] = 1.0
 
         return engines.Model(lambda p: self.values.get(p.name, 0.0), set_, lambda p: p.name in self.values,
@@ -71,7 +72,7 @@ def test_an_engine_set_running_starts_is_never_cranked_and_a_stopped_one_is():
     for running, cranked in ((True, False), (False, True)):
         fake = _Fake(running)
         engines.start_engines(fake.model(), _spec(), 0.5)
-        starter = [v for p, v in fake.writes if p == jp.STARTER_CMD.name]
+        starter = [v for p, v in fake.writes if p == jp.START_SWITCHES[0].name]
         assert (starter == [1.0, 0.0]) is cranked and (starter == []) is not cranked, fake.writes
         assert fake.values[jp.engine_running(0).name] == 1.0
 

@@ -97,16 +97,16 @@ def crank(model: Model, spec: AircraftSpec, steps: int) -> None:
         if model.has(jp.advance_cmd(i)):
             model.set(jp.advance_cmd(i), 1.0)
     set_throttles(model, spec, spec.propulsion.start.throttle)
-    if model.has(jp.MAGNETO_CMD):
-        model.set(jp.MAGNETO_CMD, 3.0)
-    if model.has(jp.CUTOFF_CMD):
-        model.set(jp.CUTOFF_CMD, 0.0)
-    model.set(jp.STARTER_CMD, 1.0)
+    starter, magnetos, cutoff = jp.START_SWITCHES
+    for prop, value in ((magnetos, 3.0), (cutoff, 0.0), (starter, 1.0)):
+        if model.has(prop):
+            model.set(prop, value)
     for _ in range(steps):
         model.run()
         if all_running(model, spec):
             break
-    model.set(jp.STARTER_CMD, 0.0)
+    if model.has(starter):
+        model.set(starter, 0.0)
 
 
 def set_levers(model: Model, spec: AircraftSpec) -> None:

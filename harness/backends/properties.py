@@ -112,9 +112,12 @@ ELEVATOR_POS = Prop("fcs/elevator-pos-rad", "rad", "elevator position, + trailin
 PROPELLER_RPM = Prop("propulsion/engine/propeller-rpm", "rpm")
 THRUST = Prop("propulsion/engine/thrust-lbs", "lbf")
 SET_RUNNING = Prop("propulsion/set-running", "engine index", "written -1: JSBSim starts every engine (InitRunning)")
-STARTER_CMD = Prop("propulsion/starter_cmd", "0/1", "every engine's starter motor (1: cranking)")
-MAGNETO_CMD = Prop("propulsion/magneto_cmd", "0..3", "every piston engine's magnetos (3: both)")
-CUTOFF_CMD = Prop("propulsion/cutoff_cmd", "0/1", "every turbine's fuel cutoff (0: fuel on); a turbine model's only")
+# The pilot's start switches of every engine: the starter, a piston's magnetos (3: both), a
+# turbine's fuel cutoff (0: fuel on). A tuple, not three names: JSBSim binds each only where the
+# model has an engine of its kind (none on an electric model such as the Zagi).
+START_SWITCHES = (Prop("propulsion/starter_cmd", "0/1", "every engine's starter motor (1: cranking)"),
+                  Prop("propulsion/magneto_cmd", "0..3", "every piston engine's magnetos (3: both)"),
+                  Prop("propulsion/cutoff_cmd", "0/1", "every turbine's fuel cutoff (0: fuel on)"))
 
 
 def throttle_cmd(engine: int) -> Prop:
