@@ -197,6 +197,11 @@ TERM_NAMES = tuple("term_" + name for name in _FLAT_NAMES)
 _new_output = tuple.__new__
 
 
+def _output(flat: tuple[float | bool, ...]) -> ControllerOutput:
+    """:meth:`NonlinearPID.step`'s flat tuple as the :class:`ControllerOutput` it lists."""
+    return _new_output(ControllerOutput, ((flat[0], flat[1], flat[2]), *flat[3:]))
+
+
 # --- the controller -----------------------------------------------------------------------
 
 
@@ -265,22 +270,50 @@ class NonlinearPID:
         before any state changes.
         """
         ex, ey, ez = error_m
+        if error_rate_mps is not None:
+            rx, ry, rz = error_rate_mps
+            return _output(self.step(ex, ey, ez, rx, ry, rz, leader_speed_mps, leader_course_rate_radps, dt_s))
+        # the finite difference: the same checks as step(), in the same order, before the division
         if not 0.0 < dt_s < _INF:
             raise ValueError(f"dt_s must be finite and > 0, got {dt_s!r}")
         if not 0.0 <= leader_speed_mps < _INF:
             raise ValueError(f"leader_speed_mps must be finite and >= 0, got {leader_speed_mps!r}")
         prev = self._prev
-        if error_rate_mps is None:
-            if prev is None:
-                rx = ry = rz = 0.0
-            else:
-                rx = (ex - prev[0]) / dt_s
-                ry = (ey - prev[1]) / dt_s
-                rz = (ez - prev[2]) / dt_s
+        if prev is None:
+            rx = ry = rz = 0.0
         else:
-            rx, ry, rz = error_rate_mps
+            rx = (ex - prev[0]) / dt_s
+            ry = (ey - prev[1]) / dt_s
+            rz = (ez - prev[2]) / dt_s
         if not _isfinite(ex + ey + ez + rx + ry + rz + leader_course_rate_radps):
-            _raise_non_finite(error_m, (rx, ry, rz), error_rate_mps is None, leader_course_rate_radps)
+            _raise_non_finite(error_m, (rx, ry, rz), True, leader_course_rate_radps)
+        return _output(self.step(ex, ey, ez, rx, ry, rz, leader_speed_mps, leader_course_rate_radps, dt_s))
+
+    def step(
+        self,
+        ex: float,
+        ey: float,
+        ez: float,
+        rx: float,
+        ry: float,
+        rz: float,
+        leader_speed_mps: float,
+        leader_course_rate_radps: float,
+        dt_s: float,
+    ) -> tuple[float | bool, ...]:
+        """:meth:`update` with every input a positional float and a plain tuple out (the
+        loop's call: no keywords, no named tuple to build and free, each a third of the
+        law's cost): the error ``(ex, ey, ez)`` [m] and its rate ``(rx, ry, rz)`` [m/s] in
+        the point's axes, ``V_L`` [m/s], ``psi_L_dot`` [rad/s], ``dt_s`` [s] (eq. 3-18).
+        Returns the values of :meth:`ControllerOutput.terms` in :data:`TERM_NAMES` order
+        (``V_x, V_y, V_z``, heading offset, pitch, airspeed, ...; the two flags as bools).
+        The same checks as :meth:`update`, before any state changes."""
+        if not 0.0 < dt_s < _INF:
+            raise ValueError(f"dt_s must be finite and > 0, got {dt_s!r}")
+        if not 0.0 <= leader_speed_mps < _INF:
+            raise ValueError(f"leader_speed_mps must be finite and >= 0, got {leader_speed_mps!r}")
+        if not _isfinite(ex + ey + ez + rx + ry + rz + leader_course_rate_radps):
+            _raise_non_finite((ex, ey, ez), (rx, ry, rz), False, leader_course_rate_radps)
 
         alpha, beta, gamma, eps, dix1, dix2, diy, diz, ddx1, ddx2, ddy, ddz = self._k
         self._prev = (ex, ey, ez)
@@ -347,14 +380,11 @@ class NonlinearPID:
         pitch = _atan2(pid_z, _hypot(vx, vy))
         airspeed = _hypot(vx, vy, pid_z)
 
-        return _new_output(
-            ControllerOutput,
-            (
-                (vx, vy, pid_z), heading, pitch, airspeed, accel,
-                p_x, p_y, p_z, acc_x, acc_y, acc_z, i_x, i_y, i_z, k_i,
-                rx, ry, rz, k_d, i_contrib_x, i_contrib_y, i_contrib_z, d_contrib_x, d_contrib_y, d_contrib_z,
-                slope_raw, slope, slope_raw < 0.0, pid_x, pid_y, pid_z, angle,
-            ),
+        return (
+            vx, vy, pid_z, heading, pitch, airspeed, accel,
+            p_x, p_y, p_z, acc_x, acc_y, acc_z, i_x, i_y, i_z, k_i,
+            rx, ry, rz, k_d, i_contrib_x, i_contrib_y, i_contrib_z, d_contrib_x, d_contrib_y, d_contrib_z,
+            slope_raw, slope, slope_raw < 0.0, pid_x, pid_y, pid_z, angle,
         )  # fmt: skip
 
 
