@@ -92,7 +92,7 @@ class Limits:
 class Backend(Protocol):
     """A flight model driven by heading/pitch/airspeed setpoints.
 
-    ``step_many``, ``state_values`` and ``versions`` are the fast paths the loop uses; a
+    ``step_many``, ``fly``, ``state_values`` and ``versions`` are the fast paths the loop uses; a
     backend that does not need its own gets them from :class:`BackendBase`.
     """
 
@@ -120,6 +120,10 @@ class Backend(Protocol):
 
     def step_many(self, n: int) -> None:
         """Advance the model by ``n * dt_s``."""
+        ...
+
+    def fly(self, heading_rad: float, pitch_rad: float, airspeed_mps: float, n: int) -> None:
+        """:meth:`set_setpoints`, then :meth:`step_many` ``(n)``: one call, positional."""
         ...
 
     def state(self) -> AircraftState:
@@ -159,6 +163,10 @@ class BackendBase:
         step = self.step
         for _ in range(int(n)):
             step()
+
+    def fly(self, heading_rad: float, pitch_rad: float, airspeed_mps: float, n: int) -> None:
+        self.set_setpoints(heading_rad=heading_rad, pitch_rad=pitch_rad, airspeed_mps=airspeed_mps)  # type: ignore[attr-defined]
+        self.step_many(n)
 
     def state_values(self) -> tuple[float, ...]:
         return _STATE_GETTER(self.state())
@@ -201,6 +209,11 @@ class BackendWrapper:
         step = self.step
         for _ in range(int(n)):
             step()
+
+    def fly(self, heading_rad: float, pitch_rad: float, airspeed_mps: float, n: int) -> None:
+        # the subclass's set_setpoints and step, not the inner model's fast path
+        self.set_setpoints(heading_rad=heading_rad, pitch_rad=pitch_rad, airspeed_mps=airspeed_mps)
+        self.step_many(n)
 
     def set_gust_ned_mps(self, north_mps: float, east_mps: float, down_mps: float) -> None:
         self.inner.set_gust_ned_mps(north_mps, east_mps, down_mps)

@@ -328,6 +328,15 @@ class JSBSimBackend(BackendBase):
         for _ in range(int(n)):
             run()
 
+    def fly(self, heading_rad: float, pitch_rad: float, airspeed_mps: float, n: int) -> None:
+        """:meth:`set_setpoints`, then ``n`` steps (the loop's call while the gust holds)."""
+        self._n_heading_sp.set_double_value(heading_rad * _DEG_PER_RAD)
+        self._n_pitch_sp.set_double_value(pitch_rad * _DEG_PER_RAD)
+        self._n_airspeed_sp.set_double_value(airspeed_mps)
+        run = self._fdm.run
+        for _ in range(n):
+            run()
+
     def state(self) -> AircraftState:
         """The current state in SI units, positions in the local north/east frame."""
         return AircraftState(*self.state_values())

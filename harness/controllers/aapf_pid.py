@@ -15,7 +15,7 @@ from typing import Annotated, ClassVar, Literal
 
 from pydantic import Field, field_validator
 
-from aapf_pid import TERM_NAMES, X_FORMS, Escapes, Gains, make_pid
+from aapf_pid import TERM_NAMES, X_FORMS, Escapes, Gains, NonlinearPID, make_pid
 from harness.controllers.base import Command, TrackingInput, output_limits
 from harness.controllers.registry import ControllerConfig, ControllerSpec, RegimeTerms, Tuning, register_controller
 from harness.core.base import FilterTime, NonNegFloat, OmitAtDefault, PositiveFloat
@@ -109,6 +109,10 @@ class AapfPidLoop:
         self._own = bool(getattr(self._pid, "reads_own_state", False))
         self.absolute_pitch = bool(getattr(self._pid, "absolute_pitch", False))
         self.term_names = TERM_NAMES
+        # the loop's fast path (harness.controllers.base.ErrorLaw): the paper's law's positional
+        # step, whose command depends on the error, its rate, the point's speed and course rate
+        # alone (an escape's update does more than step)
+        self.error_law = self._pid.step if self._use_rate and type(self._pid) is NonlinearPID else None
 
     def reset(self) -> None:
         self._pid.reset()

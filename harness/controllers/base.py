@@ -13,6 +13,7 @@ paper's (airspeed 10-20 m/s, pitch +-15 deg, roll +-30 deg).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, NamedTuple, Protocol
 
 from baselines._common import OutputLimits
@@ -49,10 +50,20 @@ class Command(NamedTuple):
     terms: tuple[float, ...]  # in the order of the controller's ``term_names``; a flag may be a bool (logged 1.0/0.0)
 
 
+ErrorLaw = Callable[[float, float, float, float, float, float, float, float, float], tuple[Any, ...]]
+"""``law(ex, ey, ez, rx, ry, rz, leader_speed_mps, leader_course_rate_radps, dt_s) -> terms``: an
+outer loop's command from the error [m] and its rate [m/s] (point axes), the point's speed
+[m/s] and course rate [rad/s] and the period [s] alone (:meth:`aapf_pid.NonlinearPID.step`):
+its logged terms as a plain tuple in ``term_names`` order, ``terms[3:6]`` the heading offset
+[rad], pitch [rad] and airspeed [m/s]. The loop calls it instead of ``update``; it must give
+the command and terms ``update`` gives."""
+
+
 class OuterLoop(Protocol):
     """``term_names``: the logged terms; an outer loop whose pitch setpoint is the attitude
     itself (not eq. 17's angle, to which the harness adds the trimmed pitch) has a true
-    ``absolute_pitch`` attribute (read once, when its loop is built)."""
+    ``absolute_pitch`` attribute (read once, when its loop is built). One whose command is an
+    :data:`ErrorLaw` may name it in an ``error_law`` attribute (read once; None: ``update``)."""
 
     term_names: tuple[str, ...]
 

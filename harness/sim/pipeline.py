@@ -126,15 +126,23 @@ def prepare_aircraft(scenario: Scenario, backend: Backend, ic: InitialConditions
     """Every aircraft's start (a UAV's, a formation's leader's): initial conditions and trim,
     the autopilot's tuning, turbulence, calm gust. Returns the trim, the pitch offset added to
     the pitch setpoint and the aircraft's stepper (:func:`make_stepper`, its gust field)."""
+    trim, pitch_offset, advance, _ = _prepare(scenario, backend, ic, limits, course_at_s)
+    return trim, pitch_offset, advance
+
+
+def _prepare(scenario: Scenario, backend: Backend, ic: InitialConditions, limits: Limits,
+             course_at_s: Callable[[float], float]) -> tuple[TrimReport, float, Stepper, WindModel]:
+    """:func:`prepare_aircraft`, and the wind model its stepper asks."""
     trim = backend.initialize(ic, limits)
     if scenario.autopilot.tuning:  # after the trim, before the first step (harness/backends/jsbsim.py)
         backend.apply_tuning(scenario.autopilot.tuning)
     # Scenario choice autopilot.pitch_offset: eq. 17 plus the trimmed attitude, or as printed.
     pitch_offset = trim.pitch_rad if scenario.autopilot.pitch_offset == "trim" else 0.0
     set_turbulence(backend, scenario)
-    advance = make_stepper(backend, scenario_wind(scenario, course_at_s), scenario.steps_per_update)
+    wind = scenario_wind(scenario, course_at_s)
+    advance = make_stepper(backend, wind, scenario.steps_per_update)
     backend.set_gust_ned_mps(*CALM)
-    return trim, pitch_offset, advance
+    return trim, pitch_offset, advance, wind
 
 
 class _Reading:
@@ -185,7 +193,7 @@ class UavLoop:
                  limits: Limits, course_at_s: Callable[[float], float], *,
                  open_log: Callable[[int, int], Any] | None = None, own_state: OwnState | None = None) -> None:
         self.backend, self.controller = backend, controller
-        self.trim, pitch_offset, advance = prepare_aircraft(scenario, backend, ic, limits, course_at_s)
+        self.trim, pitch_offset, advance, wind = _prepare(scenario, backend, ic, limits, course_at_s)
         if getattr(controller, "absolute_pitch", False):  # its pitch is the attitude: no trimmed pitch added
             pitch_offset = 0.0
         controller.reset()
@@ -198,7 +206,7 @@ class UavLoop:
         reading = self._reading = _Reading()
         self.sense, self.act, self.update = _pipeline(
             reading, buf, row_format, n_terms, backend, controller, trim_check(scenario.divergence, self.trim), advance,
-            1.0 / scenario.controller_rate_hz, pitch_offset, n - 1, own_state)
+            wind, scenario.steps_per_update, 1.0 / scenario.controller_rate_hz, pitch_offset, n - 1, own_state)
 
     @property
     def state(self) -> tuple[float, ...]:
@@ -230,10 +238,14 @@ class UavLoop:
 
 
 def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: int, backend: Backend,
-              controller: OuterLoop, check: DivergenceCheck, advance: Stepper,
+              controller: OuterLoop, check: DivergenceCheck, advance: Stepper, wind: WindModel, steps: int,
               dt_c: float, pitch_offset: float, last: int, own_state: OwnState | None) -> tuple[Sense, Act, Update]:
     """The halves of the update of :class:`UavLoop` (see there) and the update itself, their
-    locals bound once."""
+    locals bound once. With the exact own state the update is :func:`fused`: the two halves
+    in one function (the same expressions in the same order), the divergence rules' common
+    case tested inline, the controller's :data:`~harness.controllers.base.ErrorLaw` called
+    positionally when it has one, and the setpoints and a steady period's sub-steps one
+    ``fly`` call (tests/test_perf_loop.py holds it to the halves, bit for bit)."""
     pack_into, row_bytes = row_format.pack_into, row_format.size
     nan_terms = (math.nan,) * n_terms
     read_state = backend.state_values
@@ -334,7 +346,83 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
         # error -> outer loop -> setpoints
         return act(k, update(inp))
 
-    return sense, act, pipeline
+    if not exact_state:
+        return sense, act, pipeline
+    law = getattr(controller, "error_law", None)
+    fly = backend.fly
+    # the rules' common case inline: a finite airframe above the ground, the error within
+    # bounds, the airspeed above the stall's and no stall being timed; else the check decides
+    plain_check = type(check) is DivergenceCheck
+    min_agl, max_error, stall = check.min_agl_m, check.max_error_m, check.stall_mps
+    last_sub_s = (steps - 1) * backend.dt_s  # as make_stepper's
+
+    def fused(k: int, t: float, pn: float, pe: float, pa: float, course: float, speed: float, rate: float,
+              vz: float, truth: tuple[float, ...] | None) -> str | None:
+        nonlocal gust
+        st = read_state()
+        reading.state = st
+        (_, north, east, alt, agl, vn, ve, vd, airspeed, _, roll, pitch, heading,
+         _, _, _, _, _, _, _, _, _, _, _, _) = st
+        # sense's arithmetic with the exact state (un = north, ...)
+        c, s = cos(course), sin(course)
+        dn, de_ = pn - north, pe - east
+        ex, ey, ez = c * dn + s * de_, -s * dn + c * de_, pa - alt
+        dvn, dve = speed * c - vn, speed * s - ve
+        rx, ry, rz = c * dvn + s * dve + rate * ey, -s * dvn + c * dve - rate * ex, vz + vd
+        if truth is None:  # the known point is the truth: one error
+            tx = ex
+            ty = ey
+            tz = ez
+            trx = rx
+            try_ = ry
+            trz = rz
+        else:
+            tn, te, ta, tcourse, trate, tvn, tve, tvz = truth
+            tc, ts = cos(tcourse), sin(tcourse)
+            dn, de_ = tn - north, te - east
+            tx, ty, tz = tc * dn + ts * de_, -ts * dn + tc * de_, ta - alt
+            dvn, dve = tvn - vn, tve - ve
+            trx, try_, trz = tc * dvn + ts * dve + trate * ty, -ts * dvn + tc * dve - trate * tx, tvz + vd
+            reading.known_error = (ex, ey, ez)
+        reading.error_3d_m = e3 = sqrt(tx * tx + ty * ty + tz * tz)
+        if not (plain_check and isfinite(north + east + alt + airspeed + roll + pitch + heading) and agl >= min_agl
+                and e3 <= max_error and airspeed >= stall and check.slow_since_s is None):
+            cause = diverged(t, north, east, alt, agl, airspeed, roll, pitch, heading, e3)
+            if cause is not None:
+                return lost(k, t, cause, st, tx, ty, tz, (trx, try_, trz))
+        # error -> outer loop
+        if law is not None:
+            terms = law(ex, ey, ez, rx, ry, rz, speed, rate, dt_c)
+            offset = terms[3]
+            pitch_cmd = terms[4]
+            airspeed_sp = terms[5]
+        else:
+            u_vel = (c * vn + s * ve, -s * vn + c * ve, -vd)
+            offset, pitch_cmd, airspeed_sp, terms = update(new_input(TrackingInput, (
+                (ex, ey, ez), (rx, ry, rz), speed, rate, u_vel, airspeed, dt_c, heading - course, pitch, roll)))
+        # the command -> setpoints
+        heading_sp = (course + offset) % TWO_PI
+        pitch_sp = pitch_cmd + pitch_offset
+        if not isfinite(heading_sp + pitch_sp + airspeed_sp) and not all(
+                isfinite(v) for v in (heading_sp, pitch_sp, airspeed_sp)):
+            return lost(k, t, "non-finite setpoint from the controller", st, tx, ty, tz, (trx, try_, trz))
+        pack_into(buf, k * row_bytes, *st, tx, ty, tz, trx, try_, trz,
+                  heading_sp, pitch_sp, airspeed_sp, offset, gust[0], gust[1], gust[2], *terms)
+        try:
+            if k == last:
+                set_setpoints(heading_rad=heading_sp, pitch_rad=pitch_sp, airspeed_mps=airspeed_sp)
+            elif t + last_sub_s + 1e-12 < wind.steady_until_s:  # make_stepper's steady test
+                fly(heading_sp, pitch_sp, airspeed_sp, steps)
+            else:
+                set_setpoints(heading_rad=heading_sp, pitch_rad=pitch_sp, airspeed_mps=airspeed_sp)
+                gust = advance(t, airspeed, (north, east, -alt))
+        except Exception as exc:  # the flight model gave up: a divergence, not a crash
+            cause = f"flight model error: {exc}"
+            reading.divergence = Divergence(time_s=t, cause=cause)
+            return cause
+        return None
+
+    return sense, act, fused
 
 
 def timeseries_array(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: float,
