@@ -93,7 +93,18 @@ def side_centre_m(north_m: float, east_m: float, course_rad: float, radius_m: fl
 def integrate(pieces: Sequence[Piece], ramp: SpeedRamp, course0_rad: float, alt0_m: float,
               grid: Sequence[float]) -> tuple[dict[float, tuple[float, float, float]], dict[float, float]]:
     """Position (north, east, altitude; m, from the start) and course (rad) at each time of
-    ``grid`` (sorted, s; it must hold every piece's ends and the ramp's end).
+    ``grid`` (sorted, s; it must hold every piece's ends and the ramp's end): :func:`integrate_times`
+    as two dicts keyed by time."""
+    times, pos, course = integrate_times(pieces, ramp, course0_rad, alt0_m, grid)
+    return dict(zip(times, pos, strict=True)), dict(zip(times, course, strict=True))
+
+
+def integrate_times(pieces: Sequence[Piece], ramp: SpeedRamp, course0_rad: float, alt0_m: float,
+                    grid: Sequence[float]) -> tuple[list[float], list[tuple[float, float, float]], list[float]]:
+    """The times (s: 0, then those of ``grid`` after it, each once, increasing), and the
+    position (north, east, altitude; m, from the start) and course (rad) at each; ``grid``
+    sorted, holding every piece's ends and the ramp's end. Lists, not dicts keyed by time:
+    the hashes of times k / 40 share their low bits, and such a dict probes at every access.
 
     Each step is the chord of a circular arc: exact at constant speed and rate, and for a
     curvature at any speed (the speed is linear within a step, so the distance is exact)."""
@@ -108,8 +119,10 @@ def integrate(pieces: Sequence[Piece], ramp: SpeedRamp, course0_rad: float, alt0
 
     n = e = 0.0
     alt = alt0_m
-    pos = {0.0: (n, e, alt)}
-    course_of = {0.0: course_at_rad(pieces, ramp, course0_rad, 0.0)}
+    times = [0.0]
+    pos = [(n, e, alt)]
+    c0 = course_at_rad(pieces, ramp, course0_rad, 0.0)
+    course = [c0]
     prev = 0.0
     v0 = speed(prev)
     for t in grid:
@@ -119,14 +132,15 @@ def integrate(pieces: Sequence[Piece], ramp: SpeedRamp, course0_rad: float, alt0
         _, _, rate, vz, curvature = piece(prev + 0.5 * h)
         v1 = speed(t)
         dist = 0.5 * (v0 + v1) * h  # the speed is linear within a piece
-        c0 = course_of[prev]
         turn = rate * h if curvature == 0.0 else curvature * dist
         chord = dist * (sin(0.5 * turn) / (0.5 * turn) if 0.5 * turn != 0.0 else 1.0)  # a subnormal turn: straight
         mid = c0 + 0.5 * turn
         n += chord * cos(mid)
         e += chord * sin(mid)
         alt += vz * h
-        pos[t] = (n, e, alt)
-        course_of[t] = course_at_rad(pieces, ramp, course0_rad, t)
+        times.append(t)
+        pos.append((n, e, alt))
+        c0 = course_at_rad(pieces, ramp, course0_rad, t)  # the course at t: the next step's start
+        course.append(c0)
         prev, v0 = t, v1
-    return pos, course_of
+    return times, pos, course

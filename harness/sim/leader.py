@@ -16,7 +16,7 @@ import numpy as np
 
 from harness.config.scenario import Leader
 from harness.config.segments import leader_origin, path_pieces, speed_ramp
-from harness.core.path import Piece, course_at_rad, integrate
+from harness.core.path import Piece, course_at_rad, integrate_times
 
 
 @dataclass(frozen=True)
@@ -69,17 +69,36 @@ class LeaderPath:
         t_times = times.tolist()
         t_end = t_times[-1] if t_times else 0.0
         grid = sorted(set(t_times) | set(self.breakpoints(t_end)))
-        pos, course_of = integrate(self._pieces, self._ramp, self._course0_rad, self.leader.alt_m, grid)
-        course_at, speed = self.course_rad, self.speed_mps
-        at = [pos[t] for t in t_times]
+        grid_t, grid_pos, grid_course = integrate_times(self._pieces, self._ramp, self._course0_rad,
+                                                        self.leader.alt_m, grid)
+        idx = _indices(grid_t, t_times)
+        speed = self.speed_mps
+        at = [grid_pos[i] for i in idx]
         at_pieces = [self.piece_at(t) for t in t_times]
+        at_speed = [speed(t) for t in t_times]
         return LeaderTrajectory(
             time_s=times,
             north_m=np.array([p[0] for p in at]) + self.leader.north_m,
             east_m=np.array([p[1] for p in at]) + self.leader.east_m,
             alt_m=np.array([p[2] for p in at]),
-            course_rad=np.array([course_of[t] if t in course_of else course_at(t) for t in t_times]),
-            speed_mps=np.array([speed(t) for t in t_times]),
-            course_rate_radps=np.array([p[2] if p[4] == 0.0 else p[4] * speed(t) for p, t in zip(at_pieces, t_times)]),
+            course_rad=np.array([grid_course[i] for i in idx]),
+            speed_mps=np.array(at_speed),
+            course_rate_radps=np.array([p[2] if p[4] == 0.0 else p[4] * v for p, v in zip(at_pieces, at_speed)]),
             vertical_speed_mps=np.array([p[3] for p in at_pieces]),
         )
+
+
+def _indices(grid_t: list[float], t_times: list[float]) -> list[int]:
+    """The index in ``grid_t`` (increasing) of each of ``t_times``: a walk when they are
+    sorted, else a lookup (a time not on the grid raises KeyError, as a missing key did)."""
+    out: list[int] = []
+    j, n = 0, len(grid_t)
+    for t in t_times:
+        if j < n and grid_t[j] > t:  # unsorted: look it up
+            return [{v: i for i, v in enumerate(grid_t)}[u] for u in t_times]
+        while j < n and grid_t[j] < t:
+            j += 1
+        if j == n or grid_t[j] != t:
+            raise KeyError(t)
+        out.append(j)
+    return out
