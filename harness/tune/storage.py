@@ -64,7 +64,7 @@ def make_storage(url: str) -> Any:
             with warnings.catch_warnings():  # the heartbeat arguments are "experimental" since Optuna 2
                 warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
                 with held():
-                    return _held_storage_class()(url, **kwargs)
+                    return _held(optuna.storages.RDBStorage(url, **kwargs))
         except (sqlalchemy.exc.IntegrityError, sqlalchemy.exc.OperationalError) as err:
             if attempt + 1 < STORAGE_TRIES and _creation_race(err):
                 time.sleep(0.1 * (attempt + 1))  # the other creator has finished the tables by then
@@ -75,15 +75,11 @@ def make_storage(url: str) -> Any:
     raise AssertionError("unreachable")
 
 
-@functools.cache
-def _held_storage_class() -> type:
-    """Optuna's RDB storage with every public method run inside :class:`held`: a Ctrl-C or
-    SIGTERM arriving mid-transaction is raised as the call returns, with the transaction
-    committed or rolled back (a subclass, not a proxy: Optuna wraps an ``RDBStorage`` in its
-    cache and checks the type for the heartbeat)."""
-    import optuna
-
-    base = optuna.storages.RDBStorage
+def _held(storage: Any) -> Any:
+    """``storage`` (Optuna's RDB storage) with every public method run inside :class:`held`: a
+    Ctrl-C or SIGTERM arriving mid-transaction is raised as the call returns, with the
+    transaction committed or rolled back. The methods are wrapped on the instance, which stays an
+    ``RDBStorage`` (Optuna wraps one in its cache and checks the type for the heartbeat)."""
 
     def holding(method: Callable[..., Any]) -> Callable[..., Any]:
         @functools.wraps(method)
@@ -93,9 +89,10 @@ def _held_storage_class() -> type:
 
         return call
 
-    methods = {name: holding(getattr(base, name)) for name in dir(base)
-               if not name.startswith("_") and inspect.isfunction(getattr(base, name))}
-    return type("HeldRDBStorage", (base,), methods)
+    for name in dir(type(storage)):
+        if not name.startswith("_") and inspect.isfunction(getattr(type(storage), name)):
+            setattr(storage, name, holding(getattr(storage, name)))
+    return storage
 
 
 def _reason(err: BaseException) -> str:
