@@ -39,6 +39,7 @@ from harness.tune.storage import (  # noqa: F401  (mask_password, storage_url: t
 
 POLL_S = 1.0  # how often the progress bar reads the storage
 QUEUE_WAIT_S = 120.0  # longest a worker > 0 waits for worker 0 to take the enqueued start trial
+STOP_WAIT_S = 60.0  # a stopped worker's time to mark its trial failed, on a loaded machine
 
 
 def make_sampler(tune: Tune, worker: int = 0) -> Any:
@@ -352,8 +353,8 @@ def _run_processes(tune: Tune, url: str, total: int, workers: int, backend: Back
         for p in procs:
             if p.is_alive():
                 p.terminate()
-        for p in procs:
-            p.join(timeout=10)
+        for p in procs:  # each records its trial in flight as failed and logs it before the command's last line
+            p.join(timeout=STOP_WAIT_S)
 
 
 def _run_dask(tune: Tune, url: str, total: int, backend: BackendSpec, client: Any,
