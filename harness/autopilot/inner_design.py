@@ -11,7 +11,7 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
-from harness.autopilot import inner_identify as ii, loop_design as ld
+from harness.autopilot import inner_identify as ii, loop_design as ld, roll_rule as rr
 from harness.backends import properties as jp
 from harness.core.autopilot_design import AutopilotDesign
 
@@ -65,17 +65,24 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
     ratio = design.integrator_ratio
     a1, a2 = p.roll.a_phi1, abs(p.roll.a_phi2)
     r = design.roll
-    w0 = r.bandwidth_radps or math.sqrt(a2 * abs(p.aileron.full_rad) / math.radians(r.saturation_error_deg))
+    rate = r.bank_rate_fraction * a2 * abs(p.aileron.full_rad) / max(a1, 1e-6)
+    w_sat = math.sqrt(a2 * abs(p.aileron.full_rad) / math.radians(r.saturation_error_deg))
+    # the bank command is rate limited: the saturation rule's step never comes (roll_rule)
+    w0 = r.bandwidth_radps or rr.reversal_bandwidth(
+        a1, a2, r.damping, ratio, abs(p.aileron.full_rad), rate, math.radians(design.heading.bank_range_deg),
+        p.aileron.tau_s, dt, w_sat)
 
     def roll(w: float) -> tuple[ld.Pid, ld.Margins]:
         pid = ld.design_roll(a1, a2, w, r.damping, ratio)
         return pid, ld.margins(ld.roll_loop(a1, a2, pid, p.aileron.tau_s, dt))
 
     w_roll, roll_pid, m = _search(w0, r.bandwidth_radps is not None, roll, design)
-    rate = r.bank_rate_fraction * a2 * abs(p.aileron.full_rad) / max(a1, 1e-6)
     out.append(LoopResult("roll", {GA.ROLL_KP.name: roll_pid.kp, GA.ROLL_KD.name: roll_pid.kd_s,
                                    GA.ROLL_KI.name: roll_pid.ki_per_s, GA.ROLL_RATE_LIMIT.name: rate},
-                          _second_order(w_roll, (a1 + roll_pid.kd_s * a2) / (2.0 * w_roll), r.damping),
+                          _second_order(w_roll, (a1 + roll_pid.kd_s * a2) / (2.0 * w_roll), r.damping)
+                          + (f"; the aileron within full through a +-{design.heading.bank_range_deg:g} deg bank "
+                             f"reversal at the rate limit (saturation rule {w_sat:.3g} rad/s)"
+                             if r.bandwidth_radps is None and w0 > w_sat else ""),
                           m, _meets(m, design)))
     h = design.heading
     # no faster than the bank command sweeps +-bank_range_deg at its rate limit: a heading loop
