@@ -153,3 +153,26 @@ def test_a_measured_time_scale_below_one_is_refused_naming_the_field(slow_zagi):
 
     with pytest.raises(AircraftError, match="time_scale"):
         _with_outer_loop(slow_zagi, 0.5, 2.4)
+
+
+def test_the_measured_lateral_damping_is_flown_by_the_linear_pid_only(slow_zagi):
+    from harness.autopilot import outer_tune as ot
+
+    chosen, rungs = ot.Rung(1.6, "tracking", 3.0), [ot.Rung(2.0, "tracking", 4.0), ot.Rung(1.6, "tracking", 3.0)]
+    damped = ot.Rung(1.28, "tracking", 2.0)
+    from harness.core.aircraft import load_aircraft, replace_section
+
+    replace_section(slow_zagi, "outer_loop", ot.outer_loop_block(chosen, rungs, 2.4, (2.0, damped, [(2.0, [damped])])))
+    assert load_aircraft(slow_zagi).outer_loop.linear_pid.kd_y == 2.0
+    assert osc.linear_pid_damping(slow_zagi, 2.4) == (2.0, 1.28)
+    assert osc.linear_pid_damping(slow_zagi, 3.0) is None  # another heading hold
+    doc, notes = {"aircraft": slow_zagi, "controller": {"type": "linear_pid"}}, []
+    osc.scale_controller(doc, [], notes)
+    c = doc["controller"]
+    assert c["kd_y"] == 2.0 and c["kp_y"] == pytest.approx(2.0 / 1.28, rel=1e-5) and "kd_y 1 -> 2" in notes[0]
+    kept = {"aircraft": slow_zagi, "controller": {"type": "linear_pid", "kd_y": 0.5}}
+    osc.scale_controller(kept, [("controller", "kd_y")], [])
+    assert kept["controller"]["kd_y"] == 0.5 and kept["controller"]["kp_y"] == pytest.approx(2.0 / 1.28, rel=1e-5)
+    aapf = {"aircraft": slow_zagi}  # the paper's law flies the time scale measured at kd_y 1
+    osc.scale_controller(aapf, [], [])
+    assert aapf["controller"]["beta"] == pytest.approx(10.0 / 1.6, rel=1e-5) and "kd_y" not in aapf["controller"]

@@ -86,3 +86,22 @@ def test_the_experiment_is_a_valid_scenario_with_the_gains_at_the_rungs_scale(s)
     assert c.kp_y == pytest.approx(2.0 / s) and c.ki_x == pytest.approx(0.5 / s ** 2)
     assert c.kd_y == 1.0 and scenario.gusts[0].amplitude_mps == ot.GUST_MPS
     assert scenario.duration_s == ot.EXPERIMENT_DURATION_S
+
+
+def test_the_lateral_damping_is_kept_while_it_lowers_the_error():
+    flown: list[tuple[float, float]] = []
+
+    def flight(name: str, s: float, kd: float) -> ot.Rung:  # more damping tracks faster, best at kd 2
+        flown.append((kd, s))
+        if s < 2.4 / kd:
+            return R(s, 50.0, "limit_cycle")
+        return R(s, s if kd == 2.0 else 1.2 * s + 1.0)
+
+    kd, best, ladders = ot.measure_damping("x", R(2.0, 3.0), flight)
+    # kd 2: 1.28 borders the limit cycle at 1.024, so 1.6; kd 3 from there: 2.2 m at best
+    assert kd == 2.0 and best.time_scale == 1.6 and [k for k, _ in ladders] == [2.0, 3.0]
+    assert flown[0] == (2.0, 2.0) and flown[4] == (3.0, 1.6)  # each ladder from the rung chosen before it
+    assert ot.measure_damping("x", R(2.0, 1.0), flight)[0] == 1.0  # no gain lowers 1 m by 5 %
+    block = ot.outer_loop_block(R(2.0, 3.0), [R(2.0, 3.0)], 2.4, (kd, best, ladders))
+    assert "  linear_pid:\n    kd_y: 2\n    time_scale: 1.6\n" in block
+    assert "linear_pid" not in ot.outer_loop_block(R(2.0, 3.0), [R(2.0, 3.0)], 2.4, (1.0, R(2.0, 3.0), []))

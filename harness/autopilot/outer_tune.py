@@ -13,10 +13,19 @@ stopping at the first that does not track after one that did, and :func:`choose`
 error among those that track, never the fastest that tracks next to one that did not (one rung,
 x 1.25, of margin to the limit cycle). It is written as ``outer_loop.time_scale`` of the
 declaration, which rule 1 then flies instead of ``s_max``.
+
+The linear PID's lateral velocity gain ``kd_y`` (no unit of time, so rule 1 leaves it at the
+Zagi's 1) is measured the same way (:func:`measure_damping`): the ladder flown again with
+``kd_y`` 2, then 3, each from the rung chosen before it, while the error falls. Its velocity
+feedback speeds the loop around the heading hold, so a faster outer loop stays clear of the
+limit cycle (lateral case, 737: 3.08 m RMS at kd_y 1, s 1.77; 1.55 m at kd_y 2, s 1.13). It is
+written as ``outer_loop.linear_pid`` and flown by the linear PID only; the other controllers
+fly ``time_scale``, measured at kd_y 1.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -24,6 +33,9 @@ from typing import Any
 
 LADDER_RATIO = 0.8
 """Each rung of the ladder is this times the one before (1.25 x faster)."""
+DAMPING = (2.0, 3.0)
+"""The linear PID's ``kd_y`` tried after its default's ladder, in order."""
+IMPROVEMENT = 0.95  # a kd_y is kept where its error is at most this times the one before
 EXPERIMENT_DURATION_S = 70.0
 GUST_MPS = 5.0  # the shipped scenarios' crosswind gust amplitude
 
@@ -67,14 +79,14 @@ def choose(rungs: Sequence[Rung]) -> Rung | None:
     return min(pool, key=lambda r: (r.rms_3d_m, -r.time_scale))
 
 
-def experiment(name: str, time_scale: float, defaults: Mapping[str, float], powers: Mapping[str, int]
-               ) -> dict[str, Any]:
+def experiment(name: str, time_scale: float, defaults: Mapping[str, float], powers: Mapping[str, int],
+               extra: Mapping[str, float] | None = None) -> dict[str, Any]:
     """The experiment's scenario document on aircraft ``name`` at the outer loop's ``time_scale``:
     the point flies straight and level at the cruise (``speeds: adapt``), the aircraft starts 10 m
     to its right, a crosswind of :data:`GUST_MPS` from the right sets in at 20 s and reverses at
     40 s; the linear PID with its ``defaults`` gains times ``s**n`` (``powers``: rule 1's), the RMS
-    error from 10 s."""
-    gains = {k: float(f"{defaults[k] * time_scale ** n:.6g}") for k, n in powers.items()}
+    error from 10 s; ``extra``: gains flown as given (``kd_y``)."""
+    gains = {k: float(f"{defaults[k] * time_scale ** n:.6g}") for k, n in powers.items()} | dict(extra or {})
     return {
         "name": "outer-loop-time-scale", "description": f"{name}: the outer loop at s = {time_scale:g}",
         "aircraft": name, "duration_s": EXPERIMENT_DURATION_S, "sim_rate_hz": 120, "controller_rate_hz": 40,
@@ -102,12 +114,45 @@ def measure(name: str, s_max: float, flight: Callable[[str, float], Rung]) -> tu
     return choose(rungs), rungs
 
 
-def outer_loop_block(chosen: Rung, rungs: Sequence[Rung], heading_tau_s: float) -> str:
-    """The declaration's ``outer_loop:`` section."""
-    flown = ", ".join(f"{r.time_scale:g} {r.rms_3d_m:.3g} m" + ("" if r.tracks else f" {r.regime}") for r in rungs)
+def measure_damping(name: str, start: Rung, flight: Callable[[str, float, float], Rung]
+                    ) -> tuple[float, Rung, list[tuple[float, list[Rung]]]]:
+    """``(kd_y, chosen rung, [(kd_y, rungs flown)])``: the linear PID's lateral velocity gain
+    whose ladder (:func:`measure`, ``flight(name, s, kd_y)``) gives the smallest error, from
+    ``start`` (the rung chosen at the default kd_y 1) through :data:`DAMPING` in turn, each ladder
+    from the rung chosen before it, stopping at the first that does not lower the error by 5 %."""
+    best_kd, best = 1.0, start
+    flown: list[tuple[float, list[Rung]]] = []
+    for kd in DAMPING:
+        chosen, rungs = measure(name, best.time_scale, functools.partial(_at, flight, kd))
+        flown.append((kd, rungs))
+        if chosen is None or chosen.rms_3d_m >= IMPROVEMENT * best.rms_3d_m:
+            break
+        best_kd, best = kd, chosen
+    return best_kd, best, flown
+
+
+def _at(flight: Callable[[str, float, float], Rung], kd_y: float, name: str, s: float) -> Rung:
+    return flight(name, s, kd_y)
+
+
+def _flown(rungs: Sequence[Rung]) -> str:
+    return ", ".join(f"{r.time_scale:g} {r.rms_3d_m:.3g} m" + ("" if r.tracks else f" {r.regime}") for r in rungs)
+
+
+def outer_loop_block(chosen: Rung, rungs: Sequence[Rung], heading_tau_s: float,
+                     damping: tuple[float, Rung, Sequence[tuple[float, Sequence[Rung]]]] | None = None) -> str:
+    """The declaration's ``outer_loop:`` section (with ``linear_pid:`` where ``damping``, the
+    result of :func:`measure_damping`, chose a kd_y other than 1)."""
+    flown = _flown(rungs)
+    lp = ""
+    if damping is not None and damping[0] != 1.0:
+        kd, best, ladders = damping
+        tried = "; ".join(f"kd_y {k:g}: s = {_flown(r)}" for k, r in ladders)
+        lp = (f"  linear_pid:\n    kd_y: {kd:g}\n    time_scale: {best.time_scale:g}\n"
+              f"    found_by: \"the same experiment with {tried}\"\n")
     return ("outer_loop:   # written by `aapf-aircraft tune` (harness/autopilot/outer_tune.py): measure again, "
             "do not edit\n"
             f"  time_scale: {chosen.time_scale:g}\n"
             f"  heading_tau_s: {heading_tau_s:.6g}\n"
             f"  found_by: \"the crosswind experiment flown at s = {flown} (RMS 3-D from 10 s); "
-            f"rule 1's tau_psi / 1.2 s would be {max(1.0, heading_tau_s / 1.2):.4g}\"\n")
+            f"rule 1's tau_psi / 1.2 s would be {max(1.0, heading_tau_s / 1.2):.4g}\"\n" + lp)

@@ -193,9 +193,10 @@ def cmd_tune(args: argparse.Namespace) -> int:
     return _tune_outer_loop(args.name)
 
 
-def fly_experiment(name: str, time_scale: float):
+def fly_experiment(name: str, time_scale: float, kd_y: float | None = None):
     """One flight of the outer loop's experiment (:func:`harness.autopilot.outer_tune.experiment`)
-    at ``time_scale``, its gains given so rule 1 leaves them as they are: an ``outer_tune.Rung``."""
+    at ``time_scale`` (and the linear PID's ``kd_y`` where given), its gains given so rule 1 leaves
+    them as they are: an ``outer_tune.Rung``."""
     from harness import api
     from harness.autopilot import outer_tune
     from harness.config import apply_overrides, scenario_from_dict
@@ -203,7 +204,8 @@ def fly_experiment(name: str, time_scale: float):
 
     spec = controller_spec("linear_pid")
     defaults = {k: spec.config.model_fields[k].default for k in spec.time_powers}
-    doc = outer_tune.experiment(name, time_scale, defaults, spec.time_powers)
+    doc = outer_tune.experiment(name, time_scale, defaults, spec.time_powers,
+                                {"kd_y": kd_y} if kd_y is not None else None)
     gains = [(f"controller.{k}", v) for k, v in doc["controller"].items() if k != "type"]
     summary = api.run(scenario_from_dict(apply_overrides(doc, gains, notes=[]))).summary
     rms = summary.get("rms_error_3d_m")
@@ -223,6 +225,7 @@ def _tune_outer_loop(name: str) -> int:
         return 0  # the gains as written: nothing to measure
     try:
         chosen, rungs = outer_tune.measure(name, time_scale(tau), fly_experiment)
+        damping = outer_tune.measure_damping(name, chosen, fly_experiment) if chosen is not None else None
     except Exception as err:  # a flight that fails its trim or its start: rule 1 stays
         print(f"{PROG}: tune {name}: note: outer loop not measured ({type(err).__name__}: "
               f"{' '.join(str(err).split())[:200]}); flown at tau / 1.2 s", file=sys.stderr)
@@ -233,12 +236,15 @@ def _tune_outer_loop(name: str) -> int:
               "tau / 1.2 s", file=sys.stderr)
         return 0
     try:
-        path = replace_section(name, "outer_loop", outer_tune.outer_loop_block(chosen, rungs, tau))
+        path = replace_section(name, "outer_loop", outer_tune.outer_loop_block(chosen, rungs, tau, damping))
     except AircraftError as err:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return EXIT_FAILED
     print(f"outer loop: time scale {chosen.time_scale:g} (tau / 1.2 s: {time_scale(tau):.4g}) from the crosswind "
           f"experiment ({flown})")
+    if damping is not None and damping[0] != 1.0:
+        print(f"outer loop, linear PID: kd_y {damping[0]:g} at time scale {damping[1].time_scale:g} "
+              f"({damping[1].rms_3d_m:.3g} m against {chosen.rms_3d_m:.3g} m at kd_y 1)")
     print(f"wrote outer_loop into {path}")
     return 0
 

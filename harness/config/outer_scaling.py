@@ -67,16 +67,31 @@ def heading_tau_s(aircraft: str, tuning: Mapping[str, Any]) -> float | None:
     return None
 
 
-def flown_time_scale(aircraft: str, heading_tau_s: float) -> tuple[float, bool]:
-    """``(s, measured)``: the declaration's measured ``outer_loop.time_scale`` where it was measured
-    with this heading hold (``heading_tau_s`` [s], to 1e-6 of it), else :func:`time_scale`."""
+def _measured(aircraft: str, heading_tau_s: float):
+    """The declaration's ``outer_loop`` where it was measured with this heading hold (``heading_tau_s``
+    [s], to 1e-6 of it), else None."""
     try:
         outer = load_aircraft(aircraft).outer_loop
     except AircraftError:
-        outer = None
+        return None
     if outer is not None and abs(outer.heading_tau_s - heading_tau_s) <= 1e-6 * heading_tau_s:
-        return outer.time_scale, True
-    return time_scale(heading_tau_s), False
+        return outer
+    return None
+
+
+def flown_time_scale(aircraft: str, heading_tau_s: float) -> tuple[float, bool]:
+    """``(s, measured)``: the declaration's measured ``outer_loop.time_scale`` where it was measured
+    with this heading hold (:func:`_measured`), else :func:`time_scale`."""
+    outer = _measured(aircraft, heading_tau_s)
+    return (outer.time_scale, True) if outer is not None else (time_scale(heading_tau_s), False)
+
+
+def linear_pid_damping(aircraft: str, heading_tau_s: float) -> tuple[float, float] | None:
+    """``(kd_y, s)``: the linear PID's lateral velocity gain and time scale measured with it
+    (``outer_loop.linear_pid`` of the declaration, for this heading hold), else None."""
+    outer = _measured(aircraft, heading_tau_s)
+    lp = outer.linear_pid if outer is not None else None
+    return (lp.kd_y, lp.time_scale) if lp is not None else None
 
 
 def flies_the_model(backend: Any) -> bool:
@@ -111,9 +126,13 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
     if tau is None:
         return
     s, measured = flown_time_scale(aircraft, tau)
+    kind = (controller or {}).get("type") or DEFAULT_CONTROLLER
+    damping = linear_pid_damping(aircraft, tau) if kind == "linear_pid" else None
+    if damping is not None:
+        _damp_linear_pid(data, damping[0], given, aircraft, notes)
+        s = damping[1]
     if s == 1.0:
         return
-    kind = (controller or {}).get("type") or DEFAULT_CONTROLLER
     try:
         spec = controller_spec(kind)
     except Exception:  # an unknown type: validation reports it
@@ -140,6 +159,21 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
                f"tau / {REFERENCE_HEADING_TAU_S:g} s would be x {time_scale(tau):.4g})" if measured else
                f"{tau:g} s, x {s:.4g} the {REFERENCE_HEADING_TAU_S:g} s the gains were tuned on")
         notes.append(f"outer loop: at the time scale of {aircraft}'s heading hold ({why}): " + ", ".join(changed))
+
+
+def _damp_linear_pid(data: dict, kd_y: float, given: Sequence[tuple[str, ...]], aircraft: str,
+                     notes: list[str] | None) -> None:
+    """The linear PID's ``kd_y`` measured on the aircraft (no unit of time: rule 1 leaves it), unless set."""
+    from harness.controllers.registry import controller_spec
+
+    node = data.setdefault("controller", {})
+    if _explicit(("controller", "kd_y"), given):
+        return
+    old = node.get("kd_y", controller_spec("linear_pid").config.model_fields["kd_y"].default)
+    node["kd_y"] = kd_y
+    if notes is not None and old != kd_y:
+        notes.append(f"outer loop: kd_y {old:g} -> {kd_y:g}, the lateral velocity gain measured on {aircraft} "
+                     "(outer_loop.linear_pid of its declaration)")
 
 
 def scale_route(data: dict, k: float, given: Sequence[tuple[str, ...]], notes: list[str] | None = None) -> None:

@@ -245,6 +245,15 @@ class Envelope(ConfigModel):
                 f"aircraft/{name}/aircraft.yaml")
 
 
+class LinearPidOuter(ConfigModel):
+    """The linear PID's lateral velocity gain ``kd_y`` [-] measured on the model by the same
+    crosswind experiment, and the time scale measured with it (flown by ``linear_pid`` only)."""
+
+    kd_y: Annotated[float, Number, Field(ge=0.0, le=20.0, allow_inf_nan=False)]
+    time_scale: Annotated[float, Number, Field(ge=1.0, le=100.0, allow_inf_nan=False)]
+    found_by: str = "declared"
+
+
 class OuterLoop(ConfigModel):
     """The outer loop's time scale measured on the model (``aapf-aircraft tune``,
     :mod:`harness.autopilot.outer_tune`): the controllers' gains are flown at ``time_scale``
@@ -254,6 +263,7 @@ class OuterLoop(ConfigModel):
     time_scale: Annotated[float, Number, Field(ge=1.0, le=100.0, allow_inf_nan=False)]
     heading_tau_s: PositiveFloat
     found_by: str = "declared"
+    linear_pid: LinearPidOuter | None = None
 
 
 class AircraftSpec(ConfigModel):
