@@ -170,9 +170,10 @@ def test_the_measured_lateral_damping_is_flown_by_the_linear_pid_only(slow_zagi)
     osc.scale_controller(doc, [], notes)
     c = doc["controller"]
     assert c["kd_y"] == 2.0 and c["kp_y"] == pytest.approx(2.0 / 1.28, rel=1e-5) and "kd_y 1 -> 2" in notes[0]
-    kept = {"aircraft": slow_zagi, "controller": {"type": "linear_pid", "kd_y": 0.5}}
-    osc.scale_controller(kept, [("controller", "kd_y")], [])
-    assert kept["controller"]["kd_y"] == 0.5 and kept["controller"]["kp_y"] == pytest.approx(2.0 / 1.28, rel=1e-5)
+    for setting in ([("controller", "kd_y")], []):  # set, or written other than the default: kept, at time_scale
+        kept = {"aircraft": slow_zagi, "controller": {"type": "linear_pid", "kd_y": 0.5}}
+        osc.scale_controller(kept, setting, [])
+        assert kept["controller"]["kd_y"] == 0.5 and kept["controller"]["kp_y"] == pytest.approx(2.0 / 1.6, rel=1e-5)
     aapf = {"aircraft": slow_zagi}  # the paper's law flies the time scale measured at kd_y 1
     osc.scale_controller(aapf, [], [])
     assert aapf["controller"]["beta"] == pytest.approx(10.0 / 1.6, rel=1e-5) and "kd_y" not in aapf["controller"]

@@ -128,8 +128,7 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
     s, measured = flown_time_scale(aircraft, tau)
     kind = (controller or {}).get("type") or DEFAULT_CONTROLLER
     damping = linear_pid_damping(aircraft, tau) if kind == "linear_pid" else None
-    if damping is not None:
-        _damp_linear_pid(data, damping[0], given, aircraft, notes)
+    if damping is not None and _damp_linear_pid(data, damping[0], given, aircraft, notes):
         s = damping[1]
     if s == 1.0:
         return
@@ -162,18 +161,21 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
 
 
 def _damp_linear_pid(data: dict, kd_y: float, given: Sequence[tuple[str, ...]], aircraft: str,
-                     notes: list[str] | None) -> None:
-    """The linear PID's ``kd_y`` measured on the aircraft (no unit of time: rule 1 leaves it), unless set."""
+                     notes: list[str] | None) -> bool:
+    """The linear PID's ``kd_y`` measured on the aircraft (no unit of time: rule 1 leaves it) where
+    the document leaves it at its default; whether it did (else the time scale measured at the
+    default does not apply either)."""
     from harness.controllers.registry import controller_spec
 
     node = data.setdefault("controller", {})
-    if _explicit(("controller", "kd_y"), given):
-        return
-    old = node.get("kd_y", controller_spec("linear_pid").config.model_fields["kd_y"].default)
+    default = controller_spec("linear_pid").config.model_fields["kd_y"].default
+    if _explicit(("controller", "kd_y"), given) or node.get("kd_y", default) != default:
+        return False
     node["kd_y"] = kd_y
-    if notes is not None and old != kd_y:
-        notes.append(f"outer loop: kd_y {old:g} -> {kd_y:g}, the lateral velocity gain measured on {aircraft} "
+    if notes is not None:
+        notes.append(f"outer loop: kd_y {default:g} -> {kd_y:g}, the lateral velocity gain measured on {aircraft} "
                      "(outer_loop.linear_pid of its declaration)")
+    return True
 
 
 def scale_route(data: dict, k: float, given: Sequence[tuple[str, ...]], notes: list[str] | None = None) -> None:
