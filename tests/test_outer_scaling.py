@@ -170,6 +170,7 @@ def test_the_measured_lateral_damping_is_flown_by_the_linear_pid_only(slow_zagi)
     osc.scale_controller(doc, [], notes)
     c = doc["controller"]
     assert c["kd_y"] == 2.0 and c["kp_y"] == pytest.approx(2.0 / 1.28, rel=1e-5) and "kd_y 1 -> 2" in notes[0]
+    assert c["kp_x"] == c["kp_z"] == 1.25 and c["ki_z"] == pytest.approx(0.5 / 1.6 ** 2, rel=1e-5)  # time_scale
     for setting in ([("controller", "kd_y")], []):  # set, or written other than the default: kept, at time_scale
         kept = {"aircraft": slow_zagi, "controller": {"type": "linear_pid", "kd_y": 0.5}}
         osc.scale_controller(kept, setting, [])

@@ -103,5 +103,5 @@ def test_the_lateral_damping_is_kept_while_it_lowers_the_error():
     assert flown[0] == (2.0, 2.0) and flown[4] == (3.0, 1.6)  # each ladder from the rung chosen before it
     assert ot.measure_damping("x", R(2.0, 1.0), flight)[0] == 1.0  # no gain lowers 1 m by 5 %
     block = ot.outer_loop_block(R(2.0, 3.0), [R(2.0, 3.0)], 2.4, (kd, best, ladders))
-    assert "  linear_pid:\n    kd_y: 2\n    time_scale: 1.6\n" in block
+    assert "  linear_pid:\n    kd_y: 2\n    time_scale_y: 1.6\n" in block
     assert "linear_pid" not in ot.outer_loop_block(R(2.0, 3.0), [R(2.0, 3.0)], 2.4, (1.0, R(2.0, 3.0), []))

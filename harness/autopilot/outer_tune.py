@@ -19,8 +19,9 @@ Zagi's 1) is measured the same way (:func:`measure_damping`): the ladder flown a
 ``kd_y`` 2, then 3, each from the rung chosen before it, while the error falls. Its velocity
 feedback speeds the loop around the heading hold, so a faster outer loop stays clear of the
 limit cycle (lateral case, 737: 3.08 m RMS at kd_y 1, s 1.77; 1.55 m at kd_y 2, s 1.13). It is
-written as ``outer_loop.linear_pid`` and flown by the linear PID only; the other controllers
-fly ``time_scale``, measured at kd_y 1.
+written as ``outer_loop.linear_pid`` and flown by the linear PID's lateral axis only (the
+experiment does not move the along-track error: T37 at s 1 limit-cycled along track in the
+lateral case); its other axes and the other controllers fly ``time_scale``, measured at kd_y 1.
 """
 
 from __future__ import annotations
@@ -148,7 +149,7 @@ def outer_loop_block(chosen: Rung, rungs: Sequence[Rung], heading_tau_s: float,
     if damping is not None and damping[0] != 1.0:
         kd, best, ladders = damping
         tried = "; ".join(f"kd_y {k:g}: s = {_flown(r)}" for k, r in ladders)
-        lp = (f"  linear_pid:\n    kd_y: {kd:g}\n    time_scale: {best.time_scale:g}\n"
+        lp = (f"  linear_pid:\n    kd_y: {kd:g}\n    time_scale_y: {best.time_scale:g}\n"
               f"    found_by: \"the same experiment with {tried}\"\n")
     return ("outer_loop:   # written by `aapf-aircraft tune` (harness/autopilot/outer_tune.py): measure again, "
             "do not edit\n"

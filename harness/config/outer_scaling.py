@@ -87,11 +87,11 @@ def flown_time_scale(aircraft: str, heading_tau_s: float) -> tuple[float, bool]:
 
 
 def linear_pid_damping(aircraft: str, heading_tau_s: float) -> tuple[float, float] | None:
-    """``(kd_y, s)``: the linear PID's lateral velocity gain and time scale measured with it
-    (``outer_loop.linear_pid`` of the declaration, for this heading hold), else None."""
+    """``(kd_y, s_y)``: the linear PID's lateral velocity gain and the lateral axis's time scale
+    measured with it (``outer_loop.linear_pid`` of the declaration, for this heading hold), else None."""
     outer = _measured(aircraft, heading_tau_s)
     lp = outer.linear_pid if outer is not None else None
-    return (lp.kd_y, lp.time_scale) if lp is not None else None
+    return (lp.kd_y, lp.time_scale_y) if lp is not None else None
 
 
 def flies_the_model(backend: Any) -> bool:
@@ -128,9 +128,9 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
     s, measured = flown_time_scale(aircraft, tau)
     kind = (controller or {}).get("type") or DEFAULT_CONTROLLER
     damping = linear_pid_damping(aircraft, tau) if kind == "linear_pid" else None
-    if damping is not None and _damp_linear_pid(data, damping[0], given, aircraft, notes):
-        s = damping[1]
-    if s == 1.0:
+    # the lateral axis at the time scale measured with its kd_y; the others at time_scale
+    s_y = damping[1] if damping is not None and _damp_linear_pid(data, damping[0], given, aircraft, notes) else s
+    if s == 1.0 and s_y == 1.0:
         return
     try:
         spec = controller_spec(kind)
@@ -149,7 +149,7 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
         old = node.get(name, spec.config.model_fields[name].default)
         if not isinstance(old, (int, float)) or isinstance(old, bool):
             continue  # validation reports it
-        new = scaled_gain(float(old), power, s)
+        new = scaled_gain(float(old), power, s_y if name.endswith("_y") else s)
         if new != old:
             node[name] = new
             changed.append(f"{name} {old:g} -> {new:g}")
@@ -157,7 +157,9 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
         why = (f"x {s:.4g}, measured on the model for its heading hold of {tau:g} s (outer_loop of its declaration; "
                f"tau / {REFERENCE_HEADING_TAU_S:g} s would be x {time_scale(tau):.4g})" if measured else
                f"{tau:g} s, x {s:.4g} the {REFERENCE_HEADING_TAU_S:g} s the gains were tuned on")
-        notes.append(f"outer loop: at the time scale of {aircraft}'s heading hold ({why}): " + ", ".join(changed))
+        lateral = f"; the lateral axis x {s_y:.4g}, measured with its kd_y" if s_y != s else ""
+        notes.append(f"outer loop: at the time scale of {aircraft}'s heading hold ({why}{lateral}): "
+                     + ", ".join(changed))
 
 
 def _damp_linear_pid(data: dict, kd_y: float, given: Sequence[tuple[str, ...]], aircraft: str,

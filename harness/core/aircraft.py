@@ -247,10 +247,11 @@ class Envelope(ConfigModel):
 
 class LinearPidOuter(ConfigModel):
     """The linear PID's lateral velocity gain ``kd_y`` [-] measured on the model by the same
-    crosswind experiment, and the time scale measured with it (flown by ``linear_pid`` only)."""
+    crosswind experiment, and the time scale of its lateral gains (``kp_y``, ``ki_y``) measured
+    with it (flown by ``linear_pid`` only; its other axes fly ``time_scale``)."""
 
     kd_y: Annotated[float, Number, Field(ge=0.0, le=20.0, allow_inf_nan=False)]
-    time_scale: Annotated[float, Number, Field(ge=1.0, le=100.0, allow_inf_nan=False)]
+    time_scale_y: Annotated[float, Number, Field(ge=1.0, le=100.0, allow_inf_nan=False)]
     found_by: str = "declared"
 
 
