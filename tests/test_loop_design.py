@@ -11,6 +11,8 @@ import pytest
 from hypothesis import assume, given, settings, strategies as st
 
 from harness.autopilot import loop_design as ld
+from harness.autopilot.inner_design import _meets
+from harness.core.autopilot_design import AutopilotDesign
 
 
 def _poles_damping(poly: list[float]) -> tuple[float, float]:
@@ -129,6 +131,23 @@ def test_margins_of_hand_cases():
     m = ld.margins(ld.delay(0.1) * ct.tf([1.0], [1.0, 0.0]))
     assert m.phase_margin_deg == pytest.approx(90 - math.degrees(0.1), abs=1e-6)
     assert m.gain_margin_db == pytest.approx(20 * math.log10(math.pi / 0.2), abs=1e-6)
+
+
+def test_a_loop_below_unit_gain_everywhere_has_an_infinite_phase_margin_not_nan():
+    # 0.5/(s + 1): |L| <= 0.5, no gain crossover; the closed loop s + 1.5 is stable
+    m = ld.margins(ct.tf([0.5], [1.0, 1.0]))
+    assert math.isnan(m.crossover_radps) and m.phase_margin_deg == math.inf and m.closed_loop_stable
+    assert _meets(m, AutopilotDesign())
+
+
+def test_an_unstable_closed_loop_is_never_met_whatever_the_crossings_say():
+    # 0.5/(s - 1): no crossover either, but the closed loop s - 0.5 grows
+    m = ld.margins(ct.tf([0.5], [1.0, -1.0]))
+    assert m.phase_margin_deg == math.inf and not m.closed_loop_stable
+    assert not _meets(m, AutopilotDesign())
+    # 2/(s - 1): crosses at sqrt(3) with the closed loop s + 1 stable (a gain above 1 stabilises it)
+    m = ld.margins(ct.tf([2.0], [1.0, -1.0]))
+    assert m.closed_loop_stable and m.crossover_radps == pytest.approx(math.sqrt(3.0), abs=1e-6)
 
 
 def test_the_frame_delay_is_exact_to_the_frame_rates_nyquist_frequency():

@@ -34,7 +34,8 @@ class LoopResult:
 
 
 def _meets(m: ld.Margins, design: AutopilotDesign) -> bool:
-    return (math.isfinite(m.phase_margin_deg) and m.phase_margin_deg >= design.margins.phase_deg
+    # nan (no phase margin to read) compares false: not met
+    return (m.closed_loop_stable and m.phase_margin_deg >= design.margins.phase_deg
             and m.gain_margin_db >= design.margins.gain_db)
 
 
@@ -52,7 +53,10 @@ def _search(start_radps: float, declared: bool, build: Callable[[float], tuple[l
 
 
 def _margins_text(m: ld.Margins) -> str:
-    return f"crossover {m.crossover_radps:.3g} rad/s, PM {m.phase_margin_deg:.0f} deg, GM {m.gain_margin_db:.1f} dB"
+    crossover = (f"crossover {m.crossover_radps:.3g} rad/s" if math.isfinite(m.crossover_radps)
+                 else "no gain crossover")
+    unstable = "" if m.closed_loop_stable else "; the closed loop is unstable"
+    return f"{crossover}, PM {m.phase_margin_deg:.0f} deg, GM {m.gain_margin_db:.1f} dB{unstable}"
 
 
 def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, float] | None = None

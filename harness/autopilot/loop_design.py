@@ -61,12 +61,14 @@ class Pid:
 class Margins:
     """Stability margins of one loop: gain crossover [rad/s], phase margin [deg] there, gain
     margin [dB] at the phase crossover [rad/s] (inf and nan where the phase never reaches
-    -180 deg with the gain below 1)."""
+    -180 deg with the gain below 1); with no gain crossover the crossover is nan and the phase
+    margin inf (the gain below 1 everywhere) or nan; and whether the closed loop is stable."""
 
     crossover_radps: float
     phase_margin_deg: float
     gain_margin_db: float
     phase_crossover_radps: float
+    closed_loop_stable: bool = True
 
 
 def design_roll(a_phi1: float, a_phi2: float, omega_radps: float, zeta: float,
@@ -278,17 +280,30 @@ def margins(loop: Loop) -> Margins:
     crossings where ``|L| > 1``, at low frequency with an integrator, bound how far the gain may
     fall instead and are not reported)."""
     gm, pm, _, w180, wc, _ = ct.stability_margins(loop, returnall=True)
+    stable = closed_loop_stable(loop)
     if len(wc) == 0:
-        w_c, phase_margin = math.nan, math.nan
+        # |L| never reaches 1: below it everywhere there is no phase to lose (python-control's
+        # convention, an infinite margin); above it everywhere there is no margin to give
+        below = abs(complex(loop(1j))) < 1.0
+        w_c, phase_margin = math.nan, (math.inf if below else math.nan)
     else:
         i = int(np.argmax(wc))
         w_c, phase_margin = float(wc[i]), float(pm[i])
     above = [(float(g), float(w)) for g, w in zip(gm, w180)
              if g > 1.0 and (math.isnan(w_c) or w > w_c * 0.999)]
     if not above:
-        return Margins(w_c, phase_margin, math.inf, math.nan)
+        return Margins(w_c, phase_margin, math.inf, math.nan, stable)
     g, w = min(above)
-    return Margins(w_c, phase_margin, 20.0 * math.log10(g), w)
+    return Margins(w_c, phase_margin, 20.0 * math.log10(g), w, stable)
+
+
+def closed_loop_stable(loop: Loop) -> bool:
+    """Whether the loop closed with unit negative feedback has every pole in the left half plane:
+    what the margins read from the Bode crossings assume, and do not show for a loop that is
+    unstable when open (an unstable airframe's, or a too weak loop's)."""
+    poles = ct.poles(ct.feedback(loop, 1))
+    # a pole at the origin cancelled to rounding (an integrator's against a plant's zero) is not growth
+    return bool(np.all(poles.real <= 1e-9 * max(1.0, float(np.max(np.abs(poles)))) ))
 
 
 def _positive(**values: float) -> None:
