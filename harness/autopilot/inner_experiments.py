@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from harness.autopilot import inner_identify as ii
+from harness.autopilot import inner_identify as ii, pitch_fcs
 from harness.autopilot.inner_design import FEEDS, GA, airframe_settings, design_loops
 from harness.backends import properties as jp
 from harness.backends.base import InitialConditions
@@ -33,13 +33,18 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     rud, rud_step = actuator(jp.RUDDER_CMD, "rudder_rad", "rudder") if has_rudder else (None, 0.05)
     roll = ii.fit_roll(ii._record(backend, flight, jp.AILERON_CMD, ii.doublet(2.0 * ail_step, 0.5), 2.0,
                                   engaged=False))
-    pitch = ii.fit_pitch(ii._record(backend, flight, jp.ELEVATOR_CMD, ii.doublet(2.0 * elev_step, 0.5), 2.0,
-                                    engaged=False))
+    doublet = ii._record(backend, flight, jp.ELEVATOR_CMD, ii.doublet(2.0 * elev_step, 0.5), 2.0, engaged=False)
+    pitch = ii.fit_pitch(doublet)
+    fcs = pitch_fcs.surface_feedback(doublet, elev)
+    if fcs is not None:  # a fly-by-wire: the plant the command drives
+        pitch, elev = pitch_fcs.fold(pitch, fcs)
     backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, flight.airspeed_mps), flight.limits())
     qbar = backend.get_property(jp.QBAR) * PA_PER_PSF
     plants = ii.Plants(flight.airspeed_mps, flight.alt_m, qbar, backend.dt_s, ail, elev, rud, roll, pitch, None, None,
                        span_m=backend.get_property(jp.WING_SPAN) * jp.M_PER_FT,
-                       elevator_per_cl_rad=_elevator_per_cl(backend, flight),
+                       # the trimmed surfaces of a fly-by-wire are its integrator's, not the command's:
+                       # the lift feed-forward is left off
+                       elevator_per_cl_rad=_elevator_per_cl(backend, flight) if fcs is None else 0.0,
                        chord_m=backend.get_property(jp.WING_CHORD) * jp.M_PER_FT)
     air = airframe_settings(plants, has_rudder)
     _, gains, problems = design_loops(plants, design)

@@ -1,0 +1,49 @@
+"""The pitch loop of ``aapf-aircraft tune``: the plant seen from the command where the FCS feeds
+the state back to the elevator (a fly-by-wire), the verifying step's direction, and the retries
+that close in on a bandwidth instead of alternating."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from harness.autopilot import inner_identify as ii, pitch_fcs
+
+DT = 1.0 / 120.0
+A1, A2, A3, Z = 0.68, -0.24, -2.24, 0.9  # a statically unstable airframe (a_th2 < 0), as the f16's
+
+
+def _doublet_record(surface) -> ii.Record:
+    """A 2 s elevator-command doublet of 0.1 on the bare pitch plant, the surface ``surface(u, q,
+    alpha)``, integrated as the fit's increments (``x[k+1] = x[k] + dt (A x[k] + B d[k])``)."""
+    n = 240
+    u = np.array([0.1 if k * DT < 0.5 else (-0.1 if k * DT < 1.0 else 0.0) for k in range(n + 1)])
+    u[0] = 0.0
+    q, alpha, de = np.zeros(n + 1), np.zeros(n + 1), np.zeros(n + 1)
+    for k in range(n + 1):
+        de[k] = surface(u[k], q[k], alpha[k])
+        if k < n:
+            q[k + 1] = q[k] + DT * (-A1 * q[k] - A2 * alpha[k] + A3 * de[k])
+            alpha[k + 1] = alpha[k] + DT * (q[k] - Z * alpha[k])
+    return {"time_s": np.arange(n + 1) * DT, "u": u, "q_radps": q, "alpha_rad": alpha, "elevator_rad": de}
+
+
+def test_a_surface_that_follows_the_command_leaves_the_plant_as_fitted():
+    rec = _doublet_record(lambda u, q, a: 0.35 * u)
+    assert pitch_fcs.surface_feedback(rec, ii.Actuator(0.35, 0.0)) is None
+
+
+def test_a_fly_by_wire_is_folded_into_the_plant_the_command_drives():
+    g_u, g_q, g_a = 0.3, 0.7, 1.1
+    rec = _doublet_record(lambda u, q, a: g_u * u + g_q * q + g_a * a)
+    bare = ii.fit_pitch(rec)
+    assert (bare.a_th1, bare.a_th2, bare.a_th3) == pytest.approx((A1, A2, A3), rel=1e-6)
+    # the actuator a command step measured with the FCS pulling the surface back
+    fb = pitch_fcs.surface_feedback(rec, ii.Actuator(0.055, 0.155))
+    assert fb is not None
+    assert (fb.per_command_rad, fb.per_q_s, fb.per_alpha, fb.tau_s) == pytest.approx((g_u, g_q, g_a, 0.0), abs=1e-6)
+    plant, actuator = pitch_fcs.fold(bare, fb)
+    # q' = -(a1 - a3 g_q) q - (a2 - a3 g_a) alpha + a3 g_u u: stable in alpha once folded
+    assert plant.a_th1 == pytest.approx(A1 - A3 * g_q) and plant.a_th2 == pytest.approx(A2 - A3 * g_a)
+    assert plant.a_th2 > 0.0 and plant.a_th3 == bare.a_th3
+    assert actuator == ii.Actuator(pytest.approx(g_u), 0.0)
