@@ -4,10 +4,13 @@ that close in on a bandwidth instead of alternating."""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
 from harness.autopilot import inner_identify as ii, pitch_fcs
+from harness.autopilot.inner_verify import PITCH_STEP_DEG, pitch_step
 
 DT = 1.0 / 120.0
 A1, A2, A3, Z = 0.68, -0.24, -2.24, 0.9  # a statically unstable airframe (a_th2 < 0), as the f16's
@@ -47,3 +50,16 @@ def test_a_fly_by_wire_is_folded_into_the_plant_the_command_drives():
     assert plant.a_th1 == pytest.approx(A1 - A3 * g_q) and plant.a_th2 == pytest.approx(A2 - A3 * g_a)
     assert plant.a_th2 > 0.0 and plant.a_th3 == bare.a_th3
     assert actuator == ii.Actuator(pytest.approx(g_u), 0.0)
+
+
+def test_the_pitch_step_goes_up_where_there_is_room():
+    assert pitch_step(math.radians(2.0), math.radians(15.0), -0.1) == PITCH_STEP_DEG
+
+
+def test_the_pitch_step_goes_down_near_the_pitch_limit_or_the_elevator_stop():
+    # f16 at 72 m/s: 14.4 deg of trimmed pitch against the 15 deg limit
+    assert pitch_step(math.radians(14.4), math.radians(15.0), -0.3) == -PITCH_STEP_DEG
+    # 787-8 at 94 m/s: the trimmed elevator at -0.94, 6 % of its travel from the nose-up stop
+    assert pitch_step(math.radians(8.0), math.radians(15.0), -0.94) == -PITCH_STEP_DEG
+    # cramped both ways, and down more so: up
+    assert pitch_step(math.radians(13.0), math.radians(15.0), 0.95) == PITCH_STEP_DEG

@@ -13,6 +13,7 @@ import numpy as np
 from harness.autopilot import inner_identify as ii, loop_design as ld
 from harness.autopilot.inner_design import GA, LoopResult
 from harness.autopilot.inner_experiments import _props
+from harness.backends import properties as jp
 from harness.backends.base import InitialConditions
 from harness.core.autopilot_design import AutopilotDesign
 
@@ -45,6 +46,28 @@ def airspeed_step(v_mps: float, trim_throttle: float, throttle_per_mps: float,
     return math.copysign(max(round(abs(size), 1), 0.1), size)
 
 
+PITCH_STEP_DEG = 3.0
+PITCH_LIMIT_PAD_DEG = 1.0  # the step's target at least this far inside the autopilot's pitch limit
+ELEVATOR_ROOM = 0.25  # the trimmed elevator at least this far (of the command's -1..1) from its nose-up stop
+
+
+def pitch_step(trim_pitch_rad: float, pitch_limit_rad: float, elevator_own_norm: float) -> float:
+    """The verifying pitch step [deg], signed: up, unless its target passes the autopilot's pitch
+    limit (less :data:`PITCH_LIMIT_PAD_DEG`) or the trimmed elevator (the pilot's command and
+    trim in the autopilot's sense, + nose down, -1 its nose-up stop) is within
+    :data:`ELEVATOR_ROOM` of its nose-up stop, and down has more room. Near the stall a model
+    trims at a high pitch with the elevator near full nose-up (f16 at 72 m/s: 14.4 deg against
+    the 15 deg limit; 787-8 at 94 m/s: elevator -0.94), where a step up is cut at the limit or
+    the stop and measures neither the loop nor its settling."""
+    limit = math.degrees(pitch_limit_rad) - PITCH_LIMIT_PAD_DEG
+    trim = math.degrees(trim_pitch_rad)
+    up_room, down_room = limit - trim, trim + limit
+    cramped = up_room < PITCH_STEP_DEG or elevator_own_norm + 1.0 < ELEVATOR_ROOM
+    if cramped and min(down_room, 1.0 - elevator_own_norm) > min(up_room, elevator_own_norm + 1.0):
+        return -PITCH_STEP_DEG
+    return PITCH_STEP_DEG
+
+
 def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: AutopilotDesign,
            taus: Mapping[str, float], throttle_per_mps: float = 0.0,
            envelope: tuple[float, float] | None = None, only: tuple[str, ...] = ()) -> list[StepCheck]:
@@ -55,7 +78,9 @@ def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: Au
     slow = design.max_settle_s + 2.0  # long enough to see a step settle too late
     for name, size, seconds in (("heading", 10.0, 4.0 + 8.0 * taus["heading"]),
                                 ("heading", 60.0, 8.0 + 8.0 * taus["heading"]),
-                                ("pitch", 3.0, max(3.0 + 8.0 * taus["pitch"], slow)),
+                                # at most twice the slowest allowed: the pitch held for minutes climbs a large
+                # aircraft through a kilometre (B747: 3 deg for 330 s), whose drift is the outer loop's
+                ("pitch", PITCH_STEP_DEG, min(max(3.0 + 8.0 * taus["pitch"], slow), 2.0 * slow)),
                                 ("airspeed", math.nan, max(5.0 + 8.0 * taus["airspeed"], slow))):
         if only and name not in only:
             continue
@@ -64,6 +89,18 @@ def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: Au
             backend.set_property(prop, value)
         if name == "airspeed":
             size = airspeed_step(v, trim.throttle, throttle_per_mps, envelope)
+        elif name == "pitch":
+            own = settings.get(GA.ELEVATOR_SIGN.name, 1.0) * (backend.get_property(jp.ELEVATOR_CMD)
+                                                               + backend.get_property(jp.PITCH_TRIM_CMD))
+            size = pitch_step(trim.pitch_rad, flight.limits().pitch_limit_rad, own)
+            if size < 0.0:  # started as high above the tuning altitude as the step will descend
+                alt_m = flight.alt_m + v * math.sin(math.radians(-size)) * seconds
+                high = backend.initialize(InitialConditions(52.0, 21.0, alt_m, 0.0, v), flight.limits())
+                # where it does not trim up there: from the tuning altitude after all
+                trim = high if high.ok else backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, v),
+                                                               flight.limits())
+                for prop, value in _props(settings).items():
+                    backend.set_property(prop, value)
         sign, size = math.copysign(1.0, size), abs(size)
         sp = {"heading_rad": backend.state().heading_rad, "pitch_rad": trim.pitch_rad,
               "airspeed_mps": trim.airspeed_mps}
