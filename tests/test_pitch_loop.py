@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from harness.autopilot import inner_identify as ii, pitch_fcs
+from harness.autopilot.inner_tune import _untried
 from harness.autopilot.inner_verify import PITCH_STEP_DEG, pitch_step
 
 DT = 1.0 / 120.0
@@ -63,3 +64,8 @@ def test_the_pitch_step_goes_down_near_the_pitch_limit_or_the_elevator_stop():
     assert pitch_step(math.radians(8.0), math.radians(15.0), -0.94) == -PITCH_STEP_DEG
     # cramped both ways, and down more so: up
     assert pitch_step(math.radians(13.0), math.radians(15.0), 0.95) == PITCH_STEP_DEG
+
+
+def test_a_retry_closes_in_instead_of_returning_to_a_bandwidth_that_failed():
+    assert _untried(1.0, 0.7, [1.0]) == 0.7
+    assert _untried(5.42, 3.79, [3.79, 5.42]) == pytest.approx(math.sqrt(5.42 * 3.79))

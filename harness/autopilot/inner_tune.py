@@ -92,6 +92,7 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
         else:
             choices.append(f"not verified at {v:g} m/s: the model does not trim there")
     previous: dict[str, float] = {}
+    tried: dict[str, list[float]] = {}  # each loop's bandwidths designed so far
     for attempt in range(RETRIES + 1):
         loops, gains, problems = design_loops(plants, design, start)
         settings = {**air, **gains, **feeds}
@@ -106,6 +107,8 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             steps[(airspeed_mps, c.name, round(abs(c.size)) if c.name == "heading" else 0)] = c
         failed = [c for c in steps.values() if not c.ok]
         bws = {lp.loop: lp.bandwidth_radps for lp in loops}
+        for loop, w in bws.items():
+            tried.setdefault(loop, []).append(w)
         retry = {}
         for c in failed:
             if c.name in retry:
@@ -114,7 +117,8 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             if c.name not in automatic or automatic[c.name] is not None or attempt == RETRIES:
                 continue
             slow = math.isfinite(c.settle_s) and c.overshoot <= design.max_overshoot
-            retry[c.name] = bws[c.name] / RETRY_FACTOR if slow else bws[c.name] * RETRY_FACTOR
+            retry[c.name] = _untried(bws[c.name], bws[c.name] / RETRY_FACTOR if slow else bws[c.name] * RETRY_FACTOR,
+                                     tried.setdefault(c.name, []))
             choices.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s with "
                            f"{bws[c.name]:.3g} rad/s: designed again at {retry[c.name]:.3g} rad/s")
         if not retry:
@@ -131,6 +135,15 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             across += [f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s" for c in checks if not c.ok]
     order = list(steps.values())  # by speed as flown (the tuning speed first), each in verify's order
     return Tuning(plants, tuple(loops), tuple(order), settings, tuple(problems), feeds, tuple(choices), tuple(across))
+
+
+def _untried(current: float, proposed: float, tried: list[float]) -> float:
+    """``proposed``, or where a design at it failed already (a step too slow at one bandwidth and
+    unsettled at the next, wrightFlyer1903's pitch at 3.79 and 5.42 rad/s), the geometric middle
+    between it and ``current``: the retries close in instead of alternating."""
+    if any(abs(proposed / w - 1.0) < 0.01 for w in tried if w > 0.0):
+        return math.sqrt(current * proposed)
+    return proposed
 
 
 def _loop_of(prop: str) -> str:
