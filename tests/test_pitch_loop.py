@@ -69,3 +69,60 @@ def test_the_pitch_step_goes_down_near_the_pitch_limit_or_the_elevator_stop():
 def test_a_retry_closes_in_instead_of_returning_to_a_bandwidth_that_failed():
     assert _untried(1.0, 0.7, [1.0]) == 0.7
     assert _untried(5.42, 3.79, [3.79, 5.42]) == pytest.approx(math.sqrt(5.42 * 3.79))
+
+
+class _PitchOnly:
+    """A backend whose pitch follows its setpoint in 1 s, trimmed at ``trim_pitch_deg`` whatever
+    the altitude; it keeps the altitudes it was trimmed at and the frames it flew."""
+
+    dt_s = 0.1
+
+    def __init__(self, trim_pitch_deg: float) -> None:
+        self.trim_pitch = math.radians(trim_pitch_deg)
+        self.altitudes: list[float] = []
+        self.frames = 0
+        self.pitch = self.setpoint = self.trim_pitch
+
+    def initialize(self, ic, limits):
+        from harness.backends.base import TrimReport
+
+        self.altitudes.append(ic.alt_m)
+        self.pitch = self.setpoint = self.trim_pitch
+        self.frames = 0
+        return TrimReport(True, ic.airspeed_mps, 0.0, self.trim_pitch, 0.5, -0.2)
+
+    def set_property(self, prop, value) -> None:
+        pass
+
+    def get_property(self, prop) -> float:
+        return 0.0
+
+    def set_setpoints(self, heading_rad: float, pitch_rad: float, airspeed_mps: float) -> None:
+        self.setpoint = pitch_rad
+
+    def step(self) -> None:
+        self.pitch += (self.setpoint - self.pitch) * self.dt_s
+        self.frames += 1
+
+    def state(self):
+        from types import SimpleNamespace
+
+        return SimpleNamespace(pitch_rad=self.pitch, heading_rad=0.0, airspeed_mps=30.0, beta_rad=0.0)
+
+
+def test_a_step_down_starts_as_high_as_it_descends_and_its_record_is_bounded():
+    from harness.autopilot.inner_verify import verify
+    from harness.core.autopilot_design import AutopilotDesign
+
+    design = AutopilotDesign()
+    backend = _PitchOnly(trim_pitch_deg=14.4)  # the f16's at 71.85 m/s, against the 15 deg limit
+    taus = {"heading": 1.0, "pitch": 40.0, "airspeed": 1.0}  # 3 + 8 tau: 323 s
+    (check,) = verify(backend, ii.Flight(30.0, 150.0), {}, design, taus, only=("pitch",))
+    seconds = 2.0 * (design.max_settle_s + 2.0)
+    assert check.size == -PITCH_STEP_DEG and check.ok and check.settle_s < 5.0
+    assert backend.frames == round(seconds / backend.dt_s)
+    # trimmed at the tuning altitude, then again above it by the descent the step makes
+    assert backend.altitudes == [150.0, pytest.approx(150.0 + 30.0 * math.sin(math.radians(3.0)) * seconds)]
+    up = _PitchOnly(trim_pitch_deg=2.0)
+    (check,) = verify(up, ii.Flight(30.0, 150.0), {}, design, taus, only=("pitch",))
+    assert check.size == PITCH_STEP_DEG and up.altitudes == [150.0]
