@@ -126,3 +126,10 @@ def test_a_step_down_starts_as_high_as_it_descends_and_its_record_is_bounded():
     up = _PitchOnly(trim_pitch_deg=2.0)
     (check,) = verify(up, ii.Flight(30.0, 150.0), {}, design, taus, only=("pitch",))
     assert check.size == PITCH_STEP_DEG and up.altitudes == [150.0]
+
+
+def test_a_loop_that_failed_after_retries_says_which_bandwidths_tune_tried():
+    from harness.autopilot.inner_tune import _tried_text
+
+    assert _tried_text({"pitch": [3.79, 5.42, 4.53, 3.79]}, "pitch") == " (designed at 3.79, 5.42, 4.53 rad/s in turn)"
+    assert _tried_text({"pitch": [3.79]}, "pitch") == "" and _tried_text({}, "airspeed") == ""

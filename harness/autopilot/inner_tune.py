@@ -126,7 +126,8 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
         start.update(retry)
     for c in steps.values():
         if not c.ok:
-            problems.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s: {_what_to_try(c.name)}")
+            problems.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s"
+                            f"{_tried_text(tried, c.name)}: {_what_to_try(c.name)}")
     across: list[str] = []
     if not problems:  # the same gains (the autopilot scales them with the dynamic pressure) at both ends
         for f in flights[1:]:
@@ -135,6 +136,12 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             across += [f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s" for c in checks if not c.ok]
     order = list(steps.values())  # by speed as flown (the tuning speed first), each in verify's order
     return Tuning(plants, tuple(loops), tuple(order), settings, tuple(problems), feeds, tuple(choices), tuple(across))
+
+
+def _tried_text(tried: Mapping[str, list[float]], loop: str) -> str:
+    """The bandwidths tune designed the loop at itself, where it retried (else '')."""
+    ws = list(dict.fromkeys(round(w, 3) for w in tried.get(loop, ()) if math.isfinite(w)))
+    return f" (designed at {', '.join(f'{w:.3g}' for w in ws)} rad/s in turn)" if len(ws) > 1 else ""
 
 
 def _untried(current: float, proposed: float, tried: list[float]) -> float:
