@@ -133,3 +133,41 @@ def test_a_loop_that_failed_after_retries_says_which_bandwidths_tune_tried():
 
     assert _tried_text({"pitch": [3.79, 5.42, 4.53, 3.79]}, "pitch") == " (designed at 3.79, 5.42, 4.53 rad/s in turn)"
     assert _tried_text({"pitch": [3.79]}, "pitch") == "" and _tried_text({}, "airspeed") == ""
+
+
+def test_a_redesign_that_gives_the_same_gains_is_not_retried(monkeypatch):
+    """A pitch step that never settles is designed again lower, but below the airframe's own
+    frequency the design is the floor's every time (787-8 at 93.81 m/s: 1.69, 1.18, 0.83 and
+    0.58 rad/s all gave kp 0.116): tune stops there and says so."""
+    import harness.backends.jsbsim as jsb
+    from harness.autopilot import inner_tune as it
+    from harness.autopilot.inner_design import LoopResult
+    from harness.autopilot.inner_verify import StepCheck
+    from harness.autopilot.loop_design import Margins
+    from harness.backends import properties as jp
+    from harness.core.autopilot_design import AutopilotDesign
+
+    floor = 1.72
+    designed: list[float] = []
+
+    def design_loops(plants, design, start):
+        w = start.get("pitch", 2.42)
+        designed.append(w)
+        kp = max(w, floor) ** 2 - 2.68  # the gains of max(w, floor): the same below the floor
+        m = Margins(1.0, 60.0, 20.0, 10.0)
+        return [LoopResult("pitch", {jp.GENERIC_AP.PITCH_KP.name: kp}, "", m, True, w)], \
+            {jp.GENERIC_AP.PITCH_KP.name: kp}, []
+
+    def verify(backend, flight, settings, design, taus, per_mps, envelope, only=()):
+        return [StepCheck("pitch", 3.0, math.nan, 0.0, False, 0.0, flight.airspeed_mps)] if "pitch" in only else []
+
+    monkeypatch.setattr(jsb, "JSBSimBackend", lambda **kw: object())
+    monkeypatch.setattr(it, "identify", lambda *a: (type("P", (), {"airspeed": None})(), {}))
+    monkeypatch.setattr(it, "crossfeeds", lambda p: {})
+    monkeypatch.setattr(it, "_taus", lambda *a: {})
+    monkeypatch.setattr(it, "design_loops", design_loops)
+    monkeypatch.setattr(it, "verify", verify)
+    t = it.tune("x", None, 93.81, 150.0, AutopilotDesign(), has_rudder=True)
+    # 2.42, then 1.69 (the floor's gains), then 1.18: the floor's again, and no further
+    assert designed == [2.42, pytest.approx(2.42 * 0.7), pytest.approx(2.42 * 0.49)]
+    assert "not retried" in t.choices[-1] and t.problems and "in turn" in t.problems[0]

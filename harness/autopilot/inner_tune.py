@@ -93,6 +93,8 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             choices.append(f"not verified at {v:g} m/s: the model does not trim there")
     previous: dict[str, float] = {}
     tried: dict[str, list[float]] = {}  # each loop's bandwidths designed so far
+    stuck: set[str] = set()  # the loops whose redesign gave the same gains
+    retry: dict[str, float] = {}
     for attempt in range(RETRIES + 1):
         loops, gains, problems = design_loops(plants, design, start)
         settings = {**air, **gains, **feeds}
@@ -100,6 +102,10 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             return Tuning(plants, tuple(loops), (), settings, tuple(problems), feeds, tuple(choices))
         changed = tuple(n for n in ("heading", "pitch", "airspeed")
                         if any(previous.get(k) != v for k, v in gains.items() if _loop_of(k) == n))
+        for n in sorted(set(retry) - set(changed)):  # retry: the loops the last attempt redesigned
+            # a pitch bandwidth below the airframe's own frequency designs the gains of the floor again
+            stuck.add(n)
+            choices.append(f"{n}: the design at {start[n]:.3g} rad/s has the gains of the one before: not retried")
         previous = dict(gains)
         taus = _taus(plants, loops, gains)
         for c in verify(backend, flight, settings, design, taus, per_mps, envelope, changed):
@@ -111,7 +117,7 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             tried.setdefault(loop, []).append(w)
         retry = {}
         for c in failed:
-            if c.name in retry:
+            if c.name in retry or c.name in stuck:
                 continue
             automatic = {"pitch": design.pitch.bandwidth_radps, "airspeed": design.airspeed.bandwidth_radps}
             if c.name not in automatic or automatic[c.name] is not None or attempt == RETRIES:
