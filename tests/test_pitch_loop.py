@@ -120,12 +120,23 @@ def test_a_step_down_starts_as_high_as_it_descends_and_its_record_is_bounded():
     (check,) = verify(backend, ii.Flight(30.0, 150.0), {}, design, taus, only=("pitch",))
     seconds = 2.0 * (design.max_settle_s + 2.0)
     assert check.size == -PITCH_STEP_DEG and check.ok and check.settle_s < 5.0
+    assert check.note == "stepped down: trimmed at 14.4 deg of pitch against the 15 deg limit"
     assert backend.frames == round(seconds / backend.dt_s)
     # trimmed at the tuning altitude, then again above it by the descent the step makes
     assert backend.altitudes == [150.0, pytest.approx(150.0 + 30.0 * math.sin(math.radians(3.0)) * seconds)]
     up = _PitchOnly(trim_pitch_deg=2.0)
     (check,) = verify(up, ii.Flight(30.0, 150.0), {}, design, taus, only=("pitch",))
-    assert check.size == PITCH_STEP_DEG and up.altitudes == [150.0]
+    assert check.size == PITCH_STEP_DEG and up.altitudes == [150.0] and check.note == ""
+
+
+def test_a_failed_step_down_says_what_left_no_room_up():
+    from harness.autopilot.inner_verify import StepCheck, _step_problem, pitch_step_note
+    from harness.core.autopilot_design import AutopilotDesign
+
+    note = pitch_step_note(math.radians(8.0), math.radians(15.0), -0.94)
+    assert note == "stepped down: the trimmed elevator at -0.94, near its nose-up stop (-1)"
+    s = StepCheck("pitch", -3.0, math.nan, 0.08, False, 0.0, 93.81, note)
+    assert _step_problem(s, AutopilotDesign()) == f"the -3 step never settled within 5 % ({note})"
 
 
 def test_a_loop_that_failed_after_retries_says_which_bandwidths_tune_tried():

@@ -30,6 +30,7 @@ class StepCheck:
     ok: bool
     max_beta_deg: float = math.nan
     airspeed_mps: float = math.nan  # the trimmed speed it was flown from
+    note: str = ""  # why the step went the way it did, where not the usual one
 
 
 def airspeed_step(v_mps: float, trim_throttle: float, throttle_per_mps: float,
@@ -68,6 +69,14 @@ def pitch_step(trim_pitch_rad: float, pitch_limit_rad: float, elevator_own_norm:
     return PITCH_STEP_DEG
 
 
+def pitch_step_note(trim_pitch_rad: float, pitch_limit_rad: float, elevator_own_norm: float) -> str:
+    """Why :func:`pitch_step` stepped down: the limit that leaves no room up."""
+    if math.degrees(pitch_limit_rad) - PITCH_LIMIT_PAD_DEG - math.degrees(trim_pitch_rad) < PITCH_STEP_DEG:
+        return (f"stepped down: trimmed at {math.degrees(trim_pitch_rad):.1f} deg of pitch against the "
+                f"{math.degrees(pitch_limit_rad):g} deg limit")
+    return f"stepped down: the trimmed elevator at {elevator_own_norm:+.2f}, near its nose-up stop (-1)"
+
+
 def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: AutopilotDesign,
            taus: Mapping[str, float], throttle_per_mps: float = 0.0,
            envelope: tuple[float, float] | None = None, only: tuple[str, ...] = ()) -> list[StepCheck]:
@@ -84,6 +93,7 @@ def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: Au
                                 ("airspeed", math.nan, max(5.0 + 8.0 * taus["airspeed"], slow))):
         if only and name not in only:
             continue
+        note = ""
         trim = backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, v), flight.limits())
         for prop, value in _props(settings).items():
             backend.set_property(prop, value)
@@ -94,6 +104,7 @@ def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: Au
                                                                + backend.get_property(jp.PITCH_TRIM_CMD))
             size = pitch_step(trim.pitch_rad, flight.limits().pitch_limit_rad, own)
             if size < 0.0:  # started as high above the tuning altitude as the step will descend
+                note = pitch_step_note(trim.pitch_rad, flight.limits().pitch_limit_rad, own)
                 alt_m = flight.alt_m + v * math.sin(math.radians(-size)) * seconds
                 high = backend.initialize(InitialConditions(52.0, 21.0, alt_m, 0.0, v), flight.limits())
                 # where it does not trim up there: from the tuning altitude after all
@@ -126,7 +137,7 @@ def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: Au
         over = max(0.0, max(values) - size) / size
         ok = (math.isfinite(settle) and over <= design.max_overshoot
               and (name == "heading" or settle <= design.max_settle_s))
-        out.append(StepCheck(name, sign * size, settle, over, ok, math.degrees(beta), v))
+        out.append(StepCheck(name, sign * size, settle, over, ok, math.degrees(beta), v, note))
     return out
 
 
@@ -164,4 +175,4 @@ def _step_problem(s: StepCheck, design: AutopilotDesign) -> str:
         why = f"overshot by {s.overshoot:.0%} (at most {design.max_overshoot:.0%})"
     else:
         why = f"settled in {s.settle_s:.0f} s (at most {design.max_settle_s:g}, autopilot.design.max_settle_s)"
-    return f"the {s.size:g} step {why}"
+    return f"the {s.size:g} step {why}" + (f" ({s.note})" if s.note else "")
