@@ -92,6 +92,9 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
         else:
             choices.append(f"not verified at {v:g} m/s: the model does not trim there")
     previous: dict[str, float] = {}
+    tried: dict[str, list[float]] = {}  # each loop's bandwidths designed so far
+    stuck: set[str] = set()  # the loops whose redesign gave the same gains
+    retry: dict[str, float] = {}
     for attempt in range(RETRIES + 1):
         loops, gains, problems = design_loops(plants, design, start)
         settings = {**air, **gains, **feeds}
@@ -99,6 +102,10 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             return Tuning(plants, tuple(loops), (), settings, tuple(problems), feeds, tuple(choices))
         changed = tuple(n for n in ("heading", "pitch", "airspeed")
                         if any(previous.get(k) != v for k, v in gains.items() if _loop_of(k) == n))
+        for n in sorted(set(retry) - set(changed)):  # retry: the loops the last attempt redesigned
+            # a pitch bandwidth below the airframe's own frequency designs the gains of the floor again
+            stuck.add(n)
+            choices.append(f"{n}: the design at {start[n]:.3g} rad/s has the gains of the one before: not retried")
         previous = dict(gains)
         taus = _taus(plants, loops, gains)
         for c in verify(backend, flight, settings, design, taus, per_mps, envelope, changed):
@@ -106,15 +113,18 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             steps[(airspeed_mps, c.name, round(abs(c.size)) if c.name == "heading" else 0)] = c
         failed = [c for c in steps.values() if not c.ok]
         bws = {lp.loop: lp.bandwidth_radps for lp in loops}
+        for loop, w in bws.items():
+            tried.setdefault(loop, []).append(w)
         retry = {}
         for c in failed:
-            if c.name in retry:
+            if c.name in retry or c.name in stuck:
                 continue
             automatic = {"pitch": design.pitch.bandwidth_radps, "airspeed": design.airspeed.bandwidth_radps}
             if c.name not in automatic or automatic[c.name] is not None or attempt == RETRIES:
                 continue
             slow = math.isfinite(c.settle_s) and c.overshoot <= design.max_overshoot
-            retry[c.name] = bws[c.name] / RETRY_FACTOR if slow else bws[c.name] * RETRY_FACTOR
+            retry[c.name] = _untried(bws[c.name], bws[c.name] / RETRY_FACTOR if slow else bws[c.name] * RETRY_FACTOR,
+                                     tried.setdefault(c.name, []))
             choices.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s with "
                            f"{bws[c.name]:.3g} rad/s: designed again at {retry[c.name]:.3g} rad/s")
         if not retry:
@@ -122,7 +132,8 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
         start.update(retry)
     for c in steps.values():
         if not c.ok:
-            problems.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s: {_what_to_try(c.name)}")
+            problems.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s"
+                            f"{_tried_text(tried, c.name)}: {_what_to_try(c.name)}")
     across: list[str] = []
     if not problems:  # the same gains (the autopilot scales them with the dynamic pressure) at both ends
         for f in flights[1:]:
@@ -131,6 +142,21 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             across += [f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s" for c in checks if not c.ok]
     order = list(steps.values())  # by speed as flown (the tuning speed first), each in verify's order
     return Tuning(plants, tuple(loops), tuple(order), settings, tuple(problems), feeds, tuple(choices), tuple(across))
+
+
+def _tried_text(tried: Mapping[str, list[float]], loop: str) -> str:
+    """The bandwidths tune designed the loop at itself, where it retried (else '')."""
+    ws = list(dict.fromkeys(round(w, 3) for w in tried.get(loop, ()) if math.isfinite(w)))
+    return f" (designed at {', '.join(f'{w:.3g}' for w in ws)} rad/s in turn)" if len(ws) > 1 else ""
+
+
+def _untried(current: float, proposed: float, tried: list[float]) -> float:
+    """``proposed``, or where a design at it failed already (a step too slow at one bandwidth and
+    unsettled at the next, wrightFlyer1903's pitch at 3.79 and 5.42 rad/s), the geometric middle
+    between it and ``current``: the retries close in instead of alternating."""
+    if any(abs(proposed / w - 1.0) < 0.01 for w in tried if w > 0.0):
+        return math.sqrt(current * proposed)
+    return proposed
 
 
 def _loop_of(prop: str) -> str:
