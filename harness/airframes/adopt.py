@@ -18,7 +18,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
 
-from harness.airframes import generic_autopilot, wiring
+from harness.airframes import engine_files, generic_autopilot, wiring
 from harness.airframes.fcs_graph import canonical, find_file, load_model, reached, writers, xml_name
 from harness.airframes.levers import ModelLevers, find_levers, levers_block
 from harness.backends import properties as P
@@ -54,6 +54,7 @@ class Found:
     wired: list[str] = field(default_factory=list)
     redirected: int = 0
     outputs: list[str] = field(default_factory=list)  # the model's own <output> directives, disabled
+    mended: list[str] = field(default_factory=list)  # engine_files' notes on the copied propeller files
     levers: ModelLevers = ModelLevers(False, (), False)  # mixture, propeller, gear
     flightgear: list[str] = field(default_factory=list)  # FlightGear properties read -> the JSBSim ones
     defaults: tuple[str, ...] = ()  # properties read that only FlightGear sets, declared 0
@@ -270,6 +271,10 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
             if src in fcs_files:
                 sub, n = wiring.redirect(src.read_text(encoding="utf-8"), wires, renames)
                 found.redirected += n
+                out.write_text(sub, encoding="utf-8")
+            elif rel.parts[0] == "Engines":
+                sub, note = engine_files.mended_propeller(src.read_text(encoding="utf-8"), src.name)
+                found.mended += [note] if note else []
                 out.write_text(sub, encoding="utf-8")
             else:
                 shutil.copyfile(src, out)

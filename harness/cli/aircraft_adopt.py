@@ -117,6 +117,8 @@ def _build(args: argparse.Namespace, name: str, root: Path, final: Path, staging
     print(f"  engines  {len(found.engines)}: {engines}")
     print(f"  wiring   Systems/aapf_wiring.xml: {found.redirected} reads of the pilot commands "
           "now read pilot + autopilot")
+    for note in found.mended:
+        print(f"  mended   {note}")
     if found.outputs:
         print(f"  outputs  the model's own {', '.join(found.outputs)} disabled (JSBSim would write it on every run)")
     _declare_flightgear_only(name, staging, folder, found, args.source)
