@@ -1,13 +1,21 @@
 """What `aapf-aircraft new` does to the engines of a model whose envelope a plain trim cannot find:
-a propeller file's unitless diameter read as it was meant (harness/airframes/engine_files.py)."""
+a propeller file's unitless diameter read as it was meant (harness/airframes/engine_files.py), a
+turboprop's governed propeller found apart from a piston's and held only once measured
+(harness/airframes/levers.py), and a propeller a failed trim left windmilling counted as stopped
+(harness/backends/jsbsim.py), so the envelope search gives up early."""
 
 from __future__ import annotations
 
+import math
 import xml.etree.ElementTree as ET
 
 import pytest
 
 from harness.airframes.engine_files import PROPELLER_MAX_FT, mended_propeller
+from harness.airframes.levers import find_levers, levers_block
+from harness.backends import engines, properties as jp
+from harness.backends.jsbsim import JSBSimBackend
+from harness.core.aircraft import AircraftSpec
 
 _L410_PROP = "<propeller name='prop'>\n  <diameter>   99 </diameter>\n  <numblades> 3 </numblades>\n</propeller>"
 
@@ -27,3 +35,53 @@ def test_a_unitless_diameter_larger_than_any_propeller_is_read_as_inches():
 ])
 def test_any_other_diameter_is_left_as_written(text):
     assert mended_propeller(text, "p.xml") == (text, "")
+
+
+_GOVERNED = ("<propeller><minpitch>-12</minpitch><maxpitch>45</maxpitch><minrpm>1900</minrpm>"
+             "<maxrpm>2200</maxrpm></propeller>")
+
+
+def _model(tmp_path):
+    (tmp_path / "Engines").mkdir()
+    (tmp_path / "Engines" / "Propeller.xml").write_text(_GOVERNED, encoding="utf-8")
+    return ET.fromstring("<fdm_config><propulsion><engine file='PT6A'><thruster file='Propeller'/></engine>"
+                         "</propulsion></fdm_config>")
+
+
+def test_a_turboprops_governed_propeller_is_left_to_its_governor_until_a_blade_is_measured(tmp_path):
+    found = find_levers(_model(tmp_path), tmp_path, None, ["turboprop"])
+    assert found.turboprop_governed == ("Propeller.xml (pitch -12-45 deg, 1900-2200 rpm)",)
+    assert found.governed == () and not found.mixture  # not a piston's: not held by default
+    assert levers_block(found) == []  # the declaration as before: no levers
+    text = "\n".join(levers_block(found, 9.243, "with its governor it trimmed nowhere"))
+    assert "propeller_blade_deg: 9.243" in text and "of a turboprop" in text and "trimmed nowhere" in text
+
+
+def test_a_turbines_propeller_is_no_lever(tmp_path):
+    found = find_levers(_model(tmp_path), tmp_path, None, ["turbine"])
+    assert found.turboprop_governed == () and found.governed == () and levers_block(found, 9.0) == []
+
+
+def _backend(rpm: float, started_rpm: float, running: float = 1.0, n1: float = 80.0) -> JSBSimBackend:
+    """The adapter's stopped-engine rule on one turboprop's properties, without a model loaded."""
+    spec = AircraftSpec.model_validate({
+        "name": "x", "surfaces": {"aileron_pos": "a", "elevator_pos": "e"}, "autopilot": {"file": "f"},
+        "propulsion": {"engines": ["turboprop"], "start": {"method": "set_running"}}})
+    values = {jp.propeller_rpm(0).name: rpm, jp.engine_running(0).name: running, jp.engine_n1(0).name: n1}
+    b = object.__new__(JSBSimBackend)
+    b.spec = spec
+    b._get = lambda p: values[p.name]  # type: ignore[method-assign]
+    b._model = engines.Model(b._get, lambda p, v: None, lambda p: p.name in values, lambda: None, lambda: None)
+    b._started_rpm = (started_rpm,)
+    return b
+
+
+@pytest.mark.parametrize(("rpm", "started", "stopped"), [
+    (0.0, 1902.0, True),  # the pc7's PT6A after a failed trim: running, N1 68 %, its propeller at rest
+    (112.0, 1902.0, True),  # windmilling
+    (1500.0, 1902.0, False),
+    (0.0, math.nan, False),  # no propeller rpm at the start: the rule does not apply
+    (30000.0, 1902.0, True),  # diverged
+])
+def test_a_propeller_a_failed_trim_left_far_below_its_start_is_a_stopped_engine(rpm, started, stopped):
+    assert _backend(rpm, started)._stopped_engines() == ((0,) if stopped else ())

@@ -1,6 +1,7 @@
 """The levers a JSBSim model has besides the throttle, found in its XML for ``aapf-aircraft new``
 (the declaration's ``propulsion.levers``, :class:`harness.core.aircraft.Levers`): a piston
-engine's mixture and its constant-speed propeller, a retractable gear. No JSBSim here; the blade angle
+engine's mixture and its constant-speed propeller, a turboprop's constant-speed propeller (held
+only where its governor gives no level trim), a retractable gear. No JSBSim here; the blade angle
 a governed propeller is held at is measured on the model afterwards
 (:func:`harness.backends.engines.governed_blade_deg`).
 """
@@ -17,6 +18,9 @@ from harness.airframes.fcs_graph import find_file, xml_name
 # the level-flight range of the targeted light aircraft (pa28, c310, Camel 50-65 m/s), so that the
 # held blade keeps the propeller near its maximum rpm where the power is needed most
 GOVERNED_AT_MPS = 50.0
+# how long a turboprop runs at full power before its blade is measured: its N1 spools at about
+# 1 %/s from the start's (the pc7's PT6A: 78 % after 5 s, 100 % after 30 s; blade -7 deg, then 9.2)
+TURBOPROP_SPOOL_S = 30.0
 
 
 @dataclass(frozen=True)
@@ -28,6 +32,9 @@ class ModelLevers:
     gear_up: bool  # a retractable gear
     gear_how: str = ""
     fine_deg: tuple[float, ...] = ()  # each governed propeller's fine stop (its <minpitch>), deg
+    # each constant-speed propeller of a turboprop: left to its governor, held only where no envelope
+    # is found with it (the pc7's PT6A: its governor stops the propeller in JSBSim's trim)
+    turboprop_governed: tuple[str, ...] = ()
 
     @property
     def any(self) -> bool:
@@ -62,13 +69,14 @@ def find_levers(root: ET.Element, model_dir: Path, package_root: Path | None, ki
     """The levers of the model whose root element is ``root`` (its files looked up from
     ``model_dir`` as JSBSim does), ``kinds`` the kind of each engine."""
     governed: list[str] = []
+    turboprop: list[str] = []
     fine: list[float] = []
     propulsion = root.find("propulsion")
     for engine, kind in zip([] if propulsion is None else propulsion.findall("engine"), kinds, strict=False):
         thruster = engine.find("thruster")
-        # a piston engine's only: a turbine's governed propeller held at its blade trims nowhere
-        # (C130 at 13 deg: udot/throttle at 48-100 m/s), and with its governor it trims
-        if kind != "piston" or thruster is None or not thruster.get("file"):
+        # not a turbine's: its governed propeller held at its blade trims nowhere (C130 at 13 deg:
+        # udot/throttle at 48-100 m/s), and with its governor it trims
+        if kind not in ("piston", "turboprop") or thruster is None or not thruster.get("file"):
             continue
         path = find_file(thruster.get("file", ""), model_dir, "engine", package_root)
         try:
@@ -76,23 +84,32 @@ def find_levers(root: ET.Element, model_dir: Path, package_root: Path | None, ki
         except (ET.ParseError, OSError):
             prop = None
         how = constant_speed(prop) if prop is not None else None
-        if how is not None and prop is not None:
+        if how is not None and prop is not None and kind == "turboprop":
+            turboprop.append(f"{xml_name(thruster.get('file', ''))} ({how})")
+        elif how is not None and prop is not None:
             governed.append(f"{xml_name(thruster.get('file', ''))} ({how})")
             fine.append(_number(prop, "minpitch") or 0.0)
     retractable = [c.get("name", "?") for c in root.iter("contact")
                    if c.get("type", "BOGEY").upper() == "BOGEY" and (_number(c, "retractable") or 0) != 0]
     how = f"{len(retractable)} retractable <contact> (<retractable>1: {', '.join(retractable)})" if retractable else ""
-    return ModelLevers("piston" in kinds, tuple(governed), bool(retractable), how, tuple(fine))
+    return ModelLevers("piston" in kinds, tuple(governed), bool(retractable), how, tuple(fine), tuple(turboprop))
 
 
 def levers_block(levers: ModelLevers, blade_deg: float | None = None, fine_because: str = "") -> list[str]:
     """The ``levers:`` lines of the ``propulsion:`` section (two-space indented), empty where
-    the model has none; ``fine_because``: the blade is the fine stop, and why."""
-    if not levers.any:
+    the model has none; ``fine_because``: the blade is the fine stop, and why (a turboprop's
+    governed propeller: why it is held, its blade ``blade_deg``; left out while that is None)."""
+    held_turboprop = bool(levers.turboprop_governed) and not levers.governed and blade_deg is not None
+    if not (levers.any or held_turboprop):
         return []
     out = ["  levers:   # set on every engine before each start (docs/aircraft.md, \"aircraft.yaml\")"]
     if levers.mixture:
         out.append("    mixture: 1   # a piston engine: full rich, JSBSim's piston model's most power low down")
+    if held_turboprop and blade_deg is not None:
+        props = "; ".join(levers.turboprop_governed)
+        out.append(f"    propeller_blade_deg: {blade_deg:.4g}   # constant-speed {props} of a turboprop: the "
+                   f"blade its governor holds at maximum rpm, full power ({TURBOPROP_SPOOL_S:g} s, N1 spooled) "
+                   f"and {GOVERNED_AT_MPS:g} m/s, held fixed ({fine_because})")
     if levers.governed:
         props = "; ".join(levers.governed)
         if blade_deg is None:

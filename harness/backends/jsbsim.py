@@ -63,6 +63,9 @@ def absent_properties(root_dir: Path, aircraft: str, names: Iterable[str]) -> li
 
 _RPM_DIVERGED = 20000.0  # no stock propeller turns this fast: an rpm beyond it is a diverged integration
 _N1_RUNNING = 10.0  # % N1: below it a turbine is windmilling, not running (idle is 50-70 %)
+# Of the rpm the engine start left: a propeller a failed trim leaves slower than this is stopped or
+# windmilling, though its engine's flag says running (pc7's PT6A: 1902 rpm started, 0 after the trim).
+_RPM_STARTED_FRACTION = 0.1
 
 
 class JSBSimBackend(BackendBase):
@@ -176,6 +179,8 @@ class JSBSimBackend(BackendBase):
         for name, value in self.spec.autopilot.settings.items():  # the declaration's gains, before any run
             self._set(jp.Prop(name, ""), value)
         engine_start.start_engines(self._model, self.spec, self.dt_s)
+        self._started_rpm = tuple(self._get(jp.propeller_rpm(i)) if self._model.has(jp.propeller_rpm(i)) else math.nan
+                                  for i in range(len(engines)))
 
     def _set(self, prop: jp.Prop, value: float) -> None:
         self._node(prop).set_double_value(float(value))
@@ -287,11 +292,13 @@ class JSBSimBackend(BackendBase):
     def _stopped_engines(self) -> tuple[int, ...]:
         """The engines a failed trim left stopped: a piston or turbine whose running flag is off, a
         turbine or turboprop under :data:`_N1_RUNNING` % N1, or any propeller's rpm beyond a
-        finite rate (JSBSim's steady-state search, in 0.5 s steps, stopped or diverged them)."""
+        finite rate or under :data:`_RPM_STARTED_FRACTION` of the start's (JSBSim's steady-state
+        search, in 0.5 s steps, stopped, diverged or windmilled them)."""
         out = []
         for i, kind in enumerate(self.spec.propulsion.engines):
             rpm = self._get(jp.propeller_rpm(i)) if self._model.has(jp.propeller_rpm(i)) else 0.0
             stopped = not (math.isfinite(rpm) and rpm < _RPM_DIVERGED)
+            stopped = stopped or rpm < _RPM_STARTED_FRACTION * self._started_rpm[i]  # nan: no propeller, False
             if kind != "electric":
                 stopped = stopped or self._get(jp.engine_running(i)) < 0.5
             if kind in ("turbine", "turboprop") and self._model.has(jp.engine_n1(i)):
@@ -437,12 +444,12 @@ class JSBSimBackend(BackendBase):
             if not self._fdm.set_output_directive(str(path)):
                 raise ValueError(f"JSBSim refused the output directive {xml.strip()!r}")
 
-    def governed_blade_deg(self, airspeed_mps: float) -> tuple[float, ...]:
-        """Each propeller's blade angle under its own governor at full power and ``airspeed_mps``
-        (:func:`harness.backends.engines.governed_blade_deg`), on a fresh model."""
+    def governed_blade_deg(self, airspeed_mps: float, duration_s: float = 5.0) -> tuple[float, ...]:
+        """Each propeller's blade angle under its own governor after ``duration_s`` at full power and
+        ``airspeed_mps`` (:func:`harness.backends.engines.governed_blade_deg`), on a fresh model."""
         self._load()
         self._fresh = False  # the next initialize starts from a clean model
-        return engine_start.governed_blade_deg(self._model, self.spec, airspeed_mps, self.dt_s)
+        return engine_start.governed_blade_deg(self._model, self.spec, airspeed_mps, self.dt_s, duration_s)
 
     def get_property(self, prop: jp.Prop) -> float:
         """Read any catalogued property (tests and diagnostics; not for the hot loop)."""

@@ -222,6 +222,35 @@ def _fine_pitch(name: str, root: Path, found, err: Exception) -> bool:
     return True
 
 
+def _turboprop_blade(name: str, root: Path, found, err: Exception) -> bool:
+    """Where a turboprop's governed propellers give no level trim (JSBSim's steady-state search
+    marches the governor in 0.5 s steps, from stop to stop: the pc7's propeller left at 0 rpm),
+    hold each blade where its governor holds it at full power, measured once the N1 has spooled,
+    and say so; False where there is no such propeller or it is held already."""
+    import math
+
+    from harness.airframes.adopt import propulsion_block
+    from harness.airframes.levers import GOVERNED_AT_MPS, TURBOPROP_SPOOL_S
+    from harness.backends.jsbsim import JSBSimBackend
+    from harness.core.aircraft import load_aircraft, replace_section
+
+    held = load_aircraft(name, root).propulsion.levers.propeller_blade_deg
+    if not found.levers.turboprop_governed or held is not None:
+        return False
+    blades = [b for b in JSBSimBackend(aircraft=name, root_dir=root).governed_blade_deg(
+        GOVERNED_AT_MPS, TURBOPROP_SPOOL_S) if math.isfinite(b)]
+    if not blades:
+        return False
+    blade = sum(blades) / len(blades)
+    why = "with its governor it trimmed nowhere"
+    replace_section(name, "propulsion", propulsion_block(found, blade, why), root)
+    print(f"{PROG}: note: {name}: {' '.join(str(err).split())[:160]}...; the propeller blade held at {blade:.4g} deg "
+          "instead", file=sys.stderr)
+    print(f"  propeller blade held at {blade:.4g} deg (its governor's at maximum rpm, full power after "
+          f"{TURBOPROP_SPOOL_S:g} s, {GOVERNED_AT_MPS:g} m/s: {why})")
+    return True
+
+
 def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     """Find the envelope of the new aircraft by trimming (harness.airframes.envelope) and write it,
     with the gain-scaling reference at its cruise, into its declaration."""
