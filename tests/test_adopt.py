@@ -257,8 +257,8 @@ def test_new_without_an_envelope_says_so_and_check_lists_it(tmp_path, monkeypatc
     monkeypatch.setattr(envelope, "find_envelope", nowhere)
     assert main(["new", "cub", "--from", "jsbsim:J3Cub"]) == 1
     err = capsys.readouterr().err
-    assert err.count("\n") == 1 and "no envelope found, aircraft/cub/ written without one" in err
-    assert "trims level nowhere" in err
+    assert err.count("\n") == 1 and "no envelope found: cub trims level nowhere" in err
+    assert "aircraft/cub/ written without one" in err
     assert (root / "aircraft" / "cub" / "cub.xml").is_file()
     assert main(["check", "cub"]) == 1
     assert "envelope: none declared in aircraft/cub/aircraft.yaml" in capsys.readouterr().err

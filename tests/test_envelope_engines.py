@@ -1,8 +1,9 @@
 """What `aapf-aircraft new` does to the engines of a model whose envelope a plain trim cannot find:
 a propeller file's unitless diameter read as it was meant (harness/airframes/engine_files.py), a
 turboprop's governed propeller found apart from a piston's and held only once measured
-(harness/airframes/levers.py), and a propeller a failed trim left windmilling counted as stopped
-(harness/backends/jsbsim.py), so the envelope search gives up early."""
+(harness/airframes/levers.py), a propeller a failed trim left windmilling counted as stopped
+(harness/backends/jsbsim.py), so the envelope search gives up early, and engines well short of
+their rated power named with what in their file holds them there (harness/airframes/engine_power.py)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,7 @@ import xml.etree.ElementTree as ET
 import pytest
 
 from harness.airframes.engine_files import PROPELLER_MAX_FT, mended_propeller
+from harness.airframes.engine_power import rating, shortfall
 from harness.airframes.levers import find_levers, levers_block
 from harness.backends import engines, properties as jp
 from harness.backends.jsbsim import JSBSimBackend
@@ -85,3 +87,49 @@ def _backend(rpm: float, started_rpm: float, running: float = 1.0, n1: float = 8
 ])
 def test_a_propeller_a_failed_trim_left_far_below_its_start_is_a_stopped_engine(rpm, started, stopped):
     assert _backend(rpm, started)._stopped_engines() == ((0,) if stopped else ())
+
+
+_R1820 = ("<piston_engine name='R-1820-97'><minmp unit='INHG'>20</minmp><maxmp unit='INHG'>48.0</maxmp>"
+          "<maxhp>1200</maxhp></piston_engine>")
+_PW125 = ("<turboprop_engine name='PW125BX'><maxpower unit='HP'>2500</maxpower>"
+          "<ielumaxtorque unit='FT*LB'>640</ielumaxtorque></turboprop_engine>")
+
+
+def test_a_piston_rated_above_the_ambient_pressure_without_a_supercharger_is_named():
+    r = rating(ET.fromstring(_R1820), None, "R-1820-97.xml")
+    assert r is not None and r.rated_hp == 1200 and "<maxmp> 48 inHg" in r.limit and "supercharger" in r.limit
+    boosted = rating(ET.fromstring(_R1820.replace("<maxhp>", "<numboostspeeds>1</numboostspeeds><maxhp>")),
+                     None, "R-1820-97.xml")
+    assert boosted is not None and boosted.limit == ""
+
+
+def test_a_turboprops_torque_limit_below_its_power_is_named():
+    prop = ET.fromstring("<propeller><minrpm>750</minrpm><maxrpm>1296</maxrpm></propeller>")
+    r = rating(ET.fromstring(_PW125), prop, "PW125BX.xml")
+    assert r is not None and r.rated_hp == 2500 and "holds it to 158 hp at its propeller's 1296 rpm" in r.limit
+    pt6 = _PW125.replace("2500", "549.8").replace(">640<", ">1303.7<")  # the pc7's: 546 hp at 2200 rpm
+    ok = rating(ET.fromstring(pt6), ET.fromstring("<propeller><maxrpm>2200</maxrpm></propeller>"), "PT6A.xml")
+    assert ok is not None and ok.limit == ""
+
+
+def test_only_engines_well_short_of_their_rating_are_named():
+    rated = [rating(ET.fromstring(_R1820), None, "R-1820-97.xml")] * 4
+    text = shortfall((593.0,) * 4, rated)
+    assert text.startswith("each engine gives at most 593 of its rated 1200 hp") and "supercharger" in text
+    assert shortfall((700.0,) * 4, rated) == ""  # over half the rating: not the reason
+    assert shortfall((math.nan,) * 4, rated) == "" and shortfall((10.0,), [None]) == ""
+    assert shortfall((593.0, 900.0, 900.0, 900.0), rated).startswith("engine 0 gives at most 593")
+
+
+def test_a_model_whose_own_trim_diverges_is_told_so_with_the_speeds():
+    from harness.airframes.envelope import EnvelopeError, _Trim, search
+
+    def trim(v: float) -> _Trim:  # the paraglider's: NaN accelerations at 8-10 m/s, no convergence elsewhere
+        return _Trim(v, False, "", 0.5, 0.0, nan=8 <= v <= 10)
+
+    with pytest.raises(EnvelopeError) as err:
+        search(trim, name="glider", altitude_m=150.0, resolution_mps=0.05, floor_mps=5.0)
+    assert "JSBSim's own trim diverged (NaN accelerations) at 8-10 m/s and converged nowhere else" in str(err.value)
+    with pytest.raises(EnvelopeError) as err:
+        search(lambda v: _Trim(v, False, "", 0.5, 0.0), name="glider", altitude_m=150.0, resolution_mps=0.05)
+    assert "NaN" not in str(err.value)

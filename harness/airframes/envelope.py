@@ -75,6 +75,7 @@ class _Trim:
     elevator: float
     alpha_deg: float = math.nan
     stopped: bool = False  # the engines stopped (or diverged) in the failed trim
+    nan: bool = False  # JSBSim's trim itself diverged: NaN accelerations
 
 
 Progress = Callable[[float, bool, int], None]  # (speed tried, it trimmed, trims so far)
@@ -120,7 +121,7 @@ def _judge(v: float, rep: TrimReport) -> _Trim:
     if ok and not -1.0 <= rep.elevator_norm <= 1.0:
         ok, axis = False, "qdot/elevator"
     return _Trim(v, ok, axis, rep.throttle, rep.elevator_norm, math.degrees(rep.alpha_rad),
-                 not ok and bool(rep.engines_stopped))
+                 not ok and bool(rep.engines_stopped), not ok and rep.diverged)
 
 
 def _next(v: int) -> int:
@@ -309,8 +310,23 @@ def _nowhere(name: str, altitude_m: float, tried: list[_Trim]) -> str:
     cap = (f", the search's cap: the harness flies no faster, and {name}'s wing lacks the lift for level flight up "
            "to it (its level flight, if any, is faster)" if tried[-1].axis == "wdot/alpha" else
            ", the search's cap (the harness flies no faster)")
-    return (f"{name}: no level trim at {altitude_m:g} m anywhere from {tried[0].v:g} to {tried[-1].v:g} m/s{cap} "
+    nan = [t.v for t in tried if t.nan]
+    diverged = (f": JSBSim's own trim diverged (NaN accelerations) at {_speeds(nan)} m/s and converged nowhere "
+                "else" if nan else "")
+    return (f"{name}: no level trim at {altitude_m:g} m anywhere from {tried[0].v:g} to {tried[-1].v:g} m/s"
+            f"{cap}{diverged} "
             f"({'; '.join(parts)}); what to try: {' / '.join(advice)}")
+
+
+def _speeds(vs: list[float]) -> str:
+    """``[8, 9, 10, 40]`` -> ``"8-10, 40"``: runs of whole speeds."""
+    runs: list[list[float]] = []
+    for v in vs:
+        if runs and v - runs[-1][-1] <= 1:
+            runs[-1].append(v)
+        else:
+            runs.append([v])
+    return ", ".join(f"{r[0]:g}" if len(r) == 1 else f"{r[0]:g}-{r[-1]:g}" for r in runs)
 
 
 def declaration_block(name: str, env: Envelope) -> str:

@@ -47,6 +47,7 @@ class TrimReport:
     message: str = ""
     axis: str = ""  # a failed trim: the axis that would not trim and its control ("udot/throttle"), if named
     engines_stopped: tuple[int, ...] = ()  # a failed trim: the engines JSBSim's trim left stopped
+    diverged: bool = False  # a failed trim: JSBSim's trim left NaN accelerations (its own iteration diverged)
 
 
 @dataclass(frozen=True, slots=True)

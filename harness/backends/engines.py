@@ -140,6 +140,15 @@ def governed_blade_deg(model: Model, spec: AircraftSpec, airspeed_mps: float, dt
     return tuple(model.get(jp.blade_angle(i)) if model.has(jp.blade_angle(i)) else math.nan for i in range(n))
 
 
+def full_power_hp(model: Model, spec: AircraftSpec, airspeed_mps: float, dt_s: float,
+                  duration_s: float) -> tuple[float, ...]:
+    """The shaft power [hp] of each engine (nan: none read) after :func:`governed_blade_deg`'s
+    run: its governor at maximum rpm, full throttle, the airframe frozen at ``airspeed_mps``."""
+    governed_blade_deg(model, spec, airspeed_mps, dt_s, duration_s)
+    return tuple(model.get(jp.engine_power(i)) if model.has(jp.engine_power(i)) else math.nan
+                 for i in range(spec.propulsion.count))
+
+
 def check_started(model: Model, spec: AircraftSpec) -> None:
     """Each engine running (``set_running``) and each propeller above the start's rpm floor."""
     start, engines = spec.propulsion.start, spec.propulsion.engines

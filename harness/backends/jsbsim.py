@@ -287,6 +287,7 @@ class JSBSimBackend(BackendBase):
             message=message,
             axis=axis,
             engines_stopped=stopped,
+            diverged=not ok and not all(math.isfinite(v) for v in residuals.values()),
         )
 
     def _stopped_engines(self) -> tuple[int, ...]:
@@ -450,6 +451,12 @@ class JSBSimBackend(BackendBase):
         self._load()
         self._fresh = False  # the next initialize starts from a clean model
         return engine_start.governed_blade_deg(self._model, self.spec, airspeed_mps, self.dt_s, duration_s)
+
+    def full_power_hp(self, airspeed_mps: float, duration_s: float) -> tuple[float, ...]:
+        """Each engine's shaft power [hp] at full throttle (:func:`harness.backends.engines.full_power_hp`)."""
+        self._load()
+        self._fresh = False
+        return engine_start.full_power_hp(self._model, self.spec, airspeed_mps, self.dt_s, duration_s)
 
     def get_property(self, prop: jp.Prop) -> float:
         """Read any catalogued property (tests and diagnostics; not for the hot loop)."""

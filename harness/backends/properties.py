@@ -169,6 +169,11 @@ def engine_n1(engine: int) -> Prop:
     return Prop(f"propulsion/engine[{engine}]/n1", "%")
 
 
+def engine_power(engine: int) -> Prop:
+    """The shaft power of engine ``engine`` (a piston's or a turboprop's; absent for a turbine)."""
+    return Prop(f"propulsion/engine[{engine}]/power-hp", "hp")
+
+
 def mixture_cmd(engine: int) -> Prop:
     """Engine ``engine``'s mixture lever (a piston engine's; 1 full rich)."""
     return Prop(f"fcs/mixture-cmd-norm[{engine}]", "0..1", "mixture lever")

@@ -263,15 +263,18 @@ def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
         try:
             env = find_envelope(name, root, progress=bar.update)
         except EnvelopeError as err:
-            if not _fine_pitch(name, root, found, err):
+            if not (_fine_pitch(name, root, found, err) or _turboprop_blade(name, root, found, err)):
                 raise
             env = find_envelope(name, root, progress=bar.update)
     except (RuntimeError, ValueError) as err:
+        from harness.airframes.engine_power import diagnose
+
         bar.close()
-        print(f"{PROG}: error: {name}: no envelope found, aircraft/{name}/ written without one (`{PROG} check "
-              f"{name}` lists what is missing; remove the folder to adopt it again): {error_text(err)}"
-              + (f"; {bar.cost()}" if bar.count else ""),
-              file=sys.stderr)
+        power = diagnose(name, root) if isinstance(err, EnvelopeError) else ""
+        # the reason first: a reader (and the survey's cut line) sees why before the boilerplate
+        print(f"{PROG}: error: {name}: no envelope found: " + (f"{power}; " if power else "") + error_text(err)
+              + (f"; {bar.cost()}" if bar.count else "") + f"; aircraft/{name}/ written without one (`{PROG} check "
+              f"{name}` lists what is missing; remove the folder to adopt it again)", file=sys.stderr)
         return EXIT_FAILED
     bar.close()
     block = declaration_block(name, env).replace(f"Written by `{PROG} envelope {name}`",
