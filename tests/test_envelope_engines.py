@@ -54,6 +54,7 @@ def test_a_turboprops_governed_propeller_is_left_to_its_governor_until_a_blade_i
     found = find_levers(_model(tmp_path), tmp_path, None, ["turboprop"])
     assert found.turboprop_governed == ("Propeller.xml (pitch -12-45 deg, 1900-2200 rpm)",)
     assert found.governed == () and not found.mixture  # not a piston's: not held by default
+    assert found.turboprop_fine_deg == (-12.0,) and found.fine_deg == ()
     assert levers_block(found) == []  # the declaration as before: no levers
     text = "\n".join(levers_block(found, 9.243, "with its governor it trimmed nowhere"))
     assert "propeller_blade_deg: 9.243" in text and "of a turboprop" in text and "trimmed nowhere" in text
@@ -133,3 +134,17 @@ def test_a_model_whose_own_trim_diverges_is_told_so_with_the_speeds():
     with pytest.raises(EnvelopeError) as err:
         search(lambda v: _Trim(v, False, "", 0.5, 0.0), name="glider", altitude_m=150.0, resolution_mps=0.05)
     assert "NaN" not in str(err.value)
+
+
+def test_a_pistons_governor_at_its_fine_stop_gives_way_to_the_coarse_stop(tmp_path):
+    (tmp_path / "Engines").mkdir()
+    (tmp_path / "Engines" / "propHS139v.xml").write_text(  # the B17's
+        "<propeller><minpitch>12</minpitch><maxpitch>30</maxpitch><minrpm>1400</minrpm><maxrpm>1700</maxrpm>"
+        "</propeller>", encoding="utf-8")
+    root = ET.fromstring("<fdm_config><propulsion><engine file='R-1820-97'><thruster file='propHS139v'/></engine>"
+                         "</propulsion></fdm_config>")
+    found = find_levers(root, tmp_path, None, ["piston"])
+    assert found.fine_deg == (12.0,) and found.coarse_deg == (30.0,)
+    text = "\n".join(levers_block(found, 30.0, "at the governor's 12 deg, its fine stop at full power"))
+    assert "propeller_blade_deg: 30   # constant-speed propHS139v.xml" in text and "its coarse stop" in text
+    assert "its fine stop, the propeller lever" in "\n".join(levers_block(found, 12.0, "at 27 deg it trimmed nowhere"))

@@ -32,9 +32,11 @@ class ModelLevers:
     gear_up: bool  # a retractable gear
     gear_how: str = ""
     fine_deg: tuple[float, ...] = ()  # each governed propeller's fine stop (its <minpitch>), deg
+    coarse_deg: tuple[float, ...] = ()  # and its coarse stop (its <maxpitch>), deg
     # each constant-speed propeller of a turboprop: left to its governor, held only where no envelope
     # is found with it (the pc7's PT6A: its governor stops the propeller in JSBSim's trim)
     turboprop_governed: tuple[str, ...] = ()
+    turboprop_fine_deg: tuple[float, ...] = ()  # their fine stops (<minpitch>), deg
 
     @property
     def any(self) -> bool:
@@ -71,6 +73,8 @@ def find_levers(root: ET.Element, model_dir: Path, package_root: Path | None, ki
     governed: list[str] = []
     turboprop: list[str] = []
     fine: list[float] = []
+    turboprop_fine: list[float] = []
+    coarse: list[float] = []
     propulsion = root.find("propulsion")
     for engine, kind in zip([] if propulsion is None else propulsion.findall("engine"), kinds, strict=False):
         thruster = engine.find("thruster")
@@ -86,13 +90,17 @@ def find_levers(root: ET.Element, model_dir: Path, package_root: Path | None, ki
         how = constant_speed(prop) if prop is not None else None
         if how is not None and prop is not None and kind == "turboprop":
             turboprop.append(f"{xml_name(thruster.get('file', ''))} ({how})")
+            turboprop_fine.append(_number(prop, "minpitch") or 0.0)
         elif how is not None and prop is not None:
             governed.append(f"{xml_name(thruster.get('file', ''))} ({how})")
             fine.append(_number(prop, "minpitch") or 0.0)
+            coarse.append(_number(prop, "maxpitch") or 0.0)
     retractable = [c.get("name", "?") for c in root.iter("contact")
                    if c.get("type", "BOGEY").upper() == "BOGEY" and (_number(c, "retractable") or 0) != 0]
     how = f"{len(retractable)} retractable <contact> (<retractable>1: {', '.join(retractable)})" if retractable else ""
-    return ModelLevers("piston" in kinds, tuple(governed), bool(retractable), how, tuple(fine), tuple(turboprop))
+    return ModelLevers("piston" in kinds, tuple(governed), bool(retractable), how, fine_deg=tuple(fine),
+                       coarse_deg=tuple(coarse), turboprop_governed=tuple(turboprop),
+                       turboprop_fine_deg=tuple(turboprop_fine))
 
 
 def levers_block(levers: ModelLevers, blade_deg: float | None = None, fine_because: str = "") -> list[str]:
@@ -114,6 +122,9 @@ def levers_block(levers: ModelLevers, blade_deg: float | None = None, fine_becau
         props = "; ".join(levers.governed)
         if blade_deg is None:
             out.append(f"    propeller_blade_deg: null   # constant-speed {props}: not measured yet")
+        elif fine_because and levers.coarse_deg and blade_deg >= max(levers.coarse_deg):
+            out.append(f"    propeller_blade_deg: {blade_deg:.4g}   # constant-speed {props}: its coarse stop "
+                       f"({fine_because})")
         elif fine_because:
             out.append(f"    propeller_blade_deg: {blade_deg:.4g}   # constant-speed {props}: its fine stop, the "
                        f"propeller lever full forward ({fine_because})")

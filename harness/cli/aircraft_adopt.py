@@ -206,27 +206,42 @@ def _write_blade(name: str, root: Path, found) -> None:
 def _fine_pitch(name: str, root: Path, found, err: Exception) -> bool:
     """Where the blade held at the governor's full-power pitch trims nowhere (at its coarse stop a
     heavy propeller stops its piston in JSBSim's trim, the Boeing314's), declare the fine stop
-    instead, the propeller lever full forward, and say so; False where there is nothing to change."""
+    instead, the propeller lever full forward; where that pitch is the fine stop already, the
+    coarse stop; and say so. False where there is nothing to change."""
     from harness.airframes.adopt import propulsion_block
     from harness.core.aircraft import load_aircraft, replace_section
 
-    fine = found.levers.fine_deg
+    fine, coarse = found.levers.fine_deg, found.levers.coarse_deg
     held = load_aircraft(name, root).propulsion.levers.propeller_blade_deg
-    if not fine or held is None or held <= max(fine):
+    if not fine or held is None:
         return False
-    why = f"at the governor's {held:.4g} deg it trimmed nowhere"
-    replace_section(name, "propulsion", propulsion_block(found, max(fine), why), root)
-    print(f"{PROG}: note: {name}: {' '.join(str(err).split())[:160]}...; the blade held at its fine stop, "
-          f"{max(fine):g} deg, instead", file=sys.stderr)
-    print(f"  propeller blade held at {max(fine):g} deg, its fine stop ({why})")
+    if held > max(fine) + FINE_STOP_DEG:
+        stop, which = max(fine), "fine"
+        why = f"at the governor's {held:.4g} deg it trimmed nowhere"
+    elif coarse and held < max(coarse):
+        # a governor at its fine stop at full power: the engine cannot reach the maximum rpm, and a
+        # blade that fine gives next to no thrust at flight speeds (the B17's R-1820s at 12 deg: 247
+        # lbf each from 567 hp at 60 m/s); at the coarse stop the engine turns slower and the blade bites
+        stop, which = max(coarse), "coarse"
+        why = f"at the governor's {held:.4g} deg, its fine stop at full power, it trimmed nowhere"
+    else:
+        return False
+    replace_section(name, "propulsion", propulsion_block(found, stop, why), root)
+    print(f"{PROG}: note: {name}: {' '.join(str(err).split())[:160]}...; the blade held at its {which} stop, "
+          f"{stop:g} deg, instead", file=sys.stderr)
+    print(f"  propeller blade held at {stop:g} deg, its {which} stop ({why})")
     return True
+
+
+FINE_STOP_DEG = 0.5  # a measured blade within this of the fine stop is at it
 
 
 def _turboprop_blade(name: str, root: Path, found, err: Exception) -> bool:
     """Where a turboprop's governed propellers give no level trim (JSBSim's steady-state search
     marches the governor in 0.5 s steps, from stop to stop: the pc7's propeller left at 0 rpm),
     hold each blade where its governor holds it at full power, measured once the N1 has spooled,
-    and say so; False where there is no such propeller or it is held already."""
+    and say so; False where there is no such propeller, it is held already or its governor sits
+    at the fine stop."""
     import math
 
     from harness.airframes.adopt import propulsion_block
@@ -239,7 +254,9 @@ def _turboprop_blade(name: str, root: Path, found, err: Exception) -> bool:
         return False
     blades = [b for b in JSBSimBackend(aircraft=name, root_dir=root).governed_blade_deg(
         GOVERNED_AT_MPS, TURBOPROP_SPOOL_S) if math.isfinite(b)]
-    if not blades:
+    # a governor at its fine stop at full power has no power to spare for the maximum rpm (the
+    # fokker50's, its PW125BXs torque-limited to 146 hp): held there, the search fails the same
+    if not blades or max(blades) <= max(found.levers.turboprop_fine_deg, default=-math.inf) + FINE_STOP_DEG:
         return False
     blade = sum(blades) / len(blades)
     why = "with its governor it trimmed nowhere"
