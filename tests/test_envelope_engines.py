@@ -2,7 +2,7 @@
 a propeller file's unitless diameter read as it was meant (harness/airframes/engine_files.py), a
 turboprop's governed propeller found apart from a piston's and held only once measured
 (harness/airframes/levers.py), a propeller a failed trim left windmilling counted as stopped
-(harness/backends/jsbsim.py), so the envelope search gives up early, and engines well short of
+(harness/backends/engines.py), so the envelope search gives up early, and engines well short of
 their rated power named with what in their file holds them there (harness/airframes/engine_power.py)."""
 
 from __future__ import annotations
@@ -16,7 +16,6 @@ from harness.airframes.engine_files import PROPELLER_MAX_FT, mended_propeller
 from harness.airframes.engine_power import rating, shortfall
 from harness.airframes.levers import find_levers, levers_block
 from harness.backends import engines, properties as jp
-from harness.backends.jsbsim import JSBSimBackend
 from harness.core.aircraft import AircraftSpec
 
 _L410_PROP = "<propeller name='prop'>\n  <diameter>   99 </diameter>\n  <numblades> 3 </numblades>\n</propeller>"
@@ -65,18 +64,15 @@ def test_a_turbines_propeller_is_no_lever(tmp_path):
     assert found.turboprop_governed == () and found.governed == () and levers_block(found, 9.0) == []
 
 
-def _backend(rpm: float, started_rpm: float, running: float = 1.0, n1: float = 80.0) -> JSBSimBackend:
-    """The adapter's stopped-engine rule on one turboprop's properties, without a model loaded."""
+def _stopped(rpm: float, started_rpm: float, running: float = 1.0, n1: float = 80.0) -> tuple[int, ...]:
+    """The stopped-engine rule on one turboprop's properties."""
     spec = AircraftSpec.model_validate({
         "name": "x", "surfaces": {"aileron_pos": "a", "elevator_pos": "e"}, "autopilot": {"file": "f"},
         "propulsion": {"engines": ["turboprop"], "start": {"method": "set_running"}}})
     values = {jp.propeller_rpm(0).name: rpm, jp.engine_running(0).name: running, jp.engine_n1(0).name: n1}
-    b = object.__new__(JSBSimBackend)
-    b.spec = spec
-    b._get = lambda p: values[p.name]  # type: ignore[method-assign]
-    b._model = engines.Model(b._get, lambda p, v: None, lambda p: p.name in values, lambda: None, lambda: None)
-    b._started_rpm = (started_rpm,)
-    return b
+    model = engines.Model(lambda p: values[p.name], lambda p, v: None, lambda p: p.name in values,
+                          lambda: None, lambda: None)
+    return engines.stopped_engines(model, spec, (started_rpm,))
 
 
 @pytest.mark.parametrize(("rpm", "started", "stopped"), [
@@ -87,7 +83,7 @@ def _backend(rpm: float, started_rpm: float, running: float = 1.0, n1: float = 8
     (30000.0, 1902.0, True),  # diverged
 ])
 def test_a_propeller_a_failed_trim_left_far_below_its_start_is_a_stopped_engine(rpm, started, stopped):
-    assert _backend(rpm, started)._stopped_engines() == ((0,) if stopped else ())
+    assert _stopped(rpm, started) == ((0,) if stopped else ())
 
 
 _R1820 = ("<piston_engine name='R-1820-97'><minmp unit='INHG'>20</minmp><maxmp unit='INHG'>48.0</maxmp>"

@@ -149,6 +149,46 @@ def full_power_hp(model: Model, spec: AircraftSpec, airspeed_mps: float, dt_s: f
                  for i in range(spec.propulsion.count))
 
 
+RPM_DIVERGED = 20000.0  # no stock propeller turns this fast: an rpm beyond it is a diverged integration
+N1_RUNNING = 10.0  # % N1: below it a turbine is windmilling, not running (idle is 50-70 %)
+# Of the rpm the engine start left: a propeller a failed trim leaves slower than this is stopped or
+# windmilling, though its engine's flag says running (pc7's PT6A: 1902 rpm started, 0 after the trim).
+RPM_STARTED_FRACTION = 0.1
+
+
+def propeller_rpms(model: Model, spec: AircraftSpec) -> tuple[float, ...]:
+    """Each engine's propeller rpm (nan: no propeller)."""
+    return tuple(model.get(jp.propeller_rpm(i)) if model.has(jp.propeller_rpm(i)) else math.nan
+                 for i in range(spec.propulsion.count))
+
+
+def stopped_engines(model: Model, spec: AircraftSpec, started_rpm: tuple[float, ...]) -> tuple[int, ...]:
+    """The engines a failed trim left stopped: a piston or turbine whose running flag is off, a
+    turbine or turboprop under :data:`N1_RUNNING` % N1, or any propeller's rpm beyond a finite
+    rate or under :data:`RPM_STARTED_FRACTION` of ``started_rpm``, the start's (JSBSim's
+    steady-state search, in 0.5 s steps, stopped, diverged or windmilled them)."""
+    out = []
+    for i, kind in enumerate(spec.propulsion.engines):
+        rpm = model.get(jp.propeller_rpm(i)) if model.has(jp.propeller_rpm(i)) else 0.0
+        stopped = not (math.isfinite(rpm) and rpm < RPM_DIVERGED)
+        stopped = stopped or rpm < RPM_STARTED_FRACTION * started_rpm[i]  # nan: no propeller, False
+        if kind != "electric":
+            stopped = stopped or model.get(jp.engine_running(i)) < 0.5
+        if kind in ("turbine", "turboprop") and model.has(jp.engine_n1(i)):
+            stopped = stopped or model.get(jp.engine_n1(i)) < N1_RUNNING
+        if stopped:
+            out.append(i)
+    return tuple(out)
+
+
+def stopped_how(model: Model, engine: int) -> str:
+    """``"running, N1 68.1 %, propeller at 0 rpm"``: what :func:`stopped_engines` saw of ``engine``."""
+    rpm = model.get(jp.propeller_rpm(engine)) if model.has(jp.propeller_rpm(engine)) else math.nan
+    running = model.get(jp.engine_running(engine)) >= 0.5
+    n1 = f", N1 {model.get(jp.engine_n1(engine)):.1f} %" if model.has(jp.engine_n1(engine)) else ""
+    return f"{'running' if running else 'not running'}{n1}, propeller at {rpm:.0f} rpm"
+
+
 def check_started(model: Model, spec: AircraftSpec) -> None:
     """Each engine running (``set_running``) and each propeller above the start's rpm floor."""
     start, engines = spec.propulsion.start, spec.propulsion.engines

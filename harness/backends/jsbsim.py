@@ -61,11 +61,6 @@ def absent_properties(root_dir: Path, aircraft: str, names: Iterable[str]) -> li
     return sorted({n for n in names if pm.get_node(n, False) is None})
 
 
-_RPM_DIVERGED = 20000.0  # no stock propeller turns this fast: an rpm beyond it is a diverged integration
-_N1_RUNNING = 10.0  # % N1: below it a turbine is windmilling, not running (idle is 50-70 %)
-# Of the rpm the engine start left: a propeller a failed trim leaves slower than this is stopped or
-# windmilling, though its engine's flag says running (pc7's PT6A: 1902 rpm started, 0 after the trim).
-_RPM_STARTED_FRACTION = 0.1
 
 
 class JSBSimBackend(BackendBase):
@@ -179,8 +174,7 @@ class JSBSimBackend(BackendBase):
         for name, value in self.spec.autopilot.settings.items():  # the declaration's gains, before any run
             self._set(jp.Prop(name, ""), value)
         engine_start.start_engines(self._model, self.spec, self.dt_s)
-        self._started_rpm = tuple(self._get(jp.propeller_rpm(i)) if self._model.has(jp.propeller_rpm(i)) else math.nan
-                                  for i in range(len(engines)))
+        self._started_rpm = engine_start.propeller_rpms(self._model, self.spec)  # the stopped-engine rule's
 
     def _set(self, prop: jp.Prop, value: float) -> None:
         self._node(prop).set_double_value(float(value))
@@ -232,9 +226,10 @@ class JSBSimBackend(BackendBase):
         stopped: tuple[int, ...] = ()
         if not ok:
             axis = failed_axis(said)
-            stopped = self._stopped_engines()
+            stopped = engine_start.stopped_engines(self._model, self.spec, self._started_rpm)
             if stopped:
-                said = (f"engine {', '.join(map(str, stopped))} stopped in the trim ({self._stopped_how(stopped[0])}); "
+                how = engine_start.stopped_how(self._model, stopped[0])
+                said = (f"engine {', '.join(map(str, stopped))} stopped in the trim ({how}); "
                         + said)
             message = failure_message(axis, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m, mode=self.spec.trim.mode,
                                       said=" ".join(w for w in (message, said) if w), envelope=self._envelope_text(),
@@ -289,30 +284,6 @@ class JSBSimBackend(BackendBase):
             engines_stopped=stopped,
             diverged=not ok and not all(math.isfinite(v) for v in residuals.values()),
         )
-
-    def _stopped_engines(self) -> tuple[int, ...]:
-        """The engines a failed trim left stopped: a piston or turbine whose running flag is off, a
-        turbine or turboprop under :data:`_N1_RUNNING` % N1, or any propeller's rpm beyond a
-        finite rate or under :data:`_RPM_STARTED_FRACTION` of the start's (JSBSim's steady-state
-        search, in 0.5 s steps, stopped, diverged or windmilled them)."""
-        out = []
-        for i, kind in enumerate(self.spec.propulsion.engines):
-            rpm = self._get(jp.propeller_rpm(i)) if self._model.has(jp.propeller_rpm(i)) else 0.0
-            stopped = not (math.isfinite(rpm) and rpm < _RPM_DIVERGED)
-            stopped = stopped or rpm < _RPM_STARTED_FRACTION * self._started_rpm[i]  # nan: no propeller, False
-            if kind != "electric":
-                stopped = stopped or self._get(jp.engine_running(i)) < 0.5
-            if kind in ("turbine", "turboprop") and self._model.has(jp.engine_n1(i)):
-                stopped = stopped or self._get(jp.engine_n1(i)) < _N1_RUNNING
-            if stopped:
-                out.append(i)
-        return tuple(out)
-
-    def _stopped_how(self, engine: int) -> str:
-        rpm = self._get(jp.propeller_rpm(engine)) if self._model.has(jp.propeller_rpm(engine)) else math.nan
-        running = self._get(jp.engine_running(engine)) >= 0.5
-        n1 = (f", N1 {self._get(jp.engine_n1(engine)):.1f} %" if self._model.has(jp.engine_n1(engine)) else "")
-        return f"{'running' if running else 'not running'}{n1}, propeller at {rpm:.0f} rpm"
 
     def _envelope_text(self) -> str:
         env = self.spec.envelope
