@@ -58,3 +58,19 @@ def test_the_loop_sees_the_climbs_gravity_beside_the_speeds_own_damping():
     level = ii.fit_airspeed(_climbing_step(0.0))
     assert level.with_gravity and level.loop_a_v == pytest.approx(level.a_v + 9.80665 * level.climb_per_mps)
     assert level.loop_a_v == pytest.approx(0.04, abs=0.01)
+
+
+def test_the_pi_chosen_by_its_step_settles_where_the_crossover_rules_creeps():
+    from harness.autopilot import airspeed_design as ad, loop_design as ld
+
+    a_v, b_v, tau = CAMEL
+    rule = ld.design_airspeed_crossover(a_v, b_v, tau, 0.191, 4.0)  # what tune's rule gave Camel
+    settle_rule, _ = ad.plant_step(a_v, b_v, tau, rule, 80.0)
+    assert settle_rule > 30.0  # the zero's slow pole: the step creeps into its band
+    fast = ad.fastest_pi(a_v, b_v, tau, DT, 0.5, 45.0, 6.0, 0.25, 80.0)
+    assert fast is not None and fast.settle_s < 20.0 and fast.overshoot <= 0.125
+    assert fast.margins.phase_margin_deg >= 45.0 and fast.margins.gain_margin_db >= 6.0
+    # its own step, stepped again, is what it reports
+    assert ad.plant_step(a_v, b_v, tau, fast.pid, 80.0)[0] == pytest.approx(fast.settle_s)
+    # the opposite data: margins no PI of the grid can meet leave the choice to the rule
+    assert ad.fastest_pi(a_v, b_v, tau, DT, 0.5, 89.0, 6.0, 0.25, 80.0) is None

@@ -12,6 +12,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
 from harness.autopilot import inner_identify as ii, loop_design as ld
+from harness.autopilot.airspeed_design import STEP_HORIZON, fastest_pi
 from harness.backends import properties as jp
 from harness.core.autopilot_design import AutopilotDesign
 
@@ -55,11 +56,13 @@ def _margins_text(m: ld.Margins) -> str:
     return f"crossover {m.crossover_radps:.3g} rad/s, PM {m.phase_margin_deg:.0f} deg, GM {m.gain_margin_db:.1f} dB"
 
 
-def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, float] | None = None
-                 ) -> tuple[list[LoopResult], dict[str, float], list[str]]:
+def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, float] | None = None,
+                 airspeed_by_step: bool = False) -> tuple[list[LoopResult], dict[str, float], list[str]]:
     """Roll, pitch and heading from the attitude plants (and yaw, airspeed where identified);
     ``start``: loop -> the bandwidth an automatic search starts from instead of its rule's (a
-    retry after a failed step, :func:`tune`)."""
+    retry after a failed step, :func:`tune`); ``airspeed_by_step``: the airspeed PI that settles
+    soonest on its plant (:func:`harness.autopilot.airspeed_design.fastest_pi`) instead of the
+    crossover rule's, where one meets the margins."""
     start = start or {}
     dt, problems, out = p.dt_s, [], []
     ratio = design.integrator_ratio
@@ -135,10 +138,20 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
             pid = ld.design_airspeed_crossover(a.loop_a_v, a.b_v, a.engine_tau_s, w, ad.zero_ratio)
             return pid, ld.margins(ld.airspeed_loop(a.loop_a_v, a.b_v, pid, a.engine_tau_s, dt))
 
-        w_v, v_pid, m = _search(w0, ad.bandwidth_radps is not None, speed, design)
+        fast = None
+        if airspeed_by_step:
+            fast = fastest_pi(a.loop_a_v, a.b_v, a.engine_tau_s, dt, ad.bandwidth_radps or w_pitch / ad.separation,
+                              design.margins.phase_deg, design.margins.gain_db, design.max_overshoot,
+                              STEP_HORIZON * design.max_settle_s)
+        if fast is not None:
+            w_v, v_pid, m = fast.crossover_radps, fast.pid, fast.margins
+            why = (f"the PI that settles soonest on the plant: crossover {w_v:.3g} rad/s, PI zero "
+                   f"{w_v / fast.zero_ratio:.3g} rad/s, its step {fast.settle_s:.3g} s there")
+        else:
+            w_v, v_pid, m = _search(w0, ad.bandwidth_radps is not None, speed, design)
+            why = f"crossover {w_v:.3g} rad/s, PI zero {w_v / ad.zero_ratio:.3g} rad/s"
         out.append(LoopResult("airspeed", {GA.AIRSPEED_KP.name: v_pid.kp, GA.AIRSPEED_KI.name: v_pid.ki_per_s},
-                              f"crossover {w_v:.3g} rad/s, PI zero {w_v / ad.zero_ratio:.3g} rad/s; engine lag "
-                              f"{a.engine_tau_s:.3g} s", m, _meets(m, design), w_v))
+                              f"{why}; engine lag {a.engine_tau_s:.3g} s", m, _meets(m, design), w_v))
     for loop in out:
         if not loop.ok:
             problems.append(f"{loop.loop}: margins not met ({_margins_text(loop.margins)}; required PM "

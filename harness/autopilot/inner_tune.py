@@ -73,7 +73,8 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
     loop of an automatic bandwidth whose step fails is designed again, its bandwidth lowered by
     :data:`RETRY_FACTOR` after an overshoot or no settling and raised after a slow step (the
     margins search still lowering it where they fail), up to :data:`RETRIES` times, and what it
-    chose is said in ``choices``."""
+    chose is said in ``choices``; an airspeed loop's first redesign is the PI whose step settles
+    soonest on the identified plant (:mod:`harness.autopilot.airspeed_design`)."""
     from harness.backends.jsbsim import JSBSimBackend
 
     backend = JSBSimBackend(aircraft=name, sim_rate_hz=ii.SIM_RATE_HZ, root_dir=root)
@@ -92,8 +93,10 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
         else:
             choices.append(f"not verified at {v:g} m/s: the model does not trim there")
     previous: dict[str, float] = {}
+    # the first redesign of a failed airspeed step: the PI chosen by its step on the plant
+    by_step = tried_by_step = False
     for attempt in range(RETRIES + 1):
-        loops, gains, problems = design_loops(plants, design, start)
+        loops, gains, problems = design_loops(plants, design, start, by_step)
         settings = {**air, **gains, **feeds}
         if problems:
             return Tuning(plants, tuple(loops), (), settings, tuple(problems), feeds, tuple(choices))
@@ -113,13 +116,19 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
             automatic = {"pitch": design.pitch.bandwidth_radps, "airspeed": design.airspeed.bandwidth_radps}
             if c.name not in automatic or automatic[c.name] is not None or attempt == RETRIES:
                 continue
+            head = f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s with {bws[c.name]:.3g} rad/s"
+            if c.name == "airspeed" and not tried_by_step:
+                tried_by_step = by_step = True
+                retry[c.name] = bws[c.name]
+                choices.append(f"{head}: designed again as the PI whose step settles soonest on the plant")
+                continue
+            by_step = by_step and c.name != "airspeed"
             slow = math.isfinite(c.settle_s) and c.overshoot <= design.max_overshoot
             retry[c.name] = bws[c.name] / RETRY_FACTOR if slow else bws[c.name] * RETRY_FACTOR
-            choices.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s with "
-                           f"{bws[c.name]:.3g} rad/s: designed again at {retry[c.name]:.3g} rad/s")
+            choices.append(f"{head}: designed again at {retry[c.name]:.3g} rad/s")
         if not retry:
             break
-        start.update(retry)
+        start.update({k: v for k, v in retry.items() if not (k == "airspeed" and by_step)})
     for c in steps.values():
         if not c.ok:
             problems.append(f"{c.name}: {_step_problem(c, design)} at {c.airspeed_mps:g} m/s: {_what_to_try(c.name)}")
