@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.autopilot import inner_identify as ii
+from harness.autopilot import airspeed_identify as ai
 
 DT = 1.0 / 120.0
 # Camel's throttle response at 36.6 m/s, fitted over a 30 s record
@@ -16,7 +16,7 @@ CAMEL = (0.113, 2.65, 7.67)
 def _throttle_step(a_v: float, b_v: float, tau_s: float, seconds: float, du: float = 0.1) -> dict[str, np.ndarray]:
     n = int(round(seconds / DT)) + 1
     u = np.r_[0.0, np.full(n - 1, du)]
-    x = ii.engine_lagged(u, tau_s, DT)
+    x = ai.engine_lagged(u, tau_s, DT)
     v = np.full(n, 36.6)
     for k in range(1, n):
         v[k] = v[k - 1] + DT * (-a_v * (v[k - 1] - 36.6) + b_v * x[k])
@@ -24,13 +24,13 @@ def _throttle_step(a_v: float, b_v: float, tau_s: float, seconds: float, du: flo
 
 
 def test_a_lag_longer_than_the_bound_is_found_from_a_longer_record():
-    short = ii.fit_airspeed(_throttle_step(*CAMEL, 10.0))
-    assert ii.engine_lag_bounded(short)  # the first search stops at its bound
-    assert short.engine_tau_s == pytest.approx(ii.ENGINE_TAU_MAX_S, rel=1e-6)
-    long = ii.fit_airspeed(_throttle_step(*CAMEL, 30.0), (0.01, 30.0))
+    short = ai.fit_airspeed(_throttle_step(*CAMEL, 10.0))
+    assert ai.engine_lag_bounded(short)  # the first search stops at its bound
+    assert short.engine_tau_s == pytest.approx(ai.ENGINE_TAU_MAX_S, rel=1e-6)
+    long = ai.fit_airspeed(_throttle_step(*CAMEL, 30.0), (0.01, 30.0))
     assert (long.a_v, long.b_v, long.engine_tau_s) == pytest.approx(CAMEL, rel=1e-4)
     # the opposite data: a propeller's spin-up (c172x's 1.4 s) is inside the bound
-    assert not ii.engine_lag_bounded(ii.fit_airspeed(_throttle_step(0.03, 4.4, 1.4, 10.0)))
+    assert not ai.engine_lag_bounded(ai.fit_airspeed(_throttle_step(0.03, 4.4, 1.4, 10.0)))
 
 
 def _climbing_step(climb_per_mps: float) -> dict[str, np.ndarray]:
@@ -40,7 +40,7 @@ def _climbing_step(climb_per_mps: float) -> dict[str, np.ndarray]:
     n = int(10.0 / DT) + 1
     t = np.arange(n) * DT
     u = np.r_[0.0, np.full(n - 1, 0.1)]
-    x = ii.engine_lagged(u, 3.9, DT)
+    x = ai.engine_lagged(u, 3.9, DT)
     v, alpha = np.full(n, 49.5), np.zeros(n)
     for k in range(1, n):
         gamma = -alpha[k - 1]
@@ -50,12 +50,12 @@ def _climbing_step(climb_per_mps: float) -> dict[str, np.ndarray]:
 
 
 def test_the_loop_sees_the_climbs_gravity_beside_the_speeds_own_damping():
-    plant = ii.fit_airspeed(_climbing_step(0.014))
+    plant = ai.fit_airspeed(_climbing_step(0.014))
     assert plant.with_gravity and plant.a_v == pytest.approx(0.04, rel=0.05)
     # g x 0.014 = 0.137 1/s more damping with the pitch held
     assert plant.loop_a_v == pytest.approx(0.04 + 9.80665 * 0.014, rel=0.1)
     # the opposite data: a path that swings but does not climb with the speed
-    level = ii.fit_airspeed(_climbing_step(0.0))
+    level = ai.fit_airspeed(_climbing_step(0.0))
     assert level.with_gravity and level.loop_a_v == pytest.approx(level.a_v + 9.80665 * level.climb_per_mps)
     assert level.loop_a_v == pytest.approx(0.04, abs=0.01)
 

@@ -10,7 +10,7 @@ import shutil
 import numpy as np
 import pytest
 
-from harness.autopilot import inner_identify as ii
+from harness.autopilot import airspeed_identify as ai, inner_identify as ii
 from harness.backends import properties as jp
 from harness.core.aircraft import load_aircraft, project_root, replace_section
 
@@ -55,7 +55,7 @@ def test_airspeed_fit_recovers_the_plant_and_the_engine_lag():
     for k in range(1, n):
         x[k] = x[k - 1] + (1 - math.exp(-DT / tau)) * (u[k] - x[k - 1])
         v[k] = v[k - 1] + DT * (-a_v * (v[k - 1] - 30.0) + b_v * x[k])
-    plant = ii.fit_airspeed(_rec(n, u=u, airspeed_mps=v))
+    plant = ai.fit_airspeed(_rec(n, u=u, airspeed_mps=v))
     assert (plant.a_v, plant.b_v, plant.engine_tau_s) == pytest.approx((a_v, b_v, tau), rel=1e-6)
 
 

@@ -15,7 +15,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from harness.airframes.levers import constant_speed, find_levers, levers_block
-from harness.autopilot import inner_identify as ii, inner_tune as it, loop_design as ld
+from harness.autopilot import airspeed_identify as ai, inner_identify as ii, inner_tune as it, loop_design as ld
 from harness.backends import engines, properties as jp
 from harness.core.aircraft import AircraftSpec, Levers
 from harness.core.base import ConfigError
@@ -122,8 +122,8 @@ def test_the_airspeed_fit_takes_the_along_path_gravity_where_the_plain_fit_falls
                                 - 9.80665 * (math.sin(-alpha[k - 1]) - math.sin(-alpha[0])))
     rec = {"time_s": t, "u": u, "airspeed_mps": v, "pitch_rad": np.zeros(n), "alpha_rad": alpha}
     with pytest.raises(ii.IdentificationError, match="airspeed: the acceleration fit explains"):
-        ii.fit_airspeed({k: rec[k] for k in ("time_s", "u", "airspeed_mps")})
-    plant = ii.fit_airspeed(rec)
+        ai.fit_airspeed({k: rec[k] for k in ("time_s", "u", "airspeed_mps")})
+    plant = ai.fit_airspeed(rec)
     assert plant.with_gravity and plant.r2 > 0.999
     assert (plant.a_v, plant.b_v, plant.engine_tau_s) == pytest.approx((0.03, 4.4, 1.4), rel=1e-3)
 
@@ -137,7 +137,7 @@ def test_a_throttle_that_slows_the_aircraft_is_an_identification_error_not_a_val
         x[k] = x[k - 1] + (1 - math.exp(-DT / 0.8)) * (u[k] - x[k - 1])
         v[k] = v[k - 1] + DT * (-0.1 * (v[k - 1] - 60.0) - 3.0 * x[k])
     with pytest.raises(ii.IdentificationError, match="against the throttle"):
-        ii.fit_airspeed({"time_s": np.arange(n) * DT, "u": u, "airspeed_mps": v})
+        ai.fit_airspeed({"time_s": np.arange(n) * DT, "u": u, "airspeed_mps": v})
 
 
 _PROPS = {

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from harness.autopilot import inner_identify as ii
+from harness.autopilot import airspeed_identify as ai, inner_identify as ii
 from harness.autopilot.inner_design import FEEDS, GA, airframe_settings, design_loops
 from harness.backends import properties as jp
 from harness.backends.base import InitialConditions
@@ -69,17 +69,17 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     du = throttle_step(backend.get_property(jp.THROTTLE_CMD))
     throttles = tuple(jp.throttle_cmd(i) for i in range(engines))
     try:
-        speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), AIRSPEED_RECORD_S, engaged=True,
+        speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), AIRSPEED_RECORD_S, engaged=True,
                                            settings=_props(hold)))
-    except ii.AgainstThrottle:
+    except ai.AgainstThrottle:
         # a short engine lag makes the lagged throttle a constant from the first frame on, which
         # the fit's constant then takes for itself (f15: a steady +0.8 m/s^2 fitted as b_v -2.5
         # and c +1.1): the step after a baseline of the trim, which pins the constant
-        speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du, BASELINE_S),
+        speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du, BASELINE_S),
                                            BASELINE_S + AIRSPEED_RECORD_S, engaged=True, settings=_props(hold)))
-    if ii.engine_lag_bounded(speed):  # an engine slower than the bound: a record that sees it settle
+    if ai.engine_lag_bounded(speed):  # an engine slower than the bound: a record that sees it settle
         seconds = AIRSPEED_RECORD_S * LONG_RECORD_FACTOR
-        speed = ii.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), seconds, engaged=True,
+        speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), seconds, engaged=True,
                                            settings=_props(hold)), (0.01, seconds))
     plants = _replace(plants, airspeed=speed)
     return plants, airframe_settings(plants, has_rudder)

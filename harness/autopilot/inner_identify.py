@@ -25,8 +25,8 @@ the Ultra Stick's roll increments so, against 96 % with ``d[k+1]``):
   Y_b beta + P_b p + c``, ``r' = N_b beta + N_r r + N_p p + N_da da + c`` (what the sideslip-to-roll
   gain is designed on);
 - airspeed (roll and pitch held): a throttle step, ``V' = -a_v (V - V0) + b_v x + c`` with ``x`` the
-  throttle through a first-order engine lag (:func:`scipy.signal.lfilter`), the lag the one that
-  minimises the fit's residual (:func:`scipy.optimize.least_squares`; eq. 6.32).
+  throttle through a first-order engine lag (eq. 6.32; its fit is
+  :mod:`harness.autopilot.airspeed_identify`).
 
 A fit that explains less than :data:`MIN_R2` of the increments, or whose control derivative is
 not clearly non-zero, raises :class:`IdentificationError` naming the axis and what to try.
@@ -36,10 +36,9 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
-from scipy import optimize, signal
 
 from harness.autopilot.loop_design import G_MPS2
 from harness.backends import properties as jp
@@ -52,9 +51,6 @@ MIN_R2 = 0.9
 class IdentificationError(RuntimeError):
     """A plant that could not be identified: the message names the axis and what to try."""
 
-
-class AgainstThrottle(IdentificationError):
-    """An airspeed fit whose throttle coefficient came out negative."""
 
 
 @dataclass(frozen=True)
@@ -365,76 +361,3 @@ def fit_dutch_roll(rec: Record, airspeed_mps: float) -> DutchRoll:
         "c": np.ones(n)})
     _check("dutch roll", r2, coef["beta"], se["beta"], "yaw-rate")
     return DutchRoll(side["beta"], side["p"], coef["beta"], coef["r"], coef["p"], coef["da"], r2)
-
-
-def engine_lagged(u: np.ndarray, tau_s: float, dt_s: float) -> np.ndarray:
-    """The throttle ``u`` through the first-order engine lag ``x[k] = x[k-1] + (1 - e^{-dt/tau})
-    (u[k] - x[k-1])`` from ``x[0] = 0``."""
-    a = 1.0 - math.exp(-dt_s / tau_s)
-    return signal.lfilter([a], [1.0, a - 1.0], np.r_[0.0, u[1:]])
-
-
-ENGINE_TAU_MAX_S = 5.0  # the engine lag's first search bound: a propeller's spin-up, 1-3 s
-
-
-def engine_lag_bounded(plant: AirspeedPlant, bound_s: float = ENGINE_TAU_MAX_S) -> bool:
-    """Whether the fit's engine lag sits at the search's upper bound (within 1 %): the response
-    is slower than the bound, and a longer record fitted to a wider bound is needed."""
-    return plant.engine_tau_s >= 0.99 * bound_s
-
-
-def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, ENGINE_TAU_MAX_S)) -> AirspeedPlant:
-    """The airspeed's first-order response to the throttle through the engine lag that fits best:
-    the linear fit's residual minimised over the lag (:func:`scipy.optimize.least_squares` on its
-    logarithm, from the best of a coarse grid within ``tau_range_s``: the residual has a second,
-    shallower minimum at a few seconds). Where that explains less than :data:`MIN_R2` and the
-    record has the pitch and the angle of attack, the same fit of the acceleration less the
-    along-path gravity, ``V' + g (sin gamma - sin gamma0)`` with ``gamma = theta - alpha``: with
-    the pitch held a faster aircraft flies a lower alpha and climbs, which a first-order model of
-    the speed alone does not explain (c172x: 78 % plain, 99 % with it); the better of the two."""
-    plain = _fit_airspeed(rec, tau_range_s, None)
-    if plain[0].r2 >= MIN_R2 or "pitch_rad" not in rec or "alpha_rad" not in rec:
-        return _checked_airspeed(rec, *plain)
-    gamma = rec["pitch_rad"] - rec["alpha_rad"]
-    gravity = _fit_airspeed(rec, tau_range_s, G_MPS2 * (np.sin(gamma[:-1]) - math.sin(gamma[0])))
-    if gravity[0].r2 > plain[0].r2:
-        dv, dg = rec["airspeed_mps"] - rec["airspeed_mps"][0], gamma - gamma[0]
-        climb = float(dv @ dg / (dv @ dv)) if float(dv @ dv) > 0.0 else 0.0
-        gravity = (replace(gravity[0], climb_per_mps=max(climb, 0.0)), gravity[1])
-    return _checked_airspeed(rec, *max(plain, gravity, key=lambda f: f[0].r2))
-
-
-def _fit_airspeed(rec: Record, tau_range_s: tuple[float, float], gravity: np.ndarray | None
-                  ) -> tuple[AirspeedPlant, float]:
-    """The fit of :func:`fit_airspeed` on ``V'`` plus ``gravity`` (per frame, or none): the plant
-    (its ``r2`` the fit's) and the throttle coefficient's standard error."""
-    dt = rec_dt(rec)
-    v, u = rec["airspeed_mps"], rec["u"]
-    y = np.diff(v) / dt + (gravity if gravity is not None else 0.0)
-
-    def columns(log_tau: float) -> dict[str, np.ndarray]:
-        return {"v": v[:-1] - v[0], "x": engine_lagged(u, math.exp(log_tau), dt)[1:], "c": np.ones(len(y))}
-
-    def residual(log_tau: np.ndarray) -> np.ndarray:
-        cols = columns(float(log_tau[0]))
-        coef, _, _ = _lstsq(y, cols)
-        return y - sum(coef[k] * cols[k] for k in cols)
-
-    lo, hi = math.log(tau_range_s[0]), math.log(tau_range_s[1])
-    start = max(np.linspace(lo, hi, 12), key=lambda lt: _lstsq(y, columns(float(lt)))[1])
-    log_tau = float(optimize.least_squares(residual, [start], bounds=([lo], [hi]), xtol=1e-12, ftol=1e-12,
-                                           gtol=1e-12).x[0])
-    coef, r2, se = _lstsq(y, columns(log_tau))
-    return AirspeedPlant(-coef["v"], coef["x"], math.exp(log_tau), r2, gravity is not None), se["x"]
-
-
-def _checked_airspeed(rec: Record, plant: AirspeedPlant, se_x: float) -> AirspeedPlant:
-    _check("airspeed", plant.r2, plant.b_v, se_x, "acceleration")
-    if plant.b_v <= 0.0:
-        v, u = rec["airspeed_mps"], rec["u"]
-        raise AgainstThrottle(
-            f"airspeed: a throttle step of {float(u[-1]):+.2g} changed the airspeed by {float(v[-1] - v[0]):+.2g} m/s "
-            f"in {float(rec['time_s'][-1] - rec['time_s'][0]):.0f} s, against the throttle (acceleration per unit "
-            f"throttle {plant.b_v:.3g} m/s^2): the engine does not answer the throttle within the experiment; "
-            "try another --airspeed")
-    return plant
