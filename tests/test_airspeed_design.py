@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.autopilot import airspeed_identify as ai
+from harness.autopilot import airspeed_identify as ai, inner_identify as ii
 
 DT = 1.0 / 120.0
 # Camel's throttle response at 36.6 m/s, fitted over a 30 s record
@@ -74,3 +74,29 @@ def test_the_pi_chosen_by_its_step_settles_where_the_crossover_rules_creeps():
     assert ad.plant_step(a_v, b_v, tau, fast.pid, 80.0)[0] == pytest.approx(fast.settle_s)
     # the opposite data: margins no PI of the grid can meet leave the choice to the rule
     assert ad.fastest_pi(a_v, b_v, tau, DT, 0.5, 89.0, 6.0, 0.25, 80.0) is None
+
+
+def _overshooting_thrust(seconds: float, baseline_s: float) -> dict[str, np.ndarray]:
+    # Short_S23's shape: the thrust overshoots its steady value about 2 s after the throttle step
+    # (a fast path less a slower one), behind a slow speed (a_v 0.07 1/s), and the acceleration
+    # shakes at 6 rad/s by 0.2 m/s^2 (a short period: 0.03 m/s of speed); the record starts with
+    # the trim held for baseline_s
+    n = int(round(seconds / DT)) + 1
+    t = np.arange(n) * DT
+    u = np.where(t >= baseline_s, 0.1, 0.0)
+    thrust = 3.0 * (2.3 * ai.engine_lagged(u, 0.7, DT) - 1.3 * ai.engine_lagged(u, 2.0, DT))
+    v = np.full(n, 64.4)
+    for k in range(1, n):
+        v[k] = v[k - 1] + DT * (-0.07 * (v[k - 1] - 64.4) + thrust[k] + 0.2 * np.sin(6.0 * t[k]))
+    return {"time_s": t, "u": u, "airspeed_mps": v}
+
+
+def test_a_speed_the_model_flies_is_accepted_where_its_increments_are_not():
+    plant = ai.fit_airspeed(_overshooting_thrust(12.0, 2.0))
+    assert plant.r2 < ii.MIN_R2 and plant.speed_r2 >= ai.MIN_SPEED_R2
+    # the speed's damping and the steady speed per unit throttle (3.0/0.07) of the true plant
+    assert plant.a_v == pytest.approx(0.07, abs=0.05) and plant.b_v / plant.a_v == pytest.approx(3.0 / 0.07, rel=0.25)
+    # the opposite data: the step from the first frame, whose constant the fit takes for a part of
+    # the throttle's effect, is refused by name (what tune then flies after a baseline)
+    with pytest.raises(ii.IdentificationError, match="of the increments and its speed"):
+        ai.fit_airspeed(_overshooting_thrust(10.0, 0.0))

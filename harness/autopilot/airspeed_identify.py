@@ -24,6 +24,11 @@ from harness.autopilot.inner_identify import (
 )
 from harness.autopilot.loop_design import G_MPS2
 
+# the share of the speed's change a plant refused by its increments must explain: a step's speed is
+# mostly its ramp, which a wrong plant also follows (a swinging flight path fitted without its
+# gravity: a_v -0.016 1/s for 0.03, 96 % of the speed; Short_S23 after a baseline: 99.3 %)
+MIN_SPEED_R2 = 0.98
+
 
 class AgainstThrottle(IdentificationError):
     """An airspeed fit whose throttle coefficient came out negative."""
@@ -53,17 +58,25 @@ def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, ENGINE_T
     record has the pitch and the angle of attack, the same fit of the acceleration less the
     along-path gravity, ``V' + g (sin gamma - sin gamma0)`` with ``gamma = theta - alpha``: with
     the pitch held a faster aircraft flies a lower alpha and climbs, which a first-order model of
-    the speed alone does not explain (c172x: 78 % plain, 99 % with it); the better of the two."""
+    the speed alone does not explain (c172x: 78 % plain, 99 % with it); the better of the two.
+
+    Where neither explains :data:`MIN_R2` of the increments, the better of the two by the speed
+    the model flies on the record's throttle (:attr:`AirspeedPlant.speed_r2`), which must then
+    explain :data:`MIN_SPEED_R2` of the speed's change: the loop is designed on the speed, while the
+    increments also hold what a first-order model has not (Short_S23's thrust overshoots its
+    steady value by 2.3 times 2 s after the step: 84 % of the increments, 99 % of the speed)."""
     plain = _fit_airspeed(rec, tau_range_s, None)
     if plain[0].r2 >= MIN_R2 or "pitch_rad" not in rec or "alpha_rad" not in rec:
         return _checked_airspeed(rec, *plain)
     gamma = rec["pitch_rad"] - rec["alpha_rad"]
     gravity = _fit_airspeed(rec, tau_range_s, G_MPS2 * (np.sin(gamma[:-1]) - math.sin(gamma[0])))
-    if gravity[0].r2 > plain[0].r2:
+    by = "r2" if max(plain[0].r2, gravity[0].r2) >= MIN_R2 else "speed_r2"
+    chosen = max(plain, gravity, key=lambda f: getattr(f[0], by))
+    if chosen is gravity:
         dv, dg = rec["airspeed_mps"] - rec["airspeed_mps"][0], gamma - gamma[0]
         climb = float(dv @ dg / (dv @ dv)) if float(dv @ dv) > 0.0 else 0.0
-        gravity = (replace(gravity[0], climb_per_mps=max(climb, 0.0)), gravity[1])
-    return _checked_airspeed(rec, *max(plain, gravity, key=lambda f: f[0].r2))
+        chosen = (replace(gravity[0], climb_per_mps=max(climb, 0.0)), gravity[1])
+    return _checked_airspeed(rec, *chosen)
 
 
 def _fit_airspeed(rec: Record, tau_range_s: tuple[float, float], gravity: np.ndarray | None
@@ -86,12 +99,32 @@ def _fit_airspeed(rec: Record, tau_range_s: tuple[float, float], gravity: np.nda
     start = max(np.linspace(lo, hi, 12), key=lambda lt: _lstsq(y, columns(float(lt)))[1])
     log_tau = float(optimize.least_squares(residual, [start], bounds=([lo], [hi]), xtol=1e-12, ftol=1e-12,
                                            gtol=1e-12).x[0])
-    coef, r2, se = _lstsq(y, columns(log_tau))
-    return AirspeedPlant(-coef["v"], coef["x"], math.exp(log_tau), r2, gravity is not None), se["x"]
+    cols = columns(log_tau)
+    coef, r2, se = _lstsq(y, cols)
+    # the model flown on the record's throttle, dV[k+1] = dV[k] + dt (-a_v dV[k] + b_v x[k+1] - gravity[k]):
+    # without the fit's constant, which a step from the first frame makes a part of the throttle's
+    # effect (Short_S23: 99.6 % of the speed with it, 31 % without; after a baseline of the trim 99 %)
+    force = coef["x"] * cols["x"] - (gravity if gravity is not None else 0.0)
+    flown = np.r_[0.0, signal.lfilter([dt], [1.0, -(1.0 - dt * -coef["v"])], force)]
+    dv = v - v[0]
+    ss = float(np.sum((dv - np.mean(dv)) ** 2))
+    speed_r2 = 1.0 - float(np.sum((dv - flown) ** 2)) / ss if ss > 0.0 else 0.0
+    return (AirspeedPlant(-coef["v"], coef["x"], math.exp(log_tau), r2, gravity is not None, speed_r2=speed_r2),
+            se["x"])
 
 
 def _checked_airspeed(rec: Record, plant: AirspeedPlant, se_x: float) -> AirspeedPlant:
-    _check("airspeed", plant.r2, plant.b_v, se_x, "acceleration")
+    speed = plant.speed_r2 if math.isfinite(plant.speed_r2) else 0.0
+    if plant.r2 < MIN_R2 and speed >= MIN_SPEED_R2 and abs(plant.b_v) > 5.0 * se_x:
+        pass  # the speed explained where the increments are not
+    elif plant.r2 < MIN_R2:
+        raise IdentificationError(
+            f"airspeed: the acceleration fit explains {plant.r2:.0%} of the increments and its speed {speed:.0%} "
+            f"of the speed's change (needs {MIN_R2:.0%} or {MIN_SPEED_R2:.0%}) with the control derivative "
+            f"{plant.b_v:.3g} +- {se_x:.2g}: the model does not respond linearly to a small airspeed input at this "
+            "speed; try another --airspeed, or check that the FCS sums the command")
+    else:
+        _check("airspeed", plant.r2, plant.b_v, se_x, "acceleration")
     if plant.b_v <= 0.0:
         v, u = rec["airspeed_mps"], rec["u"]
         raise AgainstThrottle(

@@ -71,10 +71,11 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     try:
         speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), AIRSPEED_RECORD_S, engaged=True,
                                            settings=_props(hold)))
-    except ai.AgainstThrottle:
+    except ii.IdentificationError:
         # a short engine lag makes the lagged throttle a constant from the first frame on, which
         # the fit's constant then takes for itself (f15: a steady +0.8 m/s^2 fitted as b_v -2.5
-        # and c +1.1): the step after a baseline of the trim, which pins the constant
+        # and c +1.1; Short_S23: 68 % of the increments, the throttle 31 % of the speed): the
+        # step after a baseline of the trim, which pins the constant
         speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du, BASELINE_S),
                                            BASELINE_S + AIRSPEED_RECORD_S, engaged=True, settings=_props(hold)))
     if ai.engine_lag_bounded(speed):  # an engine slower than the bound: a record that sees it settle

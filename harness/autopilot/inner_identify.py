@@ -119,6 +119,8 @@ class AirspeedPlant:
     with_gravity: bool = False  # fitted to the acceleration less the along-path gravity
     # with it: the flight path's steady climb per unit speed, d(gamma)/dV [rad per m/s], over the record
     climb_per_mps: float = 0.0
+    # the share of the speed's change over the record that the model, flown on the record's throttle, explains
+    speed_r2: float = math.nan
 
     @property
     def loop_a_v(self) -> float:
