@@ -100,3 +100,14 @@ def test_a_speed_the_model_flies_is_accepted_where_its_increments_are_not():
     # the throttle's effect, is refused by name (what tune then flies after a baseline)
     with pytest.raises(ii.IdentificationError, match="of the increments and its speed"):
         ai.fit_airspeed(_overshooting_thrust(10.0, 0.0))
+
+
+def test_a_trim_that_drifts_before_the_step_is_named_not_fitted():
+    # C130's shape: after the trim the speed falls by 0.75 m/s^2 with the throttle unchanged
+    # (its propellers' blades fall to their stop) and goes on falling after the step
+    rec = _overshooting_thrust(12.0, 2.0)
+    drifting = {**rec, "airspeed_mps": rec["airspeed_mps"] - 0.75 * rec["time_s"]}
+    with pytest.raises(ii.IdentificationError, match=r"the trim does not hold: .* changed by -1\.5 m/s in the 2 s"):
+        ai.fit_airspeed(drifting)
+    # the opposite data: the trim held, the same step is a plant
+    assert ai.trim_drift(rec) == "" and ai.fit_airspeed(rec).b_v > 0.0

@@ -113,7 +113,39 @@ def _fit_airspeed(rec: Record, tau_range_s: tuple[float, float], gravity: np.nda
             se["x"])
 
 
+TRIM_DRIFT_MPS2 = 0.1  # a trim's speed drifting faster than this before the step does not hold
+
+
+def trim_drift(rec: Record) -> str:
+    """Where the record holds the trim for a second or more before the step and the speed drifts
+    by more than :data:`TRIM_DRIFT_MPS2` there: what the refusal says instead of blaming the
+    throttle (C130: -1.5 m/s in 2 s, its propellers' blades falling from 30 to 10 deg after the
+    trim); else ''."""
+    moved = np.flatnonzero(rec["u"] != 0.0)
+    k0 = int(moved[0]) if len(moved) else 0
+    held_s = k0 * rec_dt(rec)
+    if held_s < 1.0:
+        return ""
+    dv = float(rec["airspeed_mps"][k0] - rec["airspeed_mps"][0])
+    if abs(dv) <= TRIM_DRIFT_MPS2 * held_s:
+        return ""
+    return (f"the trim does not hold: with the throttle unchanged the airspeed changed by {dv:+.2g} m/s in the "
+            f"{held_s:.0f} s before the step (an engine, propeller or lever that JSBSim's trim set moves after it)")
+
+
 def _checked_airspeed(rec: Record, plant: AirspeedPlant, se_x: float) -> AirspeedPlant:
+    """The plant, or the refusal naming why: a trim that drifts before the step while the
+    throttle does not explain the speed (the fit's constant took the drift), then the fit's own."""
+    drift = trim_drift(rec)
+    speed = plant.speed_r2 if math.isfinite(plant.speed_r2) else 0.0
+    if drift and speed < MIN_SPEED_R2:
+        raise IdentificationError(f"airspeed: {drift}, and the throttle explains {max(speed, 0.0):.0%} of the "
+                                  "speed's change after it: try another --airspeed, or declare the engine's levers "
+                                  "(propulsion.levers)")
+    return _checked_fit(rec, plant, se_x)
+
+
+def _checked_fit(rec: Record, plant: AirspeedPlant, se_x: float) -> AirspeedPlant:
     speed = plant.speed_r2 if math.isfinite(plant.speed_r2) else 0.0
     if plant.r2 < MIN_R2 and speed >= MIN_SPEED_R2 and abs(plant.b_v) > 5.0 * se_x:
         pass  # the speed explained where the increments are not
