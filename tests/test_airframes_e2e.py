@@ -37,6 +37,8 @@ MODELS = [
     _case("c310"),  # JSBSim's trim fails at 51-56 m/s: tracks only on the envelope past that gap
     # its elevator's 0.05 rad hysteresis band inverted by the wiring (tests/test_wiring_band.py)
     _case("c172x"),
+    # its airspeed fit explains 84 % of the increments (a thrust overshoot), 99 % of the speed
+    _case("Short_S23"),
 ]
 
 
