@@ -161,7 +161,7 @@ def test_a_redesign_that_gives_the_same_gains_is_not_retried(monkeypatch):
     floor = 1.72
     designed: list[float] = []
 
-    def design_loops(plants, design, start):
+    def design_loops(plants, design, start, airspeed_by_step=False):
         w = start.get("pitch", 2.42)
         designed.append(w)
         kp = max(w, floor) ** 2 - 2.68  # the gains of max(w, floor): the same below the floor
