@@ -86,7 +86,9 @@ def _import_plots() -> ModuleType:
     - the 3-D axes (``mpl_toolkits.mplot3d``), which ``matplotlib.projections`` registers
       when it can import them;
     - fontTools' glyph-name tables, which ``matplotlib.dviread`` imports for TeX fonts: a
-      stand-in imports them if they are ever read.
+      stand-in imports them if they are ever read;
+
+    and every axis's ticks after its first are copies of the first (:mod:`harness.outputs.mpl_ticks`).
 
     The stand-ins leave ``sys.modules`` once the import is done, so a later import is real."""
     import matplotlib.artist
@@ -106,6 +108,9 @@ def _import_plots() -> ModuleType:
         for name, module in stand_ins.items():
             if sys.modules.get(name) is module:
                 del sys.modules[name]
+    from harness.outputs import mpl_ticks
+
+    mpl_ticks.install()
     return plots
 
 
