@@ -88,7 +88,8 @@ def _import_plots() -> ModuleType:
     - fontTools' glyph-name tables, which ``matplotlib.dviread`` imports for TeX fonts: a
       stand-in imports them if they are ever read;
 
-    and every axis's ticks after its first are copies of the first (:mod:`harness.outputs.mpl_ticks`).
+    and every axis's ticks after its first are copies of the first (:mod:`harness.outputs.mpl_ticks`),
+    the text drawn without repeating its font's metrics and sizes (:mod:`harness.outputs.mpl_text`).
 
     The stand-ins leave ``sys.modules`` once the import is done, so a later import is real."""
     import matplotlib.artist
@@ -108,9 +109,10 @@ def _import_plots() -> ModuleType:
         for name, module in stand_ins.items():
             if sys.modules.get(name) is module:
                 del sys.modules[name]
-    from harness.outputs import mpl_ticks
+    from harness.outputs import mpl_text, mpl_ticks
 
     mpl_ticks.install()
+    mpl_text.install()
     return plots
 
 
