@@ -8,6 +8,16 @@ on a run's figures (docs/performance.md), and the same results reached once:
   font's ``OS/2``, ``hhea`` and ``head`` tables; :func:`install` gives the renderer the hook
   ``Text._get_layout`` asks first (``_get_font_height_metrics``), answering from a cache of
   the same computation per font properties and dots per inch;
+- the font files of a text's properties: every layout and every draw asks the font manager
+  for them again (a copy of the properties per family, then ``findfont``, whose cache key
+  re-reads five ``rcParams`` lists); the answer is kept per font properties, as the font
+  manager's own cache would give it while the ``font.*`` settings stay as the plotting
+  process imports them (it never changes them);
+- the parsed labels with mathematics (the axis labels' subscripts, a log colour bar's
+  powers of ten): matplotlib keeps each parse, but per renderer, and every figure has its
+  own; the renderers share one parser here, so the figures reuse what the warm-up parsed
+  (:func:`harness.outputs.plots.warm_up`) at the same resolution and font (the key of
+  matplotlib's cache: the text, the dots per inch, the font, antialiasing, hinting);
 - each glyph: before rendering it, ``_draw_text_glyphs_and_boxes`` sets the font's size
   (FreeType resets the size, and the TrueType hinting program runs again on the next glyph)
   and builds its rotation matrix with numpy. The size is set once per font in a piece of
@@ -46,6 +56,26 @@ def _font_height_metrics(self, fontprops) -> tuple[Any, Any, Any]:
 
 
 _HEIGHTS: dict[tuple[int, float], tuple[Any, Any, Any]] = {}
+
+
+def _memo_find_fonts(find):
+    """``FontManager._find_fonts_by_props`` answering again from what it answered (a new list
+    each time, as the original's)."""
+    found: dict[tuple, list] = {}
+
+    def find_fonts_by_props(self, prop, fontext="ttf", directory=None, fallback_to_default=True,
+                            rebuild_if_missing=True):
+        from matplotlib.font_manager import FontProperties
+
+        if not isinstance(prop, FontProperties):
+            return find(self, prop, fontext, directory, fallback_to_default, rebuild_if_missing)
+        key = (id(self), hash(prop), fontext, directory, fallback_to_default, rebuild_if_missing)
+        paths = found.get(key)
+        if paths is None:
+            paths = found[key] = find(self, prop, fontext, directory, fallback_to_default, rebuild_if_missing)
+        return list(paths)
+
+    return find_fonts_by_props
 
 
 def _draw_text_glyphs_and_boxes(self, gc, x, y, angle, glyphs, boxes):
@@ -103,8 +133,25 @@ def _draw_text_glyphs_and_boxes(self, gc, x, y, angle, glyphs, boxes):
 
 
 def install() -> None:
-    """Give this process's Agg renderer the two shortcuts above."""
+    """Give this process's Agg renderer and font manager the shortcuts above."""
     from matplotlib.backends.backend_agg import RendererAgg
+    from matplotlib.font_manager import FontManager
 
+    if getattr(RendererAgg, "_get_font_height_metrics", None) is _font_height_metrics:
+        return  # installed already
+    init = RendererAgg.__init__
+    from matplotlib.mathtext import MathTextParser
+
+    shared: Any = MathTextParser("path")
+
+    def renderer_init(self, *args, **kwargs) -> None:
+        init(self, *args, **kwargs)
+        own: Any = self.mathtext_parser
+        if type(own) is MathTextParser and getattr(own, "_output_type", None) == shared._output_type:
+            self.mathtext_parser = shared
+
+    RendererAgg.__init__ = renderer_init  # type: ignore[method-assign]
+    find = _memo_find_fonts(FontManager._find_fonts_by_props)
+    FontManager._find_fonts_by_props = find  # type: ignore[method-assign]
     RendererAgg._get_font_height_metrics = _font_height_metrics  # type: ignore[attr-defined]
     RendererAgg._draw_text_glyphs_and_boxes = _draw_text_glyphs_and_boxes  # type: ignore[method-assign]
