@@ -13,11 +13,6 @@ on a run's figures (docs/performance.md), and the same results reached once:
   re-reads five ``rcParams`` lists); the answer is kept per font properties, as the font
   manager's own cache would give it while the ``font.*`` settings stay as the plotting
   process imports them (it never changes them);
-- the parsed labels with mathematics (the axis labels' subscripts, a log colour bar's
-  powers of ten): matplotlib keeps each parse, but per renderer, and every figure has its
-  own; the renderers share one parser here, so the figures reuse what the warm-up parsed
-  (:func:`harness.outputs.plots.warm_up`) at the same resolution and font (the key of
-  matplotlib's cache: the text, the dots per inch, the font, antialiasing, hinting);
 - each glyph: before rendering it, ``_draw_text_glyphs_and_boxes`` sets the font's size
   (FreeType resets the size, and the TrueType hinting program runs again on the next glyph)
   and builds its rotation matrix with numpy. The size is set once per font in a piece of
@@ -139,18 +134,6 @@ def install() -> None:
 
     if getattr(RendererAgg, "_get_font_height_metrics", None) is _font_height_metrics:
         return  # installed already
-    init = RendererAgg.__init__
-    from matplotlib.mathtext import MathTextParser
-
-    shared: Any = MathTextParser("path")
-
-    def renderer_init(self, *args, **kwargs) -> None:
-        init(self, *args, **kwargs)
-        own: Any = self.mathtext_parser
-        if type(own) is MathTextParser and getattr(own, "_output_type", None) == shared._output_type:
-            self.mathtext_parser = shared
-
-    RendererAgg.__init__ = renderer_init  # type: ignore[method-assign]
     find = _memo_find_fonts(FontManager._find_fonts_by_props)
     FontManager._find_fonts_by_props = find  # type: ignore[method-assign]
     RendererAgg._get_font_height_metrics = _font_height_metrics  # type: ignore[attr-defined]

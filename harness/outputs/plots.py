@@ -36,9 +36,6 @@ def _figure(figsize: tuple[float, float]) -> Figure:
 AXIS_NAMES = {"x": "along-track error", "y": "cross-track error", "z": "vertical error"}
 AXIS_LABELS = {a: f"{AXIS_NAMES[a]} {axis_label(a)}" for a in AXES}
 """Each axis label: the quantity in words, its symbol (the paper's E_x, E_y, E_z) and its unit."""
-_RELATIVE_LABELS = ("UAV cross-track offset from the point, -E$_y$ [m] (right +)",
-                    "UAV along-track offset from the point, -E$_x$ [m] (ahead +)")
-"""The track's right panel: its x and y labels."""
 
 
 def gust_events(scenario) -> list[tuple[float, str]]:
@@ -131,8 +128,8 @@ def track_axes(result: RunResult):
     rel.plot(cross, along, lw=0.9, color="tab:blue")
     rel.plot([0], [0], "k*", ms=12, label="tracked point (origin)")
     _start_end(rel, cross, along)
-    rel.set_xlabel(_RELATIVE_LABELS[0])
-    rel.set_ylabel(_RELATIVE_LABELS[1])
+    rel.set_xlabel("UAV cross-track offset from the point, -E$_y$ [m] (right +)")
+    rel.set_ylabel("UAV along-track offset from the point, -E$_x$ [m] (ahead +)")
     rel.set_aspect("equal", adjustable="datalim")
     rel.grid(True, alpha=0.3)
     rel.set_title("UAV relative to the point")
@@ -191,15 +188,9 @@ def field_figure(controller_config, leader_speed_mps: float, path: Path, extent_
 
 def warm_up() -> None:
     """Load what every figure loads on first use (the font, the mathtext parser of the axis
-    labels' subscripts) and lay out the labels with subscripts, at the figures' resolution
-    and size (matplotlib keeps each parsed label): a process that forks after this shares
-    it (harness.outputs.background)."""
+    labels' subscripts): a process that forks after this shares it (harness.outputs.background)."""
     fig = _figure((1, 1))
-    fig.set_dpi(_DPI)
-    import matplotlib as mpl
-
-    for label in (*AXIS_LABELS.values(), *_RELATIVE_LABELS):
-        fig.text(0.5, 0.5, label, fontsize=mpl.rcParams["axes.labelsize"])
+    fig.text(0.5, 0.5, AXIS_LABELS["x"])
     fig.canvas.draw()
 
 
