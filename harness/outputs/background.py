@@ -83,6 +83,9 @@ def _import_plots() -> ModuleType:
       built from every property's setter and its docstring (``ArtistInspector``,
       ``kwdoc``): about half of the import's instructions, the docstrings alone 40 %.
       ``set()`` itself works as before;
+    - the docstrings' ``%(name)s`` substitutions (``matplotlib._docstring``: each decorated
+      function's and class's docstring cleaned and formatted at import); the docstrings
+      stay as written;
     - the 3-D axes (``mpl_toolkits.mplot3d``), which ``matplotlib.projections`` registers
       when it can import them;
     - fontTools' glyph-name tables, which ``matplotlib.dviread`` imports for TeX fonts: a
@@ -92,6 +95,10 @@ def _import_plots() -> ModuleType:
     the text drawn without repeating its font's metrics and sizes (:mod:`harness.outputs.mpl_text`).
 
     The stand-ins leave ``sys.modules`` once the import is done, so a later import is real."""
+    import matplotlib._docstring
+
+    matplotlib._docstring.Substitution.__call__ = lambda self, func: func  # type: ignore[method-assign]
+    matplotlib._docstring._ArtistPropertiesSubstitution.__call__ = lambda self, obj: obj  # type: ignore[method-assign]
     import matplotlib.artist
 
     matplotlib.artist.kwdoc = lambda artist: ""  # its only use is docstring text
