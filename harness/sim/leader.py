@@ -17,6 +17,7 @@ import numpy as np
 from harness.config.scenario import Leader
 from harness.config.segments import leader_origin, path_pieces, speed_ramp
 from harness.core.path import Piece, course_at_rad, integrate_times
+from harness.core.path_grid import chained, integrate_grid, piece_index, speeds_mps
 
 
 @dataclass(frozen=True)
@@ -64,8 +65,17 @@ class LeaderPath:
         """Integrate the path (:func:`harness.core.path.integrate`): exact in course and
         altitude; for position, the chord rule, exact on a turn by radius and on any turn at
         constant speed. ``tests/test_leader.py`` holds it bit for bit to the plain integration
-        that asked :meth:`speed_mps`, :meth:`course_rad` and :meth:`piece_at` at every time."""
+        that asked :meth:`speed_mps`, :meth:`course_rad` and :meth:`piece_at` at every time.
+        Sorted times from 0 on are sampled on the whole grid at once (harness.core.path_grid),
+        the same bits; any other times one by one."""
         times = np.asarray(time_s, dtype=float)
+        if (len(times) and times[0] >= 0.0 and math.isfinite(times[-1]) and bool(np.all(times[1:] >= times[:-1]))
+                and chained(self._pieces)):
+            return self._sample_grid(times)
+        return self._sample_plain(times)
+
+    def _sample_plain(self, times: np.ndarray) -> LeaderTrajectory:
+        """:meth:`sample` of any times, one by one."""
         t_times = times.tolist()
         t_end = t_times[-1] if t_times else 0.0
         grid = sorted(set(t_times) | set(self.breakpoints(t_end)))
@@ -85,6 +95,27 @@ class LeaderPath:
             speed_mps=np.array(at_speed),
             course_rate_radps=np.array([p[2] if p[4] == 0.0 else p[4] * v for p, v in zip(at_pieces, at_speed)]),
             vertical_speed_mps=np.array([p[3] for p in at_pieces]),
+        )
+
+    def _sample_grid(self, times: np.ndarray) -> LeaderTrajectory:
+        """:meth:`sample` of sorted, finite times from 0 on, in numpy."""
+        grid = np.unique(np.concatenate((times, np.array(self.breakpoints(float(times[-1]))))))
+        grid = np.concatenate(([0.0], grid[grid > 0.0]))
+        north, east, alt, course = integrate_grid(self._pieces, self._ramp, self._course0_rad, self.leader.alt_m, grid)
+        idx = np.searchsorted(grid, times, side="left")
+        at = piece_index(self._pieces, times)
+        rate = np.array([p.course_rate_radps for p in self._pieces])[at]
+        curvature = np.array([p.curvature_1pm for p in self._pieces])[at]
+        speed = speeds_mps(self._ramp, times)
+        return LeaderTrajectory(
+            time_s=times,
+            north_m=north[idx] + self.leader.north_m,
+            east_m=east[idx] + self.leader.east_m,
+            alt_m=alt[idx],
+            course_rad=course[idx],
+            speed_mps=speed,
+            course_rate_radps=np.where(curvature == 0.0, rate, curvature * speed),
+            vertical_speed_mps=np.array([p.vertical_speed_mps for p in self._pieces])[at],
         )
 
 
