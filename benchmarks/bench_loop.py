@@ -153,7 +153,7 @@ def logging_cost(scenario, result, repeat: int) -> tuple[float, float]:
 
     from harness.backends import STATE_FIELDS
     from harness.sim import loop as sim
-    from harness.sim.pipeline import BASE_COLUMNS, LOOP_FIELDS, timeseries_array
+    from harness.sim.log_table import BASE_COLUMNS, LOOP_FIELDS, timeseries_array
 
     n = len(result.timeseries)
     n_terms = len(result.timeseries.columns) - len(BASE_COLUMNS)

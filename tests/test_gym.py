@@ -30,7 +30,7 @@ from harness.controllers.policy import (  # noqa: E402
     observation_names,
 )
 from harness.gym import ENV_ID, GustTrackEnv  # noqa: E402  (registers aapf/GustTrack-v0)
-from harness.sim.pipeline import BASE_COLUMNS  # noqa: E402
+from harness.sim.log_table import BASE_COLUMNS  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 TUNED = ROOT / "tunes" / "results" / "zagi" / "linear_pid" / "best.yaml"

@@ -181,8 +181,9 @@ def test_a_day_at_a_thousand_hertz_is_refused_before_anything_is_allocated(tmp_p
 
 
 def test_the_log_bound_counts_the_columns_the_loop_logs():
+    from harness.backends import STATE_FIELDS
     from harness.config import checks, scenario_from_dict
-    from harness.sim.pipeline import LOOP_FIELDS, STATE_FIELDS
+    from harness.sim.log_table import LOOP_FIELDS
 
     assert checks.LOG_COLUMNS == len(STATE_FIELDS) + len(LOOP_FIELDS)
     rows = checks.MAX_LOG_BYTES // (checks.LOG_COLUMNS * 8)  # the most a single aircraft may log

@@ -21,8 +21,8 @@ from harness.config import load_scenario, scenario_from_dict
 from harness.controllers import TrackingInput, build_controller
 from harness.sim.divergence import Divergence
 from harness.sim.frames import tracking_error, tracking_error_rate
+from harness.sim.log_table import BASE_COLUMNS
 from harness.sim.loop import backend_limits, initial_conditions, leader_trajectory, run_scenario
-from harness.sim.pipeline import BASE_COLUMNS
 
 from _reference_gusts import ReferenceGusts
 

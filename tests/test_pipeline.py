@@ -16,8 +16,9 @@ from harness.backends.point_mass import FakeBackend, PointMassConfig, build
 from harness.config import scenario_from_dict
 from harness.controllers import build_controller
 from harness.sim.formation import run_formation
+from harness.sim.log_table import timeseries_array
 from harness.sim.loop import backend_limits, fly_route, initial_conditions, leader_trajectory, run_scenario
-from harness.sim.pipeline import UavLoop, timeseries_array
+from harness.sim.pipeline import UavLoop
 
 
 def _fly(raw: dict, own_state=None) -> tuple[np.ndarray, UavLoop]:

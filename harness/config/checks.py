@@ -19,7 +19,7 @@ MAX_DURATION_S = 3600.0  # one hour of flight; ``allow_long_run: true`` lifts it
 LONG_DURATION_S = 86400.0
 
 
-LOG_COLUMNS = 38  # a log row's values before the controller's terms (harness/sim/pipeline.py; a test compares)
+LOG_COLUMNS = 38  # a log row's values before the controller's terms (harness/sim/log_table.py; a test compares)
 MAX_LOG_BYTES = 4 * 2**30  # the raw log is held in memory for the whole flight, 8 bytes a value
 
 

@@ -30,9 +30,10 @@ from harness.controllers.policy import (
     observation_bounds,
     observer_for,
 )
+from harness.sim.log_table import BASE_COLUMNS, timeseries_array
 from harness.sim.loop import RunResult, backend_limits, initial_conditions, leader_trajectory
 from harness.sim.navigation import navigation_seed, own_state
-from harness.sim.pipeline import BASE_COLUMNS, UavLoop, timeseries_array
+from harness.sim.pipeline import UavLoop
 
 ROOT = Path(__file__).resolve().parents[2]
 DEFAULT_SCENARIO = ROOT / "scenarios" / "lateral.yaml"

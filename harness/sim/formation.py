@@ -43,9 +43,11 @@ from harness.sim.divergence import Divergence, trim_check
 from harness.sim.formation_result import FormationResult, Separation, follower_name, follower_scenario, link_seed  # noqa: F401
 from harness.sim.frames import tracking_error
 from harness.sim.leader import LeaderTrajectory
+from harness.sim.log_table import timeseries_array
 from harness.sim.loop import RunResult, _project_version, backend_limits, initial_conditions, leader_trajectory
 from harness.sim.navigation import navigation_seed, own_state
-from harness.sim.pipeline import TWO_PI, UavLoop, prepare_aircraft, timeseries_array
+from harness.sim.pipeline import TWO_PI, UavLoop
+from harness.sim.stepper import prepare_aircraft
 
 LINK_COLUMNS = ("link_error_x_m", "link_error_y_m", "link_error_z_m", "link_age_s")
 LEADER_COLUMNS = ("time_s", "north_m", "east_m", "alt_m", "course_deg", "speed_mps", "course_rate_dps",

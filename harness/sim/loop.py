@@ -27,8 +27,9 @@ from harness.config.scenario import Scenario
 from harness.controllers import build_controller
 from harness.sim.divergence import Divergence
 from harness.sim.leader import LeaderPath, LeaderTrajectory
+from harness.sim.log_table import BASE_COLUMNS, timeseries_array
 from harness.sim.navigation import navigation_seed, own_state
-from harness.sim.pipeline import BASE_COLUMNS, TWO_PI, UavLoop, timeseries_array
+from harness.sim.pipeline import TWO_PI, UavLoop
 
 if TYPE_CHECKING:  # pandas costs about 0.4 s to import: only a caller who asks for the frame pays it
     import pandas as pd

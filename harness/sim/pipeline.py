@@ -29,39 +29,15 @@ from typing import Any
 
 import numpy as np
 
-from harness.backends import STATE_FIELDS, Backend, InitialConditions, Limits, TrimReport
+from harness.backends import STATE_FIELDS, Backend, InitialConditions, Limits
 from harness.config.scenario import Scenario
 from harness.controllers import Command, OuterLoop, TrackingInput
 from harness.sim.divergence import Divergence, DivergenceCheck, trim_check
-from harness.sim.leader import LeaderTrajectory
-from harness.wind import WindModel, WindState, build_wind, combined
-from harness.wind.one_minus_cosine import GustField
+from harness.sim.log_table import BASE_COLUMNS, LOOP_FIELDS
+from harness.sim.stepper import CALM, Stepper, prepare_with_wind
+from harness.wind import WindModel
 
-_DEG = 180.0 / math.pi
 TWO_PI = 2.0 * math.pi
-CALM = (0.0, 0.0, 0.0)
-
-BASE_COLUMNS: tuple[str, ...] = (
-    "time_s",
-    "error_x_m", "error_y_m", "error_z_m",
-    "error_rate_x_mps", "error_rate_y_mps", "error_rate_z_mps",
-    "leader_north_m", "leader_east_m", "leader_alt_m", "leader_course_deg", "leader_speed_mps",
-    "uav_north_m", "uav_east_m", "uav_alt_m",
-    "airspeed_mps", "groundspeed_mps",
-    "roll_deg", "pitch_deg", "heading_deg", "alpha_deg", "beta_deg",
-    "heading_setpoint_deg", "pitch_setpoint_deg", "airspeed_setpoint_mps",
-    "heading_offset_deg",
-    "wind_north_mps", "wind_east_mps", "wind_down_mps",
-    "gust_north_mps", "gust_east_mps", "gust_down_mps",
-    "throttle", "aileron_deg", "elevator_deg", "rudder_deg",
-)
-
-# The raw log, one row per controller update: the state (AircraftState order), then
-# LOOP_FIELDS, then the controller's terms. Degrees, wraps and the point's columns are made
-# from it once, vectorised, by timeseries_array.
-LOOP_FIELDS = ("error_x_m", "error_y_m", "error_z_m", "error_rate_x_mps", "error_rate_y_mps", "error_rate_z_mps",
-               "heading_setpoint_rad", "pitch_setpoint_rad", "airspeed_setpoint_mps", "heading_offset_rad",
-               "gust_north_mps", "gust_east_mps", "gust_down_mps")
 
 OwnState = Callable[[float, tuple[float, ...]], tuple[float, ...]]
 """``own_state(t_s, state_values) -> state_values``: what the UAV knows of itself at ``t_s``
@@ -69,80 +45,11 @@ OwnState = Callable[[float, tuple[float, ...]], tuple[float, ...]]
 velocity; the airframe (attitude, airspeed, height above ground: the autopilot's own sensors)
 and the divergence rules stay on the true state, and the logged error is the true one."""
 
-Gust = tuple[float, float, float]
-Stepper = Callable[[float, float, tuple[float, float, float]], Gust]
 Update = Callable[[int, float, float, float, float, float, float, float, float,
                    "tuple[float, ...] | None"], "str | None"]
 Sense = Callable[[int, float, float, float, float, float, float, float, float,
                   "tuple[float, ...] | None"], "TrackingInput | None"]
 Act = Callable[[int, Command], "str | None"]
-
-
-def set_turbulence(backend: Backend, scenario: Scenario) -> None:
-    """The scenario's turbulence; calm also on a backend object that flew a turbulent run before."""
-    tb = scenario.turbulence
-    if tb.kind != "none":
-        backend.set_turbulence(kind=tb.kind, windspeed_20ft_mps=tb.windspeed_20ft_mps,
-                               severity=tb.severity, seed=scenario.seed)
-    else:  # the values of a new backend
-        backend.set_turbulence(kind="none", windspeed_20ft_mps=0.0, severity=0, seed=0)
-
-
-def make_stepper(backend: Backend, wind: WindModel, steps: int) -> Stepper:
-    """``advance(t_s, airspeed_mps, pos_ned_m) -> gust``: one controller period of ``steps``
-    sub-steps from ``t_s``; the wind (NED, m/s) is asked per sub-step with the state read at the
-    update and written into the model only when it changes, and while the wind promises no
-    change during the period the sub-steps are one ``step_many`` call."""
-    step_many, step, set_gust, gust_at = backend.step_many, backend.step, backend.set_gust_ned_mps, wind.advance
-    dt_sim = backend.dt_s
-    last_sub_s = (steps - 1) * dt_sim
-    gust: Gust = CALM
-
-    def advance(t: float, airspeed: float, pos_ned_m: tuple[float, float, float]) -> Gust:
-        nonlocal gust
-        if t + last_sub_s + 1e-12 < wind.steady_until_s:
-            step_many(steps)  # no gust changes during these sub-steps
-            return gust
-        for j in range(steps):
-            g = gust_at(WindState(t + j * dt_sim, dt_sim, pos_ned_m, airspeed))
-            if g != gust:  # written only when it changes: most of a run it is constant
-                gust = g
-                set_gust(*g)
-            step()
-        return gust
-
-    return advance
-
-
-def scenario_wind(scenario: Scenario, course_at_s: Callable[[float], float]) -> WindModel:
-    """The scenario's ``gusts:`` (one field, as they have always been flown) and its ``wind:``
-    models, as the one model the stepper asks."""
-    models: list[WindModel] = [GustField(scenario.gusts, course_at_s)] if scenario.gusts else []
-    return combined(models + build_wind(scenario.wind, course_at_s))
-
-
-def prepare_aircraft(scenario: Scenario, backend: Backend, ic: InitialConditions, limits: Limits,
-                     course_at_s: Callable[[float], float]) -> tuple[TrimReport, float, Stepper]:
-    """Every aircraft's start (a UAV's, a formation's leader's): initial conditions and trim,
-    the autopilot's tuning, turbulence, calm gust. Returns the trim, the pitch offset added to
-    the pitch setpoint and the aircraft's stepper (:func:`make_stepper`, its gust field)."""
-    trim, pitch_offset, advance, _ = _prepare(scenario, backend, ic, limits, course_at_s)
-    return trim, pitch_offset, advance
-
-
-def _prepare(scenario: Scenario, backend: Backend, ic: InitialConditions, limits: Limits,
-             course_at_s: Callable[[float], float]) -> tuple[TrimReport, float, Stepper, WindModel]:
-    """:func:`prepare_aircraft`, and the wind model its stepper asks."""
-    trim = backend.initialize(ic, limits)
-    if scenario.autopilot.tuning:  # after the trim, before the first step (harness/backends/jsbsim.py)
-        backend.apply_tuning(scenario.autopilot.tuning)
-    # Scenario choice autopilot.pitch_offset: eq. 17 plus the trimmed attitude, or as printed.
-    pitch_offset = trim.pitch_rad if scenario.autopilot.pitch_offset == "trim" else 0.0
-    set_turbulence(backend, scenario)
-    wind = scenario_wind(scenario, course_at_s)
-    advance = make_stepper(backend, wind, scenario.steps_per_update)
-    backend.set_gust_ned_mps(*CALM)
-    return trim, pitch_offset, advance, wind
 
 
 class _Reading:
@@ -193,7 +100,7 @@ class UavLoop:
                  limits: Limits, course_at_s: Callable[[float], float], *,
                  open_log: Callable[[int, int], Any] | None = None, own_state: OwnState | None = None) -> None:
         self.backend, self.controller = backend, controller
-        self.trim, pitch_offset, advance, wind = _prepare(scenario, backend, ic, limits, course_at_s)
+        self.trim, pitch_offset, advance, wind = prepare_with_wind(scenario, backend, ic, limits, course_at_s)
         if getattr(controller, "absolute_pitch", False):  # its pitch is the attitude: no trimmed pitch added
             pitch_offset = 0.0
         controller.reset()
@@ -423,38 +330,3 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
         return None
 
     return sense, act, fused
-
-
-def timeseries_array(log: np.ndarray, traj: LeaderTrajectory, controller_rate_hz: float,
-                     columns: tuple[str, ...], start: int = 0) -> np.ndarray:
-    """The time series (``BASE_COLUMNS`` + terms) from the raw log, vectorised: a C-ordered
-    float64 array, a row per update (``RunResult.data``); ``log`` holds the raw rows from
-    update ``start`` on, ``traj`` the tracked point's true path (elementwise arithmetic: a
-    block gives the same bits as the whole)."""
-    rows = len(log)
-    end = start + rows
-    ns = len(STATE_FIELDS)
-    st = {name: log[:, i] for i, name in enumerate(STATE_FIELDS)}
-    lp = {name: log[:, ns + i] for i, name in enumerate(LOOP_FIELDS)}
-    out = np.empty((rows, len(columns)))
-    cols = (
-        np.arange(start, end) * (1.0 / controller_rate_hz),
-        lp["error_x_m"], lp["error_y_m"], lp["error_z_m"],
-        lp["error_rate_x_mps"], lp["error_rate_y_mps"], lp["error_rate_z_mps"],
-        traj.north_m[start:end], traj.east_m[start:end], traj.alt_m[start:end],
-        (traj.course_rad[start:end] * _DEG) % 360.0, traj.speed_mps[start:end],
-        st["north_m"], st["east_m"], st["alt_m"],
-        st["airspeed_mps"], st["groundspeed_mps"],
-        st["roll_rad"] * _DEG, st["pitch_rad"] * _DEG, (st["heading_rad"] * _DEG) % 360.0, st["alpha_rad"] * _DEG,
-        st["beta_rad"] * _DEG,
-        lp["heading_setpoint_rad"] * _DEG, lp["pitch_setpoint_rad"] * _DEG, lp["airspeed_setpoint_mps"],
-        lp["heading_offset_rad"] * _DEG,
-        st["wind_north_mps"], st["wind_east_mps"], st["wind_down_mps"],
-        lp["gust_north_mps"], lp["gust_east_mps"], lp["gust_down_mps"],
-        st["throttle"], st["aileron_rad"] * _DEG, st["elevator_rad"] * _DEG, st["rudder_rad"] * _DEG,
-    )
-    assert len(cols) == len(BASE_COLUMNS)
-    for i, col in enumerate(cols):
-        out[:, i] = col
-    out[:, len(BASE_COLUMNS):] = log[:, ns + len(LOOP_FIELDS):]
-    return out
