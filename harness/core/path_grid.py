@@ -96,8 +96,21 @@ def integrate_grid(pieces: Sequence[Piece], ramp: SpeedRamp, course0_rad: float,
         ratio[bent] = np.array(list(map(math.sin, halves.tolist()))) / halves
     chord = dist * ratio
     course = courses_rad(pieces, ramp, course0_rad, grid)
-    mid = (course[:-1] + half).tolist()
-    north = np.add.accumulate(np.concatenate(([0.0], chord * np.array(list(map(math.cos, mid))))))
-    east = np.add.accumulate(np.concatenate(([0.0], chord * np.array(list(map(math.sin, mid))))))
+    cos_mid, sin_mid = _cos_sin(course[:-1] + half)
+    north = np.add.accumulate(np.concatenate(([0.0], chord * cos_mid)))
+    east = np.add.accumulate(np.concatenate(([0.0], chord * sin_mid)))
     alt = np.add.accumulate(np.concatenate(([alt0_m], vz * h)))
     return north, east, alt, course
+
+
+def _cos_sin(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``math.cos`` and ``math.sin`` of each of ``x``, computed once per run of the same bits
+    (a straight piece holds its course: one value for all its steps)."""
+    if not len(x):
+        return x.copy(), x.copy()
+    bits = x.view(np.int64)
+    starts = np.flatnonzero(np.concatenate(([True], bits[1:] != bits[:-1])))
+    values = x[starts].tolist()
+    counts = np.diff(np.append(starts, len(x)))
+    return (np.repeat(np.array(list(map(math.cos, values))), counts),
+            np.repeat(np.array(list(map(math.sin, values))), counts))
