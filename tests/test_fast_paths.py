@@ -17,6 +17,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from aapf_pid import Gains, NonlinearPID
+from harness.backends import STATE_FIELDS
 from harness.backends.point_mass import FakeBackend
 from harness.config import load_scenario, scenario_from_dict
 from harness.controllers import build_controller
@@ -79,8 +80,14 @@ def _fly(scenario, backend, halves: bool, controller=None):
     return uav.log(scenario.n_updates).copy(), None
 
 
-def _same(a, b):
+# the raw log's columns the fused update does not read on JSBSim (time_s, p, q, r: NaN there)
+UNREAD = [STATE_FIELDS.index(f) for f in ("time_s", "p_radps", "q_radps", "r_radps")]
+
+
+def _same(a, b, unread=()):
     assert a.shape == b.shape
+    keep = [i for i in range(a.shape[1]) if i not in unread]
+    a, b = a[:, keep], b[:, keep]
     assert ((a == b) | (np.isnan(a) & np.isnan(b))).all()
 
 
@@ -92,8 +99,24 @@ def test_the_fused_update_is_its_two_halves_on_jsbsim_through_gusts():
     make = lambda: JSBSimBackend(aircraft=sc.aircraft, sim_rate_hz=sc.sim_rate_hz)  # noqa: E731
     fused, cause = _fly(sc, make(), halves=False)
     halves, cause_h = _fly(sc, make(), halves=True)
-    _same(fused, halves)
+    _same(fused, halves, UNREAD)
+    assert np.isnan(fused[:, UNREAD]).all() and np.isfinite(halves[:, UNREAD]).all()
     assert cause == cause_h
+
+
+def test_the_loop_read_is_the_state_read_less_time_and_the_body_rates():
+    from harness.backends.jsbsim import JSBSimBackend
+
+    sc = load_scenario("scenarios/combined.yaml")
+    path, traj = leader_trajectory(sc)
+    be = JSBSimBackend(aircraft=sc.aircraft, sim_rate_hz=sc.sim_rate_hz)
+    be.initialize(initial_conditions(sc, traj), backend_limits(sc))
+    for _ in range(3):
+        be.fly(0.4, 0.05, 16.0, 7)
+        full, loop = be.state_values(), be.loop_values()
+        assert len(loop) == len(full) == len(STATE_FIELDS)
+        assert [v for i, v in enumerate(loop) if i not in UNREAD] == [v for i, v in enumerate(full) if i not in UNREAD]
+        assert all(math.isnan(loop[i]) for i in UNREAD) and full[16] != 0.0  # the rates exist, unread
 
 
 class _NoFastPath:

@@ -168,6 +168,8 @@ class JSBSimBackend(BackendBase):
             )
         )
         self._rudder_get = self._n_rudder.get_double_value if self._n_rudder is not None else None
+        self._loop_getters = (*self._state_getters[1:15], *self._state_getters[18:21],
+                              self._rudder_get or (lambda: 0.0), *self._state_getters[21:])  # 0 without a rudder
         self._fresh = True
         if self._fg_directive is not None:  # attached before run_ic opens its socket; silent until trimmed
             self._attach_output(self._fg_directive)
@@ -407,6 +409,22 @@ class JSBSimBackend(BackendBase):
             g_wn() * ft, g_we() * ft, g_wd() * ft,
         )
 
+    def loop_values(self) -> tuple[float, ...]:
+        """:meth:`state_values` without the four values the loop's fused update neither uses nor
+        logs to a file (``time_s`` and the body rates ``p, q, r``: NaN here), four reads fewer."""
+        (g_lat, g_lon, g_alt, g_agl, g_vn, g_ve, g_vd, g_vt, g_vg, g_phi, g_theta, g_psi, g_alpha, g_beta,
+         g_thr, g_ail, g_elev, g_rud, g_wn, g_we, g_wd) = self._loop_getters
+        ft = jp.M_PER_FT
+        return (
+            _NAN,
+            (g_lat() - self._lat0_deg) * self._m_per_deg_lat,
+            (g_lon() - self._lon0_deg) * self._m_per_deg_lon,
+            g_alt() * ft, g_agl() * ft, g_vn() * ft, g_ve() * ft, g_vd() * ft, g_vt() * ft, g_vg() * ft,
+            g_phi(), g_theta(), g_psi(), g_alpha(), g_beta(), _NAN, _NAN, _NAN,
+            g_thr(), g_ail(), g_elev(), g_rud(),
+            g_wn() * ft, g_we() * ft, g_wd() * ft,
+        )
+
     def versions(self) -> dict[str, str]:
         return {"jsbsim": self.jsbsim_version}
 
@@ -454,6 +472,7 @@ class JSBSimBackend(BackendBase):
 
 
 _DEG_PER_RAD = 180.0 / math.pi
+_NAN = math.nan
 
 
 

@@ -117,7 +117,8 @@ class UavLoop:
 
     @property
     def state(self) -> tuple[float, ...]:
-        """The (true) state read at the last update."""
+        """The (true) state read at the last update (by :attr:`update` on a backend with a
+        ``loop_values`` read: ``time_s`` and the body rates NaN, unread)."""
         return self._reading.state
 
     @property
@@ -257,6 +258,9 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
         return sense, act, pipeline
     law = getattr(controller, "error_law", None)
     fly = backend.fly
+    # the backend's lighter read when its class has one (a wrapper's __getattr__ would skip the
+    # wrapper): the same values but time and the body rates, which this update never uses
+    read_loop = backend.loop_values if hasattr(type(backend), "loop_values") else read_state  # type: ignore[attr-defined]
     # the rules' common case inline: a finite airframe above the ground, the error within
     # bounds, the airspeed above the stall's and no stall being timed; else the check decides
     plain_check = type(check) is DivergenceCheck
@@ -266,7 +270,7 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
     def fused(k: int, t: float, pn: float, pe: float, pa: float, course: float, speed: float, rate: float,
               vz: float, truth: tuple[float, ...] | None) -> str | None:
         nonlocal gust
-        st = read_state()
+        st = read_loop()
         reading.state = st
         (_, north, east, alt, agl, vn, ve, vd, airspeed, _, roll, pitch, heading,
          _, _, _, _, _, _, _, _, _, _, _, _) = st
