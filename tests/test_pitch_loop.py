@@ -182,3 +182,69 @@ def test_a_redesign_that_gives_the_same_gains_is_not_retried(monkeypatch):
     # 2.42, then 1.69 (the floor's gains), then 1.18: the floor's again, and no further
     assert designed == [2.42, pytest.approx(2.42 * 0.7), pytest.approx(2.42 * 0.49)]
     assert "not retried" in t.choices[-1] and t.problems and "in turn" in t.problems[0]
+
+
+class _SlowPitch(_PitchOnly):
+    """Pitch answering its step through a lag of ``tau_s``, to ``gain`` times the step."""
+
+    def __init__(self, tau_s: float, gain: float = 1.0) -> None:
+        super().__init__(trim_pitch_deg=2.0)
+        self.tau_s, self.gain = tau_s, gain
+
+    def step(self) -> None:
+        target = self.trim_pitch + self.gain * (self.setpoint - self.trim_pitch)
+        self.pitch += (target - self.pitch) * self.dt_s / self.tau_s
+        self.frames += 1
+
+
+def test_a_step_still_short_of_its_band_when_its_record_ends_is_slow_not_unsettled():
+    """A pitch record ends at twice the slowest allowed settling (44 s): a step creeping up on
+    its target then is too slow, and tune raises its bandwidth; one that ended past its band has
+    not settled, and tune lowers it (the MD11's first pitch design settled in 59 s)."""
+    from harness.autopilot.inner_verify import _step_problem, verify
+    from harness.core.autopilot_design import AutopilotDesign
+
+    design = AutopilotDesign()
+    taus = {"heading": 1.0, "pitch": 40.0, "airspeed": 1.0}
+    (creeping,) = verify(_SlowPitch(tau_s=20.0), ii.Flight(30.0, 150.0), {}, design, taus, only=("pitch",))
+    assert not creeping.ok and math.isnan(creeping.settle_s) and creeping.short
+    assert _step_problem(creeping, design).endswith(
+        "never settled within 5 % (still short of it when the record ended)")
+    (past,) = verify(_SlowPitch(tau_s=2.0, gain=1.3), ii.Flight(30.0, 150.0), {}, design, taus, only=("pitch",))
+    assert not past.ok and math.isnan(past.settle_s) and not past.short
+    (fast,) = verify(_SlowPitch(tau_s=1.0), ii.Flight(30.0, 150.0), {}, design, taus, only=("pitch",))
+    assert fast.ok and not fast.short
+
+
+@pytest.mark.parametrize("short, factor", [(True, 1 / 0.7), (False, 0.7)])
+def test_tune_raises_a_creeping_steps_bandwidth_and_lowers_an_unsettled_ones(monkeypatch, short, factor):
+    import harness.backends.jsbsim as jsb
+    from harness.autopilot import inner_tune as it
+    from harness.autopilot.inner_design import LoopResult
+    from harness.autopilot.inner_verify import StepCheck
+    from harness.autopilot.loop_design import Margins
+    from harness.backends import properties as jp
+    from harness.core.autopilot_design import AutopilotDesign
+
+    designed: list[float] = []
+
+    def design_loops(plants, design, start, airspeed_by_step=False):
+        w = start.get("pitch", 0.706)
+        designed.append(w)
+        m = Margins(1.0, 60.0, 20.0, 10.0)
+        return [LoopResult("pitch", {jp.GENERIC_AP.PITCH_KP.name: w}, "", m, True, w)], \
+            {jp.GENERIC_AP.PITCH_KP.name: w}, []
+
+    def verify(backend, flight, settings, design, taus, per_mps, envelope, only=()):
+        ok = len(designed) > 1
+        step = StepCheck("pitch", 3.0, 4.0 if ok else math.nan, 0.0, ok, 0.0, flight.airspeed_mps, "", short)
+        return [step] if "pitch" in only else []
+
+    monkeypatch.setattr(jsb, "JSBSimBackend", lambda **kw: object())
+    monkeypatch.setattr(it, "identify", lambda *a: (type("P", (), {"airspeed": None})(), {}))
+    monkeypatch.setattr(it, "crossfeeds", lambda p: {})
+    monkeypatch.setattr(it, "_taus", lambda *a: {})
+    monkeypatch.setattr(it, "design_loops", design_loops)
+    monkeypatch.setattr(it, "verify", verify)
+    it.tune("x", None, 92.38, 150.0, AutopilotDesign(), has_rudder=True)
+    assert designed[:2] == [0.706, pytest.approx(0.706 * factor)]

@@ -132,7 +132,7 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
                 choices.append(f"{head}: designed again as the PI whose step settles soonest on the plant")
                 continue
             by_step = by_step and c.name != "airspeed"
-            slow = math.isfinite(c.settle_s) and c.overshoot <= design.max_overshoot
+            slow = (math.isfinite(c.settle_s) or c.short) and c.overshoot <= design.max_overshoot
             retry[c.name] = _untried(bws[c.name], bws[c.name] / RETRY_FACTOR if slow else bws[c.name] * RETRY_FACTOR,
                                      tried.setdefault(c.name, []))
             choices.append(f"{head}: designed again at {retry[c.name]:.3g} rad/s")

@@ -31,6 +31,9 @@ class StepCheck:
     max_beta_deg: float = math.nan
     airspeed_mps: float = math.nan  # the trimmed speed it was flown from
     note: str = ""  # why the step went the way it did, where not the usual one
+    # never settled, and still short of its band when the record ended, never past it: too slow
+    # rather than unstable, which a record bounded at twice the slowest allowed cannot tell apart
+    short: bool = False
 
 
 def airspeed_step(v_mps: float, trim_throttle: float, throttle_per_mps: float,
@@ -137,7 +140,9 @@ def verify(backend, flight: ii.Flight, settings: Mapping[str, float], design: Au
         over = max(0.0, max(values) - size) / size
         ok = (math.isfinite(settle) and over <= design.max_overshoot
               and (name == "heading" or settle <= design.max_settle_s))
-        out.append(StepCheck(name, sign * size, settle, over, ok, math.degrees(beta), v, note))
+        short = (not math.isfinite(settle) and bool(values) and math.isfinite(values[-1])
+                 and values[-1] < 0.95 * size and max(values) <= 1.05 * size)
+        out.append(StepCheck(name, sign * size, settle, over, ok, math.degrees(beta), v, note, short))
     return out
 
 
@@ -170,7 +175,7 @@ def _taus(plants: ii.Plants, loops: list[LoopResult], gains: Mapping[str, float]
 
 def _step_problem(s: StepCheck, design: AutopilotDesign) -> str:
     if not math.isfinite(s.settle_s):
-        why = "never settled within 5 %"
+        why = "never settled within 5 %" + (" (still short of it when the record ended)" if s.short else "")
     elif s.overshoot > design.max_overshoot:
         why = f"overshot by {s.overshoot:.0%} (at most {design.max_overshoot:.0%})"
     else:
