@@ -80,3 +80,50 @@ def test_an_interrupt_in_a_commit_lands_after_the_commit_only_when_held(tmp_path
     assert fired
     # held: the write committed, then the interrupt; Optuna's own: the interrupt left it uncommitted
     assert _attrs(db) == (["k"] if storage == "held" else [])
+
+
+class _Beat:
+    """Optuna's heartbeat interface, counting the beats."""
+
+    def __init__(self) -> None:
+        self.beats = 0
+
+    def get_heartbeat_interval(self) -> int:
+        return 1
+
+    def record_heartbeat(self, trial_id: int) -> None:
+        self.beats += 1
+
+
+def test_an_interrupt_as_a_trials_heartbeat_starts_leaves_no_thread_beating(usr1_interrupts, monkeypatch):
+    """Optuna starts the heartbeat's thread (not a daemon) in ``__enter__``: an interrupt there
+    skips ``__exit__``. Held, the thread is stopped before the interrupt goes on; Optuna's own
+    ``__enter__`` (the base class's, unpatched) leaves it beating, so the process never exits."""
+    from optuna.storages._heartbeat import BaseHeartbeatThread, HeartbeatThread
+
+    from harness.tune.storage import _hold_heartbeat_threads, _stop_beating
+
+    _hold_heartbeat_threads()
+    start = HeartbeatThread.start
+
+    def start_then_signal(self):
+        start(self)
+        usr1_interrupts()
+
+    monkeypatch.setattr(HeartbeatThread, "start", start_then_signal)
+    beat = HeartbeatThread(0, _Beat())
+    with pytest.raises(KeyboardInterrupt):
+        with beat:
+            pytest.fail("the body runs after an interrupted start")
+    assert not beat._thread.is_alive() and beat._stop_event.is_set()
+
+    bare = HeartbeatThread(0, _Beat())
+    with pytest.raises(KeyboardInterrupt):
+        BaseHeartbeatThread.__enter__(bare)
+        for _ in range(3):  # bytecodes after the signal: each a chance for the handler
+            pass
+    try:
+        assert bare._thread.is_alive()
+    finally:
+        _stop_beating(bare)
+    assert not bare._thread.is_alive()

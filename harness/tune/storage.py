@@ -64,6 +64,7 @@ def make_storage(url: str) -> Any:
             with warnings.catch_warnings():  # the heartbeat arguments are "experimental" since Optuna 2
                 warnings.simplefilter("ignore", optuna.exceptions.ExperimentalWarning)
                 with held():
+                    _hold_heartbeat_threads()
                     return _held(optuna.storages.RDBStorage(url, **kwargs))
         except (sqlalchemy.exc.IntegrityError, sqlalchemy.exc.OperationalError) as err:
             if attempt + 1 < STORAGE_TRIES and _creation_race(err):
@@ -93,6 +94,44 @@ def _held(storage: Any) -> Any:
         if not name.startswith("_") and inspect.isfunction(getattr(type(storage), name)):
             setattr(storage, name, holding(getattr(storage, name)))
     return storage
+
+
+def _hold_heartbeat_threads() -> None:
+    """Optuna beats a running trial's heartbeat from a thread that is not a daemon, started in
+    a with-block's ``__enter__`` and stopped in its ``__exit__``. A Ctrl-C or SIGTERM landing
+    while the thread starts (long on a loaded machine) raised out of ``__enter__``, so no
+    ``__exit__`` stopped it and the interpreter waited for it at exit for ever, after the
+    command's last line. Both ends now run inside :class:`held`, and a thread whose start the
+    interrupt followed is stopped before the interrupt goes on. Patched on Optuna's class once
+    per process (it has no hook for this); pinned by tests/test_interrupt_hold.py."""
+    from optuna.storages._heartbeat import HeartbeatThread
+
+    if getattr(HeartbeatThread, "_held_ends", False):
+        return
+    enter, leave = HeartbeatThread.__enter__, HeartbeatThread.__exit__
+
+    def __enter__(self: Any) -> None:
+        try:
+            with held():
+                enter(self)
+        except BaseException:
+            _stop_beating(self)
+            raise
+
+    def __exit__(self: Any, *exc_info: Any) -> None:
+        with held():
+            leave(self, *exc_info)
+
+    HeartbeatThread.__enter__ = __enter__  # type: ignore[method-assign]
+    HeartbeatThread.__exit__ = __exit__  # type: ignore[method-assign]
+    HeartbeatThread._held_ends = True  # type: ignore[attr-defined]
+
+
+def _stop_beating(beat: Any) -> None:
+    if beat._stop_event is not None:
+        beat._stop_event.set()
+    if beat._thread is not None and beat._thread.is_alive():
+        beat._thread.join()
 
 
 def _reason(err: BaseException) -> str:
