@@ -4,6 +4,7 @@ import math
 
 import numpy as np
 import pytest
+from _path_strategies import segments as _segments
 from hypothesis import given, settings, strategies as st
 
 from harness.config.scenario import Leader
@@ -76,18 +77,6 @@ def _reference_sample(path: LeaderPath, times: np.ndarray) -> dict[str, np.ndarr
                                        for p, t in zip(pieces, times)]),
         "vertical_speed_mps": np.array([p[3] for p in pieces]),
     }
-
-
-_segments = st.lists(st.one_of(
-    st.builds(lambda d: {"type": "straight", "duration_s": d}, st.floats(0.1, 40)),
-    st.builds(lambda d, r: {"type": "turn", "duration_s": d, "course_rate_deg_s": r},
-              st.floats(0.1, 40), st.floats(0.5, 30) | st.floats(-30, -0.5)),
-    st.builds(lambda d, v: {"type": "climb", "duration_s": d, "vertical_speed_mps": v},
-              st.floats(0.1, 40), st.floats(-10, 10)),
-    st.builds(lambda d, r: {"type": "turn", "duration_s": d, "radius_m": r},
-              st.floats(0.1, 40), st.floats(60, 3000) | st.floats(-3000, -60)),
-    st.builds(lambda n, r: {"type": "orbit", "radius_m": r, "turns": n}, st.floats(0.05, 1), st.floats(60, 300)),
-), max_size=4)
 
 
 @settings(max_examples=60, deadline=None)
