@@ -150,13 +150,7 @@ def test_a_redesign_that_gives_the_same_gains_is_not_retried(monkeypatch):
     """A pitch step that never settles is designed again lower, but below the airframe's own
     frequency the design is the floor's every time (787-8 at 93.81 m/s: 1.69, 1.18, 0.83 and
     0.58 rad/s all gave kp 0.116): tune stops there and says so."""
-    import harness.backends.jsbsim as jsb
-    from harness.autopilot import inner_tune as it
-    from harness.autopilot.inner_design import LoopResult
     from harness.autopilot.inner_verify import StepCheck
-    from harness.autopilot.loop_design import Margins
-    from harness.backends import properties as jp
-    from harness.core.autopilot_design import AutopilotDesign
 
     floor = 1.72
     designed: list[float] = []
@@ -165,20 +159,12 @@ def test_a_redesign_that_gives_the_same_gains_is_not_retried(monkeypatch):
         w = start.get("pitch", 2.42)
         designed.append(w)
         kp = max(w, floor) ** 2 - 2.68  # the gains of max(w, floor): the same below the floor
-        m = Margins(1.0, 60.0, 20.0, 10.0)
-        return [LoopResult("pitch", {jp.GENERIC_AP.PITCH_KP.name: kp}, "", m, True, w)], \
-            {jp.GENERIC_AP.PITCH_KP.name: kp}, []
+        return _pitch_design(w, kp)
 
     def verify(backend, flight, settings, design, taus, per_mps, envelope, only=()):
         return [StepCheck("pitch", 3.0, math.nan, 0.0, False, 0.0, flight.airspeed_mps)] if "pitch" in only else []
 
-    monkeypatch.setattr(jsb, "JSBSimBackend", lambda **kw: object())
-    monkeypatch.setattr(it, "identify", lambda *a: (type("P", (), {"airspeed": None})(), {}))
-    monkeypatch.setattr(it, "crossfeeds", lambda p: {})
-    monkeypatch.setattr(it, "_taus", lambda *a: {})
-    monkeypatch.setattr(it, "design_loops", design_loops)
-    monkeypatch.setattr(it, "verify", verify)
-    t = it.tune("x", None, 93.81, 150.0, AutopilotDesign(), has_rudder=True)
+    t = _tune_pitch_only(monkeypatch, design_loops, verify, 93.81)
     # 2.42, then 1.69 (the floor's gains), then 1.18: the floor's again, and no further
     assert designed == [2.42, pytest.approx(2.42 * 0.7), pytest.approx(2.42 * 0.49)]
     assert "not retried" in t.choices[-1] and t.problems and "in turn" in t.problems[0]
@@ -218,27 +204,40 @@ def test_a_step_still_short_of_its_band_when_its_record_ends_is_slow_not_unsettl
 
 @pytest.mark.parametrize("short, factor", [(True, 1 / 0.7), (False, 0.7)])
 def test_tune_raises_a_creeping_steps_bandwidth_and_lowers_an_unsettled_ones(monkeypatch, short, factor):
-    import harness.backends.jsbsim as jsb
-    from harness.autopilot import inner_tune as it
-    from harness.autopilot.inner_design import LoopResult
     from harness.autopilot.inner_verify import StepCheck
-    from harness.autopilot.loop_design import Margins
-    from harness.backends import properties as jp
-    from harness.core.autopilot_design import AutopilotDesign
 
     designed: list[float] = []
 
     def design_loops(plants, design, start, airspeed_by_step=False):
         w = start.get("pitch", 0.706)
         designed.append(w)
-        m = Margins(1.0, 60.0, 20.0, 10.0)
-        return [LoopResult("pitch", {jp.GENERIC_AP.PITCH_KP.name: w}, "", m, True, w)], \
-            {jp.GENERIC_AP.PITCH_KP.name: w}, []
+        return _pitch_design(w, w)
 
     def verify(backend, flight, settings, design, taus, per_mps, envelope, only=()):
         ok = len(designed) > 1
         step = StepCheck("pitch", 3.0, 4.0 if ok else math.nan, 0.0, ok, 0.0, flight.airspeed_mps, "", short)
         return [step] if "pitch" in only else []
+
+    _tune_pitch_only(monkeypatch, design_loops, verify, 92.38)
+    assert designed[:2] == [0.706, pytest.approx(0.706 * factor)]
+
+
+def _pitch_design(bandwidth_radps: float, kp: float):
+    """What ``design_loops`` returns for a pitch loop alone: its result, gains and no problem."""
+    from harness.autopilot.inner_design import LoopResult
+    from harness.autopilot.loop_design import Margins
+    from harness.backends import properties as jp
+
+    gains = {jp.GENERIC_AP.PITCH_KP.name: kp}
+    return [LoopResult("pitch", gains, "", Margins(1.0, 60.0, 20.0, 10.0), True, bandwidth_radps)], dict(gains), []
+
+
+def _tune_pitch_only(monkeypatch, design_loops, verify, airspeed_mps: float):
+    """``inner_tune.tune`` with no model: ``design_loops`` and ``verify`` stand in for the design
+    and the flown steps, identification and the feeds empty."""
+    import harness.backends.jsbsim as jsb
+    from harness.autopilot import inner_tune as it
+    from harness.core.autopilot_design import AutopilotDesign
 
     monkeypatch.setattr(jsb, "JSBSimBackend", lambda **kw: object())
     monkeypatch.setattr(it, "identify", lambda *a: (type("P", (), {"airspeed": None})(), {}))
@@ -246,5 +245,4 @@ def test_tune_raises_a_creeping_steps_bandwidth_and_lowers_an_unsettled_ones(mon
     monkeypatch.setattr(it, "_taus", lambda *a: {})
     monkeypatch.setattr(it, "design_loops", design_loops)
     monkeypatch.setattr(it, "verify", verify)
-    it.tune("x", None, 92.38, 150.0, AutopilotDesign(), has_rudder=True)
-    assert designed[:2] == [0.706, pytest.approx(0.706 * factor)]
+    return it.tune("x", None, airspeed_mps, 150.0, AutopilotDesign(), has_rudder=True)
