@@ -43,22 +43,22 @@ def copy_tick(first: Any) -> Any:
     return tick
 
 
-def _get_major_ticks(self, numticks=None):
-    if numticks is None:
-        numticks = len(self.get_majorticklocs())
-    ticks = self.majorTicks
+def _extended(ticks, numticks):
     while len(ticks) < numticks:
         ticks.append(copy_tick(ticks[0]))
     return ticks[:numticks]
+
+
+def _get_major_ticks(self, numticks=None):
+    if numticks is None:
+        numticks = len(self.get_majorticklocs())
+    return _extended(self.majorTicks, numticks)
 
 
 def _get_minor_ticks(self, numticks=None):
     if numticks is None:
         numticks = len(self.get_minorticklocs())
-    ticks = self.minorTicks
-    while len(ticks) < numticks:
-        ticks.append(copy_tick(ticks[0]))
-    return ticks[:numticks]
+    return _extended(self.minorTicks, numticks)
 
 
 def install() -> None:
