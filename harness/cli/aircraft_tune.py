@@ -190,7 +190,9 @@ def cmd_tune(args: argparse.Namespace) -> int:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return EXIT_FAILED
     print(f"wrote autopilot.settings into {path}")
-    return _tune_outer_loop(args.name)
+    rc = _tune_outer_loop(args.name)
+    _along_track_note(args.name, t)
+    return rc
 
 
 def fly_experiment(name: str, time_scale: float, kd_y: float | None = None):
@@ -247,6 +249,27 @@ def _tune_outer_loop(name: str) -> int:
               f"({damping[1].rms_3d_m:.3g} m against {chosen.rms_3d_m:.3g} m at kd_y 1)")
     print(f"wrote outer_loop into {path}")
     return 0
+
+
+def _along_track_note(name: str, t) -> None:
+    """A note where the linear PID's along-track axis, at the time scale the outer loop flies, has
+    little phase margin around the airspeed loop just tuned (:mod:`harness.autopilot.outer_along`)."""
+    from harness.autopilot import loop_design as ld
+    from harness.autopilot.outer_along import along_track_margins, along_track_note
+    from harness.backends.properties import GENERIC_AP as GA
+    from harness.config.outer_scaling import flown_time_scale, heading_tau_s
+    from harness.controllers.registry import controller_spec
+
+    plant, tau = t.plants.airspeed, heading_tau_s(name, {})
+    if plant is None or tau is None or GA.AIRSPEED_KP.name not in t.settings:
+        return
+    fields = controller_spec("linear_pid").config.model_fields
+    pi = ld.Pid(kp=t.settings[GA.AIRSPEED_KP.name], kd_s=0.0, ki_per_s=t.settings[GA.AIRSPEED_KI.name])
+    s, _ = flown_time_scale(name, tau)
+    m = along_track_margins(plant.loop_a_v, plant.b_v, plant.engine_tau_s, pi, t.plants.dt_s, s,
+                            fields["kp_x"].default, fields["ki_x"].default, fields["kd_x"].default)
+    if (note := along_track_note(m, s)) is not None:
+        print(f"{PROG}: tune {name}: note: {note}", file=sys.stderr)
 
 
 def add_parser(sub) -> None:
