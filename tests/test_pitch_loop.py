@@ -240,7 +240,7 @@ def _tune_pitch_only(monkeypatch, design_loops, verify, airspeed_mps: float):
     from harness.core.autopilot_design import AutopilotDesign
 
     monkeypatch.setattr(jsb, "JSBSimBackend", lambda **kw: object())
-    monkeypatch.setattr(it, "identify", lambda *a: (type("P", (), {"airspeed": None})(), {}))
+    monkeypatch.setattr(it, "identify", lambda *a: (type("P", (), {"airspeed": None, "rudder_feedback": None})(), {}))
     monkeypatch.setattr(it, "crossfeeds", lambda p: {})
     monkeypatch.setattr(it, "_taus", lambda *a: {})
     monkeypatch.setattr(it, "design_loops", design_loops)

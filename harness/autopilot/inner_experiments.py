@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from harness.autopilot import airspeed_identify as ai, inner_identify as ii, pitch_fcs
+from harness.autopilot import airspeed_identify as ai, inner_identify as ii, pitch_fcs, yaw_fcs
 from harness.autopilot.inner_design import FEEDS, GA, airframe_settings, design_loops
 from harness.backends import properties as jp
 from harness.backends.base import InitialConditions
@@ -58,9 +58,11 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     yaw = None
     if rud is not None:
         off = {**hold, GA.YAW_DAMPER.name: 0.0, GA.SIDESLIP_KP.name: 0.0, GA.SIDESLIP_KI.name: 0.0}
-        yaw = ii.fit_yaw(ii._record(backend, flight, jp.RUDDER_CMD, ii.doublet(2.0 * rud_step, 0.5), 3.0, engaged=True,
-                                    settings=_props(off)), flight.airspeed_mps)
-        plants = _replace(plants, yaw=yaw)
+        rec = ii._record(backend, flight, jp.RUDDER_CMD, ii.doublet(2.0 * rud_step, 0.5), 3.0, engaged=True,
+                         settings=_props(off))
+        yaw = ii.fit_yaw(rec, flight.airspeed_mps)
+        # the model's own yaw damper, kept for tune's second design (inner_tune.with_yaw_damper_folded)
+        plants = _replace(plants, yaw=yaw, rudder_feedback=yaw_fcs.rudder_feedback(rec, rud))
         _, gains, _ = design_loops(plants, design)
         lateral = (jp.NAMESPACE + "yaw", jp.NAMESPACE + "sideslip")
         hold = {**hold, **{k: v for k, v in gains.items() if k.startswith(lateral)}}

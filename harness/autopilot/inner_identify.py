@@ -37,12 +37,16 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from harness.autopilot.loop_design import G_MPS2
 from harness.backends import properties as jp
 from harness.backends.base import InitialConditions, Limits
+
+if TYPE_CHECKING:
+    from harness.autopilot.yaw_fcs import RudderFeedback
 
 SIM_RATE_HZ = 120.0
 MIN_R2 = 0.9
@@ -152,6 +156,9 @@ class Plants:
     # between trims at 0.9 and 1.1 of the speed (0: not measured), and the mean chord [m]
     elevator_per_cl_rad: float = 0.0
     chord_m: float = 0.0
+    # the model's own feedback of the yaw rate and sideslip to the rudder, where it has one
+    # (harness.autopilot.yaw_fcs; the yaw plant and the rudder above are those of the surface)
+    rudder_feedback: RudderFeedback | None = None
 
 
 @dataclass(frozen=True)

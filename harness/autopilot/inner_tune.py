@@ -28,10 +28,10 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-from harness.autopilot import inner_identify as ii
+from harness.autopilot import inner_identify as ii, yaw_fcs
 from harness.autopilot.inner_design import (
     FEEDS,
     GA,
@@ -74,12 +74,39 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
     :data:`RETRY_FACTOR` after an overshoot or no settling and raised after a slow step (the
     margins search still lowering it where they fail), up to :data:`RETRIES` times, and what it
     chose is said in ``choices``; an airspeed loop's first redesign is the PI whose step settles
-    soonest on the identified plant (:mod:`harness.autopilot.airspeed_design`)."""
+    soonest on the identified plant (:mod:`harness.autopilot.airspeed_design`). Where that fails and
+    the model's own flight controls feed the yaw rate and sideslip back to the rudder (its yaw
+    damper, :mod:`harness.autopilot.yaw_fcs`), everything is designed and verified again on the
+    plant the rudder command drives, and that tuning is taken where it passes."""
     from harness.backends.jsbsim import JSBSimBackend
 
     backend = JSBSimBackend(aircraft=name, sim_rate_hz=ii.SIM_RATE_HZ, root_dir=root)
     flight = ii.Flight(airspeed_mps, alt_m)
     plants, air = identify(backend, flight, has_rudder, design, engines)
+    first = _design_and_verify(backend, flight, plants, air, design, envelope)
+    if not first.problems or plants.rudder_feedback is None or plants.yaw is None or plants.rudder is None:
+        return first
+    # the model's own yaw damper pulls the rudder back as the aircraft answers: the plant the command
+    # drives, designed again (where the surface's plant flies, it is kept: its gains are known to work)
+    yaw, rudder = yaw_fcs.fold(plants.yaw, plants.rudder_feedback)
+    folded = replace(plants, yaw=yaw, rudder=rudder, rudder_feedback=None)
+    second = _design_and_verify(backend, flight, folded, {**air, **airframe_settings(folded, has_rudder)},
+                                design, envelope)
+    fb = plants.rudder_feedback
+    why = (f"yaw: the model's own damper moves the rudder ({fb.per_r_s:.3g} rad per rad/s of yaw rate, "
+           f"{fb.per_beta:.3g} per rad of sideslip, {abs(fb.per_command_rad):.3g} rad per unit command; "
+           f"a command step measured {abs(plants.rudder.full_rad):.3g})")
+    if second.problems:
+        return replace(first, choices=(*first.choices, f"{why}: designed again on the plant the command drives, "
+                                                       f"which failed too ({'; '.join(second.problems)})"))
+    return replace(second, choices=(f"{why}: the surface's plant failed ({'; '.join(first.problems)}), "
+                                    "designed again on the plant the command drives", *second.choices))
+
+
+def _design_and_verify(backend, flight: ii.Flight, plants: ii.Plants, air: Mapping[str, float],
+                       design: AutopilotDesign, envelope: tuple[float, float] | None) -> Tuning:
+    """Design on ``plants``, verify, redesign a loop whose step fails (:func:`tune`)."""
+    airspeed_mps, alt_m = flight.airspeed_mps, flight.alt_m
     feeds = crossfeeds(plants)
     per_mps = plants.airspeed.loop_a_v / plants.airspeed.b_v if plants.airspeed is not None else 0.0
     start: dict[str, float] = {}
