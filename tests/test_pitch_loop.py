@@ -240,7 +240,8 @@ def _tune_pitch_only(monkeypatch, design_loops, verify, airspeed_mps: float):
     from harness.core.autopilot_design import AutopilotDesign
 
     monkeypatch.setattr(jsb, "JSBSimBackend", lambda **kw: object())
-    monkeypatch.setattr(it, "identify", lambda *a: (type("P", (), {"airspeed": None, "rudder_feedback": None})(), {}))
+    plants = type("P", (), {"airspeed": None, "rudder_feedback": None, "airspeed_baselined": None})()
+    monkeypatch.setattr(it, "identify", lambda *a: (plants, {}))
     monkeypatch.setattr(it, "crossfeeds", lambda p: {})
     monkeypatch.setattr(it, "_taus", lambda *a: {})
     monkeypatch.setattr(it, "design_loops", design_loops)

@@ -42,6 +42,15 @@ def engine_lagged(u: np.ndarray, tau_s: float, dt_s: float) -> np.ndarray:
 
 
 ENGINE_TAU_MAX_S = 5.0  # the engine lag's first search bound: a propeller's spin-up, 1-3 s
+ENGINE_TAU_MIN_S = 0.01  # its lower bound: a lag of about a frame, the throttle a step
+
+
+def engine_lag_at_floor(plant: AirspeedPlant) -> bool:
+    """Whether the fit's engine lag sits at the search's lower bound (within 1 %): the lagged
+    throttle of a step from the first frame is then a constant, which the fit's constant shares
+    with the throttle's coefficient (a record with a baseline of the trim before the step tells
+    them apart)."""
+    return plant.engine_tau_s <= 1.01 * ENGINE_TAU_MIN_S
 
 
 def engine_lag_bounded(plant: AirspeedPlant, bound_s: float = ENGINE_TAU_MAX_S) -> bool:
@@ -50,7 +59,8 @@ def engine_lag_bounded(plant: AirspeedPlant, bound_s: float = ENGINE_TAU_MAX_S) 
     return plant.engine_tau_s >= 0.99 * bound_s
 
 
-def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, ENGINE_TAU_MAX_S)) -> AirspeedPlant:
+def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (ENGINE_TAU_MIN_S, ENGINE_TAU_MAX_S)
+                 ) -> AirspeedPlant:
     """The airspeed's first-order response to the throttle through the engine lag that fits best:
     the linear fit's residual minimised over the lag (:func:`scipy.optimize.least_squares` on its
     logarithm, from the best of a coarse grid within ``tau_range_s``: the residual has a second,

@@ -61,7 +61,7 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
         rec = ii._record(backend, flight, jp.RUDDER_CMD, ii.doublet(2.0 * rud_step, 0.5), 3.0, engaged=True,
                          settings=_props(off))
         yaw = ii.fit_yaw(rec, flight.airspeed_mps)
-        # the model's own yaw damper, kept for tune's second design (inner_tune.with_yaw_damper_folded)
+        # the model's own yaw damper, kept for tune's second design (harness.autopilot.inner_tune)
         plants = _replace(plants, yaw=yaw, rudder_feedback=yaw_fcs.rudder_feedback(rec, rud))
         _, gains, _ = design_loops(plants, design)
         lateral = (jp.NAMESPACE + "yaw", jp.NAMESPACE + "sideslip")
@@ -75,6 +75,12 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
         hold[GA.SIDESLIP_TO_ROLL.name] = gains.get(GA.SIDESLIP_TO_ROLL.name, 0.0)
     du = throttle_step(backend.get_property(jp.THROTTLE_CMD))
     throttles = tuple(jp.throttle_cmd(i) for i in range(engines))
+
+    def after_baseline() -> ii.AirspeedPlant:
+        return ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du, BASELINE_S),
+                                          BASELINE_S + AIRSPEED_RECORD_S, engaged=True, settings=_props(hold)))
+
+    baselined = None
     try:
         speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), AIRSPEED_RECORD_S, engaged=True,
                                            settings=_props(hold)))
@@ -83,13 +89,20 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
         # the fit's constant then takes for itself (f15: a steady +0.8 m/s^2 fitted as b_v -2.5
         # and c +1.1; Short_S23: 68 % of the increments, the throttle 31 % of the speed): the
         # step after a baseline of the trim, which pins the constant
-        speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du, BASELINE_S),
-                                           BASELINE_S + AIRSPEED_RECORD_S, engaged=True, settings=_props(hold)))
+        speed = after_baseline()
+    else:
+        if ai.engine_lag_at_floor(speed):
+            # the same confusion where the fit is accepted (f16 at 81.23 m/s: b_v 21.8 m/s^2, lag
+            # 0.01 s; after a baseline 15.0 m/s^2, 0.29 s): kept for tune's second design
+            try:
+                baselined = after_baseline()
+            except ii.IdentificationError:
+                baselined = None
     if ai.engine_lag_bounded(speed):  # an engine slower than the bound: a record that sees it settle
         seconds = AIRSPEED_RECORD_S * LONG_RECORD_FACTOR
         speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), seconds, engaged=True,
                                            settings=_props(hold)), (0.01, seconds))
-    plants = _replace(plants, airspeed=speed)
+    plants = _replace(plants, airspeed=speed, airspeed_baselined=baselined)
     return plants, airframe_settings(plants, has_rudder)
 
 

@@ -159,6 +159,9 @@ class Plants:
     # the model's own feedback of the yaw rate and sideslip to the rudder, where it has one
     # (harness.autopilot.yaw_fcs; the yaw plant and the rudder above are those of the surface)
     rudder_feedback: RudderFeedback | None = None
+    # the airspeed fitted again after a baseline of the trim, where the first fit's engine lag sat
+    # at its search's floor (harness.autopilot.airspeed_identify.engine_lag_at_floor)
+    airspeed_baselined: AirspeedPlant | None = None
 
 
 @dataclass(frozen=True)

@@ -74,33 +74,54 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
     :data:`RETRY_FACTOR` after an overshoot or no settling and raised after a slow step (the
     margins search still lowering it where they fail), up to :data:`RETRIES` times, and what it
     chose is said in ``choices``; an airspeed loop's first redesign is the PI whose step settles
-    soonest on the identified plant (:mod:`harness.autopilot.airspeed_design`). Where that fails and
-    the model's own flight controls feed the yaw rate and sideslip back to the rudder (its yaw
-    damper, :mod:`harness.autopilot.yaw_fcs`), everything is designed and verified again on the
-    plant the rudder command drives, and that tuning is taken where it passes."""
+    soonest on the identified plant (:mod:`harness.autopilot.airspeed_design`). Where that fails,
+    everything is designed and verified again on each of :func:`_second_plants` in turn (the yaw
+    plant through the model's own yaw damper, the airspeed after a baseline of the trim), and the
+    first tuning that passes is taken."""
     from harness.backends.jsbsim import JSBSimBackend
 
     backend = JSBSimBackend(aircraft=name, sim_rate_hz=ii.SIM_RATE_HZ, root_dir=root)
     flight = ii.Flight(airspeed_mps, alt_m)
     plants, air = identify(backend, flight, has_rudder, design, engines)
     first = _design_and_verify(backend, flight, plants, air, design, envelope)
-    if not first.problems or plants.rudder_feedback is None or plants.yaw is None or plants.rudder is None:
+    if not first.problems:
         return first
-    # the model's own yaw damper pulls the rudder back as the aircraft answers: the plant the command
-    # drives, designed again (where the surface's plant flies, it is kept: its gains are known to work)
-    yaw, rudder = yaw_fcs.fold(plants.yaw, plants.rudder_feedback)
-    folded = replace(plants, yaw=yaw, rudder=rudder, rudder_feedback=None)
-    second = _design_and_verify(backend, flight, folded, {**air, **airframe_settings(folded, has_rudder)},
-                                design, envelope)
-    fb = plants.rudder_feedback
-    why = (f"yaw: the model's own damper moves the rudder ({fb.per_r_s:.3g} rad per rad/s of yaw rate, "
-           f"{fb.per_beta:.3g} per rad of sideslip, {abs(fb.per_command_rad):.3g} rad per unit command; "
-           f"a command step measured {abs(plants.rudder.full_rad):.3g})")
-    if second.problems:
-        return replace(first, choices=(*first.choices, f"{why}: designed again on the plant the command drives, "
-                                                       f"which failed too ({'; '.join(second.problems)})"))
-    return replace(second, choices=(f"{why}: the surface's plant failed ({'; '.join(first.problems)}), "
-                                    "designed again on the plant the command drives", *second.choices))
+    # the surface's plant and the plain throttle step first (where they fly, their gains are known
+    # to work), then the plants a second look at the model gave, alone and together
+    tried: list[str] = []
+    for why, other in _second_plants(plants):
+        second = _design_and_verify(backend, flight, other, {**air, **airframe_settings(other, has_rudder)},
+                                    design, envelope)
+        if not second.problems:
+            return replace(second, choices=(f"{why}: the first design failed ({'; '.join(first.problems)}), "
+                                            "designed again on it", *second.choices))
+        tried.append(f"{why}: designed again on it, which failed too ({'; '.join(second.problems)})")
+    return replace(first, choices=(*first.choices, *tried))
+
+
+def _second_plants(p: ii.Plants) -> list[tuple[str, ii.Plants]]:
+    """The plants to design on where the first fails, each with why: the yaw plant the rudder
+    command drives through the model's own damper (:mod:`harness.autopilot.yaw_fcs`), the airspeed
+    fitted after a baseline of the trim (``Plants.airspeed_baselined``), and both."""
+    out: list[tuple[str, ii.Plants]] = []
+    fb = p.rudder_feedback
+    folded = None
+    if fb is not None and p.yaw is not None and p.rudder is not None:
+        yaw, rudder = yaw_fcs.fold(p.yaw, fb)
+        folded = (f"yaw: the model's own damper moves the rudder ({fb.per_r_s:.3g} rad per rad/s of yaw rate, "
+                  f"{fb.per_beta:.3g} per rad of sideslip, {abs(fb.per_command_rad):.3g} rad per unit command; "
+                  f"a command step measured {abs(p.rudder.full_rad):.3g}): the plant the command drives",
+                  replace(p, yaw=yaw, rudder=rudder, rudder_feedback=None))
+        out.append(folded)
+    b = p.airspeed_baselined
+    if b is not None and p.airspeed is not None:
+        why = (f"airspeed: the throttle step's engine lag at the fit's floor (b_v {p.airspeed.b_v:.3g} m/s^2 "
+               f"shared with the fit's constant); after a baseline of the trim b_v {b.b_v:.3g} m/s^2, lag "
+               f"{b.engine_tau_s:.3g} s")
+        out.append((why, replace(p, airspeed=b, airspeed_baselined=None)))
+        if folded is not None:
+            out.append((f"{folded[0]}; {why}", replace(folded[1], airspeed=b, airspeed_baselined=None)))
+    return out
 
 
 def _design_and_verify(backend, flight: ii.Flight, plants: ii.Plants, air: Mapping[str, float],
