@@ -39,6 +39,10 @@ MODELS = [
     _case("c172x"),
     # its airspeed fit explains 84 % of the increments (a thrust overshoot), 99 % of the speed
     _case("Short_S23"),
+    # its own yaw damper in the rudder sum: tuned on the plant the rudder command drives
+    _case("A320"),
+    # its throttle step's lag at the fit's floor: tuned on the airspeed fitted after a baseline
+    _case("f16"),
 ]
 
 
