@@ -112,7 +112,8 @@ def check(root: Path, name: str) -> tuple[list[str], list[str]]:
             break
         if report.ok:
             lines.append(f"trim at {speed:5.1f} m/s ({label}): ok, throttle {report.throttle:.3f}, elevator trim "
-                         f"{report.elevator_norm:+.3f}, alpha {math.degrees(report.alpha_rad):+.2f} deg")
+                         f"{report.elevator_norm:+.3f}, alpha {math.degrees(report.alpha_rad):+.2f} deg"
+                         + (" (flown until settled: trim.method flown)" if spec.trim.method == "flown" else ""))
         else:  # the adapter's line: which axis, at what speed and configuration, what to try
             problems.append(f"trim at the envelope's {label} speed, {speed:.1f} m/s: {report.message}")
         if label == "cruise" and report.ok:

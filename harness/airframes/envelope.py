@@ -18,7 +18,8 @@ end trims. The search stops at :data:`SCAN_CAP_MPS`, the harness's top speed, an
 first :data:`STOPPED_TRIES` speeds where every trim left an engine stopped. The
 cruise is the middle of the two: the paper flies the Zagi at 15 m/s within airspeed limits of
 10-20 m/s, near the middle of its 9.5-24 m/s; the middle keeps the largest margin to both ends
-for another aircraft too.
+for another aircraft too. Where JSBSim's trim itself fails (:func:`jsbsim_trim_broken`), the search
+is made again with flown trims (:mod:`harness.backends.flown_trim`; :data:`FLOWN`).
 
 Each end records the axis that would not trim just beyond it (JSBSim's "Sorry, udot doesn't
 appear to be trimmable": udot/throttle, wdot/alpha, qdot/elevator; where JSBSim names none,
@@ -96,12 +97,59 @@ def find_envelope(name: str, root: Path | None = None, *, altitude_m: float = AL
     weight_n = backend.get_property(P.WEIGHT) * P.N_PER_LBF
     area_m2 = backend.get_property(P.WING_AREA) * P.M_PER_FT ** 2
 
+    tried: list[_Trim] = []
+
     def trim(v: float) -> _Trim:
         rep = backend.initialize(level_ic(altitude_m, v), _LIMITS)
-        return _judge(v, rep)
+        tried.append(_judge(v, rep))
+        return tried[-1]
 
-    return search(trim, name=name, altitude_m=altitude_m, resolution_mps=resolution_mps,
-                  floor_mps=lowest_lift_speed(weight_n, area_m2, altitude_m), progress=progress)
+    floor_mps = lowest_lift_speed(weight_n, area_m2, altitude_m)
+    declared = backend.trim_method == "flown"
+    try:
+        env = search(trim, name=name, altitude_m=altitude_m, resolution_mps=resolution_mps, floor_mps=floor_mps,
+                     progress=progress, flown=declared)
+        if not declared:
+            return env
+        why = "its declaration's trim.method says"
+    except EnvelopeError as err:
+        why = jsbsim_trim_broken(tried)
+        if declared or not why:
+            raise
+        backend.trim_method = "flown"
+        try:
+            env = search(trim, name=name, altitude_m=altitude_m, resolution_mps=resolution_mps, floor_mps=floor_mps,
+                         progress=progress, flown=True)
+        except EnvelopeError as flown_err:
+            raise EnvelopeError(f"{err}; flown instead ({why}): {str(flown_err).removeprefix(name + ': ')}") from None
+    return env.model_copy(update={"found_by": f"{FLOWN}, as {why}: " + env.found_by})
+
+
+FLOWN = "flown level trims (harness/backends/flown_trim.py)"  # found_by's head: trim.method flown
+
+
+def jsbsim_trim_broken(tried: list[_Trim]) -> str:
+    """Why JSBSim's trim itself fails on this model, where it trimmed nowhere: every trim tried left
+    an engine stopped (its steady-state search marches the engines without the flight controls: the
+    p51d's manifold-pressure PID never moves its throttle), or some diverged to NaN (the paraglider's);
+    "" otherwise (a model whose trims fail at their controls' ends flies no better)."""
+    if not tried or any(t.ok for t in tried):
+        return ""
+    if all(t.stopped for t in tried):
+        return "JSBSim's trim stopped the engines at every speed tried"
+    nan = [t.v for t in tried if t.nan]
+    return f"JSBSim's trim diverged (NaN) at {_speeds(sorted(set(nan)))} m/s" if nan else ""
+
+
+def found_by_flying(env: Envelope) -> bool:
+    """Whether ``env`` was found by flown trims (so the aircraft declares ``trim.method: flown``)."""
+    return env.found_by.startswith(FLOWN)
+
+
+def trim_method_line(env: Envelope) -> str:
+    """The ``trim.method`` line an envelope found by flying writes into the declaration."""
+    why = env.found_by.removeprefix(FLOWN + ", as ").partition(":")[0]
+    return f"  method: flown   # {why}: every trim flies the model level until settled (harness/backends/flown_trim.py)"
 
 
 def lowest_lift_speed(weight_n: float, area_m2: float, altitude_m: float) -> float:
@@ -130,7 +178,7 @@ def _next(v: int) -> int:
 
 
 def search(trim: Callable[[float], _Trim], *, name: str, altitude_m: float, resolution_mps: float,
-           floor_mps: float = SCAN_FIRST_MPS, progress: Progress | None = None) -> Envelope:
+           floor_mps: float = SCAN_FIRST_MPS, progress: Progress | None = None, flown: bool = False) -> Envelope:
     """The scan and bisection of :func:`find_envelope` over ``trim(v)`` (separate for tests).
 
     Whole speeds from ``floor_mps`` up (1 m/s steps, 10 % above 20 m/s) to the first that trims
@@ -159,7 +207,7 @@ def search(trim: Callable[[float], _Trim], *, name: str, altitude_m: float, reso
         if v >= SCAN_CAP_MPS:
             break
         if len(tried) >= STOPPED_TRIES and all(x.stopped for x in tried):
-            raise EnvelopeError(_stopped(name, altitude_m, tried))
+            raise EnvelopeError(_stopped(name, altitude_m, tried, flown))
         v = _next(v)
     if low is None:
         raise EnvelopeError(_nowhere(name, altitude_m, tried))
@@ -288,10 +336,12 @@ def _ran_out(edge: _Trim, inner: _Trim | None, v: float) -> str:
     return axis
 
 
-def _stopped(name: str, altitude_m: float, tried: list[_Trim]) -> str:
+def _stopped(name: str, altitude_m: float, tried: list[_Trim], flown: bool = False) -> str:
     speeds = ", ".join(f"{t.v:g}" for t in tried)
-    return (f"{name}: no level trim at {altitude_m:g} m: its engines stopped in JSBSim's trim at each of the first "
-            f"{len(tried)} speeds tried ({speeds} m/s; its steady-state search marches the engines in 0.5 s steps), "
+    how = "flying level" if flown else "JSBSim's trim"
+    why = "" if flown else "; its steady-state search marches the engines in 0.5 s steps"
+    return (f"{name}: no level trim at {altitude_m:g} m: its engines stopped in {how} at each of the first "
+            f"{len(tried)} speeds tried ({speeds} m/s{why}), "
             "so the search stops; what to try: check propulsion.start and propulsion.levers (a propeller blade held "
             "nearer its fine stop, a governor), or the model's engine and propeller files")
 

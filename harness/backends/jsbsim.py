@@ -31,7 +31,7 @@ from typing import Any
 
 import jsbsim
 
-from harness.backends import engines as engine_start, properties as jp
+from harness.backends import engines as engine_start, flown_trim, properties as jp
 from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
 from harness.backends.capture import _captured_stdout  # noqa: F401
 from harness.backends.seeds import jsbsim_seed
@@ -83,6 +83,8 @@ class JSBSimBackend(BackendBase):
             raise FileNotFoundError(f"aircraft {aircraft!r} not found: no file {xml}")
         self.aircraft = aircraft
         self.spec: AircraftSpec = load_aircraft(aircraft, root)
+        # "jsbsim": JSBSim's trim; "flown": flown until settled (the envelope search may switch it)
+        self.trim_method: str = self.spec.trim.method
         self.root_dir = root
         self.sim_rate_hz = float(sim_rate_hz)
         self.dt_s = 1.0 / self.sim_rate_hz
@@ -173,6 +175,9 @@ class JSBSimBackend(BackendBase):
             self._attach_output(self._fg_directive)
             fdm.disable_output()
         self._t0_s = 0.0
+        # the autopilot file's own values of what the declaration sets: the flown trim flies with them
+        nodes = {name: pm.get_node(name, False) for name in self.spec.autopilot.settings}
+        self._file_settings = {name: n.get_double_value() for name, n in nodes.items() if n is not None}
         for name, value in self.spec.autopilot.settings.items():  # the declaration's gains, before any run
             self._set(jp.Prop(name, ""), value)
         engine_start.start_engines(self._model, self.spec, self.dt_s)
@@ -216,6 +221,40 @@ class JSBSimBackend(BackendBase):
         engine_start.set_throttles(self._model, self.spec, self.spec.propulsion.start.throttle)  # the trim's guess
         fdm.run_ic()
 
+        if self.trim_method == "flown":  # the model flown until settled (harness/backends/flown_trim.py)
+            flown = flown_trim.fly_level(self._model, self.spec, airspeed_mps=ic.airspeed_mps, alt_m=ic.alt_m,
+                                         heading_rad=ic.heading_rad, dt_s=self.dt_s, started_rpm=self._started_rpm,
+                                         file_settings=self._file_settings)
+            ok, message, axis, stopped, diverged = flown.ok, flown.message, flown.axis, flown.stopped, flown.diverged
+        else:
+            ok, message, axis, stopped, diverged = self._jsbsim_trim(ic)
+
+        self._apply_turbulence()
+        theta = self._get(jp.THETA)
+        vt_mps = self._get(jp.VT) * jp.M_PER_FT
+        self._n_heading_sp.set_double_value(math.degrees(self._get(jp.PSI)))
+        self._n_pitch_sp.set_double_value(math.degrees(theta))
+        self._n_airspeed_sp.set_double_value(vt_mps)
+        self._set(jp.AP_ENGAGE, 1.0)
+        self._t0_s = self._n_time.get_double_value()  # run_ic does not reset sim time
+        if self._fg_directive is not None:
+            fdm.enable_output()  # the flight from its trimmed start, not the spin-up at 0 N 0 E
+        return TrimReport(
+            ok=ok,
+            airspeed_mps=vt_mps,
+            alpha_rad=self._get(jp.ALPHA),
+            pitch_rad=theta,
+            throttle=self._get(jp.THROTTLE_CMD),
+            elevator_norm=self._get(jp.PITCH_TRIM_CMD) + self._get(jp.ELEVATOR_CMD),  # the flown trim's in the latter
+            message=message,
+            axis=axis,
+            engines_stopped=stopped,
+            diverged=diverged,
+        )
+
+    def _jsbsim_trim(self, ic: InitialConditions) -> tuple[bool, str, str, tuple[int, ...], bool]:
+        """JSBSim's own trim from the initial conditions run: (ok, message, axis, engines stopped, diverged)."""
+        fdm = self._fdm
         ok, message, axis = True, "", ""
         with _captured_stdout() as captured:
             try:
@@ -263,29 +302,7 @@ class JSBSimBackend(BackendBase):
                 self._trim_aileron()
                 ail_rad = self._get(jp.AILERON_CMD) * self.spec.trim.aileron_full_rad
                 message += f"; aileron trim {ail_rad:.4f} rad cancels the propeller torque"
-
-        self._apply_turbulence()
-        theta = self._get(jp.THETA)
-        vt_mps = self._get(jp.VT) * jp.M_PER_FT
-        self._n_heading_sp.set_double_value(math.degrees(self._get(jp.PSI)))
-        self._n_pitch_sp.set_double_value(math.degrees(theta))
-        self._n_airspeed_sp.set_double_value(vt_mps)
-        self._set(jp.AP_ENGAGE, 1.0)
-        self._t0_s = self._n_time.get_double_value()  # run_ic does not reset sim time
-        if self._fg_directive is not None:
-            fdm.enable_output()  # the flight from its trimmed start, not the spin-up at 0 N 0 E
-        return TrimReport(
-            ok=ok,
-            airspeed_mps=vt_mps,
-            alpha_rad=self._get(jp.ALPHA),
-            pitch_rad=theta,
-            throttle=self._get(jp.THROTTLE_CMD),
-            elevator_norm=self._get(jp.PITCH_TRIM_CMD),
-            message=message,
-            axis=axis,
-            engines_stopped=stopped,
-            diverged=not ok and not all(math.isfinite(v) for v in residuals.values()),
-        )
+        return ok, message, axis, stopped, not ok and not all(math.isfinite(v) for v in residuals.values())
 
     def _envelope_text(self) -> str:
         env = self.spec.envelope

@@ -41,6 +41,7 @@ IC_TERRAIN_ELEVATION = Prop("ic/terrain-elevation-ft", "ft", "terrain elevation"
 IC_PSI_TRUE = Prop("ic/psi-true-deg", "deg", "true heading")
 IC_VT = Prop("ic/vt-fps", "ft/s", "true airspeed")
 IC_GAMMA = Prop("ic/gamma-deg", "deg", "flight path angle")
+IC_ALPHA = Prop("ic/alpha-deg", "deg", "angle of attack (with the flight path angle: the pitch)")
 IC_PHI = Prop("ic/phi-deg", "deg", "roll angle")
 IC_BETA = Prop("ic/beta-deg", "deg", "sideslip")
 IC_P = Prop("ic/p-rad_sec", "rad/s", "roll rate")

@@ -166,7 +166,13 @@ def _cmd_envelope(args: argparse.Namespace) -> int:
     except AircraftError as err:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    from harness.airframes.envelope import EnvelopeError, declaration_block, find_envelope
+    from harness.airframes.envelope import (
+        EnvelopeError,
+        declaration_block,
+        find_envelope,
+        found_by_flying,
+        trim_method_line,
+    )
 
     try:
         env = find_envelope(args.name, altitude_m=args.altitude)
@@ -178,6 +184,10 @@ def _cmd_envelope(args: argparse.Namespace) -> int:
           f"cruise {env.cruise_mps:g} m/s")
     if args.dry_run:
         return 0
+    if found_by_flying(env):  # tune, check and every run trim the same way
+        rc = _write_section(args.name, "trim.method", trim_method_line(env))
+        if rc:
+            return rc
     return _write_section(args.name, "envelope", declaration_block(args.name, env))
 
 

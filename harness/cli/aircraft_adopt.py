@@ -272,7 +272,13 @@ def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     """Find the envelope of the new aircraft by trimming (harness.airframes.envelope) and write it,
     with the gain-scaling reference at its cruise, into its declaration."""
     from harness.airframes.adopt import autopilot_block, qbar_reference
-    from harness.airframes.envelope import EnvelopeError, declaration_block, find_envelope
+    from harness.airframes.envelope import (
+        EnvelopeError,
+        declaration_block,
+        find_envelope,
+        found_by_flying,
+        trim_method_line,
+    )
     from harness.core.aircraft import replace_section
 
     bar = _TrimBar(name)
@@ -297,6 +303,9 @@ def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     block = declaration_block(name, env).replace(f"Written by `{PROG} envelope {name}`",
                                                  f"Written by `{PROG} new {name}` (as `{PROG} envelope {name}`)")
     replace_section(name, "envelope", block, root)
+    if found_by_flying(env):  # tune, check and every run trim the same way
+        replace_section(name, "trim.method", trim_method_line(env), root)
+        print(f"  trim     {trim_method_line(env).strip().removeprefix('method: ').replace('   # ', ': ')}")
     q, how = qbar_reference(env.cruise_mps, env.altitude_m)
     replace_section(name, "autopilot", autopilot_block(found, autopilot_rel, q, how), root)
     print(f"  envelope level flight {env.min_level_mps:.1f}-{env.max_level_mps:.1f} m/s, cruise "

@@ -60,6 +60,9 @@ def aircraft_names(root: Path | None = None) -> tuple[str, ...]:
 
 class Trim(ConfigModel):
     mode: Literal["longitudinal", "full"] = "longitudinal"
+    # jsbsim: JSBSim's trim; flown: the model flown level until settled (harness/backends/flown_trim.py),
+    # where JSBSim's trim stops the engines or diverges
+    method: Literal["jsbsim", "flown"] = "jsbsim"
     propeller_torque: Literal["aileron", "none"] = "none"
     cl_da_per_rad: PositiveFloat | None = None  # roll moment coefficient per rad of aileron
     aileron_full_rad: PositiveFloat = math.radians(30.0)  # fcs/aileron-cmd-norm = 1
