@@ -117,6 +117,8 @@ def find_envelope(name: str, root: Path | None = None, *, altitude_m: float = AL
         if declared or not why:
             raise
         backend.trim_method = "flown"
+        done, counted = len(tried), progress  # the count goes on from JSBSim's trims
+        progress = None if counted is None else lambda v, ok, n: counted(v, ok, done + n)  # noqa: E731
         try:
             env = search(trim, name=name, altitude_m=altitude_m, resolution_mps=resolution_mps, floor_mps=floor_mps,
                          progress=progress, flown=True)
@@ -129,10 +131,8 @@ FLOWN = "flown level trims (harness/backends/flown_trim.py)"  # found_by's head:
 
 
 def jsbsim_trim_broken(tried: list[_Trim]) -> str:
-    """Why JSBSim's trim itself fails on this model, where it trimmed nowhere: every trim tried left
-    an engine stopped (its steady-state search marches the engines without the flight controls: the
-    p51d's manifold-pressure PID never moves its throttle), or some diverged to NaN (the paraglider's);
-    "" otherwise (a model whose trims fail at their controls' ends flies no better)."""
+    """Why JSBSim's trim itself fails, where it trimmed nowhere: every trim stopped an engine (the
+    p51d's, whose throttle its FCS moves), or some diverged to NaN; "" otherwise."""
     if not tried or any(t.ok for t in tried):
         return ""
     if all(t.stopped for t in tried):
