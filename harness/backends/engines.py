@@ -49,7 +49,21 @@ def start_engines(model: Model, spec: AircraftSpec, dt_s: float) -> None:
     start = spec.propulsion.start
     _frozen_run(model, spec, start.airspeed_mps, start.duration_s, dt_s,
                 lambda: set_throttles(model, spec, start.throttle))
+    if frozen_diverged(model.get(jp.UDOT), model.get(jp.WDOT)):  # started again at rest, where it does not
+        _frozen_run(model, spec, 0.0, start.duration_s, dt_s, lambda: set_throttles(model, spec, start.throttle))
     check_started(model, spec)
+
+
+# A frozen airframe's accelerations beyond this [ft/s^2] (1000 g) have diverged: the paraglider's
+# grow 30-fold a second at any relative wind (its aerodynamics read the angle of attack's rate,
+# which the frozen airframe computes from the acceleration itself), and JSBSim carries them into
+# the flight, which they blow up at its first step; at rest that rate is zero.
+FROZEN_DIVERGED_FPS2 = 32174.0
+
+
+def frozen_diverged(udot_fps2: float, wdot_fps2: float) -> bool:
+    """Whether the body accelerations at the end of a frozen start have diverged."""
+    return not all(math.isfinite(a) and abs(a) <= FROZEN_DIVERGED_FPS2 for a in (udot_fps2, wdot_fps2))
 
 
 def _frozen_run(model: Model, spec: AircraftSpec, airspeed_mps: float, duration_s: float, dt_s: float,
