@@ -91,6 +91,8 @@ def test_the_p51d_whose_jsbsim_trim_stops_its_engine_is_adopted_with_a_flown_tri
     trim = backend.initialize(level_ic(env["altitude_m"], v), Limits(0.5, 0.25, v, v))
     assert trim.ok and trim.message.startswith("flown trim ok"), trim.message
     assert 0.0 < trim.throttle < 1.0 and abs(trim.elevator_norm) < 1.0
+    start = backend.state()  # it flew on while settling, but starts where the initial conditions put it
+    assert abs(start.north_m) < 1.0 and abs(start.east_m) < 1.0 and abs(start.alt_m - env["altitude_m"]) < 2.0, start
     backend.step_many(round(10.0 / backend.dt_s))  # engaged at the trim: it stays there
     s = backend.state()
     assert abs(s.airspeed_mps - v) < 0.3 and abs(s.alt_m - env["altitude_m"]) < 3.0 and abs(s.roll_rad) < 0.02, s

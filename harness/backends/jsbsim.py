@@ -226,6 +226,9 @@ class JSBSimBackend(BackendBase):
                                          heading_rad=ic.heading_rad, dt_s=self.dt_s, started_rpm=self._started_rpm,
                                          file_settings=self._file_settings)
             ok, message, axis, stopped, diverged = flown.ok, flown.message, flown.axis, flown.stopped, flown.diverged
+            # it flew on while settling: the local frame's origin moves with it, so it starts where ic puts it
+            self._lat0_deg = self._get(jp.LAT_GEOD) - ic.north_m / self._m_per_deg_lat
+            self._lon0_deg = self._get(jp.LON) - ic.east_m / self._m_per_deg_lon
         else:
             ok, message, axis, stopped, diverged = self._jsbsim_trim(ic)
 
