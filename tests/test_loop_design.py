@@ -150,6 +150,14 @@ def test_an_unstable_closed_loop_is_never_met_whatever_the_crossings_say():
     assert m.closed_loop_stable and m.crossover_radps == pytest.approx(math.sqrt(3.0), abs=1e-6)
 
 
+def test_a_loop_of_gain_zero_has_no_closed_loop_pole_to_grow():
+    # a design that asks no gain (the Wright Flyer's sideslip-to-roll, k = 0): 0/(s + 1) closes to 0,
+    # no pole; the rule read the largest of none and raised
+    m = ld.margins(ct.tf([0.0], [1.0, 1.0]))
+    assert m.closed_loop_stable and m.phase_margin_deg == math.inf
+    assert not ld.closed_loop_stable(ct.tf([0.5], [1.0, -1.0]))  # a loop that does close still grows
+
+
 def test_the_frame_delay_is_exact_to_the_frame_rates_nyquist_frequency():
     # the Pade approximant the margins use in place of e^{-s T}: all-pass, and its phase that of
     # the delay up to w T = pi, where a loop sampled every frame stops (1 / 120 s: 377 rad/s)

@@ -302,6 +302,8 @@ def closed_loop_stable(loop: Loop) -> bool:
     what the margins read from the Bode crossings assume, and do not show for a loop that is
     unstable when open (an unstable airframe's, or a too weak loop's)."""
     poles = ct.poles(ct.feedback(loop, 1))
+    if poles.size == 0:  # a loop of gain zero (a design that asks no gain): nothing to grow
+        return True
     # a pole at the origin cancelled to rounding (an integrator's against a plant's zero) is not growth
     return bool(np.all(poles.real <= 1e-9 * max(1.0, float(np.max(np.abs(poles)))) ))
 
