@@ -91,6 +91,10 @@ def test_the_p51d_whose_jsbsim_trim_stops_its_engine_is_adopted_with_a_flown_tri
     trim = backend.initialize(level_ic(env["altitude_m"], v), Limits(0.5, 0.25, v, v))
     assert trim.ok and trim.message.startswith("flown trim ok"), trim.message
     assert 0.0 < trim.throttle < 1.0 and abs(trim.elevator_norm) < 1.0
+    # the same flight whatever the caller's limits (the check's are the trim speed's, the search's 1-100 m/s)
+    other = JSBSimBackend(aircraft="p51d", root_dir=root).initialize(level_ic(env["altitude_m"], v),
+                                                                     Limits(0.5, 0.25, 1.0, 100.0))
+    assert (other.throttle, other.elevator_norm, other.message) == (trim.throttle, trim.elevator_norm, trim.message)
     start = backend.state()  # it flew on while settling, but starts where the initial conditions put it
     assert abs(start.north_m) < 1.0 and abs(start.east_m) < 1.0 and abs(start.alt_m - env["altitude_m"]) < 2.0, start
     backend.step_many(round(10.0 / backend.dt_s))  # engaged at the trim: it stays there

@@ -134,12 +134,6 @@ def fly_level(model: engine_start.Model, spec: AircraftSpec, *, airspeed_mps: fl
     and disengage it, one step, as JSBSim's trim leaves the model. ``file_settings``: the
     autopilot file's values of the declaration's settings. The autopilot's setpoints are the
     caller's to set afterwards (:meth:`JSBSimBackend.initialize`)."""
-    lift_n = model.get(jp.WEIGHT) * jp.N_PER_LBF
-    qs_n = model.get(jp.QBAR) * model.get(jp.WING_AREA) * jp.N_PER_LBF
-    if qs_n > 0 and math.isfinite(lift_n / qs_n):
-        alpha = min(ALPHA_GUESS_MAX_RAD, max(0.0, lift_n / qs_n / LIFT_SLOPE_PER_RAD))
-        model.set(jp.IC_ALPHA, math.degrees(alpha))
-        model.run_ic()
     limits = {jp.AP_ROLL_LIMIT: LIMITS_DEG[0], jp.AP_PITCH_LIMIT: LIMITS_DEG[1],
               jp.AP_AIRSPEED_MIN: AIRSPEED_LIMITS[0] * airspeed_mps,
               jp.AP_AIRSPEED_MAX: AIRSPEED_LIMITS[1] * airspeed_mps}
@@ -148,8 +142,14 @@ def fly_level(model: engine_start.Model, spec: AircraftSpec, *, airspeed_mps: fl
     for p, v in (*gains.items(), *limits.items()):
         model.set(p, v)
     model.set(_GA.QBAR_REF, max(1.0, model.get(jp.QBAR) * PA_PER_PSF))
+    lift_n = model.get(jp.WEIGHT) * jp.N_PER_LBF
+    qs_n = model.get(jp.QBAR) * model.get(jp.WING_AREA) * jp.N_PER_LBF
+    alpha = min(ALPHA_GUESS_MAX_RAD, max(0.0, lift_n / qs_n / LIFT_SLOPE_PER_RAD)) if qs_n > 0 else 0.0
+    model.set(jp.IC_ALPHA, math.degrees(alpha if math.isfinite(alpha) else 0.0))
     model.set(jp.AP_HEADING_SETPOINT, math.degrees(heading_rad))
     model.set(jp.AP_AIRSPEED_SETPOINT, airspeed_mps)
+    model.set(jp.AP_PITCH_SETPOINT, math.degrees(alpha))
+    model.run_ic()  # again: the flight controls start from these values, not the caller's
     model.set(jp.AP_ENGAGE, 1.0)
     alpha_lp = model.get(jp.ALPHA)
     every = max(1, int(round(SAMPLE_S / dt_s)))
