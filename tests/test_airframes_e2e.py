@@ -39,6 +39,8 @@ MODELS = [
     _case("c172x"),
     # its airspeed fit explains 84 % of the increments (a thrust overshoot), 99 % of the speed
     _case("Short_S23"),
+    # its JSBSim trim stops its Merlin at every speed (the FCS's manifold-pressure PID): flown trims
+    _case("p51d"),
 ]
 
 
