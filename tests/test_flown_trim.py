@@ -42,6 +42,13 @@ def test_a_steady_record_at_another_speed_than_asked_is_not_settled():
     assert ft.settled_for_s([], 40.0) == 0.0
 
 
+def test_an_unsettled_sample_names_what_is_beyond_its_tolerance_and_a_settled_one_nothing():
+    settled = _record(1.0)[-1]
+    assert ft.unsettled_by(settled, 40.0) == ""
+    moving = ft.Sample(9.0, 40.6, 0.5, 0.0, 0.01, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    assert ft.unsettled_by(moving, 40.0) == "airspeed 40.60 m/s, vertical speed -0.50 m/s, body rate 0.57 deg/s"
+
+
 def _t(v, ok=False, axis="", stopped=False, nan=False):
     return _Trim(v, ok, axis, 0.5, 0.0, stopped=stopped, nan=nan)
 

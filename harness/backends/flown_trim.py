@@ -100,6 +100,24 @@ def _quiet(s: Sample, airspeed_mps: float) -> bool:
             and max(abs(s.pdot_radps2), abs(s.qdot_radps2), abs(s.rdot_radps2)) <= ANGULAR_ACCEL_TOL_RADPS2)
 
 
+def unsettled_by(s: Sample, airspeed_mps: float) -> str:
+    """What of the sample ``s`` is beyond its tolerance, one phrase each ("" where nothing is)."""
+    out = []
+    if abs(s.airspeed_mps - airspeed_mps) > AIRSPEED_TOL_MPS:
+        out.append(f"airspeed {s.airspeed_mps:.2f} m/s")
+    if abs(s.vel_down_mps) > CLIMB_TOL_MPS:
+        out.append(f"vertical speed {-s.vel_down_mps:+.2f} m/s")
+    rate = max(abs(s.p_radps), abs(s.q_radps), abs(s.r_radps))
+    if rate > RATE_TOL_RADPS:
+        out.append(f"body rate {math.degrees(rate):.2f} deg/s")
+    if max(abs(s.udot_mps2), abs(s.wdot_mps2)) > ACCEL_TOL_MPS2:
+        out.append(f"acceleration {max(abs(s.udot_mps2), abs(s.wdot_mps2)):.2f} m/s^2")
+    spin = max(abs(s.pdot_radps2), abs(s.qdot_radps2), abs(s.rdot_radps2))
+    if spin > ANGULAR_ACCEL_TOL_RADPS2:
+        out.append(f"angular acceleration {math.degrees(spin):.2f} deg/s^2")
+    return ", ".join(out)
+
+
 def settled_for_s(samples: Sequence[Sample], airspeed_mps: float) -> float:
     """How long [s] the record has been settled at ``airspeed_mps`` on its end: the time since the
     last sample that was not (0 where the last one is not)."""
@@ -196,7 +214,8 @@ def fly_level(model: engine_start.Model, spec: AircraftSpec, *, airspeed_mps: fl
         return FlownTrim(False, f"flown trim: {why}, {where}", axis, diverged="diverged" in why, flown_s=flown_s)
     if not settled or axis:
         ran_out = {"udot/throttle": "; the throttle at its end", "qdot/elevator": "; the elevator at its end"}
+        last = unsettled_by(samples[-1], airspeed_mps) if samples else ""
         return FlownTrim(False, f"flown trim: not settled within {MAX_FLIGHT_S:g} s at {airspeed_mps:.2f} m/s"
-                         + ran_out.get(axis, ""), axis, flown_s=flown_s)
+                         + (f" (at the end: {last})" if last else "") + ran_out.get(axis, ""), axis, flown_s=flown_s)
     return FlownTrim(True, f"flown trim ok (settled {SETTLE_WINDOW_S:g} s after {flown_s - SETTLE_WINDOW_S:.1f} s: "
                      f"throttle {throttle:.3f}, elevator {elevator:+.3f})", flown_s=flown_s)
