@@ -43,6 +43,8 @@ MODELS = [
     _case("A320"),
     # its throttle step's lag at the fit's floor: tuned on the airspeed fitted after a baseline
     _case("f16"),
+    # its JSBSim trim stops its Merlin at every speed (the FCS's manifold-pressure PID): flown trims
+    _case("p51d"),
 ]
 
 
