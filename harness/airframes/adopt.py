@@ -249,6 +249,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
         raise AdoptError(f"cannot adopt {model_path.name}: engines of a kind the harness cannot start: "
                          f"{', '.join(bad)} (looked for {', '.join(sorted(ENGINE_KINDS))})")
 
+    driven = engine_files.turbine_driven(model.engines, model_path.parent, lookup_root)
     tmp = aircraft_dir / f".{name}.adopting"
     shutil.rmtree(tmp, ignore_errors=True)
     try:
@@ -273,7 +274,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
                 found.redirected += n
                 out.write_text(sub, encoding="utf-8")
             elif rel.parts[0] == "Engines":
-                sub, note = engine_files.mended_propeller(src.read_text(encoding="utf-8"), src.name)
+                sub, note = engine_files.mended(src.read_text(encoding="utf-8"), src.name, driven.get(src))
                 found.mended += [note] if note else []
                 out.write_text(sub, encoding="utf-8")
             else:

@@ -6,15 +6,31 @@ JSBSim reads a propeller's ``<diameter>`` in feet unless the element names its u
 unit that is larger than any propeller flies is inches written without the unit (the jsbsim
 package's ``vrtule2.xml``, the L410's: ``<diameter> 99 </diameter>``, read as 99 ft, turns the
 propeller under 6 rpm and the engine never runs): the copy says ``unit="IN"``, and ``new`` says so.
-No JSBSim here: the file is read and written as text.
+
+A ``<propeller>`` driven by a ``<turbine_engine>`` (a jet's thrust model) gets the turbine's thrust
+[lbf] as its shaft power [ft*lbf/s]: JSBSim's FGTurbine hands its thrust to the thruster's
+``Calculate``, which a propeller reads as power (the C130's ``t56.xml``: 10080 lbf at full throttle
+reach its ``t56_prop.xml`` as 18 hp of the 4500 its header says; the blade falls to its fine stop
+within 0.5 s of the trim and the thrust to 20 lbf). The turbine's file is a whole thrust model
+(``<milthrust>``, its ``MilThrust`` table against Mach), so the copy's thruster is ``<direct>``:
+the turbine's thrust as its file gives it (:func:`direct_thruster`).
+No JSBSim here: the files are read and written as text.
 """
 
 from __future__ import annotations
 
+import math
 import re
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+from harness.airframes.fcs_graph import find_file
 
 # Larger than any propeller: the largest flown were about 6 m (19.7 ft) across.
 PROPELLER_MAX_FT = 20.0
+FT_LBF_PER_S_HP = 550.0  # 1 hp in ft*lbf/s
 _DIAMETER = re.compile(r"<diameter(\s*)>\s*([-+0-9.eE]+)\s*</diameter>")
 
 
@@ -36,3 +52,61 @@ def mended_propeller(text: str, file_name: str) -> tuple[str, str]:
     note = (f"{file_name}: <diameter> {m.group(2)} has no unit, which JSBSim reads as {value:g} ft (no propeller "
             f"is over {PROPELLER_MAX_FT:g} ft): read as inches, unit=\"IN\" in the copy")
     return mended, note
+
+
+def _root(path: Path | None) -> ET.Element | None:
+    try:
+        return ET.parse(path).getroot() if path is not None else None
+    except (ET.ParseError, OSError):
+        return None
+
+
+def turbine_driven(engines: Iterable[ET.Element], model_dir: Path, package_root: Path | None) -> dict[Path, Path]:
+    """Each ``<propeller>`` file that only ``<turbine_engine>`` files drive, to one of them, from
+    the model's ``<engine>`` elements (their files looked up from ``model_dir`` as JSBSim does). A
+    propeller that another kind of engine also drives is left out: its copy is that engine's too."""
+    drivers: dict[Path, list[Path | None]] = {}
+    for el in engines:
+        thr = el.find("thruster")
+        thruster = find_file(thr.get("file", ""), model_dir, "engine", package_root) if thr is not None else None
+        if thruster is not None:
+            drivers.setdefault(thruster, []).append(find_file(el.get("file", ""), model_dir, "engine", package_root))
+    out: dict[Path, Path] = {}
+    for thruster, files in drivers.items():
+        prop, roots = _root(thruster), [_root(e) for e in files]
+        if prop is not None and prop.tag == "propeller" and all(r is not None and r.tag == "turbine_engine"
+                                                                 for r in roots):
+            out[thruster] = next(e for e in files if e is not None)
+    return out
+
+
+def mended(text: str, file_name: str, turbine: Path | None) -> tuple[str, str]:
+    """A thruster file's copy and the note on it: :func:`direct_thruster` where ``turbine`` (the
+    ``<turbine_engine>`` file that drives it, :func:`turbine_driven`) is given, else
+    :func:`mended_propeller`."""
+    return direct_thruster(text, file_name, turbine) if turbine is not None else mended_propeller(text, file_name)
+
+
+def direct_thruster(text: str, file_name: str, engine: Path) -> tuple[str, str]:
+    """The copy of the propeller file ``file_name`` (its ``text``) that the ``<turbine_engine>``
+    file ``engine`` drives: a ``<direct>`` thruster, and the note saying why (``text`` and ``""``
+    where ``text`` is no propeller)."""
+    if "<propeller" not in text:
+        return text, ""
+    root = _root(engine)
+    thrust = root.find("milthrust") if root is not None else None
+    in_lbf = thrust is not None and thrust.get("unit", "LBS") == "LBS"  # the figure only in JSBSim's default unit
+    try:
+        lbf = float((thrust.text or "").strip()) if thrust is not None and in_lbf else math.nan
+    except ValueError:
+        lbf = math.nan
+    given = (f" ({lbf:g} lbf at full throttle reach it as {lbf / FT_LBF_PER_S_HP:.0f} hp)"
+             if math.isfinite(lbf) else "")
+    why = (f"{file_name} of the model is a <propeller> that the <turbine_engine> {engine.name} drives; JSBSim would "
+           "hand it the turbine's thrust as its shaft power, so this copy passes the thrust on as it is "
+           "(aapf-aircraft new)").replace("--", "- -")  # no "--" inside an XML comment
+    direct = f'<?xml version="1.0"?>\n<!-- {why} -->\n<direct name={quoteattr(Path(file_name).stem)}>\n</direct>\n'
+    note = (f"{file_name}: a <propeller> driven by {engine.name}, a <turbine_engine>, whose thrust [lbf] JSBSim hands "
+            f"it as its shaft power [ft*lbf/s]{given}: a <direct> thruster in the copy, the turbine's thrust as "
+            "its file gives it")
+    return direct, note

@@ -78,8 +78,8 @@ def find_levers(root: ET.Element, model_dir: Path, package_root: Path | None, ki
     propulsion = root.find("propulsion")
     for engine, kind in zip([] if propulsion is None else propulsion.findall("engine"), kinds, strict=False):
         thruster = engine.find("thruster")
-        # not a turbine's: its governed propeller held at its blade trims nowhere (C130 at 13 deg:
-        # udot/throttle at 48-100 m/s), and with its governor it trims
+        # not a turbine's: JSBSim gives its propeller no power (the copy's thruster is direct,
+        # harness/airframes/engine_files.py)
         if kind not in ("piston", "turboprop") or thruster is None or not thruster.get("file"):
             continue
         path = find_file(thruster.get("file", ""), model_dir, "engine", package_root)
