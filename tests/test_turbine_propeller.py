@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 from harness.airframes.adopt import GENERIC_AUTOPILOT, adopt
-from harness.airframes.engine_files import direct_thruster, mended, mended_propeller, turbine_driven
+from harness.airframes.engine_files import direct_thruster, mended, mended_propeller, thruster_drivers
 from harness.backends.jsbsim import package_root
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -27,10 +27,12 @@ def _engines(tmp_path: Path, files: dict[str, str], pairs: list[tuple[str, str]]
     return ET.fromstring(f"<propulsion>{xml}</propulsion>").findall("engine")
 
 
-def test_a_propeller_only_turbines_drive_is_found_with_its_turbine(tmp_path):
+def test_a_propeller_only_turbines_drive_becomes_a_direct_thruster(tmp_path):
     engines = _engines(tmp_path, {"t56": _TURBINE, "t56_prop": _PROP}, [("t56", "t56_prop")] * 4)
-    assert turbine_driven(engines, tmp_path, None) == {tmp_path / "Engines" / "t56_prop.xml":
-                                                        tmp_path / "Engines" / "t56.xml"}
+    drivers = thruster_drivers(engines, tmp_path, None)
+    assert drivers == {tmp_path / "Engines" / "t56_prop.xml": [tmp_path / "Engines" / "t56.xml"] * 4}
+    text, notes = mended(_PROP, "t56_prop.xml", drivers[tmp_path / "Engines" / "t56_prop.xml"])
+    assert ET.fromstring(text).tag == "direct" and len(notes) == 1
 
 
 @pytest.mark.parametrize("files, pairs", [
@@ -40,18 +42,21 @@ def test_a_propeller_only_turbines_drive_is_found_with_its_turbine(tmp_path):
     ({"t": _TURBINE, "io360": "<piston_engine/>", "p": _PROP}, [("t", "p"), ("io360", "p")]),  # shared: the piston's
 ])
 def test_any_other_engine_and_thruster_is_left_alone(tmp_path, files, pairs):
-    assert turbine_driven(_engines(tmp_path, files, pairs), tmp_path, None) == {}
+    for thruster, drivers in thruster_drivers(_engines(tmp_path, files, pairs), tmp_path, None).items():
+        text = thruster.read_text(encoding="utf-8")
+        assert mended(text, thruster.name, drivers) == (text, [])
 
 
 def test_a_turbines_propeller_is_copied_as_a_direct_thruster(tmp_path):
     (tmp_path / "t56.xml").write_text(_TURBINE, encoding="utf-8")
-    text, note = mended(_PROP, "t56_prop.xml", tmp_path / "t56.xml")
+    text, note = direct_thruster(_PROP, "t56_prop.xml", tmp_path / "t56.xml")
     root = ET.fromstring(text)
     assert root.tag == "direct" and root.get("name") == "t56_prop" and len(root) == 0
     assert "10080 lbf at full throttle reach it as 18 hp" in note and "<direct> thruster" in note
     assert direct_thruster("<direct/>", "d.xml", tmp_path / "t56.xml") == ("<direct/>", "")
     l410 = "<propeller><diameter> 99 </diameter></propeller>"
-    assert mended(l410, "vrtule2.xml", None) == mended_propeller(l410, "vrtule2.xml")  # no turbine: the other rule
+    text, note = mended_propeller(l410, "vrtule2.xml")
+    assert mended(l410, "vrtule2.xml", []) == (text, [note])  # no turbine: the diameter's rule
 
 
 def test_the_c130s_propellers_are_direct_thrusters_in_its_copy_and_nowhere_else(tmp_path):

@@ -249,7 +249,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
         raise AdoptError(f"cannot adopt {model_path.name}: engines of a kind the harness cannot start: "
                          f"{', '.join(bad)} (looked for {', '.join(sorted(ENGINE_KINDS))})")
 
-    driven = engine_files.turbine_driven(model.engines, model_path.parent, lookup_root)
+    drivers = engine_files.thruster_drivers(model.engines, model_path.parent, lookup_root)
     tmp = aircraft_dir / f".{name}.adopting"
     shutil.rmtree(tmp, ignore_errors=True)
     try:
@@ -274,8 +274,8 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
                 found.redirected += n
                 out.write_text(sub, encoding="utf-8")
             elif rel.parts[0] == "Engines":
-                sub, note = engine_files.mended(src.read_text(encoding="utf-8"), src.name, driven.get(src))
-                found.mended += [note] if note else []
+                sub, notes = engine_files.mended(src.read_text(encoding="utf-8"), src.name, drivers.get(src, []))
+                found.mended += notes
                 out.write_text(sub, encoding="utf-8")
             else:
                 shutil.copyfile(src, out)

@@ -13,7 +13,8 @@ A ``<propeller>`` driven by a ``<turbine_engine>`` (a jet's thrust model) gets t
 reach its ``t56_prop.xml`` as 18 hp of the 4500 its header says; the blade falls to its fine stop
 within 0.5 s of the trim and the thrust to 20 lbf). The turbine's file is a whole thrust model
 (``<milthrust>``, its ``MilThrust`` table against Mach), so the copy's thruster is ``<direct>``:
-the turbine's thrust as its file gives it (:func:`direct_thruster`).
+the turbine's thrust as its file gives it (:func:`direct_thruster`). A turboprop's propeller too
+light for JSBSim's trim is made heavier (:mod:`harness.airframes.propeller_inertia`).
 No JSBSim here: the files are read and written as text.
 """
 
@@ -26,6 +27,7 @@ from collections.abc import Iterable
 from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
+from harness.airframes import propeller_inertia
 from harness.airframes.fcs_graph import find_file
 
 # Larger than any propeller: the largest flown were about 6 m (19.7 ft) across.
@@ -61,30 +63,45 @@ def _root(path: Path | None) -> ET.Element | None:
         return None
 
 
-def turbine_driven(engines: Iterable[ET.Element], model_dir: Path, package_root: Path | None) -> dict[Path, Path]:
-    """Each ``<propeller>`` file that only ``<turbine_engine>`` files drive, to one of them, from
-    the model's ``<engine>`` elements (their files looked up from ``model_dir`` as JSBSim does). A
-    propeller that another kind of engine also drives is left out: its copy is that engine's too."""
+def thruster_drivers(engines: Iterable[ET.Element], model_dir: Path,
+                     package_root: Path | None) -> dict[Path, list[Path | None]]:
+    """Each thruster file of the model's ``<engine>`` elements, to the engine files that drive it
+    (None: not found), all looked up from ``model_dir`` as JSBSim does."""
     drivers: dict[Path, list[Path | None]] = {}
     for el in engines:
         thr = el.find("thruster")
         thruster = find_file(thr.get("file", ""), model_dir, "engine", package_root) if thr is not None else None
         if thruster is not None:
             drivers.setdefault(thruster, []).append(find_file(el.get("file", ""), model_dir, "engine", package_root))
-    out: dict[Path, Path] = {}
-    for thruster, files in drivers.items():
-        prop, roots = _root(thruster), [_root(e) for e in files]
-        if prop is not None and prop.tag == "propeller" and all(r is not None and r.tag == "turbine_engine"
-                                                                 for r in roots):
-            out[thruster] = next(e for e in files if e is not None)
-    return out
+    return drivers
 
 
-def mended(text: str, file_name: str, turbine: Path | None) -> tuple[str, str]:
-    """A thruster file's copy and the note on it: :func:`direct_thruster` where ``turbine`` (the
-    ``<turbine_engine>`` file that drives it, :func:`turbine_driven`) is given, else
-    :func:`mended_propeller`."""
-    return direct_thruster(text, file_name, turbine) if turbine is not None else mended_propeller(text, file_name)
+def _driven_by(drivers: list[Path | None], tag: str) -> tuple[Path, ET.Element] | None:
+    """The first of ``drivers`` and its root where every one is a ``tag`` file (None otherwise: a
+    propeller that another kind of engine also drives is that engine's too)."""
+    roots = [_root(d) for d in drivers]
+    if not drivers or not all(r is not None and r.tag == tag for r in roots):
+        return None
+    first, root = drivers[0], roots[0]
+    return (first, root) if first is not None and root is not None else None
+
+
+def mended(text: str, file_name: str, drivers: list[Path | None]) -> tuple[str, list[str]]:
+    """A thruster file's copy and the notes on it, ``drivers`` the engine files that drive it
+    (:func:`thruster_drivers`): :func:`direct_thruster` for a propeller only turbines drive, else
+    :func:`mended_propeller`, then for one only turboprops drive
+    :func:`harness.airframes.propeller_inertia.heavier`."""
+    turbine = _driven_by(drivers, "turbine_engine")
+    if turbine is not None:
+        text, note = direct_thruster(text, file_name, turbine[0])
+        return text, [note] if note else []
+    text, note = mended_propeller(text, file_name)
+    notes = [note] if note else []
+    turboprop = _driven_by(drivers, "turboprop_engine")
+    if turboprop is not None:
+        text, note = propeller_inertia.heavier(text, file_name, turboprop[1], turboprop[0].name)
+        notes += [note] if note else []
+    return text, notes
 
 
 def direct_thruster(text: str, file_name: str, engine: Path) -> tuple[str, str]:
