@@ -149,6 +149,26 @@ def full_power_hp(model: Model, spec: AircraftSpec, airspeed_mps: float, dt_s: f
                  for i in range(spec.propulsion.count))
 
 
+def hold_trimmed_n1(model: Model, spec: AircraftSpec) -> None:
+    """Each turboprop's N1 kept as JSBSim's trim left it. FGTurboProp sets its N1 to idle on its
+    first frame with time running after a trim (the L410's M601s at 78 m/s: 84.5 % -> 60.2 %, 222
+    -> 24 hp, spooling back over 3 s while the trimmed aircraft loses 1 m/s): that frame is run here
+    with the airframe frozen, and each N1 set back after it. Nothing runs without a turboprop."""
+    turboprops = [i for i, kind in enumerate(spec.propulsion.engines)
+                  if kind == "turboprop" and model.has(jp.engine_n1(i))]
+    if not turboprops:
+        return
+    trimmed = [model.get(jp.engine_n1(i)) for i in turboprops]
+    saved = [model.get(p) for p in jp.INTEGRATORS]
+    for p in jp.INTEGRATORS:
+        model.set(p, 0.0)
+    model.run()
+    for p, v in zip(jp.INTEGRATORS, saved, strict=True):
+        model.set(p, v)
+    for i, n1 in zip(turboprops, trimmed, strict=True):
+        model.set(jp.engine_n1(i), n1)
+
+
 RPM_DIVERGED = 20000.0  # no stock propeller turns this fast: an rpm beyond it is a diverged integration
 N1_RUNNING = 10.0  # % N1: below it a turbine is windmilling, not running (idle is 50-70 %)
 # Of the rpm the engine start left: a propeller a failed trim leaves slower than this is stopped or

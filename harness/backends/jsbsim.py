@@ -264,6 +264,7 @@ class JSBSimBackend(BackendBase):
                 ail_rad = self._get(jp.AILERON_CMD) * self.spec.trim.aileron_full_rad
                 message += f"; aileron trim {ail_rad:.4f} rad cancels the propeller torque"
 
+        engine_start.hold_trimmed_n1(self._model, self.spec)
         self._apply_turbulence()
         theta = self._get(jp.THETA)
         vt_mps = self._get(jp.VT) * jp.M_PER_FT
