@@ -274,7 +274,7 @@ def adopt(name: str, source: str, aircraft_dir: Path, package_root: Path, autopi
                 found.redirected += n
                 out.write_text(sub, encoding="utf-8")
             elif rel.parts[0] == "Engines":
-                sub, notes = engine_files.mended(src.read_text(encoding="utf-8"), src.name, drivers.get(src, []))
+                sub, notes = engine_files.mended_copy(src, drivers)
                 found.mended += notes
                 out.write_text(sub, encoding="utf-8")
             else:

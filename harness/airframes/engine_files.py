@@ -15,6 +15,14 @@ within 0.5 s of the trim and the thrust to 20 lbf). The turbine's file is a whol
 (``<milthrust>``, its ``MilThrust`` table against Mach), so the copy's thruster is ``<direct>``:
 the turbine's thrust as its file gives it (:func:`direct_thruster`). A turboprop's propeller too
 light for JSBSim's trim is made heavier (:mod:`harness.airframes.propeller_inertia`).
+
+A turboprop's ``<ielumaxtorque>`` is the torque [ft*lb] at which FGTurboProp's limiter cuts the
+throttle, compared unconverted with the propeller's torque; the stock turboprops declare their
+rating's torque at the propeller's maximum rpm (PT6A 1303.7 of 1312, PT6A-27 1629 of 1523, M601
+1751 of 1767 ft*lb). One that holds the engine under :data:`SHORT_FRACTION` of its ``<maxpower>``
+there (the fokker50's PW125BX: 640 ft*lb, 158 of 2500 hp at 1296 rpm; the rating's is 10131, and
+4564 on the engine side of its 2.22 gear) limits it to what it was never rated at: the copy's is
+the rating's torque (:func:`mended_torque_limit`).
 No JSBSim here: the files are read and written as text.
 """
 
@@ -28,11 +36,14 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from harness.airframes import propeller_inertia
+from harness.airframes.engine_power import FT_LBF_HP_RPM, SHORT_FRACTION
 from harness.airframes.fcs_graph import find_file
 
 # Larger than any propeller: the largest flown were about 6 m (19.7 ft) across.
 PROPELLER_MAX_FT = 20.0
 FT_LBF_PER_S_HP = 550.0  # 1 hp in ft*lbf/s
+_TO_HP = {"HP": 1.0, "KW": 1.341, "W": 0.001341, "WATTS": 0.001341}
+_IELU = re.compile(r"<ielumaxtorque(\s[^>]*)?>\s*([-+0-9.eE]+)\s*</ielumaxtorque>")
 _DIAMETER = re.compile(r"<diameter(\s*)>\s*([-+0-9.eE]+)\s*</diameter>")
 
 
@@ -127,3 +138,54 @@ def direct_thruster(text: str, file_name: str, engine: Path) -> tuple[str, str]:
             f"it as its shaft power [ft*lbf/s]{given}: a <direct> thruster in the copy, the turbine's thrust as "
             "its file gives it")
     return direct, note
+
+
+def _value(el: ET.Element, tag: str) -> tuple[float | None, str]:
+    child = el.find(tag)
+    if child is None:
+        return None, ""
+    try:
+        return float((child.text or "").strip()), (child.get("unit") or "").upper()
+    except ValueError:
+        return None, ""
+
+
+def mended_torque_limit(text: str, file_name: str, propeller: ET.Element | None,
+                        propeller_name: str) -> tuple[str, str]:
+    """The copy of the ``<turboprop_engine>`` file ``file_name`` (its ``text``) whose
+    ``<ielumaxtorque>`` at the ``<maxrpm>`` of the propeller it drives (root ``propeller``) gives
+    under :data:`SHORT_FRACTION` of its ``<maxpower>``: the limit raised to the rating's torque
+    there, and the note saying so (``text`` and ``""`` otherwise)."""
+    try:
+        engine = ET.fromstring(text)
+    except ET.ParseError:
+        return text, ""
+    if engine.tag != "turboprop_engine" or propeller is None:
+        return text, ""
+    power, unit = _value(engine, "maxpower")
+    torque, _ = _value(engine, "ielumaxtorque")
+    rpm, _ = _value(propeller, "maxrpm")
+    to_hp = _TO_HP.get(unit or "HP")
+    m = _IELU.search(text)
+    if not (power and torque and rpm and to_hp and m) or min(power, torque, rpm) <= 0:
+        return text, ""
+    hp = power * to_hp
+    if torque * rpm / FT_LBF_HP_RPM >= SHORT_FRACTION * hp:
+        return text, ""
+    rated = hp * FT_LBF_HP_RPM / rpm
+    mended = text[:m.start(2)] + f"{rated:.5g}" + text[m.end(2):]
+    held_hp = torque * rpm / FT_LBF_HP_RPM
+    note = (f"{file_name}: its <ielumaxtorque> {torque:g} ft*lb holds it to {held_hp:.0f} of its {hp:g} hp at "
+            f"{propeller_name}'s {rpm:g} rpm: {rated:.5g} ft*lb in the copy, its rating's torque there")
+    return mended, note
+
+
+def mended_copy(src: Path, drivers: dict[Path, list[Path | None]]) -> tuple[str, list[str]]:
+    """The text of the engine or thruster file ``src`` for the adopted copy and the notes on what
+    was mended, ``drivers`` the model's :func:`thruster_drivers`."""
+    text = src.read_text(encoding="utf-8")
+    driven = [t for t, engines in drivers.items() if src in engines]
+    if src in drivers or not driven:
+        return mended(text, src.name, drivers.get(src, []))
+    text, note = mended_torque_limit(text, src.name, _root(driven[0]), driven[0].name)
+    return text, [note] if note else []

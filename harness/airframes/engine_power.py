@@ -5,7 +5,7 @@ what in the file holds it there (``aapf-aircraft new``'s error where there is no
 Read from the engine files as JSBSim reads them: a piston's ``<maxhp>`` is its power at its
 ``<maxmp>``, which it can reach only with a supercharger (``<numboostspeeds>``) where the
 ambient pressure is lower (the B17's R-1820-97: 48 inHg rated, none declared); a turboprop's
-``<ielumaxtorque>`` limits the torque at the propeller (the fokker50's PW125BX: 640 ft*lb, 158 hp
+``<ielumaxtorque>`` limits the torque at the propeller (the stock fokker50's PW125BX: 640 ft*lb, 158 hp
 at its propeller's 1296 rpm, of 2500 hp).
 """
 

@@ -255,7 +255,7 @@ def _turboprop_blade(name: str, root: Path, found, err: Exception) -> bool:
     blades = [b for b in JSBSimBackend(aircraft=name, root_dir=root).governed_blade_deg(
         GOVERNED_AT_MPS, TURBOPROP_SPOOL_S) if math.isfinite(b)]
     # a governor at its fine stop at full power has no power to spare for the maximum rpm (the
-    # fokker50's, its PW125BXs torque-limited to 146 hp): held there, the search fails the same
+    # stock fokker50's, its PW125BXs torque-limited to 146 hp): held there, the search fails the same
     if not blades or max(blades) <= max(found.levers.turboprop_fine_deg, default=-math.inf) + FINE_STOP_DEG:
         return False
     blade = sum(blades) / len(blades)
