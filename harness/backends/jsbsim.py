@@ -231,6 +231,7 @@ class JSBSimBackend(BackendBase):
             self._lon0_deg = self._get(jp.LON) - ic.east_m / self._m_per_deg_lon
         else:
             ok, message, axis, stopped, diverged = self._jsbsim_trim(ic)
+            engine_start.hold_trimmed_n1(self._model, self.spec)  # FGTurboProp idles N1 after a trim
 
         self._apply_turbulence()
         theta = self._get(jp.THETA)
