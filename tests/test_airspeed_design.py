@@ -138,3 +138,17 @@ def test_a_fit_whose_constant_took_the_throttle_is_told_by_its_speed():
     assert after.b_v == pytest.approx(3.7, rel=0.15)
     # an unmeasured speed share is no evidence either way
     assert not ai.throttle_confounded(ii.AirspeedPlant(0.09, 3.7, 0.3, 0.99))
+
+
+def test_an_attitude_that_departs_is_named_not_fitted_as_the_throttle():
+    # XB-70's shape: the sideslip doubling every second with the holds on, the speed falling after it
+    rec = _engaging_step(2.0)
+    t = rec["time_s"]
+    beta = 1e-4 * np.exp(t * np.log(2.0))
+    departing = {**rec, "beta_rad": beta, "roll_rad": np.zeros_like(t), "pitch_rad": np.zeros_like(t),
+                 "airspeed_mps": rec["airspeed_mps"] - 0.01 * np.exp(t * np.log(2.0))}
+    with pytest.raises(ii.IdentificationError, match=r"the sideslip moved 10 deg .* 10\.\d s into"):
+        ai.fit_airspeed(departing)
+    # the opposite data: the same step with the sideslip held near its trim is a plant
+    held = {**departing, "beta_rad": 0.01 * np.sin(t), "airspeed_mps": rec["airspeed_mps"]}
+    assert ai.departure(held) == "" and ai.fit_airspeed(held).b_v > 0.0

@@ -65,6 +65,10 @@ def fit_airspeed(rec: Record, tau_range_s: tuple[float, float] = (0.01, ENGINE_T
     explain :data:`MIN_SPEED_R2` of the speed's change: the loop is designed on the speed, while the
     increments also hold what a first-order model has not (Short_S23's thrust overshoots its
     steady value by 2.3 times 2 s after the step: 84 % of the increments, 99 % of the speed)."""
+    lost = departure(rec)
+    if lost:
+        raise IdentificationError(f"airspeed: {lost}: the attitude diverged, not the engine (check the yaw and roll "
+                                  "plants at this speed, or try another --airspeed)")
     plain = _fit_airspeed(rec, tau_range_s, None)
     if plain[0].r2 >= MIN_R2 or "pitch_rad" not in rec or "alpha_rad" not in rec:
         return _checked_airspeed(rec, *plain)
@@ -121,6 +125,26 @@ def throttle_confounded(plant: AirspeedPlant) -> bool:
     (B747 at 88.8 m/s: lag 0.01 s, b_v 5.49, speed -39 %; after a baseline of the trim lag 0.29 s,
     b_v 3.69, speed 99.97 %); a baseline before the step tells them apart."""
     return math.isfinite(plant.speed_r2) and plant.speed_r2 < 0.0
+
+
+DEPARTED_DEG = 10.0  # an attitude this far from the trim's with the holds on: the holds lost the aircraft
+
+
+def departure(rec: Record) -> str:
+    """Where the sideslip, bank or pitch of the record moved more than :data:`DEPARTED_DEG` from
+    their first values, what the refusal says (XB-70 at 93.2 m/s: the sideslip doubling every
+    second to 31 deg at 11 s with the throttle unchanged, which a fit had called a throttle against
+    the speed, -19 m/s in 12 s); else ''."""
+    for key, name in (("beta_rad", "sideslip"), ("roll_rad", "bank"), ("pitch_rad", "pitch")):
+        if key not in rec:
+            continue
+        moved = np.abs(rec[key] - rec[key][0])
+        far = np.flatnonzero(~(moved <= math.radians(DEPARTED_DEG)))
+        if len(far):
+            k = int(far[0])
+            return (f"the {name} moved {math.degrees(float(moved[k])):.0f} deg from the trim's "
+                    f"{float(rec['time_s'][k] - rec['time_s'][0]):.1f} s into the throttle step's record")
+    return ""
 
 
 TRIM_DRIFT_MPS2 = 0.1  # a trim's speed drifting faster than this before the step does not hold
