@@ -80,7 +80,7 @@ def test_pitch_bandwidth_below_the_airframes_own_is_refused():
        z=st.floats(0.3, 0.95), k=st.floats(1.0, 2.0))
 def test_yaw_design_gives_the_declared_dutch_roll(yb, nb, nr, ndr, z, k):
     w0_sq = nb + yb * nr
-    assume(w0_sq > 0.1)  # a statically unstable dutch roll is refused (test below)
+    assume(w0_sq > 0.1)  # a statically unstable dutch roll is mirrored (test below)
     g = ld.design_yaw(yb, nb, nr, ndr, z, k)
     a = np.array([[yb, -1.0], [nb + abs(ndr) * g.sideslip_gain, nr - abs(ndr) * g.yaw_damper_s]])
     poles = np.linalg.eigvals(a)
@@ -104,9 +104,29 @@ def test_yaw_loop_return_difference_vanishes_at_the_designed_poles():
     assert abs(1.0 + loop(np.array([pole]))[0]) < 1e-6
 
 
-def test_unstable_dutch_roll_is_refused():
-    with pytest.raises(ValueError, match="statically unstable"):
-        ld.design_yaw(-0.5, -5.0, -1.0, -20.0, 0.7)
+def test_an_unstable_dutch_roll_is_given_its_mirror_images_stiffness():
+    # XB-70 at 89.8 m/s (rudder doublet, roll held): N_beta -1.75, the sideslip diverging at 1.3 1/s
+    yb, nb, nr, ndr = -0.246, -1.75, -0.244, -0.405
+    w0_sq = nb + yb * nr
+    g = ld.design_yaw(yb, nb, nr, ndr, 0.7, 1.2)
+    assert nb + abs(ndr) * g.sideslip_gain + yb * nr == pytest.approx(1.44 * -w0_sq, rel=1e-6)
+    a = np.array([[yb, -1.0], [nb + abs(ndr) * g.sideslip_gain, nr - abs(ndr) * g.yaw_damper_s]])
+    assert np.all(np.linalg.eigvals(a).real < 0.0) and g.zeta == pytest.approx(0.7, rel=1e-6)
+    # the opposite data: without the loop the airframe diverges; with no stiffness there is nothing to mirror
+    a0 = np.array([[yb, -1.0], [nb, nr]])
+    assert np.max(np.linalg.eigvals(a0).real) > 1.0
+    with pytest.raises(ValueError, match="no stiffness"):
+        ld.design_yaw(-0.5, 0.5, 1.0, -20.0, 0.7)
+
+
+def test_an_unstable_airframes_yaw_loop_is_stable_when_closed():
+    # one denominator: the unstable root of the airframe is not left in the closed loop twice
+    yb, nb, nr, ndr = -0.246, -1.75, -0.244, -0.405
+    loop = ld.yaw_loop(yb, nb, nr, ndr, ld.design_yaw(yb, nb, nr, ndr, 0.7, 1.5), 1.0, 0.008, 1 / 120)
+    assert ld.margins(loop).closed_loop_stable
+    # the opposite data: a sideslip loop too weak to hold it leaves the closed loop unstable
+    weak = ld.YawGains(0.5, 0.3, 0.0, 1.0, 0.7)
+    assert not ld.margins(ld.yaw_loop(yb, nb, nr, ndr, weak, 1.0, 0.008, 1 / 120)).closed_loop_stable
 
 
 def test_heading_tau_is_the_separation_over_the_roll_bandwidth():

@@ -34,6 +34,10 @@ class LoopResult:
     bandwidth_radps: float = math.nan  # the design's frequency (a retry's starting point)
 
 
+UNSTABLE_STIFFENING_STEP = 1.25  # a statically unstable dutch roll's stiffening raised by this factor
+UNSTABLE_STIFFENING_STEPS = 4  # at most this many times, until the yaw loop's margins hold
+
+
 def _meets(m: ld.Margins, design: AutopilotDesign) -> bool:
     # nan (no phase margin to read) compares false: not met
     return (m.closed_loop_stable and m.phase_margin_deg >= design.margins.phase_deg
@@ -127,17 +131,27 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
                           + lagged, m, _meets(m, design), w_pitch))
     if p.yaw is not None and p.rudder is not None:
         y, yd = p.yaw, design.yaw
-        try:
-            g = ld.design_yaw(y.y_beta, y.n_beta, y.n_r, y.n_dr, yd.damping, yd.stiffening, ratio)
-        except ValueError as err:
-            problems.append(f"yaw: {err}; declare no rudder (surfaces.rudder_pos: null) to leave it off")
-        else:
+        w0_sq = y.n_beta + y.y_beta * y.n_r
+        # a statically unstable dutch roll (w0^2 < 0) needs the sideslip loop to hold the airframe at all:
+        # its stiffening is raised until the margins hold (XB-70 at 89.8 m/s: PM 31 deg at 1.2, 45 at 1.5)
+        stiffenings = [yd.stiffening * UNSTABLE_STIFFENING_STEP ** k for k in range(UNSTABLE_STIFFENING_STEPS + 1)]
+        for stiffening in stiffenings if w0_sq < 0.0 else stiffenings[:1]:
+            try:
+                g = ld.design_yaw(y.y_beta, y.n_beta, y.n_r, y.n_dr, yd.damping, stiffening, ratio)
+            except ValueError as err:
+                problems.append(f"yaw: {err}; declare no rudder (surfaces.rudder_pos: null) to leave it off")
+                break
             my = ld.margins(ld.yaw_loop(y.y_beta, y.n_beta, y.n_r, y.n_dr, g, yd.washout_s, p.rudder.tau_s, dt))
-            out.append(LoopResult("yaw", {GA.YAW_DAMPER.name: g.yaw_damper_s, GA.YAW_WASHOUT.name: yd.washout_s,
-                                          GA.SIDESLIP_KP.name: g.sideslip_gain,
-                                          GA.SIDESLIP_KI.name: g.sideslip_ki_per_s},
-                                  f"dutch roll {math.sqrt(max(y.n_beta + y.y_beta * y.n_r, 0)):.3g} -> "
-                                  f"{g.omega_radps:.3g} rad/s, zeta {g.zeta:.2f}", my, _meets(my, design)))
+            if _meets(my, design) or stiffening == stiffenings[-1] or w0_sq >= 0.0:
+                own = (f"{math.sqrt(w0_sq):.3g}" if w0_sq >= 0.0 else
+                       f"unstable (divergence {math.sqrt(-w0_sq):.3g} 1/s, stiffened {stiffening:.3g} times "
+                       "its mirror)")
+                out.append(LoopResult("yaw", {GA.YAW_DAMPER.name: g.yaw_damper_s, GA.YAW_WASHOUT.name: yd.washout_s,
+                                              GA.SIDESLIP_KP.name: g.sideslip_gain,
+                                              GA.SIDESLIP_KI.name: g.sideslip_ki_per_s},
+                                      f"dutch roll {own} -> {g.omega_radps:.3g} rad/s, zeta {g.zeta:.2f}", my,
+                                      _meets(my, design)))
+                break
     if p.dutch_roll is not None and p.rudder is None:
         out.append(_sideslip_to_roll(p, p.dutch_roll, roll_pid, tau, design))
     if p.airspeed is not None:

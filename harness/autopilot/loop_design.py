@@ -137,11 +137,11 @@ def design_yaw(y_beta: float, n_beta: float, n_r: float, n_dr: float, zeta: floa
     b = abs(n_dr)
     _positive(n_dr=b, zeta=zeta)
     w0_sq = n_beta + y_beta * n_r
-    if w0_sq <= 0.0:
-        raise ValueError(f"the dutch roll is statically unstable (omega^2 = {w0_sq:.3g}): "
-                         "a sideslip loop cannot be designed on this model")
-    # N_b' + Y_b N_r = stiffening^2 * w0^2 (the frequency with the damper still off)
-    n_beta2 = stiffening ** 2 * w0_sq - y_beta * n_r
+    if w0_sq == 0.0:
+        raise ValueError("the dutch roll has no stiffness (omega^2 = 0): a sideslip loop cannot be designed on it")
+    # N_b' + Y_b N_r = stiffening^2 * |w0^2| (the frequency with the damper still off); a statically
+    # unstable airframe (w0^2 < 0, its divergence's rate |w0|) is given its mirror image's stiffness
+    n_beta2 = stiffening ** 2 * abs(w0_sq) - y_beta * n_r
     k_beta = max(0.0, (n_beta2 - n_beta) / b)
     n_beta2 = n_beta + b * k_beta
     c = 1.0 - 2.0 * zeta ** 2
@@ -259,12 +259,13 @@ def yaw_loop(y_beta: float, n_beta: float, n_r: float, n_dr: float, gains: YawGa
     # the feedback's sign): beta = b/det, r = -b (s - Y_b)/det; the controller's output for a unit
     # rudder, sign flipped (negative feedback): 1 + L = (det + b (k_b + k_bi/s) + b k_r (s - Y_b)) / det,
     # the design's polynomial
+    # over one denominator s (T_w s + 1) det: a sum of the two paths' transfer functions would hold
+    # det twice, and an unstable airframe's root left uncancelled in the closed loop (XB-70's N_b < 0)
     det = np.polyadd(np.polymul([1.0, -y_beta], [1.0, -n_r]), [n_beta])
-    beta = ct.tf([b], det)
-    r = ct.tf([-b, b * y_beta], det)
-    washout = ct.tf([washout_s, 0.0], [washout_s, 1.0])
-    sideslip_pi = ct.tf([gains.sideslip_gain, gains.sideslip_ki_per_s], [1.0, 0.0])
-    return (sideslip_pi * beta - gains.yaw_damper_s * washout * r) * lag(servo_tau_s) * delay(delay_s)
+    pi_path = b * np.polymul([gains.sideslip_gain, gains.sideslip_ki_per_s], [washout_s, 1.0])
+    damper_path = gains.yaw_damper_s * washout_s * b * np.array([1.0, -y_beta, 0.0, 0.0])
+    loop = ct.tf(np.polyadd(pi_path, damper_path), np.polymul([washout_s, 1.0, 0.0], det))
+    return loop * lag(servo_tau_s) * delay(delay_s)
 
 
 # ---------------------------------------------------------------- margins
