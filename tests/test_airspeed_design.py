@@ -114,8 +114,8 @@ def test_a_trim_that_drifts_before_the_step_is_named_not_fitted():
 
 
 def _engaging_step(baseline_s: float) -> dict[str, np.ndarray]:
-    # B747's shape at 88.8 m/s: a fast engine (lag 0.3 s) behind a slow speed (a_v 0.09 1/s, b_v 3.7),
-    # and the hold's engagement after the trim pushing the speed by 0.3 m/s^2 for a few tenths of a second
+    # a jet's step after a baseline: a fast engine (lag 0.3 s) behind a slow speed (a_v 0.09 1/s,
+    # b_v 3.7), and the hold's engagement after the trim pushing the speed by 0.3 m/s^2 briefly
     n = int(round((10.0 + baseline_s) / DT)) + 1
     t = np.arange(n) * DT
     u = np.where(t >= baseline_s, 0.1, 0.0)
@@ -125,19 +125,6 @@ def _engaging_step(baseline_s: float) -> dict[str, np.ndarray]:
     for k in range(1, n):
         v[k] = v[k - 1] + DT * (-0.09 * (v[k - 1] - 88.8) + 3.7 * x[k] + 0.3 * np.exp(-t[k] / 0.3))
     return {"time_s": t, "u": u, "airspeed_mps": v}
-
-
-def test_a_fit_whose_constant_took_the_throttle_is_told_by_its_speed():
-    plain = ai.fit_airspeed(_engaging_step(0.0))
-    # the increments fit, the speed flown on the throttle does not: the constant took the throttle
-    assert plain.r2 >= ii.MIN_R2 and plain.speed_r2 < 0.0 and ai.throttle_confounded(plain)
-    assert plain.b_v < 0.5 * 3.7
-    # the opposite data: after a baseline of the trim the throttle's coefficient is the plant's
-    after = ai.fit_airspeed(_engaging_step(2.0))
-    assert not ai.throttle_confounded(after) and after.speed_r2 > plain.speed_r2
-    assert after.b_v == pytest.approx(3.7, rel=0.15)
-    # an unmeasured speed share is no evidence either way
-    assert not ai.throttle_confounded(ii.AirspeedPlant(0.09, 3.7, 0.3, 0.99))
 
 
 def test_an_attitude_that_departs_is_named_not_fitted_as_the_throttle():

@@ -117,16 +117,6 @@ def _fit_airspeed(rec: Record, tau_range_s: tuple[float, float], gravity: np.nda
             se["x"])
 
 
-def throttle_confounded(plant: AirspeedPlant) -> bool:
-    """Whether the fit's constant took part of the throttle's effect: the model flown on the
-    record's throttle (without the constant) explains less of the speed's change than its mean
-    (:attr:`AirspeedPlant.speed_r2` below 0) although the increments fitted. A lag at its lower
-    bound makes the lagged throttle a constant from the first frame, the fit's constant's twin
-    (B747 at 88.8 m/s: lag 0.01 s, b_v 5.49, speed -39 %; after a baseline of the trim lag 0.29 s,
-    b_v 3.69, speed 99.97 %); a baseline before the step tells them apart."""
-    return math.isfinite(plant.speed_r2) and plant.speed_r2 < 0.0
-
-
 DEPARTED_DEG = 10.0  # an attitude this far from the trim's with the holds on: the holds lost the aircraft
 
 

@@ -73,10 +73,6 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
         hold[GA.SIDESLIP_TO_ROLL.name] = gains.get(GA.SIDESLIP_TO_ROLL.name, 0.0)
     du = throttle_step(backend.get_property(jp.THROTTLE_CMD))
     throttles = tuple(jp.throttle_cmd(i) for i in range(engines))
-    def after_baseline() -> ii.AirspeedPlant:
-        return ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du, BASELINE_S),
-                                          BASELINE_S + AIRSPEED_RECORD_S, engaged=True, settings=_props(hold)))
-
     try:
         speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), AIRSPEED_RECORD_S, engaged=True,
                                            settings=_props(hold)))
@@ -85,13 +81,8 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
         # the fit's constant then takes for itself (f15: a steady +0.8 m/s^2 fitted as b_v -2.5
         # and c +1.1; Short_S23: 68 % of the increments, the throttle 31 % of the speed): the
         # step after a baseline of the trim, which pins the constant
-        speed = after_baseline()
-    else:
-        if ai.throttle_confounded(speed):  # the same twins in a fit that passed: the better by the speed
-            try:
-                speed = max(speed, after_baseline(), key=lambda p: p.speed_r2)
-            except ii.IdentificationError:
-                pass  # the plain step's fit stands
+        speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du, BASELINE_S),
+                                           BASELINE_S + AIRSPEED_RECORD_S, engaged=True, settings=_props(hold)))
     if ai.engine_lag_bounded(speed):  # an engine slower than the bound: a record that sees it settle
         seconds = AIRSPEED_RECORD_S * LONG_RECORD_FACTOR
         speed = ai.fit_airspeed(ii._record(backend, flight, throttles, ii.step(du), seconds, engaged=True,
