@@ -111,3 +111,31 @@ def test_a_trim_that_drifts_before_the_step_is_named_not_fitted():
         ai.fit_airspeed(drifting)
     # the opposite data: the trim held, the same step is a plant
     assert ai.trim_drift(rec) == "" and ai.fit_airspeed(rec).b_v > 0.0
+
+
+def _engaging_step(baseline_s: float) -> dict[str, np.ndarray]:
+    # a jet's step after a baseline: a fast engine (lag 0.3 s) behind a slow speed (a_v 0.09 1/s,
+    # b_v 3.7), and the hold's engagement after the trim pushing the speed by 0.3 m/s^2 briefly
+    n = int(round((10.0 + baseline_s) / DT)) + 1
+    t = np.arange(n) * DT
+    u = np.where(t >= baseline_s, 0.1, 0.0)
+    u[0] = 0.0
+    x = ai.engine_lagged(u, 0.3, DT)
+    v = np.full(n, 88.8)
+    for k in range(1, n):
+        v[k] = v[k - 1] + DT * (-0.09 * (v[k - 1] - 88.8) + 3.7 * x[k] + 0.3 * np.exp(-t[k] / 0.3))
+    return {"time_s": t, "u": u, "airspeed_mps": v}
+
+
+def test_an_attitude_that_departs_is_named_not_fitted_as_the_throttle():
+    # XB-70's shape: the sideslip doubling every second with the holds on, the speed falling after it
+    rec = _engaging_step(2.0)
+    t = rec["time_s"]
+    beta = 1e-4 * np.exp(t * np.log(2.0))
+    departing = {**rec, "beta_rad": beta, "roll_rad": np.zeros_like(t), "pitch_rad": np.zeros_like(t),
+                 "airspeed_mps": rec["airspeed_mps"] - 0.01 * np.exp(t * np.log(2.0))}
+    with pytest.raises(ii.IdentificationError, match=r"the sideslip moved 10 deg .* 10\.\d s into"):
+        ai.fit_airspeed(departing)
+    # the opposite data: the same step with the sideslip held near its trim is a plant
+    held = {**departing, "beta_rad": 0.01 * np.sin(t), "airspeed_mps": rec["airspeed_mps"]}
+    assert ai.departure(held) == "" and ai.fit_airspeed(held).b_v > 0.0
