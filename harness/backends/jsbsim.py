@@ -5,7 +5,9 @@ hands out is plain SI data (:mod:`harness.backends.base`); property names come f
 catalog :mod:`harness.backends.properties`. Values written or read every step go through
 property nodes cached once per model load (``get_node`` then
 ``set_double_value``/``get_double_value``), and SI <-> JSBSim units are converted
-here only.
+here and in :mod:`harness.backends.jsbsim_io` only. The per-step reads and writes on those
+nodes (the setpoints, the gust, the steps, the state read) are
+:class:`harness.backends.jsbsim_io.NodeIO`'s, which this class inherits.
 
 Initialisation sequence (:meth:`JSBSimBackend.initialize`): load a fresh model (3 ms;
 so no filter, actuator or integrator state survives from a previous run), start the engines
@@ -32,8 +34,9 @@ from typing import Any
 import jsbsim
 
 from harness.backends import engines as engine_start, properties as jp
-from harness.backends.base import AircraftState, BackendBase, InitialConditions, Limits, TrimReport
+from harness.backends.base import BackendBase, InitialConditions, Limits, TrimReport
 from harness.backends.capture import _captured_stdout  # noqa: F401
+from harness.backends.jsbsim_io import NodeIO
 from harness.backends.seeds import jsbsim_seed
 from harness.backends.trim_axes import axis_with_control, failed_axis, failure_message
 from harness.core.aircraft import AircraftSpec, aircraft_file, load_aircraft, project_root
@@ -61,9 +64,7 @@ def absent_properties(root_dir: Path, aircraft: str, names: Iterable[str]) -> li
     return sorted({n for n in names if pm.get_node(n, False) is None})
 
 
-
-
-class JSBSimBackend(BackendBase):
+class JSBSimBackend(NodeIO, BackendBase):
     """A JSBSim aircraft flown through its own FCS autopilot channels.
 
     ``aircraft`` names a folder ``<root_dir>/aircraft/<aircraft>/`` holding
@@ -115,31 +116,7 @@ class JSBSimBackend(BackendBase):
             return n
 
         self._node = node
-        # written every outer-loop tick
-        self._n_heading_sp = node(jp.AP_HEADING_SETPOINT)
-        self._n_pitch_sp = node(jp.AP_PITCH_SETPOINT)
-        self._n_airspeed_sp = node(jp.AP_AIRSPEED_SETPOINT)
-        self._n_gust = (node(jp.GUST_NORTH), node(jp.GUST_EAST), node(jp.GUST_DOWN))
-        # read by state()
-        self._n_time = node(jp.SIM_TIME)
-        self._n_lat = node(jp.LAT_GEOD)
-        self._n_lon = node(jp.LON)
-        self._n_alt = node(jp.ALT_SL)
-        self._n_agl = node(jp.ALT_AGL)
-        self._n_vn = node(jp.V_NORTH)
-        self._n_ve = node(jp.V_EAST)
-        self._n_vd = node(jp.V_DOWN)
-        self._n_vt = node(jp.VT)
-        self._n_vg = node(jp.VG)
-        self._n_phi = node(jp.PHI)
-        self._n_theta = node(jp.THETA)
-        self._n_psi = node(jp.PSI)
-        self._n_alpha = node(jp.ALPHA)
-        self._n_beta = node(jp.BETA)
-        self._n_p = node(jp.P)
-        self._n_q = node(jp.Q)
-        self._n_r = node(jp.R)
-        self._n_throttle = node(jp.THROTTLE_POS)
+        self._bind_nodes(node)
         engines = self.spec.propulsion.engines
         in_model = fdm.get_propulsion().get_num_engines()
         if in_model != len(engines):
@@ -149,25 +126,7 @@ class JSBSimBackend(BackendBase):
             node(jp.throttle_cmd(i))  # each engine's throttle, written by the start and the trim
         self._model = engine_start.Model(self._get, self._set, lambda p: pm.get_node(p.name, False) is not None,
                                          fdm.run, fdm.run_ic)
-        surfaces = self.spec.surfaces
-        self._n_aileron = node(jp.Prop(surfaces.aileron_pos, "rad"))
-        self._n_elevator = node(jp.Prop(surfaces.elevator_pos, "rad"))
-        self._n_rudder = node(jp.Prop(surfaces.rudder_pos, "rad")) if surfaces.rudder_pos else None
-        self._n_wind = (node(jp.TOTAL_WIND_NORTH), node(jp.TOTAL_WIND_EAST), node(jp.TOTAL_WIND_DOWN))
-        # bound getters in the order state() unpacks them (positional AircraftState fields)
-        self._state_getters = tuple(
-            n.get_double_value
-            for n in (
-                self._n_time, self._n_lat, self._n_lon, self._n_alt, self._n_agl,
-                self._n_vn, self._n_ve, self._n_vd, self._n_vt, self._n_vg,
-                self._n_phi, self._n_theta, self._n_psi, self._n_alpha, self._n_beta,
-                self._n_p, self._n_q, self._n_r,
-                self._n_throttle, self._n_aileron, self._n_elevator, *self._n_wind,
-            )
-        )
-        self._rudder_get = self._n_rudder.get_double_value if self._n_rudder is not None else None
-        self._loop_getters = (*self._state_getters[1:15], *self._state_getters[18:21],
-                              self._rudder_get or (lambda: 0.0), *self._state_getters[21:])  # 0 without a rudder
+        self._bind_surfaces(node)
         self._fresh = True
         if self._fg_directive is not None:  # attached before run_ic opens its socket; silent until trimmed
             self._attach_output(self._fg_directive)
@@ -313,19 +272,6 @@ class JSBSimBackend(BackendBase):
         self._set(jp.AP_AIRSPEED_MIN, limits.airspeed_min_mps)
         self._set(jp.AP_AIRSPEED_MAX, limits.airspeed_max_mps)
 
-    def set_setpoints(self, *, heading_rad: float, pitch_rad: float, airspeed_mps: float) -> None:
-        """Command the autopilot channels (heading any value: wrap handled inside)."""
-        self._n_heading_sp.set_double_value(heading_rad * _DEG_PER_RAD)
-        self._n_pitch_sp.set_double_value(pitch_rad * _DEG_PER_RAD)
-        self._n_airspeed_sp.set_double_value(airspeed_mps)
-
-    def set_gust_ned_mps(self, north_mps: float, east_mps: float, down_mps: float) -> None:
-        """Set the user gust (added to steady wind and turbulence), air-mass velocity NED."""
-        n, e, d = self._n_gust
-        n.set_double_value(north_mps * jp.FT_PER_M)
-        e.set_double_value(east_mps * jp.FT_PER_M)
-        d.set_double_value(down_mps * jp.FT_PER_M)
-
     def set_turbulence(self, *, kind: str, windspeed_20ft_mps: float, severity: int, seed: int) -> None:
         """Configure JSBSim turbulence: kind in {"none", "milspec", "tustin"}."""
         if kind not in jp.TURB_TYPE_CODES:
@@ -345,64 +291,6 @@ class JSBSimBackend(BackendBase):
         self._set(jp.TURB_WINDSPEED_20FT, wind_mps * jp.FT_PER_M)
         self._set(jp.TURB_SEVERITY, severity)
 
-    def step(self) -> None:
-        """Advance the model by ``dt_s``."""
-        self._fdm.run()
-
-    def step_many(self, n: int) -> None:
-        """Advance the model by ``n * dt_s``."""
-        run = self._fdm.run
-        for _ in range(int(n)):
-            run()
-
-    def fly(self, heading_rad: float, pitch_rad: float, airspeed_mps: float, n: int) -> None:
-        """:meth:`set_setpoints`, then ``n`` steps (the loop's call while the gust holds)."""
-        self._n_heading_sp.set_double_value(heading_rad * _DEG_PER_RAD)
-        self._n_pitch_sp.set_double_value(pitch_rad * _DEG_PER_RAD)
-        self._n_airspeed_sp.set_double_value(airspeed_mps)
-        run = self._fdm.run
-        for _ in range(n):
-            run()
-
-    def state(self) -> AircraftState:
-        """The current state in SI units, positions in the local north/east frame."""
-        return AircraftState(*self.state_values())
-
-    def state_values(self) -> tuple[float, ...]:
-        """:meth:`state` as a plain tuple in :class:`AircraftState` field order (the hot loop's read).
-
-        The 24 getters are called one by one in one tuple expression: the binding has no batch
-        read, and a list comprehension over them cost a tenth more (docs/performance.md)."""
-        (g_t, g_lat, g_lon, g_alt, g_agl, g_vn, g_ve, g_vd, g_vt, g_vg, g_phi, g_theta, g_psi, g_alpha, g_beta,
-         g_p, g_q, g_r, g_thr, g_ail, g_elev, g_wn, g_we, g_wd) = self._state_getters
-        ft = jp.M_PER_FT  # bound locally: read 9 times a sample
-        rudder = self._rudder_get
-        return (
-            g_t() - self._t0_s,
-            (g_lat() - self._lat0_deg) * self._m_per_deg_lat,
-            (g_lon() - self._lon0_deg) * self._m_per_deg_lon,
-            g_alt() * ft, g_agl() * ft, g_vn() * ft, g_ve() * ft, g_vd() * ft, g_vt() * ft, g_vg() * ft,
-            g_phi(), g_theta(), g_psi(), g_alpha(), g_beta(), g_p(), g_q(), g_r(),
-            g_thr(), g_ail(), g_elev(),
-            rudder() if rudder is not None else 0.0,  # 0 without a rudder
-            g_wn() * ft, g_we() * ft, g_wd() * ft,
-        )
-
-    def loop_values(self) -> tuple[float, ...]:
-        """:meth:`state_values` without the four values the loop's fused update neither uses nor
-        logs to a file (``time_s`` and the body rates ``p, q, r``: NaN here), four reads fewer."""
-        (g_lat, g_lon, g_alt, g_agl, g_vn, g_ve, g_vd, g_vt, g_vg, g_phi, g_theta, g_psi, g_alpha, g_beta,
-         g_thr, g_ail, g_elev, g_rud, g_wn, g_we, g_wd) = self._loop_getters
-        ft = jp.M_PER_FT
-        return (
-            _NAN,
-            (g_lat() - self._lat0_deg) * self._m_per_deg_lat,
-            (g_lon() - self._lon0_deg) * self._m_per_deg_lon,
-            g_alt() * ft, g_agl() * ft, g_vn() * ft, g_ve() * ft, g_vd() * ft, g_vt() * ft, g_vg() * ft,
-            g_phi(), g_theta(), g_psi(), g_alpha(), g_beta(), _NAN, _NAN, _NAN,
-            g_thr(), g_ail(), g_elev(), g_rud(),
-            g_wn() * ft, g_we() * ft, g_wd() * ft,
-        )
 
     def versions(self) -> dict[str, str]:
         return {"jsbsim": self.jsbsim_version}
@@ -454,11 +342,6 @@ class JSBSimBackend(BackendBase):
     def set_property(self, prop: jp.Prop, value: float) -> None:
         """Write any catalogued property, e.g. an autopilot gain (tests and tuning)."""
         self._set(prop, value)
-
-
-_DEG_PER_RAD = 180.0 / math.pi
-_NAN = math.nan
-
 
 
 def _validate_limits(limits: Limits) -> None:

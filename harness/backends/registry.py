@@ -75,8 +75,8 @@ class BackendSpec:
 _REGISTRY: dict[str, BackendSpec] = {}
 _ALIASES: dict[str, str] = {}
 _discover = Discovery("harness.backends", group="aapf_harness.backends",
-                      skip={"base", "registry", "properties", "jsbsim", "capture", "delay", "flightgear", "realtime",
-                            "engines", "model_ranges", "seeds", "trim_axes"},
+                      skip={"base", "registry", "properties", "jsbsim", "jsbsim_io", "capture", "delay", "flightgear",
+                            "realtime", "engines", "model_ranges", "seeds", "trim_axes"},
                       builtins={"jsbsim": "jsbsim_spec", "point_mass": "point_mass", "fake": "point_mass"})
 """The built-ins (a name or alias -> its module), each imported when looked up; the package's
 other modules (the ones skipped declare no backend) and the plugins, imported when a lookup
