@@ -79,12 +79,40 @@ def test_unfinished_or_stale_install_is_rebuilt(tmp_path):
 
 
 def test_extras_aware_stamp(tmp_path):
-    venv = _fake_venv(tmp_path, "echo 3.11.7", {"inputs": vs.inputs_hash(), "extras": []})
+    venv = _fake_venv(tmp_path, "echo 3.11.7", {"inputs": vs.inputs_hash(), "extras": [],
+                                                "compiled": vs.compiled_hash()})
     assert _check_cli(venv, "")[:2] == (0, "ok")            # make run: runtime deps suffice
     assert _check_cli(venv, "test")[:2] == (1, "install")   # make test: add the test extra
-    (venv / ".installed").write_text(json.dumps({"inputs": vs.inputs_hash(), "extras": ["test"]}))
+    (venv / ".installed").write_text(json.dumps({"inputs": vs.inputs_hash(), "extras": ["test"],
+                                                 "compiled": vs.compiled_hash()}))
     assert _check_cli(venv, "test")[:2] == (0, "ok")
     assert _check_cli(venv, "")[:2] == (0, "ok")
+
+
+def test_changed_compiled_parts_reinstall_the_project(tmp_path):
+    stamp = {"inputs": vs.inputs_hash(), "extras": ["test"], "compiled": vs.compiled_hash()}
+    venv = _fake_venv(tmp_path, "echo 3.11.7", stamp)
+    assert _check_cli(venv, "test")[:2] == (0, "ok")
+    for compiled in ("0" * 64, None):  # other C sources or setup.py; a venv stamped before they existed
+        (venv / ".installed").write_text(json.dumps(stamp | {"compiled": compiled}))
+        rc, verdict, reason = _check_cli(venv, "test")
+        assert (rc, verdict) == (1, "install") and "C sources" in reason
+
+
+def test_compiled_hash_follows_setup_py_and_every_c_source(tmp_path):
+    (tmp_path / "harness" / "sim").mkdir(parents=True)
+    (tmp_path / "setup.py").write_text("setup()")
+    first = vs.compiled_hash(str(tmp_path))
+    (tmp_path / "harness" / "sim" / "_x.c").write_text("int x;")
+    second = vs.compiled_hash(str(tmp_path))
+    (tmp_path / "harness" / "sim" / "_x.c").write_text("int y;")
+    third = vs.compiled_hash(str(tmp_path))
+    (tmp_path / "setup.py").write_text("setup(ext_modules=[])")
+    assert len({first, second, third, vs.compiled_hash(str(tmp_path))}) == 4
+    before = vs.compiled_hash(str(tmp_path))
+    (tmp_path / "harness" / "notes.txt").write_text("not a source")
+    assert vs.compiled_hash(str(tmp_path)) == before
+    assert str(ROOT / "harness" / "sim" / "_loopkernel.c") in vs.compiled_sources()
 
 
 def test_inputs_hash_follows_pyproject_and_constraints(tmp_path):

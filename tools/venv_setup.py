@@ -7,8 +7,10 @@
 EXTRAS is a comma-separated list of pyproject extras ("" for the runtime dependencies only).
 An environment is fit when VENV/bin/python runs and is Python >= 3.11, and VENV/.installed
 records a finished install of the same pyproject.toml and constraints file with at least
-those extras. Anything else (a .venv left by a failed install, made by another Python, or
-from older inputs) is removed and made again.
+those extras, and of the same compiled parts (setup.py and the C sources under harness/).
+Anything else (a .venv left by a failed install, made by another Python, or from older
+inputs) is removed and made again; changed compiled parts only reinstall the project, which
+builds them again (or, if they do not build, goes on without them: they are optional).
 
 This file must parse on old Pythons too: it is what tells the user their python3 is too old.
 """
@@ -26,6 +28,7 @@ MIN_PYTHON = (3, 11)
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PYPROJECT = os.path.join(ROOT, "pyproject.toml")
 CONSTRAINTS = os.path.join(ROOT, "requirements", "constraints.txt")
+SETUP_PY = os.path.join(ROOT, "setup.py")
 PROJECT = "aapf-pid-harness"
 STAMP = ".installed"
 
@@ -73,6 +76,29 @@ def inputs_hash(paths=(PYPROJECT, CONSTRAINTS)):
     return h.hexdigest()
 
 
+def compiled_sources(root=ROOT):
+    """setup.py and the C sources of the optional extensions, sorted."""
+    found = [os.path.join(root, "setup.py")]
+    for folder, dirs, files in os.walk(os.path.join(root, "harness")):
+        dirs.sort()
+        found.extend(os.path.join(folder, f) for f in sorted(files) if f.endswith((".c", ".h")))
+    return found
+
+
+def compiled_hash(root=ROOT):
+    """What the install's compiled parts were built from (paths relative to ``root``)."""
+    h = hashlib.sha256()
+    for path in compiled_sources(root):
+        h.update(os.path.relpath(path, root).encode() + b"\0")
+        try:
+            with open(path, "rb") as f:
+                h.update(f.read())
+        except OSError:
+            h.update(b"<missing>")
+        h.update(b"\0")
+    return h.hexdigest()
+
+
 def parse_extras(text):
     return sorted(e.strip() for e in (text or "").split(",") if e.strip())
 
@@ -103,9 +129,10 @@ def read_stamp(venv):
         return None
 
 
-def check(venv, extras, digest=None):
+def check(venv, extras, digest=None, compiled=None):
     """('ok' | 'install' | 'rebuild', reason) for a VENV that should hold EXTRAS."""
     digest = digest or inputs_hash()
+    compiled = compiled or compiled_hash()
     if not os.path.isdir(venv):
         return "rebuild", "no %s yet" % venv
     version = venv_python_version(venv)
@@ -122,6 +149,8 @@ def check(venv, extras, digest=None):
     missing = sorted(set(extras) - set(stamp.get("extras") or []))
     if missing:
         return "install", "%s lacks the extras %s" % (venv, ",".join(missing))
+    if stamp.get("compiled") != compiled:
+        return "install", "setup.py or the C sources changed since %s was built" % venv
     return "ok", "%s is ready" % venv
 
 
@@ -144,7 +173,7 @@ def _install(venv, extras, digest):
     if not _pip(venv, "install", "-c", CONSTRAINTS, "-e", _spec(want)):
         return False
     with open(stamp_path, "w") as f:
-        json.dump({"inputs": digest, "extras": want,
+        json.dump({"inputs": digest, "extras": want, "compiled": compiled_hash(),
                    "python": "%d.%d.%d" % sys.version_info[:3]}, f)
         f.write("\n")
     return True

@@ -157,3 +157,13 @@ class NodeIO:
             g_thr(), g_ail(), g_elev(), g_rud(),
             g_wn() * ft, g_we() * ft, g_wd() * ft,
         )
+
+    def kernel_parts(self) -> tuple[tuple[Any, ...], tuple[Any, ...], tuple[float, ...]]:
+        """What the loop's compiled update (harness.sim.loop_kernel) calls and converts with, for
+        the model loaded now: :meth:`loop_values`'s getters; the setpoints' node setters and the
+        step, as :meth:`fly` calls them; and the frame and units (``lat0_deg, m_per_deg_lat,
+        lon0_deg, m_per_deg_lon``, metres per foot, degrees per radian)."""
+        setters = (self._n_heading_sp.set_double_value, self._n_pitch_sp.set_double_value,
+                   self._n_airspeed_sp.set_double_value, self._fdm.run)
+        frame = (self._lat0_deg, self._m_per_deg_lat, self._lon0_deg, self._m_per_deg_lon, jp.M_PER_FT, _DEG_PER_RAD)
+        return self._loop_getters, setters, frame

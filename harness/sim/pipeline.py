@@ -32,6 +32,7 @@ import numpy as np
 from harness.backends import STATE_FIELDS, Backend, InitialConditions, Limits
 from harness.config.scenario import Scenario
 from harness.controllers import Command, OuterLoop, TrackingInput
+from harness.sim import loop_kernel
 from harness.sim.divergence import Divergence, DivergenceCheck, trim_check
 from harness.sim.log_table import BASE_COLUMNS, LOOP_FIELDS
 from harness.sim.stepper import CALM, Stepper, prepare_with_wind
@@ -94,7 +95,7 @@ class UavLoop:
     """
 
     __slots__ = ("backend", "controller", "trim", "columns", "width", "sense", "act", "update", "_buf", "_n",
-                 "_reading")
+                 "_reading", "_kernel")
 
     def __init__(self, scenario: Scenario, backend: Backend, controller: OuterLoop, ic: InitialConditions,
                  limits: Limits, course_at_s: Callable[[float], float], *,
@@ -111,7 +112,7 @@ class UavLoop:
         row_format = struct.Struct(f"{width}d")
         buf = self._buf = bytearray(row_format.size * n) if open_log is None else open_log(row_format.size * n, width)
         reading = self._reading = _Reading()
-        self.sense, self.act, self.update = _pipeline(
+        self.sense, self.act, self.update, self._kernel = _pipeline(
             reading, buf, row_format, n_terms, backend, controller, trim_check(scenario.divergence, self.trim), advance,
             wind, scenario.steps_per_update, 1.0 / scenario.controller_rate_hz, pitch_offset, n - 1, own_state)
 
@@ -119,17 +120,17 @@ class UavLoop:
     def state(self) -> tuple[float, ...]:
         """The (true) state read at the last update (by :attr:`update` on a backend with a
         ``loop_values`` read: ``time_s`` and the body rates NaN, unread)."""
-        return self._reading.state
+        return self._reading.state if self._kernel is None else self._kernel.state()
 
     @property
     def known_error(self) -> tuple[float, float, float]:
         """The error the controller was given at the last update where it was not the logged one."""
-        return self._reading.known_error
+        return self._reading.known_error if self._kernel is None else self._kernel.known_error()
 
     @property
     def error_3d_m(self) -> float:
         """The logged (true) 3-D error at the last update [m]."""
-        return self._reading.error_3d_m
+        return self._reading.error_3d_m if self._kernel is None else self._kernel.error_3d_m()
 
     @property
     def divergence(self) -> Divergence | None:
@@ -147,13 +148,16 @@ class UavLoop:
 
 def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: int, backend: Backend,
               controller: OuterLoop, check: DivergenceCheck, advance: Stepper, wind: WindModel, steps: int,
-              dt_c: float, pitch_offset: float, last: int, own_state: OwnState | None) -> tuple[Sense, Act, Update]:
+              dt_c: float, pitch_offset: float, last: int,
+              own_state: OwnState | None) -> tuple[Sense, Act, Update, Any]:
     """The halves of the update of :class:`UavLoop` (see there) and the update itself, their
     locals bound once. With the exact own state the update is :func:`fused`: the two halves
     in one function (the same expressions in the same order), the divergence rules' common
     case tested inline, the controller's :data:`~harness.controllers.base.ErrorLaw` called
     positionally when it has one, and the setpoints and a steady period's sub-steps one
-    ``fly`` call (tests/test_perf_loop.py holds it to the halves, bit for bit)."""
+    ``fly`` call (tests/test_perf_loop.py holds it to the halves, bit for bit). Where the
+    compiled update copies it exactly (:mod:`harness.sim.loop_kernel`), the update is that
+    kernel's, returned fourth (else None)."""
     pack_into, row_bytes = row_format.pack_into, row_format.size
     nan_terms = (math.nan,) * n_terms
     read_state = backend.state_values
@@ -255,7 +259,7 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
         return act(k, update(inp))
 
     if not exact_state:
-        return sense, act, pipeline
+        return sense, act, pipeline, None
     law = getattr(controller, "error_law", None)
     fly = backend.fly
     # the backend's lighter read when its class has one (a wrapper's __getattr__ would skip the
@@ -266,6 +270,19 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
     plain_check = type(check) is DivergenceCheck
     min_agl, max_error, stall = check.min_agl_m, check.max_error_m, check.stall_mps
     last_sub_s = (steps - 1) * backend.dt_s  # as make_stepper's
+
+    def on_lost(t: float, cause: str) -> None:
+        reading.divergence = Divergence(time_s=t, cause=cause)
+
+    def on_error(t: float, exc: BaseException) -> str:
+        cause = f"flight model error: {exc}"
+        reading.divergence = Divergence(time_s=t, cause=cause)
+        return cause
+
+    kernel = loop_kernel.build(backend, law, check, wind, advance, buf, row_bytes // 8, steps, dt_c, pitch_offset,
+                               last, on_lost, on_error) if plain_check else None
+    if kernel is not None:
+        return sense, act, kernel.update, kernel
 
     def fused(k: int, t: float, pn: float, pe: float, pa: float, course: float, speed: float, rate: float,
               vz: float, truth: tuple[float, ...] | None) -> str | None:
@@ -333,4 +350,4 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
             return cause
         return None
 
-    return sense, act, fused
+    return sense, act, fused, None
