@@ -16,6 +16,7 @@ EXTENSIONS = [
     Extension(
         "harness.sim._loopkernel",
         sources=["harness/sim/_loopkernel.c"],
+        depends=["harness/sim/_loopkernel_law.h"],
         extra_compile_args=_STRICT_FLOATS,
         optional=True,
     ),

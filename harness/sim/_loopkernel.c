@@ -7,31 +7,27 @@
  * aapf_pid.NonlinearPID.step in one C call: the same IEEE operations in the same order
  * (built with -ffp-contract=off, no -march, no fast-math), every rare path (a divergence, a
  * refused input, a gust being stepped, a flight-model error) handed to the Python callables
- * the pipeline gives. math.hypot is called, not reimplemented (CPython's algorithm is not
- * libm's); math.atan2 is libm's atan2 but for its special values, which go to math.atan2;
- * math.cos/sin are libm's for finite arguments (the others go to math.cos/sin).
- * tests/test_loop_kernel.py holds it to the pure-Python path bit for bit. */
+ * the pipeline gives. The law is _loopkernel_law.h's. tests/test_loop_kernel.py holds it to
+ * the pure-Python path bit for bit. */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 #include <math.h>
 #include <string.h>
 
+#include "_loopkernel_law.h"
+
 #define N_GET 21 /* the backend's loop_values getters */
 #define N_ST 25  /* AircraftState's fields */
-#define N_TERMS 34
 #define WIDTH (N_ST + 6 + 4 + 3 + N_TERMS)
 
 typedef struct {
     PyObject_HEAD
     PyObject *getters[N_GET];
     PyObject *set_heading, *set_pitch, *set_airspeed, *run;
-    PyObject *pid, *law, *hypot, *atan2, *cos, *check, *diverged, *on_lost, *on_error;
+    PyObject *check, *diverged, *on_lost, *on_error;
     PyObject *wind, *advance, *buf;
     double lat0, mlat, lon0, mlon, ft, nan, deg_per_rad;
-    double k[12];
-    int printed;
-    double acc[3], prev[3];
-    int stepped; /* the law has run at least once: prev is set */
+    Law law;
     double min_agl, max_error, stall, last_sub_s, pitch_offset, two_pi, dt_c;
     Py_ssize_t steps, last;
     double gust[3];
@@ -39,7 +35,7 @@ typedef struct {
     int have_state;
 } Kernel;
 
-static PyObject *s_steady, *s_slow, *s_acc_x, *s_acc_y, *s_acc_z, *s_prev;
+static PyObject *s_steady, *s_slow;
 
 /* Python's float % (floatobject.c's float_rem): the result takes the divisor's sign. */
 static double py_mod(double v, double w) {
@@ -52,85 +48,11 @@ static double py_mod(double v, double w) {
     return m;
 }
 
-/* f(args...) -> double through a Python callable; -1 with an error set on failure. */
-static int call_double(PyObject *f, PyObject *const *args, size_t n, double *out) {
-    PyObject *r = PyObject_Vectorcall(f, args, n, NULL);
-    if (r == NULL) return -1;
-    double v = PyFloat_CheckExact(r) ? PyFloat_AS_DOUBLE(r) : PyFloat_AsDouble(r);
-    Py_DECREF(r);
-    if (v == -1.0 && PyErr_Occurred()) return -1;
-    *out = v;
-    return 0;
-}
-
-static int call_floats(PyObject *f, const double *x, size_t n, double *out) {
-    PyObject *args[3];
-    size_t i;
-    for (i = 0; i < n; i++) {
-        args[i] = PyFloat_FromDouble(x[i]);
-        if (args[i] == NULL) {
-            while (i--) Py_DECREF(args[i]);
-            return -1;
-        }
-    }
-    int rc = call_double(f, args, n, out);
-    for (i = 0; i < n; i++) Py_DECREF(args[i]);
-    return rc;
-}
-
-static int k_hypot(Kernel *self, const double *x, size_t n, double *out) {
-    return call_floats(self->hypot, x, n, out);
-}
-
-/* math.atan2(y, x): libm's where CPython's m_atan2 would call it, math.atan2 elsewhere. */
-static int k_atan2(Kernel *self, double y, double x, double *out) {
-    if (isfinite(x) && isfinite(y) && y != 0.0) {
-        *out = atan2(y, x);
-        return 0;
-    }
-    double a[2] = {y, x};
-    return call_floats(self->atan2, a, 2, out);
-}
-
-/* math.cos and math.sin of one angle: libm's for a finite angle (what math_1 returns),
- * else math.cos's answer or its error. */
-static int k_cos_sin(Kernel *self, double a, double *c, double *s) {
-    if (isfinite(a)) {
-        *c = cos(a);
-        *s = sin(a);
-        return 0;
-    }
-    if (call_floats(self->cos, &a, 1, c) < 0) return -1; /* inf: ValueError, as math.cos */
-    *s = sin(a);                                         /* NaN in, NaN out: as math.sin */
-    return 0;
-}
-
-static int set_attr_double(PyObject *o, PyObject *name, double v) {
-    PyObject *f = PyFloat_FromDouble(v);
-    if (f == NULL) return -1;
-    int rc = PyObject_SetAttr(o, name, f);
-    Py_DECREF(f);
-    return rc;
-}
-
-/* The law's state back into the NonlinearPID (its accumulators and last error). */
-static int sync_law(Kernel *self) {
-    if (set_attr_double(self->pid, s_acc_x, self->acc[0]) < 0 || set_attr_double(self->pid, s_acc_y, self->acc[1]) < 0
-        || set_attr_double(self->pid, s_acc_z, self->acc[2]) < 0)
-        return -1;
-    if (!self->stepped) return 0;
-    PyObject *prev = Py_BuildValue("(ddd)", self->prev[0], self->prev[1], self->prev[2]);
-    if (prev == NULL) return -1;
-    int rc = PyObject_SetAttr(self->pid, s_prev, prev);
-    Py_DECREF(prev);
-    return rc;
-}
-
 /* An error leaving update: the law's state synced first (the error kept). */
 static PyObject *fail(Kernel *self) {
     PyObject *type, *value, *tb;
     PyErr_Fetch(&type, &value, &tb);
-    if (sync_law(self) < 0) PyErr_Clear();
+    if (law_sync(&self->law) < 0) PyErr_Clear();
     PyErr_Restore(type, value, tb);
     return NULL;
 }
@@ -166,7 +88,7 @@ static PyObject *lost(Kernel *self, Py_ssize_t k, double t, PyObject *cause, con
     Py_DECREF(tf);
     if (r == NULL) return fail(self);
     Py_DECREF(r);
-    if (sync_law(self) < 0) return NULL;
+    if (law_sync(&self->law) < 0) return NULL;
     Py_INCREF(cause);
     return cause;
 }
@@ -189,7 +111,7 @@ static PyObject *flight_model_error(Kernel *self, double t) {
     Py_XDECREF(value);
     Py_XDECREF(tb);
     if (r == NULL) return fail(self);
-    if (sync_law(self) < 0) {
+    if (law_sync(&self->law) < 0) {
         Py_DECREF(r);
         return NULL;
     }
@@ -207,97 +129,6 @@ static int set3(Kernel *self, double heading, double pitch, double airspeed) {
         if (r == NULL) return -1;
         Py_DECREF(r);
     }
-    return 0;
-}
-
-/* The law's exceptional path: its own state synced, the Python step refuses the inputs. */
-static int refuse(Kernel *self, const double *in) {
-    if (sync_law(self) < 0) return -1;
-    double d[9];
-    memcpy(d, in, sizeof d);
-    PyObject *args[9];
-    int i;
-    for (i = 0; i < 9; i++) {
-        args[i] = PyFloat_FromDouble(d[i]);
-        if (args[i] == NULL) break;
-    }
-    PyObject *r = i == 9 ? PyObject_Vectorcall(self->law, args, 9, NULL) : NULL;
-    while (i--) Py_DECREF(args[i]);
-    if (r != NULL) {
-        Py_DECREF(r);
-        PyErr_SetString(PyExc_SystemError, "the loop kernel's law accepted what NonlinearPID.step refused");
-    }
-    return -1;
-}
-
-/* aapf_pid.NonlinearPID.step: the same checks, the same operations in the same order. */
-static int law_step(Kernel *self, const double *in, double *out) {
-    double ex = in[0], ey = in[1], ez = in[2], rx = in[3], ry = in[4], rz = in[5];
-    double speed = in[6], rate = in[7], dt = in[8];
-    if (!(0.0 < dt && dt < INFINITY) || !(0.0 <= speed && speed < INFINITY)
-        || !isfinite(ex + ey + ez + rx + ry + rz + rate))
-        return refuse(self, in);
-    const double *g = self->k;
-    double alpha = g[0], beta = g[1], gamma = g[2], eps = g[3], dix1 = g[4], dix2 = g[5], diy = g[6], diz = g[7];
-    double ddx1 = g[8], ddx2 = g[9], ddy = g[10], ddz = g[11];
-    double r = -ex;
-    double acc_x = self->acc[0] + r * dt, acc_y = self->acc[1] + ey * dt, acc_z = self->acc[2] + ez * dt;
-    /* step() changes its state here, before anything that can fail (an infinite turn angle) */
-    self->prev[0] = ex;
-    self->prev[1] = ey;
-    self->prev[2] = ez;
-    self->stepped = 1;
-    self->acc[0] = acc_x;
-    self->acc[1] = acc_y;
-    self->acc[2] = acc_z;
-    double i_x = ((acc_x >= 0.0) == (r >= 0.0)) ? acc_x : 0.0;
-    double i_y = ((acc_y >= 0.0) == (ey >= 0.0)) ? acc_y : 0.0;
-    double i_z = ((acc_z >= 0.0) == (ez >= 0.0)) ? acc_z : 0.0;
-    double k_i = fabs(i_x);
-    double n = self->printed ? alpha * speed : speed;
-    double k_d, i_cx, d_cx, slope_raw, slope, p_x, pid_x, accel;
-    if (r >= 0.0) {
-        k_d = -rx;
-        i_cx = dix1 * k_i;
-        d_cx = ddx1 * k_d;
-        slope_raw = alpha + i_cx + d_cx;
-        slope = slope_raw > 0.0 ? slope_raw : 0.0;
-        p_x = n / (1.0 + alpha * r * r);
-        pid_x = n / (1.0 + slope * r * r);
-        accel = 0.0;
-    } else {
-        k_d = rx;
-        i_cx = dix2 * k_i;
-        d_cx = ddx2 * k_d;
-        slope_raw = beta + i_cx + d_cx;
-        slope = slope_raw > 0.0 ? slope_raw : 0.0;
-        p_x = n + beta * r * r;
-        pid_x = n + slope * r * r;
-        accel = 1.0;
-    }
-    double p_y = gamma * ey * fabs(ey), p_z = gamma * ez * fabs(ez);
-    double i_cy = diy * i_y, i_cz = diz * i_z, d_cy = ddy * ry, d_cz = ddz * rz;
-    double pid_y = p_y + i_cy + d_cy, pid_z = p_z + i_cz + d_cz;
-    double angle = eps * rate, vx, vy;
-    if (angle == 0.0) {
-        vx = pid_x;
-        vy = pid_y;
-    } else {
-        double c, s;
-        if (k_cos_sin(self, angle, &c, &s) < 0) return -1;
-        vx = pid_x * c - pid_y * s;
-        vy = pid_x * s + pid_y * c;
-    }
-    double heading, pitch, airspeed, h2;
-    if (k_atan2(self, vy, vx, &heading) < 0) return -1;
-    if (heading == -Py_MATH_PI) heading = Py_MATH_PI; /* keep (-pi, pi] */
-    double v2[2] = {vx, vy}, v3[3] = {vx, vy, pid_z};
-    if (k_hypot(self, v2, 2, &h2) < 0 || k_atan2(self, pid_z, h2, &pitch) < 0 || k_hypot(self, v3, 3, &airspeed) < 0)
-        return -1;
-    double t[N_TERMS] = {vx, vy, pid_z, heading, pitch, airspeed, accel, p_x, p_y, p_z, acc_x, acc_y,
-                         acc_z, i_x, i_y, i_z, k_i, rx, ry, rz, k_d, i_cx, i_cy, i_cz, d_cx, d_cy,
-                         d_cz, slope_raw, slope, slope_raw < 0.0 ? 1.0 : 0.0, pid_x, pid_y, pid_z, angle};
-    memcpy(out, t, sizeof t);
     return 0;
 }
 
@@ -348,7 +179,7 @@ static PyObject *Kernel_update(Kernel *self, PyObject *const *args, Py_ssize_t n
     double north = st[1], east = st[2], alt = st[3], agl = st[4], vn = st[5], ve = st[6], vd = st[7];
     double airspeed = st[8], roll = st[10], pitch = st[11], heading = st[12];
     double c, s;
-    if (k_cos_sin(self, course, &c, &s) < 0) return fail(self);
+    if (k_cos_sin(&self->law, course, &c, &s) < 0) return fail(self);
     double dn = pn - north, de_ = pe - east;
     double ex = c * dn + s * de_, ey = -s * dn + c * de_, ez = pa - alt;
     double dvn = speed * c - vn, dve = speed * s - ve;
@@ -365,7 +196,7 @@ static PyObject *Kernel_update(Kernel *self, PyObject *const *args, Py_ssize_t n
         for (int i = 0; i < 8; i++)
             if (arg_double(PyTuple_GET_ITEM(truth, i), &tr[i]) < 0) return fail(self);
         double tc, ts;
-        if (k_cos_sin(self, tr[3], &tc, &ts) < 0) return fail(self);
+        if (k_cos_sin(&self->law, tr[3], &tc, &ts) < 0) return fail(self);
         dn = tr[0] - north, de_ = tr[1] - east;
         double tx = tc * dn + ts * de_, ty = -ts * dn + tc * de_;
         err[0] = tx, err[1] = ty, err[2] = tr[2] - alt;
@@ -404,7 +235,7 @@ static PyObject *Kernel_update(Kernel *self, PyObject *const *args, Py_ssize_t n
     }
     double in[9] = {ex, ey, ez, rx, ry, rz, speed, rate, self->dt_c}, row[WIDTH];
     double *terms = row + N_ST + 13;
-    if (law_step(self, in, terms) < 0) return fail(self);
+    if (law_step(&self->law, in, terms) < 0) return fail(self);
     double offset = terms[3], heading_sp = py_mod(course + offset, self->two_pi);
     double pitch_sp = terms[4] + self->pitch_offset, airspeed_sp = terms[5];
     if (!isfinite(heading_sp + pitch_sp + airspeed_sp)
@@ -422,7 +253,7 @@ static PyObject *Kernel_update(Kernel *self, PyObject *const *args, Py_ssize_t n
     if (write_row(self, k, row) < 0) return fail(self);
     if (k == self->last) {
         if (set3(self, heading_sp, pitch_sp, airspeed_sp) < 0) return flight_model_error(self, t);
-        if (sync_law(self) < 0) return NULL;
+        if (law_sync(&self->law) < 0) return NULL;
         Py_RETURN_NONE;
     }
     PyObject *until = PyObject_GetAttr(self->wind, s_steady);
@@ -495,7 +326,7 @@ static PyObject *Kernel_known_error(Kernel *self, PyObject *unused) { return tup
 static PyObject *Kernel_error_3d_m(Kernel *self, PyObject *unused) { return PyFloat_FromDouble(self->e3); }
 
 static PyObject *Kernel_sync(Kernel *self, PyObject *unused) {
-    if (sync_law(self) < 0) return NULL;
+    if (law_sync(&self->law) < 0) return NULL;
     Py_RETURN_NONE;
 }
 
@@ -545,12 +376,13 @@ static int Kernel_init(Kernel *self, PyObject *args, PyObject *kw) {
     Py_INCREF(self->set_pitch);
     Py_INCREF(self->set_airspeed);
     Py_INCREF(self->run);
-    if (!PyArg_ParseTuple(funcs, "OOOOO", &self->pid, &self->law, &self->hypot, &self->atan2, &self->cos)) return -1;
-    Py_INCREF(self->pid);
-    Py_INCREF(self->law);
-    Py_INCREF(self->hypot);
-    Py_INCREF(self->atan2);
-    Py_INCREF(self->cos);
+    Law *law = &self->law;
+    if (!PyArg_ParseTuple(funcs, "OOOOO", &law->pid, &law->step, &law->hypot, &law->atan2, &law->cos)) return -1;
+    Py_INCREF(law->pid);
+    Py_INCREF(law->step);
+    Py_INCREF(law->hypot);
+    Py_INCREF(law->atan2);
+    Py_INCREF(law->cos);
     if (!PyArg_ParseTuple(callbacks, "OOOOOOO", &self->check, &self->diverged, &self->on_lost, &self->on_error,
                           &self->wind, &self->advance, &self->buf))
         return -1;
@@ -562,26 +394,26 @@ static int Kernel_init(Kernel *self, PyObject *args, PyObject *kw) {
     Py_INCREF(self->advance);
     Py_INCREF(self->buf);
     double c[14];
-    if (get_doubles(consts, c, 14, "consts") < 0 || get_doubles(gains, self->k, 12, "gains") < 0
-        || get_doubles(acc, self->acc, 3, "accumulators") < 0)
+    if (get_doubles(consts, c, 14, "consts") < 0 || get_doubles(gains, law->k, 12, "gains") < 0
+        || get_doubles(acc, law->acc, 3, "accumulators") < 0)
         return -1;
     self->lat0 = c[0], self->mlat = c[1], self->lon0 = c[2], self->mlon = c[3], self->ft = c[4];
     self->nan = c[5], self->deg_per_rad = c[6], self->min_agl = c[7], self->max_error = c[8];
     self->stall = c[9], self->last_sub_s = c[10], self->pitch_offset = c[11], self->two_pi = c[12];
     self->dt_c = c[13];
-    self->printed = printed;
+    law->printed = printed;
     self->steps = steps, self->last = last;
     self->gust[0] = self->gust[1] = self->gust[2] = 0.0;
     self->e3 = self->known[0] = self->known[1] = self->known[2] = self->nan;
     self->have_state = 0;
-    self->stepped = 0;
+    law->stepped = 0;
     return 0;
 }
 
 /* every object a Kernel holds, for the collector */
 #define KERNEL_OBJECTS(X)                                                                              \
-    X(set_heading) X(set_pitch) X(set_airspeed) X(run) X(pid) X(law) X(hypot) X(atan2) X(cos) X(check)   \
-    X(diverged) X(on_lost) X(on_error) X(wind) X(advance) X(buf)
+    X(set_heading) X(set_pitch) X(set_airspeed) X(run) X(law.pid) X(law.step) X(law.hypot) X(law.atan2)   \
+    X(law.cos) X(check) X(diverged) X(on_lost) X(on_error) X(wind) X(advance) X(buf)
 
 static int Kernel_traverse(Kernel *self, visitproc visit, void *arg) {
     for (int i = 0; i < N_GET; i++) Py_VISIT(self->getters[i]);
@@ -636,11 +468,7 @@ PyMODINIT_FUNC PyInit__loopkernel(void) {
     if (PyType_Ready(&KernelType) < 0) return NULL;
     s_steady = PyUnicode_InternFromString("steady_until_s");
     s_slow = PyUnicode_InternFromString("slow_since_s");
-    s_acc_x = PyUnicode_InternFromString("_acc_x");
-    s_acc_y = PyUnicode_InternFromString("_acc_y");
-    s_acc_z = PyUnicode_InternFromString("_acc_z");
-    s_prev = PyUnicode_InternFromString("_prev");
-    if (!s_steady || !s_slow || !s_acc_x || !s_acc_y || !s_acc_z || !s_prev) return NULL;
+    if (!s_steady || !s_slow || law_names() < 0) return NULL;
     PyObject *m = PyModule_Create(&module);
     if (m == NULL) return NULL;
     if (PyModule_AddIntConstant(m, "WIDTH", WIDTH) < 0 || PyModule_AddObjectRef(m, "Kernel", (PyObject *)&KernelType) < 0) {
