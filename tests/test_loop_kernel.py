@@ -183,6 +183,45 @@ def test_the_kernel_refuses_what_step_refuses_with_the_same_message(bad):
     assert mine.accumulators_ms == (0.0, 0.0, 0.0)  # no state changed
 
 
+@needs_kernel
+def test_a_failing_step_is_the_runs_divergence_and_an_interrupt_is_not():
+    from harness.sim import _loopkernel  # type: ignore[attr-defined]
+
+    pid, twin = NonlinearPID(Gains()), NonlinearPID(Gains())
+    seen = []
+
+    def run(exc):
+        def raising():
+            raise exc
+        return raising
+
+    for exc in (RuntimeError("the model blew up"), KeyboardInterrupt()):
+        stub = _Stub([1.0] * 21)
+        setters = (stub.written.append, stub.written.append, stub.written.append, run(exc))
+        consts = (0.0, 1.0, 0.0, 1.0, 1.0, math.nan, 180.0 / math.pi, -math.inf, math.inf, -math.inf, 0.0, 0.0,
+                  2.0 * math.pi, 0.025)
+        on_error = lambda t, e: seen.append((t, e)) or f"flight model error: {e}"  # noqa: E731
+        buf = bytearray(8 * 72)
+        kernel = _loopkernel.Kernel(stub.getters(), setters, consts, pid._printed, pid._k, pid.accumulators_ms,
+                                    (pid, pid.step, math.hypot, math.atan2, math.cos),
+                                    (_Check(), _Check().__call__, lambda t, c: None, on_error, _Calm(), None, buf),
+                                    3, 10)
+        args = (0, 0.5, 10.0, 5.0, 1.0, 0.3, 15.0, 0.0, 0.0, None)
+        if isinstance(exc, Exception):
+            assert kernel.update(*args) == "flight model error: the model blew up"
+            assert seen == [(0.5, exc)]
+            assert stub.written[2] == struct.unpack_from("72d", buf)[33]  # the row logged before the step
+        else:
+            with pytest.raises(KeyboardInterrupt):
+                kernel.update(*args)
+            assert len(seen) == 1  # not a divergence
+        twin.reset()
+        ex, ey, ez, rx, ry, rz = struct.unpack_from("72d", buf)[25:31]
+        twin.step(ex, ey, ez, rx, ry, rz, 15.0, 0.0, 0.025)
+        assert pid.accumulators_ms == twin.accumulators_ms  # the law's state written back on the way out
+        pid.reset()
+
+
 # --- the switch and the fallback ------------------------------------------------------------
 
 
