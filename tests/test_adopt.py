@@ -106,6 +106,7 @@ def test_the_cub_is_copied_and_wired(cub):
     assert found.surfaces == {"aileron": "fcs/left-aileron-pos-rad", "elevator": "fcs/elevator-pos-rad",
                               "rudder": "fcs/rudder-pos-rad"}
     assert found.full_rad == {"aileron": 0.31, "elevator": 0.14, "rudder": 0.52}  # its aerosurface_scale ranges
+    assert found.stop_rad == {}  # its trim summers clip at +-1: each surface reaches its range
     assert found.engines == [("Continental A-65-8", "piston")]
 
 
@@ -346,3 +347,52 @@ def test_a_models_own_ap_autopilot_stays_beside_the_harness_namespace(tmp_path):
     assert fdm[P.AP_THROTTLE_CMD.name] > 0.1
     assert fdm["ap/throttle-cmd-norm"] == own_throttle
     assert fdm["fcs/throttle-pos-norm"] == pytest.approx(min(1.0, 0.4 + fdm[P.AP_THROTTLE_CMD.name]), abs=1e-9)
+
+
+def _chain(*parts: str) -> list:
+    import xml.etree.ElementTree as ET
+
+    text = f'<system name="x"><channel name="x">{"".join(parts)}</channel></system>'
+    return list(fcs_graph.components(ET.fromstring(text), "x"))
+
+
+CMD_SUM = ("<summer name='Rudder Command Sum'><input>aapf/rudder-cmd-norm</input><input>fcs/yaw-trim</input>"
+           "<clipto><min>-{c}</min><max>{c}</max></clipto></summer>")
+SCALE = ("<aerosurface_scale name='Rudder Control'><input>fcs/rudder-command-sum</input>"
+         "<range><min>-0.35</min><max>0.35</max></range><output>fcs/rudder-pos-rad</output></aerosurface_scale>")
+
+
+def test_a_clip_before_the_scale_bounds_the_scales_input():
+    # the Camel's and B17's yaw channel: the command clipped at +-0.35, then scaled to +-0.35 rad
+    bound, why = fcs_graph.command_bound(_chain(CMD_SUM.format(c=0.35), SCALE), "fcs/rudder-command-sum",
+                                         "aapf/rudder-cmd-norm")
+    assert bound == pytest.approx(0.35) and "'Rudder Command Sum' at +-0.35" in why
+    # the clip at +-1 of a trim summer (c172p, J3Cub) bounds nothing the command does not
+    assert fcs_graph.command_bound(_chain(CMD_SUM.format(c=1), SCALE), "fcs/rudder-command-sum",
+                                   "aapf/rudder-cmd-norm") == (1.0, "")
+
+
+def test_a_gain_before_a_clip_reaches_it_sooner():
+    gain = "<pure_gain name='fcs/half'><input>aapf/rudder-cmd-norm</input><gain>0.5</gain></pure_gain>"
+    clip = ("<summer name='fcs/rudder-command-sum'><input>fcs/half</input>"
+            "<clipto><min>-0.4</min><max>0.4</max></clipto></summer>")
+    # gain then clip: 0.5 at full command, the clip at 0.4 holds it
+    assert fcs_graph.command_bound(_chain(gain, clip), "fcs/rudder-command-sum", "aapf/rudder-cmd-norm")[0] == 0.4
+    # gain then a clip beyond its reach: the gain's 0.5, and no clip named
+    wide = clip.replace("0.4", "0.6")
+    assert fcs_graph.command_bound(_chain(gain, wide), "fcs/rudder-command-sum", "aapf/rudder-cmd-norm") == (0.5, "")
+    # through a function the bound is not read
+    fn = ("<fcs_function name='fcs/rudder-command-sum'><function><product><property>aapf/rudder-cmd-norm</property>"
+          "<value>0.2</value></product></function></fcs_function>")
+    assert fcs_graph.command_bound(_chain(fn), "fcs/rudder-command-sum", "aapf/rudder-cmd-norm")[0] == float("inf")
+
+
+def test_the_camels_rudder_stops_at_the_clip_before_its_scale(tmp_path):
+    from harness.backends.jsbsim import package_root
+
+    (tmp_path / "aircraft").mkdir()
+    _, found = adopt("camel", "jsbsim:Camel", tmp_path / "aircraft", package_root(), ROOT / GENERIC_AUTOPILOT)
+    # 0.35 rad per unit command, but the command is clipped at 0.35 first: 7 deg at the stop
+    assert found.full_rad["rudder"] == 0.35
+    assert found.stop_rad == {"rudder": pytest.approx(0.1225)}
+    assert "0.1225 rad at its stop" in found.how["rudder_full"]

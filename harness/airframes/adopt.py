@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 from pathlib import Path, PurePosixPath
 
 from harness.airframes import engine_files, generic_autopilot, wiring
-from harness.airframes.fcs_graph import canonical, find_file, load_model, reached, writers, xml_name
+from harness.airframes.fcs_graph import canonical, command_bound, find_file, load_model, reached, writers, xml_name
 from harness.airframes.levers import ModelLevers, find_levers, levers_block
 from harness.backends import properties as P
 from harness.backends.engines import KINDS
@@ -47,7 +47,8 @@ class Found:
     """What adoption found in the model, each with how it was found (the declaration's comments)."""
 
     surfaces: dict[str, str] = field(default_factory=dict)
-    full_rad: dict[str, float] = field(default_factory=dict)
+    full_rad: dict[str, float] = field(default_factory=dict)  # per unit command (the scale's slope)
+    stop_rad: dict[str, float] = field(default_factory=dict)  # where a clip before the scale stops it
     how: dict[str, str] = field(default_factory=dict)
     engines: list[tuple[str, str]] = field(default_factory=list)  # (file, kind)
     engine_tags: list[str] = field(default_factory=list)  # each engine file's root element
@@ -172,10 +173,10 @@ def _engine_tag(path: Path | None) -> str:
         return "unknown"
 
 
-def _full_deflection(comps: list, prop: str) -> tuple[float | None, str]:
+def _full_deflection(comps: list, prop: str) -> tuple[float | None, str, str]:
     """The deflection [rad] at a normalised command of 1: the ``<range>`` of the
     ``aerosurface_scale`` that writes ``prop`` times its ``<gain>`` (JSBSim's default domain is
-    -1..1, the one case read here)."""
+    -1..1, the one case read here), how it was found and the scale's input."""
     for c in writers(comps, prop):
         el = c.element
         rng = el.find("range") if el is not None and el.tag == "aerosurface_scale" else None
@@ -192,8 +193,9 @@ def _full_deflection(comps: list, prop: str) -> tuple[float | None, str]:
         full = max(abs(lo), abs(hi)) * abs(gain)
         if unit and math.isfinite(full) and full > 0:
             scaled = f" x its gain {gain:g}" if gain != 1 else ""
-            return full, f"the range of its aerosurface_scale {el.get('name', '?')!r}{scaled} ({c.where})"
-    return None, ""
+            return (full, f"the range of its aerosurface_scale {el.get('name', '?')!r}{scaled} ({c.where})",
+                    el.findtext("input", ""))
+    return None, "", ""
 
 
 def find_surfaces(comps: list, found: Found) -> list[str]:
@@ -213,10 +215,15 @@ def find_surfaces(comps: list, found: Found) -> list[str]:
         found.surfaces[axis] = pick
         others = [p for p in outs if p != pick]
         found.how[axis] = (f"{command} reaches {pick}" + (f" (also {', '.join(others)})" if others else ""))
-        full, how = _full_deflection(comps, pick)
+        full, how, scale_input = _full_deflection(comps, pick)
         if full is not None:
             found.full_rad[axis] = full
             found.how[f"{axis}_full"] = how
+            # a clip before the scale: the surface's stop is short of the scale's range
+            bound, clip = command_bound(comps, scale_input, command)
+            if bound < 1.0:
+                found.stop_rad[axis] = full * bound
+                found.how[f"{axis}_full"] += f"; {clip} before it: {full * bound:.4g} rad at its stop"
     return missing
 
 

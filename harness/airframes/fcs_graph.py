@@ -12,6 +12,7 @@ package's ``engine/``. A name without ``.xml`` gets it.
 
 from __future__ import annotations
 
+import math
 import re
 import xml.etree.ElementTree as ET
 from collections.abc import Iterable, Iterator
@@ -166,6 +167,44 @@ def readers(comps: Iterable[Component], prop: str) -> list[Component]:
 def writers(comps: Iterable[Component], prop: str) -> list[Component]:
     prop = canonical(prop)
     return [c for c in comps if prop in c.writes]
+
+
+# the components whose output is their input times a <gain> (1 by default) within their <clipto>
+# at steady state; through any other (a function, a switch, a table) a bound is not read
+_PASSING = {"summer", "pure_gain", "actuator", "lag_filter", "deadband"}
+
+
+def command_bound(comps: Iterable[Component], prop: str, command: str) -> tuple[float, str]:
+    """The largest ``|prop|`` while ``|command| <= 1`` along the one chain of components between
+    them (summers, pure gains, actuators, lag filters: each ``<gain>`` scales the bound, each
+    ``<clipto>`` caps it at its larger end), and the clip that sets it ("" where none does). A
+    chain that forks, or that reaches ``prop`` from no writer, gives no bound (``inf``): the
+    other inputs of a summer (a trim) are taken at 0."""
+    comps = list(comps)
+    command, todo = canonical(command), canonical(prop)
+    upstream = reached(comps, command) | {command}
+    chain: list[Component] = []
+    while todo != command:
+        ws = [c for c in writers(comps, todo) if c.element is not None and c.element.tag in _PASSING]
+        ins = [r for r in ws[0].reads if r in upstream] if len(ws) == 1 else []
+        if len(ins) != 1 or any(c is ws[0] for c in chain):
+            return math.inf, ""
+        chain.append(ws[0])
+        todo = ins[0]
+    bound, why = 1.0, ""
+    for c in reversed(chain):  # from the command on
+        el = c.element
+        assert el is not None
+        try:
+            bound *= abs(float(el.findtext("gain", "1")))
+            clip = el.find("clipto")
+            cap = math.inf if clip is None else max(abs(float(clip.findtext("min", "inf"))),
+                                                     abs(float(clip.findtext("max", "inf"))))
+        except ValueError:  # a gain or clip given by a property: not read
+            return math.inf, ""
+        if cap < bound:
+            bound, why = cap, f"the <clipto> of {el.get('name', el.tag)!r} at +-{cap:g} ({c.where})"
+    return bound, why
 
 
 def reached(comps: Iterable[Component], start: str) -> set[str]:
