@@ -114,3 +114,29 @@ def test_a_diverged_experiment_is_reported_not_fitted():
     rec = _rec(n, u=np.zeros(n), p_radps=p, aileron_rad=np.zeros(n), beta_rad=np.zeros(n), r_radps=np.zeros(n))
     with pytest.raises(ii.IdentificationError, match="diverged during the experiment"):
         ii.fit_roll(rec)
+
+
+def _clipped_surface(slope_rad: float, clip: float):
+    """A lagless surface: the command clipped at +-``clip``, then scaled by ``slope_rad``."""
+    def record(schedule, seconds: float) -> dict[str, np.ndarray]:
+        n = int(round(seconds / DT)) + 1
+        u = np.array([0.0] + [schedule(k * DT) for k in range(n - 1)])
+        return _rec(n, u=u, rudder_rad=slope_rad * np.clip(u, -clip, clip))
+    return record
+
+
+def test_a_clip_before_the_scale_is_the_surfaces_stop():
+    # the Camel's rudder: 0.35 rad per unit command, the command clipped at 0.35 first
+    record = _clipped_surface(0.35, 0.35)
+    act, _ = ii.identify_actuator(record, "rudder_rad", "rudder")
+    assert act.full_rad == pytest.approx(0.35)  # the small steps see the slope
+    stop = ii.surface_stop(record, "rudder_rad", act)
+    assert stop == pytest.approx(0.1225)
+    assert ii.Actuator(act.full_rad, act.tau_s, stop).authority_rad == pytest.approx(0.1225)
+
+
+def test_a_surface_that_reaches_its_slopes_deflection_has_no_stop():
+    record = _clipped_surface(0.35, 1.0)  # a trim summer's clip at +-1
+    act, _ = ii.identify_actuator(record, "rudder_rad", "rudder")
+    assert ii.surface_stop(record, "rudder_rad", act) == math.inf
+    assert act.authority_rad == pytest.approx(0.35)

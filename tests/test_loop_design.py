@@ -276,3 +276,19 @@ def test_pitch_plant_with_no_lift_lag_is_beards_and_the_flight_path_pole_is_the_
     pole = ld.flight_path_pole(a1, a2, -b, z, ld.Pid(kp, kd, 1.0), 1e-3)
     assert pole == pytest.approx(slowest, rel=0.02)
     assert ld.flight_path_pole(a1, a2, -b, 0.0, ld.Pid(kp, kd, 1.0), 0.03) == math.inf
+
+
+def test_an_aileron_stop_short_of_its_slope_slows_the_bank_command():
+    """The roll design's authority is the aileron's stop where a clip before its scale sets one:
+    the bank-command rate limit (a fraction of the steady roll rate at full aileron) follows it."""
+    from harness.autopilot import inner_identify as ii
+    from harness.autopilot.inner_design import GA, design_loops
+
+    def rate(aileron: ii.Actuator) -> float:
+        plants = ii.Plants(30.0, 300.0, 540.0, 1 / 120, aileron, ii.Actuator(0.3, 0.0), None,
+                           ii.RollPlant(5.0, 40.0, 1.0), ii.PitchPlant(3.0, 20.0, -30.0, 1.0), None, None)
+        return design_loops(plants, AutopilotDesign())[1][GA.ROLL_RATE_LIMIT.name]
+
+    free, stopped = rate(ii.Actuator(0.35, 0.0)), rate(ii.Actuator(0.35, 0.0, 0.1225))
+    assert stopped == pytest.approx(free * 0.35)
+    assert rate(ii.Actuator(0.35, 0.0, 0.5)) == pytest.approx(free)  # a stop beyond the slope's: unchanged

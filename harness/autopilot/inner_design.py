@@ -72,11 +72,12 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
     ratio = design.integrator_ratio
     a1, a2 = p.roll.a_phi1, abs(p.roll.a_phi2)
     r = design.roll
-    rate = r.bank_rate_fraction * a2 * abs(p.aileron.full_rad) / max(a1, 1e-6)
-    w_sat = math.sqrt(a2 * abs(p.aileron.full_rad) / math.radians(r.saturation_error_deg))
+    ail = p.aileron.authority_rad  # the slope's at full command, or a clip's stop before it
+    rate = r.bank_rate_fraction * a2 * ail / max(a1, 1e-6)
+    w_sat = math.sqrt(a2 * ail / math.radians(r.saturation_error_deg))
     # the bank command is rate limited: the saturation rule's step never comes (roll_rule)
     w0 = r.bandwidth_radps or rr.reversal_bandwidth(
-        a1, a2, r.damping, ratio, abs(p.aileron.full_rad), rate, math.radians(design.heading.bank_range_deg),
+        a1, a2, r.damping, ratio, ail, rate, math.radians(design.heading.bank_range_deg),
         p.aileron.tau_s, dt, w_sat)
 
     def roll(w: float) -> tuple[ld.Pid, ld.Margins]:
@@ -105,7 +106,7 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
     t1, t2, t3 = p.pitch.a_th1, p.pitch.a_th2, p.pitch.a_th3
     pd = design.pitch
     w0 = pd.bandwidth_radps or start.get("pitch") or math.sqrt(
-        max(t2, 0.0) + abs(t3) * abs(p.elevator.full_rad) / math.radians(pd.saturation_error_deg))
+        max(t2, 0.0) + abs(t3) * p.elevator.authority_rad / math.radians(pd.saturation_error_deg))
     floor = 1.05 * math.sqrt(max(t2, 0.0))
 
     z_a = p.pitch.z_alpha

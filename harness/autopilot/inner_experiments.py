@@ -5,6 +5,7 @@ loops of a first design holding (:mod:`harness.autopilot.inner_identify` fits ea
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import replace
 
 from harness.autopilot import airspeed_identify as ai, inner_identify as ii, pitch_fcs
 from harness.autopilot.inner_design import FEEDS, GA, airframe_settings, design_loops
@@ -24,8 +25,11 @@ def identify(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesi
     """Every plant and the airframe settings (yaw and airspeed are identified with the attitude
     loops of the first design holding; the throttle step moves every engine's throttle)."""
     def actuator(cmd: jp.Prop, surface: str, axis: str) -> tuple[ii.Actuator, float]:
-        return ii.identify_actuator(lambda schedule, seconds: ii._record(backend, flight, cmd, schedule, seconds,
-                                                                         engaged=False), surface, axis)
+        def record(schedule: ii.Schedule, seconds: float) -> ii.Record:
+            return ii._record(backend, flight, cmd, schedule, seconds, engaged=False)
+
+        act, step = ii.identify_actuator(record, surface, axis)
+        return replace(act, stop_rad=ii.surface_stop(record, surface, act)), step
 
     # each doublet twice the step that moves its surface (0.1 where 0.05 does): beyond the band
     ail, ail_step = actuator(jp.AILERON_CMD, "aileron_rad", "aileron")

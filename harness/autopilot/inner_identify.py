@@ -55,10 +55,18 @@ class IdentificationError(RuntimeError):
 
 @dataclass(frozen=True)
 class Actuator:
-    """Deflection per unit normalised command [rad] (signed) and first-order lag [s]."""
+    """Deflection per unit normalised command [rad] (signed), first-order lag [s] and, where the
+    FCS clips the command before it scales it (:func:`surface_stop`), the deflection the surface
+    stops at [rad, unsigned; inf: none short of the slope's]."""
 
     full_rad: float
     tau_s: float
+    stop_rad: float = math.inf
+
+    @property
+    def authority_rad(self) -> float:
+        """The largest deflection [rad] the command gets: the slope's at full command or the stop."""
+        return min(abs(self.full_rad), self.stop_rad)
 
 
 @dataclass(frozen=True)
@@ -303,6 +311,20 @@ def _fit_moving(d: np.ndarray, u: np.ndarray, dt: float, surface: str, axis: str
     if abs(static["g"]) < 1e-9 or r2_static < MIN_R2:
         raise IdentificationError(f"{axis} actuator: {surface.removesuffix('_rad')} does not follow the command")
     return Actuator(static["g"], 0.0)
+
+
+# a surface held at full command short of this fraction of its slope's deflection has a stop
+# before its scale: a hysteresis band or a lag takes less (c172x's band is 15 % of its travel)
+STOP_FRACTION = 0.75
+
+
+def surface_stop(record: Callable[[Schedule, float], Record], surface: str, actuator: Actuator) -> float:
+    """The deflection [rad] ``surface`` stops at with the command held a full unit above its trim,
+    where that is short of :data:`STOP_FRACTION` of the actuator's slope (the Camel's rudder:
+    0.35 rad per unit command, clipped at 0.35 first: 0.1225 rad); ``inf`` otherwise."""
+    rec = record(lambda t: 1.0, max(PRELOAD_S + 0.5, 5.0 * actuator.tau_s))
+    reached = abs(float(rec[surface][-1]))
+    return reached if reached < STOP_FRACTION * abs(actuator.full_rad) else math.inf
 
 
 def rec_dt(rec: Record) -> float:
