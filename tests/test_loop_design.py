@@ -292,3 +292,32 @@ def test_an_aileron_stop_short_of_its_slope_slows_the_bank_command():
     free, stopped = rate(ii.Actuator(0.35, 0.0)), rate(ii.Actuator(0.35, 0.0, 0.1225))
     assert stopped == pytest.approx(free * 0.35)
     assert rate(ii.Actuator(0.35, 0.0, 0.5)) == pytest.approx(free)  # a stop beyond the slope's: unchanged
+
+
+def test_a_rudder_stop_floors_the_sideslip_gain_at_the_saturation_rule():
+    """Where the rudder stops short of its slope, the sideslip gain is at least the stop over
+    ``yaw.stop_sideslip_deg`` (Beard & McLain's k_beta = dr_max / e_beta_max); a gain the
+    stiffening gives above it, or a rudder without a stop, is left as it is."""
+    from harness.autopilot import inner_identify as ii
+    from harness.autopilot.inner_design import GA, design_loops
+
+    def sideslip_gain(rudder: ii.Actuator, n_dr: float = -20.0) -> float:
+        plants = ii.Plants(40.0, 150.0, 800.0, 1 / 120, ii.Actuator(0.35, 0.0), ii.Actuator(0.3, 0.0), rudder,
+                           ii.RollPlant(5.0, 40.0, 1.0), ii.PitchPlant(3.0, 20.0, -30.0, 1.0),
+                           ii.YawPlant(-0.3, 8.0, -0.8, n_dr, 1.0), None)
+        return design_loops(plants, AutopilotDesign())[1][GA.SIDESLIP_KP.name]
+
+    free = sideslip_gain(ii.Actuator(0.35, 0.0))
+    stopped = sideslip_gain(ii.Actuator(0.35, 0.0, 0.1225))
+    assert free < 0.5 and stopped == pytest.approx(0.1225 / math.radians(2.5))
+    # a weak rudder's stiffening gain above the floor: the floor does not lower it
+    weak = sideslip_gain(ii.Actuator(0.35, 0.0), n_dr=-0.5)
+    assert weak > 0.1225 / math.radians(2.5)
+    assert sideslip_gain(ii.Actuator(0.35, 0.0, 0.1225), n_dr=-0.5) == pytest.approx(weak)
+
+
+def test_design_yaw_keeps_its_gain_above_a_lower_floor():
+    g = ld.design_yaw(-0.3, 8.0, -0.8, -20.0, 0.7)
+    assert ld.design_yaw(-0.3, 8.0, -0.8, -20.0, 0.7, min_sideslip_gain=g.sideslip_gain / 2) == g
+    stiff = ld.design_yaw(-0.3, 8.0, -0.8, -20.0, 0.7, min_sideslip_gain=3.0)
+    assert stiff.sideslip_gain == 3.0 and stiff.omega_radps > g.omega_radps

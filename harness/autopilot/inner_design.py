@@ -128,8 +128,11 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
                           + lagged, m, _meets(m, design), w_pitch))
     if p.yaw is not None and p.rudder is not None:
         y, yd = p.yaw, design.yaw
+        # a rudder that stops short of its slope (the Camel's, at 7 deg): its sideslip gain no lower
+        # than the saturation rule's, or the turn coordinator lets the sideslip build to the stop
+        floor = p.rudder.stop_rad / math.radians(yd.stop_sideslip_deg) if math.isfinite(p.rudder.stop_rad) else 0.0
         try:
-            g = ld.design_yaw(y.y_beta, y.n_beta, y.n_r, y.n_dr, yd.damping, yd.stiffening, ratio)
+            g = ld.design_yaw(y.y_beta, y.n_beta, y.n_r, y.n_dr, yd.damping, yd.stiffening, ratio, floor)
         except ValueError as err:
             problems.append(f"yaw: {err}; declare no rudder (surfaces.rudder_pos: null) to leave it off")
         else:
@@ -138,7 +141,10 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
                                           GA.SIDESLIP_KP.name: g.sideslip_gain,
                                           GA.SIDESLIP_KI.name: g.sideslip_ki_per_s},
                                   f"dutch roll {math.sqrt(max(y.n_beta + y.y_beta * y.n_r, 0)):.3g} -> "
-                                  f"{g.omega_radps:.3g} rad/s, zeta {g.zeta:.2f}", my, _meets(my, design)))
+                                  f"{g.omega_radps:.3g} rad/s, zeta {g.zeta:.2f}"
+                                  + (f"; sideslip gain the rudder's stop {p.rudder.stop_rad:.3g} rad per "
+                                     f"{yd.stop_sideslip_deg:g} deg" if g.sideslip_gain == floor > 0 else ""),
+                                  my, _meets(my, design)))
     if p.dutch_roll is not None and p.rudder is None:
         out.append(_sideslip_to_roll(p, p.dutch_roll, roll_pid, tau, design))
     if p.airspeed is not None:

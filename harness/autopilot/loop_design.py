@@ -129,8 +129,9 @@ class YawGains:
 
 
 def design_yaw(y_beta: float, n_beta: float, n_r: float, n_dr: float, zeta: float,
-               stiffening: float = 1.2, integrator_ratio: float = 10.0) -> YawGains:
-    """Sideslip gain that raises the dutch roll's frequency by ``stiffening``, then the yaw
+               stiffening: float = 1.2, integrator_ratio: float = 10.0, min_sideslip_gain: float = 0.0) -> YawGains:
+    """Sideslip gain that raises the dutch roll's frequency by ``stiffening`` (at least
+    ``min_sideslip_gain``, rad of rudder per rad), then the yaw
     damper that gives it damping ``zeta`` (the two-state dutch roll, washout ignored at its
     frequency): with ``x = N_r'``, ``s^2 - (Y_b + x) s + (N_b' + Y_b x)``, so
     ``4 z^2 (N_b' + Y_b x) = (Y_b + x)^2``, the root with ``Y_b + x < 0``."""
@@ -142,7 +143,7 @@ def design_yaw(y_beta: float, n_beta: float, n_r: float, n_dr: float, zeta: floa
                          "a sideslip loop cannot be designed on this model")
     # N_b' + Y_b N_r = stiffening^2 * w0^2 (the frequency with the damper still off)
     n_beta2 = stiffening ** 2 * w0_sq - y_beta * n_r
-    k_beta = max(0.0, (n_beta2 - n_beta) / b)
+    k_beta = max(0.0, (n_beta2 - n_beta) / b, min_sideslip_gain)
     n_beta2 = n_beta + b * k_beta
     c = 1.0 - 2.0 * zeta ** 2
     disc = (y_beta * c) ** 2 - y_beta ** 2 + 4.0 * zeta ** 2 * n_beta2

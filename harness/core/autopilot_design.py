@@ -45,6 +45,10 @@ class YawDesign(ConfigModel):
     damping: Damping = 0.7  # the dutch roll's, with the yaw damper
     stiffening: Annotated[float, Field(ge=1.0, le=5.0)] = 1.2  # dutch-roll frequency raised by the sideslip feedback
     washout_s: PositiveFloat = 1.0
+    # where the rudder stops short of its slope's deflection (a clip before its scale), the sideslip
+    # [deg] at which the sideslip gain alone reaches the stop: Beard & McLain's saturation rule,
+    # k_beta = dr_max / e_beta_max, as the gain's floor
+    stop_sideslip_deg: PositiveFloat = 2.5
 
 
 class MarginsRequired(ConfigModel):
