@@ -113,9 +113,8 @@ def _build(args: argparse.Namespace, name: str, root: Path, final: Path, staging
     print(f"adopted {args.source} as aircraft/{name}/ ({name}.xml, {len(list(folder.rglob('*.xml')))} XML files)")
     for axis, surface in found.surfaces.items():
         print(f"  {axis:<8} {surface}   ({found.how[axis]})")
-    for axis, stop in found.stop_rad.items():
-        print(f"  {axis:<8} {found.full_rad[axis]:.4g} rad per unit command, {stop:.4g} rad at its stop "
-              f"({found.how[f'{axis}_full']})")
+    for axis in found.stop_rad:  # the text ends with the stop
+        print(f"  {axis:<8} {found.full_rad[axis]:.4g} rad per unit command: {found.how[f'{axis}_full']}")
     engines = ", ".join(f"{f} ({k})" for f, k in found.engines)
     print(f"  engines  {len(found.engines)}: {engines}")
     print(f"  wiring   Systems/aapf_wiring.xml: {found.redirected} reads of the pilot commands "
