@@ -76,11 +76,12 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
     ratio = design.integrator_ratio
     a1, a2 = p.roll.a_phi1, abs(p.roll.a_phi2)
     r = design.roll
-    rate = r.bank_rate_fraction * a2 * abs(p.aileron.full_rad) / max(a1, 1e-6)
-    w_sat = math.sqrt(a2 * abs(p.aileron.full_rad) / math.radians(r.saturation_error_deg))
+    ail = p.aileron.authority_rad  # the slope's at full command, or a clip's stop before it
+    rate = r.bank_rate_fraction * a2 * ail / max(a1, 1e-6)
+    w_sat = math.sqrt(a2 * ail / math.radians(r.saturation_error_deg))
     # the bank command is rate limited: the saturation rule's step never comes (roll_rule)
     w0 = r.bandwidth_radps or rr.reversal_bandwidth(
-        a1, a2, r.damping, ratio, abs(p.aileron.full_rad), rate, math.radians(design.heading.bank_range_deg),
+        a1, a2, r.damping, ratio, ail, rate, math.radians(design.heading.bank_range_deg),
         p.aileron.tau_s, dt, w_sat)
 
     def roll(w: float) -> tuple[ld.Pid, ld.Margins]:
@@ -109,7 +110,7 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
     t1, t2, t3 = p.pitch.a_th1, p.pitch.a_th2, p.pitch.a_th3
     pd = design.pitch
     w0 = pd.bandwidth_radps or start.get("pitch") or math.sqrt(
-        max(t2, 0.0) + abs(t3) * abs(p.elevator.full_rad) / math.radians(pd.saturation_error_deg))
+        max(t2, 0.0) + abs(t3) * p.elevator.authority_rad / math.radians(pd.saturation_error_deg))
     floor = 1.05 * math.sqrt(max(t2, 0.0))
 
     z_a = p.pitch.z_alpha
@@ -131,13 +132,16 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
                           + lagged, m, _meets(m, design), w_pitch))
     if p.yaw is not None and p.rudder is not None:
         y, yd = p.yaw, design.yaw
+        # a rudder that stops short of its slope (the Camel's, at 7 deg): its sideslip gain no lower
+        # than the saturation rule's, or the turn coordinator lets the sideslip build to the stop
+        floor = p.rudder.stop_rad / math.radians(yd.stop_sideslip_deg) if math.isfinite(p.rudder.stop_rad) else 0.0
         w0_sq = y.n_beta + y.y_beta * y.n_r
         # a statically unstable dutch roll (w0^2 < 0) needs the sideslip loop to hold the airframe at all:
         # its stiffening is raised until the margins hold (XB-70 at 89.8 m/s: PM 31 deg at 1.2, 45 at 1.5)
         stiffenings = [yd.stiffening * UNSTABLE_STIFFENING_STEP ** k for k in range(UNSTABLE_STIFFENING_STEPS + 1)]
         for stiffening in stiffenings if w0_sq < 0.0 else stiffenings[:1]:
             try:
-                g = ld.design_yaw(y.y_beta, y.n_beta, y.n_r, y.n_dr, yd.damping, stiffening, ratio)
+                g = ld.design_yaw(y.y_beta, y.n_beta, y.n_r, y.n_dr, yd.damping, stiffening, ratio, floor)
             except ValueError as err:
                 problems.append(f"yaw: {err}; declare no rudder (surfaces.rudder_pos: null) to leave it off")
                 break
@@ -149,8 +153,10 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
                 out.append(LoopResult("yaw", {GA.YAW_DAMPER.name: g.yaw_damper_s, GA.YAW_WASHOUT.name: yd.washout_s,
                                               GA.SIDESLIP_KP.name: g.sideslip_gain,
                                               GA.SIDESLIP_KI.name: g.sideslip_ki_per_s},
-                                      f"dutch roll {own} -> {g.omega_radps:.3g} rad/s, zeta {g.zeta:.2f}", my,
-                                      _meets(my, design)))
+                                      f"dutch roll {own} -> {g.omega_radps:.3g} rad/s, zeta {g.zeta:.2f}"
+                                      + (f"; sideslip gain the rudder's stop {p.rudder.stop_rad:.3g} rad per "
+                                         f"{yd.stop_sideslip_deg:g} deg" if g.sideslip_gain == floor > 0 else ""),
+                                      my, _meets(my, design)))
                 break
     if p.dutch_roll is not None and p.rudder is None:
         out.append(_sideslip_to_roll(p, p.dutch_roll, roll_pid, tau, design))
