@@ -64,6 +64,9 @@ def test_csv_of_a_run_is_the_bytes_pandas_writes_and_blocks_do_not_matter(tmp_pa
     monkeypatch.setattr(files, "_BLOCK_ROWS", 7)  # rows split over many % operations
     timeseries_to_csv(res.timeseries, tmp_path / "b.csv")  # the DataFrame path
     assert (tmp_path / "b.csv").read_bytes() == ref
+    monkeypatch.setattr(files, "_csvrows", None)  # the pure writer, whether or not the C one is built
+    timeseries_to_csv(res.timeseries, tmp_path / "c.csv")
+    assert (tmp_path / "c.csv").read_bytes() == ref
 
 
 def test_a_frame_that_is_not_all_float_goes_through_pandas(tmp_path):

@@ -79,10 +79,12 @@ def test_unfinished_or_stale_install_is_rebuilt(tmp_path):
 
 
 def test_extras_aware_stamp(tmp_path):
-    venv = _fake_venv(tmp_path, "echo 3.11.7", {"inputs": vs.inputs_hash(), "extras": []})
+    venv = _fake_venv(tmp_path, "echo 3.11.7",
+                      {"inputs": vs.inputs_hash(), "sources": vs.sources_hash(), "extras": []})
     assert _check_cli(venv, "")[:2] == (0, "ok")            # make run: runtime deps suffice
     assert _check_cli(venv, "test")[:2] == (1, "install")   # make test: add the test extra
-    (venv / ".installed").write_text(json.dumps({"inputs": vs.inputs_hash(), "extras": ["test"]}))
+    (venv / ".installed").write_text(json.dumps({"inputs": vs.inputs_hash(), "sources": vs.sources_hash(),
+                                                 "extras": ["test"]}))
     assert _check_cli(venv, "test")[:2] == (0, "ok")
     assert _check_cli(venv, "")[:2] == (0, "ok")
 
@@ -94,6 +96,34 @@ def test_inputs_hash_follows_pyproject_and_constraints(tmp_path):
     first = vs.inputs_hash((a, b))
     b.write_text("numpy==2")
     assert vs.inputs_hash((a, b)) != first
+
+
+def test_changed_extension_sources_are_installed_again(tmp_path):
+    stamp = {"inputs": vs.inputs_hash(), "sources": vs.sources_hash(), "extras": ["test"]}
+    venv = _fake_venv(tmp_path, "echo 3.11.7", stamp)
+    assert _check_cli(venv, "test")[:2] == (0, "ok")
+    for stale in ("0" * 64, None):  # other sources, or a stamp from before the extensions
+        stamp["sources"] = stale
+        (venv / ".installed").write_text(json.dumps(stamp))
+        code, verdict, reason = _check_cli(venv, "test")
+        assert (code, verdict) == (1, "install") and "C extension" in reason
+
+
+def test_sources_hash_follows_setup_py_and_c_files_only(tmp_path):
+    (tmp_path / "setup.py").write_text("setup()")
+    (tmp_path / "harness" / "outputs").mkdir(parents=True)
+    first = vs.sources_hash(str(tmp_path))
+    (tmp_path / "harness" / "outputs" / "x.py").write_text("a = 1")  # Python: not built, not hashed
+    assert vs.sources_hash(str(tmp_path)) == first
+    c_file = tmp_path / "harness" / "outputs" / "x.c"
+    c_file.write_text("int a;")
+    second = vs.sources_hash(str(tmp_path))
+    assert second != first
+    c_file.write_text("int b;")
+    assert vs.sources_hash(str(tmp_path)) != second
+    (tmp_path / "setup.py").write_text("setup(ext_modules=[])")
+    assert vs.sources_hash(str(tmp_path)) not in (first, second)
+    assert "harness/outputs/_csvrows.c" in [os.path.relpath(p, vs.ROOT) for p in vs.extension_sources()]
 
 
 def test_too_old_python_is_one_clear_line(monkeypatch):

@@ -8,7 +8,9 @@ EXTRAS is a comma-separated list of pyproject extras ("" for the runtime depende
 An environment is fit when VENV/bin/python runs and is Python >= 3.11, and VENV/.installed
 records a finished install of the same pyproject.toml and constraints file with at least
 those extras. Anything else (a .venv left by a failed install, made by another Python, or
-from older inputs) is removed and made again.
+from older inputs) is removed and made again. The optional C extensions (setup.py) are
+built by the install; a changed setup.py or C source is installed again (which rebuilds
+them) without making the environment afresh.
 
 This file must parse on old Pythons too: it is what tells the user their python3 is too old.
 """
@@ -28,6 +30,7 @@ PYPROJECT = os.path.join(ROOT, "pyproject.toml")
 CONSTRAINTS = os.path.join(ROOT, "requirements", "constraints.txt")
 PROJECT = "aapf-pid-harness"
 STAMP = ".installed"
+PACKAGES = ("aapf_pid", "baselines", "harness")  # where the C extensions' sources live
 
 
 def say(msg):
@@ -73,6 +76,30 @@ def inputs_hash(paths=(PYPROJECT, CONSTRAINTS)):
     return h.hexdigest()
 
 
+def extension_sources(root=ROOT):
+    """setup.py and every C source or header under the packages, sorted: what the build reads."""
+    found = [os.path.join(root, "setup.py")]
+    for package in PACKAGES:
+        for folder, dirs, files in os.walk(os.path.join(root, package)):
+            dirs[:] = sorted(d for d in dirs if d != "__pycache__")
+            found.extend(os.path.join(folder, f) for f in sorted(files) if f.endswith((".c", ".h")))
+    return found
+
+
+def sources_hash(root=ROOT):
+    """What the C extensions were built from (relative paths and contents)."""
+    h = hashlib.sha256()
+    for path in extension_sources(root):
+        h.update(os.path.relpath(path, root).encode() + b"\0")
+        try:
+            with open(path, "rb") as f:
+                h.update(f.read())
+        except OSError:
+            h.update(b"<missing>")
+        h.update(b"\0")
+    return h.hexdigest()
+
+
 def parse_extras(text):
     return sorted(e.strip() for e in (text or "").split(",") if e.strip())
 
@@ -103,9 +130,10 @@ def read_stamp(venv):
         return None
 
 
-def check(venv, extras, digest=None):
+def check(venv, extras, digest=None, sources=None):
     """('ok' | 'install' | 'rebuild', reason) for a VENV that should hold EXTRAS."""
     digest = digest or inputs_hash()
+    sources = sources or sources_hash()
     if not os.path.isdir(venv):
         return "rebuild", "no %s yet" % venv
     version = venv_python_version(venv)
@@ -122,6 +150,8 @@ def check(venv, extras, digest=None):
     missing = sorted(set(extras) - set(stamp.get("extras") or []))
     if missing:
         return "install", "%s lacks the extras %s" % (venv, ",".join(missing))
+    if stamp.get("sources") != sources:
+        return "install", "setup.py or a C extension's source changed since %s was built" % venv
     return "ok", "%s is ready" % venv
 
 
@@ -141,10 +171,11 @@ def _install(venv, extras, digest):
     if os.path.exists(stamp_path):
         os.remove(stamp_path)  # a half-done install must not look finished
     want = sorted(set(extras) | set(old.get("extras") or []))
+    sources = sources_hash()  # before the build: a source edited during it is built next time
     if not _pip(venv, "install", "-c", CONSTRAINTS, "-e", _spec(want)):
         return False
     with open(stamp_path, "w") as f:
-        json.dump({"inputs": digest, "extras": want,
+        json.dump({"inputs": digest, "sources": sources, "extras": want,
                    "python": "%d.%d.%d" % sys.version_info[:3]}, f)
         f.write("\n")
     return True

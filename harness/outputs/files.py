@@ -7,8 +7,10 @@ value ``"%.9g" % value``, NaN as an empty field. :func:`csv_text` writes the sam
 without pandas: the values of a block of rows go through one ``%`` operation (CPython's C
 formatter, a value costs about 0.1 us instead of about 2 us through pandas' per-value
 Python formatter), so a 600 s run's 24,001 rows take about 0.1 s instead of 2 s
-(docs/performance.md). ``tests/test_outputs_files.py`` holds the two writers to each other,
-byte for byte.
+(docs/performance.md). The optional C writer (``harness/outputs/_csvrows.c``, built by
+setup.py) writes the same bytes in a fifth of that again; ``AAPF_PURE_CSV=1`` forces the pure
+one. ``tests/test_perf_outputs.py`` holds the writers to pandas and ``tests/test_csv_rows.py``
+the C writer to the pure one, byte for byte.
 """
 
 from __future__ import annotations
@@ -17,8 +19,10 @@ import csv
 import io
 import json
 import math
+import os
 from collections.abc import Sequence
 from pathlib import Path
+from types import ModuleType
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -33,6 +37,14 @@ FORMATS = ("csv", "parquet")
 SUFFIX = {"csv": ".csv", "parquet": ".parquet"}
 
 _FLOAT_FORMAT = "%.9g"
+
+_csvrows: ModuleType | None
+try:  # the optional C writer (setup.py); without it, or with AAPF_PURE_CSV set, the pure one
+    from harness.outputs import _csvrows
+except ImportError:
+    _csvrows = None
+if os.environ.get("AAPF_PURE_CSV"):
+    _csvrows = None
 _BLOCK_ROWS = 4096  # rows formatted per % operation: bounds the temporary Python floats to a few MB
 
 
@@ -43,9 +55,10 @@ def csv_header(columns: Sequence[str]) -> str:
     return buf.getvalue()
 
 
-def csv_rows(values: np.ndarray) -> bytes:
+def csv_rows_pure(values: np.ndarray) -> bytes:
     """The lines of :func:`csv_text` below its header, as ASCII bytes: rows are formatted
     independently, so the text of a table is the text of its blocks of rows, one after another.
+    The reference for the C writer (:func:`csv_rows` uses that one when it is built).
 
     ``bytes % values`` rather than ``str % values``: the same C formatter, whose digits the
     bytes formatting copies straight into its buffer instead of building a string object per
@@ -62,6 +75,15 @@ def csv_rows(values: np.ndarray) -> bytes:
             text = text.replace(b"nan\n", line_nan)
         parts.append(text.replace(b"nan", b""))
     return b"".join(parts)
+
+
+def csv_rows(values: np.ndarray) -> bytes:
+    """The lines of :func:`csv_text` below its header (ASCII bytes of a 2-D float64 array):
+    by the C writer ``harness.outputs._csvrows`` when it is built and
+    ``AAPF_PURE_CSV`` is not set, else by :func:`csv_rows_pure`; the same bytes either way."""
+    if _csvrows is None:
+        return csv_rows_pure(values)
+    return _csvrows.rows(np.ascontiguousarray(values, dtype=np.float64))
 
 
 def _float_values(columns: Sequence[str], values) -> np.ndarray:
