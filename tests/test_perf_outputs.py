@@ -123,8 +123,8 @@ def test_background_figures_are_the_png_bytes_of_in_process_drawing(tmp_path):
 def test_the_plotting_process_lean_import_draws_the_bytes_of_the_full_one(tmp_path):
     """The plotting process's import (no generated ``set()`` signatures and docstrings, no 3-D
     axes, no fontTools, no docstring substitutions; ticks copied from the first, the text's font metrics, font files and
-    each glyph's size set once: harness/outputs/mpl_ticks.py and
-    mpl_text.py), in a fresh interpreter, draws the PNGs a full import draws in another
+    each glyph's size set once, the font scores remembered: harness/outputs/mpl_ticks.py,
+    mpl_text.py and mpl_fonts.py), in a fresh interpreter, draws the PNGs a full import draws in another
     fresh interpreter (not in this test process, whose matplotlib state earlier tests of the
     same worker may have moved)."""
     scenario = ROOT / "scenarios" / "lateral.yaml"

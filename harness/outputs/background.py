@@ -92,7 +92,8 @@ def _import_plots() -> ModuleType:
       stand-in imports them if they are ever read;
 
     and every axis's ticks after its first are copies of the first (:mod:`harness.outputs.mpl_ticks`),
-    the text drawn without repeating its font's metrics and sizes (:mod:`harness.outputs.mpl_text`).
+    the text drawn without repeating its font's metrics and sizes (:mod:`harness.outputs.mpl_text`),
+    the fonts matched with their pure scores remembered (:mod:`harness.outputs.mpl_fonts`).
 
     The stand-ins leave ``sys.modules`` once the import is done, so a later import is real."""
     import matplotlib._docstring
@@ -116,10 +117,11 @@ def _import_plots() -> ModuleType:
         for name, module in stand_ins.items():
             if sys.modules.get(name) is module:
                 del sys.modules[name]
-    from harness.outputs import mpl_text, mpl_ticks
+    from harness.outputs import mpl_fonts, mpl_text, mpl_ticks
 
     mpl_ticks.install()
     mpl_text.install()
+    mpl_fonts.install()
     return plots
 
 
