@@ -38,7 +38,9 @@ def _streamed(scenario, path: Path, progress=None):
     {"divergence": {"stall_airspeed_mps": 25, "stall_time_s": 7.3}},
     {"controller": {"type": "linear_pid"}},  # another controller, other term columns
 ], ids=["whole", "two-rows", "diverged", "baseline"])
-def test_the_streamed_csv_is_the_csv_written_after_the_run(tmp_path, changes):
+@pytest.mark.parametrize("min_rows", [1, 100, stream._MIN_ROWS], ids=["per-notice", "blocks", "default"])
+def test_the_streamed_csv_is_the_csv_written_after_the_run(tmp_path, monkeypatch, changes, min_rows):
+    monkeypatch.setattr(stream, "_MIN_ROWS", min_rows)  # the forked writer inherits it
     spec = {**BASE, **changes}
     if "controller" in changes:
         spec["controller"] = changes["controller"]

@@ -7,7 +7,8 @@ flight. None of it has to wait for the end, so :class:`CsvStream` is the loop's
 and forks a writer; the loop packs its rows there and says now and then how many are
 complete (a few bytes on a pipe: it never waits for the writer); the writer turns the
 complete rows into time-series rows (the loop's own ``table``), formats them with
-:func:`harness.outputs.files.csv_rows` and appends them to the file. At the end the file
+:func:`harness.outputs.files.csv_rows` and appends them to the file, a thousand rows or more
+at a time (the conversion's numpy calls cost the same for a few rows as for many). At the end the file
 is complete a moment after the last row, and the parent only waits for that moment.
 
 The bytes are those of :func:`harness.outputs.files.timeseries_to_csv` on ``RunResult.data``:
@@ -31,6 +32,7 @@ import numpy as np
 from harness.outputs import files  # imported here, before any fork: the writer imports nothing
 
 _COUNT = struct.Struct("q")  # rows complete; negative: the final count, the run is over
+_MIN_ROWS = 1024  # rows per write but the last: each write converts and formats its rows anew
 
 
 def available() -> bool:
@@ -147,7 +149,7 @@ def _writer(fd: int, buf: mmap.mmap, width: int, columns: Sequence[str],
                 continue
             last = counts[-1]
             ready = -last if last < 0 else last
-            if ready > done:
+            if ready - done >= _MIN_ROWS or (last < 0 and ready > done):
                 f.write(files.csv_rows(table(log[done:ready], done)))
                 done = ready
             if last < 0:
