@@ -122,8 +122,9 @@ def test_background_figures_are_the_png_bytes_of_in_process_drawing(tmp_path):
 
 def test_the_plotting_process_lean_import_draws_the_bytes_of_the_full_one(tmp_path):
     """The plotting process's import (no generated ``set()`` signatures and docstrings, no 3-D
-    axes, no fontTools, no docstring substitutions; ticks copied from the first, the text's font metrics, font files and
-    each glyph's size set once, the font scores remembered: harness/outputs/mpl_ticks.py,
+    axes, no fontTools, no Pillow, no docstring substitutions; ticks copied from the first, the
+    text's font metrics, font files and each glyph's size set once, the font scores
+    remembered: harness/outputs/mpl_ticks.py,
     mpl_text.py and mpl_fonts.py), in a fresh interpreter, draws the PNGs a full import draws in another
     fresh interpreter (not in this test process, whose matplotlib state earlier tests of the
     same worker may have moved)."""
@@ -142,16 +143,20 @@ def test_the_plotting_process_lean_import_draws_the_bytes_of_the_full_one(tmp_pa
             f"print(sorted(plots.write_plots(res, Path({str(tmp_path / folder)!r}))))\n"
             "import sys\n"
             "print(hasattr(Line2D.set, '__signature__'), 'mpl_toolkits.mplot3d' in sys.modules,"
-            " 'fontTools.agl' in sys.modules)\n"
+            " 'fontTools.agl' in sys.modules, 'PIL.Image' in sys.modules)\n"
             "from matplotlib.dviread import fontTools\n"  # the stand-in imports the real module when read
             "print(fontTools.agl.toUnicode('A'), 'fontTools.agl' in sys.modules)\n"
+            "import matplotlib.colors, matplotlib.image\n"  # and Pillow's, when read or called
+            "print(matplotlib.image.PIL.Image.fromarray(__import__('numpy').zeros((2, 2), 'uint8')).size,"
+            " type(matplotlib.colors.PngInfo()).__name__, 'PIL.Image' in sys.modules)\n"
         )
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
         return out.stdout
 
     figures = "['errors', 'field', 'track']"
-    assert draw(True, "lean").strip().splitlines()[-3:] == [figures, "False False False", "A True"]
-    assert draw(False, "full").strip().splitlines()[-3:] == [figures, "True True True", "A True"]
+    pil = "(2, 2) PngInfo True"
+    assert draw(True, "lean").strip().splitlines()[-4:] == [figures, "False False False False", "A True", pil]
+    assert draw(False, "full").strip().splitlines()[-4:] == [figures, "True True True True", "A True", pil]
     for name in ("errors", "field", "track"):
         lean, full = (tmp_path / "lean" / f"{name}.png"), (tmp_path / "full" / f"{name}.png")
         assert lean.read_bytes() == full.read_bytes(), name

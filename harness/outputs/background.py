@@ -75,6 +75,18 @@ class _Deferred(ModuleType):
         return getattr(importlib.import_module(self.__name__), attr)
 
 
+def _deferred_callable(module: str, name: str):
+    """A stand-in for ``module.name`` that a module binds at import and may call later: the
+    real module is imported on the first call."""
+
+    def call(*args, **kwargs):
+        import importlib
+
+        return getattr(importlib.import_module(module), name)(*args, **kwargs)
+
+    return call
+
+
 def _import_plots() -> ModuleType:
     """:mod:`harness.outputs.plots` imported for drawing only, without what a process that
     only saves PNGs never reads (the figures are the same bytes: a test):
@@ -90,28 +102,36 @@ def _import_plots() -> ModuleType:
       when it can import them;
     - fontTools' glyph-name tables, which ``matplotlib.dviread`` imports for TeX fonts: a
       stand-in imports them if they are ever read;
+    - Pillow, which ``matplotlib.image``, ``colors`` and ``backend_agg`` import for images,
+      notebooks' colormap previews and JPEG or AVIF output (the PNGs are written without
+      it, :mod:`harness.outputs.png`): stand-ins import it if it is ever read;
 
     and every axis's ticks after its first are copies of the first (:mod:`harness.outputs.mpl_ticks`),
     the text drawn without repeating its font's metrics and sizes (:mod:`harness.outputs.mpl_text`),
     the fonts matched with their pure scores remembered (:mod:`harness.outputs.mpl_fonts`).
 
     The stand-ins leave ``sys.modules`` once the import is done, so a later import is real."""
-    import matplotlib._docstring
-
-    matplotlib._docstring.Substitution.__call__ = lambda self, func: func  # type: ignore[method-assign]
-    matplotlib._docstring._ArtistPropertiesSubstitution.__call__ = lambda self, obj: obj  # type: ignore[method-assign]
-    import matplotlib.artist
-
-    matplotlib.artist.kwdoc = lambda artist: ""  # its only use is docstring text
-    matplotlib.artist.Artist._update_set_signature_and_docstring = classmethod(lambda cls: None)  # type: ignore[attr-defined]
     no_3d = ModuleType("mpl_toolkits.mplot3d")
     no_3d.Axes3D = None  # type: ignore[attr-defined]  # matplotlib.projections: "the 3D projection is not available"
     font_tools, agl = _Deferred("fontTools"), _Deferred("fontTools.agl")
     font_tools.agl = agl  # type: ignore[attr-defined]
-    stand_ins = {"mpl_toolkits.mplot3d": no_3d, "fontTools": font_tools, "fontTools.agl": agl}
+    pil, pil_image, pil_png, pil_features = (_Deferred(f"PIL{n}")
+                                             for n in ("", ".Image", ".PngImagePlugin", ".features"))
+    pil.Image, pil.PngImagePlugin, pil.features = pil_image, pil_png, pil_features  # type: ignore[attr-defined]
+    pil_png.PngInfo = _deferred_callable("PIL.PngImagePlugin", "PngInfo")  # type: ignore[attr-defined]  # colors reads it
+    stand_ins = {"mpl_toolkits.mplot3d": no_3d, "fontTools": font_tools, "fontTools.agl": agl, "PIL": pil,
+                 "PIL.Image": pil_image, "PIL.PngImagePlugin": pil_png, "PIL.features": pil_features}
     stand_ins = {name: module for name, module in stand_ins.items() if name not in sys.modules}
-    sys.modules.update(stand_ins)
+    sys.modules.update(stand_ins)  # before matplotlib's first module: its colors import Pillow
     try:
+        import matplotlib._docstring
+
+        matplotlib._docstring.Substitution.__call__ = lambda self, func: func  # type: ignore[method-assign]
+        matplotlib._docstring._ArtistPropertiesSubstitution.__call__ = lambda self, obj: obj  # type: ignore[method-assign]
+        import matplotlib.artist
+
+        matplotlib.artist.kwdoc = lambda artist: ""  # its only use is docstring text
+        matplotlib.artist.Artist._update_set_signature_and_docstring = classmethod(lambda cls: None)  # type: ignore[attr-defined]
         from harness.outputs import plots
     finally:
         for name, module in stand_ins.items():
