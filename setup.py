@@ -21,6 +21,9 @@ EXTENSIONS = [
         optional=True,
     ),
     # --- end of the loop's fused update ---
+    # --- harness.outputs._csvrows: the CSV rows' "%.9g" (harness/outputs/files.py) ---------
+    Extension("harness.outputs._csvrows", ["harness/outputs/_csvrows.c"], optional=True),
+    # --- end of harness.outputs._csvrows ----------------------------------------------------
 ]
 
 setup(ext_modules=EXTENSIONS)

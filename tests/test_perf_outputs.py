@@ -64,6 +64,9 @@ def test_csv_of_a_run_is_the_bytes_pandas_writes_and_blocks_do_not_matter(tmp_pa
     monkeypatch.setattr(files, "_BLOCK_ROWS", 7)  # rows split over many % operations
     timeseries_to_csv(res.timeseries, tmp_path / "b.csv")  # the DataFrame path
     assert (tmp_path / "b.csv").read_bytes() == ref
+    monkeypatch.setattr(files, "_csvrows", None)  # the pure writer, whether or not the C one is built
+    timeseries_to_csv(res.timeseries, tmp_path / "c.csv")
+    assert (tmp_path / "c.csv").read_bytes() == ref
 
 
 def test_a_frame_that_is_not_all_float_goes_through_pandas(tmp_path):
@@ -119,9 +122,10 @@ def test_background_figures_are_the_png_bytes_of_in_process_drawing(tmp_path):
 
 def test_the_plotting_process_lean_import_draws_the_bytes_of_the_full_one(tmp_path):
     """The plotting process's import (no generated ``set()`` signatures and docstrings, no 3-D
-    axes, no fontTools, no docstring substitutions; ticks copied from the first, the text's font metrics, font files and
-    each glyph's size set once: harness/outputs/mpl_ticks.py and
-    mpl_text.py), in a fresh interpreter, draws the PNGs a full import draws in another
+    axes, no fontTools, no Pillow, no docstring substitutions; ticks copied from the first, the
+    text's font metrics, font files and each glyph's size set once, the font scores
+    remembered: harness/outputs/mpl_ticks.py,
+    mpl_text.py and mpl_fonts.py), in a fresh interpreter, draws the PNGs a full import draws in another
     fresh interpreter (not in this test process, whose matplotlib state earlier tests of the
     same worker may have moved)."""
     scenario = ROOT / "scenarios" / "lateral.yaml"
@@ -139,16 +143,20 @@ def test_the_plotting_process_lean_import_draws_the_bytes_of_the_full_one(tmp_pa
             f"print(sorted(plots.write_plots(res, Path({str(tmp_path / folder)!r}))))\n"
             "import sys\n"
             "print(hasattr(Line2D.set, '__signature__'), 'mpl_toolkits.mplot3d' in sys.modules,"
-            " 'fontTools.agl' in sys.modules)\n"
+            " 'fontTools.agl' in sys.modules, 'PIL.Image' in sys.modules)\n"
             "from matplotlib.dviread import fontTools\n"  # the stand-in imports the real module when read
             "print(fontTools.agl.toUnicode('A'), 'fontTools.agl' in sys.modules)\n"
+            "import matplotlib.colors, matplotlib.image\n"  # and Pillow's, when read or called
+            "print(matplotlib.image.PIL.Image.fromarray(__import__('numpy').zeros((2, 2), 'uint8')).size,"
+            " type(matplotlib.colors.PngInfo()).__name__, 'PIL.Image' in sys.modules)\n"
         )
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
         return out.stdout
 
     figures = "['errors', 'field', 'track']"
-    assert draw(True, "lean").strip().splitlines()[-3:] == [figures, "False False False", "A True"]
-    assert draw(False, "full").strip().splitlines()[-3:] == [figures, "True True True", "A True"]
+    pil = "(2, 2) PngInfo True"
+    assert draw(True, "lean").strip().splitlines()[-4:] == [figures, "False False False False", "A True", pil]
+    assert draw(False, "full").strip().splitlines()[-4:] == [figures, "True True True True", "A True", pil]
     for name in ("errors", "field", "track"):
         lean, full = (tmp_path / "lean" / f"{name}.png"), (tmp_path / "full" / f"{name}.png")
         assert lean.read_bytes() == full.read_bytes(), name
