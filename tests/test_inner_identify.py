@@ -116,12 +116,13 @@ def test_a_diverged_experiment_is_reported_not_fitted():
         ii.fit_roll(rec)
 
 
-def _clipped_surface(slope_rad: float, clip: float):
-    """A lagless surface: the command clipped at +-``clip``, then scaled by ``slope_rad``."""
+def _clipped_surface(slope_rad: float, clip: float, trim: float = 0.0):
+    """A lagless surface: the command (an increment over ``trim``) and the trim summed, clipped at
+    +-``clip``, then scaled by ``slope_rad``."""
     def record(schedule, seconds: float) -> dict[str, np.ndarray]:
         n = int(round(seconds / DT)) + 1
         u = np.array([0.0] + [schedule(k * DT) for k in range(n - 1)])
-        return _rec(n, u=u, rudder_rad=slope_rad * np.clip(u, -clip, clip))
+        return _rec(n, u=u, rudder_rad=slope_rad * np.clip(trim + u, -clip, clip))
     return record
 
 
@@ -133,6 +134,17 @@ def test_a_clip_before_the_scale_is_the_surfaces_stop():
     stop = ii.surface_stop(record, "rudder_rad", act)
     assert stop == pytest.approx(0.1225)
     assert ii.Actuator(act.full_rad, act.tau_s, stop).authority_rad == pytest.approx(0.1225)
+
+
+def test_a_trimmed_surface_short_of_full_travel_by_its_trim_has_no_stop():
+    # the L410's elevator: trimmed at -0.6 of full command, the sum clipped at +-1: a unit more
+    # reaches 0.4 of the slope (0.14 rad), all the travel the trim leaves, not a stop
+    record = _clipped_surface(0.35, 1.0, trim=-0.6)
+    act, _ = ii.identify_actuator(record, "rudder_rad", "rudder")
+    assert ii.surface_stop(record, "rudder_rad", act) == math.inf
+    # the same trim with a clip at 0.3 before the scale: a stop at 0.105 rad
+    clipped = _clipped_surface(0.35, 0.3, trim=-0.6)
+    assert ii.surface_stop(clipped, "rudder_rad", act) == pytest.approx(0.105)
 
 
 def test_a_surface_that_reaches_its_slopes_deflection_has_no_stop():
