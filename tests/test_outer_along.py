@@ -83,3 +83,38 @@ def test_tune_notes_the_along_track_axis_behind_a_slow_speed_loop(monkeypatch, c
     plant = AirspeedPlant(a_v=fast["a_v"], b_v=fast["b_v"], engine_tau_s=fast["engine_tau_s"], r2=0.99)
     assert _note(monkeypatch, capsys, plant, fast["speed_pi"]) == ""
     assert _note(monkeypatch, capsys, None, fast["speed_pi"]) == ""
+
+
+def _outer_flights(monkeypatch, plant, pid) -> list[tuple]:
+    """The experiment's flights `tune` makes on a stub model (crosswind errors from the Camel's)."""
+    from harness.autopilot import outer_tune
+    from harness.cli import aircraft_tune
+    from harness.config import outer_scaling
+    from harness.core import aircraft
+
+    flown: list[tuple] = []
+
+    def fly(name, s, kd_y=None, s_y=None):
+        flown.append((s, kd_y, s_y))
+        rms = {2.821: 5.78, 2.257: 5.02}.get(s if s_y is None else s_y, 9.0) * (1.0 if kd_y in (None, 1.0) else 2.0)
+        return outer_tune.Rung(s if s_y is None else s_y, "tracking", rms)
+
+    monkeypatch.setattr(outer_scaling, "heading_tau_s", lambda name, tuning: 5.29)
+    monkeypatch.setattr(aircraft_tune, "fly_experiment", fly)
+    monkeypatch.setattr(aircraft, "replace_section", lambda name, key, text: f"aircraft/{name}")
+    monkeypatch.setattr(outer_tune, "measure", lambda name, s, flight: (flight(name, 2.821), []))
+    assert aircraft_tune._tune_outer_loop("s_test", _Tuning(plant, pid)) == 0
+    return flown
+
+
+def test_the_lateral_axis_is_measured_alone_only_behind_a_slow_speed_loop(monkeypatch, capsys):
+    from harness.autopilot.inner_identify import AirspeedPlant
+
+    slow = AirspeedPlant(a_v=0.117, b_v=2.76, engine_tau_s=7.85, r2=0.99)
+    lateral = [f for f in _outer_flights(monkeypatch, slow, CAMEL["speed_pi"]) if f[2] is not None]
+    assert lateral == [(2.821, 1.0, 2.257), (2.821, 1.0, 1.805)]
+    assert "the lateral axis at time scale 2.257" in capsys.readouterr().out
+    fast = fast_speed_loop()
+    plant = AirspeedPlant(a_v=fast["a_v"], b_v=fast["b_v"], engine_tau_s=fast["engine_tau_s"], r2=0.99)
+    assert all(f[2] is None for f in _outer_flights(monkeypatch, plant, fast["speed_pi"]))
+    assert "lateral axis" not in capsys.readouterr().out

@@ -105,3 +105,36 @@ def test_the_lateral_damping_is_kept_while_it_lowers_the_error():
     block = ot.outer_loop_block(R(2.0, 3.0), [R(2.0, 3.0)], 2.4, (kd, best, ladders))
     assert "  linear_pid:\n    kd_y: 2\n    time_scale_y: 1.6\n" in block
     assert "linear_pid" not in ot.outer_loop_block(R(2.0, 3.0), [R(2.0, 3.0)], 2.4, (1.0, R(2.0, 3.0), []))
+
+
+def test_the_lateral_time_scale_is_kept_while_it_lowers_the_error_by_five_percent():
+    flown: list[float] = []
+
+    def flight(name: str, s_y: float) -> ot.Rung:  # best at 2.257 (the Camel's), worse beyond
+        flown.append(s_y)
+        return R(s_y, {2.257: 5.02, 1.805: 5.33}.get(s_y, 9.0))
+
+    best, rungs = ot.measure_lateral("x", R(2.821, 5.78), flight)
+    assert best.time_scale == 2.257 and flown == [2.257, 1.805]  # 1.805 worse: stop there
+    block = ot.outer_loop_block(R(2.821, 5.78), [R(2.821, 5.78)], 5.29, (1.0, R(2.821, 5.78), []), (best, rungs))
+    assert "  linear_pid:\n    kd_y: 1\n    time_scale_y: 2.257\n" in block
+    assert "s_y = 2.257 5.02 m, 1.805 5.33 m" in block
+    # a rung that lowers the error by less than 5 % is not kept, nor one that does not track
+    assert ot.measure_lateral("x", R(2.821, 5.2), flight)[0].time_scale == 2.821
+    assert ot.measure_lateral("x", R(2.821, 5.78), lambda n, s: R(s, 1.0, "limit_cycle"))[0].time_scale == 2.821
+    unchanged = ot.measure_lateral("x", R(2.821, 5.2), flight)
+    assert "linear_pid" not in ot.outer_loop_block(R(2.821, 5.2), [R(2.821, 5.2)], 5.29, (1.0, R(2.821, 5.2), []),
+                                                   unchanged)
+    assert ot.measure_lateral("x", R(1.0, 5.0), flight) == (R(1.0, 5.0), [])  # nothing faster than 1
+
+
+def test_the_experiment_flies_the_lateral_gains_at_their_own_scale():
+    from harness.controllers.registry import controller_spec
+
+    spec = controller_spec("linear_pid")
+    defaults = {k: spec.config.model_fields[k].default for k in spec.time_powers}
+    doc = ot.experiment("zagi", 2.0, defaults, spec.time_powers, {"kd_y": 1.0}, time_scale_y=1.6)
+    c = doc["controller"]
+    assert c["kp_y"] == pytest.approx(defaults["kp_y"] / 1.6) and c["kp_x"] == pytest.approx(defaults["kp_x"] / 2.0)
+    assert ot.experiment("zagi", 2.0, defaults, spec.time_powers)["controller"]["kp_y"] == pytest.approx(
+        defaults["kp_y"] / 2.0)

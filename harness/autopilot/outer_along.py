@@ -53,10 +53,15 @@ def along_track_margins(a_v: float, b_v: float, engine_tau_s: float, speed_pi: l
                                        ki_x_per_s2 / time_scale ** 2, kd_x))
 
 
+def along_track_limits(m: ld.Margins) -> bool:
+    """Whether the axis's phase margin is below :data:`MIN_PHASE_DEG` (or its closed loop unstable):
+    the speed loop, not the heading hold, then limits the outer loop's common time scale."""
+    return not (m.closed_loop_stable and math.isfinite(m.phase_margin_deg) and m.phase_margin_deg >= MIN_PHASE_DEG)
+
+
 def along_track_note(m: ld.Margins, time_scale: float) -> str | None:
-    """The note ``tune`` prints where the axis's phase margin is below :data:`MIN_PHASE_DEG` (or
-    its closed loop unstable), else None."""
-    if m.closed_loop_stable and math.isfinite(m.phase_margin_deg) and m.phase_margin_deg >= MIN_PHASE_DEG:
+    """The note ``tune`` prints where :func:`along_track_limits`, else None."""
+    if not along_track_limits(m):
         return None
     period = f", an oscillation of about {2.0 * math.pi / m.crossover_radps:.3g} s" if m.crossover_radps > 0 else ""
     state = "" if m.closed_loop_stable else ", its closed loop unstable"

@@ -22,6 +22,13 @@ limit cycle (lateral case, 737: 3.08 m RMS at kd_y 1, s 1.77; 1.55 m at kd_y 2, 
 written as ``outer_loop.linear_pid`` and flown by the linear PID's lateral axis only (the
 experiment does not move the along-track error: T37 at s 1 limit-cycled along track in the
 lateral case); its other axes and the other controllers fly ``time_scale``, measured at kd_y 1.
+
+Behind a slow airspeed loop (:mod:`harness.autopilot.outer_along`: the along-track axis's phase
+margin below its threshold) the common time scale is held by the along-track axis: faster, it
+oscillates along track with the throttle between its stops. There the lateral axis's own time
+scale is measured too (:func:`measure_lateral`): its gains alone flown faster, a rung at a time
+from the scale chosen with its kd_y, while the error falls by 5 % (Camel, rotary engine, speed
+loop 0.111 rad/s: 5.78 m at 2.821, 5.02 m with the lateral axis at 2.257, 5.33 m at 1.806).
 """
 
 from __future__ import annotations
@@ -81,13 +88,16 @@ def choose(rungs: Sequence[Rung]) -> Rung | None:
 
 
 def experiment(name: str, time_scale: float, defaults: Mapping[str, float], powers: Mapping[str, int],
-               extra: Mapping[str, float] | None = None) -> dict[str, Any]:
+               extra: Mapping[str, float] | None = None, time_scale_y: float | None = None) -> dict[str, Any]:
     """The experiment's scenario document on aircraft ``name`` at the outer loop's ``time_scale``:
     the point flies straight and level at the cruise (``speeds: adapt``), the aircraft starts 10 m
     to its right, a crosswind of :data:`GUST_MPS` from the right sets in at 20 s and reverses at
     40 s; the linear PID with its ``defaults`` gains times ``s**n`` (``powers``: rule 1's), the RMS
-    error from 10 s; ``extra``: gains flown as given (``kd_y``)."""
-    gains = {k: float(f"{defaults[k] * time_scale ** n:.6g}") for k, n in powers.items()} | dict(extra or {})
+    error from 10 s; ``extra``: gains flown as given (``kd_y``); ``time_scale_y``: the lateral
+    gains' (``*_y``) own time scale, else ``time_scale``."""
+    s_y = time_scale if time_scale_y is None else time_scale_y
+    gains = {k: float(f"{defaults[k] * (s_y if k.endswith('_y') else time_scale) ** n:.6g}")
+             for k, n in powers.items()} | dict(extra or {})
     return {
         "name": "outer-loop-time-scale", "description": f"{name}: the outer loop at s = {time_scale:g}",
         "aircraft": name, "duration_s": EXPERIMENT_DURATION_S, "sim_rate_hz": 120, "controller_rate_hz": 40,
@@ -132,6 +142,20 @@ def measure_damping(name: str, start: Rung, flight: Callable[[str, float, float]
     return best_kd, best, flown
 
 
+def measure_lateral(name: str, start: Rung, flight: Callable[[str, float], Rung]) -> tuple[Rung, list[Rung]]:
+    """``(chosen, rungs flown)``: the lateral axis's own time scale, ``flight(name, s_y)`` flying
+    the lateral gains at ``s_y`` and the others at ``start``'s scale; from ``start`` (the rung
+    chosen with the kd_y flown) down by :data:`LADDER_RATIO` to 1, each kept while it tracks and
+    its error is at most :data:`IMPROVEMENT` times the one kept before; ``start`` where none is."""
+    best, rungs = start, []
+    for s_y in ladder(start.time_scale)[1:]:
+        rungs.append(flight(name, s_y))
+        if not rungs[-1].tracks or rungs[-1].rms_3d_m > IMPROVEMENT * best.rms_3d_m:
+            break
+        best = rungs[-1]
+    return best, rungs
+
+
 def _at(flight: Callable[[str, float, float], Rung], kd_y: float, name: str, s: float) -> Rung:
     return flight(name, s, kd_y)
 
@@ -141,15 +165,21 @@ def _flown(rungs: Sequence[Rung]) -> str:
 
 
 def outer_loop_block(chosen: Rung, rungs: Sequence[Rung], heading_tau_s: float,
-                     damping: tuple[float, Rung, Sequence[tuple[float, Sequence[Rung]]]] | None = None) -> str:
+                     damping: tuple[float, Rung, Sequence[tuple[float, Sequence[Rung]]]] | None = None,
+                     lateral: tuple[Rung, Sequence[Rung]] | None = None) -> str:
     """The declaration's ``outer_loop:`` section (with ``linear_pid:`` where ``damping``, the
-    result of :func:`measure_damping`, chose a kd_y other than 1)."""
+    result of :func:`measure_damping`, chose a kd_y other than 1, or ``lateral``, the result of
+    :func:`measure_lateral` from its rung, a lateral time scale of its own)."""
     flown = _flown(rungs)
     lp = ""
-    if damping is not None and damping[0] != 1.0:
-        kd, best, ladders = damping
+    kd, best, ladders = damping if damping is not None else (1.0, chosen, [])
+    s_y = lateral[0].time_scale if lateral is not None else best.time_scale
+    if kd != 1.0 or s_y != chosen.time_scale:
         tried = "; ".join(f"kd_y {k:g}: s = {_flown(r)}" for k, r in ladders)
-        lp = (f"  linear_pid:\n    kd_y: {kd:g}\n    time_scale_y: {best.time_scale:g}\n"
+        if lateral is not None and lateral[1]:
+            tried += ("; " if tried else "") + (f"the lateral axis alone from s {best.time_scale:g}: "
+                                                f"s_y = {_flown(lateral[1])}")
+        lp = (f"  linear_pid:\n    kd_y: {kd:g}\n    time_scale_y: {s_y:g}\n"
               f"    found_by: \"the same experiment with {tried}\"\n")
     return ("outer_loop:   # written by `aapf-aircraft tune` (harness/autopilot/outer_tune.py): measure again, "
             "do not edit\n"

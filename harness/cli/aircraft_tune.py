@@ -192,15 +192,16 @@ def cmd_tune(args: argparse.Namespace) -> int:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return EXIT_FAILED
     print(f"wrote autopilot.settings into {path}")
-    rc = _tune_outer_loop(args.name)
+    rc = _tune_outer_loop(args.name, t)
     _along_track_note(args.name, t)
     return rc
 
 
-def fly_experiment(name: str, time_scale: float, kd_y: float | None = None):
+def fly_experiment(name: str, time_scale: float, kd_y: float | None = None, time_scale_y: float | None = None):
     """One flight of the outer loop's experiment (:func:`harness.autopilot.outer_tune.experiment`)
-    at ``time_scale`` (and the linear PID's ``kd_y`` where given), its gains given so rule 1 leaves
-    them as they are: an ``outer_tune.Rung``."""
+    at ``time_scale`` (and the linear PID's ``kd_y``, its lateral gains' ``time_scale_y`` where
+    given), its gains given so rule 1 leaves them as they are: an ``outer_tune.Rung`` named by the
+    lateral axis's scale."""
     from harness import api
     from harness.autopilot import outer_tune
     from harness.config import apply_overrides, scenario_from_dict
@@ -209,17 +210,20 @@ def fly_experiment(name: str, time_scale: float, kd_y: float | None = None):
     spec = controller_spec("linear_pid")
     defaults = {k: spec.config.model_fields[k].default for k in spec.time_powers}
     doc = outer_tune.experiment(name, time_scale, defaults, spec.time_powers,
-                                {"kd_y": kd_y} if kd_y is not None else None)
+                                {"kd_y": kd_y} if kd_y is not None else None, time_scale_y)
     gains = [(f"controller.{k}", v) for k, v in doc["controller"].items() if k != "type"]
     summary = api.run(scenario_from_dict(apply_overrides(doc, gains, notes=[]))).summary
     rms = summary.get("rms_error_3d_m")
-    return outer_tune.Rung(time_scale, str(summary.get("regime") or summary.get("status") or ""),
+    named = time_scale if time_scale_y is None else time_scale_y
+    return outer_tune.Rung(named, str(summary.get("regime") or summary.get("status") or ""),
                            float(rms) if isinstance(rms, (int, float)) else math.nan)
 
 
-def _tune_outer_loop(name: str) -> int:
+def _tune_outer_loop(name: str, t) -> int:
     """The outer loop's time scale measured with the inner loops just written
-    (:mod:`harness.autopilot.outer_tune`), written as ``outer_loop:``; none tracking leaves rule 1's."""
+    (:mod:`harness.autopilot.outer_tune`), written as ``outer_loop:``; none tracking leaves rule 1's.
+    Where the along-track axis has too little margin around the airspeed loop ``t`` tuned
+    (:func:`_along_track_margins`), the lateral axis's own time scale is measured too."""
     from harness.autopilot import outer_tune
     from harness.config.outer_scaling import heading_tau_s, time_scale
     from harness.core.aircraft import AircraftError, replace_section
@@ -230,6 +234,11 @@ def _tune_outer_loop(name: str) -> int:
     try:
         chosen, rungs = outer_tune.measure(name, time_scale(tau), fly_experiment)
         damping = outer_tune.measure_damping(name, chosen, fly_experiment) if chosen is not None else None
+        lateral = None
+        if chosen is not None and damping is not None and _along_track_limits(t, chosen.time_scale):
+            kd, s = damping[0], chosen.time_scale
+            lateral = outer_tune.measure_lateral(
+                name, damping[1], lambda n, s_y: fly_experiment(n, s, kd, s_y))
     except Exception as err:  # a flight that fails its trim or its start: rule 1 stays
         print(f"{PROG}: tune {name}: note: outer loop not measured ({type(err).__name__}: "
               f"{' '.join(str(err).split())[:200]}); flown at tau / 1.2 s", file=sys.stderr)
@@ -240,7 +249,7 @@ def _tune_outer_loop(name: str) -> int:
               "tau / 1.2 s", file=sys.stderr)
         return 0
     try:
-        path = replace_section(name, "outer_loop", outer_tune.outer_loop_block(chosen, rungs, tau, damping))
+        path = replace_section(name, "outer_loop", outer_tune.outer_loop_block(chosen, rungs, tau, damping, lateral))
     except AircraftError as err:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return EXIT_FAILED
@@ -249,28 +258,51 @@ def _tune_outer_loop(name: str) -> int:
     if damping is not None and damping[0] != 1.0:
         print(f"outer loop, linear PID: kd_y {damping[0]:g} at time scale {damping[1].time_scale:g} "
               f"({damping[1].rms_3d_m:.3g} m against {chosen.rms_3d_m:.3g} m at kd_y 1)")
+    if lateral is not None and lateral[1]:
+        print(f"outer loop, linear PID: the lateral axis at time scale {lateral[0].time_scale:g} "
+              f"({lateral[0].rms_3d_m:.3g} m; the along-track axis is held by the airspeed loop)")
     print(f"wrote outer_loop into {path}")
     return 0
+
+
+def _along_track_margins(t, time_scale: float):
+    """The margins of the linear PID's along-track axis at ``time_scale`` around the airspeed loop
+    ``t`` just tuned (:mod:`harness.autopilot.outer_along`); None without a tuned airspeed loop."""
+    from harness.autopilot import loop_design as ld
+    from harness.autopilot.outer_along import along_track_margins
+    from harness.backends.properties import GENERIC_AP as GA
+    from harness.controllers.registry import controller_spec
+
+    plant = t.plants.airspeed
+    if plant is None or GA.AIRSPEED_KP.name not in t.settings:
+        return None
+    fields = controller_spec("linear_pid").config.model_fields
+    pi = ld.Pid(kp=t.settings[GA.AIRSPEED_KP.name], kd_s=0.0, ki_per_s=t.settings[GA.AIRSPEED_KI.name])
+    return along_track_margins(plant.loop_a_v, plant.b_v, plant.engine_tau_s, pi, t.plants.dt_s, time_scale,
+                               fields["kp_x"].default, fields["ki_x"].default, fields["kd_x"].default)
+
+
+def _along_track_limits(t, time_scale: float) -> bool:
+    """Whether the along-track axis at ``time_scale`` is below its phase margin around the tuned
+    airspeed loop (:func:`harness.autopilot.outer_along.along_track_limits`)."""
+    from harness.autopilot.outer_along import along_track_limits
+
+    m = _along_track_margins(t, time_scale)
+    return m is not None and along_track_limits(m)
 
 
 def _along_track_note(name: str, t) -> None:
     """A note where the linear PID's along-track axis, at the time scale the outer loop flies, has
     little phase margin around the airspeed loop just tuned (:mod:`harness.autopilot.outer_along`)."""
-    from harness.autopilot import loop_design as ld
-    from harness.autopilot.outer_along import along_track_margins, along_track_note
-    from harness.backends.properties import GENERIC_AP as GA
+    from harness.autopilot.outer_along import along_track_note
     from harness.config.outer_scaling import flown_time_scale, heading_tau_s
-    from harness.controllers.registry import controller_spec
 
-    plant, tau = t.plants.airspeed, heading_tau_s(name, {})
-    if plant is None or tau is None or GA.AIRSPEED_KP.name not in t.settings:
+    tau = heading_tau_s(name, {})
+    if tau is None:
         return
-    fields = controller_spec("linear_pid").config.model_fields
-    pi = ld.Pid(kp=t.settings[GA.AIRSPEED_KP.name], kd_s=0.0, ki_per_s=t.settings[GA.AIRSPEED_KI.name])
     s, _ = flown_time_scale(name, tau)
-    m = along_track_margins(plant.loop_a_v, plant.b_v, plant.engine_tau_s, pi, t.plants.dt_s, s,
-                            fields["kp_x"].default, fields["ki_x"].default, fields["kd_x"].default)
-    if (note := along_track_note(m, s)) is not None:
+    m = _along_track_margins(t, s)
+    if m is not None and (note := along_track_note(m, s)) is not None:
         print(f"{PROG}: tune {name}: note: {note}", file=sys.stderr)
 
 

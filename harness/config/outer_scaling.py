@@ -174,7 +174,7 @@ def _damp_linear_pid(data: dict, kd_y: float, given: Sequence[tuple[str, ...]], 
     if _explicit(("controller", "kd_y"), given) or node.get("kd_y", default) != default:
         return False
     node["kd_y"] = kd_y
-    if notes is not None:
+    if notes is not None and kd_y != default:
         notes.append(f"outer loop: kd_y {default:g} -> {kd_y:g}, the lateral velocity gain measured on {aircraft} "
                      "(outer_loop.linear_pid of its declaration)")
     return True
