@@ -85,36 +85,49 @@ def test_tune_notes_the_along_track_axis_behind_a_slow_speed_loop(monkeypatch, c
     assert _note(monkeypatch, capsys, None, fast["speed_pi"]) == ""
 
 
-def _outer_flights(monkeypatch, plant, pid) -> list[tuple]:
-    """The experiment's flights `tune` makes on a stub model (crosswind errors from the Camel's)."""
+
+def _outer_flights(monkeypatch, plant, pid) -> tuple[list[tuple], str]:
+    """The experiment's flights `tune` makes on a stub model (errors from the Camel's) and the
+    outer_loop block it writes."""
     from harness.autopilot import outer_tune
     from harness.cli import aircraft_tune
     from harness.config import outer_scaling
     from harness.core import aircraft
 
     flown: list[tuple] = []
+    written: list[str] = []
 
-    def fly(name, s, kd_y=None, s_y=None):
-        flown.append((s, kd_y, s_y))
-        rms = {2.821: 5.78, 2.257: 5.02}.get(s if s_y is None else s_y, 9.0) * (1.0 if kd_y in (None, 1.0) else 2.0)
+    def fly(name, s, kd_y=None, s_y=None, kd_x=None, along_track_m=0.0):
+        flown.append((s, kd_y, s_y, kd_x, along_track_m))
+        if kd_x is not None:
+            rms = {4.0: 8.41, 5.0: 6.5, 6.25: 5.54, 7.81: 5.81}.get(kd_x, 9.0)
+        else:
+            rms = {2.821: 5.78, 2.257: 5.02}.get(s if s_y is None else s_y, 9.0) * (1.0 if kd_y in (None, 1.0) else 2.0)
         return outer_tune.Rung(s if s_y is None else s_y, "tracking", rms)
 
     monkeypatch.setattr(outer_scaling, "heading_tau_s", lambda name, tuning: 5.29)
     monkeypatch.setattr(aircraft_tune, "fly_experiment", fly)
-    monkeypatch.setattr(aircraft, "replace_section", lambda name, key, text: f"aircraft/{name}")
+    monkeypatch.setattr(aircraft, "replace_section", lambda name, key, text: written.append(text) or f"aircraft/{name}")
     monkeypatch.setattr(outer_tune, "measure", lambda name, s, flight: (flight(name, 2.821), []))
     assert aircraft_tune._tune_outer_loop("s_test", _Tuning(plant, pid)) == 0
-    return flown
+    return flown, written[0]
 
 
-def test_the_lateral_axis_is_measured_alone_only_behind_a_slow_speed_loop(monkeypatch, capsys):
+def test_the_lateral_axis_and_kd_x_are_measured_only_behind_a_slow_speed_loop(monkeypatch, capsys):
     from harness.autopilot.inner_identify import AirspeedPlant
 
-    slow = AirspeedPlant(a_v=0.117, b_v=2.76, engine_tau_s=7.85, r2=0.99)
-    lateral = [f for f in _outer_flights(monkeypatch, slow, CAMEL["speed_pi"]) if f[2] is not None]
-    assert lateral == [(2.821, 1.0, 2.257), (2.821, 1.0, 1.805)]
-    assert "the lateral axis at time scale 2.257" in capsys.readouterr().out
+    slow = AirspeedPlant(a_v=0.092, b_v=2.26, engine_tau_s=5.89, r2=0.99)
+    flown, block = _outer_flights(monkeypatch, slow, ld.Pid(kp=0.0683, kd_s=0.0, ki_per_s=0.0038))
+    assert [f for f in flown if f[2] is not None and f[3] is None] == [(2.821, 1.0, 2.257, None, 0.0),
+                                                                        (2.821, 1.0, 1.805, None, 0.0)]
+    # kd_x from the default up while the model's margin rises, from 20 m behind, at the lateral scale kept
+    assert [f[3] for f in flown if f[3] is not None] == [4.0, 5.0, 6.25, 7.81]
+    assert all(f[2] == 2.257 and f[4] == -20.0 for f in flown if f[3] is not None)
+    assert "    time_scale_y: 2.257\n    kd_x: 6.25\n" in block
+    out = capsys.readouterr().out
+    assert "the lateral axis at time scale 2.257" in out and "kd_x 6.25" in out
     fast = fast_speed_loop()
     plant = AirspeedPlant(a_v=fast["a_v"], b_v=fast["b_v"], engine_tau_s=fast["engine_tau_s"], r2=0.99)
-    assert all(f[2] is None for f in _outer_flights(monkeypatch, plant, fast["speed_pi"]))
+    flown, block = _outer_flights(monkeypatch, plant, fast["speed_pi"])
+    assert all(f[2] is None and f[3] is None for f in flown) and "linear_pid" not in block
     assert "lateral axis" not in capsys.readouterr().out

@@ -178,3 +178,27 @@ def test_the_measured_lateral_damping_is_flown_by_the_linear_pid_only(slow_zagi)
     aapf = {"aircraft": slow_zagi}  # the paper's law flies the time scale measured at kd_y 1
     osc.scale_controller(aapf, [], [])
     assert aapf["controller"]["beta"] == pytest.approx(10.0 / 1.6, rel=1e-5) and "kd_y" not in aapf["controller"]
+
+
+def test_the_measured_speed_feedback_is_flown_by_the_linear_pid_unless_set(slow_zagi):
+    from harness.autopilot import outer_tune as ot
+    from harness.core.aircraft import replace_section
+
+    chosen = ot.Rung(1.6, "tracking", 3.0)
+    speed = (6.25, [(4.0, ot.Rung(1.6, "tracking", 8.4)), (6.25, ot.Rung(1.6, "tracking", 5.5))])
+    replace_section(slow_zagi, "outer_loop", ot.outer_loop_block(chosen, [chosen], 2.4, (1.0, chosen, []), None, speed))
+    assert osc.linear_pid_speed_feedback(slow_zagi, 2.4) == 6.25
+    assert osc.linear_pid_speed_feedback(slow_zagi, 3.0) is None  # another heading hold
+    doc, notes = {"aircraft": slow_zagi, "controller": {"type": "linear_pid"}}, []
+    osc.scale_controller(doc, [], notes)
+    assert doc["controller"]["kd_x"] == 6.25 and doc["controller"]["kd_y"] == 1.0
+    assert any("kd_x 4 -> 6.25" in n for n in notes) and not any("kd_y 1 -> 1" in n for n in notes)
+    kept = {"aircraft": slow_zagi, "controller": {"type": "linear_pid", "kd_x": 3.0}}
+    osc.scale_controller(kept, [("controller", "kd_x")], [])
+    assert kept["controller"]["kd_x"] == 3.0
+    aapf = {"aircraft": slow_zagi}
+    osc.scale_controller(aapf, [], [])
+    assert "kd_x" not in aapf["controller"]
+    # the default kd_x kept: nothing written for it
+    same = (4.0, [(4.0, ot.Rung(1.6, "tracking", 8.4)), (5.0, ot.Rung(1.6, "tracking", 8.3))])
+    assert "kd_x" not in ot.outer_loop_block(chosen, [chosen], 2.4, (1.0, chosen, []), None, same)

@@ -138,3 +138,29 @@ def test_the_experiment_flies_the_lateral_gains_at_their_own_scale():
     assert c["kp_y"] == pytest.approx(defaults["kp_y"] / 1.6) and c["kp_x"] == pytest.approx(defaults["kp_x"] / 2.0)
     assert ot.experiment("zagi", 2.0, defaults, spec.time_powers)["controller"]["kp_y"] == pytest.approx(
         defaults["kp_y"] / 2.0)
+
+
+def test_the_speed_feedback_rises_while_the_margin_rises_and_the_error_falls():
+    errors = {4.0: 8.41, 5.0: 6.5, 6.25: 5.54, 7.81: 5.81}
+    flown: list[float] = []
+
+    def flight(name: str, kd_x: float) -> ot.Rung:
+        flown.append(kd_x)
+        return R(2.821, errors.get(kd_x, 9.0))
+
+    rising = lambda kd: kd  # noqa: E731  the model's margin rising throughout
+    kd, rungs = ot.measure_speed_feedback("x", 4.0, flight, rising)
+    assert kd == 6.25 and flown == [4.0, 5.0, 6.25, 7.81]  # 7.81 worse than 6.25: stop
+    flown.clear()
+    peak = lambda kd: -abs(kd - 5.0)  # noqa: E731  the margin falls above 5
+    assert ot.measure_speed_feedback("x", 4.0, flight, peak)[0] == 5.0 and flown == [4.0, 5.0]
+    # the first rung lowers the error by less than 5 %, or the default does not track: the default
+    assert ot.measure_speed_feedback("x", 4.0, lambda n, k: R(2.821, 8.41 if k == 4.0 else 8.2), rising)[0] == 4.0
+    untracked = ot.measure_speed_feedback("x", 4.0, lambda n, k: R(2.821, 50.0, "limit_cycle"), rising)
+    assert untracked[0] == 4.0 and len(untracked[1]) == 1
+
+
+def test_the_experiment_starts_behind_the_point_where_asked():
+    doc = ot.experiment("zagi", 2.0, {"kp_x": 2.0}, {"kp_x": -1}, along_track_m=ot.ALONG_TRACK_START_M)
+    assert doc["uav"]["along_track_m"] == -20.0
+    assert ot.experiment("zagi", 2.0, {"kp_x": 2.0}, {"kp_x": -1})["uav"]["along_track_m"] == 0.0

@@ -28,7 +28,13 @@ margin below its threshold) the common time scale is held by the along-track axi
 oscillates along track with the throttle between its stops. There the lateral axis's own time
 scale is measured too (:func:`measure_lateral`): its gains alone flown faster, a rung at a time
 from the scale chosen with its kd_y, while the error falls by 5 % (Camel, rotary engine, speed
-loop 0.111 rad/s: 5.78 m at 2.821, 5.02 m with the lateral axis at 2.257, 5.33 m at 1.806).
+loop 0.111 rad/s: 5.78 m at 2.821, 5.02 m with the lateral axis at 2.257, 5.33 m at 1.805).
+There too the along-track speed feedback ``kd_x`` (a proportional feedback of the speed around
+the airspeed hold, no unit of time) is measured (:func:`measure_speed_feedback`): the experiment
+flown from :data:`ALONG_TRACK_START_M` behind the point, ``kd_x`` raised by
+:data:`SPEED_FEEDBACK_RATIO` while the axis's phase margin (:mod:`harness.autopilot.outer_along`)
+rises, each kept while its error falls by 5 % (Camel: 8.41 m at kd_x 4, 6.50 at 5, 5.54 at
+6.25, 5.81 at 7.81, so 6.25).
 """
 
 from __future__ import annotations
@@ -46,6 +52,9 @@ DAMPING = (2.0, 3.0)
 IMPROVEMENT = 0.95  # a kd_y is kept where its error is at most this times the one before
 EXPERIMENT_DURATION_S = 70.0
 GUST_MPS = 5.0  # the shipped scenarios' crosswind gust amplitude
+ALONG_TRACK_START_M = -20.0  # the shipped scenarios' along-track start, for the speed feedback's flights
+SPEED_FEEDBACK_RATIO = 1.25
+"""Each ``kd_x`` the speed feedback's ladder flies is this times the one before."""
 
 
 @dataclass(frozen=True)
@@ -88,13 +97,15 @@ def choose(rungs: Sequence[Rung]) -> Rung | None:
 
 
 def experiment(name: str, time_scale: float, defaults: Mapping[str, float], powers: Mapping[str, int],
-               extra: Mapping[str, float] | None = None, time_scale_y: float | None = None) -> dict[str, Any]:
+               extra: Mapping[str, float] | None = None, time_scale_y: float | None = None,
+               along_track_m: float = 0.0) -> dict[str, Any]:
     """The experiment's scenario document on aircraft ``name`` at the outer loop's ``time_scale``:
     the point flies straight and level at the cruise (``speeds: adapt``), the aircraft starts 10 m
     to its right, a crosswind of :data:`GUST_MPS` from the right sets in at 20 s and reverses at
     40 s; the linear PID with its ``defaults`` gains times ``s**n`` (``powers``: rule 1's), the RMS
     error from 10 s; ``extra``: gains flown as given (``kd_y``); ``time_scale_y``: the lateral
-    gains' (``*_y``) own time scale, else ``time_scale``."""
+    gains' (``*_y``) own time scale, else ``time_scale``; ``along_track_m``: the start behind
+    (negative) the point [m]."""
     s_y = time_scale if time_scale_y is None else time_scale_y
     gains = {k: float(f"{defaults[k] * (s_y if k.endswith('_y') else time_scale) ** n:.6g}")
              for k, n in powers.items()} | dict(extra or {})
@@ -103,7 +114,7 @@ def experiment(name: str, time_scale: float, defaults: Mapping[str, float], powe
         "aircraft": name, "duration_s": EXPERIMENT_DURATION_S, "sim_rate_hz": 120, "controller_rate_hz": 40,
         "seed": 0, "speeds": "adapt",
         "leader": {"alt_m": 150, "course_deg": 0, "speed": {"initial_mps": 15, "final_mps": 15, "ramp_s": 0}},
-        "uav": {"along_track_m": 0, "cross_track_m": 10, "airspeed_mps": 15},
+        "uav": {"along_track_m": along_track_m, "cross_track_m": 10, "airspeed_mps": 15},
         "controller": {"type": "linear_pid", **gains},
         "limits": {"roll_deg": 30, "pitch_deg": 15, "airspeed_min_mps": 10, "airspeed_max_mps": 20},
         "gusts": [{"direction": "lateral_from_right", "amplitude_mps": GUST_MPS, "length_m": 30,
@@ -156,6 +167,31 @@ def measure_lateral(name: str, start: Rung, flight: Callable[[str, float], Rung]
     return best, rungs
 
 
+def measure_speed_feedback(name: str, kd_x: float, flight: Callable[[str, float], Rung],
+                           phase_margin_deg: Callable[[float], float]
+                           ) -> tuple[float, list[tuple[float, Rung]]]:
+    """``(kd_x, [(kd_x, rung flown)])``: the along-track speed feedback from ``kd_x`` (its default,
+    flown first: ``flight(name, kd_x)``) up by :data:`SPEED_FEEDBACK_RATIO` while the axis's model
+    margin ``phase_margin_deg(kd_x)`` [deg] rises, each kept while it tracks and its error is at
+    most :data:`IMPROVEMENT` times the one kept before; the default where none is."""
+    flown = [(kd_x, flight(name, kd_x))]
+    best_kd, best = flown[0]
+    if not best.tracks:
+        return best_kd, flown
+    kd, margin = kd_x, phase_margin_deg(kd_x)
+    while True:
+        kd = float(f"{kd * SPEED_FEEDBACK_RATIO:.3g}")
+        if not phase_margin_deg(kd) > margin:
+            break
+        margin = phase_margin_deg(kd)
+        flown.append((kd, flight(name, kd)))
+        rung = flown[-1][1]
+        if not rung.tracks or rung.rms_3d_m > IMPROVEMENT * best.rms_3d_m:
+            break
+        best_kd, best = kd, rung
+    return best_kd, flown
+
+
 def _at(flight: Callable[[str, float, float], Rung], kd_y: float, name: str, s: float) -> Rung:
     return flight(name, s, kd_y)
 
@@ -166,21 +202,28 @@ def _flown(rungs: Sequence[Rung]) -> str:
 
 def outer_loop_block(chosen: Rung, rungs: Sequence[Rung], heading_tau_s: float,
                      damping: tuple[float, Rung, Sequence[tuple[float, Sequence[Rung]]]] | None = None,
-                     lateral: tuple[Rung, Sequence[Rung]] | None = None) -> str:
+                     lateral: tuple[Rung, Sequence[Rung]] | None = None,
+                     speed: tuple[float, Sequence[tuple[float, Rung]]] | None = None) -> str:
     """The declaration's ``outer_loop:`` section (with ``linear_pid:`` where ``damping``, the
     result of :func:`measure_damping`, chose a kd_y other than 1, or ``lateral``, the result of
-    :func:`measure_lateral` from its rung, a lateral time scale of its own)."""
+    :func:`measure_lateral` from its rung, a lateral time scale of its own, or ``speed``, the
+    result of :func:`measure_speed_feedback`, a kd_x other than the first it flew)."""
     flown = _flown(rungs)
     lp = ""
     kd, best, ladders = damping if damping is not None else (1.0, chosen, [])
     s_y = lateral[0].time_scale if lateral is not None else best.time_scale
-    if kd != 1.0 or s_y != chosen.time_scale:
+    kd_x = speed[0] if speed is not None and speed[0] != speed[1][0][0] else None
+    if kd != 1.0 or s_y != chosen.time_scale or kd_x is not None:
         tried = "; ".join(f"kd_y {k:g}: s = {_flown(r)}" for k, r in ladders)
         if lateral is not None and lateral[1]:
             tried += ("; " if tried else "") + (f"the lateral axis alone from s {best.time_scale:g}: "
                                                 f"s_y = {_flown(lateral[1])}")
+        if kd_x is not None and speed is not None:
+            tried += ("; " if tried else "") + (f"from {ALONG_TRACK_START_M:g} m along track: kd_x = "
+                                                + ", ".join(f"{k:g} {r.rms_3d_m:.3g} m" for k, r in speed[1]))
         lp = (f"  linear_pid:\n    kd_y: {kd:g}\n    time_scale_y: {s_y:g}\n"
-              f"    found_by: \"the same experiment with {tried}\"\n")
+              + (f"    kd_x: {kd_x:g}\n" if kd_x is not None else "")
+              + f"    found_by: \"the same experiment with {tried}\"\n")
     return ("outer_loop:   # written by `aapf-aircraft tune` (harness/autopilot/outer_tune.py): measure again, "
             "do not edit\n"
             f"  time_scale: {chosen.time_scale:g}\n"

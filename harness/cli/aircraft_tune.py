@@ -197,11 +197,12 @@ def cmd_tune(args: argparse.Namespace) -> int:
     return rc
 
 
-def fly_experiment(name: str, time_scale: float, kd_y: float | None = None, time_scale_y: float | None = None):
+def fly_experiment(name: str, time_scale: float, kd_y: float | None = None, time_scale_y: float | None = None,
+                   kd_x: float | None = None, along_track_m: float = 0.0):
     """One flight of the outer loop's experiment (:func:`harness.autopilot.outer_tune.experiment`)
-    at ``time_scale`` (and the linear PID's ``kd_y``, its lateral gains' ``time_scale_y`` where
-    given), its gains given so rule 1 leaves them as they are: an ``outer_tune.Rung`` named by the
-    lateral axis's scale."""
+    at ``time_scale`` (and the linear PID's ``kd_y``, its lateral gains' ``time_scale_y``, its
+    ``kd_x`` where given; from ``along_track_m`` [m]), its gains given so rule 1 leaves them as they
+    are: an ``outer_tune.Rung`` named by the lateral axis's scale."""
     from harness import api
     from harness.autopilot import outer_tune
     from harness.config import apply_overrides, scenario_from_dict
@@ -210,7 +211,8 @@ def fly_experiment(name: str, time_scale: float, kd_y: float | None = None, time
     spec = controller_spec("linear_pid")
     defaults = {k: spec.config.model_fields[k].default for k in spec.time_powers}
     doc = outer_tune.experiment(name, time_scale, defaults, spec.time_powers,
-                                {"kd_y": kd_y} if kd_y is not None else None, time_scale_y)
+                                {k: v for k, v in (("kd_y", kd_y), ("kd_x", kd_x)) if v is not None},
+                                time_scale_y, along_track_m)
     gains = [(f"controller.{k}", v) for k, v in doc["controller"].items() if k != "type"]
     summary = api.run(scenario_from_dict(apply_overrides(doc, gains, notes=[]))).summary
     rms = summary.get("rms_error_3d_m")
@@ -234,11 +236,16 @@ def _tune_outer_loop(name: str, t) -> int:
     try:
         chosen, rungs = outer_tune.measure(name, time_scale(tau), fly_experiment)
         damping = outer_tune.measure_damping(name, chosen, fly_experiment) if chosen is not None else None
-        lateral = None
+        lateral = speed = None
         if chosen is not None and damping is not None and _along_track_limits(t, chosen.time_scale):
             kd, s = damping[0], chosen.time_scale
             lateral = outer_tune.measure_lateral(
                 name, damping[1], lambda n, s_y: fly_experiment(n, s, kd, s_y))
+            s_y = lateral[0].time_scale
+            speed = outer_tune.measure_speed_feedback(
+                name, _default_kd_x(),
+                lambda n, kd_x: fly_experiment(n, s, kd, s_y, kd_x, outer_tune.ALONG_TRACK_START_M),
+                lambda kd_x: _along_track_phase_deg(t, s, kd_x))
     except Exception as err:  # a flight that fails its trim or its start: rule 1 stays
         print(f"{PROG}: tune {name}: note: outer loop not measured ({type(err).__name__}: "
               f"{' '.join(str(err).split())[:200]}); flown at tau / 1.2 s", file=sys.stderr)
@@ -249,7 +256,8 @@ def _tune_outer_loop(name: str, t) -> int:
               "tau / 1.2 s", file=sys.stderr)
         return 0
     try:
-        path = replace_section(name, "outer_loop", outer_tune.outer_loop_block(chosen, rungs, tau, damping, lateral))
+        block = outer_tune.outer_loop_block(chosen, rungs, tau, damping, lateral, speed)
+        path = replace_section(name, "outer_loop", block)
     except AircraftError as err:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return EXIT_FAILED
@@ -261,13 +269,29 @@ def _tune_outer_loop(name: str, t) -> int:
     if lateral is not None and lateral[1]:
         print(f"outer loop, linear PID: the lateral axis at time scale {lateral[0].time_scale:g} "
               f"({lateral[0].rms_3d_m:.3g} m; the along-track axis is held by the airspeed loop)")
+    if speed is not None and speed[0] != speed[1][0][0]:
+        print(f"outer loop, linear PID: kd_x {speed[0]:g} from {outer_tune.ALONG_TRACK_START_M:g} m along track ("
+              + ", ".join(f"kd_x {k:g}: {r.rms_3d_m:.3g} m" for k, r in speed[1]) + ")")
     print(f"wrote outer_loop into {path}")
     return 0
 
 
-def _along_track_margins(t, time_scale: float):
-    """The margins of the linear PID's along-track axis at ``time_scale`` around the airspeed loop
-    ``t`` just tuned (:mod:`harness.autopilot.outer_along`); None without a tuned airspeed loop."""
+def _default_kd_x() -> float:
+    from harness.controllers.registry import controller_spec
+
+    return float(controller_spec("linear_pid").config.model_fields["kd_x"].default)
+
+
+def _along_track_phase_deg(t, time_scale: float, kd_x: float) -> float:
+    """The along-track axis's phase margin [deg] with ``kd_x`` (-inf: its closed loop unstable)."""
+    m = _along_track_margins(t, time_scale, kd_x)
+    return m.phase_margin_deg if m is not None and m.closed_loop_stable else -math.inf
+
+
+def _along_track_margins(t, time_scale: float, kd_x: float | None = None):
+    """The margins of the linear PID's along-track axis at ``time_scale`` (with ``kd_x``, else its
+    default) around the airspeed loop ``t`` just tuned (:mod:`harness.autopilot.outer_along`); None
+    without a tuned airspeed loop."""
     from harness.autopilot import loop_design as ld
     from harness.autopilot.outer_along import along_track_margins
     from harness.backends.properties import GENERIC_AP as GA
@@ -279,7 +303,8 @@ def _along_track_margins(t, time_scale: float):
     fields = controller_spec("linear_pid").config.model_fields
     pi = ld.Pid(kp=t.settings[GA.AIRSPEED_KP.name], kd_s=0.0, ki_per_s=t.settings[GA.AIRSPEED_KI.name])
     return along_track_margins(plant.loop_a_v, plant.b_v, plant.engine_tau_s, pi, t.plants.dt_s, time_scale,
-                               fields["kp_x"].default, fields["ki_x"].default, fields["kd_x"].default)
+                               fields["kp_x"].default, fields["ki_x"].default,
+                               fields["kd_x"].default if kd_x is None else kd_x)
 
 
 def _along_track_limits(t, time_scale: float) -> bool:
@@ -295,13 +320,13 @@ def _along_track_note(name: str, t) -> None:
     """A note where the linear PID's along-track axis, at the time scale the outer loop flies, has
     little phase margin around the airspeed loop just tuned (:mod:`harness.autopilot.outer_along`)."""
     from harness.autopilot.outer_along import along_track_note
-    from harness.config.outer_scaling import flown_time_scale, heading_tau_s
+    from harness.config.outer_scaling import flown_time_scale, heading_tau_s, linear_pid_speed_feedback
 
     tau = heading_tau_s(name, {})
     if tau is None:
         return
     s, _ = flown_time_scale(name, tau)
-    m = _along_track_margins(t, s)
+    m = _along_track_margins(t, s, linear_pid_speed_feedback(name, tau))
     if m is not None and (note := along_track_note(m, s)) is not None:
         print(f"{PROG}: tune {name}: note: {note}", file=sys.stderr)
 

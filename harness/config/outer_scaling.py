@@ -94,6 +94,14 @@ def linear_pid_damping(aircraft: str, heading_tau_s: float) -> tuple[float, floa
     return (lp.kd_y, lp.time_scale_y) if lp is not None else None
 
 
+def linear_pid_speed_feedback(aircraft: str, heading_tau_s: float) -> float | None:
+    """The linear PID's along-track speed feedback ``kd_x`` measured on the aircraft
+    (``outer_loop.linear_pid.kd_x`` of the declaration, for this heading hold), else None."""
+    outer = _measured(aircraft, heading_tau_s)
+    lp = outer.linear_pid if outer is not None else None
+    return lp.kd_x if lp is not None else None
+
+
 def flies_the_model(backend: Any) -> bool:
     """Whether the document's backend flies the aircraft's JSBSim model (a bad one: validation says)."""
     from harness.backends.registry import DEFAULT_BACKEND, backend_spec, canonical_backend
@@ -130,6 +138,8 @@ def scale_controller(data: dict, given: Sequence[tuple[str, ...]], notes: list[s
     damping = linear_pid_damping(aircraft, tau) if kind == "linear_pid" else None
     # the lateral axis at the time scale measured with its kd_y; the others at time_scale
     s_y = damping[1] if damping is not None and _damp_linear_pid(data, damping[0], given, aircraft, notes) else s
+    if kind == "linear_pid" and (kd_x := linear_pid_speed_feedback(aircraft, tau)) is not None:
+        _set_measured(data, "kd_x", kd_x, given, aircraft, notes)
     if s == 1.0 and s_y == 1.0:
         return
     try:
@@ -178,6 +188,21 @@ def _damp_linear_pid(data: dict, kd_y: float, given: Sequence[tuple[str, ...]], 
         notes.append(f"outer loop: kd_y {default:g} -> {kd_y:g}, the lateral velocity gain measured on {aircraft} "
                      "(outer_loop.linear_pid of its declaration)")
     return True
+
+
+def _set_measured(data: dict, key: str, value: float, given: Sequence[tuple[str, ...]], aircraft: str,
+                  notes: list[str] | None) -> None:
+    """The linear PID's gain ``key`` measured on the aircraft, where the document leaves it at its default."""
+    from harness.controllers.registry import controller_spec
+
+    node = data.setdefault("controller", {})
+    default = controller_spec("linear_pid").config.model_fields[key].default
+    if _explicit(("controller", key), given) or node.get(key, default) != default or value == default:
+        return
+    node[key] = value
+    if notes is not None:
+        notes.append(f"outer loop: {key} {default:g} -> {value:g}, measured on {aircraft} "
+                     "(outer_loop.linear_pid of its declaration)")
 
 
 def scale_route(data: dict, k: float, given: Sequence[tuple[str, ...]], notes: list[str] | None = None) -> None:

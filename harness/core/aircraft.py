@@ -251,10 +251,12 @@ class Envelope(ConfigModel):
 class LinearPidOuter(ConfigModel):
     """The linear PID's lateral velocity gain ``kd_y`` [-] measured on the model by the same
     crosswind experiment, and the time scale of its lateral gains (``kp_y``, ``ki_y``) measured
-    with it (flown by ``linear_pid`` only; its other axes fly ``time_scale``)."""
+    with it (flown by ``linear_pid`` only; its other axes fly ``time_scale``); ``kd_x`` [-], its
+    along-track speed feedback, where measured behind a slow airspeed loop (else its default)."""
 
     kd_y: Annotated[float, Number, Field(ge=0.0, le=20.0, allow_inf_nan=False)]
     time_scale_y: Annotated[float, Number, Field(ge=1.0, le=100.0, allow_inf_nan=False)]
+    kd_x: Annotated[float, Number, Field(ge=0.0, le=50.0, allow_inf_nan=False)] | None = None
     found_by: str = "declared"
 
 
