@@ -45,6 +45,8 @@ MODELS = [
     _case("f16"),
     # its JSBSim trim stops its Merlin at every speed (the FCS's manifold-pressure PID): flown trims
     _case("p51d"),
+    # its rotary engine's slow airspeed loop: tracks with the lateral time scale and kd_x measured behind it
+    _case("Camel"),
 ]
 
 

@@ -266,7 +266,7 @@ def _tune_outer_loop(name: str, t) -> int:
     if damping is not None and damping[0] != 1.0:
         print(f"outer loop, linear PID: kd_y {damping[0]:g} at time scale {damping[1].time_scale:g} "
               f"({damping[1].rms_3d_m:.3g} m against {chosen.rms_3d_m:.3g} m at kd_y 1)")
-    if lateral is not None and lateral[1]:
+    if lateral is not None and damping is not None and lateral[0].time_scale != damping[1].time_scale:
         print(f"outer loop, linear PID: the lateral axis at time scale {lateral[0].time_scale:g} "
               f"({lateral[0].rms_3d_m:.3g} m; the along-track axis is held by the airspeed loop)")
     if speed is not None and speed[0] != speed[1][0][0]:
