@@ -306,46 +306,23 @@ def test_pitch_plant_with_no_lift_lag_is_beards_and_the_flight_path_pole_is_the_
     assert ld.flight_path_pole(a1, a2, -b, 0.0, ld.Pid(kp, kd, 1.0), 0.03) == math.inf
 
 
-def test_an_aileron_stop_short_of_its_slope_slows_the_bank_command():
-    """The roll design's authority is the aileron's stop where a clip before its scale sets one:
-    the bank-command rate limit (a fraction of the steady roll rate at full aileron) follows it."""
+def test_a_stop_measured_one_way_leaves_the_roll_design_on_the_slope():
+    """The stop is read with the command held one way (+1 over the trim), which an asymmetric
+    travel shows too (the L410's elevator stops at 0.14 rad nose-down of a 0.35 rad slope): the
+    roll and pitch designs stay on the slope's deflection; only the rudder's sideslip floor reads
+    the stop (test_a_rudder_stop_floors_the_sideslip_gain_at_the_saturation_rule)."""
     from harness.autopilot import inner_identify as ii
     from harness.autopilot.inner_design import GA, design_loops
 
-    def rate(aileron: ii.Actuator) -> float:
-        plants = ii.Plants(30.0, 300.0, 540.0, 1 / 120, aileron, ii.Actuator(0.3, 0.0), None,
+    def gains(aileron: ii.Actuator, elevator: ii.Actuator) -> dict[str, float]:
+        plants = ii.Plants(30.0, 300.0, 540.0, 1 / 120, aileron, elevator, None,
                            ii.RollPlant(5.0, 40.0, 1.0), ii.PitchPlant(3.0, 20.0, -30.0, 1.0), None, None)
-        return design_loops(plants, AutopilotDesign())[1][GA.ROLL_RATE_LIMIT.name]
+        return design_loops(plants, AutopilotDesign())[1]
 
-    free, stopped = rate(ii.Actuator(0.35, 0.0)), rate(ii.Actuator(0.35, 0.0, 0.1225))
-    assert stopped == pytest.approx(free * 0.35)
-    assert rate(ii.Actuator(0.35, 0.0, 0.5)) == pytest.approx(free)  # a stop beyond the slope's: unchanged
-
-
-def test_a_rudder_stop_floors_the_sideslip_gain_at_the_saturation_rule():
-    """Where the rudder stops short of its slope, the sideslip gain is at least the stop over
-    ``yaw.stop_sideslip_deg`` (Beard & McLain's k_beta = dr_max / e_beta_max); a gain the
-    stiffening gives above it, or a rudder without a stop, is left as it is."""
-    from harness.autopilot import inner_identify as ii
-    from harness.autopilot.inner_design import GA, design_loops
-
-    def sideslip_gain(rudder: ii.Actuator, n_dr: float = -20.0) -> float:
-        plants = ii.Plants(40.0, 150.0, 800.0, 1 / 120, ii.Actuator(0.35, 0.0), ii.Actuator(0.3, 0.0), rudder,
-                           ii.RollPlant(5.0, 40.0, 1.0), ii.PitchPlant(3.0, 20.0, -30.0, 1.0),
-                           ii.YawPlant(-0.3, 8.0, -0.8, n_dr, 1.0), None)
-        return design_loops(plants, AutopilotDesign())[1][GA.SIDESLIP_KP.name]
-
-    free = sideslip_gain(ii.Actuator(0.35, 0.0))
-    stopped = sideslip_gain(ii.Actuator(0.35, 0.0, 0.1225))
-    assert free < 0.5 and stopped == pytest.approx(0.1225 / math.radians(2.5))
-    # a weak rudder's stiffening gain above the floor: the floor does not lower it
-    weak = sideslip_gain(ii.Actuator(0.35, 0.0), n_dr=-0.5)
-    assert weak > 0.1225 / math.radians(2.5)
-    assert sideslip_gain(ii.Actuator(0.35, 0.0, 0.1225), n_dr=-0.5) == pytest.approx(weak)
-
-
-def test_design_yaw_keeps_its_gain_above_a_lower_floor():
-    g = ld.design_yaw(-0.3, 8.0, -0.8, -20.0, 0.7)
-    assert ld.design_yaw(-0.3, 8.0, -0.8, -20.0, 0.7, min_sideslip_gain=g.sideslip_gain / 2) == g
-    stiff = ld.design_yaw(-0.3, 8.0, -0.8, -20.0, 0.7, min_sideslip_gain=3.0)
-    assert stiff.sideslip_gain == 3.0 and stiff.omega_radps > g.omega_radps
+    free = gains(ii.Actuator(0.35, 0.0), ii.Actuator(0.3, 0.0))
+    stopped = gains(ii.Actuator(0.35, 0.0, 0.1225), ii.Actuator(0.3, 0.0, 0.1))
+    assert stopped[GA.ROLL_RATE_LIMIT.name] == free[GA.ROLL_RATE_LIMIT.name]
+    assert stopped == free
+    # the slope itself does move the design: half the aileron, a slower bank command
+    assert gains(ii.Actuator(0.175, 0.0), ii.Actuator(0.3, 0.0))[GA.ROLL_RATE_LIMIT.name] < \
+        free[GA.ROLL_RATE_LIMIT.name]

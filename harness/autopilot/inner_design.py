@@ -76,7 +76,9 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
     ratio = design.integrator_ratio
     a1, a2 = p.roll.a_phi1, abs(p.roll.a_phi2)
     r = design.roll
-    ail = p.aileron.authority_rad  # the slope's at full command, or a clip's stop before it
+    # the slope's deflection at full command, not a measured stop: the stop is read one way only
+    # (a held +1), which an asymmetric travel shows as well (the L410's elevator: 0.14 rad nose-down)
+    ail = abs(p.aileron.full_rad)
     rate = r.bank_rate_fraction * a2 * ail / max(a1, 1e-6)
     w_sat = math.sqrt(a2 * ail / math.radians(r.saturation_error_deg))
     # the bank command is rate limited: the saturation rule's step never comes (roll_rule)
@@ -110,7 +112,7 @@ def design_loops(p: ii.Plants, design: AutopilotDesign, start: Mapping[str, floa
     t1, t2, t3 = p.pitch.a_th1, p.pitch.a_th2, p.pitch.a_th3
     pd = design.pitch
     w0 = pd.bandwidth_radps or start.get("pitch") or math.sqrt(
-        max(t2, 0.0) + abs(t3) * p.elevator.authority_rad / math.radians(pd.saturation_error_deg))
+        max(t2, 0.0) + abs(t3) * abs(p.elevator.full_rad) / math.radians(pd.saturation_error_deg))
     floor = 1.05 * math.sqrt(max(t2, 0.0))
 
     z_a = p.pitch.z_alpha

@@ -335,7 +335,7 @@ def surface_stop(record: Callable[[Schedule, float], Record], surface: str, actu
     rec = record(lambda t: 1.0, max(PRELOAD_S + 0.5, 5.0 * actuator.tau_s))
     reached = abs(float(rec[surface][-1]))
     # the command is an increment over the trim, and the FCS clips its sum at full command: a surface
-    # the trim already deflects the other way reaches less (the L410's elevator at -0.6 of trim: 0.4)
+    # the trim already deflects the other way reaches only the travel the trim leaves
     expected = abs(actuator.full_rad) * min(1.0, abs(float(rec[surface][0]) / actuator.full_rad + 1.0))
     if expected < STOP_FRACTION * abs(actuator.full_rad) * 0.5:
         return math.inf  # the trim leaves too little travel to tell a stop from the sum's clip
