@@ -47,9 +47,10 @@ def margins_table(name: str, tuning) -> str:
         lines.append(f"        airspeed a_v {a.a_v:.3g} 1/s{climb}, b_v {a.b_v:.3g} m/s^2, engine lag "
                      f"{a.engine_tau_s:.3g} s (R^2 {a.r2:.4f})")
     acts = [("aileron", p.aileron), ("elevator", p.elevator)] + ([("rudder", p.rudder)] if p.rudder else [])
+    stop = "rad at its stop a unit over the trim (a clip before its scale, or its travel's end)"
     lines.append("actuators: " + ", ".join(
-        f"{k} {abs(a.full_rad):.4g} rad " + (f"per unit command, {a.stop_rad:.4g} rad at its stop (a clip before "
-                                             "its scale)" if math.isfinite(a.stop_rad) else "at full command")
+        f"{k} {abs(a.full_rad):.4g} rad " + (f"per unit command, {a.stop_rad:.4g} {stop}"
+                                             if math.isfinite(a.stop_rad) else "at full command")
         + f", lag {a.tau_s:.3g} s" for k, a in acts))
     lines += ["", "| loop | gains | design | crossover rad/s | PM deg | GM dB | margins |",
               "|---|---|---|---|---|---|---|"]
