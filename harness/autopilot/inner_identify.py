@@ -46,7 +46,7 @@ from harness.backends import properties as jp
 from harness.backends.base import InitialConditions, Limits
 
 if TYPE_CHECKING:
-    from harness.autopilot.yaw_fcs import RudderFeedback
+    from harness.autopilot.rudder_feedback import RudderFeedback
 
 SIM_RATE_HZ = 120.0
 MIN_R2 = 0.9

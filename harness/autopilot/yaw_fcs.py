@@ -18,25 +18,13 @@ rudder is fitted on the lagged command, the yaw rate and the sideslip,
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 
 from harness.autopilot.inner_identify import MIN_R2, Actuator, Record, YawPlant, _lstsq, rec_dt
 from harness.autopilot.pitch_fcs import LAGS_S, lagged
-
-
-@dataclass(frozen=True)
-class RudderFeedback:
-    """The rudder as the FCS moves it: ``per_command_rad`` of surface per unit command through a
-    lag of ``tau_s`` [s], ``per_r_s`` [rad per rad/s of yaw rate], ``per_beta`` [rad per rad of
-    sideslip]; ``r2`` of the fit."""
-
-    per_command_rad: float
-    tau_s: float
-    per_r_s: float
-    per_beta: float
-    r2: float
+from harness.autopilot.rudder_feedback import RudderFeedback
 
 
 def rudder_feedback(rec: Record, actuator: Actuator) -> RudderFeedback | None:
