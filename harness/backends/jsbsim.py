@@ -101,6 +101,10 @@ class JSBSimBackend(NodeIO, BackendBase):
     def _load(self) -> None:
         # JSBSim prints a banner to stdout from its constructor unless JSBSIM_DEBUG is 0.
         os.environ.setdefault("JSBSIM_DEBUG", "0")
+        # the previous model goes first: a model built while one that has flown still lives has been
+        # seen to start its engines to NaN accelerations (the fokker50's, after a flown trim)
+        for held in ("_fdm", "_model"):
+            self.__dict__.pop(held, None)
         fdm = jsbsim.FGFDMExec(str(self.root_dir), None)
         fdm.set_debug_level(0)
         with _captured_stdout():  # a broken XML is reported by the exception, not printed

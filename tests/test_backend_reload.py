@@ -1,0 +1,28 @@
+"""A reloaded model is built after the previous one is released (harness/backends/jsbsim.py
+`_load`): built while a model that had flown still lived, the fokker50's frozen engine start ran
+to NaN accelerations, and every trim after the first on the same backend failed."""
+
+from __future__ import annotations
+
+import jsbsim
+
+import harness.backends.jsbsim as adapter
+from harness.backends.base import InitialConditions, Limits
+
+
+def test_each_reload_builds_its_model_with_the_previous_one_released(monkeypatch):
+    real = jsbsim.FGFDMExec
+    backend = adapter.JSBSimBackend(aircraft="zagi")
+    alive_at_build: list[bool] = []
+
+    def built(*args):
+        alive_at_build.append("_fdm" in vars(backend) or "_model" in vars(backend))
+        return real(*args)
+
+    monkeypatch.setattr(adapter.jsbsim, "FGFDMExec", built)
+    limits = Limits(roll_limit_rad=0.5, pitch_limit_rad=0.3, airspeed_min_mps=10.0, airspeed_max_mps=20.0)
+    first = backend.initialize(InitialConditions(52.0, 21.0, 150.0, 0.0, 15.0), limits)
+    second = backend.initialize(InitialConditions(52.0, 21.0, 150.0, 0.0, 15.0), limits)
+    assert alive_at_build == [False]  # the second initialize reloaded, with nothing of the first alive
+    assert first.ok and second.ok
+    assert (second.throttle, second.pitch_rad) == (first.throttle, first.pitch_rad)
