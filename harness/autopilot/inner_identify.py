@@ -56,10 +56,6 @@ class IdentificationError(RuntimeError):
     """A plant that could not be identified: the message names the axis and what to try."""
 
 
-class TrimFailed(IdentificationError):
-    """The experiment's trim failed: no start at that speed (harness.autopilot.trim_speed steps)."""
-
-
 
 @dataclass(frozen=True)
 class Actuator:
@@ -199,8 +195,8 @@ def _record(backend, flight: Flight, cmd: jp.Prop | tuple[jp.Prop, ...], schedul
     trim = backend.initialize(InitialConditions(52.0, 21.0, flight.alt_m, 0.0, flight.airspeed_mps),
                               flight.limits())
     if not trim.ok:
-        raise TrimFailed(f"trim at {flight.airspeed_mps:g} m/s, {flight.alt_m:g} m failed: "
-                         f"{trim.message} (try another --airspeed)")
+        raise IdentificationError(f"trim at {flight.airspeed_mps:g} m/s, {flight.alt_m:g} m failed: "
+                                  f"{trim.message} (try another --airspeed)")
     for prop, value in (settings or {}).items():
         backend.set_property(prop, value)
     backend.set_property(jp.AP_ENGAGE, 1.0 if engaged else 0.0)

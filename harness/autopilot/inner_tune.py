@@ -43,7 +43,6 @@ from harness.autopilot.inner_design import (
 )
 from harness.autopilot.inner_experiments import identify, throttle_step
 from harness.autopilot.inner_verify import StepCheck, _step_problem, _taus, airspeed_step, verification_speeds, verify
-from harness.autopilot.trim_speed import nearby_trimmed
 from harness.backends import properties as jp
 from harness.backends.base import InitialConditions
 from harness.core.autopilot_design import AutopilotDesign
@@ -62,8 +61,6 @@ class Tuning:
     crossfeeds: Mapping[str, float] = field(default_factory=dict)
     choices: tuple[str, ...] = ()  # the redesigns after a failed step, in order
     across: tuple[str, ...] = ()  # the steps that fail near the envelope's ends (reported, not refused)
-    airspeed_mps: float | None = None  # the speed designed at [m/s] where stepped from the one asked
-    stepped: str = ""  # why it stepped (harness.autopilot.trim_speed)
 
 
 RETRIES = 4  # redesigns of a loop whose verifying step fails, each at another bandwidth
@@ -84,21 +81,7 @@ def tune(name: str, root: Path | None, airspeed_mps: float, alt_m: float, design
     from harness.backends.jsbsim import JSBSimBackend
 
     backend = JSBSimBackend(aircraft=name, sim_rate_hz=ii.SIM_RATE_HZ, root_dir=root)
-    try:
-        return _tune_at(backend, ii.Flight(airspeed_mps, alt_m), has_rudder, design, engines, envelope)
-    except ii.TrimFailed:
-        near = nearby_trimmed(airspeed_mps, lambda v: backend.initialize(
-            InitialConditions(52.0, 21.0, alt_m, 0.0, v), ii.Flight(v, alt_m).limits()).ok, envelope)
-        if near is None:
-            raise
-    v, stepped = near
-    result = _tune_at(backend, ii.Flight(v, alt_m), has_rudder, design, engines, envelope)
-    return replace(result, airspeed_mps=v, stepped=stepped)
-
-
-def _tune_at(backend, flight: ii.Flight, has_rudder: bool, design: AutopilotDesign, engines: int,
-             envelope: tuple[float, float] | None) -> Tuning:
-    """:func:`tune` at ``flight``'s speed."""
+    flight = ii.Flight(airspeed_mps, alt_m)
     plants, air = identify(backend, flight, has_rudder, design, engines)
     first = _design_and_verify(backend, flight, plants, air, design, envelope)
     if not first.problems:

@@ -173,11 +173,9 @@ def cmd_tune(args: argparse.Namespace) -> int:
     else:
         print(f"{PROG}: tune {args.name} failed: {_failures(speeds, tried)}", file=sys.stderr)
         return EXIT_FAILED
-    airspeed = t.airspeed_mps or v
+    airspeed = v
     for line in tried:
         print(f"{PROG}: tune {args.name}: note: not tuned {line}; tried the next speed", file=sys.stderr)
-    if t.stepped:
-        print(f"{PROG}: tune {args.name}: note: {t.stepped}", file=sys.stderr)
     print(margins_table(args.name, t))
     if t.problems:
         for problem in t.problems:
