@@ -66,6 +66,10 @@ STOPPED_TRIES = 3
 class EnvelopeError(RuntimeError):
     """No level trim anywhere: one line with each failed axis, its speeds and what to try."""
 
+    def __init__(self, message: str, trim_broken: str = "") -> None:
+        super().__init__(message)
+        self.trim_broken = trim_broken  # why JSBSim's trim itself failed (jsbsim_trim_broken); "" if not
+
 
 @dataclass(frozen=True)
 class _Trim:
@@ -88,8 +92,14 @@ def level_ic(altitude_m: float, airspeed_mps: float) -> InitialConditions:
 
 
 def find_envelope(name: str, root: Path | None = None, *, altitude_m: float = ALTITUDE_M,
-                  resolution_mps: float = RESOLUTION_MPS, progress: Progress | None = None) -> Envelope:
-    """The level-flight envelope of aircraft ``name`` of ``root`` (default the project root)."""
+                  resolution_mps: float = RESOLUTION_MPS, progress: Progress | None = None,
+                  fly_if_broken: bool = True, after: EnvelopeError | None = None) -> Envelope:
+    """The level-flight envelope of aircraft ``name`` of ``root`` (default the project root).
+
+    Where JSBSim's trim is broken (:func:`jsbsim_trim_broken`) the search runs again with flown
+    trims; with ``fly_if_broken`` false it raises instead, the error's ``trim_broken`` saying why,
+    so that the caller can first try a lever that mends JSBSim's trim; ``after``, such an error,
+    skips JSBSim's search and flies at once."""
     from harness.backends import properties as P
     from harness.backends.jsbsim import JSBSimBackend  # the JSBSim import stays lazy
 
@@ -106,24 +116,31 @@ def find_envelope(name: str, root: Path | None = None, *, altitude_m: float = AL
 
     floor_mps = lowest_lift_speed(weight_n, area_m2, altitude_m)
     declared = backend.trim_method == "flown"
+    if after is None:
+        try:
+            env = search(trim, name=name, altitude_m=altitude_m, resolution_mps=resolution_mps,
+                         floor_mps=floor_mps, progress=progress, flown=declared)
+        except EnvelopeError as err:
+            why = "" if declared else jsbsim_trim_broken(tried)
+            if not why:
+                raise
+            after = EnvelopeError(str(err), trim_broken=why)
+            if not fly_if_broken:
+                raise after from None
+        else:
+            if not declared:
+                return env
+            return env.model_copy(update={"found_by": f"{FLOWN}, as its declaration's trim.method says: "
+                                          + env.found_by})
+    why = after.trim_broken
+    backend.trim_method = "flown"
+    done, counted = len(tried), progress  # the count goes on from JSBSim's trims
+    progress = None if counted is None else lambda v, ok, n: counted(v, ok, done + n)  # noqa: E731
     try:
         env = search(trim, name=name, altitude_m=altitude_m, resolution_mps=resolution_mps, floor_mps=floor_mps,
-                     progress=progress, flown=declared)
-        if not declared:
-            return env
-        why = "its declaration's trim.method says"
-    except EnvelopeError as err:
-        why = jsbsim_trim_broken(tried)
-        if declared or not why:
-            raise
-        backend.trim_method = "flown"
-        done, counted = len(tried), progress  # the count goes on from JSBSim's trims
-        progress = None if counted is None else lambda v, ok, n: counted(v, ok, done + n)  # noqa: E731
-        try:
-            env = search(trim, name=name, altitude_m=altitude_m, resolution_mps=resolution_mps, floor_mps=floor_mps,
-                         progress=progress, flown=True)
-        except EnvelopeError as flown_err:
-            raise EnvelopeError(f"{err}; flown instead ({why}): {str(flown_err).removeprefix(name + ': ')}") from None
+                     progress=progress, flown=True)
+    except EnvelopeError as flown_err:
+        raise EnvelopeError(f"{after}; flown instead ({why}): {str(flown_err).removeprefix(name + ': ')}") from None
     return env.model_copy(update={"found_by": f"{FLOWN}, as {why}: " + env.found_by})
 
 

@@ -270,6 +270,25 @@ def _turboprop_blade(name: str, root: Path, found, err: Exception) -> bool:
     return True
 
 
+def _search(name: str, root: Path, found, bar: _TrimBar):
+    """The envelope by JSBSim's trim, else by flown trims where JSBSim's trim is broken; a governed
+    turboprop's propeller blade held first where that mends JSBSim's trim (its 0.5 s steps march the
+    governor from stop to stop, which diverges to NaN: the fokker50's), as flown trims of a
+    governed propeller settle only near its top speed."""
+    from harness.airframes.envelope import EnvelopeError, find_envelope
+
+    try:
+        return find_envelope(name, root, progress=bar.update, fly_if_broken=False)
+    except EnvelopeError as err:
+        if not err.trim_broken:
+            raise
+        done = bar.count  # the count goes on from JSBSim's trims
+        counted = lambda v, ok, n: bar.update(v, ok, done + n)  # noqa: E731
+        if _turboprop_blade(name, root, found, err):
+            return find_envelope(name, root, progress=counted)
+        return find_envelope(name, root, progress=counted, after=err)
+
+
 def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     """Find the envelope of the new aircraft by trimming (harness.airframes.envelope) and write it,
     with the gain-scaling reference at its cruise, into its declaration."""
@@ -286,7 +305,7 @@ def _write_envelope(name: str, root: Path, found, autopilot_rel: str) -> int:
     bar = _TrimBar(name)
     try:
         try:
-            env = find_envelope(name, root, progress=bar.update)
+            env = _search(name, root, found, bar)
         except EnvelopeError as err:
             if not (_fine_pitch(name, root, found, err) or _turboprop_blade(name, root, found, err)):
                 raise
