@@ -45,6 +45,9 @@ MODELS = [
     _case("f16"),
     # its JSBSim trim stops its Merlin at every speed (the FCS's manifold-pressure PID): flown trims
     _case("p51d"),
+    # its governed trim diverges to NaN: the blade held at its governor's before any flown trim;
+    # every trim after the first on one backend reloads the model, the previous one released first
+    _case("fokker50"),
 ]
 
 

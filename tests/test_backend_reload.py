@@ -26,3 +26,19 @@ def test_each_reload_builds_its_model_with_the_previous_one_released(monkeypatch
     assert alive_at_build == [False]  # the second initialize reloaded, with nothing of the first alive
     assert first.ok and second.ok
     assert (second.throttle, second.pitch_rad) == (first.throttle, first.pitch_rad)
+
+
+def test_a_dropped_backend_is_gone_before_the_next_model_is_built():
+    import gc
+    import weakref
+
+    gc.disable()  # the cyclic collector runs only where the adapter calls it
+    try:
+        dropped = adapter.JSBSimBackend(aircraft="zagi")
+        gone = weakref.ref(dropped)
+        del dropped
+        assert gone() is not None  # a reference cycle: refcounting alone does not free it
+        adapter.JSBSimBackend(aircraft="zagi")
+        assert gone() is None
+    finally:
+        gc.enable()

@@ -25,6 +25,7 @@ Everything aircraft-specific comes from ``aircraft/<name>/aircraft.yaml``
 
 from __future__ import annotations
 
+import gc
 import math
 import os
 from collections.abc import Iterable, Mapping
@@ -101,10 +102,13 @@ class JSBSimBackend(NodeIO, BackendBase):
     def _load(self) -> None:
         # JSBSim prints a banner to stdout from its constructor unless JSBSIM_DEBUG is 0.
         os.environ.setdefault("JSBSIM_DEBUG", "0")
-        # the previous model goes first: a model built while one that has flown still lives has been
-        # seen to start its engines to NaN accelerations (the fokker50's, after a flown trim)
+        # the previous model goes first, and any dropped backend's (a backend is a reference cycle,
+        # freed only by the cyclic collector): a model destroyed while another is being built or
+        # trimmed corrupts it (the fokker50's engines started to NaN accelerations, trims that do
+        # not converge at scattered speeds), so the dead ones go here, before anything runs
         for held in ("_fdm", "_model"):
             self.__dict__.pop(held, None)
+        gc.collect()
         fdm = jsbsim.FGFDMExec(str(self.root_dir), None)
         fdm.set_debug_level(0)
         with _captured_stdout():  # a broken XML is reported by the exception, not printed
