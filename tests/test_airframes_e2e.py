@@ -47,6 +47,9 @@ MODELS = [
     _case("p51d"),
     # its rotary engine's slow airspeed loop: tracks with the lateral time scale and kd_x measured behind it
     _case("Camel"),
+    # its governed trim diverges to NaN: the blade held at its governor's before any flown trim;
+    # every trim after the first on one backend reloads the model, the previous one released first
+    _case("fokker50"),
 ]
 
 
