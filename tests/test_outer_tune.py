@@ -126,6 +126,14 @@ def test_the_lateral_time_scale_is_kept_while_it_lowers_the_error_by_five_percen
     assert "linear_pid" not in ot.outer_loop_block(R(2.821, 5.2), [R(2.821, 5.2)], 5.29, (1.0, R(2.821, 5.2), []),
                                                    unchanged)
     assert ot.measure_lateral("x", R(1.0, 5.0), flight) == (R(1.0, 5.0), [])  # nothing faster than 1
+    # a ladder that improves at every rung down to its floor finds no edge: the common scale stays
+    # (the L410's: 1.49 2.45 m, 1.192 1.63 m, 1 1.44 m, and a 104 m limit cycle in the lateral case)
+    l410 = {1.192: 1.63, 1.0: 1.44}
+    best, rungs = ot.measure_lateral("x", R(1.49, 2.45), lambda n, s: R(s, l410[s]))
+    assert best == R(1.49, 2.45) and [r.time_scale for r in rungs] == [1.192, 1.0]
+    # the same ladder with its last rung worse keeps the one before it
+    l410[1.0] = 1.9
+    assert ot.measure_lateral("x", R(1.49, 2.45), lambda n, s: R(s, l410[s]))[0] == R(1.192, 1.63)
 
 
 def test_the_experiment_flies_the_lateral_gains_at_their_own_scale():

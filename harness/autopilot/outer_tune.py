@@ -157,13 +157,19 @@ def measure_lateral(name: str, start: Rung, flight: Callable[[str, float], Rung]
     """``(chosen, rungs flown)``: the lateral axis's own time scale, ``flight(name, s_y)`` flying
     the lateral gains at ``s_y`` and the others at ``start``'s scale; from ``start`` (the rung
     chosen with the kd_y flown) down by :data:`LADDER_RATIO` to 1, each kept while it tracks and
-    its error is at most :data:`IMPROVEMENT` times the one kept before; ``start`` where none is."""
+    its error is at most :data:`IMPROVEMENT` times the one kept before; ``start`` where none is,
+    and where every rung down to 1 was kept: a ladder that improves to its floor shows the
+    experiment no edge, and the lateral case then limit-cycled at its end (the L410 at s_y 1:
+    104 m, 1.44 m in the experiment; the pc7: 10.3 m, 2.73 m on the common scale), where the
+    Camel's stopped at a rung that did worse (2.257 kept, 1.805 worse: 4.98 m in the case)."""
     best, rungs = start, []
     for s_y in ladder(start.time_scale)[1:]:
         rungs.append(flight(name, s_y))
         if not rungs[-1].tracks or rungs[-1].rms_3d_m > IMPROVEMENT * best.rms_3d_m:
             break
         best = rungs[-1]
+    else:
+        best = start
     return best, rungs
 
 
