@@ -36,13 +36,12 @@ from pathlib import Path
 from xml.sax.saxutils import quoteattr
 
 from harness.airframes import propeller_inertia
-from harness.airframes.engine_power import FT_LBF_HP_RPM, SHORT_FRACTION
+from harness.airframes.engine_power import FT_LBF_HP_RPM, SHORT_FRACTION, TO_HP, tag_value
 from harness.airframes.fcs_graph import find_file
 
 # Larger than any propeller: the largest flown were about 6 m (19.7 ft) across.
 PROPELLER_MAX_FT = 20.0
 FT_LBF_PER_S_HP = 550.0  # 1 hp in ft*lbf/s
-_TO_HP = {"HP": 1.0, "KW": 1.341, "W": 0.001341, "WATTS": 0.001341}
 _IELU = re.compile(r"<ielumaxtorque(\s[^>]*)?>\s*([-+0-9.eE]+)\s*</ielumaxtorque>")
 _DIAMETER = re.compile(r"<diameter(\s*)>\s*([-+0-9.eE]+)\s*</diameter>")
 
@@ -140,16 +139,6 @@ def direct_thruster(text: str, file_name: str, engine: Path) -> tuple[str, str]:
     return direct, note
 
 
-def _value(el: ET.Element, tag: str) -> tuple[float | None, str]:
-    child = el.find(tag)
-    if child is None:
-        return None, ""
-    try:
-        return float((child.text or "").strip()), (child.get("unit") or "").upper()
-    except ValueError:
-        return None, ""
-
-
 def mended_torque_limit(text: str, file_name: str, propeller: ET.Element | None,
                         propeller_name: str) -> tuple[str, str]:
     """The copy of the ``<turboprop_engine>`` file ``file_name`` (its ``text``) whose
@@ -162,10 +151,10 @@ def mended_torque_limit(text: str, file_name: str, propeller: ET.Element | None,
         return text, ""
     if engine.tag != "turboprop_engine" or propeller is None:
         return text, ""
-    power, unit = _value(engine, "maxpower")
-    torque, _ = _value(engine, "ielumaxtorque")
-    rpm, _ = _value(propeller, "maxrpm")
-    to_hp = _TO_HP.get(unit or "HP")
+    power, unit = tag_value(engine, "maxpower")
+    torque, _ = tag_value(engine, "ielumaxtorque")
+    rpm, _ = tag_value(propeller, "maxrpm")
+    to_hp = TO_HP.get(unit or "HP")
     m = _IELU.search(text)
     if not (power and torque and rpm and to_hp and m) or min(power, torque, rpm) <= 0:
         return text, ""

@@ -23,7 +23,7 @@ FT_LBF_HP_RPM = 5252.0  # power [hp] = torque [ft*lbf] * rpm / 5252
 SHORT_FRACTION = 0.5  # an engine that gives less than this of its rated power is named
 MEASURED_AT_MPS = 50.0  # the relative wind of the measurement (as the governed blade's)
 MEASURED_FOR_S = 30.0  # long enough for a turboprop's N1 to spool up
-_TO_HP = {"HP": 1.0, "KW": 1.341, "W": 0.001341, "WATTS": 0.001341}
+TO_HP = {"HP": 1.0, "KW": 1.341, "W": 0.001341, "WATTS": 0.001341}
 
 
 @dataclass(frozen=True)
@@ -35,7 +35,9 @@ class Rating:
     limit: str = ""  # what in the file holds the engine below its rating ("" none found)
 
 
-def _value(el: ET.Element, tag: str) -> tuple[float | None, str]:
+def tag_value(el: ET.Element, tag: str) -> tuple[float | None, str]:
+    """``el``'s child ``tag`` as (its number, its ``unit`` attribute upper-cased); (None, "") where
+    it is missing or not a number."""
     child = el.find(tag)
     if child is None:
         return None, ""
@@ -48,21 +50,21 @@ def _value(el: ET.Element, tag: str) -> tuple[float | None, str]:
 def rating(engine: ET.Element, thruster: ET.Element | None, file: str) -> Rating | None:
     """The rating of a piston or turboprop engine file's root ``engine`` (None for another kind)."""
     if engine.tag == "piston_engine":
-        hp, _ = _value(engine, "maxhp")
-        mp, _ = _value(engine, "maxmp")
-        boost, _ = _value(engine, "numboostspeeds")
+        hp, _ = tag_value(engine, "maxhp")
+        mp, _ = tag_value(engine, "maxmp")
+        boost, _ = tag_value(engine, "numboostspeeds")
         limit = ""
         if mp is not None and mp > AMBIENT_INHG and not boost:
             limit = (f"{file}'s <maxmp> {mp:g} inHg needs a supercharger it does not declare (no <numboostspeeds>), "
                      f"so its manifold pressure stays under the ambient {AMBIENT_INHG:g} inHg")
         return Rating(file, hp, limit) if hp else None
     if engine.tag == "turboprop_engine":
-        power, unit = _value(engine, "maxpower")
+        power, unit = tag_value(engine, "maxpower")
         if not power:
             return None
-        hp = power * _TO_HP.get(unit or "HP", 1.0)
-        torque, _ = _value(engine, "ielumaxtorque")
-        rpm = _value(thruster, "maxrpm")[0] if thruster is not None else None
+        hp = power * TO_HP.get(unit or "HP", 1.0)
+        torque, _ = tag_value(engine, "ielumaxtorque")
+        rpm = tag_value(thruster, "maxrpm")[0] if thruster is not None else None
         limit = ""
         if torque and rpm and torque * rpm / FT_LBF_HP_RPM < 0.9 * hp:
             limit = (f"{file}'s <ielumaxtorque> {torque:g} ft*lb holds it to {torque * rpm / FT_LBF_HP_RPM:.0f} hp "

@@ -23,23 +23,14 @@ import math
 import re
 import xml.etree.ElementTree as ET
 
+from harness.airframes.engine_power import TO_HP, tag_value
+
 TRIM_STEP_S = 0.5  # FGPropulsion::GetSteadyState's time step
 STABLE_TAU_S = 1.5 * TRIM_STEP_S  # the march's stability bound for a turboprop: step * 3 / tau < 2
 TARGET_TAU_S = 2.0 * STABLE_TAU_S  # the copy's: a margin of 2 on the bound
 FT_LBF_PER_S_HP = 550.0
-_TO_HP = {"HP": 1.0, "KW": 1.341, "W": 0.001341, "WATTS": 0.001341}
 _TO_SLUG_FT2 = {"SLUG*FT2": 1.0, "KG*M2": 0.737562}
 _IXX = re.compile(r"<ixx(\s[^>]*)?>\s*([-+0-9.eE]+)\s*</ixx>")
-
-
-def _number(el: ET.Element, tag: str) -> tuple[float | None, str]:
-    child = el.find(tag)
-    if child is None:
-        return None, ""
-    try:
-        return float((child.text or "").strip()), (child.get("unit") or "").upper()
-    except ValueError:
-        return None, ""
 
 
 def rpm_tau_s(ixx_slug_ft2: float, rpm: float, power_hp: float) -> float:
@@ -59,10 +50,10 @@ def heavier(text: str, file_name: str, engine: ET.Element | None, engine_name: s
         prop = ET.fromstring(text)
     except ET.ParseError:
         return text, ""
-    power, power_unit = _number(engine, "maxpower")
-    ixx, ixx_unit = _number(prop, "ixx")
-    rpm, _ = _number(prop, "maxrpm")
-    to_hp, to_slug = _TO_HP.get(power_unit or "HP"), _TO_SLUG_FT2.get(ixx_unit or "SLUG*FT2")
+    power, power_unit = tag_value(engine, "maxpower")
+    ixx, ixx_unit = tag_value(prop, "ixx")
+    rpm, _ = tag_value(prop, "maxrpm")
+    to_hp, to_slug = TO_HP.get(power_unit or "HP"), _TO_SLUG_FT2.get(ixx_unit or "SLUG*FT2")
     if not (power and ixx and rpm and to_hp and to_slug) or min(power, ixx, rpm) <= 0:
         return text, ""
     hp, slug = power * to_hp, ixx * to_slug
