@@ -51,25 +51,37 @@ def lagged(u: np.ndarray, tau_s: float, dt_s: float) -> np.ndarray:
     return x
 
 
-def surface_feedback(rec: Record, actuator: Actuator) -> SurfaceFeedback | None:
-    """The FCS's feedback to the elevator over the pitch doublet ``rec``; None where the
-    actuator's model of the command explains :data:`MIN_R2` of the surface's motion (no state
-    feedback: the plant on the surface is the one the command drives) or where the state's terms
-    do not explain it either."""
-    d = rec["elevator_rad"] - rec["elevator_rad"][0]
+def state_feedback_fit(rec: Record, surface: str, actuator: Actuator,
+                       states: dict[str, np.ndarray]) -> tuple[dict[str, float], float, float] | None:
+    """(coefficients, lag [s], r2) of ``surface``'s motion over the doublet ``rec`` fitted on the
+    lagged command (``"x"``) and ``states`` (each its name's coefficient), the lag the best of
+    :data:`LAGS_S` and the actuator's; None where the actuator's model of the command alone
+    explains :data:`MIN_R2` of the motion (no state feedback), where the best fit explains less,
+    or where the command has no effect in it."""
+    d = rec[surface] - rec[surface][0]
     if float(np.ptp(d)) <= 0.0:
         return None
     dt, u, ones = rec_dt(rec), rec["u"], np.ones(len(d))
     _, r2_command, _ = _lstsq(d, {"x": lagged(u, actuator.tau_s, dt), "c": ones})
     if r2_command >= MIN_R2:
         return None
-    q, alpha = rec["q_radps"], rec["alpha_rad"] - rec["alpha_rad"][0]
-    best: SurfaceFeedback | None = None
+    best: tuple[dict[str, float], float, float] | None = None
     for tau in sorted({actuator.tau_s, *LAGS_S}):
-        coef, r2, _ = _lstsq(d, {"x": lagged(u, tau, dt), "q": q, "alpha": alpha, "c": ones})
-        if best is None or r2 > best.r2:
-            best = SurfaceFeedback(coef["x"], tau, coef["q"], coef["alpha"], r2)
-    return best if best is not None and best.r2 >= MIN_R2 and abs(best.per_command_rad) > 1e-9 else None
+        coef, r2, _ = _lstsq(d, {"x": lagged(u, tau, dt), **states, "c": ones})
+        if best is None or r2 > best[2]:
+            best = (coef, tau, r2)
+    return best if best is not None and best[2] >= MIN_R2 and abs(best[0]["x"]) > 1e-9 else None
+
+
+def surface_feedback(rec: Record, actuator: Actuator) -> SurfaceFeedback | None:
+    """The FCS's feedback to the elevator over the pitch doublet ``rec`` (:func:`state_feedback_fit`
+    on the pitch rate and the angle of attack)."""
+    fit = state_feedback_fit(rec, "elevator_rad", actuator,
+                             {"q": rec["q_radps"], "alpha": rec["alpha_rad"] - rec["alpha_rad"][0]})
+    if fit is None:
+        return None
+    coef, tau, r2 = fit
+    return SurfaceFeedback(coef["x"], tau, coef["q"], coef["alpha"], r2)
 
 
 def fold(pitch: PitchPlant, fb: SurfaceFeedback) -> tuple[PitchPlant, Actuator]:

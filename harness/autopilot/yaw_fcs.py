@@ -20,32 +20,20 @@ from __future__ import annotations
 
 from dataclasses import replace
 
-import numpy as np
-
-from harness.autopilot.inner_identify import MIN_R2, Actuator, Record, YawPlant, _lstsq, rec_dt
-from harness.autopilot.pitch_fcs import LAGS_S, lagged
+from harness.autopilot.inner_identify import Actuator, Record, YawPlant
+from harness.autopilot.pitch_fcs import state_feedback_fit
 from harness.autopilot.rudder_feedback import RudderFeedback
 
 
 def rudder_feedback(rec: Record, actuator: Actuator) -> RudderFeedback | None:
-    """The FCS's feedback to the rudder over the rudder doublet ``rec``; None where the actuator's
-    model of the command explains :data:`MIN_R2` of the rudder's motion (no state feedback: the
-    plant on the surface is the one the command drives) or where the state's terms do not
-    explain it either."""
-    d = rec["rudder_rad"] - rec["rudder_rad"][0]
-    if float(np.ptp(d)) <= 0.0:
+    """The FCS's feedback to the rudder over the rudder doublet ``rec``
+    (:func:`harness.autopilot.pitch_fcs.state_feedback_fit` on the yaw rate and the sideslip)."""
+    fit = state_feedback_fit(rec, "rudder_rad", actuator, {
+        "r": rec["r_radps"] - rec["r_radps"][0], "beta": rec["beta_rad"] - rec["beta_rad"][0]})
+    if fit is None:
         return None
-    dt, u, ones = rec_dt(rec), rec["u"], np.ones(len(d))
-    _, r2_command, _ = _lstsq(d, {"x": lagged(u, actuator.tau_s, dt), "c": ones})
-    if r2_command >= MIN_R2:
-        return None
-    r, beta = rec["r_radps"] - rec["r_radps"][0], rec["beta_rad"] - rec["beta_rad"][0]
-    best: RudderFeedback | None = None
-    for tau in sorted({actuator.tau_s, *LAGS_S}):
-        coef, r2, _ = _lstsq(d, {"x": lagged(u, tau, dt), "r": r, "beta": beta, "c": ones})
-        if best is None or r2 > best.r2:
-            best = RudderFeedback(coef["x"], tau, coef["r"], coef["beta"], r2)
-    return best if best is not None and best.r2 >= MIN_R2 and abs(best.per_command_rad) > 1e-9 else None
+    coef, tau, r2 = fit
+    return RudderFeedback(coef["x"], tau, coef["r"], coef["beta"], r2)
 
 
 def fold(yaw: YawPlant, fb: RudderFeedback) -> tuple[YawPlant, Actuator]:
