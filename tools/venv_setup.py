@@ -62,11 +62,11 @@ def _runs(exe):
         return False
 
 
-def inputs_hash(paths=(PYPROJECT, CONSTRAINTS)):
-    """What the install was made from: pyproject.toml and the constraints file."""
+def _digest(paths, label):
+    """sha256 of each path's ``label(path)`` and contents ("<missing>" for a file not there)."""
     h = hashlib.sha256()
     for path in paths:
-        h.update(os.path.basename(path).encode() + b"\0")
+        h.update(label(path).encode() + b"\0")
         try:
             with open(path, "rb") as f:
                 h.update(f.read())
@@ -74,6 +74,11 @@ def inputs_hash(paths=(PYPROJECT, CONSTRAINTS)):
             h.update(b"<missing>")
         h.update(b"\0")
     return h.hexdigest()
+
+
+def inputs_hash(paths=(PYPROJECT, CONSTRAINTS)):
+    """What the install was made from: pyproject.toml and the constraints file."""
+    return _digest(paths, os.path.basename)
 
 
 def compiled_sources(root=ROOT):
@@ -87,16 +92,7 @@ def compiled_sources(root=ROOT):
 
 def compiled_hash(root=ROOT):
     """What the install's compiled parts were built from (paths relative to ``root``)."""
-    h = hashlib.sha256()
-    for path in compiled_sources(root):
-        h.update(os.path.relpath(path, root).encode() + b"\0")
-        try:
-            with open(path, "rb") as f:
-                h.update(f.read())
-        except OSError:
-            h.update(b"<missing>")
-        h.update(b"\0")
-    return h.hexdigest()
+    return _digest(compiled_sources(root), lambda path: os.path.relpath(path, root))
 
 
 def parse_extras(text):
