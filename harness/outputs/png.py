@@ -13,7 +13,6 @@ reader sees the same image, size and metadata (tests/test_outputs_png.py decodes
 
 from __future__ import annotations
 
-import io
 import struct
 import zlib
 from pathlib import Path
@@ -49,9 +48,23 @@ def png_bytes(rgba: np.ndarray, dpi: float, text: dict[str, str] | None = None) 
     for key, value in (text or {}).items():
         parts.append(_chunk(b"tEXt", key.encode("latin-1") + b"\0" + value.encode("latin-1")))
     parts.append(_chunk(b"pHYs", struct.pack(">IIB", per_metre, per_metre, 1)))
-    parts.append(_chunk(b"IDAT", zlib.compress(rows.tobytes(), _ZLIB_LEVEL)))
+    parts.append(_chunk(b"IDAT", zlib.compress(rows.data, _ZLIB_LEVEL)))  # the array's own buffer: no copy
     parts.append(_chunk(b"IEND", b""))
     return b"".join(parts)
+
+
+class _Pixels:
+    """The file ``savefig(format="rgba")`` writes to: it keeps the renderer's buffer that
+    matplotlib hands to ``write``, a view, where a ``BytesIO`` would copy its megabytes."""
+
+    view: memoryview | None = None
+
+    def write(self, data) -> int:
+        self.view = memoryview(data)
+        return self.view.nbytes
+
+    def seek(self, offset: int, whence: int = 0) -> int:  # matplotlib takes an object with it for a file
+        raise OSError("not seekable")
 
 
 def save_figure_png(fig, path: Path, dpi: float) -> Path:
@@ -59,10 +72,11 @@ def save_figure_png(fig, path: Path, dpi: float) -> Path:
     this module writes the file (see the module)."""
     import matplotlib
 
-    raw = io.BytesIO()
-    fig.savefig(raw, format="rgba", dpi=dpi)
+    pixels = _Pixels()
+    fig.savefig(pixels, format="rgba", dpi=dpi)
     height, width = fig.canvas.buffer_rgba().shape[:2]  # the renderer that has just drawn it
-    rgba = np.frombuffer(raw.getbuffer(), dtype=np.uint8).reshape(height, width, 4)
+    assert pixels.view is not None, "savefig wrote no pixels"
+    rgba = np.frombuffer(pixels.view, dtype=np.uint8).reshape(height, width, 4)
     software = f"Matplotlib version{matplotlib.__version__}, https://matplotlib.org/"  # as matplotlib's PNGs
     Path(path).write_bytes(png_bytes(rgba, dpi, {"Software": software}))
     return Path(path)
