@@ -1,20 +1,25 @@
-"""``aapf-run``'s figures drawn off the critical path, in forked processes (POSIX).
+"""``aapf-run``'s figures drawn off the critical path, in a forked process (POSIX).
 
 The three PNGs cost more than the flight of a 100 s scenario: importing matplotlib and
 loading its font and mathtext parser, then each figure's rendering (docs/performance.md).
 None of it needs to wait for anything but its data, so :func:`start` forks, once the command
 line is parsed and the harness imported, one process that imports :mod:`harness.outputs.plots` while the
 parent reads the scenario and flies. :meth:`Plotter.begin` hands it the scenario and the
-output folder; it then forks one process per figure: ``field.png`` is drawn at once (it
-needs the scenario only), ``track.png`` and ``errors.png`` when the data comes. After the
-flight :meth:`Plotter.finish` hands them the time series, writes nothing itself, and waits.
+output folder: it draws ``field.png`` at once (it needs the scenario only), then waits for
+the run's data. After the flight :meth:`Plotter.finish` hands it the time series, writes
+nothing itself, and waits while ``track.png`` and ``errors.png`` are drawn one after the other.
 Everything handed over goes through a file in the output folder named in a short message on
-a pipe, so the parent never blocks on a child that is still importing or drawing. On two cores the figures
-then cost little more than half their sum.
+a pipe, so the parent never blocks on a child that is still importing or drawing.
+
+One process draws all three: a process per data figure drew the two side by side on two
+cores, for about 0.1 s of wall time, but cost more CPU than it saved in waiting (each
+process's copy-on-write page faults and its matplotlib caches filled anew: 11 k more page
+faults, a tenth more CPU for the whole command, measured by ``benchmarks/bench_command.py
+--against``).
 
 The figures are the same: the same functions of :mod:`harness.outputs.plots`, on the same
-values (the array is saved and loaded bit for bit). A figure whose child failed is drawn
-again in this process, so its error is reported as it would be without the children.
+values (the array is saved and loaded bit for bit). A figure that failed in the child is drawn
+again in this process, so its error is reported as it would be without the child.
 Without ``os.fork`` (Windows) the figures are drawn in this process, one after another.
 """
 
@@ -36,8 +41,9 @@ _SCENARIO_NAME = ".scenario-for-plots.pickle"
 
 
 def _groups(scenario: Scenario) -> tuple[tuple[str, ...], ...]:
-    """The figures of each drawing process: the field (AAPF-PID only: it needs no data, the
-    forked process draws it itself), then one process for each figure of the run's data."""
+    """The figures in the order the plotting process draws them, each group reported on its
+    own: the field (AAPF-PID only: it needs no data, so it is drawn during the flight), then
+    each figure of the run's data."""
     return (("field",) if scenario.controller.type == "aapf_pid" else (), ("track",), ("errors",))
 
 
@@ -155,61 +161,52 @@ def _read_message(fd: int) -> bytes:
         chunks.append(b)
 
 
-def _draw_data_figures(fd: int, names: tuple[str, ...], scenario: Scenario, out_dir: Path) -> int:
-    """Wait for the run's data on ``fd``, draw ``names``; 0 when done (or the parent gave up)."""
+def _load_result(message: bytes, scenario: Scenario) -> RunResult:
+    """The run :meth:`Plotter.finish` handed over."""
+    import pickle
+
+    import numpy as np
+
+    from harness.sim.loop import RunResult
+
+    columns, data_path, divergence, trim, wall_s, versions = pickle.loads(message)
+    return RunResult(scenario=scenario, columns=columns, data=np.load(data_path), trim=trim,
+                     divergence=divergence, wall_s=wall_s, versions=versions)
+
+
+def _drawn(names: tuple[str, ...], result: RunResult | None, scenario: Scenario, out_dir: Path) -> bool:
+    """Draw ``names``; False if one failed (the parent draws the group again and reports it)."""
     try:
-        import pickle
-
-        message = _read_message(fd)
-        if not message:  # the parent gave up (an error in the flight)
-            return 0
-        columns, data_path, divergence, trim, wall_s, versions = pickle.loads(message)
-        import numpy as np
-
-        from harness.sim.loop import RunResult
-
-        result = RunResult(scenario=scenario, columns=columns, data=np.load(data_path), trim=trim,
-                           divergence=divergence, wall_s=wall_s, versions=versions)
         for name in names:
             _draw(name, result, scenario, out_dir)
-        return 0
-    except BaseException:  # noqa: BLE001  the parent draws it again and reports the error
-        return 1
+        return True
+    except BaseException:  # noqa: BLE001
+        return False
 
 
-def _plotting_process(fds: tuple[int, ...]) -> int:
-    """The forked process: import, wait for the scenario, fork one process per data figure,
-    draw the field, wait (exit code: bit ``i`` set when group ``i`` of :func:`_groups`
+def _plotting_process(fds: tuple[int, int]) -> int:
+    """The forked process: import, wait for the scenario, draw the field, wait for the run's
+    data, draw its figures (exit code: bit ``i`` set when group ``i`` of :func:`_groups`
     failed; 0 also when the parent gave up)."""
     import pickle
 
     plots = _import_plots()
-    plots.warm_up()  # matplotlib imported, fonts and the mathtext parser loaded: once, for all
+    plots.warm_up()  # matplotlib imported, fonts and the mathtext parser loaded
     where = _read_message(fds[0])  # the scenario's hand-over file (the parent closes the pipe after it)
     if not where:  # the parent gave up before the flight (bad input, a formation, Ctrl-C)
         return 0
     scenario, out_dir = pickle.loads(Path(os.fsdecode(where)).read_bytes())  # a path of any bytes
     groups = _groups(scenario)
-    children = []
-    for i in range(1, _N_GROUPS):
-        pid = os.fork()
-        if pid == 0:
-            for j, fd in enumerate(fds):
-                if j != i:
-                    os.close(fd)
-            os._exit(_draw_data_figures(fds[i], groups[i], scenario, out_dir))
-        children.append((i, pid))
-    for fd in fds[1:]:
-        os.close(fd)
-    code = 0
+    code = 0 if _drawn(groups[0], None, scenario, out_dir) else 1
+    message = _read_message(fds[1])
+    if not message:  # the parent gave up (an error in the flight)
+        return 0
     try:
-        for name in groups[0]:
-            _draw(name, None, scenario, out_dir)
-    except BaseException:  # noqa: BLE001  the parent draws it again
-        code |= 1
-    for i, pid in children:
-        _, status = os.waitpid(pid, 0)
-        if os.waitstatus_to_exitcode(status) != 0:
+        result = _load_result(message, scenario)
+    except BaseException:  # noqa: BLE001  the parent draws them itself
+        return code | sum(1 << i for i in range(1, len(groups)))
+    for i in range(1, len(groups)):
+        if not _drawn(groups[i], result, scenario, out_dir):
             code |= 1 << i
     return code
 
@@ -221,8 +218,8 @@ class Plotter:
 
     scenario: Scenario | None = None
     out_dir: Path | None = None
-    _pid: int | None = None  # the forked process; it reaps the others and reports for all
-    _fds: tuple[int, ...] = ()  # write ends of the pipes: the scenario's, then each data figure's
+    _pid: int | None = None  # the forked process that draws them all
+    _fds: tuple[int, ...] = ()  # write ends of the pipes: the scenario's, the run's
 
     def begin(self, scenario: Scenario, out_dir: Path) -> None:
         """Hand the scenario and the output folder over: the field is drawn from now on."""
@@ -238,11 +235,11 @@ class Plotter:
         self._fds = (-1, *self._fds[1:])
 
     def finish(self, result: RunResult) -> dict[str, Path]:
-        """Hand the run to the children, wait for them; draw here what they did not."""
+        """Hand the run to the plotting process, wait for it; draw here what it did not."""
         assert self.scenario is not None and self.out_dir is not None, "begin() first"
         groups = _groups(self.scenario)
         names = tuple(name for group in groups for name in group)
-        if self._pid is None:  # no children: draw here
+        if self._pid is None:  # no plotting process: draw here
             return {name: _draw(name, result, self.scenario, self.out_dir) for name in _ordered(names)}
         import pickle
 
@@ -261,7 +258,7 @@ class Plotter:
         finally:
             data_path.unlink(missing_ok=True)
             (self.out_dir / _SCENARIO_NAME).unlink(missing_ok=True)
-        for name in failed:  # again here: the error (if it recurs) is this process's, as without the children
+        for name in failed:  # again here: the error (if it recurs) is this process's, as without the fork
             _draw(name, result, self.scenario, self.out_dir)
         return {name: self.out_dir / f"{name}.png" for name in _ordered(names)}
 
@@ -271,7 +268,7 @@ class Plotter:
             try:
                 os.write(fd, message)  # a few hundred bytes: fits the pipe, never blocks
             except OSError:
-                pass  # that child is gone: its figures are drawn again by finish()
+                pass  # the plotting process is gone: its figures are drawn again by finish()
 
     def _wait(self) -> int:
         for fd in self._fds:
@@ -284,7 +281,7 @@ class Plotter:
         return os.waitstatus_to_exitcode(status)
 
     def cancel(self) -> None:
-        """No run to draw (or no more): the children stop without drawing more. Idempotent.
+        """No run to draw (or no more): the plotting process stops without drawing more. Idempotent.
 
         Before :meth:`begin` the process is only importing: it is killed, so that a one-line
         error after bad input is not held up by matplotlib's import."""
@@ -303,7 +300,7 @@ def start() -> Plotter:
     plotter = Plotter()
     if not hasattr(os, "fork"):
         return plotter
-    pipes = [os.pipe() for _ in range(_N_GROUPS)]
+    pipes = [os.pipe(), os.pipe()]  # the scenario's, the run's
     sys.stdout.flush()
     sys.stderr.flush()
     pid = os.fork()
@@ -312,7 +309,7 @@ def start() -> Plotter:
         try:
             for _, w in pipes:
                 os.close(w)
-            code = _plotting_process(tuple(r for r, _ in pipes))
+            code = _plotting_process((pipes[0][0], pipes[1][0]))
         except BaseException:  # noqa: BLE001  (an import failed, Ctrl-C): the parent draws them itself
             code = (1 << _N_GROUPS) - 1
         finally:

@@ -188,7 +188,8 @@ def field_figure(controller_config, leader_speed_mps: float, path: Path, extent_
 
 def warm_up() -> None:
     """Load what every figure loads on first use (the font, the mathtext parser of the axis
-    labels' subscripts): a process that forks after this shares it (harness.outputs.background)."""
+    labels' subscripts): the plotting process does it during the flight, so the first figure
+    drawn after it does not (harness.outputs.background)."""
     fig = _figure((1, 1))
     fig.text(0.5, 0.5, AXIS_LABELS["x"])
     fig.canvas.draw()
