@@ -212,3 +212,20 @@ def test_every_dependency_of_pyproject_is_pinned():
         assert name in pins, f"{req.name} is in pyproject.toml but not in constraints.txt: run make lock"
         assert req.specifier.contains(pins[name], prereleases=True), (
             f"{req.name}=={pins[name]} in constraints.txt does not satisfy {line}: run make lock")
+
+
+def test_the_project_bytecode_is_written_even_where_python_would_not(tmp_path, monkeypatch):
+    """compile_bytecode writes each package's caches with the environment's Python although
+    PYTHONDONTWRITEBYTECODE is set (where no command would write them), and a module that
+    does not compile stops neither it nor the others."""
+    for name in vs.PACKAGES:
+        (tmp_path / name).mkdir()
+        (tmp_path / name / "__init__.py").write_text("X = 1\n")
+    (tmp_path / "harness" / "broken.py").write_text("def (:\n")
+    monkeypatch.setattr(vs, "ROOT", str(tmp_path))
+    monkeypatch.setenv("PYTHONDONTWRITEBYTECODE", "1")
+    vs.compile_bytecode(str(Path(sys.executable).parent.parent))
+    for name in vs.PACKAGES:
+        assert list((tmp_path / name / "__pycache__").glob("__init__.*.pyc")), name
+    assert not list((tmp_path / "harness" / "__pycache__").glob("broken.*.pyc"))
+    vs.compile_bytecode(str(tmp_path / "no-venv"))  # no python there: nothing written, no error

@@ -183,11 +183,37 @@ def _rebuild(venv, extras, digest):
     return _pip(venv, "install", "--upgrade", "pip") and _install(venv, extras, digest)
 
 
+PACKAGES = ("aapf_pid", "baselines", "harness")
+
+
+def compile_bytecode(venv):
+    """Write the project's bytecode caches (``__pycache__``, which git ignores), as pip does for
+    an installed package: an editable install has none, and where ``PYTHONDONTWRITEBYTECODE``
+    is set (common in containers) no command would ever write them, so every command and every
+    worker it spawns would compile each module it imports (0.1 to 0.15 s of CPU for
+    ``aapf-run``). Up-to-date caches are left as they are (about 0.06 s for all). A module
+    that does not compile is left to the command that imports it to report."""
+    exe = os.path.join(venv, "bin", "python")
+    try:
+        subprocess.run([exe, "-m", "compileall", "-q"] + [os.path.join(ROOT, p) for p in PACKAGES],
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=300)
+    except (OSError, subprocess.SubprocessError):
+        pass  # only a speed-up: the commands compile what they import without it
+
+
 def _what(extras):
     return "runtime dependencies" + (" + extras " + ",".join(extras) if extras else "")
 
 
 def ensure(venv, extras):
+    """Make VENV fit for EXTRAS (module docstring), then write the project's bytecode caches."""
+    code = _ensure(venv, extras)
+    if code == 0:
+        compile_bytecode(venv)
+    return code
+
+
+def _ensure(venv, extras):
     problem = version_problem(sys.version_info, os.environ.get("PYTHON_NAME") or sys.executable)
     if problem:
         print("make: " + problem, file=sys.stderr)
