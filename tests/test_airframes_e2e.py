@@ -7,12 +7,22 @@ harness/report/airframes.py). The J3Cub's own proof is tests/test_adopt_j3cub.py
 
 Adding a model is one line of :data:`MODELS`; each case is its own xdist group, so the suite's
 two workers share them.
+
+``new`` runs in its own process, as the command does; the rest in this one. After the
+fokker50's ``new`` (its governed trims diverge to NaN before the blade is held), a ``tune`` in
+the same process fails about one time in two (JSBSim's trims diverge or do not converge),
+and passes every time in a fresh process; with ``PYTHONHASHSEED`` fixed and address-space
+randomisation off it passes every time, so what ``new`` leaves is native memory state, not
+a Python cache (clearing every ``lru_cache`` does not help); docs/aircraft.md says so.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -63,7 +73,10 @@ def test_a_stock_model_is_adopted_tuned_checked_and_tracks(model, tmp_path, monk
     monkeypatch.setenv("AAPF_ROOT", str(root))
     name = "e2e"
 
-    assert aircraft(["new", name, "--from", f"jsbsim:{model}"]) == 0, capsys.readouterr().err
+    new = subprocess.run([sys.executable, "-c", "import sys; from harness.cli.aircraft import main; "
+                          f"sys.exit(main(['new', {name!r}, '--from', 'jsbsim:{model}']))"],
+                         capture_output=True, text=True, env={**os.environ, "AAPF_ROOT": str(root)}, timeout=900)
+    assert new.returncode == 0, new.stderr
     env = yaml.safe_load((root / "aircraft" / name / "aircraft.yaml").read_text())["envelope"]
     pkg = package_root()
     klass, _ = classify(read_facts(pkg / "aircraft" / model / f"{model}.xml", pkg), env["min_level_mps"])
