@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/bench_command.py              # 5 alternated pairs per case
     .venv/bin/python benchmarks/bench_command.py --repeat 7 --json runs/bench_command.json
+    .venv/bin/python benchmarks/bench_command.py --only plots --repeat 15 --against ../old   # A/B in one run
 
 Cases (``scenarios/lateral.yaml``, the Zagi at 120 Hz):
 
@@ -24,6 +25,15 @@ machine's load drifts between pairs); CPU seconds (user + system of the process 
 children) are printed too: on a loaded machine wall time includes waiting for a core, CPU
 time does not, but it counts the figures drawn in parallel twice. The machine is printed
 first (CPU model, cores, load average, Python, JSBSim).
+
+``--against OTHER`` times another checkout's harness in the same rounds: each round runs this
+code, the other and the floor in a rotated order, so the two are compared under the same
+drift of the machine (two separate runs of this script on this 2-core machine differ by 10 to
+30 %). Bytecode: as :mod:`bench_instructions`, the project's modules are compiled first
+(``compileall``, into the ``__pycache__`` folders git ignores), as an installed package's
+are, and the commands run with ``PYTHONDONTWRITEBYTECODE`` unset; in an environment that sets
+it and has no caches, every command compiles every module of the project it imports
+(0.1 to 0.15 s of CPU for ``aapf-run``): ``--no-bytecode`` times that case.
 """
 
 from __future__ import annotations
@@ -33,6 +43,7 @@ import json
 import os
 import platform
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -81,11 +92,29 @@ def machine() -> dict[str, str]:
 ENV: dict[str, str] = dict(os.environ)  # --code sets PYTHONPATH here
 
 
-def timed(cmd: list[str], cwd: Path) -> tuple[float, float]:
+PACKAGES = ("aapf_pid", "baselines", "harness")
+
+
+def bytecode(root: Path, cached: bool, env: dict[str, str]) -> None:
+    """Compile the project's modules of ``root`` into their caches (and let the commands of
+    ``env`` read them), or remove the caches and have the commands run without writing any."""
+    if cached:
+        env.pop("PYTHONDONTWRITEBYTECODE", None)
+        subprocess.run([sys.executable, "-m", "compileall", "-q", *(str(root / p) for p in PACKAGES)],
+                       check=True, env=env, stdout=subprocess.DEVNULL)
+    else:
+        env["PYTHONDONTWRITEBYTECODE"] = "1"
+        for p in PACKAGES:
+            for cache in (root / p).rglob("__pycache__"):
+                shutil.rmtree(cache)
+
+
+def timed(cmd: list[str], cwd: Path, env: dict[str, str] | None = None) -> tuple[float, float]:
     """(wall s, CPU s of the process and its children) of one run of ``cmd``."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=ENV)
+    proc = subprocess.run(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                          env=ENV if env is None else env)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if proc.returncode != 0:
@@ -94,21 +123,41 @@ def timed(cmd: list[str], cwd: Path) -> tuple[float, float]:
     return wall, cpu
 
 
-def pairs(a: list[str], b: list[str], repeat: int, cwd: Path) -> dict[str, float]:
-    """Alternate ``a`` and ``b`` ``repeat`` times (one warm-up pair first, not counted)."""
-    timed(a, cwd)
-    timed(b, cwd)
-    wa, wb, ca, cb, ratios = [], [], [], [], []
+def rounds(runs: dict[str, tuple[list[str], dict[str, str]]], repeat: int, cwd: Path, floor: str = "floor"
+           ) -> dict[str, dict[str, float]]:
+    """Each of ``runs`` (name: command, environment) once per round, ``repeat`` rounds, the
+    order rotated from round to round (one warm-up round first, not counted); for each run but
+    ``floor``, its medians against the floor's: the ratio of the medians, and the median of
+    the rounds' ratios (robust when the machine's load drifts between rounds)."""
+    names = list(runs)
+    for name in names:
+        timed(runs[name][0], cwd, runs[name][1])
+    walls: dict[str, list[float]] = {n: [] for n in names}
+    cpus: dict[str, list[float]] = {n: [] for n in names}
     for i in range(repeat):
-        order = ((a, wa, ca), (b, wb, cb)) if i % 2 == 0 else ((b, wb, cb), (a, wa, ca))
-        for cmd, walls, cpus in order:
-            w, c = timed(cmd, cwd)
-            walls.append(w)
-            cpus.append(c)
-        ratios.append(wa[-1] / wb[-1])
+        order = names[i % len(names):] + names[:i % len(names)]
+        if (i // len(names)) % 2:
+            order.reverse()
+        for name in order:
+            w, c = timed(runs[name][0], cwd, runs[name][1])
+            walls[name].append(w)
+            cpus[name].append(c)
     med = statistics.median
-    return {"wall_s": med(wa), "floor_wall_s": med(wb), "ratio": med(wa) / med(wb), "ratio_of_pairs": med(ratios),
-            "cpu_s": med(ca), "floor_cpu_s": med(cb), "cpu_ratio": med(ca) / med(cb)}
+    out = {}
+    for name in names:
+        if name == floor:
+            continue
+        ws, cs, fws, fcs = walls[name], cpus[name], walls[floor], cpus[floor]
+        out[name] = {"wall_s": med(ws), "floor_wall_s": med(fws), "ratio": med(ws) / med(fws),
+                     "ratio_of_pairs": med(a / b for a, b in zip(ws, fws, strict=True)),
+                     "cpu_s": med(cs), "floor_cpu_s": med(fcs), "cpu_ratio": med(cs) / med(fcs),
+                     "cpu_ratio_of_pairs": med(a / b for a, b in zip(cs, fcs, strict=True))}
+    return out
+
+
+def pairs(a: list[str], b: list[str], repeat: int, cwd: Path) -> dict[str, float]:
+    """``a`` against ``b``, alternated ``repeat`` times (:func:`rounds`)."""
+    return rounds({"a": (a, ENV), "floor": (b, ENV)}, repeat, cwd)["a"]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -120,13 +169,24 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--code", type=Path, default=ROOT,
                    help="time the harness of another checkout (e.g. a git worktree of an older commit) with "
                         "this environment's packages; its scenarios/lateral.yaml is flown")
+    p.add_argument("--against", type=Path, default=None,
+                   help="also time the harness of this other checkout, in the same rounds (the flights only)")
+    p.add_argument("--no-bytecode", action="store_true",
+                   help="time without the project's bytecode caches (removed first, not written)")
     args = p.parse_args(argv)
     code = args.code.resolve()
     ENV["PYTHONPATH"] = str(code)  # before site-packages, so before this checkout's editable install
+    other = None if args.against is None else args.against.resolve()
+    other_env = {**ENV, "PYTHONPATH": str(other)}
+    for root, env in ((code, ENV), *(() if other is None else ((other, other_env),))):
+        bytecode(root, cached=not args.no_bytecode, env=env)
     info = machine()
     print("machine: " + ", ".join(f"{k} {v}" for k, v in info.items()))
     scenario = code / "scenarios" / "lateral.yaml"
-    print(f"{args.repeat} alternated pairs per case, medians; scenario scenarios/lateral.yaml of {code}")
+    print(f"{args.repeat} alternated rounds per case, medians; scenario scenarios/lateral.yaml of {code}; "
+          f"the project's bytecode {'not cached' if args.no_bytecode else 'cached'}")
+    if other is not None:
+        print(f"against: the harness of {other} (its lines marked 'against'), in the same rounds")
     py = sys.executable
     run = str(BIN / "aapf-run")
     results: dict[str, dict[str, float]] = {}
@@ -151,14 +211,20 @@ def main(argv: list[str] | None = None) -> int:
         }
         chosen = args.only or ["plots", "noplots", "parquet", "help"]
         print(f"\n{'command':<58} {'wall s':>7} {'bare s':>7} {'ratio':>6} {'pairs':>6}   {'CPU s':>6} "
-              f"{'bare':>6} {'ratio':>6}")
+              f"{'bare':>6} {'ratio':>6} {'pairs':>6}")
         for key, (label, cmd, floor) in cases.items():
             if key not in chosen:
                 continue
-            r = pairs(cmd, floor, args.repeat, code)
-            results[key] = r
-            print(f"{label:<58} {r['wall_s']:7.2f} {r['floor_wall_s']:7.2f} {r['ratio']:5.2f}x {r['ratio_of_pairs']:5.2f}x"
-                  f"   {r['cpu_s']:6.2f} {r['floor_cpu_s']:6.2f} {r['cpu_ratio']:5.2f}x")
+            runs = {"this": (cmd, ENV), "floor": (floor, ENV)}
+            if other is not None:
+                runs["against"] = ([*cmd[:1], str(other / "scenarios" / "lateral.yaml"), *cmd[2:]], other_env)
+            got = rounds(runs, args.repeat, code)
+            for name, r in got.items():
+                results[key if name == "this" else f"{key} against"] = r
+                shown = label if name == "this" else "  against: the same"
+                print(f"{shown:<58} {r['wall_s']:7.2f} {r['floor_wall_s']:7.2f} {r['ratio']:5.2f}x "
+                      f"{r['ratio_of_pairs']:5.2f}x   {r['cpu_s']:6.2f} {r['floor_cpu_s']:6.2f} {r['cpu_ratio']:5.2f}x "
+                      f"{r['cpu_ratio_of_pairs']:5.2f}x")
         if "help" in chosen:
             print(f"\n{'--help (against python -c pass)':<58} {'wall s':>7} {'python':>7} {'extra':>6}")
             for name in ("aapf-run", "aapf-sweep", "aapf-plot", "aapf-report"):

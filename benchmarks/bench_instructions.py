@@ -11,8 +11,8 @@ trims it at the scenario's altitude and airspeed through ``JSBSimBackend`` (as
 ``bench_command.py``'s floor), then calls ``fdm.run()`` for the steps the loop takes
 (``3 * 40 * duration_s - 3``, 1/120 s each).
 
-Children: ``aapf-run`` forks a CSV writer and, with figures, a plotting process that forks one
-process per figure; a sweep's workers are spawned. A forked process would inherit callgrind's
+Children: ``aapf-run`` forks a CSV writer and, with figures, a plotting process that draws
+the three figures; a sweep's workers are spawned. A forked process would inherit callgrind's
 counters at the fork, so the counters are dumped and zeroed just before every fork
 (``--dump-before=_Fork``): each process's files hold its own instructions only, a spawned one
 (``--trace-children=yes``) starts from zero anyway, and the processes add up without counting
@@ -47,6 +47,9 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import bench_command  # noqa: E402  (its bytecode() and machine(): one way of setting up and describing a run)
 
 ROOT = Path(__file__).resolve().parent.parent
 BIN = Path(sys.executable).parent
@@ -95,21 +98,7 @@ def floor_steps(duration_s: float) -> int:
     return int(round(duration_s * 40)) * 3 - 3  # 3 steps per update, none after the last
 
 
-PACKAGES = ("aapf_pid", "baselines", "harness")
 ENV: dict[str, str] = {**os.environ, "PYTHONHASHSEED": "0", "JSBSIM_DEBUG": "0", "MPLBACKEND": "Agg"}
-
-
-def bytecode(root: Path, cached: bool) -> None:
-    """Compile the project's modules into their caches, or remove the caches."""
-    if cached:
-        ENV.pop("PYTHONDONTWRITEBYTECODE", None)
-        subprocess.run([sys.executable, "-m", "compileall", "-q", *(str(root / p) for p in PACKAGES)],
-                       check=True, env=ENV)
-    else:
-        ENV["PYTHONDONTWRITEBYTECODE"] = "1"
-        for p in PACKAGES:
-            for cache in (root / p).rglob("__pycache__"):
-                shutil.rmtree(cache)
 
 
 def counted(cmd: list[str], work: Path, tag: str) -> Count:
@@ -211,7 +200,7 @@ def table(c: dict[str, Count], sweep_runs: tuple[int, int]) -> list[tuple[str, s
             r = c[f"plots{d}"]
             base = None if f is None else f.total
             add(f"`aapf-run lateral.yaml` (three figures), {d} s: main process", r.main, base)
-            add(f"  its children ({r.n_children}: writer, plotter, figures), their own", r.children, None)
+            add(f"  its children ({r.n_children}: the CSV writer, the plotting process), their own", r.children, None)
             add("  all processes", r.total, base)
     if "help" in c:
         py = c.get("python")
@@ -227,10 +216,7 @@ def table(c: dict[str, Count], sweep_runs: tuple[int, int]) -> list[tuple[str, s
 
 
 def machine() -> str:
-    sys.path.insert(0, str(Path(__file__).resolve().parent))
-    from bench_command import machine as info
-
-    return ", ".join(f"{k} {v}" for k, v in info().items())
+    return ", ".join(f"{k} {v}" for k, v in bench_command.machine().items())
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -259,7 +245,7 @@ def main(argv: list[str] | None = None) -> int:
     if not 1 <= sweep_runs[0] < sweep_runs[1]:
         p.error("--sweep-runs: N must be at least 1 and less than N_PLUS_K")
     print(f"machine: {machine()}")
-    bytecode(ROOT, cached=not args.no_bytecode)
+    bench_command.bytecode(ROOT, cached=not args.no_bytecode, env=ENV)
     print(f"harness of {ROOT}; scenario scenarios/lateral.yaml; the project's bytecode "
           f"{'not cached' if args.no_bytecode else 'cached'}")
     groups = args.only or list(GROUPS)
