@@ -127,3 +127,76 @@ def test_an_interrupt_as_a_trials_heartbeat_starts_leaves_no_thread_beating(usr1
     finally:
         _stop_beating(bare)
     assert not bare._thread.is_alive()
+
+
+class _Stops:
+    def __set_name__(self, owner, name):  # where a signal that lands while a class is built is raised
+        raise KeyboardInterrupt
+
+
+def _class_built_as_the_signal_lands():
+    class Built:  # noqa: F841
+        field = _Stops()
+
+
+def test_a_stop_that_python_turned_into_another_error_is_still_found():
+    from harness.core.interrupts import interrupt_in
+
+    with pytest.raises(RuntimeError, match="__set_name__") as caught:
+        _class_built_as_the_signal_lands()
+    assert isinstance(interrupt_in(caught.value), KeyboardInterrupt)
+    stop = KeyboardInterrupt()
+    assert interrupt_in(stop) is stop
+    try:
+        try:
+            raise stop
+        except KeyboardInterrupt:
+            raise OSError("cleanup failed")  # noqa: B904  (its context is the stop)
+    except OSError as err:
+        assert interrupt_in(err) is stop
+    plain = ValueError("no stop here")
+    plain.__context__ = TypeError("nor here")
+    assert interrupt_in(plain) is None and interrupt_in(None) is None
+    looped = ValueError("a")
+    looped.__context__ = ValueError("b")
+    looped.__context__.__context__ = looped
+    assert interrupt_in(looped) is None  # a cycle ends the walk
+
+
+def test_a_command_stopped_inside_a_class_body_is_one_line_and_130(capsys):
+    from harness.cli.common import interruptible
+
+    def main() -> int:
+        _class_built_as_the_signal_lands()
+        return 0
+
+    assert interruptible("aapf-x", main) == 130
+    assert capsys.readouterr().err == "aapf-x: interrupted; nothing half-written was left behind\n"
+
+    def broken() -> int:
+        raise RuntimeError("a real defect")
+
+    with pytest.raises(RuntimeError, match="a real defect"):  # not an interrupt: not hidden as one
+        interruptible("aapf-x", broken)
+
+
+def test_optunas_report_of_a_trial_stopped_so_is_dropped():
+    import logging
+    import sys
+
+    from harness.tune.study import _interrupt_report
+
+    def record(exc):
+        try:
+            raise exc
+        except BaseException:  # noqa: BLE001
+            info = sys.exc_info()
+        return logging.LogRecord("optuna", logging.WARNING, __file__, 1, "Trial 0 failed", None, info)
+
+    try:
+        _class_built_as_the_signal_lands()
+    except RuntimeError as err:
+        wrapped = err
+    assert not _interrupt_report(record(wrapped)) and not _interrupt_report(record(KeyboardInterrupt()))
+    assert _interrupt_report(record(ValueError("a real failure")))
+    assert _interrupt_report(logging.LogRecord("optuna", logging.WARNING, __file__, 1, "no error", None, None))

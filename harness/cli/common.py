@@ -14,7 +14,7 @@ import sys
 from collections.abc import Callable
 from typing import NoReturn
 
-from harness.core.interrupts import interrupt_on_sigint, raise_interrupt, reraise_swallowed_interrupt
+from harness.core.interrupts import interrupt_in, interrupt_on_sigint, raise_interrupt, reraise_swallowed_interrupt
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT = 0, 1, 2
 EXIT_INTERRUPTED = 130  # 128 + SIGINT, what a shell reports for a command stopped by Ctrl-C
@@ -178,13 +178,16 @@ def interruptible(prog: str, main: Callable[[], int],
             code = 128 + received[0]
         sys.stdout.flush()
         return code
-    except KeyboardInterrupt as err:
+    except BrokenPipeError:
+        _silence_stdout()
+        return EXIT_BROKEN_PIPE
+    except (KeyboardInterrupt, Exception) as caught:
+        err = interrupt_in(caught)  # a stop, whatever it became where it landed
+        if err is None:
+            raise
         signum = err.signum if isinstance(err, Terminated) else (received[0] if received else signal.SIGINT)
         try:
             print(f"{prog}: interrupted; {note}", file=sys.stderr)
         except (KeyboardInterrupt, OSError):
             pass
         return 128 + int(signum)
-    except BrokenPipeError:
-        _silence_stdout()
-        return EXIT_BROKEN_PIPE

@@ -29,6 +29,20 @@ def reraise_swallowed_interrupt(previous: Callable[[Any], object]) -> Callable[[
     return hook
 
 
+def interrupt_in(exc: BaseException | None) -> KeyboardInterrupt | None:
+    """The Ctrl-C or SIGTERM behind ``exc``: ``exc`` itself, or the first ``KeyboardInterrupt``
+    in its chain of causes and contexts. A signal that lands where Python turns what is raised
+    into another error (a class body's ``__set_name__`` makes it a ``RuntimeError``, e.g. while
+    a module is imported mid-flight) or in code that handles it and fails is still the stop."""
+    seen: set[int] = set()
+    while exc is not None and id(exc) not in seen:
+        if isinstance(exc, KeyboardInterrupt):
+            return exc
+        seen.add(id(exc))
+        exc = exc.__cause__ if exc.__cause__ is not None else exc.__context__
+    return None
+
+
 class _Hold:
     """The main thread's depth inside :func:`held` and the interrupt that arrived there."""
 

@@ -22,7 +22,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from harness.core.interrupts import interrupt_on_sigint, raise_interrupt, reraise_swallowed_interrupt
+from harness.core.interrupts import interrupt_in, interrupt_on_sigint, raise_interrupt, reraise_swallowed_interrupt
 from harness.sweep.executors import MAX_WORKERS
 from harness.sweep.worker import BackendSpec, _worker_init, resolve_backend
 from harness.tune.objective import evaluate_params
@@ -154,8 +154,7 @@ def _wait_for_empty_queue(study: Any, timeout_s: float = QUEUE_WAIT_S) -> None:
 
 
 def _interrupt_report(record: Any) -> bool:
-    exc = record.exc_info[1] if record.exc_info else None
-    return not isinstance(exc, KeyboardInterrupt)
+    return interrupt_in(record.exc_info[1] if record.exc_info else None) is None
 
 
 def _quiet_interrupted_trials() -> None:
@@ -182,8 +181,9 @@ def _process_main(tune: Tune, url: str, name: str, total: int, worker: int, back
     sys.unraisablehook = reraise_swallowed_interrupt(sys.unraisablehook)
     try:
         optimize_worker(tune, url, name, total, worker, backend)
-    except KeyboardInterrupt:
-        pass
+    except BaseException as err:  # noqa: BLE001  the stop, whatever it became where it landed
+        if interrupt_in(err) is None:
+            raise
 
 
 @dataclass
