@@ -200,3 +200,44 @@ def test_optunas_report_of_a_trial_stopped_so_is_dropped():
     assert not _interrupt_report(record(wrapped)) and not _interrupt_report(record(KeyboardInterrupt()))
     assert _interrupt_report(record(ValueError("a real failure")))
     assert _interrupt_report(logging.LogRecord("optuna", logging.WARNING, __file__, 1, "no error", None, None))
+
+
+@pytest.mark.parametrize("storage", ["held", "optuna"])
+def test_an_interrupt_in_a_read_of_optunas_cache_leaves_no_lock(tmp_path, usr1_interrupts, storage):
+    """``study.get_trials`` reads through Optuna's cache, which calls the storage's private
+    ``_get_trials``. Held, the signal that arrives inside the read is raised once the read is
+    done, and a writer on another connection commits at once while the interrupt (and its
+    traceback) still lives."""
+    import optuna
+    import sqlalchemy
+
+    from harness.tune.storage import make_storage
+
+    db = tmp_path / "s.db"
+    url = f"sqlite:///{db}"
+    store = make_storage(url) if storage == "held" else optuna.storages.RDBStorage(url)
+    study = optuna.create_study(storage=store, study_name="s")
+    for x in range(3):
+        study.enqueue_trial({"x": x})
+    fired: list[str] = []
+
+    @sqlalchemy.event.listens_for(store.engine, "after_cursor_execute")
+    def interrupt_the_read(conn, cursor, statement, *args):  # the rows are not fetched yet
+        if not fired and statement.lstrip().upper().startswith("SELECT") and "trials" in statement:
+            fired.append(statement)
+            usr1_interrupts()
+
+    with pytest.raises(KeyboardInterrupt) as caught:
+        study.get_trials(deepcopy=False)
+    assert fired
+    frames = [f.f_code.co_filename for f, _ in __import__("traceback").walk_tb(caught.value.__traceback__)]
+    in_sqlalchemy = any("sqlalchemy" in f for f in frames)
+    assert in_sqlalchemy == (storage == "optuna"), frames  # held: raised as the storage call returned
+    try:
+        with sqlite3.connect(db, timeout=0.5) as other:  # a writer, while the interrupt still lives
+            other.execute("UPDATE studies SET study_name = study_name")
+        locked = False
+    except sqlite3.OperationalError as err:
+        locked = "locked" in str(err)
+    # Optuna's own: the interrupted read's cursor, alive in the traceback, holds the shared lock
+    assert locked == (storage == "optuna") and caught.value is not None

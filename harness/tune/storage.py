@@ -77,10 +77,15 @@ def make_storage(url: str) -> Any:
 
 
 def _held(storage: Any) -> Any:
-    """``storage`` (Optuna's RDB storage) with every public method run inside :class:`held`: a
-    Ctrl-C or SIGTERM arriving mid-transaction is raised as the call returns, with the
-    transaction committed or rolled back. The methods are wrapped on the instance, which stays an
-    ``RDBStorage`` (Optuna wraps one in its cache and checks the type for the heartbeat)."""
+    """``storage`` (Optuna's RDB storage) with every method but the dunders run inside
+    :class:`held`: a Ctrl-C or SIGTERM arriving mid-transaction is raised as the call returns,
+    with the transaction committed or rolled back. The private ones too: Optuna's cache calls
+    ``_get_trials``, ``_create_new_trial``, ``_set_trial_param`` and others directly, and a
+    signal inside one of those left a cursor holding SQLite's shared lock, alive in the
+    interrupt's traceback, so the heartbeat's commit and then the trial's FAIL waited for it
+    until the driver's timeout ("database is locked"). The methods are wrapped on the instance,
+    which stays an ``RDBStorage`` (Optuna wraps one in its cache and checks the type for the
+    heartbeat)."""
 
     def holding(method: Callable[..., Any]) -> Callable[..., Any]:
         @functools.wraps(method)
@@ -91,7 +96,7 @@ def _held(storage: Any) -> Any:
         return call
 
     for name in dir(type(storage)):
-        if not name.startswith("_") and inspect.isfunction(getattr(type(storage), name)):
+        if not name.startswith("__") and inspect.isfunction(getattr(type(storage), name)):
             setattr(storage, name, holding(getattr(storage, name)))
     return storage
 
