@@ -241,3 +241,57 @@ def test_an_interrupt_in_a_read_of_optunas_cache_leaves_no_lock(tmp_path, usr1_i
         locked = "locked" in str(err)
     # Optuna's own: the interrupted read's cursor, alive in the traceback, holds the shared lock
     assert locked == (storage == "optuna") and caught.value is not None
+
+
+class _Failing:
+    """The point mass, whose flight model raises ``error()`` from its third update on."""
+
+    def __init__(self, inner, error):
+        self._inner, self._error, self._calls = inner, error, 0
+
+    def __getattr__(self, name):
+        return getattr(self._inner, name)
+
+    def _maybe(self):
+        self._calls += 1
+        if self._calls > 2:
+            raise self._error()
+
+    def step_many(self, n):
+        self._maybe()
+        self._inner.step_many(n)
+
+    def fly(self, heading_rad, pitch_rad, airspeed_mps, n):
+        self._maybe()
+        self._inner.fly(heading_rad, pitch_rad, airspeed_mps, n)
+
+    def step(self):
+        self._maybe()
+        self._inner.step()
+
+
+def _converted_stop():
+    try:
+        _class_built_as_the_signal_lands()
+    except RuntimeError as err:
+        return err
+    raise AssertionError("not converted")
+
+
+def test_a_run_never_makes_a_row_or_a_divergence_of_a_stop(tmp_path):
+    """run_one turns any error of a run into a row, the loop a flight model's error into a
+    divergence; a stop, even one Python turned into a RuntimeError, goes through both."""
+    from harness.config import load_scenario
+    from harness.sweep.worker import fake_backend, run_one
+
+    p = tmp_path / "pm.yaml"
+    p.write_text("name: pm\nduration_s: 3\nbackend: {type: point_mass}\n")
+    scenario = load_scenario(p)
+    failing = run_one(scenario, lambda s: _Failing(fake_backend(s), lambda: RuntimeError("model gave up")))
+    assert failing["status"] == "diverged" and "flight model error: model gave up" in failing["message"]
+    with pytest.raises(KeyboardInterrupt):
+        run_one(scenario, lambda s: _Failing(fake_backend(s), _converted_stop))
+    with pytest.raises(KeyboardInterrupt):  # in building the backend, outside the flight
+        run_one(scenario, lambda s: _class_built_as_the_signal_lands())
+    built = run_one(scenario, lambda s: (_ for _ in ()).throw(RuntimeError("no backend")))
+    assert built["status"] == "error" and built["message"] == "RuntimeError: no backend"

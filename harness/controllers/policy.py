@@ -37,6 +37,7 @@ from aapf_pid.air_data import FLIGHT_PATH_FILTER_S, WIND_FILTER_S, AlphaEstimato
 from harness.controllers.base import Command, OuterLoop, TrackingInput
 from harness.controllers.registry import ControllerConfig, ControllerSpec, build_controller, register_controller
 from harness.core.base import NonNegFloat
+from harness.core.interrupts import reraise_interrupt
 
 _PI = math.pi
 _TWO_PI = 2.0 * math.pi
@@ -234,6 +235,7 @@ def _load(text: str) -> Callable[..., Any]:
     try:
         module = _import(module_name)
     except Exception as exc:
+        reraise_interrupt(exc)  # a stop while the module is imported is not bad input
         raise ValueError(f"not importable ({type(exc).__name__}: {' '.join(str(exc).split())})") from None
     factory = getattr(module, attr, None)
     if factory is None:

@@ -43,6 +43,15 @@ def interrupt_in(exc: BaseException | None) -> KeyboardInterrupt | None:
     return None
 
 
+def reraise_interrupt(exc: BaseException) -> None:
+    """Raise the Ctrl-C or SIGTERM behind ``exc`` (:func:`interrupt_in`), if there is one. For
+    the handlers that make any error a result (a failed run, a divergence, a default value):
+    they must not swallow a stop that Python turned into another error."""
+    stop = interrupt_in(exc)
+    if stop is not None:
+        raise stop from None
+
+
 class _Hold:
     """The main thread's depth inside :func:`held` and the interrupt that arrived there."""
 

@@ -38,6 +38,7 @@ import pandas as pd
 from harness.backends import Backend, InitialConditions, make_backend
 from harness.config.scenario import Scenario
 from harness.controllers import build_controller
+from harness.core.interrupts import reraise_interrupt
 from harness.sim.datalink import LeaderState, Link
 from harness.sim.divergence import Divergence, trim_check
 from harness.sim.formation_result import FormationResult, Separation, follower_name, follower_scenario, link_seed  # noqa: F401
@@ -154,6 +155,7 @@ def run_formation(scenario: Scenario, backend_factory: BackendFactory | None = N
                     try:
                         leader_step(t, lair, (ln, le, -la))
                     except Exception as exc:  # the flight model gave up: a divergence, not a crash
+                        reraise_interrupt(exc)
                         divergence = Divergence(time_s=t, cause=f"leader: flight model error: {exc}")
         else:
             truth = LeaderState(t, l_north[k], l_east[k], l_alt[k], l_course[k], l_speed[k], l_rate[k], l_vz[k])

@@ -25,6 +25,7 @@ import numpy as np
 from harness.backends import Backend, InitialConditions, Limits, TrimReport, make_backend
 from harness.config.scenario import Scenario
 from harness.controllers import build_controller
+from harness.core.interrupts import reraise_interrupt
 from harness.sim.divergence import Divergence
 from harness.sim.leader import LeaderPath, LeaderTrajectory
 from harness.sim.log_table import BASE_COLUMNS, timeseries_array
@@ -220,5 +221,6 @@ def _project_version() -> str:
         from importlib.metadata import version
 
         return version("aapf-pid-harness")
-    except Exception:
+    except Exception as exc:
+        reraise_interrupt(exc)  # not cached as "unknown"
         return "unknown"

@@ -32,6 +32,7 @@ import numpy as np
 from harness.backends import STATE_FIELDS, Backend, InitialConditions, Limits
 from harness.config.scenario import Scenario
 from harness.controllers import Command, OuterLoop, TrackingInput
+from harness.core.interrupts import reraise_interrupt
 from harness.sim import loop_kernel
 from harness.sim.divergence import Divergence, DivergenceCheck, trim_check
 from harness.sim.log_table import BASE_COLUMNS, LOOP_FIELDS
@@ -245,6 +246,7 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
         try:
             gust = advance(t, st[8], (st[1], st[2], -st[3]))
         except Exception as exc:  # the flight model gave up: a divergence, not a crash
+            reraise_interrupt(exc)
             cause = f"flight model error: {exc}"
             reading.divergence = Divergence(time_s=t, cause=cause)
             return cause
@@ -345,6 +347,7 @@ def _pipeline(reading: _Reading, buf: Any, row_format: struct.Struct, n_terms: i
                 set_setpoints(heading_rad=heading_sp, pitch_rad=pitch_sp, airspeed_mps=airspeed_sp)
                 gust = advance(t, airspeed, (north, east, -alt))
         except Exception as exc:  # the flight model gave up: a divergence, not a crash
+            reraise_interrupt(exc)
             cause = f"flight model error: {exc}"
             reading.divergence = Divergence(time_s=t, cause=cause)
             return cause

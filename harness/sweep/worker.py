@@ -12,6 +12,7 @@ from harness.backends import backend_types, canonical_backend, make_backend
 from harness.config import (
     Scenario,
 )
+from harness.core.interrupts import reraise_interrupt
 from harness.sweep.spec import SweepError
 
 # --- one run (in a worker) -----------------------------------------------------------------
@@ -102,6 +103,7 @@ def run_one(scenario: Scenario, backend: BackendSpec = None, keep_timeseries: bo
         if keep_timeseries:
             out["timeseries"] = result.timeseries
     except Exception as exc:  # noqa: BLE001  a failed run is a row, never a crash of the sweep
+        reraise_interrupt(exc)
         out["status"], out["message"] = "error", _one_line(f"{type(exc).__name__}: {exc}")
     out["wall_s"] = time.perf_counter() - t0
     return out
