@@ -159,3 +159,19 @@ def test_a_committed_entry_flies_its_leaderboard_row_again(entry):
     for key in ("rms_error_3d_m", "max_error_3d_m"):
         assert f"{summary[key]:.6g}" == row[key], key
     assert summary["regime"] == row["regime"]
+
+
+def test_a_race_on_a_dask_cluster_writes_the_local_races_bytes(tmp_path):
+    """--scheduler: the tunes and flights as tasks on a cluster's worker processes (a task runs
+    in a worker's thread: no signal handler may be set there, and the command's pid is not the
+    worker's parent); the leaderboard is the local race's, byte for byte."""
+    distributed = pytest.importorskip("distributed")
+    suite = _tiny(tmp_path)
+    local = run_race(suite, tmp_path / "local", workers=0, backend="point_mass")
+    with distributed.LocalCluster(n_workers=1, processes=True, threads_per_worker=1, dashboard_address=":0") as cl:
+        on_dask = run_race(suite, tmp_path / "dask", scheduler=cl.scheduler_address, backend="point_mass")
+        with distributed.Client(cl) as client:
+            assert len(client.scheduler_info()["workers"]) == 1  # the worker lived through it
+    for name in OUTPUTS:
+        assert (tmp_path / "local" / name).read_bytes() == (tmp_path / "dask" / name).read_bytes(), name
+    assert on_dask.runs == local.runs and on_dask.failed == 0 and on_dask.tuned == local.tuned

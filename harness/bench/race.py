@@ -133,8 +133,10 @@ def _count_finished(db: Path) -> int:
 
 
 def _tune_job(args: tuple[Any, Path, bool, int, str | None], pool_worker: bool = True) -> dict[str, Any]:
-    """One entry's tune in this process (a pool worker, or the command itself with
-    ``pool_worker=False``): its study, one trial at a time."""
+    """One entry's tune in this process, its study one trial at a time: a local pool's worker
+    process (``pool_worker``: it ignores Ctrl-C and dies with the command), or the command itself
+    or a Dask task (``pool_worker=False``: a task runs in a worker's thread, where no signal
+    handler can be set, on a host where the command's pid means nothing)."""
     from harness.sweep.worker import _worker_init
     from harness.tune.study import run_tune
 
@@ -169,7 +171,7 @@ def _tune_all(jobs: list[tuple[str, Any, Path]], workers: int, resume: bool, bac
 
             client = connect_scheduler(scheduler)
             try:
-                futures = {name: client.submit(_tune_job, a, pure=False) for name, a in args.items()}
+                futures = {name: client.submit(_tune_job, a, False, pure=False) for name, a in args.items()}
                 while not all(f.done() for f in futures.values()):
                     time.sleep(POLL_S)
                     show()
