@@ -51,6 +51,23 @@ _TRIM_TOL_ROT_RADPS2 = 1e-3
 _TRIM_MODES = {"longitudinal": 0, "full": 1}  # JSBSim do_trim modes
 
 
+class _Frozen:
+    done = False
+
+
+def _freeze_what_came_before() -> None:
+    """Once per process, before its first backend exists: collect, then move everything alive
+    (the imports, mostly) out of the cyclic collector's sight (``gc.freeze``). Every model and
+    every object that can hold one comes after, so the full collection at each build
+    (:meth:`JSBSimBackend._load`) still finds every dropped one, but no longer walks the
+    modules: 0.2-0.3 s a build where Optuna, SQLAlchemy or a Dask worker is loaded, more than
+    a short flight, to a few milliseconds."""
+    if not _Frozen.done:
+        _Frozen.done = True
+        gc.collect()
+        gc.freeze()
+
+
 def absent_properties(root_dir: Path, aircraft: str, names: Iterable[str]) -> list[str]:
     """Those of ``names`` that the model ``aircraft`` of JSBSim root ``root_dir`` does not define
     once loaded (no node in its property tree): properties it reads that only FlightGear sets,
@@ -75,6 +92,10 @@ class JSBSimBackend(NodeIO, BackendBase):
     """
 
     jsbsim_version: str = str(jsbsim.__version__)
+
+    def __new__(cls, *args: Any, **kwargs: Any) -> JSBSimBackend:
+        _freeze_what_came_before()  # before this backend exists: it is collected like every other
+        return super().__new__(cls)
 
     def __init__(self, *, aircraft: str = "zagi", sim_rate_hz: float = 120.0, root_dir: Path | None = None) -> None:
         if not (isinstance(sim_rate_hz, (int, float)) and math.isfinite(sim_rate_hz) and sim_rate_hz > 0):
