@@ -25,6 +25,7 @@ Everything aircraft-specific comes from ``aircraft/<name>/aircraft.yaml``
 
 from __future__ import annotations
 
+import functools
 import gc
 import math
 import os
@@ -51,21 +52,16 @@ _TRIM_TOL_ROT_RADPS2 = 1e-3
 _TRIM_MODES = {"longitudinal": 0, "full": 1}  # JSBSim do_trim modes
 
 
-class _Frozen:
-    done = False
-
-
+@functools.cache  # once per process
 def _freeze_what_came_before() -> None:
     """Once per process, before its first backend exists: collect, then move everything alive
     (the imports, mostly) out of the cyclic collector's sight (``gc.freeze``). Every model and
     every object that can hold one comes after, so the full collection at each build
     (:meth:`JSBSimBackend._load`) still finds every dropped one, but no longer walks the
     modules: 0.2-0.3 s a build where Optuna, SQLAlchemy or a Dask worker is loaded, more than
-    a short flight, to a few milliseconds."""
-    if not _Frozen.done:
-        _Frozen.done = True
-        gc.collect()
-        gc.freeze()
+    a short flight, to under a millisecond (docs/performance.md, the race)."""
+    gc.collect()
+    gc.freeze()
 
 
 def absent_properties(root_dir: Path, aircraft: str, names: Iterable[str]) -> list[str]:
